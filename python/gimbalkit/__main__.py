@@ -1,0 +1,6 @@
+"""``python -m gimbalkit``."""
+import sys
+
+from .cli import main
+
+sys.exit(main())

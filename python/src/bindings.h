@@ -1,0 +1,14 @@
+// Registration functions of gimbalkit._core, one per component; module.cpp calls them in order.
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+namespace gimbalkit::python {
+
+void bindMath(pybind11::module_& m);
+void bindFramework(pybind11::module_& m);  // scheduler, messages, recorders
+void bindStepper(pybind11::module_& m);    // stepper profile, StepperMotor, step controller
+void bindGimbal(pybind11::module_& m);     // lookup table, gimbal profile, GimbalProfiler
+void bindDynamics(pybind11::module_& m);   // hub + prescribed body dynamics
+
+}  // namespace gimbalkit::python

@@ -1,0 +1,127 @@
+// Message payloads: plain structs, units on every field. Basilisk's payloads keep Basilisk's
+// names and field order (src/architecture/msgPayloadDefC); the others are gimbalkit's own.
+#pragma once
+
+#include <cstdint>
+
+namespace gimbalkit {
+
+// ---- Basilisk payloads ----------------------------------------------------------------------
+
+struct MotorStepCommandMsgPayload {
+  int stepsCommanded{0};  //!< [steps] signed number of steps to take (negative: backwards)
+};
+
+struct StepperMotorMsgPayload {
+  double theta{0.0};      //!< [rad] motor angle
+  double thetaDot{0.0};   //!< [rad/s] motor angle rate
+  double thetaDDot{0.0};  //!< [rad/s^2] motor angular acceleration
+  int stepsCommanded{0};  //!< [steps] steps of the command in progress
+  int stepCount{0};       //!< [steps] steps of that command completed so far
+};
+
+struct PrescribedRotationMsgPayload {
+  double omega_PM_P[3]{};       //!< [rad/s] angular velocity of P relative to M, P components
+  double omegaPrime_PM_P[3]{};  //!< [rad/s^2] P-frame derivative of omega_PM_P
+  double sigma_PM[3]{};         //!< [-] MRP of P relative to M
+};
+
+struct PrescribedTranslationMsgPayload {
+  double r_PM_M[3]{};            //!< [m] position of P's origin relative to M's, M components
+  double rPrime_PM_M[3]{};       //!< [m/s] M-frame derivative of r_PM_M
+  double rPrimePrime_PM_M[3]{};  //!< [m/s^2] M-frame derivative of rPrime_PM_M
+};
+
+struct HingedRigidBodyMsgPayload {
+  double theta{0.0};     //!< [rad] hinge angle
+  double thetaDot{0.0};  //!< [rad/s] hinge angle rate
+};
+
+struct SCStatesMsgPayload {
+  double r_BN_N[3]{};                      //!< [m] position of B, inertial components
+  double v_BN_N[3]{};                      //!< [m/s] velocity of B, inertial components
+  double r_CN_N[3]{};                      //!< [m] position of the system centre of mass
+  double v_CN_N[3]{};                      //!< [m/s] velocity of the system centre of mass
+  double sigma_BN[3]{};                    //!< [-] MRP of B relative to N
+  double omega_BN_B[3]{};                  //!< [rad/s] angular velocity of B, B components
+  double omegaDot_BN_B[3]{};               //!< [rad/s^2] angular acceleration of B
+  double TotalAccumDVBdy[3]{};             //!< [m/s] accumulated DV of the CM, B components
+  double TotalAccumDV_BN_B[3]{};           //!< [m/s] accumulated DV of B, B components
+  double TotalAccumDV_CN_N[3]{};           //!< [m/s] accumulated DV of the CM, N components
+  double nonConservativeAccelpntB_B[3]{};  //!< [m/s^2] non-conservative acceleration of B
+  uint64_t MRPSwitchCount{0};              //!< [-] number of MRP shadow-set switches
+};
+
+// ---- gimbalkit payloads ---------------------------------------------------------------------
+
+//! Cumulative position and analytic description of a stepper motor's motion, so that consumers
+//! can evaluate the motor (and what it drives) at any time, not only at task times.
+struct StepperMotorProfileMsgPayload {
+  int64_t stepPosition{0};     //!< [steps] cumulative signed steps completed since Reset
+  int moving{0};               //!< [-] 1 while a step is in progress at the write time, else 0
+  uint64_t stepStartTime{0};   //!< [ns] start of the step in progress (or the last one ended)
+  uint64_t stepDuration{0};    //!< [ns] duration of every step
+  double thetaStepStart{0.0};  //!< [rad] angle at stepStartTime
+  double stepAngle{0.0};       //!< [rad] signed angle of each step of the command in progress
+  int stepsRemaining{0};       //!< [steps] steps from stepStartTime on, the one in progress included
+};
+
+//! Two-axis gimbal angles and their rates.
+struct GimbalAnglesMsgPayload {
+  double tip{0.0};       //!< [rad] first (tip) angle of the (i-j) sequence
+  double tilt{0.0};      //!< [rad] second (tilt) angle
+  double tipDot{0.0};    //!< [rad/s] tip rate
+  double tiltDot{0.0};   //!< [rad/s] tilt rate
+};
+
+//! Tip/tilt reference command for the step controller.
+struct GimbalTipTiltRefMsgPayload {
+  double tipRef{0.0};   //!< [rad] reference tip angle
+  double tiltRef{0.0};  //!< [rad] reference tilt angle
+};
+
+//! Maximum number of rotation segments in a PrescribedRotationProfileMsgPayload.
+constexpr int kMaxProfileSegments = 64;
+
+//! One rest-to-rest bang-bang rotation: [P(t)M] = R(Phi(t), axis) [P0M] on [t0, tf], switching
+//! at the midpoint (paper Eqs. 20-22 with ERRATA item 3).
+struct PrescribedRotationSegmentPayload {
+  uint64_t t0{0};          //!< [ns] segment start
+  uint64_t tf{0};          //!< [ns] segment end
+  double sigma_P0M[3]{};   //!< [-] MRP of the attitude at t0 relative to M
+  double axis_P[3]{1.0, 0.0, 0.0};  //!< [-] unit rotation axis (same components in P0 and P)
+  double phiRef{0.0};      //!< [rad] principal angle covered over the segment
+};
+
+//! Analytic prescribed rotation over [validFrom, validUntil]: the attitude is sigma_PM_rest,
+//! at rest, outside the listed segments (which are sorted and do not overlap). Consumers such
+//! as the exactly coupled dynamics evaluate it at any time in that window.
+struct PrescribedRotationProfileMsgPayload {
+  uint64_t validFrom{0};    //!< [ns] start of the window this description covers
+  uint64_t validUntil{0};   //!< [ns] end of that window
+  double sigma_PM_start[3]{};  //!< [-] attitude at validFrom when no segment is in progress there
+  int numSegments{0};       //!< [-] number of valid entries in segments
+  PrescribedRotationSegmentPayload segments[kMaxProfileSegments]{};  //!< the segments
+};
+
+//! Hub + prescribed-body dynamics outputs beyond SCStatesMsgPayload.
+struct HubDynamicsMsgPayload {
+  double P_N[3]{};              //!< [kg m/s] total linear momentum, N components
+  double H_N[3]{};              //!< [kg m^2/s] total angular momentum about N's origin, N
+  double H_C_N[3]{};            //!< [kg m^2/s] total angular momentum about the system CM, N
+  double rotKineticEnergy{0.0};    //!< [J] rotational kinetic energy
+  double orbKineticEnergy{0.0};    //!< [J] orbital (translational) kinetic energy
+  double sigma_PN[3]{};         //!< [-] MRP of the platform relative to N
+  double omega_PN_P[3]{};       //!< [rad/s] platform angular velocity, P components
+  double mountForce_B[3]{};     //!< [N] force the mount exerts on the hub, B components
+  double mountTorque_B[3]{};    //!< [N m] torque of the mount on the hub about B, B components
+};
+
+//! External force and torque on the hub.
+struct ExtForceTorqueMsgPayload {
+  double forceRequestInertial[3]{};  //!< [N] force, N components
+  double forceRequestBody[3]{};      //!< [N] force, B components
+  double torqueRequestBody[3]{};     //!< [N m] torque about B, B components
+};
+
+}  // namespace gimbalkit

@@ -1,0 +1,47 @@
+// Rest-to-rest bang-bang profiles: the scalar one of the stepper step (paper Eqs. 2-5) and of the
+// gimbal's principal angle (Eqs. 20-22), and a rotation along a fixed axis driven by it.
+#pragma once
+
+#include "math/attitude.h"
+
+namespace gimbalkit {
+
+//! Which one-sided limit to take where the acceleration jumps (start, switch, end).
+enum class Limit { kLeft, kRight };
+
+struct BangBangState {
+  double x{0.0};      //!< position covered since the start
+  double xDot{0.0};   //!< rate
+  double xDDot{0.0};  //!< acceleration
+};
+
+//! Move `distance` from rest to rest over [0, duration]: acceleration a = 4 distance / duration^2
+//! up to the midpoint, -a after it (corrected Eqs. 4-5, 21-22). tau is time since the start.
+//! Before the start the state is zero; after the end it is (distance, 0, 0). At a jump instant
+//! (tau = 0, duration/2, duration) `limit` picks the side; x and xDot are continuous.
+BangBangState bangBang(double distance, double duration, double tau, Limit limit = Limit::kRight);
+
+//! Prescribed rotation of P relative to M.
+struct RotationState {
+  Mat3 dcm_PM{Mat3::Identity()};
+  Vec3 sigma_PM{Vec3::Zero()};         //!< short-set MRP of the whole [PM]
+  Vec3 omega_PM_P{Vec3::Zero()};       //!< [rad/s]
+  Vec3 omegaPrime_PM_P{Vec3::Zero()};  //!< [rad/s^2]
+};
+
+//! [P(t)M] = R(Phi(t), axis) [P0M], Phi(t) = bangBang(phiRef, tf - t0, t - t0) (ERRATA items 3-4):
+//! omega_PM_P = PhiDot axis, omegaPrime_PM_P = PhiDDot axis.
+struct RotationSegment {
+  double t0{0.0};                   //!< [s] start
+  double tf{0.0};                   //!< [s] end (> t0)
+  Mat3 dcm_P0M{Mat3::Identity()};   //!< attitude at t0
+  Vec3 axis_P{Vec3::UnitX()};       //!< unit axis
+  double phiRef{0.0};               //!< [rad] angle covered
+
+  //! Switch time (midpoint).
+  double ts() const { return 0.5 * (t0 + tf); }
+};
+
+RotationState evaluateSegment(const RotationSegment& seg, double t, Limit limit = Limit::kRight);
+
+}  // namespace gimbalkit

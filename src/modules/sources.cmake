@@ -1,0 +1,3 @@
+# Sources of src/modules (paths relative to src/).
+set(GK_MODULES_SOURCES
+)
