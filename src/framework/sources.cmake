@@ -1,3 +1,4 @@
 # Sources of src/framework (paths relative to src/).
 set(GK_FRAMEWORK_SOURCES
+  framework/sys_model.cpp
 )

@@ -1,0 +1,28 @@
+// Base of every scheduled module (Basilisk's SysModel): Reset once, then UpdateState each tick.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace gimbalkit {
+
+class SysModel {
+ public:
+  SysModel();
+  virtual ~SysModel() = default;
+  SysModel(const SysModel&) = delete;
+  SysModel& operator=(const SysModel&) = delete;
+
+  //! Validate configuration and inputs, rebuild the state. Throws on a bad setup.
+  virtual void Reset(uint64_t CurrentSimNanos);
+  //! Read inputs, advance to CurrentSimNanos, write outputs.
+  virtual void UpdateState(uint64_t CurrentSimNanos) = 0;
+
+  std::string ModelTag;  //!< user-visible name, used in error messages
+  int64_t moduleID{0};   //!< unique per process, assigned at construction (1, 2, ...)
+
+  //! "ModelTag" or "<unnamed module N>" for messages.
+  std::string displayName() const;
+};
+
+}  // namespace gimbalkit
