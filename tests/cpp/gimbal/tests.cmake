@@ -1,3 +1,4 @@
 # GoogleTest files of the gimbal component (paths relative to tests/cpp/).
 gimbalkit_add_test_suite(gk_test_gimbal LIBS gk_modules SOURCES
+  gimbal/test_prescribed_profile.cpp
 )
