@@ -17,19 +17,11 @@ class CMakeExtension(Extension):
 
 def _cmake_prefix_path() -> str:
     """CMake search path for the build requirements that ship CMake configs (Eigen, pybind11)."""
-    paths = []
-    try:
-        import cmeel  # noqa: F401  (from cmeel-eigen)
-
-        import sysconfig
-
-        for key in ("purelib", "platlib"):
-            p = Path(sysconfig.get_paths()[key]) / "cmeel.prefix"
-            if p.is_dir():
-                paths.append(str(p))
-    except ImportError:
-        pass
     import pybind11
+
+    # cmeel-eigen installs Eigen under <site-packages>/cmeel.prefix; in pip's isolated build
+    # environment that site-packages is on sys.path but is not sysconfig's purelib.
+    paths = [str(Path(p) / "cmeel.prefix") for p in sys.path if (Path(p) / "cmeel.prefix").is_dir()]
 
     paths.append(pybind11.get_cmake_dir())
     return ";".join(dict.fromkeys(paths))
@@ -40,6 +32,11 @@ class CMakeBuild(build_ext):
         out_dir = Path(self.get_ext_fullpath(ext.name)).resolve().parent
         build_temp = Path(self.build_temp) / ext.name
         build_temp.mkdir(parents=True, exist_ok=True)
+        # A cache from an earlier (isolated, now deleted) build environment points at tools that
+        # no longer exist: configure afresh every time.
+        cache = build_temp / "CMakeCache.txt"
+        if cache.exists():
+            cache.unlink()
         cfg = "Debug" if self.debug else "Release"
         cmake_args = [
             f"-DCMAKE_BUILD_TYPE={cfg}",

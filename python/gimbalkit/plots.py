@@ -1,0 +1,196 @@
+"""Figures of the gimbal thruster pointing scenario (the paper's Figs. 7-10 and more).
+
+Every function takes the run's columns (``data[name]`` -> numpy array, names as in states.csv)
+and returns a matplotlib Figure; :func:`save_all` writes them as PNG files.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+__all__ = ["make_figures", "save_all"]
+
+
+def _plt():
+    import matplotlib
+
+    if matplotlib.get_backend().lower() not in ("agg", "module://matplotlib_inline.backend_inline"):
+        try:
+            matplotlib.use("Agg", force=False)
+        except Exception:  # a GUI backend already in use: keep it
+            pass
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def _vec(data: dict[str, np.ndarray], stem: str) -> np.ndarray:
+    return np.column_stack([data[f"{stem}_{i}"] for i in (1, 2, 3)])
+
+
+def _mrp_to_dcm(s: np.ndarray) -> np.ndarray:
+    """[BN] of each MRP row (S&J Eq. 3.153), vectorised."""
+    s = np.atleast_2d(s)
+    s2 = np.sum(s * s, axis=1)
+    tilde = np.zeros((len(s), 3, 3))
+    tilde[:, 0, 1], tilde[:, 0, 2] = -s[:, 2], s[:, 1]
+    tilde[:, 1, 0], tilde[:, 1, 2] = s[:, 2], -s[:, 0]
+    tilde[:, 2, 0], tilde[:, 2, 1] = -s[:, 1], s[:, 0]
+    t2 = tilde @ tilde
+    return np.eye(3) + (8.0 * t2 - 4.0 * (1.0 - s2)[:, None, None] * tilde) / (
+        (1.0 + s2) ** 2)[:, None, None]
+
+
+def fig_motor_angles(plt, data):
+    t = data["time_s"]
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    ax.plot(t, data["motor1_theta_deg"], label=r"motor 1 $\theta_1$")
+    ax.plot(t, data["motor2_theta_deg"], label=r"motor 2 $\theta_2$", linestyle="--")
+    ax.set(xlabel="time [s]", ylabel="motor angle [deg]", title="Stepper motor angles (Fig. 7)")
+    ax.grid(True, alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    return fig
+
+
+def fig_prescribed_states(plt, data):
+    t = data["time_s"]
+    fig, axes = plt.subplots(3, 1, figsize=(8, 9), sharex=True)
+    rows = [("sigma_PM", r"$\sigma_{P/M}$ [-]", "MRP attitude"),
+            ("omega_PM_P", r"$^P\omega_{P/M}$ [deg/s]", "angular velocity"),
+            ("omegaPrime_PM_P", r"$^P\omega'_{P/M}$ [deg/s$^2$]", "angular acceleration")]
+    for ax, (stem, ylabel, title) in zip(axes, rows):
+        v = _vec(data, stem)
+        if stem != "sigma_PM":
+            v = np.degrees(v)
+        for i in range(3):
+            ax.plot(t, v[:, i], label=f"{stem}_{i + 1}")
+        ax.set(ylabel=ylabel, title=f"Gimbal {title} (Fig. 8)")
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="best", fontsize="small")
+    axes[-1].set_xlabel("time [s]")
+    fig.tight_layout()
+    return fig
+
+
+def fig_tip_tilt(plt, data, boundary_deg=None, tip_limits_deg=None, tilt_limits_deg=None):
+    fig, ax = plt.subplots(figsize=(6.5, 6))
+    if boundary_deg is not None and len(boundary_deg):
+        b = np.vstack([boundary_deg, boundary_deg[:1]])
+        ax.plot(b[:, 1], b[:, 0], color="tab:red", label="table reachable boundary")
+    if tip_limits_deg is not None and tilt_limits_deg is not None:
+        (p0, p1), (f0, f1) = tip_limits_deg, tilt_limits_deg
+        ax.plot([f0, f1, f1, f0, f0], [p0, p0, p1, p1, p0], color="tab:gray", linestyle=":",
+                label="tip/tilt limits")
+    ax.plot(data["tilt_deg"], data["tip_deg"], color="tab:blue", label="trajectory")
+    ax.plot(data["tilt_deg"][0], data["tip_deg"][0], "o", color="tab:green", label="start")
+    ax.plot(data["tilt_deg"][-1], data["tip_deg"][-1], "s", color="black", label="end")
+    ax.set(xlabel=r"tilt $\phi$ [deg]", ylabel=r"tip $\psi$ [deg]",
+           title="Gimbal pointing trajectory (Fig. 9a)")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best", fontsize="small")
+    fig.tight_layout()
+    return fig
+
+
+def fig_thrust_direction(plt, data, direction_P):
+    dcm_PM = _mrp_to_dcm(_vec(data, "sigma_PM"))
+    d_M = np.einsum("nji,j->ni", dcm_PM, np.asarray(direction_P, float))  # [MP] d_P
+    fig = plt.figure(figsize=(6.5, 6))
+    ax = fig.add_subplot(projection="3d")
+    u, v = np.mgrid[0:2 * np.pi:40j, 0:np.pi:20j]
+    ax.plot_wireframe(np.cos(u) * np.sin(v), np.sin(u) * np.sin(v), np.cos(v), color="0.85",
+                      linewidth=0.4)
+    ax.plot(d_M[:, 0], d_M[:, 1], d_M[:, 2], color="tab:blue", label="thrust direction")
+    ax.scatter(*d_M[0], color="tab:green", label="start")
+    ax.scatter(*d_M[-1], color="black", marker="s", label="end")
+    ax.set(xlabel=r"$\hat m_1$", ylabel=r"$\hat m_2$", zlabel=r"$\hat m_3$",
+           title="Thrust direction in the mount frame (Fig. 9b)")
+    ax.legend(loc="upper left", fontsize="small")
+    fig.tight_layout()
+    return fig
+
+
+def fig_orientations(plt, data, sigma_MB):
+    """Platform axes relative to the hub at the start and the end (Fig. 10)."""
+    dcm_MB = _mrp_to_dcm(np.asarray(sigma_MB, float))[0]
+    fig = plt.figure(figsize=(11, 5.5))
+    for k, (idx, name) in enumerate([(0, "initial"), (-1, "final")]):
+        ax = fig.add_subplot(1, 2, k + 1, projection="3d")
+        dcm_PM = _mrp_to_dcm(_vec(data, "sigma_PM")[idx])[0]
+        dcm_PB = dcm_PM @ dcm_MB
+        for i, color in enumerate(("tab:red", "tab:green", "tab:blue")):
+            axis_B = dcm_PB[i]  # row i of [PB]: p_i in B components
+            ax.quiver(0, 0, 0, *np.eye(3)[i], color="0.6", linestyle=":", arrow_length_ratio=0.1)
+            ax.quiver(0, 0, 0, *axis_B, color=color, arrow_length_ratio=0.12,
+                      label=rf"$\hat p_{i + 1}$")
+        ax.set(xlim=(-1, 1), ylim=(-1, 1), zlim=(-1, 1), xlabel=r"$\hat b_1$",
+               ylabel=r"$\hat b_2$", zlabel=r"$\hat b_3$",
+               title=f"{name} platform orientation (t = {data['time_s'][idx]:.1f} s)")
+        ax.legend(loc="upper left", fontsize="small")
+    fig.suptitle("Gimbal platform axes (colour) and hub axes (grey) (Fig. 10)")
+    fig.tight_layout()
+    return fig
+
+
+def fig_hub(plt, data):
+    t = data["time_s"]
+    fig, axes = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True)
+    s, w = _vec(data, "sigma_BN"), _vec(data, "omega_BN_B")
+    for i in range(3):
+        axes[0].plot(t, s[:, i], label=f"sigma_BN_{i + 1}")
+        axes[1].plot(t, np.degrees(w[:, i]), label=f"omega_BN_B_{i + 1}")
+    axes[0].set(ylabel=r"$\sigma_{B/N}$ [-]", title="Hub attitude")
+    axes[1].set(ylabel=r"$\omega_{B/N}$ [deg/s]", xlabel="time [s]", title="Hub angular velocity")
+    for ax in axes:
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="best", fontsize="small")
+    fig.tight_layout()
+    return fig
+
+
+def fig_momentum(plt, data):
+    t = data["time_s"]
+    P, H = _vec(data, "P_N"), _vec(data, "H_N")
+    fig, axes = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True)
+    for ax, v, name, unit in ((axes[0], P, "P_N", "kg m/s"), (axes[1], H, "H_N", "kg m^2/s")):
+        scale = max(np.linalg.norm(v[0]), np.max(np.linalg.norm(v, axis=1)), 1e-300)
+        for i in range(3):
+            ax.plot(t, (v[:, i] - v[0, i]) / scale, label=f"{name}_{i + 1}")
+        ax.set(ylabel=f"({name} - {name}(0)) / max|{name}| [-]",
+               title=f"Drift of {name} [{unit}], relative")
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="best", fontsize="small")
+    axes[-1].set_xlabel("time [s]")
+    fig.tight_layout()
+    return fig
+
+
+def make_figures(data: dict[str, np.ndarray], *, boundary_deg: Any = None,
+                 tip_limits_deg: Any = None, tilt_limits_deg: Any = None,
+                 direction_P: Any = (0.0, 0.0, 1.0), sigma_MB: Any = (0.0, 0.0, 0.0)) -> dict:
+    """All figures, keyed by file stem."""
+    plt = _plt()
+    return {
+        "fig7_motor_angles": fig_motor_angles(plt, data),
+        "fig8_prescribed_states": fig_prescribed_states(plt, data),
+        "fig9a_tip_tilt": fig_tip_tilt(plt, data, boundary_deg, tip_limits_deg, tilt_limits_deg),
+        "fig9b_thrust_direction": fig_thrust_direction(plt, data, direction_P),
+        "fig10_orientations": fig_orientations(plt, data, sigma_MB),
+        "hub_attitude_rate": fig_hub(plt, data),
+        "momentum_drift": fig_momentum(plt, data),
+    }
+
+
+def save_all(figures: dict, out_dir: str | Path, dpi: int = 110) -> list[Path]:
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for stem, fig in figures.items():
+        p = out / f"{stem}.png"
+        fig.savefig(p, dpi=dpi)
+        paths.append(p)
+    return paths
