@@ -12,5 +12,7 @@ if _build_dir:
 
 from ._core import *  # noqa: E402,F401,F403
 from . import _core  # noqa: E402
+from . import macros  # noqa: E402,F401
+from .tables import defaultTable, defaultTablePath  # noqa: E402,F401
 
 __version__ = "0.1.0"

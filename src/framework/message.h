@@ -3,8 +3,10 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "framework/sys_model.h"
 
@@ -20,6 +22,8 @@ struct MsgHeader {
 template <typename T>
 class Message {
  public:
+  using Payload = T;
+
   Message() = default;
   Message(const Message&) = delete;
   Message& operator=(const Message&) = delete;
@@ -45,9 +49,14 @@ class Message {
 template <typename T>
 class ReadFunctor {
  public:
+  using Payload = T;
+
   //! owner and port name appear in the error raised when reading an unconnected input.
+  //! owner may be null (a stand-alone reader); it is never dereferenced after it is destroyed.
   ReadFunctor(const SysModel* owner, std::string portName)
-      : owner_(owner), portName_(std::move(portName)) {}
+      : owner_(owner),
+        ownerAlive_(owner ? owner->lifeToken() : std::weak_ptr<const int>{}),
+        portName_(std::move(portName)) {}
   ReadFunctor(const ReadFunctor&) = delete;
   ReadFunctor& operator=(const ReadFunctor&) = delete;
 
@@ -65,13 +74,20 @@ class ReadFunctor {
   const MsgHeader& header() const { return linked().header(); }
   const T& operator()() const { return linked().read(); }
   const std::string& portName() const { return portName_; }
+  //! The message this input reads, or nullptr when unconnected.
+  Message<T>* linkedMessage() const { return msg_; }
+  //! The owning model, or nullptr (stand-alone reader, or owner destroyed).
+  const SysModel* owner() const { return ownerAlive_.expired() ? nullptr : owner_; }
 
   //! For Reset: throw a clear error unless connected.
   void requireLinked() const { (void)linked(); }
 
  private:
   std::string where() const {
-    return (owner_ ? owner_->displayName() : std::string("<no module>")) + "." + portName_;
+    const SysModel* o = owner();
+    std::string who = o ? o->displayName()
+                        : (owner_ ? std::string("<destroyed module>") : std::string("<no module>"));
+    return who + "." + portName_;
   }
   const Message<T>& linked() const {
     if (msg_ == nullptr) {
@@ -82,7 +98,8 @@ class ReadFunctor {
   }
 
   const SysModel* owner_{nullptr};
-  std::string portName_;
+  std::weak_ptr<const int> ownerAlive_{};
+  std::string portName_{};
   Message<T>* msg_{nullptr};
 };
 

@@ -64,6 +64,7 @@ struct StepperMotorProfileMsgPayload {
   double thetaStepStart{0.0};  //!< [rad] angle at stepStartTime
   double stepAngle{0.0};       //!< [rad] signed angle of each step of the command in progress
   int stepsRemaining{0};       //!< [steps] steps from stepStartTime on, the one in progress included
+  int stepsPending{0};         //!< [steps] signed steps of a command starting when those end
 };
 
 //! Two-axis gimbal angles and their rates.
@@ -78,6 +79,12 @@ struct GimbalAnglesMsgPayload {
 struct GimbalTipTiltRefMsgPayload {
   double tipRef{0.0};   //!< [rad] reference tip angle
   double tiltRef{0.0};  //!< [rad] reference tilt angle
+};
+
+//! Step-count request for the step controller (per motor, whatever the order of motion).
+struct MotorStepCountsMsgPayload {
+  int motor1Steps{0};  //!< [steps] signed steps for motor 1
+  int motor2Steps{0};  //!< [steps] signed steps for motor 2
 };
 
 //! Maximum number of rotation segments in a PrescribedRotationProfileMsgPayload.

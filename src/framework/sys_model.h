@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 
 namespace gimbalkit {
@@ -23,6 +24,12 @@ class SysModel {
 
   //! "ModelTag" or "<unnamed module N>" for messages.
   std::string displayName() const;
+
+  //! Expires when this model is destroyed (lets a detached input port name its owner safely).
+  std::weak_ptr<const int> lifeToken() const { return lifeToken_; }
+
+ private:
+  std::shared_ptr<const int> lifeToken_{std::make_shared<const int>(0)};
 };
 
 }  // namespace gimbalkit
