@@ -6,21 +6,16 @@
 #include <stdexcept>
 #include <string>
 
+#include "framework/sim_time.h"
+
 namespace gimbalkit {
 namespace {
 
-// Scheduler ns -> s (the same product as the rest of the code base: ns * 1e-9).
-double seconds(uint64_t ns) { return static_cast<double>(ns) * 1e-9; }
+// Scheduler ns <-> s with the framework's correctly rounded conversions, so that segment times
+// and the consumers' step times (nano2sec of the same ns) are the same doubles.
+double seconds(uint64_t ns) { return nano2sec(ns); }
 
-uint64_t nanos(const char* name, double t_s) {
-  if (!std::isfinite(t_s) || t_s < 0.0 || t_s > 1.8e10) {
-    std::ostringstream os;
-    os.precision(17);
-    os << name << " must be a finite time in [0, 1.8e10] s, got " << t_s;
-    throw std::invalid_argument(os.str());
-  }
-  return static_cast<uint64_t>(std::llround(t_s * 1e9));
-}
+uint64_t nanos(const char* name, double t_s) { return unitsToNanos(t_s, kNanosPerSec, name); }
 
 Vec3 vec(const double (&a)[3]) { return Vec3(a[0], a[1], a[2]); }
 

@@ -1,7 +1,8 @@
 // Analytic prescribed-rotation profiles carried by PrescribedRotationProfileMsgPayload: conversion
 // to and from RotationSegment lists and evaluation at any time of the payload's window.
 //
-// Semantics of a payload (times in ns in the payload, seconds in the functions):
+// Semantics of a payload (times in ns in the payload, seconds in the functions; ns -> s by the
+// framework's nano2sec, s -> ns by sec2nano):
 // - segments are sorted, each has tf > t0, and a segment starts no earlier than the previous one
 //   ends (adjacent segments may share an end point);
 // - inside a segment the attitude is evaluateSegment (bang-bang principal angle, ERRATA item 3);
@@ -35,7 +36,7 @@ void validatePrescribedProfile(const PrescribedRotationProfileMsgPayload& profil
 //! Segments of the payload with times in seconds (validated first).
 std::vector<RotationSegment> profileSegments(const PrescribedRotationProfileMsgPayload& profile);
 
-//! Payload from segments with times in seconds (rounded to whole ns), the window
+//! Payload from segments with times in seconds (sec2nano: nearest whole ns), the window
 //! [validFrom_ns, validUntil_ns] and the rest attitude before the first segment. Throws if there
 //! are more than kMaxProfileSegments segments or the result would not validate.
 PrescribedRotationProfileMsgPayload makePrescribedProfile(const std::vector<RotationSegment>& segs,

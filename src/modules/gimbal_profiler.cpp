@@ -1,0 +1,238 @@
+#include "modules/gimbal_profiler.h"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "framework/sim_time.h"
+#include "modules/prescribed_profile.h"
+
+namespace gimbalkit {
+namespace {
+
+// [rad] a description's final angle may move by this (rounding) and still be the same plan.
+constexpr double kPlanAngleTol = 1e-12;
+
+std::string num(double v) {
+  std::ostringstream os;
+  os.precision(15);
+  os << v;
+  return os.str();
+}
+
+bool sameValue(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
+
+bool sameConfig(const GimbalProfiler::Config& a, const GimbalProfiler::Config& b) {
+  return a.table == b.table && sameValue(a.profileHorizon, b.profileHorizon) &&
+         sameValue(a.limits.tipMin, b.limits.tipMin) &&
+         sameValue(a.limits.tipMax, b.limits.tipMax) &&
+         sameValue(a.limits.tiltMin, b.limits.tiltMin) &&
+         sameValue(a.limits.tiltMax, b.limits.tiltMax) && a.limitAction == b.limitAction;
+}
+
+void store(const Vec3& v, double (&a)[3]) {
+  a[0] = v(0);
+  a[1] = v(1);
+  a[2] = v(2);
+}
+
+// [ns] start + k * duration, throwing on overflow.
+uint64_t stepTime(uint64_t start, long long k, uint64_t duration, const std::string& who) {
+  const auto kk = static_cast<uint64_t>(k);
+  if (duration != 0 && kk > (std::numeric_limits<uint64_t>::max() - start) / duration) {
+    throw std::invalid_argument(who + ": step " + std::to_string(k) + " of " +
+                                std::to_string(duration) + " ns from " + std::to_string(start) +
+                                " ns overflows the 64-bit time");
+  }
+  return start + kk * duration;
+}
+
+}  // namespace
+
+MotorMotion motorMotionFromPayload(const StepperMotorProfileMsgPayload& p) {
+  MotorMotion m;
+  m.stepStartTime = nano2sec(p.stepStartTime);
+  m.stepDuration = nano2sec(p.stepDuration);
+  m.thetaStepStart = p.thetaStepStart;
+  m.stepAngle = p.stepAngle;
+  m.stepsRemaining = p.stepsRemaining;
+  m.stepsPending = p.stepsPending;
+  return m;
+}
+
+void GimbalProfiler::Reset(uint64_t CurrentSimNanos) {
+  const std::string who = displayName() + " config: ";
+  const Config& c = config;
+  if (!c.table) throw std::invalid_argument(who + "table must be set (a LookupTable)");
+  if (!std::isfinite(c.profileHorizon) || !(c.profileHorizon > 0.0)) {
+    throw std::invalid_argument(who + "profileHorizon must be finite and > 0 [s], got " +
+                                num(c.profileHorizon));
+  }
+  if (c.limitAction != LimitAction::kReject && c.limitAction != LimitAction::kFlag) {
+    throw std::invalid_argument(who + "limitAction must be kReject or kFlag");
+  }
+  try {
+    c.limits.validate();
+    horizonNanos_ = sec2nano(c.profileHorizon);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(who + e.what());
+  }
+  if (horizonNanos_ == 0) {
+    throw std::invalid_argument(who + "profileHorizon must be at least 1 ns, got " +
+                                num(c.profileHorizon) + " s");
+  }
+  motor1ProfileInMsg.requireLinked();
+  motor2ProfileInMsg.requireLinked();
+  configUsed_ = c;
+  state_ = State{};
+  state_.isReset = true;
+  state_.lastUpdateTime = CurrentSimNanos;
+  if (motor1ProfileInMsg.isWritten() && motor2ProfileInMsg.isWritten()) step(CurrentSimNanos);
+}
+
+void GimbalProfiler::UpdateState(uint64_t CurrentSimNanos) {
+  if (!state_.isReset)
+    throw std::runtime_error(displayName() + ": UpdateState called before Reset");
+  if (!sameConfig(config, configUsed_)) {
+    throw std::runtime_error(displayName() +
+                             ": config changed after Reset (it is read-only then); call Reset "
+                             "again to apply it");
+  }
+  if (CurrentSimNanos < state_.lastUpdateTime) {
+    throw std::invalid_argument(displayName() + ": update time " + std::to_string(CurrentSimNanos) +
+                                " ns precedes the previous one, " +
+                                std::to_string(state_.lastUpdateTime) + " ns");
+  }
+  if (state_.hasOutput && CurrentSimNanos - state_.lastUpdateTime > horizonNanos_) {
+    throw std::invalid_argument(
+        displayName() + ": this update comes " +
+        num(nano2sec(CurrentSimNanos - state_.lastUpdateTime)) +
+        " s after the previous one, beyond the profileHorizon of " +
+        num(configUsed_.profileHorizon) +
+        " s that prescribedRotationProfileOutMsg covered: set config.profileHorizon to at least "
+        "the task period");
+  }
+  for (const auto* in : {&motor1ProfileInMsg, &motor2ProfileInMsg}) {
+    if (!in->isWritten()) {
+      throw std::runtime_error(displayName() + "." + in->portName() +
+                               " has not been written: reset (or update) the stepper motor "
+                               "before the gimbal profiler");
+    }
+  }
+  step(CurrentSimNanos);
+}
+
+void GimbalProfiler::step(uint64_t t) {
+  const std::string who = displayName();
+  const StepperMotorProfileMsgPayload& pay1 = motor1ProfileInMsg();
+  const StepperMotorProfileMsgPayload& pay2 = motor2ProfileInMsg();
+  const StepperMotorProfileMsgPayload* pays[2] = {&pay1, &pay2};
+  const MotorMotion m1 = motorMotionFromPayload(pay1);
+  const MotorMotion m2 = motorMotionFromPayload(pay2);
+  const LookupTable& table = *configUsed_.table;
+  const bool flag = configUsed_.limitAction == LimitAction::kFlag;
+  try {
+    validateMotorMotion(m1, "motor1ProfileInMsg");
+    validateMotorMotion(m2, "motor2ProfileInMsg");
+    requireSequential(m1, m2);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(who + ": " + e.what());
+  }
+
+  // A changed description (new command): check its whole path once.
+  bool changed = false;
+  const MotorMotion* motions[2] = {&m1, &m2};
+  for (int k = 0; k < 2; ++k) {
+    const uint64_t end =
+        stepTime(pays[k]->stepStartTime, motions[k]->totalSteps(), pays[k]->stepDuration, who);
+    const double fin = motions[k]->finalAngle();
+    if (!state_.planSeen[k] || end != state_.planEndTime[k] ||
+        !(std::abs(fin - state_.planFinalAngle[k]) <= kPlanAngleTol)) {
+      changed = true;
+    }
+    state_.planSeen[k] = true;
+    state_.planEndTime[k] = end;
+    state_.planFinalAngle[k] = fin;
+  }
+  if (changed) {
+    if (const auto v = findLimitViolation(table, m1, m2, configUsed_.limits)) {
+      if (!flag) {
+        throw std::invalid_argument(who + ": the commanded motion is rejected: " + *v +
+                                    " (config.limitAction = kReject)");
+      }
+      ++state_.limitViolationCount;
+      state_.lastLimitViolation = *v;
+    }
+  }
+
+  const double ts = nano2sec(t);
+  const GimbalState g = evaluateGimbal(table, m1, m2, ts, Limit::kRight, flag);
+
+  const ReadFunctor<StepperMotorMsgPayload>* basilisk[2] = {&motor1InMsg, &motor2InMsg};
+  const double thetas[2] = {g.theta1, g.theta2};
+  for (int k = 0; k < 2; ++k) {
+    const auto& in = *basilisk[k];
+    if (!in.isLinked() || !in.isWritten() || in.timeWritten() != t) continue;
+    const double theta = in().theta;
+    if (!(std::abs(theta - thetas[k]) <= kMotorAngleConsistencyTol)) {
+      throw std::invalid_argument(
+          who + ": " + in.portName() + ".theta = " + num(theta) + " rad disagrees with motor" +
+          std::to_string(k + 1) + "ProfileInMsg, which gives " + num(thetas[k]) +
+          " rad at t = " + num(ts) + " s: are the two inputs connected to the same motor?");
+    }
+  }
+
+  // Analytic profile over [t, t + horizon].
+  const uint64_t until = stepTime(t, 1, horizonNanos_, who);
+  const double te = nano2sec(until);
+  const long long count = stepsInWindow(m1, ts, te) + stepsInWindow(m2, ts, te);
+  if (count > kMaxProfileSegments) {
+    const double d =
+        std::max(m1.totalSteps() ? m1.stepDuration : 0.0, m2.totalSteps() ? m2.stepDuration : 0.0);
+    throw std::invalid_argument(
+        who + ": profileHorizon = " + num(configUsed_.profileHorizon) + " s spans " +
+        std::to_string(count) + " motor steps (step time " + num(d) + " s) but " +
+        "PrescribedRotationProfileMsgPayload holds at most kMaxProfileSegments = " +
+        std::to_string(kMaxProfileSegments) + " segments: use profileHorizon <= " +
+        num((kMaxProfileSegments - 2) * d) + " s (and at least the task period)");
+  }
+  const std::vector<GimbalStep> steps = gimbalStepsInWindow(table, m1, m2, ts, te, flag);
+  PrescribedRotationProfileMsgPayload prof;
+  prof.validFrom = t;
+  prof.validUntil = until;
+  store(g.rotation.sigma_PM, prof.sigma_PM_start);
+  prof.numSegments = static_cast<int>(steps.size());
+  for (size_t n = 0; n < steps.size(); ++n) {
+    const GimbalStep& s = steps[n];
+    const StepperMotorProfileMsgPayload& p = *pays[s.motor - 1];
+    PrescribedRotationSegmentPayload& out = prof.segments[n];
+    out.t0 = stepTime(p.stepStartTime, s.step, p.stepDuration, who);
+    out.tf = stepTime(out.t0, 1, p.stepDuration, who);
+    store(dcmToMrp(s.segment.dcm_P0M), out.sigma_P0M);
+    store(s.segment.axis_P, out.axis_P);
+    out.phiRef = s.segment.phiRef;
+  }
+  validatePrescribedProfile(prof, "GimbalProfiler.prescribedRotationProfileOutMsg");
+
+  PrescribedRotationMsgPayload rot;
+  store(g.rotation.omega_PM_P, rot.omega_PM_P);
+  store(g.rotation.omegaPrime_PM_P, rot.omegaPrime_PM_P);
+  store(g.rotation.sigma_PM, rot.sigma_PM);
+  GimbalAnglesMsgPayload angles;
+  angles.tip = g.tip;
+  angles.tilt = g.tilt;
+  angles.tipDot = g.tipDot;
+  angles.tiltDot = g.tiltDot;
+
+  prescribedRotationOutMsg.write(rot, moduleID, t);
+  prescribedTranslationOutMsg.write(PrescribedTranslationMsgPayload{}, moduleID, t);
+  gimbalAnglesOutMsg.write(angles, moduleID, t);
+  prescribedRotationProfileOutMsg.write(prof, moduleID, t);
+  state_.output = g;
+  state_.lastUpdateTime = t;
+  state_.hasOutput = true;
+}
+
+}  // namespace gimbalkit

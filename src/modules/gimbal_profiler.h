@@ -1,0 +1,102 @@
+// GimbalProfiler: the two-axis lookup-table gimbal driven by two stepper motors (paper Stages 2-3),
+// a thin adapter around the pure core of src/profiles/gimbal_profile.h.
+//
+// Inputs. motor1ProfileInMsg and motor2ProfileInMsg (StepperMotorProfileMsgPayload, written by
+// StepperMotor.stepperMotorProfileOutMsg) are required: they describe each motor's steps
+// analytically, and the gimbal's motion is computed exactly from them (each step follows the
+// geodesic between the table attitudes at the step's start and end angles, ERRATA item 3).
+// motor1InMsg and motor2InMsg (Basilisk's StepperMotorMsgPayload) are optional: when connected
+// and written at the update time, their theta must agree with the profile's angle within
+// kMotorAngleConsistencyTol (catches crossed wires); they are not needed otherwise.
+// The motors must move one at a time (sequential actuation): overlapping steps throw.
+//
+// Outputs at update time t (right-hand limits at acceleration jumps):
+// - prescribedRotationOutMsg: sigma_PM (short-set MRP of the whole [PM]), omega_PM_P = PhiDot e,
+//   omegaPrime_PM_P = PhiDDot e (P = the gimbal frame F of the paper);
+// - prescribedTranslationOutMsg: zeros (fixed mount);
+// - gimbalAnglesOutMsg: tip, tilt (dcmToEuler2 of [PM]) and their rates (euler2Rates);
+// - prescribedRotationProfileOutMsg: every step segment meeting [t, t + profileHorizon], valid on
+//   that window, for consumers that evaluate the rotation at any time (evaluatePrescribedProfile).
+//   Segment times are the motors' exact step times in ns.
+// The profile window must reach the next update: an update more than profileHorizon after the
+// previous one throws; a window holding more than kMaxProfileSegments steps throws.
+//
+// Limits: whenever a motor's description changes (a new command), its whole remaining path is
+// checked (each step's end attitude and geodesic midpoint) against config.limits and the table's
+// motor range. limitAction kReject throws std::invalid_argument naming the offending step;
+// kFlag counts it in state().limitViolationCount, keeps the message in lastLimitViolation and
+// goes on (motor angles beyond the table are then clamped to its edge: a hard stop).
+//
+// Reset validates config, requires the profile inputs to be connected and, when both are
+// already written (motors reset first), writes every output at the reset time. config is
+// read-only after Reset: UpdateState throws if it changed.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "framework/message.h"
+#include "framework/messages.h"
+#include "framework/sys_model.h"
+#include "profiles/gimbal_profile.h"
+#include "profiles/lookup_table.h"
+
+namespace gimbalkit {
+
+//! [rad] allowed difference between a motor's Basilisk theta and its profile's angle.
+constexpr double kMotorAngleConsistencyTol = 1e-9;
+
+//! Payload (ns) -> the core's description (s, via nano2sec).
+MotorMotion motorMotionFromPayload(const StepperMotorProfileMsgPayload& p);
+
+class GimbalProfiler : public SysModel {
+ public:
+  enum class LimitAction { kReject, kFlag };
+
+  struct Config {
+    std::shared_ptr<const LookupTable> table{};  //!< motor-to-gimbal lookup table (required)
+    double profileHorizon{1.0};  //!< [s] window of prescribedRotationProfileOutMsg, >= the period
+    TipTiltLimits limits{};      //!< [rad] tip/tilt limits (default: none)
+    LimitAction limitAction{LimitAction::kReject};  //!< what a path leaving the limits does
+  };
+
+  struct State {
+    bool isReset{false};
+    uint64_t lastUpdateTime{0};              //!< [ns] time of the last Reset output or update
+    bool hasOutput{false};                   //!< outputs written at lastUpdateTime
+    int limitViolationCount{0};              //!< commands whose path left the limits (kFlag)
+    std::string lastLimitViolation{};        //!< message of the last one
+    std::array<bool, 2> planSeen{};          //!< a motor description was checked
+    std::array<uint64_t, 2> planEndTime{};   //!< [ns] end of each checked description
+    std::array<double, 2> planFinalAngle{};  //!< [rad] final angle of each checked description
+    GimbalState output{};                    //!< state written at lastUpdateTime
+  };
+
+  GimbalProfiler() = default;
+
+  void Reset(uint64_t CurrentSimNanos) override;
+  void UpdateState(uint64_t CurrentSimNanos) override;
+
+  Config config{};  //!< set before Reset
+  const State& state() const { return state_; }
+
+  ReadFunctor<StepperMotorMsgPayload> motor1InMsg{this, "motor1InMsg"};
+  ReadFunctor<StepperMotorMsgPayload> motor2InMsg{this, "motor2InMsg"};
+  ReadFunctor<StepperMotorProfileMsgPayload> motor1ProfileInMsg{this, "motor1ProfileInMsg"};
+  ReadFunctor<StepperMotorProfileMsgPayload> motor2ProfileInMsg{this, "motor2ProfileInMsg"};
+  Message<PrescribedRotationMsgPayload> prescribedRotationOutMsg;
+  Message<PrescribedTranslationMsgPayload> prescribedTranslationOutMsg;
+  Message<GimbalAnglesMsgPayload> gimbalAnglesOutMsg;
+  Message<PrescribedRotationProfileMsgPayload> prescribedRotationProfileOutMsg;
+
+ private:
+  void step(uint64_t t);  // read inputs, compute, write outputs at t
+
+  Config configUsed_{};
+  uint64_t horizonNanos_{0};
+  State state_{};
+};
+
+}  // namespace gimbalkit

@@ -1,0 +1,151 @@
+// Gimbal motion driven by two stepper motors through a lookup table (paper Stages 2-3, ERRATA
+// items 3-4): for each motor step the gimbal follows the geodesic between the table attitudes at
+// the step's start and end angles, [F(t)M] = R(Phi(t), e) [F0M], with Phi(t) the bang-bang of
+// Eqs. 20-22 over the motor's step time. Pure functions of (table, motor motions, t).
+//
+// The motors move one at a time (sequential actuation, as the paper assumes): a pair of motions
+// whose steps overlap in time is rejected (std::invalid_argument).
+#pragma once
+
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "math/bang_bang.h"
+#include "profiles/lookup_table.h"
+
+namespace gimbalkit {
+
+//! A step boundary within this fraction of a step of t (rounding of times) counts as at t.
+constexpr double kStepBoundarySnap = 1e-12;
+
+//! One stepper motor's motion as StepperMotorProfileMsgPayload describes it, in seconds: first
+//! stepsRemaining steps of stepAngle, then |stepsPending| steps of sign(stepsPending)|stepAngle|
+//! (a command waiting for them), back to back. Step k runs over
+//! [stepStartTime + k D, stepStartTime + (k + 1) D] from stepStartAngle(k) to
+//! stepStartAngle(k + 1); before the first step the motor rests at thetaStepStart, after the last
+//! at finalAngle().
+struct MotorMotion {
+  double stepStartTime{0.0};   //!< [s]
+  double stepDuration{0.0};    //!< [s] D (> 0 when steps remain)
+  double thetaStepStart{0.0};  //!< [rad]
+  double stepAngle{0.0};       //!< [rad] signed angle of each of the first stepsRemaining steps
+  int stepsRemaining{0};       //!< [steps] >= 0
+  int stepsPending{0};         //!< [steps] signed steps of the command after those
+
+  //! Number of steps described.
+  long long totalSteps() const {
+    return static_cast<long long>(stepsRemaining) +
+           std::llabs(static_cast<long long>(stepsPending));
+  }
+  //! [rad] signed angle of step k.
+  double angleOfStep(long long k) const {
+    if (k < stepsRemaining) return stepAngle;
+    return stepsPending < 0 ? -std::abs(stepAngle) : std::abs(stepAngle);
+  }
+  //! [rad] angle at the start of step k (0 <= k <= totalSteps()).
+  double stepStartAngle(long long k) const {
+    if (k <= stepsRemaining) return thetaStepStart + static_cast<double>(k) * stepAngle;
+    return thetaStepStart + stepsRemaining * stepAngle +
+           static_cast<double>(k - stepsRemaining) * angleOfStep(k);
+  }
+  //! [s] end of the last step (stepStartTime when no step is described).
+  double endTime() const {
+    return stepStartTime + static_cast<double>(totalSteps()) * stepDuration;
+  }
+  //! [rad] angle after the last step.
+  double finalAngle() const { return stepStartAngle(totalSteps()); }
+};
+
+//! Throw unless the motion is well formed (finite, stepsRemaining >= 0, D > 0 when steps are
+//! described, stepAngle != 0 when steps are pending).
+void validateMotorMotion(const MotorMotion& m, const char* name);
+
+//! Where a motor is at time t.
+struct MotorPhase {
+  bool moving{false};      //!< a step is in progress (for the chosen one-sided limit)
+  long long step{-1};      //!< index of that step, else -1
+  double tau{0.0};         //!< [s] time since the step's start, in [0, D]
+  double thetaStart{0.0};  //!< [rad] angle at the step's start (the rest angle when not moving)
+  double thetaEnd{0.0};    //!< [rad] angle at the step's end (the rest angle when not moving)
+  BangBangState theta{};   //!< motor angle (x = angle [rad]), rate and acceleration at t
+};
+
+//! The motor's phase at t; at a step boundary Limit::kLeft takes the step ending there and
+//! Limit::kRight the step starting there.
+MotorPhase motorPhaseAt(const MotorMotion& m, double t, Limit limit = Limit::kRight);
+
+//! Throw std::invalid_argument when the two motions have steps at the same time.
+void requireSequential(const MotorMotion& m1, const MotorMotion& m2);
+
+//! Tip and tilt limits [rad]; +-infinity means no limit. A NaN or min > max is rejected.
+struct TipTiltLimits {
+  double tipMin{-std::numeric_limits<double>::infinity()};
+  double tipMax{std::numeric_limits<double>::infinity()};
+  double tiltMin{-std::numeric_limits<double>::infinity()};
+  double tiltMax{std::numeric_limits<double>::infinity()};
+  void validate() const;
+  bool contains(double tip, double tilt) const {
+    return tip >= tipMin && tip <= tipMax && tilt >= tiltMin && tilt <= tiltMax;
+  }
+};
+
+//! Rates of the two-axis (i-j) angles that dcmToEuler2 reads from [FM]: tip = atan2(eps C_jk,
+//! C_jj), tilt = atan2(eps C_ki, C_ii), differentiated analytically with d[FM]/dt = -[omega~][FM]
+//! (omega_FM in F components). Interpolated attitudes are not exactly two-axis DCMs (slerp adds a
+//! small twist), so these are the exact rates of the reported angles. For an exact two-axis DCM
+//! [FM] = C_j(tilt) C_i(tip) they reduce to tiltDot = e_j . omega, tipDot = (C_j(tilt) e_i) .
+//! omega; for (1-2): tipDot = omega1 cos(tilt) + omega3 sin(tilt), tiltDot = omega2. Returns
+//! (tipDot, tiltDot).
+Vec2 euler2Rates(int i, int j, const Mat3& dcm_FM, const Vec3& omega_FM_F);
+
+//! Full gimbal state at a time.
+struct GimbalState {
+  RotationState
+      rotation{};       //!< [FM] = [PM], sigma_PM, omega_PM_P = PhiDot e, omegaPrime = PhiDDot e
+  double tip{0.0};      //!< [rad]
+  double tilt{0.0};     //!< [rad]
+  double tipDot{0.0};   //!< [rad/s]
+  double tiltDot{0.0};  //!< [rad/s]
+  double theta1{0.0};   //!< [rad] motor 1 angle at t
+  double theta2{0.0};   //!< [rad] motor 2 angle at t
+  int movingMotor{0};   //!< 1 or 2 while that motor steps, else 0
+};
+
+//! One gimbal step: the rotation segment (absolute times [s]) of step `step` of motor `motor`.
+struct GimbalStep {
+  int motor{0};       //!< 1 or 2
+  long long step{0};  //!< index in that motor's motion
+  RotationSegment segment{};
+};
+
+//! The geodesic segment of step k of the moving motor, the other motor resting at otherTheta:
+//! [F0M], [FfM] from the table, (phiRef, e) = PRV([FfM][F0M]^T), over [t0, t0 + D].
+//! clampToTable forces clamping of the motor angles into the table.
+RotationSegment stepSegment(const LookupTable& table, int motor, double thetaStart, double thetaEnd,
+                            double otherTheta, double t0, double duration,
+                            bool clampToTable = false);
+
+//! Gimbal state at t (analytic): inside a step, evaluateSegment of its geodesic; at rest, the
+//! table attitude at the motor angles. Throws if the motors step simultaneously.
+GimbalState evaluateGimbal(const LookupTable& table, const MotorMotion& m1, const MotorMotion& m2,
+                           double t, Limit limit = Limit::kRight, bool clampToTable = false);
+
+//! Number of steps of m whose interval meets [t0, t1] (closed).
+long long stepsInWindow(const MotorMotion& m, double t0, double t1);
+
+//! Every step of either motor whose interval meets [t0, t1] (closed), in time order.
+std::vector<GimbalStep> gimbalStepsInWindow(const LookupTable& table, const MotorMotion& m1,
+                                            const MotorMotion& m2, double t0, double t1,
+                                            bool clampToTable = false);
+
+//! First place where the described motion (every remaining step's end attitude and geodesic
+//! midpoint, and the initial rest attitude) leaves the tip/tilt limits or the table's motor
+//! range, as a message; nullopt when it stays inside.
+std::optional<std::string> findLimitViolation(const LookupTable& table, const MotorMotion& m1,
+                                              const MotorMotion& m2, const TipTiltLimits& limits);
+
+}  // namespace gimbalkit
