@@ -1,8 +1,13 @@
-"""Command line of gimbalkit: ``python -m gimbalkit`` or the ``gimbalkit`` console script."""
+"""Command line of gimbalkit: ``python -m gimbalkit`` or the ``gimbalkit`` console script.
+
+    gimbalkit run CONFIG.toml --out DIR [--no-plots] [--quiet]
+    gimbalkit demo
+"""
 from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
 
 import numpy as np
 
@@ -24,13 +29,52 @@ def _demo(_args: argparse.Namespace) -> int:
     return 0
 
 
+def _drift(v: np.ndarray) -> float:
+    return float(np.max(np.linalg.norm(v - v[0], axis=1)))
+
+
+def _run(args: argparse.Namespace) -> int:
+    from .scenario import run_scenario
+
+    out = Path(args.out)
+    res = run_scenario(args.config, out, plots=not args.no_plots, quiet=args.quiet)
+    d = res.data
+    if not args.quiet:
+        n = len(d["time_s"])
+        print(f"gimbal thruster pointing: {n} rows, t = 0 .. {d['time_s'][-1]:g} s, "
+              f"steps {res.steps[0]} / {res.steps[1]}, motion ends at {res.motion_end_s:g} s "
+              f"({res.wall_time_s:.2f} s of simulation loop)")
+        print(f"  motors end at {d['motor1_theta_deg'][-1]:.6f} / "
+              f"{d['motor2_theta_deg'][-1]:.6f} deg; gimbal at tip {d['tip_deg'][-1]:.6f}, "
+              f"tilt {d['tilt_deg'][-1]:.6f} deg")
+        if res.residual_deg is not None:
+            print(f"  pointing residual of the whole-step command: {res.residual_deg:.6g} deg")
+        P = np.column_stack([d[f"P_N_{i}"] for i in (1, 2, 3)])
+        H = np.column_stack([d[f"H_N_{i}"] for i in (1, 2, 3)])
+        print(f"  momentum drift: max|P_N - P_N(0)| = {_drift(P):.3g} kg m/s, "
+              f"max|H_N - H_N(0)| = {_drift(H):.3g} kg m^2/s")
+        print(f"output written to {out}/: " + ", ".join(p.name for p in res.files))
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="gimbalkit", description=__doc__)
+    parser = argparse.ArgumentParser(prog="gimbalkit", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="command", required=True)
+    run = sub.add_parser("run", help="run the gimbal thruster pointing scenario from a TOML config")
+    run.add_argument("config", help="scenario config (TOML); see scenarios/gimbalThrusterPointing.toml")
+    run.add_argument("--out", required=True, help="output directory (created if missing)")
+    run.add_argument("--no-plots", action="store_true", help="write no figures")
+    run.add_argument("--quiet", action="store_true", help="no progress bar, no summary")
+    run.set_defaults(func=_run)
     demo = sub.add_parser("demo", help="print a slerp between two tip/tilt attitudes")
     demo.set_defaults(func=_demo)
     args = parser.parse_args(argv)
-    return args.func(args)
+    try:
+        return args.func(args)
+    except (ValueError, RuntimeError, FloatingPointError, OSError) as exc:
+        print(f"gimbalkit: error: {exc}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":

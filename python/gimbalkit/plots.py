@@ -153,15 +153,16 @@ def fig_hub(plt, data):
 
 
 def fig_momentum(plt, data):
+    """Drift of the total momenta from their initial values (conserved without external forces)."""
     t = data["time_s"]
     P, H = _vec(data, "P_N"), _vec(data, "H_N")
     fig, axes = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True)
-    for ax, v, name, unit in ((axes[0], P, "P_N", "kg m/s"), (axes[1], H, "H_N", "kg m^2/s")):
-        scale = max(np.linalg.norm(v[0]), np.max(np.linalg.norm(v, axis=1)), 1e-300)
+    for ax, v, name, unit in ((axes[0], P, "P_N", "kg m/s"), (axes[1], H, "H_N", "kg m$^2$/s")):
         for i in range(3):
-            ax.plot(t, (v[:, i] - v[0, i]) / scale, label=f"{name}_{i + 1}")
-        ax.set(ylabel=f"({name} - {name}(0)) / max|{name}| [-]",
-               title=f"Drift of {name} [{unit}], relative")
+            ax.plot(t, v[:, i] - v[0, i], label=f"{name}_{i + 1}")
+        ax.set(ylabel=f"{name} - {name}(0) [{unit}]",
+               title=f"Drift of the total {'linear' if name == 'P_N' else 'angular'} momentum")
+        ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 3))
         ax.grid(True, alpha=0.3)
         ax.legend(loc="best", fontsize="small")
     axes[-1].set_xlabel("time [s]")

@@ -1,0 +1,363 @@
+"""The gimbal thruster pointing scenario (the paper's numerical simulation), shared by the command
+line (``gimbalkit run``) and ``scenarios/scenarioGimbalThrusterPointing.py``.
+
+The chain runs on the scheduler, all in C++ between progress updates:
+
+    StepController -> StepperMotor 1, 2 -> GimbalProfiler     (profiler task, profiler_step_s)
+    SpacecraftHubDynamics (RK4, thruster optional)             (dynamics task, dynamics_step_s)
+    recorders                                                  (output task, output_step_s)
+
+At every time the profiler task runs before the dynamics task, and within it the controller,
+then motor 1, motor 2 and the profiler, so commands written at t start at t and the dynamics at
+time t uses the prescribed states of time t.
+"""
+from __future__ import annotations
+
+import math
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from . import _core as gk
+from .config import ConfigError, ScenarioConfig, dump_toml, load_config, parse_config
+from .tables import defaultTablePath
+
+__all__ = ["CSV_COLUMNS", "ScenarioResult", "run_scenario", "resolve_table_path"]
+
+#: Contract of states.csv: these columns, in this order; further columns follow them.
+CSV_COLUMNS = (
+    "time_s,motor1_theta_deg,motor1_thetaDot_deg_s,motor1_thetaDDot_deg_s2,motor1_stepCount,"
+    "motor2_theta_deg,motor2_thetaDot_deg_s,motor2_thetaDDot_deg_s2,motor2_stepCount,tip_deg,"
+    "tilt_deg,sigma_PM_1,sigma_PM_2,sigma_PM_3,omega_PM_P_1,omega_PM_P_2,omega_PM_P_3,"
+    "omegaPrime_PM_P_1,omegaPrime_PM_P_2,omegaPrime_PM_P_3,r_BN_N_1,r_BN_N_2,r_BN_N_3,v_BN_N_1,"
+    "v_BN_N_2,v_BN_N_3,sigma_BN_1,sigma_BN_2,sigma_BN_3,omega_BN_B_1,omega_BN_B_2,omega_BN_B_3,"
+    "P_N_1,P_N_2,P_N_3,H_N_1,H_N_2,H_N_3"
+).split(",")
+#: Columns after the contract ones.
+EXTRA_COLUMNS = (
+    "H_C_N_1,H_C_N_2,H_C_N_3,rotKineticEnergy_J,orbKineticEnergy_J,mountForce_B_1,"
+    "mountForce_B_2,mountForce_B_3,mountTorque_B_1,mountTorque_B_2,mountTorque_B_3"
+).split(",")
+
+_PROGRESS_AFTER_S = 2.0  # show the bar once a run has taken this long
+
+
+@dataclass
+class ScenarioResult:
+    """What a run produced."""
+
+    data: dict[str, np.ndarray]  #: every column of states.csv, by name
+    resolved: dict[str, dict[str, Any]]  #: every config value used
+    figures: dict[str, Any] = field(default_factory=dict)  #: matplotlib figures by file stem
+    files: list[Path] = field(default_factory=list)  #: files written
+    table: Any = None  #: the LookupTable used
+    motion_end_s: float = 0.0  #: end of the commanded motion
+    steps: tuple[int, int] = (0, 0)  #: step counts commanded to motors 1 and 2
+    residual_deg: float | None = None  #: pointing residual of a tip/tilt command
+    wall_time_s: float = 0.0  #: time spent in the simulation loop
+
+
+def resolve_table_path(cfg: ScenarioConfig) -> str:
+    name = cfg["gimbal"]["table"]
+    if name == "default":
+        return defaultTablePath()
+    p = Path(name)
+    if not p.is_absolute():
+        p = cfg.base_dir / p
+    return str(p)
+
+
+def _load_table(cfg: ScenarioConfig):
+    path = resolve_table_path(cfg)
+    i, j = cfg["gimbal"]["euler_sequence"]
+    if not Path(path).is_file():
+        raise ConfigError(f"{cfg.source}: [gimbal] table = {cfg['gimbal']['table']!r}: no such "
+                          f"file {path!r}: expected \"default\" or a CSV path relative to the "
+                          "config file")
+    return gk.LookupTable.fromFile(path, eulerI=i, eulerJ=j)
+
+
+class _Progress:
+    """A one-line progress bar on stderr for runs longer than a couple of seconds."""
+
+    def __init__(self, enabled: bool, total_s: float) -> None:
+        self.enabled = enabled and sys.stderr.isatty()
+        self.total = total_s
+        self.start = time.perf_counter()
+        self.shown = False
+
+    def update(self, t_s: float) -> None:
+        if not self.enabled:
+            return
+        elapsed = time.perf_counter() - self.start
+        if elapsed < _PROGRESS_AFTER_S and not self.shown:
+            return
+        self.shown = True
+        frac = min(1.0, t_s / self.total) if self.total > 0 else 1.0
+        width = 40
+        bar = "#" * int(frac * width) + "-" * (width - int(frac * width))
+        eta = elapsed / frac - elapsed if frac > 0 else float("nan")
+        sys.stderr.write(f"\r[{bar}] {frac * 100:5.1f}%  t = {t_s:8.1f} s  eta {eta:5.1f} s")
+        sys.stderr.flush()
+
+    def close(self) -> None:
+        if self.shown:
+            sys.stderr.write("\n")
+            sys.stderr.flush()
+
+
+def run_scenario(config: ScenarioConfig | str | Path | None = None, out_dir: str | Path | None = None,
+                 *, plots: bool = True, quiet: bool = True) -> ScenarioResult:
+    """Build the chain from ``config`` (a ScenarioConfig, a TOML path or None for the defaults),
+    run it, and write ``states.csv``, ``config.resolved.toml`` and (with ``plots``) the PNG
+    figures to ``out_dir`` when given."""
+    cfg = config if isinstance(config, ScenarioConfig) else load_config(config)
+    sim_c, mot_c, cmd_c, gim_c = cfg["simulation"], cfg["motors"], cfg["command"], cfg["gimbal"]
+    deg = math.radians
+
+    table = _load_table(cfg)
+    step_angle = deg(mot_c["step_angle_deg"])
+    theta0 = [deg(a) for a in mot_c["initial_angles_deg"]]
+    residual_deg = None
+    if "tip_tilt_deg" in cmd_c:
+        tip_ref, tilt_ref = (deg(a) for a in cmd_c["tip_tilt_deg"])
+        sol = gk.stepCountsForTipTilt(table, tip_ref, tilt_ref, theta0[0], theta0[1], step_angle)
+        steps = (sol.steps1, sol.steps2)
+        residual_deg = math.degrees(sol.pointingResidual)
+    else:
+        steps = tuple(cmd_c["steps"])
+
+    # Timing: every period in integer nanoseconds.
+    dyn_ns = gk.sec2nano(sim_c["dynamics_step_s"])
+    prof_ns = gk.sec2nano(sim_c["profiler_step_s"])
+    out_ns = gk.sec2nano(sim_c["output_step_s"])
+    step_time_s = mot_c["step_time_s"]
+    motion_steps = abs(steps[0]) + abs(steps[1])
+    # The second motor starts at the first profiler tick at or after the first one's end.
+    first_end = abs(steps[mot_c["order"][0] - 1]) * step_time_s
+    second_start = math.ceil(round(first_end / sim_c["profiler_step_s"], 9)) * sim_c[
+        "profiler_step_s"] if steps[mot_c["order"][1] - 1] else first_end
+    motion_end = second_start + abs(steps[mot_c["order"][1] - 1]) * step_time_s \
+        if motion_steps else 0.0
+    stop_s = sim_c["stop_time_s"] if sim_c["stop_time_s"] is not None else motion_end + 8.0
+    stop_ns = gk.sec2nano(stop_s)
+
+    sim = gk.SimBaseClass()
+    proc = sim.CreateNewProcess("gimbalThrusterProcess", 10)
+    proc.addTask(sim.CreateNewTask("profilerTask", prof_ns), 30)
+    proc.addTask(sim.CreateNewTask("dynamicsTask", dyn_ns), 20)
+    proc.addTask(sim.CreateNewTask("outputTask", out_ns), 10)
+
+    controller = gk.StepController()
+    controller.ModelTag = "stepController"
+    controller.config.firstMotor = mot_c["order"][0]
+    ref_msg = None
+    if "tip_tilt_deg" in cmd_c:  # the controller solves the inverse lookup itself
+        controller.config.table = table
+        controller.config.stepAngle = step_angle
+        ref_msg = gk.GimbalTipTiltRefMsg().write(
+            gk.GimbalTipTiltRefMsgPayload(tipRef=tip_ref, tiltRef=tilt_ref), 0)
+        controller.tipTiltRefInMsg.subscribeTo(ref_msg)
+    else:
+        controller.config.motor1Steps = int(steps[0])
+        controller.config.motor2Steps = int(steps[1])
+
+    motors = []
+    for k in (0, 1):
+        motor = gk.StepperMotor()
+        motor.ModelTag = f"stepperMotor{k + 1}"
+        motor.config.thetaInit = theta0[k]
+        motor.config.stepAngle = step_angle
+        motor.config.thetaDDotMax = deg(mot_c["max_accel_deg_s2"])
+        motors.append(motor)
+    controller.motor1ProfileInMsg.subscribeTo(motors[0].stepperMotorProfileOutMsg)
+    controller.motor2ProfileInMsg.subscribeTo(motors[1].stepperMotorProfileOutMsg)
+    motors[0].motorStepCommandInMsg.subscribeTo(controller.motor1StepCommandOutMsg)
+    motors[1].motorStepCommandInMsg.subscribeTo(controller.motor2StepCommandOutMsg)
+
+    profiler = gk.GimbalProfiler()
+    profiler.ModelTag = "gimbalProfiler"
+    profiler.config.table = table
+    profiler.config.profileHorizon = sim_c["profiler_step_s"]
+    limits = gk.TipTiltLimits()
+    if gim_c["tip_limits_deg"] is not None:
+        limits.tipMin, limits.tipMax = (deg(a) for a in gim_c["tip_limits_deg"])
+    if gim_c["tilt_limits_deg"] is not None:
+        limits.tiltMin, limits.tiltMax = (deg(a) for a in gim_c["tilt_limits_deg"])
+    profiler.config.limits = limits
+    profiler.config.limitAction = (gk.GimbalProfiler.LimitAction.kReject
+                                   if gim_c["limit_action"] == "reject"
+                                   else gk.GimbalProfiler.LimitAction.kFlag)
+    profiler.motor1InMsg.subscribeTo(motors[0].stepperMotorOutMsg)
+    profiler.motor2InMsg.subscribeTo(motors[1].stepperMotorOutMsg)
+    profiler.motor1ProfileInMsg.subscribeTo(motors[0].stepperMotorProfileOutMsg)
+    profiler.motor2ProfileInMsg.subscribeTo(motors[1].stepperMotorProfileOutMsg)
+
+    dyn = gk.SpacecraftHubDynamics()
+    dyn.ModelTag = "hubDynamics"
+    _configure_dynamics(dyn, cfg)
+    dyn.prescribedRotationInMsg.subscribeTo(profiler.prescribedRotationOutMsg)
+    dyn.prescribedTranslationInMsg.subscribeTo(profiler.prescribedTranslationOutMsg)
+    dyn.prescribedRotationProfileInMsg.subscribeTo(profiler.prescribedRotationProfileOutMsg)
+
+    sim.AddModelToTask("profilerTask", controller, 40)
+    sim.AddModelToTask("profilerTask", motors[0], 30)
+    sim.AddModelToTask("profilerTask", motors[1], 29)
+    sim.AddModelToTask("profilerTask", profiler, 20)
+    sim.AddModelToTask("dynamicsTask", dyn, 10)
+
+    recs = {
+        "m1": motors[0].stepperMotorOutMsg.recorder(),
+        "m2": motors[1].stepperMotorOutMsg.recorder(),
+        "rot": profiler.prescribedRotationOutMsg.recorder(),
+        "ang": profiler.gimbalAnglesOutMsg.recorder(),
+        "sc": dyn.scStateOutMsg.recorder(),
+        "hub": dyn.hubDynamicsOutMsg.recorder(),
+    }
+    for rec in recs.values():
+        sim.AddModelToTask("outputTask", rec)
+
+    sim.InitializeSimulation()
+    progress = _Progress(not quiet, stop_s)
+    chunk_ns = max(out_ns, (stop_ns // 200) // out_ns * out_ns)
+    t_ns = 0
+    start = time.perf_counter()
+    try:
+        while True:
+            t_ns = min(stop_ns, t_ns + chunk_ns)
+            sim.ConfigureStopTime(t_ns)
+            sim.ExecuteSimulation()
+            progress.update(t_ns * 1e-9)
+            if t_ns >= stop_ns:
+                break
+    finally:
+        progress.close()
+    wall = time.perf_counter() - start
+
+    data = _columns(recs)
+    for name, col in data.items():
+        if not np.all(np.isfinite(col)):
+            bad = int(np.argmax(~np.isfinite(col)))
+            raise FloatingPointError(
+                f"{name} is not finite at t = {data['time_s'][bad]} s; nothing was written")
+
+    resolved = _resolved(cfg, stop_s)
+    result = ScenarioResult(data=data, resolved=resolved, table=table, motion_end_s=motion_end,
+                            steps=(int(steps[0]), int(steps[1])), residual_deg=residual_deg,
+                            wall_time_s=wall)
+    if out_dir is not None:
+        out = Path(out_dir)
+        out.mkdir(parents=True, exist_ok=True)
+        result.files.append(write_states_csv(out / "states.csv", data))
+        header = (f"Every value used by this run (gimbalkit {_version()}); run it again with\n"
+                  f"  gimbalkit run {out / 'config.resolved.toml'} --out DIR")
+        (out / "config.resolved.toml").write_text(dump_toml(resolved, header=header),
+                                                  encoding="utf-8")
+        result.files.append(out / "config.resolved.toml")
+    if plots:
+        from . import plots as plotting
+
+        result.figures = plotting.make_figures(
+            data, boundary_deg=np.degrees(table.reachableBoundary()),
+            tip_limits_deg=gim_c["tip_limits_deg"], tilt_limits_deg=gim_c["tilt_limits_deg"],
+            direction_P=cfg["thruster"]["direction_P"], sigma_MB=cfg["platform"]["sigma_MB"])
+        if out_dir is not None:
+            result.files += plotting.save_all(result.figures, out_dir)
+    return result
+
+
+def _version() -> str:
+    from . import __version__
+
+    return __version__
+
+
+def _configure_dynamics(dyn, cfg: ScenarioConfig) -> None:
+    hub, plat, thr = cfg["hub"], cfg["platform"], cfg["thruster"]
+    c = dyn.config
+    d = c.dynamics
+    d.hub.mHub = hub["mass_kg"]
+    d.hub.IHubPntBc_B = np.array(hub["inertia_kg_m2"])
+    d.hub.r_BcB_B = np.array(hub["r_BcB_B_m"])
+    d.prescribed.mass = plat["mass_kg"]
+    d.prescribed.IPntPc_P = np.array(plat["inertia_kg_m2"])
+    d.prescribed.r_PcP_P = np.array(plat["r_PcP_P_m"])
+    d.prescribed.r_MB_B = np.array(plat["r_MB_B_m"])
+    d.prescribed.sigma_MB = np.array(plat["sigma_MB"])
+    d.thruster.thrLoc_P = np.array(thr["location_P_m"])
+    d.thruster.thrDir_P = np.array(thr["direction_P"])
+    d.mu = cfg["gravity"]["mu_m3_s2"]
+    c.dynamics = d
+    c.thrust = thr["thrust_N"]
+    c.couplingMode = (gk.CouplingMode.kExact if cfg["simulation"]["coupling"] == "exact"
+                      else gk.CouplingMode.kSampled)
+    c.r_BN_NInit = np.array(hub["r_BN_N_m"])
+    c.v_BN_NInit = np.array(hub["v_BN_N_m_s"])
+    c.sigma_BNInit = np.array(hub["sigma_BN"])
+    c.omega_BN_BInit = np.array(hub["omega_BN_B_rad_s"])
+    dyn.config = c
+
+
+def _columns(recs: dict) -> dict[str, np.ndarray]:
+    times = recs["sc"].times()
+    for name, rec in recs.items():
+        if not np.array_equal(rec.times(), times):
+            raise RuntimeError(f"recorder {name} sampled at different times than the dynamics")
+    d: dict[str, np.ndarray] = {"time_s": times * 1e-9}
+    for k, key in ((1, "m1"), (2, "m2")):
+        r = recs[key]
+        d[f"motor{k}_theta_deg"] = np.degrees(r.theta)
+        d[f"motor{k}_thetaDot_deg_s"] = np.degrees(r.thetaDot)
+        d[f"motor{k}_thetaDDot_deg_s2"] = np.degrees(r.thetaDDot)
+        d[f"motor{k}_stepCount"] = np.asarray(r.stepCount, dtype=float)
+    d["tip_deg"] = np.degrees(recs["ang"].tip)
+    d["tilt_deg"] = np.degrees(recs["ang"].tilt)
+
+    def vec(name: str, arr: np.ndarray) -> None:
+        for i in range(3):
+            d[f"{name}_{i + 1}"] = np.asarray(arr)[:, i]
+
+    vec("sigma_PM", recs["rot"].sigma_PM)
+    vec("omega_PM_P", recs["rot"].omega_PM_P)
+    vec("omegaPrime_PM_P", recs["rot"].omegaPrime_PM_P)
+    vec("r_BN_N", recs["sc"].r_BN_N)
+    vec("v_BN_N", recs["sc"].v_BN_N)
+    vec("sigma_BN", recs["sc"].sigma_BN)
+    vec("omega_BN_B", recs["sc"].omega_BN_B)
+    vec("P_N", recs["hub"].P_N)
+    vec("H_N", recs["hub"].H_N)
+    vec("H_C_N", recs["hub"].H_C_N)
+    d["rotKineticEnergy_J"] = np.asarray(recs["hub"].rotKineticEnergy)
+    d["orbKineticEnergy_J"] = np.asarray(recs["hub"].orbKineticEnergy)
+    vec("mountForce_B", recs["hub"].mountForce_B)
+    vec("mountTorque_B", recs["hub"].mountTorque_B)
+    return {name: d[name] for name in CSV_COLUMNS + EXTRA_COLUMNS}
+
+
+def write_states_csv(path: Path, data: dict[str, np.ndarray]) -> Path:
+    """Write the columns with full double precision (%.17g round-trips every double)."""
+    names = CSV_COLUMNS + EXTRA_COLUMNS
+    table = np.column_stack([data[n] for n in names])
+    np.savetxt(path, table, delimiter=",", header=",".join(names), comments="", fmt="%.17g")
+    return path
+
+
+def _resolved(cfg: ScenarioConfig, stop_s: float) -> dict[str, dict[str, Any]]:
+    values = {s: dict(body) for s, body in cfg.values.items()}
+    values["simulation"]["stop_time_s"] = stop_s
+    # step_time_s is derived from max_accel_deg_s2 (giving both would be an error on reload).
+    values["motors"].pop("step_time_s", None)
+    if "tip_tilt_deg" in values["command"]:
+        values["command"].pop("steps", None)
+    # A table path is written absolute so the resolved file works from any directory.
+    if values["gimbal"]["table"] != "default":
+        values["gimbal"]["table"] = resolve_table_path(cfg)
+    return values
+
+
+def default_config() -> ScenarioConfig:
+    return parse_config({})

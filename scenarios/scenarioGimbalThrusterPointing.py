@@ -1,0 +1,39 @@
+"""Gimbal thruster pointing (the paper's numerical simulation, Table 4, Figs. 7-10).
+
+Two stepper motors, actuated one after the other by a StepController, drive a two-axis gimbal
+through the shipped lookup table; the GimbalProfiler turns each motor step into the platform's
+prescribed attitude, rate and acceleration, and SpacecraftHubDynamics integrates the hub carrying
+the gimbaled platform (and, when thrust_N > 0, its thruster) with RK4, exactly coupled.
+
+This script and ``gimbalkit run`` share one implementation (gimbalkit.scenario). Run it as
+``python scenarios/scenarioGimbalThrusterPointing.py`` to show the figures, or call
+``run(show_plots=False, out_dir=...)``.
+"""
+from __future__ import annotations
+
+import os
+from typing import Optional
+
+from gimbalkit.scenario import run_scenario
+
+CONFIG = os.path.join(os.path.dirname(os.path.abspath(__file__)), "gimbalThrusterPointing.toml")
+
+
+def run(show_plots: bool = False, out_dir: Optional[str] = None, config: Optional[str] = CONFIG):
+    """Run the scenario; returns ``(data, figures)``: the states.csv columns as numpy arrays and
+    the matplotlib figures by name (written as PNG files, with states.csv and
+    config.resolved.toml, when ``out_dir`` is given)."""
+    if not show_plots:
+        import matplotlib
+
+        matplotlib.use("Agg")
+    result = run_scenario(config, out_dir, plots=True, quiet=True)
+    if show_plots:
+        import matplotlib.pyplot as plt
+
+        plt.show()
+    return result.data, result.figures
+
+
+if __name__ == "__main__":
+    run(show_plots=True)
