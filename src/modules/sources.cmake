@@ -1,4 +1,8 @@
 # Sources of src/modules (paths relative to src/).
 set(GK_MODULES_SOURCES
+  modules/stepper_motor.cpp
+  modules/step_controller.cpp
   modules/prescribed_profile.cpp
+  modules/gimbal_profiler.cpp
+  modules/hub_dynamics_module.cpp
 )

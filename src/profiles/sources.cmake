@@ -1,3 +1,6 @@
 # Sources of src/profiles (paths relative to src/).
 set(GK_PROFILES_SOURCES
+  profiles/stepper_profile.cpp
+  profiles/lookup_table.cpp
+  profiles/gimbal_profile.cpp
 )

@@ -1,0 +1,141 @@
+#include "modules/stepper_motor.h"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace gimbalkit {
+namespace {
+
+std::string num(double x) {
+  std::ostringstream os;
+  os.precision(17);
+  os << x;
+  return os.str();
+}
+
+int toInt(int64_t v, const char* name) {
+  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) {
+    throw std::invalid_argument(std::string(name) + " = " + std::to_string(v) +
+                                " does not fit the payload's int");
+  }
+  return static_cast<int>(v);
+}
+
+// Same value, NaN included (a NaN written after Reset counts as a change).
+bool sameValue(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
+
+bool sameConfig(const StepperMotor::Config& a, const StepperMotor::Config& b) {
+  return sameValue(a.thetaInit, b.thetaInit) && sameValue(a.stepAngle, b.stepAngle) &&
+         sameValue(a.stepTime, b.stepTime) && sameValue(a.thetaDDotMax, b.thetaDDotMax);
+}
+
+}  // namespace
+
+StepperMotorProfileMsgPayload toProfilePayload(const StepperMotion& m) {
+  StepperMotorProfileMsgPayload p;
+  p.stepPosition = m.stepPosition;
+  p.moving = m.moving ? 1 : 0;
+  p.stepStartTime = m.stepStartTime;
+  p.stepDuration = m.stepDuration;
+  p.thetaStepStart = m.thetaStepStart;
+  p.stepAngle = m.stepAngle;
+  p.stepsRemaining = toInt(m.stepsRemaining, "stepsRemaining");
+  p.stepsPending = toInt(m.stepsPending, "stepsPending");
+  return p;
+}
+
+StepperMotion motionFromPayload(const StepperMotorProfileMsgPayload& p) {
+  StepperMotion m;
+  m.stepPosition = p.stepPosition;
+  m.moving = p.moving != 0;
+  m.stepStartTime = p.stepStartTime;
+  m.stepDuration = p.stepDuration;
+  m.thetaStepStart = p.thetaStepStart;
+  m.stepAngle = p.stepAngle;
+  m.stepsRemaining = p.stepsRemaining;
+  m.stepsPending = p.stepsPending;
+  return m;
+}
+
+void StepperMotor::Reset(uint64_t CurrentSimNanos) {
+  const std::string who = displayName() + " config: ";
+  const Config& c = config;
+  if (!std::isfinite(c.thetaInit)) {
+    throw std::invalid_argument(who + "thetaInit must be finite [rad], got " + num(c.thetaInit));
+  }
+  const bool byTime = c.stepTime != 0.0;
+  const bool byAccel = c.thetaDDotMax != 0.0;
+  if (byTime == byAccel) {
+    throw std::invalid_argument(who + "set exactly one of stepTime [s] and thetaDDotMax "
+                                "[rad/s^2] (the other 0), got stepTime = " + num(c.stepTime) +
+                                ", thetaDDotMax = " + num(c.thetaDDotMax));
+  }
+  std::optional<StepperParams> params;
+  try {
+    params = byTime ? StepperParams::fromStepTime(c.stepAngle, c.stepTime)
+                    : StepperParams::fromMaxAcceleration(c.stepAngle, c.thetaDDotMax);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(who + e.what());
+  }
+  motorStepCommandInMsg.requireLinked();
+
+  configUsed_ = c;
+  state_ = State{};
+  state_.profile.emplace(*params, c.thetaInit, CurrentSimNanos);
+  state_.lastUpdateTime = CurrentSimNanos;
+  writeOutputs(CurrentSimNanos);
+}
+
+void StepperMotor::UpdateState(uint64_t CurrentSimNanos) {
+  if (!state_.profile) {
+    throw std::runtime_error(displayName() + ": UpdateState called before Reset");
+  }
+  if (!sameConfig(config, configUsed_)) {
+    throw std::runtime_error(displayName() +
+                             ": config changed after Reset (it is read-only then); call Reset "
+                             "again to apply it");
+  }
+  if (CurrentSimNanos < state_.lastUpdateTime) {
+    throw std::invalid_argument(displayName() + ": update time " + std::to_string(CurrentSimNanos) +
+                                " ns precedes the previous one, " +
+                                std::to_string(state_.lastUpdateTime) + " ns");
+  }
+  if (motorStepCommandInMsg.isWritten()) {
+    const uint64_t written = motorStepCommandInMsg.timeWritten();
+    if (!state_.commandSeen || written != state_.lastCommandTimeWritten) {
+      state_.profile->command(motorStepCommandInMsg().stepsCommanded, CurrentSimNanos);
+      state_.commandSeen = true;
+      state_.lastCommandTimeWritten = written;
+    }
+  }
+  state_.lastUpdateTime = CurrentSimNanos;
+  writeOutputs(CurrentSimNanos);
+  state_.profile->discardBefore(CurrentSimNanos);
+}
+
+void StepperMotor::writeOutputs(uint64_t t) {
+  const StepperProfile& prof = *state_.profile;
+  state_.output = prof.evaluate(t, Limit::kRight);
+  StepperMotorMsgPayload out;
+  out.theta = state_.output.theta;
+  out.thetaDot = state_.output.thetaDot;
+  out.thetaDDot = state_.output.thetaDDot;
+  out.stepsCommanded = state_.output.stepsCommanded;
+  out.stepCount = state_.output.stepCount;
+  stepperMotorOutMsg.write(out, moduleID, t);
+  stepperMotorProfileOutMsg.write(toProfilePayload(prof.describe(t)), moduleID, t);
+}
+
+const StepperParams& StepperMotor::params() const { return profile().params(); }
+
+const StepperProfile& StepperMotor::profile() const {
+  if (!state_.profile) {
+    throw std::runtime_error(displayName() + ": no profile before Reset");
+  }
+  return *state_.profile;
+}
+
+}  // namespace gimbalkit

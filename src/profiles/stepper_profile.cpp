@@ -1,0 +1,469 @@
+#include "profiles/stepper_profile.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace gimbalkit {
+namespace {
+
+__extension__ typedef unsigned __int128 Uint128;
+
+constexpr uint64_t kMaxNanos = std::numeric_limits<uint64_t>::max();
+constexpr double kNanosPerSecond = 1e9;
+
+double seconds(uint64_t ns) { return static_cast<double>(ns) * 1e-9; }
+
+int64_t absSteps(int64_t n) { return n < 0 ? -n : n; }
+int signOf(int64_t n) { return n > 0 ? 1 : (n < 0 ? -1 : 0); }
+
+std::string num(double x) {
+  std::ostringstream os;
+  os.precision(17);
+  os << x;
+  return os.str();
+}
+
+// A run of n back-to-back steps from `start`; the angle at boundary j is
+// base + (offset + sign j) * dtheta and the step position there positionStart + sign j.
+struct RunGeometry {
+  uint64_t start{0};
+  int64_t n{0};
+  int sign{0};
+  double base{0.0};
+  int64_t offset{0};
+  int64_t positionStart{0};
+
+  double boundaryAngle(int64_t j, double dtheta) const {
+    return base + static_cast<double>(offset + sign * j) * dtheta;
+  }
+};
+
+// Where t falls in a run: inside step k (tau ns after its start) or after the run. For kLeft the
+// step containing t - 0 (requires t > start when n > 0).
+struct RunLocation {
+  bool inStep{false};
+  int64_t k{0};          // step index (inStep) or completed steps (n, after the run)
+  uint64_t tau{0};       // [ns] since the start of step k
+  int64_t completed{0};  // steps completed on the chosen side of t
+};
+
+RunLocation locate(const RunGeometry& g, uint64_t dt, uint64_t t, Limit limit) {
+  RunLocation loc;
+  const uint64_t e = t - g.start;
+  const bool left = limit == Limit::kLeft && e > 0;
+  const uint64_t k = left ? (e - 1) / dt : e / dt;
+  if (k < static_cast<uint64_t>(g.n)) {
+    loc.inStep = true;
+    loc.k = static_cast<int64_t>(k);
+    loc.tau = e - k * dt;
+    loc.completed = loc.k;
+  } else {
+    loc.k = g.n;
+    loc.completed = g.n;
+  }
+  return loc;
+}
+
+StepperKinematics runKinematics(const RunGeometry& g, uint64_t dt, double dtheta, uint64_t t,
+                                Limit limit, RunLocation* where = nullptr) {
+  const RunLocation loc = locate(g, dt, t, limit);
+  if (where != nullptr) *where = loc;
+  StepperKinematics s;
+  s.stepPosition = g.positionStart + g.sign * loc.completed;
+  if (!loc.inStep) {
+    s.theta = g.boundaryAngle(g.n, dtheta);
+    return s;
+  }
+  const double dtS = seconds(dt);
+  const double distance = g.sign * dtheta;
+  const BangBangState bb = bangBang(distance, dtS, seconds(loc.tau), limit);
+  s.thetaDot = bb.xDot;
+  s.thetaDDot = bb.xDDot;
+  s.moving = bb.xDDot != 0.0;
+  if (bb.xDDot * distance >= 0.0) {  // accelerating half, Eq. 4c (or the left limit at t0)
+    s.theta = g.boundaryAngle(loc.k, dtheta) + bb.x;
+  } else {  // decelerating half, corrected Eq. 5c, from the exact time to the step's end
+    const double a = 4.0 * distance / (dtS * dtS);
+    const double r = seconds(dt - loc.tau);
+    s.theta = g.boundaryAngle(loc.k + 1, dtheta) - 0.5 * a * r * r;
+  }
+  return s;
+}
+
+void requireEndRepresentable(uint64_t start, int64_t n, uint64_t dt, const std::string& what) {
+  if (n > 0 && static_cast<uint64_t>(n) > (kMaxNanos - start) / dt) {
+    throw std::invalid_argument(what + ": " + std::to_string(n) + " steps of " +
+                                std::to_string(dt) + " ns from t = " + std::to_string(start) +
+                                " ns would end after the largest representable time (2^64 ns)");
+  }
+}
+
+}  // namespace
+
+// ---- StepperParams --------------------------------------------------------------------------
+
+uint64_t StepperParams::roundNanos(const char* name, double t_s) {
+  if (!std::isfinite(t_s) || t_s < 0.0 || t_s * kNanosPerSecond >= 9.2e18) {
+    throw std::invalid_argument(std::string(name) + " must be a finite time in [0, 9.2e9] s, got " +
+                                num(t_s));
+  }
+  if (t_s == 0.0) return 0;
+  // t_s = M 2^shift exactly, M < 2^53; t_s * 1e9 = M * 1e9 * 2^shift, rounded in integers.
+  int e = 0;
+  const double m = std::frexp(t_s, &e);
+  const auto mant = static_cast<uint64_t>(std::ldexp(m, 53));
+  const int shift = e - 53;
+  const Uint128 p = static_cast<Uint128>(mant) * 1000000000u;  // < 2^83
+  if (shift >= 0) return static_cast<uint64_t>(p << shift);     // < 9.2e18 checked above
+  const int s = -shift;
+  if (s >= 100) return 0;  // p / 2^s < 2^-17
+  const Uint128 q = p >> s;
+  const Uint128 rem = p - (q << s);
+  const Uint128 half = static_cast<Uint128>(1) << (s - 1);
+  const bool up = rem > half || (rem == half && (q & 1u) != 0);  // ties to even, like sec2nano
+  return static_cast<uint64_t>(up ? q + 1 : q);
+}
+
+StepperParams::StepperParams(double stepAngle, uint64_t stepNanos)
+    : stepAngle_(stepAngle),
+      stepNanos_(stepNanos),
+      stepTime_(seconds(stepNanos)),
+      thetaDDotMax_(4.0 * stepAngle / (stepTime_ * stepTime_)) {
+  if (!std::isfinite(thetaDDotMax_)) {
+    throw std::invalid_argument("stepper: 4 stepAngle / stepTime^2 must be finite, got stepAngle = " +
+                                num(stepAngle) + " rad, stepTime = " + num(stepTime_) + " s");
+  }
+}
+
+namespace {
+void requirePositive(const char* name, double x, const char* unit) {
+  if (!std::isfinite(x) || !(x > 0.0)) {
+    throw std::invalid_argument(std::string(name) + " must be finite and > 0 [" + unit +
+                                "], got " + num(x));
+  }
+}
+}  // namespace
+
+StepperParams StepperParams::fromStepTime(double stepAngle, double stepTime) {
+  requirePositive("stepAngle", stepAngle, "rad");
+  requirePositive("stepTime", stepTime, "s");
+  const uint64_t ns = roundNanos("stepTime", stepTime);
+  if (ns == 0) {
+    throw std::invalid_argument("stepTime must round to at least 1 ns, got " + num(stepTime) +
+                                " s");
+  }
+  return StepperParams(stepAngle, ns);
+}
+
+StepperParams StepperParams::fromMaxAcceleration(double stepAngle, double thetaDDotMax) {
+  requirePositive("stepAngle", stepAngle, "rad");
+  requirePositive("thetaDDotMax", thetaDDotMax, "rad/s^2");
+  const double dt = 2.0 * std::sqrt(stepAngle / thetaDDotMax);  // Eq. 2
+  if (!std::isfinite(dt) || dt * kNanosPerSecond >= 9.2e18) {
+    throw std::invalid_argument("step time 2 sqrt(stepAngle/thetaDDotMax) must be at most 9.2e9 s, "
+                                "got stepAngle = " + num(stepAngle) + " rad, thetaDDotMax = " +
+                                num(thetaDDotMax) + " rad/s^2");
+  }
+  const uint64_t ns = roundNanos("step time 2 sqrt(stepAngle/thetaDDotMax)", dt);
+  if (ns == 0) {
+    throw std::invalid_argument("step time 2 sqrt(stepAngle/thetaDDotMax) = " + num(dt) +
+                                " s must round to at least 1 ns (stepAngle = " + num(stepAngle) +
+                                " rad, thetaDDotMax = " + num(thetaDDotMax) + " rad/s^2)");
+  }
+  return StepperParams(stepAngle, ns);
+}
+
+// ---- StepperMotion --------------------------------------------------------------------------
+
+namespace {
+
+struct MotionRuns {
+  RunGeometry a{};
+  RunGeometry b{};
+  uint64_t endA{0};
+};
+
+MotionRuns motionRuns(const StepperMotion& m) {
+  const std::string who = "stepper motion description";
+  if (m.stepsRemaining < 0) {
+    throw std::invalid_argument(who + ": stepsRemaining must be >= 0, got " +
+                                std::to_string(m.stepsRemaining));
+  }
+  if (!std::isfinite(m.thetaStepStart) || !std::isfinite(m.stepAngle)) {
+    throw std::invalid_argument(who + ": thetaStepStart and stepAngle must be finite, got " +
+                                num(m.thetaStepStart) + ", " + num(m.stepAngle));
+  }
+  const bool steps = m.stepsRemaining > 0 || m.stepsPending != 0;
+  if (steps && (m.stepDuration == 0 || m.stepAngle == 0.0)) {
+    throw std::invalid_argument(who + ": steps need stepDuration > 0 and stepAngle != 0, got " +
+                                std::to_string(m.stepDuration) + " ns, " + num(m.stepAngle) +
+                                " rad");
+  }
+  if (m.stepsPending != 0 && (m.stepsRemaining == 0 || !m.moving)) {
+    throw std::invalid_argument(who + ": stepsPending (" + std::to_string(m.stepsPending) +
+                                ") needs a step in progress");
+  }
+  if (!m.moving && m.stepsRemaining > 1) {
+    throw std::invalid_argument(who + ": at rest, stepsRemaining must be 0 or 1, got " +
+                                std::to_string(m.stepsRemaining));
+  }
+  const int64_t nB = absSteps(m.stepsPending);
+  requireEndRepresentable(m.stepStartTime, m.stepsRemaining + nB, m.stepDuration, who);
+  MotionRuns r;
+  const int signA = m.stepAngle > 0.0 ? 1 : (m.stepAngle < 0.0 ? -1 : 0);
+  r.a.start = m.stepStartTime;
+  r.a.n = m.stepsRemaining;
+  r.a.sign = signA;
+  r.a.base = m.thetaStepStart;
+  r.a.positionStart = m.moving ? m.stepPosition : m.stepPosition - signA * m.stepsRemaining;
+  r.endA = m.stepStartTime + static_cast<uint64_t>(m.stepsRemaining) * m.stepDuration;
+  r.b.start = r.endA;
+  r.b.n = nB;
+  r.b.sign = signOf(m.stepsPending);
+  r.b.base = m.thetaStepStart;
+  r.b.offset = signA * m.stepsRemaining;
+  r.b.positionStart = r.a.positionStart + signA * m.stepsRemaining;
+  return r;
+}
+
+// The step duration, or 1 ns when no step is described (locate() divides by it).
+uint64_t durationOf(const StepperMotion& m) { return m.stepDuration == 0 ? 1 : m.stepDuration; }
+
+}  // namespace
+
+uint64_t motionEndTime(const StepperMotion& m) {
+  const MotionRuns r = motionRuns(m);
+  return r.endA + static_cast<uint64_t>(r.b.n) * m.stepDuration;
+}
+
+StepperKinematics evaluateMotion(const StepperMotion& m, uint64_t t, Limit limit) {
+  const MotionRuns r = motionRuns(m);
+  if (t < m.stepStartTime) {
+    throw std::invalid_argument("stepper motion description: t = " + std::to_string(t) +
+                                " ns precedes stepStartTime = " + std::to_string(m.stepStartTime) +
+                                " ns");
+  }
+  if (t == m.stepStartTime && limit == Limit::kLeft && m.stepsRemaining > 0) {
+    throw std::invalid_argument("stepper motion description: the left limit at stepStartTime (" +
+                                std::to_string(t) + " ns) is not described");
+  }
+  const double dtheta = std::abs(m.stepAngle);
+  const uint64_t dt = durationOf(m);
+  const bool inB = r.b.n > 0 && (t > r.endA || (t == r.endA && limit == Limit::kRight));
+  return runKinematics(inB ? r.b : r.a, dt, dtheta, t, limit);
+}
+
+StopPoint stopIfCommandedAt(const StepperMotion& m, uint64_t t) {
+  const MotionRuns r = motionRuns(m);
+  if (t < m.stepStartTime) {
+    throw std::invalid_argument("stepper motion description: t = " + std::to_string(t) +
+                                " ns precedes stepStartTime = " + std::to_string(m.stepStartTime) +
+                                " ns");
+  }
+  const double dtheta = std::abs(m.stepAngle);
+  const uint64_t dt = durationOf(m);
+  const RunGeometry& g = (r.b.n > 0 && t >= r.endA) ? r.b : r.a;
+  const RunLocation loc = locate(g, dt, t, Limit::kRight);
+  StopPoint p;
+  p.time = t;
+  int64_t j = loc.k;
+  if (loc.inStep && loc.tau != 0) {  // strictly inside step k: it finishes
+    j = loc.k + 1;
+    p.time = g.start + static_cast<uint64_t>(j) * dt;
+  }
+  p.theta = g.boundaryAngle(j, dtheta);
+  p.stepPosition = g.positionStart + g.sign * j;
+  return p;
+}
+
+// ---- StepperProfile -------------------------------------------------------------------------
+
+StepperProfile::StepperProfile(const StepperParams& params, double thetaInit, uint64_t startTime)
+    : params_(params), thetaInit_(thetaInit), startTime_(startTime), lastCommandTime_(startTime) {
+  if (!std::isfinite(thetaInit)) {
+    throw std::invalid_argument("thetaInit must be finite [rad], got " + num(thetaInit));
+  }
+}
+
+int64_t StepperProfile::runAt(uint64_t t, Limit limit) const {
+  const auto byStart = [](uint64_t time, const Run& r) { return time < r.start; };
+  const auto before = [](const Run& r, uint64_t time) { return r.start < time; };
+  const auto it = limit == Limit::kRight
+                      ? std::upper_bound(runs_.begin(), runs_.end(), t, byStart)
+                      : std::lower_bound(runs_.begin(), runs_.end(), t, before);
+  return static_cast<int64_t>(it - runs_.begin()) - 1;
+}
+
+namespace {
+RunGeometry geometryOf(const StepperProfile::Run& r, double thetaInit) {
+  RunGeometry g;
+  g.start = r.start;
+  g.n = absSteps(r.steps);
+  g.sign = signOf(r.steps);
+  g.base = thetaInit;
+  g.offset = r.positionStart;
+  g.positionStart = r.positionStart;
+  return g;
+}
+}  // namespace
+
+void StepperProfile::command(int steps, uint64_t t) {
+  if (t < lastCommandTime_) {
+    throw std::invalid_argument("stepper command at t = " + std::to_string(t) +
+                                " ns: arrival times must not decrease (last " +
+                                std::to_string(lastCommandTime_) + " ns, start time " +
+                                std::to_string(startTime_) + " ns)");
+  }
+  const uint64_t dt = params_.stepNanos();
+  uint64_t start = t;
+  int64_t positionStart = 0;
+  if (!runs_.empty() && runs_.back().start > t) {
+    // A pending command that has not started yet: replaced, same start.
+    start = runs_.back().start;
+    positionStart = runs_.back().positionStart;
+    runs_.pop_back();
+  } else if (!runs_.empty()) {
+    Run& last = runs_.back();
+    const int64_t n = absSteps(last.steps);
+    const int sign = signOf(last.steps);
+    const uint64_t e = t - last.start;
+    const uint64_t k = e / dt;
+    if (k < static_cast<uint64_t>(n)) {
+      if (e % dt == 0) {  // at a boundary: the step starting now is not taken
+        last.steps = sign * static_cast<int64_t>(k);
+      } else {  // inside step k: it finishes, the new command starts at its end
+        last.steps = sign * static_cast<int64_t>(k + 1);
+        start = last.start + (k + 1) * dt;
+      }
+    }
+    positionStart = last.positionStart + last.steps;
+    if (last.start == start && last.steps == 0) runs_.pop_back();  // replaced at its own start
+  }
+  const int64_t n = absSteps(static_cast<int64_t>(steps));
+  requireEndRepresentable(start, n, dt, "stepper command at t = " + std::to_string(t) + " ns");
+  lastCommandTime_ = t;
+  runs_.push_back(Run{start, steps, static_cast<int64_t>(steps), positionStart});
+}
+
+namespace {
+void requireKept(bool discarded, uint64_t discardedBefore, uint64_t t, Limit limit) {
+  if (discarded && (t < discardedBefore || (t == discardedBefore && limit == Limit::kLeft))) {
+    throw std::invalid_argument("stepper profile: t = " + std::to_string(t) +
+                                " ns precedes the history kept (discarded before " +
+                                std::to_string(discardedBefore) + " ns)");
+  }
+}
+}  // namespace
+
+StepperState StepperProfile::evaluate(uint64_t t, Limit limit) const {
+  requireKept(discarded_, discardedBefore_, t, limit);
+  StepperState s;
+  s.theta = thetaInit_;
+  const int64_t i = runAt(t, limit);
+  if (i < 0) return s;
+  const Run& run = runs_[static_cast<size_t>(i)];
+  RunLocation loc;
+  static_cast<StepperKinematics&>(s) = runKinematics(geometryOf(run, thetaInit_),
+                                                     params_.stepNanos(), params_.stepAngle(), t,
+                                                     limit, &loc);
+  s.stepsCommanded = run.commanded;
+  s.stepCount = static_cast<int>(signOf(run.steps) * loc.completed);
+  return s;
+}
+
+StepDescription StepperProfile::step(uint64_t t) const {
+  requireKept(discarded_, discardedBefore_, t, Limit::kRight);
+  const uint64_t dt = params_.stepNanos();
+  const double dtheta = params_.stepAngle();
+  StepDescription d;
+  auto fill = [&](const Run& run, int64_t k) {
+    const RunGeometry g = geometryOf(run, thetaInit_);
+    d.t0 = run.start + static_cast<uint64_t>(k) * dt;
+    d.tf = d.t0 + dt;
+    d.ts = static_cast<double>(d.t0) + 0.5 * static_cast<double>(dt);
+    d.theta0 = g.boundaryAngle(k, dtheta);
+    d.thetaRef = g.boundaryAngle(k + 1, dtheta);
+    d.direction = g.sign;
+  };
+  int64_t i = runAt(t, Limit::kRight);
+  if (i >= 0) {
+    const Run& run = runs_[static_cast<size_t>(i)];
+    const RunLocation loc = locate(geometryOf(run, thetaInit_), dt, t, Limit::kRight);
+    if (loc.inStep) {
+      fill(run, loc.k);
+      d.inProgress = true;
+      return d;
+    }
+  }
+  for (; i >= 0; --i) {  // the last step taken: last step of the latest run with steps
+    const Run& run = runs_[static_cast<size_t>(i)];
+    if (run.steps != 0) {
+      fill(run, absSteps(run.steps) - 1);
+      return d;
+    }
+  }
+  d.t0 = d.tf = startTime_;
+  d.ts = static_cast<double>(startTime_);
+  d.theta0 = d.thetaRef = thetaInit_;
+  return d;
+}
+
+int64_t StepperProfile::stepsRemaining(uint64_t t) const {
+  requireKept(discarded_, discardedBefore_, t, Limit::kRight);
+  const int64_t i = runAt(t, Limit::kRight);
+  if (i < 0) return 0;
+  const Run& run = runs_[static_cast<size_t>(i)];
+  const RunLocation loc = locate(geometryOf(run, thetaInit_), params_.stepNanos(), t, Limit::kRight);
+  return loc.inStep ? absSteps(run.steps) - loc.k : 0;
+}
+
+StepperMotion StepperProfile::describe(uint64_t t) const {
+  if (t < lastCommandTime_) {
+    throw std::invalid_argument("stepper profile: describe(t = " + std::to_string(t) +
+                                " ns) precedes the latest command (" +
+                                std::to_string(lastCommandTime_) + " ns)");
+  }
+  const StepperState s = evaluate(t, Limit::kRight);
+  const StepDescription d = step(t);
+  StepperMotion m;
+  m.stepPosition = s.stepPosition;
+  m.moving = s.moving;
+  m.stepDuration = params_.stepNanos();
+  m.stepStartTime = d.t0;
+  m.thetaStepStart = d.theta0;
+  if (d.direction == 0) return m;  // no step yet
+  m.stepAngle = d.direction * params_.stepAngle();
+  if (!d.inProgress) {
+    m.stepsRemaining = 1;
+    return m;
+  }
+  m.stepsRemaining = stepsRemaining(t);
+  const int64_t i = runAt(t, Limit::kRight);
+  if (i + 1 < static_cast<int64_t>(runs_.size())) {
+    m.stepsPending = runs_[static_cast<size_t>(i + 1)].steps;
+  }
+  return m;
+}
+
+uint64_t StepperProfile::motionEndTime() const {
+  if (runs_.empty()) return startTime_;
+  const Run& last = runs_.back();
+  return last.start + static_cast<uint64_t>(absSteps(last.steps)) * params_.stepNanos();
+}
+
+void StepperProfile::discardBefore(uint64_t t) {
+  const int64_t i = runAt(t, Limit::kRight);
+  if (i < 0) return;
+  int64_t j = i;
+  while (j >= 0 && runs_[static_cast<size_t>(j)].steps == 0) --j;
+  const int64_t keep = j >= 0 ? std::min(i, j) : i;
+  runs_.erase(runs_.begin(), runs_.begin() + keep);
+  if (!discarded_ || t > discardedBefore_) discardedBefore_ = t;
+  discarded_ = true;
+}
+
+}  // namespace gimbalkit

@@ -1,0 +1,185 @@
+// Stepper motor profile (paper Stage 1, Eqs. 2-5 with the ERRATA corrections): each step of
+// angle dtheta is a rest-to-rest bang-bang of duration dt, +a for the first half and -a for the
+// second (signs flipped for backward steps), a = 4 dtheta / dt^2. Pure: no scheduler, no messages.
+//
+// Time is uint64_t nanoseconds. The step duration is a whole number of ns; step k of a command
+// whose first step starts at T0 occupies [T0 + k dt, T0 + (k+1) dt], exactly, whatever the
+// sampling. The angle at a step boundary is thetaInit + p * dtheta with p the cumulative signed
+// step position (one product, one sum: no accumulated rounding over any number of steps).
+//
+// Command semantics (StepperProfile::command, also those of the StepperMotor module):
+// - a command arriving while no step is in progress starts at its arrival time;
+// - a command arriving strictly inside a step lets that step finish and starts exactly at the
+//   step's end (the earlier command's later steps are dropped); it is "pending" until then, and
+//   a newer command arriving before that end replaces it;
+// - a command arriving exactly at a step boundary starts there: the step that would have begun
+//   at that instant is not taken;
+// - zero steps: the motor stays at rest (or stops at the end of the step in progress);
+//   negative counts move backwards.
+//
+// Values at jump instants: theta and thetaDot are continuous. thetaDDot jumps at a step's start,
+// switch and end; Limit::kRight (the default) gives the value just after the instant: at a start
+// +a sign, at the switch -a sign, at an end the next step's +a sign if another step starts there
+// and 0 otherwise. Limit::kLeft gives the value just before. stepPosition, stepCount and moving
+// are right-continuous (a step counts as completed at its end instant with kRight).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "math/bang_bang.h"
+
+namespace gimbalkit {
+
+//! Validated step parameters. The step time is held as whole nanoseconds (the given step time
+//! rounded once, to nearest); the acceleration actually used is 4 stepAngle / stepTime^2 with
+//! that rounded time, so that every step covers exactly stepAngle. The rounding changes the step
+//! time by at most 0.5 ns (relative 1e-9 for a step time of 0.5 s or more) and the acceleration
+//! by about twice that relative amount.
+class StepperParams {
+ public:
+  //! From the step angle dtheta [rad] and step time dt [s], both finite and > 0.
+  static StepperParams fromStepTime(double stepAngle, double stepTime);
+  //! From dtheta [rad] and the maximum acceleration [rad/s^2] (Eq. 2: dt = 2 sqrt(dtheta/a)).
+  static StepperParams fromMaxAcceleration(double stepAngle, double thetaDDotMax);
+
+  //! [ns] Nearest whole number of nanoseconds to t_s seconds, rounded once from the exact
+  //! product t_s * 1e9 (ties to even, as the framework's sec2nano). Throws unless t_s is
+  //! finite, >= 0 and at most 9.2e9 s.
+  static uint64_t roundNanos(const char* name, double t_s);
+
+  double stepAngle() const { return stepAngle_; }        //!< [rad] dtheta > 0
+  uint64_t stepNanos() const { return stepNanos_; }       //!< [ns] dt
+  double stepTime() const { return stepTime_; }           //!< [s] stepNanos * 1e-9
+  double thetaDDotMax() const { return thetaDDotMax_; }   //!< [rad/s^2] 4 dtheta / dt^2
+
+ private:
+  StepperParams(double stepAngle, uint64_t stepNanos);
+  double stepAngle_{0.0};
+  uint64_t stepNanos_{0};
+  double stepTime_{0.0};
+  double thetaDDotMax_{0.0};
+};
+
+//! Motor kinematics at one instant.
+struct StepperKinematics {
+  double theta{0.0};        //!< [rad] angle
+  double thetaDot{0.0};     //!< [rad/s] rate
+  double thetaDDot{0.0};    //!< [rad/s^2] acceleration (one-sided at jumps, see the file comment)
+  int64_t stepPosition{0};  //!< [steps] cumulative signed steps completed
+  bool moving{false};       //!< a step is in progress (on the chosen side of a boundary)
+};
+
+//! Kinematics plus the command being executed.
+struct StepperState : StepperKinematics {
+  int stepsCommanded{0};  //!< [steps] signed count of the latest command started (0 if none)
+  int stepCount{0};       //!< [steps] signed steps of that command completed
+};
+
+//! One step: [t0, tf], switching at ts, from theta0 to thetaRef.
+struct StepDescription {
+  uint64_t t0{0};         //!< [ns] start
+  uint64_t tf{0};         //!< [ns] end, t0 + step duration
+  double ts{0.0};         //!< [ns] switch time t0 + duration/2 (half-integer for an odd duration)
+  double theta0{0.0};     //!< [rad] angle at t0
+  double thetaRef{0.0};   //!< [rad] angle at tf, theta0 +- stepAngle
+  int direction{0};       //!< +1 forward, -1 backward, 0 before any step
+  bool inProgress{false}; //!< the step is in progress (false: the last step taken, at rest)
+};
+
+//! The motion from stepStartTime on, as carried by StepperMotorProfileMsgPayload: stepsRemaining
+//! back-to-back steps of stepAngle starting at stepStartTime, then |stepsPending| steps of
+//! sign(stepsPending) |stepAngle| (a command waiting for the step in progress to end), then rest.
+//! When no step is in progress, stepStartTime is the start of the last step taken and
+//! stepsRemaining is 1 (that step); before any step it is the profile's start time with
+//! stepsRemaining 0 and stepAngle 0. Enough to evaluate the motor at any later time while no new
+//! command arrives.
+struct StepperMotion {
+  int64_t stepPosition{0};     //!< [steps] cumulative signed steps completed at the description time
+  bool moving{false};          //!< a step is in progress at the description time
+  uint64_t stepStartTime{0};   //!< [ns] start of the step in progress (or of the last one taken)
+  uint64_t stepDuration{0};    //!< [ns] duration of every step
+  double thetaStepStart{0.0};  //!< [rad] angle at stepStartTime
+  double stepAngle{0.0};       //!< [rad] signed angle of each of those steps
+  int64_t stepsRemaining{0};   //!< [steps] steps from stepStartTime on, the one in progress included
+  int64_t stepsPending{0};     //!< [steps] signed steps of the command that starts after them
+};
+
+//! End of the described motion: stepStartTime + (stepsRemaining + |stepsPending|) stepDuration.
+uint64_t motionEndTime(const StepperMotion& m);
+
+//! Kinematics of the described motion at t. Throws std::invalid_argument for an inconsistent
+//! description, for t < stepStartTime, and for the left limit at stepStartTime when a step starts
+//! there (what came before is not described).
+StepperKinematics evaluateMotion(const StepperMotion& m, uint64_t t, Limit limit = Limit::kRight);
+
+//! Where the described motor comes to rest if a zero-step command arrives at t (>= stepStartTime):
+//! the end of the step in progress at t, or t itself if none is.
+struct StopPoint {
+  uint64_t time{0};         //!< [ns] when the motor is at rest
+  double theta{0.0};        //!< [rad] its angle there
+  int64_t stepPosition{0};  //!< [steps] its step position there
+};
+StopPoint stopIfCommandedAt(const StepperMotion& m, uint64_t t);
+
+//! Analytic history of one stepper motor driven by step commands.
+class StepperProfile {
+ public:
+  //! Motor at rest at thetaInit [rad] (finite) from startTime [ns] on.
+  StepperProfile(const StepperParams& params, double thetaInit, uint64_t startTime = 0);
+
+  //! A command of `steps` signed steps arriving at t. Arrival times must not decrease and must
+  //! not precede the start time; the motion must end before 2^64 ns. Throws std::invalid_argument.
+  void command(int steps, uint64_t t);
+
+  //! State at t (t before the start time: at rest at thetaInit).
+  StepperState evaluate(uint64_t t, Limit limit = Limit::kRight) const;
+
+  //! The step in progress at t (right limit), or the last step taken before t (inProgress false);
+  //! before any step: t0 = tf = ts = start time, theta0 = thetaRef = thetaInit.
+  StepDescription step(uint64_t t) const;
+
+  //! Steps of the latest command started at or before t that have not ended by t, the one in
+  //! progress included (right limit).
+  int64_t stepsRemaining(uint64_t t) const;
+
+  //! The motion from t on (see StepperMotion), right limit at t, as known at t: t must not
+  //! precede the latest command's arrival (throws std::invalid_argument).
+  StepperMotion describe(uint64_t t) const;
+
+  //! End of the last step commanded so far (a command without steps ends where it starts; the
+  //! start time before any command).
+  uint64_t motionEndTime() const;
+
+  //! Forget history not needed for evaluations at times > t (and kRight at t); evaluating
+  //! earlier afterwards throws std::invalid_argument.
+  void discardBefore(uint64_t t);
+
+  const StepperParams& params() const { return params_; }
+  double thetaInit() const { return thetaInit_; }
+  uint64_t startTime() const { return startTime_; }
+
+  //! One command as executed: |steps| back-to-back steps from `start` (steps is the commanded
+  //! count, truncated if a later command interrupted it).
+  struct Run {
+    uint64_t start{0};        //!< [ns] start of its first step
+    int commanded{0};         //!< [steps] signed count as commanded
+    int64_t steps{0};         //!< [steps] signed count executed
+    int64_t positionStart{0}; //!< [steps] step position at start
+  };
+  const std::vector<Run>& runs() const { return runs_; }
+
+ private:
+  // Index of the latest run started at or before t (kRight) / before t (kLeft); -1 if none.
+  int64_t runAt(uint64_t t, Limit limit) const;
+
+  StepperParams params_;
+  double thetaInit_{0.0};
+  uint64_t startTime_{0};
+  uint64_t lastCommandTime_{0};
+  uint64_t discardedBefore_{0};
+  bool discarded_{false};
+  std::vector<Run> runs_{};
+};
+
+}  // namespace gimbalkit
