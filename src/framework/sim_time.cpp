@@ -74,6 +74,11 @@ double nanosToUnits(uint64_t nanos, uint64_t nanosPerUnit) {
     throw std::invalid_argument("nanosToUnits: nanosPerUnit must be > 0");
   }
   if (nanos == 0) return 0.0;
+  // Both operands exact in a double: IEEE division is then correctly rounded already.
+  constexpr uint64_t kExactInDouble = uint64_t{1} << 53;
+  if (nanos < kExactInDouble && nanosPerUnit < kExactInDouble) {
+    return static_cast<double>(nanos) / static_cast<double>(nanosPerUnit);
+  }
   // num = nanos * 2^s with 127 bits; q = floor(num / d) keeps >= 64 significant bits.
   const int s = 127 - bitLength(nanos);
   const U128 num = static_cast<U128>(nanos) << s;
