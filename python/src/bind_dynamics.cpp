@@ -1,8 +1,319 @@
-// Python bindings of the dynamics component.
+// Python bindings of the dynamics component: the pure core (config, state, prescribed-motion
+// sources, HubPropagator) usable without the scheduler, and the SpacecraftHubDynamics module.
+#include <pybind11/eigen.h>
+#include <pybind11/functional.h>
+#include <pybind11/stl.h>
+
+#include <string>
+#include <vector>
+
+#include "bind_framework.h"
 #include "bindings.h"
+#include "dynamics/hub_dynamics.h"
+#include "dynamics/prescribed_motion.h"
+#include "modules/hub_dynamics_module.h"
 
 namespace gimbalkit::python {
+namespace {
 
-void bindDynamics(pybind11::module_& /*m*/) {}
+//! Lets Python subclasses provide at(t, limit) and, optionally, breakpoints(t0, t1) -> list.
+class PyPrescribedMotionSource : public PrescribedMotionSource {
+ public:
+  PrescribedState at(double t, Limit limit) const override {
+    PYBIND11_OVERRIDE_PURE(PrescribedState, PrescribedMotionSource, at, t, limit);
+  }
+  void breakpoints(double t0, double t1, std::vector<double>& out) const override {
+    py::gil_scoped_acquire gil;
+    py::function f = py::get_override(this, "breakpoints");
+    if (!f) return;  // not overridden: no jumps
+    const std::vector<double> b = f(t0, t1).cast<std::vector<double>>();
+    out.insert(out.end(), b.begin(), b.end());
+  }
+};
+
+std::vector<double> breakpointList(const PrescribedMotionSource& s, double t0, double t1) {
+  std::vector<double> out;
+  s.breakpoints(t0, t1, out);
+  return out;
+}
+
+void bindSharedMathTypes(py::module_& m) {
+  // Limit and RotationSegment live in src/math; bind them here unless another component did.
+  if (!py::detail::get_type_info(typeid(Limit))) {
+    py::enum_<Limit>(m, "Limit", "Which one-sided limit to take where an acceleration jumps.")
+        .value("kLeft", Limit::kLeft)
+        .value("kRight", Limit::kRight);
+  }
+  if (!py::detail::get_type_info(typeid(RotationSegment))) {
+    py::class_<RotationSegment>(m, "RotationSegment",
+                                "Rest-to-rest bang-bang rotation [P(t)M] = R(Phi(t), axis) [P0M].")
+        .def(py::init([](double t0, double tf, const Mat3& dcm_P0M, const Vec3& axis_P,
+                         double phiRef) {
+               return RotationSegment{t0, tf, dcm_P0M, axis_P, phiRef};
+             }),
+             py::arg("t0"), py::arg("tf"), py::arg("dcm_P0M"), py::arg("axis_P"),
+             py::arg("phiRef"))
+        .def_readwrite("t0", &RotationSegment::t0, "[s] start")
+        .def_readwrite("tf", &RotationSegment::tf, "[s] end")
+        .def_readwrite("dcm_P0M", &RotationSegment::dcm_P0M, "attitude at t0")
+        .def_readwrite("axis_P", &RotationSegment::axis_P, "unit rotation axis")
+        .def_readwrite("phiRef", &RotationSegment::phiRef, "[rad] angle covered")
+        .def("ts", &RotationSegment::ts, "[s] switch time");
+  }
+}
+
+void bindCore(py::module_& m) {
+  py::enum_<CouplingMode>(m, "CouplingMode",
+                          "kExact: prescribed motion evaluated at every RK4 stage, steps split "
+                          "at its jumps; kSampled: held from the step start (Basilisk).")
+      .value("kExact", CouplingMode::kExact)
+      .value("kSampled", CouplingMode::kSampled);
+
+  py::class_<HubConfig>(m, "HubConfig", "Rigid hub (Basilisk's spacecraft.hub).")
+      .def(py::init<>())
+      .def_readwrite("mHub", &HubConfig::mHub, "[kg] hub mass")
+      .def_readwrite("IHubPntBc_B", &HubConfig::IHubPntBc_B, "[kg m^2] inertia about Bc, B")
+      .def_readwrite("r_BcB_B", &HubConfig::r_BcB_B, "[m] hub centre of mass relative to B");
+
+  py::class_<PrescribedBodyConfig>(m, "PrescribedBodyConfig", "The prescribed body P.")
+      .def(py::init<>())
+      .def_readwrite("mass", &PrescribedBodyConfig::mass, "[kg] platform mass")
+      .def_readwrite("IPntPc_P", &PrescribedBodyConfig::IPntPc_P, "[kg m^2] inertia about Pc, P")
+      .def_readwrite("r_PcP_P", &PrescribedBodyConfig::r_PcP_P, "[m] Pc relative to P, P")
+      .def_readwrite("r_MB_B", &PrescribedBodyConfig::r_MB_B, "[m] mount origin relative to B")
+      .def_readwrite("sigma_MB", &PrescribedBodyConfig::sigma_MB, "[-] MRP of M relative to B");
+
+  py::class_<GimbaledThrusterConfig>(m, "GimbaledThrusterConfig", "Thruster fixed in P.")
+      .def(py::init<>())
+      .def_readwrite("thrLoc_P", &GimbaledThrusterConfig::thrLoc_P,
+                     "[m] application point relative to P, P components")
+      .def_readwrite("thrDir_P", &GimbaledThrusterConfig::thrDir_P,
+                     "[-] direction of the force on the spacecraft, P components");
+
+  py::class_<HubDynamicsConfig>(m, "HubDynamicsConfig", "Hub, platform, thruster and gravity.")
+      .def(py::init<>())
+      .def_readwrite("hub", &HubDynamicsConfig::hub)
+      .def_readwrite("prescribed", &HubDynamicsConfig::prescribed)
+      .def_readwrite("thruster", &HubDynamicsConfig::thruster)
+      .def_readwrite("mu", &HubDynamicsConfig::mu,
+                     "[m^3/s^2] gravitational parameter (0: no gravity), on each body's CM");
+  m.def("validateConfig", &validateConfig, py::arg("config"),
+        "Raise ValueError naming the first bad field.");
+
+  py::class_<HubInputs>(m, "HubInputs", "Forces held over a step.")
+      .def(py::init<>())
+      .def_readwrite("force_N", &HubInputs::force_N, "[N] external force at B, N")
+      .def_readwrite("force_B", &HubInputs::force_B, "[N] external force at B, B")
+      .def_readwrite("torque_B", &HubInputs::torque_B, "[N m] external torque about B, B")
+      .def_readwrite("thrust", &HubInputs::thrust, "[N] gimbaled thruster force (>= 0)");
+
+  py::class_<HubState>(m, "HubState", "Integrated hub state.")
+      .def(py::init([](const Vec3& r, const Vec3& v, const Vec3& sigma, const Vec3& omega) {
+             HubState x;
+             x.r_BN_N = r;
+             x.v_BN_N = v;
+             x.sigma_BN = sigma;
+             x.omega_BN_B = omega;
+             return x;
+           }),
+           py::arg("r_BN_N") = Vec3::Zero(), py::arg("v_BN_N") = Vec3::Zero(),
+           py::arg("sigma_BN") = Vec3::Zero(), py::arg("omega_BN_B") = Vec3::Zero())
+      .def_readwrite("r_BN_N", &HubState::r_BN_N, "[m]")
+      .def_readwrite("v_BN_N", &HubState::v_BN_N, "[m/s]")
+      .def_readwrite("sigma_BN", &HubState::sigma_BN, "[-]")
+      .def_readwrite("omega_BN_B", &HubState::omega_BN_B, "[rad/s]")
+      .def_readwrite("TotalAccumDV_CN_N", &HubState::TotalAccumDV_CN_N, "[m/s]")
+      .def_readwrite("TotalAccumDVBdy", &HubState::TotalAccumDVBdy, "[m/s]")
+      .def_readwrite("TotalAccumDV_BN_B", &HubState::TotalAccumDV_BN_B, "[m/s]");
+
+  py::class_<PrescribedState>(m, "PrescribedState", "Prescribed state of P relative to M.")
+      .def(py::init(&makePrescribedState), py::arg("sigma_PM") = Vec3::Zero(),
+           py::arg("omega_PM_P") = Vec3::Zero(), py::arg("omegaPrime_PM_P") = Vec3::Zero(),
+           py::arg("r_PM_M") = Vec3::Zero(), py::arg("rPrime_PM_M") = Vec3::Zero(),
+           py::arg("rPrimePrime_PM_M") = Vec3::Zero(),
+           "From an MRP and rates (dcm_PM is computed); non-finite values raise ValueError.")
+      .def_readwrite("dcm_PM", &PrescribedState::dcm_PM)
+      .def_readwrite("sigma_PM", &PrescribedState::sigma_PM)
+      .def_readwrite("omega_PM_P", &PrescribedState::omega_PM_P, "[rad/s]")
+      .def_readwrite("omegaPrime_PM_P", &PrescribedState::omegaPrime_PM_P, "[rad/s^2]")
+      .def_readwrite("r_PM_M", &PrescribedState::r_PM_M, "[m]")
+      .def_readwrite("rPrime_PM_M", &PrescribedState::rPrime_PM_M, "[m/s]")
+      .def_readwrite("rPrimePrime_PM_M", &PrescribedState::rPrimePrime_PM_M, "[m/s^2]");
+
+  py::class_<PrescribedMotionSource, PyPrescribedMotionSource>(
+      m, "PrescribedMotionSource",
+      "Analytic prescribed motion. Subclass it in Python (call super().__init__()): define "
+      "at(t, limit) -> PrescribedState and optionally breakpoints(t0, t1) -> list of the jump "
+      "instants strictly inside (t0, t1).")
+      .def(py::init<>())
+      .def("at", &PrescribedMotionSource::at, py::arg("t"), py::arg("limit") = Limit::kRight)
+      .def("breakpoints", &breakpointList, py::arg("t0"), py::arg("t1"));
+
+  py::class_<ConstantPrescribedSource, PrescribedMotionSource>(m, "ConstantPrescribedSource",
+                                                               "A state held constant.")
+      .def(py::init<const PrescribedState&>(), py::arg("state"));
+
+  py::class_<SegmentRotationSource, PrescribedMotionSource>(
+      m, "SegmentRotationSource", "Bang-bang rotation segments with a fixed translation.")
+      .def(py::init<const Mat3&, std::vector<RotationSegment>, const Vec3&>(),
+           py::arg("dcm_PM_initial"), py::arg("segments"), py::arg("r_PM_M") = Vec3::Zero())
+      .def_property_readonly("segments", &SegmentRotationSource::segments);
+
+  py::class_<SmoothMotionParams>(m, "SmoothMotionParams",
+                                 "[PM] = R(phi2, axis2) R(phi1, axis1) [P0M], sinusoidal angles.")
+      .def(py::init<>())
+      .def_readwrite("dcm_P0M", &SmoothMotionParams::dcm_P0M)
+      .def_readwrite("axis1", &SmoothMotionParams::axis1)
+      .def_readwrite("amplitude1", &SmoothMotionParams::amplitude1, "[rad]")
+      .def_readwrite("frequency1", &SmoothMotionParams::frequency1, "[rad/s]")
+      .def_readwrite("phase1", &SmoothMotionParams::phase1, "[rad]")
+      .def_readwrite("axis2", &SmoothMotionParams::axis2)
+      .def_readwrite("amplitude2", &SmoothMotionParams::amplitude2, "[rad]")
+      .def_readwrite("frequency2", &SmoothMotionParams::frequency2, "[rad/s]")
+      .def_readwrite("phase2", &SmoothMotionParams::phase2, "[rad]")
+      .def_readwrite("r0_PM_M", &SmoothMotionParams::r0_PM_M, "[m]")
+      .def_readwrite("rAmplitude_PM_M", &SmoothMotionParams::rAmplitude_PM_M, "[m]")
+      .def_readwrite("rFrequency", &SmoothMotionParams::rFrequency, "[rad/s]");
+
+  py::class_<SmoothPrescribedSource, PrescribedMotionSource>(m, "SmoothPrescribedSource",
+                                                             "Smooth analytic test motion.")
+      .def(py::init<const SmoothMotionParams&>(), py::arg("params"));
+
+  py::class_<FunctionPrescribedSource, PrescribedMotionSource>(
+      m, "FunctionPrescribedSource",
+      "A source from callables at(t, limit) and breakpoints(t0, t1).")
+      .def(py::init<FunctionPrescribedSource::AtFn, FunctionPrescribedSource::BreakpointsFn>(),
+           py::arg("at"), py::arg("breakpoints") = nullptr);
+
+  py::class_<PlatformKinematics>(m, "PlatformKinematics", "Platform relative to B, B components.")
+      .def_readonly("dcm_BP", &PlatformKinematics::dcm_BP)
+      .def_readonly("r_PB_B", &PlatformKinematics::r_PB_B, "[m]")
+      .def_readonly("r_PcB_B", &PlatformKinematics::r_PcB_B, "[m]")
+      .def_readonly("rPrime_PcB_B", &PlatformKinematics::rPrime_PcB_B, "[m/s]")
+      .def_readonly("rPrimePrime_PcB_B", &PlatformKinematics::rPrimePrime_PcB_B, "[m/s^2]")
+      .def_readonly("omega_PB_B", &PlatformKinematics::omega_PB_B, "[rad/s]")
+      .def_readonly("omegaPrime_PB_B", &PlatformKinematics::omegaPrime_PB_B, "[rad/s^2]")
+      .def_readonly("IPntPc_B", &PlatformKinematics::IPntPc_B, "[kg m^2]");
+
+  py::class_<HubAccelerations>(m, "HubAccelerations", "Solution of Eqs. 27-28.")
+      .def_readonly("rDDot_BN_B", &HubAccelerations::rDDot_BN_B, "[m/s^2]")
+      .def_readonly("omegaDot_BN_B", &HubAccelerations::omegaDot_BN_B, "[rad/s^2]")
+      .def_readonly("forceNonConservative_B", &HubAccelerations::forceNonConservative_B, "[N]")
+      .def_readonly("forceGravity_B", &HubAccelerations::forceGravity_B, "[N]");
+
+  py::class_<HubOutputs>(m, "HubOutputs", "Outputs at one instant.")
+      .def_readonly("r_CN_N", &HubOutputs::r_CN_N, "[m]")
+      .def_readonly("v_CN_N", &HubOutputs::v_CN_N, "[m/s]")
+      .def_readonly("accel", &HubOutputs::accel)
+      .def_readonly("nonConservativeAccelpntB_B", &HubOutputs::nonConservativeAccelpntB_B,
+                    "[m/s^2]")
+      .def_readonly("P_N", &HubOutputs::P_N, "[kg m/s]")
+      .def_readonly("H_N", &HubOutputs::H_N, "[kg m^2/s] about N's origin")
+      .def_readonly("H_C_N", &HubOutputs::H_C_N, "[kg m^2/s] about the system CM")
+      .def_readonly("rotKineticEnergy", &HubOutputs::rotKineticEnergy, "[J]")
+      .def_readonly("orbKineticEnergy", &HubOutputs::orbKineticEnergy, "[J]")
+      .def_readonly("sigma_PN", &HubOutputs::sigma_PN, "[-]")
+      .def_readonly("omega_PN_P", &HubOutputs::omega_PN_P, "[rad/s]")
+      .def_readonly("mountForce_B", &HubOutputs::mountForce_B, "[N] on the hub")
+      .def_readonly("mountTorque_B", &HubOutputs::mountTorque_B, "[N m] on the hub, about B")
+      .def_readonly("thrustForce_B", &HubOutputs::thrustForce_B, "[N]")
+      .def_readonly("thrustTorque_B", &HubOutputs::thrustTorque_B, "[N m] about B");
+
+  py::class_<HubDynamics>(m, "HubDynamics", "Validated model: Eqs. 27-28 at one instant.")
+      .def(py::init<const HubDynamicsConfig&>(), py::arg("config"))
+      .def_property_readonly("config", &HubDynamics::config)
+      .def("systemMass", &HubDynamics::systemMass, "[kg]")
+      .def("platformKinematics", &HubDynamics::platformKinematics, py::arg("prescribed"))
+      .def("accelerations",
+           py::overload_cast<const HubState&, const PrescribedState&, const HubInputs&>(
+               &HubDynamics::accelerations, py::const_),
+           py::arg("state"), py::arg("prescribed"), py::arg("inputs") = HubInputs{})
+      .def("outputs", &HubDynamics::outputs, py::arg("state"), py::arg("prescribed"),
+           py::arg("inputs") = HubInputs{});
+
+  py::class_<IntegrationOptions>(m, "IntegrationOptions")
+      .def(py::init([](CouplingMode mode, bool split) { return IntegrationOptions{mode, split}; }),
+           py::arg("mode") = CouplingMode::kExact, py::arg("splitAtBreakpoints") = true)
+      .def_readwrite("mode", &IntegrationOptions::mode)
+      .def_readwrite("splitAtBreakpoints", &IntegrationOptions::splitAtBreakpoints);
+
+  py::class_<IntegrationStats>(m, "IntegrationStats")
+      .def(py::init<>())
+      .def_readonly("mrpSwitchCount", &IntegrationStats::mrpSwitchCount)
+      .def_readonly("rkSteps", &IntegrationStats::rkSteps, "RK4 steps, sub-steps included");
+
+  m.def(
+      "hubStep",
+      [](const HubDynamics& model, const HubState& x, double t0, double t1,
+         const PrescribedMotionSource& source, const HubInputs& inputs,
+         const IntegrationOptions& options) {
+        IntegrationStats stats;
+        HubState out = hubStep(model, x, t0, t1, source, inputs, options, stats);
+        return py::make_tuple(out, stats);
+      },
+      py::arg("model"), py::arg("state"), py::arg("t0"), py::arg("t1"), py::arg("source"),
+      py::arg("inputs") = HubInputs{}, py::arg("options") = IntegrationOptions{},
+      "One RK4 step (split at the source's breakpoints): returns (state, stats).");
+
+  py::class_<HubPropagator>(m, "HubPropagator",
+                            "Model, state and time advanced by fixed RK4 steps (no scheduler).")
+      .def(py::init<const HubDynamicsConfig&, const HubState&, double>(), py::arg("config"),
+           py::arg("initial") = HubState{}, py::arg("t0") = 0.0)
+      .def("step", &HubPropagator::step, py::arg("h"), py::arg("source"),
+           py::arg("inputs") = HubInputs{}, py::arg("options") = IntegrationOptions{},
+           "One step of h [s].")
+      .def("propagate", &HubPropagator::propagate, py::arg("tEnd"), py::arg("h"),
+           py::arg("source"), py::arg("inputs") = HubInputs{},
+           py::arg("options") = IntegrationOptions{},
+           "Steps of h [s] up to tEnd (the last one lands on tEnd).")
+      .def("outputs", &HubPropagator::outputs, py::arg("source"),
+           py::arg("inputs") = HubInputs{}, "Outputs at the current time.")
+      .def_property_readonly("model", &HubPropagator::model, py::return_value_policy::copy)
+      .def_property_readonly("state", &HubPropagator::state, py::return_value_policy::copy)
+      .def_property_readonly("time", &HubPropagator::time, "[s]")
+      .def_property_readonly("stats", &HubPropagator::stats, py::return_value_policy::copy);
+}
+
+void bindHubModule(py::module_& m) {
+  using Mod = SpacecraftHubDynamics;
+  auto cls = bindModule<Mod>(m, "SpacecraftHubDynamics",
+                             "Rigid hub carrying the gimbal platform, RK4, exactly coupled to "
+                             "the prescribed-rotation profile (see docs/dynamics.md).");
+  py::class_<Mod::Config>(cls, "Config", "Set before Reset; read-only afterwards.")
+      .def(py::init<>())
+      .def_readwrite("dynamics", &Mod::Config::dynamics)
+      .def_readwrite("couplingMode", &Mod::Config::couplingMode)
+      .def_readwrite("thrust", &Mod::Config::thrust, "[N] gimbaled thruster force")
+      .def_readwrite("r_BN_NInit", &Mod::Config::r_BN_NInit, "[m]")
+      .def_readwrite("v_BN_NInit", &Mod::Config::v_BN_NInit, "[m/s]")
+      .def_readwrite("sigma_BNInit", &Mod::Config::sigma_BNInit, "[-]")
+      .def_readwrite("omega_BN_BInit", &Mod::Config::omega_BN_BInit, "[rad/s]")
+      .def_readwrite("sigma_PM", &Mod::Config::sigma_PM, "[-] platform without rotation input")
+      .def_readwrite("r_PM_M", &Mod::Config::r_PM_M, "[m] platform without translation input");
+  py::class_<Mod::State>(cls, "State", "Read-only copy of the module's state.")
+      .def_readonly("isReset", &Mod::State::isReset)
+      .def_readonly("lastUpdateTime", &Mod::State::lastUpdateTime, "[ns]")
+      .def_readonly("hub", &Mod::State::hub)
+      .def_readonly("stats", &Mod::State::stats)
+      .def_readonly("sampledFallbackSteps", &Mod::State::sampledFallbackSteps)
+      .def_readonly("outputs", &Mod::State::outputs);
+  cls.def_readwrite("config", &Mod::config)
+      .def_property_readonly("state", &Mod::state, py::return_value_policy::copy)
+      .def_property_readonly("model", &Mod::model, py::return_value_policy::copy);
+  bindInMsg(cls, "prescribedRotationInMsg", &Mod::prescribedRotationInMsg);
+  bindInMsg(cls, "prescribedTranslationInMsg", &Mod::prescribedTranslationInMsg);
+  bindInMsg(cls, "prescribedRotationProfileInMsg", &Mod::prescribedRotationProfileInMsg);
+  bindInMsg(cls, "extForceTorqueInMsg", &Mod::extForceTorqueInMsg);
+  bindOutMsg(cls, "scStateOutMsg", &Mod::scStateOutMsg);
+  bindOutMsg(cls, "hubDynamicsOutMsg", &Mod::hubDynamicsOutMsg);
+}
+
+}  // namespace
+
+void bindDynamics(py::module_& m) {
+  bindSharedMathTypes(m);
+  bindCore(m);
+  bindHubModule(m);
+}
 
 }  // namespace gimbalkit::python

@@ -1,3 +1,5 @@
 # Sources of src/dynamics (paths relative to src/).
 set(GK_DYNAMICS_SOURCES
+  dynamics/prescribed_motion.cpp
+  dynamics/hub_dynamics.cpp
 )

@@ -1,3 +1,11 @@
-# GoogleTest files of the dynamics component (paths relative to tests/cpp/).
-gimbalkit_add_test_suite(gk_test_dynamics LIBS gk_modules SOURCES
+# GoogleTest files of the dynamics component (paths relative to tests/cpp/). The pure core's
+# suite links only gk_dynamics; the module's suite needs the whole stack.
+gimbalkit_add_test_suite(gk_test_dynamics LIBS gk_dynamics SOURCES
+  dynamics/test_rk4.cpp
+  dynamics/test_prescribed_motion.cpp
+  dynamics/test_hub_equations.cpp
+  dynamics/test_hub_integration.cpp
+)
+gimbalkit_add_test_suite(gk_test_hub_dynamics_module LIBS gk_modules SOURCES
+  dynamics/test_hub_dynamics_module.cpp
 )

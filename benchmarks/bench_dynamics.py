@@ -1,0 +1,144 @@
+"""Hub + prescribed-body dynamics costs (not a test).
+
+Reports, as the best of several repeats of one C++ call:
+  * the paper's Table 4-like maneuver (512 one-second bang-bang segments: 256 about the tip
+    axis, then 256 about the tilt axis, 0.195 deg each) over 512 s at a 10 ms step with
+    HubPropagator.propagate, in exact and in sampled coupling: whole run, cost per 10-ms step
+    and per RK4 (sub-)step, and the relative momentum drifts of the run;
+  * the SpacecraftHubDynamics module in the scheduler, per 10-ms tick: sampled mode with a
+    constant PrescribedRotationMsg, and exact mode with a two-segment profile message.
+
+Usage: GIMBALKIT_BUILD_DIR=build/<dir> PYTHONPATH=python python benchmarks/bench_dynamics.py
+       [--quick]
+"""
+import argparse
+import math
+import platform
+import time
+
+import numpy as np
+
+import gimbalkit as gk
+
+
+def spacecraft_config():
+    cfg = gk.HubDynamicsConfig()
+    cfg.hub.mHub = 800.0
+    cfg.hub.IHubPntBc_B = np.diag([900.0, 800.0, 600.0])
+    cfg.hub.r_BcB_B = [0.1, -0.05, 0.2]
+    cfg.prescribed.mass = 50.0
+    cfg.prescribed.IPntPc_P = np.diag([6.0, 5.0, 3.0])
+    cfg.prescribed.r_PcP_P = [0.05, 0.02, 0.4]
+    cfg.prescribed.r_MB_B = [0.3, -0.2, 1.1]
+    cfg.prescribed.sigma_MB = [0.1, 0.2, -0.15]
+    return cfg
+
+
+def initial_state():
+    return gk.HubState(r_BN_N=[100.0, -50.0, 20.0], v_BN_N=[1.0, 2.0, -0.5],
+                       sigma_BN=[0.2, -0.1, 0.3], omega_BN_B=[0.01, -0.005, 0.02])
+
+
+def table4_segments():
+    dcm0 = gk.euler2ToDcm(1, 2, math.radians(25.0), 0.0)
+    dcm, segs = dcm0, []
+    step = math.radians(0.195)
+    for i in range(512):
+        axis = np.array([-1.0, 0.0, 0.0]) if i < 256 else np.array([0.0, 1.0, 0.0])
+        segs.append(gk.RotationSegment(float(i), float(i + 1), dcm, axis, step))
+        dcm = gk.principalRotationToDcm(axis, step) @ dcm
+    return dcm0, segs
+
+
+def drift(a, b):
+    return float(np.linalg.norm(b - a) / np.linalg.norm(a))
+
+
+def bench_maneuver(mode, repeats):
+    dcm0, segs = table4_segments()
+    src = gk.SegmentRotationSource(dcm0, segs)
+    best, result = math.inf, None
+    for _ in range(repeats):
+        prop = gk.HubPropagator(spacecraft_config(), initial_state())
+        o0 = prop.outputs(src)
+        start = time.perf_counter()
+        prop.propagate(512.0, 0.01, src, options=gk.IntegrationOptions(mode))
+        seconds = time.perf_counter() - start
+        o1 = prop.outputs(src)
+        if seconds < best:
+            best = seconds
+            result = (prop.stats.rkSteps, drift(o0.P_N, o1.P_N), drift(o0.H_N, o1.H_N),
+                      drift(o0.H_C_N, o1.H_C_N))
+    return best, result
+
+
+def module_sim(exact, seconds):
+    sim = gk.SimBaseClass()
+    sim.CreateNewProcess("dyn").addTask(sim.CreateNewTask("dynamics", 10_000_000))
+    hub = gk.SpacecraftHubDynamics()
+    hub.config.dynamics = spacecraft_config()
+    hub.config.r_BN_NInit = initial_state().r_BN_N
+    hub.config.omega_BN_BInit = initial_state().omega_BN_B
+    keep = []
+    if exact:
+        profile = gk.PrescribedRotationProfileMsgPayload()
+        profile.validFrom, profile.validUntil = 0, gk.sec2nano(seconds)
+        half = gk.sec2nano(seconds / 2)
+        profile.numSegments = 2
+        sigma1 = gk.dcmToMrp(gk.principalRotationToDcm([1.0, 0.0, 0.0], 0.01))
+        profile.segments = [
+            gk.PrescribedRotationSegmentPayload(t0=0, tf=half, axis_P=[1.0, 0.0, 0.0],
+                                                phiRef=0.01),
+            gk.PrescribedRotationSegmentPayload(t0=half, tf=2 * half, sigma_P0M=sigma1,
+                                                axis_P=[0.0, 1.0, 0.0], phiRef=0.01)]
+        msg = gk.PrescribedRotationProfileMsg().write(profile)
+        hub.prescribedRotationProfileInMsg.subscribeTo(msg)
+    else:
+        hub.config.couplingMode = gk.CouplingMode.kSampled
+        msg = gk.PrescribedRotationMsg().write(gk.PrescribedRotationMsgPayload(
+            sigma_PM=[0.1, 0.0, 0.0], omega_PM_P=[0.01, 0.0, 0.0]))
+        hub.prescribedRotationInMsg.subscribeTo(msg)
+    keep.append(msg)
+    sim.AddModelToTask("dynamics", hub)
+    return sim, hub, keep
+
+
+def bench_module(exact, seconds, repeats):
+    best = math.inf
+    for _ in range(repeats):
+        sim, hub, _keep = module_sim(exact, seconds)
+        sim.InitializeSimulation()
+        sim.ConfigureStopTime(gk.sec2nano(seconds))
+        start = time.perf_counter()
+        sim.ExecuteSimulation()
+        best = min(best, time.perf_counter() - start)
+        if exact:
+            assert hub.state.sampledFallbackSteps == 0
+    return best / round(seconds / 0.01)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="fewer repeats")
+    args = parser.parse_args()
+    repeats = 2 if args.quick else 5
+    print(f"# {platform.processor() or platform.machine()}, Python {platform.python_version()}")
+    steps = 51_200
+    print("| case | whole 512-s run [ms] | per 10-ms step [us] | RK4 steps | per RK4 step [us] "
+          "| drift P | drift H_N | drift H_C |")
+    print("|---|---|---|---|---|---|---|---|")
+    for name, mode in (("exact", gk.CouplingMode.kExact), ("sampled", gk.CouplingMode.kSampled)):
+        seconds, (rk, dp, dh, dhc) = bench_maneuver(mode, repeats)
+        print(f"| {name} | {seconds * 1e3:.1f} | {seconds / steps * 1e6:.2f} | {rk} | "
+              f"{seconds / rk * 1e6:.2f} | {dp:.1e} | {dh:.1e} | {dhc:.1e} |")
+    print()
+    print("| module in the scheduler | per 10-ms tick [us] |")
+    print("|---|---|")
+    print(f"| sampled, constant PrescribedRotationMsg (100 s) | "
+          f"{bench_module(False, 100.0, repeats) * 1e6:.2f} |")
+    print(f"| exact, two-segment profile message (100 s) | "
+          f"{bench_module(True, 100.0, repeats) * 1e6:.2f} |")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,411 @@
+#include "dynamics/hub_dynamics.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "dynamics/rk4.h"
+
+namespace gimbalkit {
+namespace {
+
+// An inertia must satisfy max|I - I^T| <= kInertiaSymmetryTol * max|I|.
+constexpr double kInertiaSymmetryTol = 1e-12;
+// Triangle inequality slack, relative to the trace (a thin plate meets it with equality).
+constexpr double kInertiaTriangleTol = 1e-12;
+
+using StateVec = Eigen::Matrix<double, 21, 1>;
+
+std::string num(double v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  return os.str();
+}
+
+void requirePositiveFinite(const std::string& name, double v, const char* unit) {
+  if (!std::isfinite(v) || !(v > 0.0)) {
+    throw std::invalid_argument(name + " must be finite and > 0 " + unit + ", got " + num(v));
+  }
+}
+
+void requireInertia(const std::string& name, const Mat3& I) {
+  requireFinite(name.c_str(), I);
+  const double scale = I.cwiseAbs().maxCoeff();
+  const double asym = (I - I.transpose()).cwiseAbs().maxCoeff();
+  if (asym > kInertiaSymmetryTol * scale) {
+    throw std::invalid_argument(name + " must be symmetric, got max|I - I^T| = " + num(asym) +
+                                " kg m^2");
+  }
+  const Eigen::SelfAdjointEigenSolver<Mat3> eig(0.5 * (I + I.transpose()),
+                                                Eigen::EigenvaluesOnly);
+  const Vec3 l = eig.eigenvalues();  // ascending
+  const std::string moments = "(" + num(l(0)) + ", " + num(l(1)) + ", " + num(l(2)) + ") kg m^2";
+  if (!(l(0) > 0.0)) {
+    throw std::invalid_argument(name + " must be positive definite, got principal moments " +
+                                moments);
+  }
+  if (l(2) > l(0) + l(1) + kInertiaTriangleTol * l.sum()) {
+    throw std::invalid_argument(name + " is not physically possible: the largest principal "
+                                "moment must be at most the sum of the other two, got " + moments);
+  }
+}
+
+void requireFiniteVec(const std::string& name, const Vec3& v) { requireFinite(name.c_str(), v); }
+
+StateVec pack(const HubState& x) {
+  StateVec v;
+  v << x.r_BN_N, x.v_BN_N, x.sigma_BN, x.omega_BN_B, x.TotalAccumDV_CN_N, x.TotalAccumDVBdy,
+      x.TotalAccumDV_BN_B;
+  return v;
+}
+
+HubState unpack(const StateVec& v) {
+  HubState x;
+  x.r_BN_N = v.segment<3>(0);
+  x.v_BN_N = v.segment<3>(3);
+  x.sigma_BN = v.segment<3>(6);
+  x.omega_BN_B = v.segment<3>(9);
+  x.TotalAccumDV_CN_N = v.segment<3>(12);
+  x.TotalAccumDVBdy = v.segment<3>(15);
+  x.TotalAccumDV_BN_B = v.segment<3>(18);
+  return x;
+}
+
+void requireFiniteRun(const char* field, const Vec3& v, double t) {
+  if (!v.allFinite()) {
+    throw std::runtime_error("hub dynamics: non-finite " + std::string(field) + " at t = " +
+                             num(t) + " s");
+  }
+}
+
+void requireFiniteRun(const HubState& x, double t) {
+  requireFiniteRun("r_BN_N", x.r_BN_N, t);
+  requireFiniteRun("v_BN_N", x.v_BN_N, t);
+  requireFiniteRun("sigma_BN", x.sigma_BN, t);
+  requireFiniteRun("omega_BN_B", x.omega_BN_B, t);
+  requireFiniteRun("TotalAccumDV_CN_N", x.TotalAccumDV_CN_N, t);
+  requireFiniteRun("TotalAccumDVBdy", x.TotalAccumDVBdy, t);
+  requireFiniteRun("TotalAccumDV_BN_B", x.TotalAccumDV_BN_B, t);
+}
+
+void requireFiniteInputs(const HubInputs& in, double t) {
+  requireFiniteRun("input force_N", in.force_N, t);
+  requireFiniteRun("input force_B", in.force_B, t);
+  requireFiniteRun("input torque_B", in.torque_B, t);
+  if (!std::isfinite(in.thrust) || in.thrust < 0.0) {
+    throw std::runtime_error("hub dynamics: input thrust must be finite and >= 0 N, got " +
+                             num(in.thrust) + " at t = " + num(t) + " s");
+  }
+}
+
+// -mu m r / |r|^3 (zero when mu == 0).
+Vec3 pointMassGravity(double mu, double m, const Vec3& r) {
+  if (mu == 0.0) return Vec3::Zero();
+  const double rn = r.norm();
+  return (-mu * m / (rn * rn * rn)) * r;
+}
+
+}  // namespace
+
+void validateConfig(const HubDynamicsConfig& c) {
+  requirePositiveFinite("hub.mHub", c.hub.mHub, "kg");
+  requireInertia("hub.IHubPntBc_B", c.hub.IHubPntBc_B);
+  requireFiniteVec("hub.r_BcB_B", c.hub.r_BcB_B);
+  requirePositiveFinite("prescribed.mass", c.prescribed.mass, "kg");
+  requireInertia("prescribed.IPntPc_P", c.prescribed.IPntPc_P);
+  requireFiniteVec("prescribed.r_PcP_P", c.prescribed.r_PcP_P);
+  requireFiniteVec("prescribed.r_MB_B", c.prescribed.r_MB_B);
+  requireFiniteVec("prescribed.sigma_MB", c.prescribed.sigma_MB);
+  requireFiniteVec("thruster.thrLoc_P", c.thruster.thrLoc_P);
+  (void)normalizedAxis("thruster.thrDir_P", c.thruster.thrDir_P);
+  if (!std::isfinite(c.mu) || c.mu < 0.0) {
+    throw std::invalid_argument("mu must be finite and >= 0 m^3/s^2 (0 disables gravity), got " +
+                                num(c.mu));
+  }
+}
+
+void validateState(const HubState& x) {
+  requireFiniteVec("r_BN_N", x.r_BN_N);
+  requireFiniteVec("v_BN_N", x.v_BN_N);
+  requireFiniteVec("sigma_BN", x.sigma_BN);
+  requireFiniteVec("omega_BN_B", x.omega_BN_B);
+  requireFiniteVec("TotalAccumDV_CN_N", x.TotalAccumDV_CN_N);
+  requireFiniteVec("TotalAccumDVBdy", x.TotalAccumDVBdy);
+  requireFiniteVec("TotalAccumDV_BN_B", x.TotalAccumDV_BN_B);
+}
+
+HubDynamics::HubDynamics(const HubDynamicsConfig& config) : config_(config) {
+  validateConfig(config_);
+  config_.thruster.thrDir_P = normalizedAxis("thruster.thrDir_P", config_.thruster.thrDir_P);
+  dcm_BM_ = mrpToDcm(config_.prescribed.sigma_MB).transpose();
+  const Mat3 rTilde = tilde(config_.hub.r_BcB_B);
+  IHubPntB_B_ = config_.hub.IHubPntBc_B + config_.hub.mHub * rTilde * rTilde.transpose();
+  mSc_ = config_.hub.mHub + config_.prescribed.mass;
+}
+
+PlatformKinematics HubDynamics::platformKinematics(const PrescribedState& p) const {
+  PlatformKinematics k;
+  k.dcm_BP = dcm_BM_ * p.dcm_PM.transpose();
+  const Vec3 r_PcP_B = k.dcm_BP * config_.prescribed.r_PcP_P;
+  k.r_PB_B = config_.prescribed.r_MB_B + dcm_BM_ * p.r_PM_M;
+  k.r_PcB_B = k.r_PB_B + r_PcP_B;
+  // omega_MB = 0, so omega_PB = omega_PM; its B-frame and P-frame derivatives coincide.
+  k.omega_PB_B = k.dcm_BP * p.omega_PM_P;
+  k.omegaPrime_PB_B = k.dcm_BP * p.omegaPrime_PM_P;
+  const Vec3 wxr = k.omega_PB_B.cross(r_PcP_B);
+  k.rPrime_PcB_B = dcm_BM_ * p.rPrime_PM_M + wxr;
+  k.rPrimePrime_PcB_B = dcm_BM_ * p.rPrimePrime_PM_M + k.omegaPrime_PB_B.cross(r_PcP_B) +
+                        k.omega_PB_B.cross(wxr);
+  k.IPntPc_B = k.dcm_BP * config_.prescribed.IPntPc_P * k.dcm_BP.transpose();
+  return k;
+}
+
+HubAccelerations HubDynamics::accelerations(const HubState& x, const PrescribedState& p,
+                                            const HubInputs& in) const {
+  return accelerations(x, platformKinematics(p), in, mrpToDcm(x.sigma_BN).transpose());
+}
+
+HubAccelerations HubDynamics::accelerations(const HubState& x, const PlatformKinematics& k,
+                                            const HubInputs& in, const Mat3& dcm_NB) const {
+  const double mP = config_.prescribed.mass;
+  const double mHub = config_.hub.mHub;
+  const Vec3& w = x.omega_BN_B;
+  const Vec3& r = k.r_PcB_B;
+  const Vec3& rP = k.rPrime_PcB_B;
+  const Vec3& rPP = k.rPrimePrime_PcB_B;
+
+  // System centre of mass and its B-frame derivative.
+  const Vec3 c = (mHub * config_.hub.r_BcB_B + mP * r) / mSc_;
+  const Vec3 cPrime = (mP / mSc_) * rP;
+
+  // System inertia about B and its B-frame derivative.
+  const Mat3 rT = tilde(r), rPT = tilde(rP), wT = tilde(w), wPT = tilde(k.omega_PB_B);
+  const Mat3 IPPrime = wPT * k.IPntPc_B - k.IPntPc_B * wPT;
+  const Mat3 IScB = IHubPntB_B_ + k.IPntPc_B - mP * rT * rT;
+  const Mat3 IScBPrime = IPPrime - mP * (rPT * rT + rT * rPT);
+
+  // Forces and torques about B.
+  HubAccelerations a;
+  Vec3 F = dcm_NB.transpose() * in.force_N + in.force_B;
+  Vec3 L = in.torque_B;
+  if (in.thrust != 0.0) {
+    const Vec3 Fthr = in.thrust * (k.dcm_BP * config_.thruster.thrDir_P);
+    const Vec3 rThr = k.r_PB_B + k.dcm_BP * config_.thruster.thrLoc_P;
+    F += Fthr;
+    L += rThr.cross(Fthr);
+  }
+  a.forceNonConservative_B = F;
+  if (config_.mu != 0.0) {
+    const Mat3 dcm_BN = dcm_NB.transpose();
+    const Vec3 gHub = dcm_BN * pointMassGravity(config_.mu, mHub,
+                                                x.r_BN_N + dcm_NB * config_.hub.r_BcB_B);
+    const Vec3 gP = dcm_BN * pointMassGravity(config_.mu, mP, x.r_BN_N + dcm_NB * r);
+    a.forceGravity_B = gHub + gP;
+    F += a.forceGravity_B;
+    L += config_.hub.r_BcB_B.cross(gHub) + r.cross(gP);
+  }
+
+  // Eq. 27: m_sc rDDot - m_sc [c~] omegaDot = R27.
+  const Vec3 R27 = F - mP * rPP - 2.0 * mSc_ * w.cross(cPrime) - mSc_ * w.cross(w.cross(c));
+  // Eq. 28: m_sc [c~] rDDot + [I_sc,B] omegaDot = R28.
+  const Vec3 R28 = L - mP * r.cross(rPP) - (IScBPrime + wT * IScB) * w -
+                   (IPPrime + wT * k.IPntPc_B) * k.omega_PB_B - k.IPntPc_B * k.omegaPrime_PB_B -
+                   mP * w.cross(r.cross(rP));
+  const Mat3 cT = tilde(c);
+  const Mat3 IScC = IScB + mSc_ * cT * cT;
+  a.omegaDot_BN_B = IScC.llt().solve(R28 - cT * R27);
+  a.rDDot_BN_B = R27 / mSc_ + c.cross(a.omegaDot_BN_B);
+  return a;
+}
+
+HubOutputs HubDynamics::outputs(const HubState& x, const PrescribedState& p,
+                                const HubInputs& in) const {
+  const PlatformKinematics k = platformKinematics(p);
+  const Mat3 dcm_BN = mrpToDcm(x.sigma_BN);
+  const Mat3 dcm_NB = dcm_BN.transpose();
+  HubOutputs o;
+  o.accel = accelerations(x, k, in, dcm_NB);
+  const double mP = config_.prescribed.mass;
+  const double mHub = config_.hub.mHub;
+  const Vec3& w = x.omega_BN_B;
+  const Vec3& rBc = config_.hub.r_BcB_B;
+  const Vec3& r = k.r_PcB_B;
+  const Vec3& rP = k.rPrime_PcB_B;
+  const Vec3 c = (mHub * rBc + mP * r) / mSc_;
+  const Vec3 cPrime = (mP / mSc_) * rP;
+
+  // Centre of mass and linear momentum.
+  const Vec3 v_BN_B = dcm_BN * x.v_BN_N;
+  const Vec3 v_CN_B = v_BN_B + cPrime + w.cross(c);
+  o.r_CN_N = x.r_BN_N + dcm_NB * c;
+  o.v_CN_N = dcm_NB * v_CN_B;
+  o.P_N = mSc_ * o.v_CN_N;
+
+  // Motion relative to C: positions rho and inertial velocities rhoDot of each centre of mass.
+  const Vec3 omega_PN_B = w + k.omega_PB_B;
+  const Vec3 rhoHub = rBc - c, rhoP = r - c;
+  const Vec3 rhoDotHub = w.cross(rhoHub) - cPrime;
+  const Vec3 rhoDotP = rP + w.cross(rhoP) - cPrime;
+  const Vec3 H_C_B = config_.hub.IHubPntBc_B * w + k.IPntPc_B * omega_PN_B +
+                     mHub * rhoHub.cross(rhoDotHub) + mP * rhoP.cross(rhoDotP);
+  o.H_C_N = dcm_NB * H_C_B;
+  o.H_N = o.H_C_N + o.r_CN_N.cross(o.P_N);
+  o.rotKineticEnergy = 0.5 * (w.dot(config_.hub.IHubPntBc_B * w) +
+                              omega_PN_B.dot(k.IPntPc_B * omega_PN_B) +
+                              mHub * rhoDotHub.squaredNorm() + mP * rhoDotP.squaredNorm());
+  o.orbKineticEnergy = 0.5 * mSc_ * v_CN_B.squaredNorm();
+
+  // Platform attitude and rate.
+  o.sigma_PN = dcmToMrp(p.dcm_PM * dcm_BM_.transpose() * dcm_BN);
+  o.omega_PN_P = k.dcm_BP.transpose() * omega_PN_B;
+
+  // Thruster.
+  const Vec3 rThr = k.r_PB_B + k.dcm_BP * config_.thruster.thrLoc_P;
+  o.thrustForce_B = in.thrust * (k.dcm_BP * config_.thruster.thrDir_P);
+  o.thrustTorque_B = rThr.cross(o.thrustForce_B);
+
+  // Mount reaction from the platform's Newton-Euler equations.
+  const Vec3& wDot = o.accel.omegaDot_BN_B;
+  const Vec3 aPc = o.accel.rDDot_BN_B + k.rPrimePrime_PcB_B + 2.0 * w.cross(rP) +
+                   wDot.cross(r) + w.cross(w.cross(r));
+  const Vec3 gP = dcm_BN * pointMassGravity(config_.mu, mP, x.r_BN_N + dcm_NB * r);
+  const Vec3 forceMountOnP = mP * aPc - o.thrustForce_B - gP;
+  const Vec3 omegaDot_PN_B = wDot + k.omegaPrime_PB_B + w.cross(k.omega_PB_B);
+  const Vec3 torqueMountOnPAboutPc = k.IPntPc_B * omegaDot_PN_B +
+                                     omega_PN_B.cross(k.IPntPc_B * omega_PN_B) -
+                                     (rThr - r).cross(o.thrustForce_B);
+  o.mountForce_B = -forceMountOnP;
+  o.mountTorque_B = -(torqueMountOnPAboutPc + r.cross(forceMountOnP));
+
+  o.nonConservativeAccelpntB_B = o.accel.rDDot_BN_B - o.accel.forceGravity_B / mSc_;
+  return o;
+}
+
+HubState hubStep(const HubDynamics& model, const HubState& x0, double t0, double t1,
+                 const PrescribedMotionSource& source, const HubInputs& inputs,
+                 const IntegrationOptions& options, IntegrationStats& stats) {
+  if (!std::isfinite(t0) || !std::isfinite(t1) || !(t1 > t0)) {
+    throw std::invalid_argument("hubStep needs finite t0 < t1, got t0 = " + num(t0) +
+                                " s, t1 = " + num(t1) + " s");
+  }
+  requireFiniteInputs(inputs, t0);
+  const double mSc = model.systemMass();
+
+  // Sub-interval ends: t0, the breakpoints strictly inside (t0, t1), t1.
+  std::vector<double> knots;
+  knots.push_back(t0);
+  const bool exact = options.mode == CouplingMode::kExact;
+  if (exact && options.splitAtBreakpoints) {
+    source.breakpoints(t0, t1, knots);
+    for (std::size_t i = 1; i < knots.size(); ++i) {
+      if (!std::isfinite(knots[i])) {
+        throw std::runtime_error("hub dynamics: non-finite breakpoint in the step from t = " +
+                                 num(t0) + " s to " + num(t1) + " s");
+      }
+    }
+    std::sort(knots.begin() + 1, knots.end());
+    knots.erase(std::remove_if(knots.begin() + 1, knots.end(),
+                               [&](double b) { return !(b > t0 && b < t1); }),
+                knots.end());
+    knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
+  }
+  knots.push_back(t1);
+
+  PrescribedState held{};
+  if (!exact) {
+    held = source.at(t0, Limit::kRight);
+    requireFiniteState(held, "prescribed state", t0);
+  }
+
+  StateVec v = pack(x0);
+  for (std::size_t s = 0; s + 1 < knots.size(); ++s) {
+    const double ta = knots[s], tb = knots[s + 1], h = tb - ta;
+    auto f = [&](int i, const StateVec& xi) -> StateVec {
+      const double c = kRk4Tableau.c[static_cast<std::size_t>(i)];
+      const double t = c == 0.0 ? ta : (c == 1.0 ? tb : ta + c * h);
+      PrescribedState p = held;
+      if (exact) {
+        p = source.at(t, c == 1.0 ? Limit::kLeft : Limit::kRight);
+        requireFiniteState(p, "prescribed state", t);
+      }
+      const HubState xs = unpack(xi);
+      if (!xi.allFinite()) requireFiniteRun(xs, t);  // overflow inside the step
+      const Mat3 dcm_NB = mrpToDcm(xs.sigma_BN).transpose();
+      const HubAccelerations a =
+          model.accelerations(xs, model.platformKinematics(p), inputs, dcm_NB);
+      if (!a.forceGravity_B.allFinite()) {
+        throw std::runtime_error("hub dynamics: non-finite gravity force at t = " + num(t) +
+                                 " s (r_BN_N = " + num(xs.r_BN_N(0)) + ", " +
+                                 num(xs.r_BN_N(1)) + ", " + num(xs.r_BN_N(2)) + " m)");
+      }
+      requireFiniteRun("rDDot_BN_B", a.rDDot_BN_B, t);
+      requireFiniteRun("omegaDot_BN_B", a.omegaDot_BN_B, t);
+      const Vec3 aNc_B = a.forceNonConservative_B / mSc;
+      StateVec d;
+      d << xs.v_BN_N, dcm_NB * a.rDDot_BN_B, 0.25 * (bmatMrp(xs.sigma_BN) * xs.omega_BN_B),
+          a.omegaDot_BN_B, dcm_NB * aNc_B, aNc_B, a.rDDot_BN_B - a.forceGravity_B / mSc;
+      return d;
+    };
+    v = explicitRkStep(kRk4Tableau, f, v, h);
+    ++stats.rkSteps;
+    HubState xn = unpack(v);
+    requireFiniteRun(xn, tb);
+    const Vec3 switched = mrpSwitch(xn.sigma_BN);
+    if (switched != xn.sigma_BN) {
+      ++stats.mrpSwitchCount;
+      v.segment<3>(6) = switched;
+    }
+  }
+  return unpack(v);
+}
+
+HubPropagator::HubPropagator(const HubDynamicsConfig& config, const HubState& initial, double t0)
+    : model_(config), state_(initial), time_(t0) {
+  validateState(initial);
+  if (!std::isfinite(t0)) {
+    throw std::invalid_argument("HubPropagator t0 must be finite, got " + num(t0));
+  }
+}
+
+void HubPropagator::step(double h, const PrescribedMotionSource& source, const HubInputs& inputs,
+                         const IntegrationOptions& options) {
+  if (!std::isfinite(h) || !(h > 0.0)) {
+    throw std::invalid_argument("step h must be finite and > 0 s, got " + num(h));
+  }
+  state_ = hubStep(model_, state_, time_, time_ + h, source, inputs, options, stats_);
+  time_ += h;
+}
+
+void HubPropagator::propagate(double tEnd, double h, const PrescribedMotionSource& source,
+                              const HubInputs& inputs, const IntegrationOptions& options) {
+  if (!std::isfinite(h) || !(h > 0.0)) {
+    throw std::invalid_argument("step h must be finite and > 0 s, got " + num(h));
+  }
+  if (!std::isfinite(tEnd) || !(tEnd > time_)) {
+    throw std::invalid_argument("tEnd must be finite and after the current time " + num(time_) +
+                                " s, got " + num(tEnd) + " s");
+  }
+  const double start = time_;
+  // Steps of h; a remainder below 1e-9 h is absorbed into the last step.
+  const auto n = static_cast<long long>(std::ceil((tEnd - start) / h - 1e-9));
+  for (long long i = 1; i <= n; ++i) {
+    const double t = i == n ? tEnd : start + static_cast<double>(i) * h;
+    state_ = hubStep(model_, state_, time_, t, source, inputs, options, stats_);
+    time_ = t;
+  }
+}
+
+HubOutputs HubPropagator::outputs(const PrescribedMotionSource& source,
+                                  const HubInputs& inputs) const {
+  const PrescribedState p = source.at(time_, Limit::kRight);
+  requireFiniteState(p, "prescribed state", time_);
+  return model_.outputs(state_, p, inputs);
+}
+
+}  // namespace gimbalkit

@@ -1,0 +1,233 @@
+#include "dynamics/prescribed_motion.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace gimbalkit {
+namespace {
+
+std::string num(double v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  return os.str();
+}
+
+template <typename Derived>
+void checkFiniteField(const char* field, const Eigen::MatrixBase<Derived>& m, const char* what,
+                      double t) {
+  if (!m.allFinite()) {
+    throw std::runtime_error(std::string(what) + ": non-finite " + field + " at t = " + num(t) +
+                             " s");
+  }
+}
+
+}  // namespace
+
+PrescribedState makePrescribedState(const Vec3& sigma_PM, const Vec3& omega_PM_P,
+                                    const Vec3& omegaPrime_PM_P, const Vec3& r_PM_M,
+                                    const Vec3& rPrime_PM_M, const Vec3& rPrimePrime_PM_M) {
+  requireFinite("sigma_PM", sigma_PM);
+  requireFinite("omega_PM_P", omega_PM_P);
+  requireFinite("omegaPrime_PM_P", omegaPrime_PM_P);
+  requireFinite("r_PM_M", r_PM_M);
+  requireFinite("rPrime_PM_M", rPrime_PM_M);
+  requireFinite("rPrimePrime_PM_M", rPrimePrime_PM_M);
+  PrescribedState s;
+  s.dcm_PM = mrpToDcm(sigma_PM);
+  s.sigma_PM = sigma_PM;
+  s.omega_PM_P = omega_PM_P;
+  s.omegaPrime_PM_P = omegaPrime_PM_P;
+  s.r_PM_M = r_PM_M;
+  s.rPrime_PM_M = rPrime_PM_M;
+  s.rPrimePrime_PM_M = rPrimePrime_PM_M;
+  return s;
+}
+
+void requireFiniteState(const PrescribedState& s, const char* what, double t) {
+  checkFiniteField("dcm_PM", s.dcm_PM, what, t);
+  checkFiniteField("sigma_PM", s.sigma_PM, what, t);
+  checkFiniteField("omega_PM_P", s.omega_PM_P, what, t);
+  checkFiniteField("omegaPrime_PM_P", s.omegaPrime_PM_P, what, t);
+  checkFiniteField("r_PM_M", s.r_PM_M, what, t);
+  checkFiniteField("rPrime_PM_M", s.rPrime_PM_M, what, t);
+  checkFiniteField("rPrimePrime_PM_M", s.rPrimePrime_PM_M, what, t);
+}
+
+// ---- ConstantPrescribedSource ----------------------------------------------------------------
+
+ConstantPrescribedSource::ConstantPrescribedSource(const PrescribedState& state) : state_(state) {
+  requireDcm("ConstantPrescribedSource dcm_PM", state.dcm_PM);
+  requireFinite("ConstantPrescribedSource sigma_PM", state.sigma_PM);
+  requireFinite("ConstantPrescribedSource omega_PM_P", state.omega_PM_P);
+  requireFinite("ConstantPrescribedSource omegaPrime_PM_P", state.omegaPrime_PM_P);
+  requireFinite("ConstantPrescribedSource r_PM_M", state.r_PM_M);
+  requireFinite("ConstantPrescribedSource rPrime_PM_M", state.rPrime_PM_M);
+  requireFinite("ConstantPrescribedSource rPrimePrime_PM_M", state.rPrimePrime_PM_M);
+}
+
+PrescribedState ConstantPrescribedSource::at(double /*t*/, Limit /*limit*/) const {
+  return state_;
+}
+
+void ConstantPrescribedSource::breakpoints(double, double, std::vector<double>&) const {}
+
+// ---- SegmentRotationSource -------------------------------------------------------------------
+
+SegmentRotationSource::SegmentRotationSource(const Mat3& dcm_PM_initial,
+                                             std::vector<RotationSegment> segments,
+                                             const Vec3& r_PM_M)
+    : dcm_PM_initial_(dcm_PM_initial), segments_(std::move(segments)), r_PM_M_(r_PM_M) {
+  requireDcm("dcm_PM_initial", dcm_PM_initial_);
+  requireFinite("r_PM_M", r_PM_M_);
+  sigma_PM_initial_ = dcmToMrp(dcm_PM_initial_);
+  Mat3 previousEnd = dcm_PM_initial_;
+  double previousTf = -INFINITY;
+  for (std::size_t k = 0; k < segments_.size(); ++k) {
+    RotationSegment& s = segments_[k];
+    const std::string where = "segments[" + std::to_string(k) + "]";
+    if (!std::isfinite(s.t0) || !std::isfinite(s.tf) || !(s.tf > s.t0)) {
+      throw std::invalid_argument(where + " must have finite t0 < tf, got t0 = " + num(s.t0) +
+                                  " s, tf = " + num(s.tf) + " s");
+    }
+    if (s.t0 < previousTf) {
+      throw std::invalid_argument(where + " starts at t0 = " + num(s.t0) +
+                                  " s, before the previous segment ends (tf = " +
+                                  num(previousTf) + " s): segments must be sorted and must not "
+                                  "overlap");
+    }
+    if (!std::isfinite(s.phiRef)) {
+      throw std::invalid_argument(where + ".phiRef must be finite, got " + num(s.phiRef));
+    }
+    requireDcm((where + ".dcm_P0M").c_str(), s.dcm_P0M);
+    s.axis_P = normalizedAxis((where + ".axis_P").c_str(), s.axis_P);
+    const double jump = (s.dcm_P0M - previousEnd).cwiseAbs().maxCoeff();
+    if (jump > kSegmentContinuityTol) {
+      throw std::invalid_argument(where + ".dcm_P0M must equal the attitude where the " +
+                                  (k == 0 ? std::string("initial attitude dcm_PM_initial")
+                                          : std::string("previous segment ends")) +
+                                  " (max |difference| <= " + num(kSegmentContinuityTol) +
+                                  "), got a difference of " + num(jump));
+    }
+    previousEnd = principalRotationToDcm(s.axis_P, s.phiRef) * s.dcm_P0M;
+    previousTf = s.tf;
+  }
+}
+
+PrescribedState SegmentRotationSource::at(double t, Limit limit) const {
+  // The last segment that has started at t (at t == t0 only from the right).
+  auto startsAfter = [](double v, const RotationSegment& s) { return v < s.t0; };
+  auto startsBefore = [](const RotationSegment& s, double v) { return s.t0 < v; };
+  const auto it = limit == Limit::kRight
+                      ? std::upper_bound(segments_.begin(), segments_.end(), t, startsAfter)
+                      : std::lower_bound(segments_.begin(), segments_.end(), t, startsBefore);
+  PrescribedState out;
+  out.r_PM_M = r_PM_M_;
+  if (it == segments_.begin()) {
+    out.dcm_PM = dcm_PM_initial_;
+    out.sigma_PM = sigma_PM_initial_;
+    return out;
+  }
+  const RotationSegment& s = *(it - 1);
+  // The phase is chosen by comparing t with the same t0, ts(), tf that breakpoints() reports,
+  // so that the one-sided limits jump exactly there (t0 + duration/2 and ts() may differ by an
+  // ulp); bangBang is then evaluated at a tau inside that phase.
+  const double duration = s.tf - s.t0, half = 0.5 * duration, ts = s.ts();
+  const bool left = limit == Limit::kLeft;
+  const bool ended = t > s.tf || (t == s.tf && !left);
+  BangBangState phi;
+  if (ended) {
+    phi.x = s.phiRef;
+  } else if (t < ts || (t == ts && left)) {
+    const double tau = std::max(std::min(t - s.t0, half), 0.0);
+    phi = bangBang(s.phiRef, duration, tau, tau == 0.0 ? Limit::kRight : Limit::kLeft);
+  } else {
+    const double tau = t == s.tf ? duration : std::min(std::max(t - s.t0, half), duration);
+    phi = bangBang(s.phiRef, duration, tau, tau == duration ? Limit::kLeft : Limit::kRight);
+  }
+  out.dcm_PM = phi.x == 0.0 ? s.dcm_P0M : Mat3(principalRotationToDcm(s.axis_P, phi.x) * s.dcm_P0M);
+  out.sigma_PM = dcmToMrp(out.dcm_PM);
+  out.omega_PM_P = phi.xDot * s.axis_P;
+  out.omegaPrime_PM_P = phi.xDDot * s.axis_P;
+  return out;
+}
+
+void SegmentRotationSource::breakpoints(double t0, double t1, std::vector<double>& out) const {
+  // First segment that ends after t0.
+  auto it = std::upper_bound(segments_.begin(), segments_.end(), t0,
+                             [](double v, const RotationSegment& s) { return v < s.tf; });
+  const std::size_t first = out.size();
+  for (; it != segments_.end() && it->t0 < t1; ++it) {
+    for (double b : {it->t0, it->ts(), it->tf}) {
+      // A segment may start where the previous one ends: report that instant once.
+      if (b > t0 && b < t1 && (out.size() == first || b > out.back())) out.push_back(b);
+    }
+  }
+}
+
+// ---- SmoothPrescribedSource ------------------------------------------------------------------
+
+SmoothPrescribedSource::SmoothPrescribedSource(const SmoothMotionParams& params) : p_(params) {
+  requireDcm("SmoothMotionParams.dcm_P0M", p_.dcm_P0M);
+  p_.axis1 = normalizedAxis("SmoothMotionParams.axis1", p_.axis1);
+  p_.axis2 = normalizedAxis("SmoothMotionParams.axis2", p_.axis2);
+  const double scalars[] = {p_.amplitude1, p_.frequency1, p_.phase1, p_.amplitude2,
+                            p_.frequency2, p_.phase2, p_.rFrequency};
+  for (double v : scalars) {
+    if (!std::isfinite(v)) {
+      throw std::invalid_argument("SmoothMotionParams amplitudes, frequencies and phases must be "
+                                  "finite, got " + num(v));
+    }
+  }
+  requireFinite("SmoothMotionParams.r0_PM_M", p_.r0_PM_M);
+  requireFinite("SmoothMotionParams.rAmplitude_PM_M", p_.rAmplitude_PM_M);
+}
+
+PrescribedState SmoothPrescribedSource::at(double t, Limit /*limit*/) const {
+  const double a1 = p_.frequency1 * t + p_.phase1, a2 = p_.frequency2 * t + p_.phase2;
+  const double phi1 = p_.amplitude1 * std::sin(a1), phi2 = p_.amplitude2 * std::sin(a2);
+  const double phi1Dot = p_.amplitude1 * p_.frequency1 * std::cos(a1);
+  const double phi2Dot = p_.amplitude2 * p_.frequency2 * std::cos(a2);
+  const double phi1DDot = -p_.frequency1 * p_.frequency1 * phi1;
+  const double phi2DDot = -p_.frequency2 * p_.frequency2 * phi2;
+  // Intermediate frame I: [IM] = R(phi1, axis1) [P0M]; [PI] = R(phi2, axis2).
+  const Mat3 dcm_PI = principalRotationToDcm(p_.axis2, phi2);
+  const Mat3 dcm_IM = principalRotationToDcm(p_.axis1, phi1) * p_.dcm_P0M;
+  const Vec3 omega_IM_P = dcm_PI * (phi1Dot * p_.axis1);
+  const Vec3 omega_PI_P = phi2Dot * p_.axis2;
+  PrescribedState s;
+  s.dcm_PM = dcm_PI * dcm_IM;
+  s.sigma_PM = dcmToMrp(s.dcm_PM);
+  s.omega_PM_P = omega_PI_P + omega_IM_P;
+  // d/dt [PI] = -[omega_PI_P~] [PI].
+  s.omegaPrime_PM_P = phi2DDot * p_.axis2 + dcm_PI * (phi1DDot * p_.axis1) -
+                      omega_PI_P.cross(omega_IM_P);
+  const double ar = p_.rFrequency * t;
+  s.r_PM_M = p_.r0_PM_M + p_.rAmplitude_PM_M * std::sin(ar);
+  s.rPrime_PM_M = p_.rAmplitude_PM_M * (p_.rFrequency * std::cos(ar));
+  s.rPrimePrime_PM_M = p_.rAmplitude_PM_M * (-p_.rFrequency * p_.rFrequency * std::sin(ar));
+  return s;
+}
+
+void SmoothPrescribedSource::breakpoints(double, double, std::vector<double>&) const {}
+
+// ---- FunctionPrescribedSource ----------------------------------------------------------------
+
+FunctionPrescribedSource::FunctionPrescribedSource(AtFn at, BreakpointsFn breakpoints)
+    : at_(std::move(at)), breakpoints_(std::move(breakpoints)) {
+  if (!at_) throw std::invalid_argument("FunctionPrescribedSource: the 'at' callable is empty");
+}
+
+PrescribedState FunctionPrescribedSource::at(double t, Limit limit) const { return at_(t, limit); }
+
+void FunctionPrescribedSource::breakpoints(double t0, double t1, std::vector<double>& out) const {
+  if (!breakpoints_) return;
+  const std::vector<double> b = breakpoints_(t0, t1);
+  out.insert(out.end(), b.begin(), b.end());
+}
+
+}  // namespace gimbalkit

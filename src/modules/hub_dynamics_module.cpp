@@ -1,0 +1,274 @@
+#include "modules/hub_dynamics_module.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "framework/sim_time.h"
+#include "modules/prescribed_profile.h"
+
+namespace gimbalkit {
+namespace {
+
+std::string num(double x) {
+  std::ostringstream os;
+  os.precision(17);
+  os << x;
+  return os.str();
+}
+
+Vec3 vec(const double (&a)[3]) { return Vec3(a[0], a[1], a[2]); }
+
+void store(const Vec3& v, double (&a)[3]) {
+  a[0] = v(0);
+  a[1] = v(1);
+  a[2] = v(2);
+}
+
+bool sameConfig(const SpacecraftHubDynamics::Config& a, const SpacecraftHubDynamics::Config& b) {
+  const HubDynamicsConfig &x = a.dynamics, &y = b.dynamics;
+  return x.hub.mHub == y.hub.mHub && x.hub.IHubPntBc_B == y.hub.IHubPntBc_B &&
+         x.hub.r_BcB_B == y.hub.r_BcB_B && x.prescribed.mass == y.prescribed.mass &&
+         x.prescribed.IPntPc_P == y.prescribed.IPntPc_P &&
+         x.prescribed.r_PcP_P == y.prescribed.r_PcP_P &&
+         x.prescribed.r_MB_B == y.prescribed.r_MB_B &&
+         x.prescribed.sigma_MB == y.prescribed.sigma_MB &&
+         x.thruster.thrLoc_P == y.thruster.thrLoc_P &&
+         x.thruster.thrDir_P == y.thruster.thrDir_P && x.mu == y.mu &&
+         a.couplingMode == b.couplingMode && a.thrust == b.thrust &&
+         a.r_BN_NInit == b.r_BN_NInit && a.v_BN_NInit == b.v_BN_NInit &&
+         a.sigma_BNInit == b.sigma_BNInit && a.omega_BN_BInit == b.omega_BN_BInit &&
+         a.sigma_PM == b.sigma_PM && a.r_PM_M == b.r_PM_M;
+}
+
+}  // namespace
+
+// ---- ModulePrescribedSource ------------------------------------------------------------------
+
+ModulePrescribedSource ModulePrescribedSource::held(
+    const PrescribedRotationMsgPayload& rotation,
+    const PrescribedTranslationMsgPayload& translation, double tRef, bool extrapolateTranslation) {
+  ModulePrescribedSource s;
+  s.held_ = makePrescribedState(vec(rotation.sigma_PM), vec(rotation.omega_PM_P),
+                                vec(rotation.omegaPrime_PM_P), vec(translation.r_PM_M),
+                                vec(translation.rPrime_PM_M), vec(translation.rPrimePrime_PM_M));
+  s.tRef_ = tRef;
+  s.extrapolate_ = extrapolateTranslation;
+  return s;
+}
+
+ModulePrescribedSource ModulePrescribedSource::fromProfile(
+    const PrescribedRotationProfileMsgPayload& profile,
+    const PrescribedTranslationMsgPayload& translation, double tRef) {
+  PrescribedRotationMsgPayload rest;  // rotation fields unused: the segments give them
+  ModulePrescribedSource s = held(rest, translation, tRef, true);
+  const std::vector<RotationSegment> segs = profileSegments(profile);
+  s.validFrom_ = nano2sec(profile.validFrom);
+  s.validUntil_ = nano2sec(profile.validUntil);
+  // sigma_PM_start is the attitude only while no segment has started at validFrom.
+  const Mat3 initial = !segs.empty() && segs.front().t0 <= s.validFrom_
+                           ? segs.front().dcm_P0M
+                           : mrpToDcm(vec(profile.sigma_PM_start));
+  try {
+    // Evaluated here rather than with evaluatePrescribedProfile: SegmentRotationSource jumps
+    // exactly at the breakpoints it reports (0.5 (t0 + tf) - t0 may differ from (tf - t0) / 2
+    // by an ulp, which would put a stage on the wrong side of a switch).
+    s.rotation_.emplace(initial, segs, Vec3::Zero());
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("prescribed rotation profile: ") + e.what());
+  }
+  return s;
+}
+
+PrescribedState ModulePrescribedSource::at(double t, Limit limit) const {
+  PrescribedState s = held_;
+  if (rotation_) {
+    if (!(t >= validFrom_ - kWindowTol_s && t <= validUntil_ + kWindowTol_s)) {
+      throw std::runtime_error("prescribed rotation profile valid on [" + num(validFrom_) + ", " +
+                               num(validUntil_) + "] s evaluated at t = " + num(t) +
+                               " s: the profile must cover every step (raise the profiler's "
+                               "profileHorizon to at least the dynamics' period)");
+    }
+    const PrescribedState r = rotation_->at(t, limit);
+    s.dcm_PM = r.dcm_PM;
+    s.sigma_PM = r.sigma_PM;
+    s.omega_PM_P = r.omega_PM_P;
+    s.omegaPrime_PM_P = r.omegaPrime_PM_P;
+  }
+  if (extrapolate_) {
+    const double tau = t - tRef_;
+    s.r_PM_M = held_.r_PM_M + tau * held_.rPrime_PM_M + (0.5 * tau * tau) * held_.rPrimePrime_PM_M;
+    s.rPrime_PM_M = held_.rPrime_PM_M + tau * held_.rPrimePrime_PM_M;
+  }
+  return s;
+}
+
+void ModulePrescribedSource::breakpoints(double t0, double t1, std::vector<double>& out) const {
+  if (rotation_) rotation_->breakpoints(t0, t1, out);
+}
+
+// ---- SpacecraftHubDynamics -------------------------------------------------------------------
+
+const HubDynamics& SpacecraftHubDynamics::model() const {
+  if (!model_) throw std::runtime_error(displayName() + ": model() needs Reset first");
+  return *model_;
+}
+
+void SpacecraftHubDynamics::Reset(uint64_t CurrentSimNanos) {
+  const std::string who = displayName() + " config: ";
+  const Config& c = config;
+  try {
+    model_.emplace(c.dynamics);
+    HubState x;
+    x.r_BN_N = c.r_BN_NInit;
+    x.v_BN_N = c.v_BN_NInit;
+    x.sigma_BN = c.sigma_BNInit;
+    x.omega_BN_B = c.omega_BN_BInit;
+    validateState(x);
+    requireFinite("sigma_PM", c.sigma_PM);
+    requireFinite("r_PM_M", c.r_PM_M);
+    if (!std::isfinite(c.thrust) || c.thrust < 0.0) {
+      throw std::invalid_argument("thrust must be finite and >= 0 N, got " + num(c.thrust));
+    }
+    if (c.couplingMode != CouplingMode::kExact && c.couplingMode != CouplingMode::kSampled) {
+      throw std::invalid_argument("couplingMode must be kExact or kSampled");
+    }
+    state_ = State{};
+    state_.hub = x;
+  } catch (const std::invalid_argument& e) {
+    model_.reset();
+    state_ = State{};
+    throw std::invalid_argument(who + e.what());
+  }
+  configUsed_ = c;
+  state_.lastUpdateTime = CurrentSimNanos;
+  const double t_s = nano2sec(CurrentSimNanos);
+  readInputs(t_s);
+  writeOutputs(CurrentSimNanos, t_s);
+  state_.isReset = true;
+}
+
+void SpacecraftHubDynamics::UpdateState(uint64_t CurrentSimNanos) {
+  if (!state_.isReset) {
+    throw std::runtime_error(displayName() + ": UpdateState before Reset");
+  }
+  if (!sameConfig(config, configUsed_)) {
+    throw std::runtime_error(displayName() + ": config changed after Reset (it is read-only; "
+                             "call Reset again to apply a new one)");
+  }
+  const uint64_t last = state_.lastUpdateTime;
+  if (CurrentSimNanos < last) {
+    throw std::runtime_error(displayName() + ": UpdateState at " + std::to_string(CurrentSimNanos) +
+                             " ns, before the previous update at " + std::to_string(last) + " ns");
+  }
+  const double t1 = nano2sec(CurrentSimNanos);
+  if (CurrentSimNanos > last) {
+    const double t0 = nano2sec(last);
+    const ModulePrescribedSource& src = state_.source;
+    if (src.isProfile() && t1 > src.validUntil() + ModulePrescribedSource::kWindowTol_s) {
+      throw std::runtime_error(displayName() + ": the prescribed rotation profile read at " +
+                               num(t0) + " s is valid until " + num(src.validUntil()) +
+                               " s, short of this update at " + num(t1) +
+                               " s (raise the profiler's profileHorizon)");
+    }
+    IntegrationOptions options;
+    options.mode = configUsed_.couplingMode;
+    if (options.mode == CouplingMode::kExact && !src.isProfile()) ++state_.sampledFallbackSteps;
+    state_.hub = hubStep(*model_, state_.hub, t0, t1, src, state_.inputs, options, state_.stats);
+  }
+  state_.lastUpdateTime = CurrentSimNanos;
+  readInputs(t1);
+  writeOutputs(CurrentSimNanos, t1);
+}
+
+void SpacecraftHubDynamics::readInputs(double t_s) {
+  const Config& c = configUsed_;
+  PrescribedTranslationMsgPayload translation;
+  if (prescribedTranslationInMsg.isWritten()) {
+    translation = prescribedTranslationInMsg();
+  } else {
+    store(c.r_PM_M, translation.r_PM_M);
+  }
+  const bool exact = c.couplingMode == CouplingMode::kExact;
+  try {
+    if (exact && prescribedRotationProfileInMsg.isWritten()) {
+      state_.source =
+          ModulePrescribedSource::fromProfile(prescribedRotationProfileInMsg(), translation, t_s);
+    } else {
+      PrescribedRotationMsgPayload rotation;
+      if (prescribedRotationInMsg.isWritten()) {
+        rotation = prescribedRotationInMsg();
+      } else {
+        store(c.sigma_PM, rotation.sigma_PM);
+      }
+      state_.source = ModulePrescribedSource::held(rotation, translation, t_s, exact);
+    }
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(displayName() + " input at " + num(t_s) + " s: " + e.what());
+  }
+  HubInputs in;
+  if (extForceTorqueInMsg.isWritten()) {
+    const ExtForceTorqueMsgPayload& f = extForceTorqueInMsg();
+    in.force_N = vec(f.forceRequestInertial);
+    in.force_B = vec(f.forceRequestBody);
+    in.torque_B = vec(f.torqueRequestBody);
+    if (!in.force_N.allFinite() || !in.force_B.allFinite() || !in.torque_B.allFinite()) {
+      throw std::invalid_argument(displayName() + ".extForceTorqueInMsg at " + num(t_s) +
+                                  " s holds a non-finite force or torque");
+    }
+  }
+  in.thrust = c.thrust;
+  state_.inputs = in;
+}
+
+void SpacecraftHubDynamics::writeOutputs(uint64_t t, double t_s) {
+  const PrescribedState p = state_.source.at(t_s, Limit::kRight);
+  requireFiniteState(p, (displayName() + " prescribed state").c_str(), t_s);
+  const HubOutputs o = model_->outputs(state_.hub, p, state_.inputs);
+  state_.outputs = o;
+  const HubState& x = state_.hub;
+
+  SCStatesMsgPayload sc;
+  store(x.r_BN_N, sc.r_BN_N);
+  store(x.v_BN_N, sc.v_BN_N);
+  store(o.r_CN_N, sc.r_CN_N);
+  store(o.v_CN_N, sc.v_CN_N);
+  store(x.sigma_BN, sc.sigma_BN);
+  store(x.omega_BN_B, sc.omega_BN_B);
+  store(o.accel.omegaDot_BN_B, sc.omegaDot_BN_B);
+  store(x.TotalAccumDVBdy, sc.TotalAccumDVBdy);
+  store(x.TotalAccumDV_BN_B, sc.TotalAccumDV_BN_B);
+  store(x.TotalAccumDV_CN_N, sc.TotalAccumDV_CN_N);
+  store(o.nonConservativeAccelpntB_B, sc.nonConservativeAccelpntB_B);
+  sc.MRPSwitchCount = state_.stats.mrpSwitchCount;
+
+  HubDynamicsMsgPayload hd;
+  store(o.P_N, hd.P_N);
+  store(o.H_N, hd.H_N);
+  store(o.H_C_N, hd.H_C_N);
+  hd.rotKineticEnergy = o.rotKineticEnergy;
+  hd.orbKineticEnergy = o.orbKineticEnergy;
+  store(o.sigma_PN, hd.sigma_PN);
+  store(o.omega_PN_P, hd.omega_PN_P);
+  store(o.mountForce_B, hd.mountForce_B);
+  store(o.mountTorque_B, hd.mountTorque_B);
+
+  // The core keeps NaN out of the state; outputs are checked once more before they leave.
+  auto finite = [](const double* v, int n) {
+    for (int i = 0; i < n; ++i) {
+      if (!std::isfinite(v[i])) return false;
+    }
+    return true;
+  };
+  if (!finite(&hd.P_N[0], 3) || !finite(&hd.H_N[0], 3) || !finite(&hd.H_C_N[0], 3) ||
+      !std::isfinite(hd.rotKineticEnergy) || !std::isfinite(hd.orbKineticEnergy) ||
+      !finite(&hd.mountForce_B[0], 3) || !finite(&hd.mountTorque_B[0], 3) ||
+      !finite(&sc.r_CN_N[0], 3) || !finite(&sc.v_CN_N[0], 3) || !finite(&sc.omegaDot_BN_B[0], 3)) {
+    throw std::runtime_error(displayName() + ": non-finite output at t = " + num(t_s) + " s");
+  }
+  scStateOutMsg.write(sc, moduleID, t);
+  hubDynamicsOutMsg.write(hd, moduleID, t);
+}
+
+}  // namespace gimbalkit

@@ -1,0 +1,132 @@
+// SpacecraftHubDynamics: a rigid hub carrying the gimbal platform (paper Module 2), a thin
+// adapter around the pure core of src/dynamics/hub_dynamics.h.
+//
+// Timing (no lag). At UpdateState(t) the module
+//   1. integrates its state from the previous update time t_prev to t with the prescribed motion
+//      and inputs read at t_prev (the profile written at t_prev covers [t_prev, t_prev + horizon]);
+//   2. reads its inputs at t (the profiler's task runs before the dynamics' task at the same
+//      tick, so they describe the motion from t on);
+//   3. writes the state at exactly t, with the prescribed state at t (right-hand limit) from the
+//      inputs just read.
+// Reset(t0) takes the initial state, reads the inputs that are written and writes the outputs
+// at t0. An update at t == t_prev integrates nothing; an update before t_prev throws.
+//
+// Prescribed motion over [t_prev, t]:
+// - kExact with prescribedRotationProfileInMsg connected and written: the analytic segments are
+//   evaluated at every RK4 stage time and the step is split at each segment start, switch and
+//   end (exact coupling). The window [validFrom, validUntil] must cover [t_prev, t], else the
+//   update throws. The translation (prescribedTranslationInMsg) is extrapolated with the
+//   constant acceleration read at t_prev (exact for the fixed mount the profiler reports).
+// - kSampled, or kExact without a written profile (counted in state().sampledFallbackSteps):
+//   sigma_PM, omega_PM_P, omegaPrime_PM_P of prescribedRotationInMsg read at t_prev are held
+//   over the whole step, as are r_PM_M, rPrime_PM_M, rPrimePrime_PM_M (Basilisk's effector).
+// - An unconnected rotation or translation input means a fixed platform at config.sigma_PM /
+//   config.r_PM_M.
+// extForceTorqueInMsg (optional) is held over the step; its force acts at B. The gimbaled
+// thruster (config.dynamics.thruster) pushes with config.thrust along its P-fixed direction.
+//
+// Outputs: scStateOutMsg (Basilisk's SCStatesMsgPayload: state of B, the system centre of mass,
+// omegaDot_BN_B, Delta-V accumulators, MRPSwitchCount) and hubDynamicsOutMsg (momenta,
+// energies, platform attitude and rate, mount reaction on the hub about B).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+#include "dynamics/hub_dynamics.h"
+#include "dynamics/prescribed_motion.h"
+#include "framework/message.h"
+#include "framework/messages.h"
+#include "framework/sys_model.h"
+
+namespace gimbalkit {
+
+//! The prescribed motion the module integrates over one update interval, built from the inputs
+//! read at tRef: profile segments (exact) or a held rotation, plus a translation.
+class ModulePrescribedSource final : public PrescribedMotionSource {
+ public:
+  //! [s] evaluation may leave the profile window by this much (ns -> s rounding).
+  static constexpr double kWindowTol_s = 1e-9;
+
+  //! A fixed platform.
+  ModulePrescribedSource() = default;
+  //! Rotation held at rotation (sigma, omega, omegaPrime); translation held or extrapolated.
+  static ModulePrescribedSource held(const PrescribedRotationMsgPayload& rotation,
+                                     const PrescribedTranslationMsgPayload& translation,
+                                     double tRef, bool extrapolateTranslation);
+  //! Rotation from the profile (validated; throws std::invalid_argument on a malformed one).
+  static ModulePrescribedSource fromProfile(const PrescribedRotationProfileMsgPayload& profile,
+                                            const PrescribedTranslationMsgPayload& translation,
+                                            double tRef);
+
+  PrescribedState at(double t, Limit limit) const override;
+  void breakpoints(double t0, double t1, std::vector<double>& out) const override;
+
+  bool isProfile() const { return rotation_.has_value(); }
+  double validFrom() const { return validFrom_; }
+  double validUntil() const { return validUntil_; }
+
+ private:
+  std::optional<SegmentRotationSource> rotation_{};
+  PrescribedState held_{};  // rotation when there is no profile; translation at tRef
+  double tRef_{0.0};
+  bool extrapolate_{false};
+  double validFrom_{0.0};
+  double validUntil_{0.0};
+};
+
+class SpacecraftHubDynamics : public SysModel {
+ public:
+  struct Config {
+    HubDynamicsConfig dynamics{};               //!< hub, platform, thruster geometry, mu
+    CouplingMode couplingMode{CouplingMode::kExact};
+    double thrust{0.0};                         //!< [N] gimbaled thruster force (>= 0)
+    Vec3 r_BN_NInit{Vec3::Zero()};              //!< [m] initial position of B
+    Vec3 v_BN_NInit{Vec3::Zero()};              //!< [m/s] initial velocity of B
+    Vec3 sigma_BNInit{Vec3::Zero()};            //!< [-] initial hub attitude
+    Vec3 omega_BN_BInit{Vec3::Zero()};          //!< [rad/s] initial hub rate
+    Vec3 sigma_PM{Vec3::Zero()};                //!< [-] platform attitude when no rotation input
+    Vec3 r_PM_M{Vec3::Zero()};                  //!< [m] platform position when no translation input
+  };
+
+  struct State {
+    bool isReset{false};
+    uint64_t lastUpdateTime{0};          //!< [ns] time of the state below
+    HubState hub{};                      //!< integrated state at lastUpdateTime
+    IntegrationStats stats{};            //!< MRP switches and RK4 (sub-)steps so far
+    uint64_t sampledFallbackSteps{0};    //!< kExact updates integrated without a profile
+    ModulePrescribedSource source{};     //!< motion read at lastUpdateTime, for the next step
+    HubInputs inputs{};                  //!< forces read at lastUpdateTime, for the next step
+    HubOutputs outputs{};                //!< outputs written at lastUpdateTime
+  };
+
+  SpacecraftHubDynamics() = default;
+
+  void Reset(uint64_t CurrentSimNanos) override;
+  void UpdateState(uint64_t CurrentSimNanos) override;
+
+  Config config{};  //!< set before Reset; read-only afterwards (UpdateState throws if changed)
+  const State& state() const { return state_; }
+  //! The validated model (throws before the first Reset).
+  const HubDynamics& model() const;
+
+  ReadFunctor<PrescribedRotationMsgPayload> prescribedRotationInMsg{this,
+                                                                    "prescribedRotationInMsg"};
+  ReadFunctor<PrescribedTranslationMsgPayload> prescribedTranslationInMsg{
+      this, "prescribedTranslationInMsg"};
+  ReadFunctor<PrescribedRotationProfileMsgPayload> prescribedRotationProfileInMsg{
+      this, "prescribedRotationProfileInMsg"};
+  ReadFunctor<ExtForceTorqueMsgPayload> extForceTorqueInMsg{this, "extForceTorqueInMsg"};
+  Message<SCStatesMsgPayload> scStateOutMsg;
+  Message<HubDynamicsMsgPayload> hubDynamicsOutMsg;
+
+ private:
+  void readInputs(double t_s);                 // state_.source and state_.inputs from t_s on
+  void writeOutputs(uint64_t t, double t_s);   // outputs of state_.hub at t (t_s = t in s)
+
+  Config configUsed_{};
+  std::optional<HubDynamics> model_{};
+  State state_{};
+};
+
+}  // namespace gimbalkit

@@ -1,0 +1,106 @@
+// Shared fixtures of the dynamics tests: seeded random configurations and a Table 4-like
+// sequence of bang-bang rotation segments.
+#pragma once
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "dynamics/hub_dynamics.h"
+
+namespace gimbalkit::testing {
+
+//! Debug (and Debug + sanitizer) builds run Eigen unoptimised, ~1000x slower: the long runs
+//! are shortened there; the Release suite runs them in full.
+#ifdef NDEBUG
+inline constexpr bool kSlowBuild = false;
+#else
+inline constexpr bool kSlowBuild = true;
+#endif
+
+inline Vec3 randomVec(std::mt19937& rng, double scale) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  return scale * Vec3(u(rng), u(rng), u(rng));
+}
+
+inline Mat3 randomDcm(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-M_PI, M_PI);
+  return euler3ToDcm(3, 2, 1, Vec3(u(rng), 0.5 * u(rng), u(rng)));
+}
+
+//! Random physical inertia: principal moments in [lo, 2 lo] (triangle inequality holds).
+inline Mat3 randomInertia(std::mt19937& rng, double lo) {
+  std::uniform_real_distribution<double> u(lo, 2.0 * lo);
+  const Mat3 R = randomDcm(rng);
+  return R * Vec3(u(rng), u(rng), u(rng)).asDiagonal() * R.transpose();
+}
+
+//! Offsets everywhere, non-identity mount.
+inline HubDynamicsConfig randomConfig(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  HubDynamicsConfig c;
+  c.hub.mHub = 500.0 + 500.0 * u(rng);
+  c.hub.IHubPntBc_B = randomInertia(rng, 400.0);
+  c.hub.r_BcB_B = randomVec(rng, 0.3);
+  c.prescribed.mass = 20.0 + 80.0 * u(rng);
+  c.prescribed.IPntPc_P = randomInertia(rng, 5.0);
+  c.prescribed.r_PcP_P = randomVec(rng, 0.4);
+  c.prescribed.r_MB_B = randomVec(rng, 1.5);
+  c.prescribed.sigma_MB = dcmToMrp(randomDcm(rng));
+  c.thruster.thrLoc_P = randomVec(rng, 0.5);
+  c.thruster.thrDir_P = randomVec(rng, 1.0).normalized();
+  return c;
+}
+
+inline HubState randomState(std::mt19937& rng) {
+  HubState x;
+  x.r_BN_N = randomVec(rng, 1000.0);
+  x.v_BN_N = randomVec(rng, 10.0);
+  x.sigma_BN = dcmToMrp(randomDcm(rng));
+  x.omega_BN_B = randomVec(rng, 0.05);
+  return x;
+}
+
+inline PrescribedState randomPrescribed(std::mt19937& rng) {
+  PrescribedState p;
+  p.dcm_PM = randomDcm(rng);
+  p.sigma_PM = dcmToMrp(p.dcm_PM);
+  p.omega_PM_P = randomVec(rng, 0.3);
+  p.omegaPrime_PM_P = randomVec(rng, 0.5);
+  p.r_PM_M = randomVec(rng, 0.3);
+  p.rPrime_PM_M = randomVec(rng, 0.1);
+  p.rPrimePrime_PM_M = randomVec(rng, 0.2);
+  return p;
+}
+
+//! n1 one-second segments about axis1, then n2 about axis2 (P components), each turning by
+//! stepAngle, starting at time tStart from dcm0.
+inline std::vector<RotationSegment> makeSegments(const Mat3& dcm0, int n1, const Vec3& axis1,
+                                                 int n2, const Vec3& axis2, double stepAngle,
+                                                 double tStart = 0.0, double duration = 1.0) {
+  std::vector<RotationSegment> segs;
+  Mat3 dcm = dcm0;
+  for (int i = 0; i < n1 + n2; ++i) {
+    const Vec3 axis = (i < n1 ? axis1 : axis2).normalized();
+    RotationSegment s;
+    s.t0 = tStart + duration * i;
+    s.tf = tStart + duration * (i + 1);
+    s.dcm_P0M = dcm;
+    s.axis_P = axis;
+    s.phiRef = stepAngle;
+    segs.push_back(s);
+    dcm = principalRotationToDcm(axis, stepAngle) * dcm;
+  }
+  return segs;
+}
+
+//! The state difference used by the convergence tests (attitude through the DCM).
+inline double stateError(const HubState& a, const HubState& b) {
+  const double dr = (a.r_BN_N - b.r_BN_N).norm();
+  const double dv = (a.v_BN_N - b.v_BN_N).norm();
+  const double ds = (mrpToDcm(a.sigma_BN) - mrpToDcm(b.sigma_BN)).norm();
+  const double dw = (a.omega_BN_B - b.omega_BN_B).norm();
+  return dr + dv + ds + dw;
+}
+
+}  // namespace gimbalkit::testing

@@ -1,0 +1,196 @@
+"""Python surface of the dynamics: config with numpy/lists, the scheduler-free propagator with
+C++ and Python prescribed-motion sources, the SpacecraftHubDynamics module in a simulation,
+error mapping and lifetimes. The physics itself is tested in tests/cpp/dynamics."""
+import gc
+import math
+
+import numpy as np
+import pytest
+
+import gimbalkit as gk
+
+TOL_SAME = 1e-15  # the same computation through a different source adapter
+
+
+def spacecraft_config():
+    cfg = gk.HubDynamicsConfig()
+    cfg.hub.mHub = 800.0
+    cfg.hub.IHubPntBc_B = [[900.0, 0.0, 0.0], [0.0, 800.0, 0.0], [0.0, 0.0, 600.0]]
+    cfg.hub.r_BcB_B = [0.1, -0.05, 0.2]
+    cfg.prescribed.mass = 50.0
+    cfg.prescribed.IPntPc_P = np.diag([6.0, 5.0, 3.0])
+    cfg.prescribed.r_PcP_P = [0.05, 0.02, 0.4]
+    cfg.prescribed.r_MB_B = [0.3, -0.2, 1.1]
+    cfg.prescribed.sigma_MB = [0.1, 0.2, -0.15]
+    return cfg
+
+
+def segments(n=4, t_start=0.0371, duration=0.77, angle=0.1):
+    dcm = gk.euler2ToDcm(1, 2, math.radians(25.0), 0.0)
+    out = []
+    for i in range(n):
+        axis = np.array([1.0, 0.5, 0.0]) / math.sqrt(1.25)
+        out.append(gk.RotationSegment(t_start + i * duration, t_start + (i + 1) * duration,
+                                      dcm, axis, angle))
+        dcm = gk.principalRotationToDcm(axis, angle) @ dcm
+    return out
+
+
+def initial_state():
+    return gk.HubState(r_BN_N=[100.0, -50.0, 20.0], v_BN_N=[1.0, 2.0, -0.5],
+                       sigma_BN=[0.2, -0.1, 0.3], omega_BN_B=[0.01, -0.005, 0.02])
+
+
+def test_config_numpy_and_validation_errors():
+    cfg = spacecraft_config()
+    assert isinstance(cfg.hub.IHubPntBc_B, np.ndarray) and cfg.hub.IHubPntBc_B.shape == (3, 3)
+    assert cfg.hub.r_BcB_B.shape == (3,)
+    gk.validateConfig(cfg)
+    with pytest.raises(AttributeError):
+        cfg.hub.mhub = 1.0  # typo: no new attribute
+    with pytest.raises(TypeError):
+        cfg.hub.r_BcB_B = [1.0, 2.0]  # wrong shape
+    cfg.hub.mHub = -1.0
+    with pytest.raises(ValueError, match=r"hub\.mHub must be finite and > 0 kg, got -1"):
+        gk.HubPropagator(cfg)
+    cfg = spacecraft_config()
+    cfg.prescribed.IPntPc_P = np.diag([1.0, 1.0, 3.0])
+    with pytest.raises(ValueError, match="not physically possible"):
+        gk.HubDynamics(cfg)
+    cfg = spacecraft_config()
+    cfg.thruster.thrDir_P = [0.0, 0.0, 0.0]
+    with pytest.raises(ValueError, match="thrDir_P"):
+        gk.validateConfig(cfg)
+
+
+def test_propagator_with_segment_source_numpy_out():
+    src = gk.SegmentRotationSource(segments()[0].dcm_P0M, segments())
+    assert src.breakpoints(0.0, 1.0) == pytest.approx([0.0371, 0.4221, 0.8071])
+    prop = gk.HubPropagator(spacecraft_config(), initial_state())
+    out0 = prop.outputs(src)
+    prop.propagate(3.2, 0.01, src)
+    assert prop.time == pytest.approx(3.2)
+    out1 = prop.outputs(src)
+    for name in ("P_N", "H_N", "H_C_N", "sigma_PN", "omega_PN_P", "mountForce_B"):
+        value = getattr(out1, name)
+        assert isinstance(value, np.ndarray) and value.shape == (3,) and np.all(np.isfinite(value))
+    np.testing.assert_allclose(out1.P_N, out0.P_N, rtol=1e-12)
+    np.testing.assert_allclose(out1.H_C_N, out0.H_C_N, rtol=1e-10)
+    state = prop.state
+    assert state.omega_BN_B.shape == (3,)
+    assert prop.stats.rkSteps > 320  # split at breakpoints inside steps
+
+
+class PySegments(gk.PrescribedMotionSource):
+    """A Python source forwarding to a C++ one (at and breakpoints)."""
+
+    def __init__(self, inner):
+        super().__init__()
+        self.inner = inner
+        self.calls = 0
+
+    def at(self, t, limit):
+        self.calls += 1
+        return self.inner.at(t, limit)
+
+    def breakpoints(self, t0, t1):
+        return self.inner.breakpoints(t0, t1)
+
+
+def test_python_subclass_source_gives_the_same_result():
+    src = gk.SegmentRotationSource(segments()[0].dcm_P0M, segments())
+    py_src = PySegments(src)
+    a = gk.HubPropagator(spacecraft_config(), initial_state())
+    b = gk.HubPropagator(spacecraft_config(), initial_state())
+    a.propagate(1.0, 0.05, src)
+    b.propagate(1.0, 0.05, py_src)
+    assert py_src.calls > 80
+    np.testing.assert_allclose(b.state.omega_BN_B, a.state.omega_BN_B, rtol=0, atol=TOL_SAME)
+    np.testing.assert_allclose(b.state.r_BN_N, a.state.r_BN_N, rtol=TOL_SAME)
+    assert b.stats.rkSteps == a.stats.rkSteps
+
+
+def test_function_source_and_hub_step_tuple():
+    held = gk.PrescribedState(sigma_PM=[0.1, 0.0, 0.0])
+    src = gk.FunctionPrescribedSource(lambda t, limit: held)
+    model = gk.HubDynamics(spacecraft_config())
+    x, stats = gk.hubStep(model, initial_state(), 0.0, 0.1, src)
+    assert stats.rkSteps == 1 and x.sigma_BN.shape == (3,)
+    acc = model.accelerations(initial_state(), held)
+    assert acc.omegaDot_BN_B.shape == (3,)
+    y, _ = gk.hubStep(model, initial_state(), 0.0, 0.1, gk.ConstantPrescribedSource(held),
+                      options=gk.IntegrationOptions(gk.CouplingMode.kSampled))
+    np.testing.assert_allclose(y.omega_BN_B, x.omega_BN_B, rtol=0, atol=TOL_SAME)
+
+
+def test_nan_from_python_source_raises_naming_time_and_field():
+    def at(t, limit):
+        p = gk.PrescribedState()
+        if t > 0.26:
+            p.omega_PM_P = [0.0, math.nan, 0.0]
+        return p
+
+    prop = gk.HubPropagator(spacecraft_config(), initial_state())
+    with pytest.raises(RuntimeError, match=r"non-finite omega_PM_P at t = 0\.3"):
+        prop.propagate(1.0, 0.1, gk.FunctionPrescribedSource(at))
+    assert np.all(np.isfinite(prop.state.omega_BN_B))
+    with pytest.raises(ValueError):
+        gk.PrescribedState(sigma_PM=[math.inf, 0.0, 0.0])
+
+
+def test_python_source_exception_propagates():
+    class Broken(gk.PrescribedMotionSource):
+        def __init__(self):
+            super().__init__()
+
+        def at(self, t, limit):
+            raise KeyError("no motion here")
+
+    prop = gk.HubPropagator(spacecraft_config())
+    with pytest.raises(KeyError, match="no motion here"):
+        prop.step(0.1, Broken())
+
+
+def test_module_in_simulation_with_recorders_and_ports():
+    sim = gk.SimBaseClass()
+    sim.CreateNewProcess("dyn").addTask(sim.CreateNewTask("dynamics", 10_000_000))
+    hub = gk.SpacecraftHubDynamics()
+    hub.ModelTag = "scObject"
+    hub.config.dynamics = spacecraft_config()
+    hub.config.r_BN_NInit = [7.0e6, 0.0, 0.0]
+    hub.config.v_BN_NInit = [0.0, 7.5e3, 0.0]
+    hub.config.dynamics.mu = 3.986004418e14
+    ext = gk.ExtForceTorqueMsg().write(gk.ExtForceTorqueMsgPayload(forceRequestBody=[1.0, 0, 0]))
+    hub.extForceTorqueInMsg.subscribeTo(ext)
+    rec = hub.scStateOutMsg.recorder()
+    hrec = hub.hubDynamicsOutMsg.recorder()
+    sim.AddModelToTask("dynamics", hub)
+    sim.AddModelToTask("dynamics", rec)
+    sim.AddModelToTask("dynamics", hrec)
+    del ext
+    gc.collect()
+    sim.InitializeSimulation()
+    sim.ConfigureStopTime(1_000_000_000)
+    sim.ExecuteSimulation()
+    assert rec.r_BN_N.shape == (101, 3) and hrec.H_N.shape == (101, 3)
+    assert np.all(rec.times() == np.arange(101) * 10_000_000)
+    assert hub.state.lastUpdateTime == 1_000_000_000
+    assert hub.state.sampledFallbackSteps == 100  # exact mode without a profile input
+    m = hub.model.systemMass()
+    np.testing.assert_allclose(rec.TotalAccumDVBdy[-1], [1.0 / m, 0, 0], rtol=1e-6, atol=1e-12)
+    assert rec.r_BN_N[-1][1] == pytest.approx(7.5e3, rel=1e-3)
+    hub.config.thrust = 1.0
+    with pytest.raises(RuntimeError, match="config changed after Reset"):
+        sim.ConfigureStopTime(1_100_000_000)
+        sim.ExecuteSimulation()
+
+
+def test_module_reset_errors_map_to_value_error():
+    hub = gk.SpacecraftHubDynamics()
+    hub.ModelTag = "sc"
+    hub.config.couplingMode = gk.CouplingMode.kSampled
+    hub.config.omega_BN_BInit = [0.0, math.nan, 0.0]
+    with pytest.raises(ValueError, match="sc config: omega_BN_B"):
+        hub.Reset(0)
+    with pytest.raises(RuntimeError, match="Reset"):
+        hub.model
