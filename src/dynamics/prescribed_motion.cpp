@@ -132,27 +132,13 @@ PrescribedState SegmentRotationSource::at(double t, Limit limit) const {
     out.sigma_PM = sigma_PM_initial_;
     return out;
   }
-  const RotationSegment& s = *(it - 1);
-  // The phase is chosen by comparing t with the same t0, ts(), tf that breakpoints() reports,
-  // so that the one-sided limits jump exactly there (t0 + duration/2 and ts() may differ by an
-  // ulp); bangBang is then evaluated at a tau inside that phase.
-  const double duration = s.tf - s.t0, half = 0.5 * duration, ts = s.ts();
-  const bool left = limit == Limit::kLeft;
-  const bool ended = t > s.tf || (t == s.tf && !left);
-  BangBangState phi;
-  if (ended) {
-    phi.x = s.phiRef;
-  } else if (t < ts || (t == ts && left)) {
-    const double tau = std::max(std::min(t - s.t0, half), 0.0);
-    phi = bangBang(s.phiRef, duration, tau, tau == 0.0 ? Limit::kRight : Limit::kLeft);
-  } else {
-    const double tau = t == s.tf ? duration : std::min(std::max(t - s.t0, half), duration);
-    phi = bangBang(s.phiRef, duration, tau, tau == duration ? Limit::kLeft : Limit::kRight);
-  }
-  out.dcm_PM = phi.x == 0.0 ? s.dcm_P0M : Mat3(principalRotationToDcm(s.axis_P, phi.x) * s.dcm_P0M);
-  out.sigma_PM = dcmToMrp(out.dcm_PM);
-  out.omega_PM_P = phi.xDot * s.axis_P;
-  out.omegaPrime_PM_P = phi.xDDot * s.axis_P;
+  // evaluateSegment picks the phase by comparing t with the t0, ts(), tf that breakpoints()
+  // reports, so the one-sided limits jump exactly there.
+  const RotationState rot = evaluateSegment(*(it - 1), t, limit);
+  out.dcm_PM = rot.dcm_PM;
+  out.sigma_PM = rot.sigma_PM;
+  out.omega_PM_P = rot.omega_PM_P;
+  out.omegaPrime_PM_P = rot.omegaPrime_PM_P;
   return out;
 }
 

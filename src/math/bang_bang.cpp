@@ -6,26 +6,28 @@
 
 namespace gimbalkit {
 
-BangBangState bangBang(double distance, double duration, double tau, Limit limit) {
+BangBangState bangBangAt(double distance, double t0, double tf, double t, Limit limit) {
+  const double duration = tf - t0;
   if (!(duration > 0.0) || !std::isfinite(duration)) {
     throw std::invalid_argument("bang-bang duration must be finite and > 0, got " +
                                 std::to_string(duration));
   }
-  const double half = 0.5 * duration;
+  const double ts = 0.5 * (t0 + tf);
   const double a = 4.0 * distance / (duration * duration);
   const bool left = limit == Limit::kLeft;
   BangBangState s;
-  if (tau < 0.0 || (tau == 0.0 && left)) return s;
-  if (tau > duration || (tau == duration && !left)) {
+  if (t < t0 || (t == t0 && left)) return s;
+  if (t > tf || (t == tf && !left)) {
     s.x = distance;
     return s;
   }
-  if (tau < half || (tau == half && left)) {
+  if (t < ts || (t == ts && left)) {
+    const double tau = t - t0;  // time since the start
     s.xDDot = a;
     s.xDot = a * tau;
     s.x = 0.5 * a * tau * tau;
   } else {
-    const double r = duration - tau;  // time to the end
+    const double r = tf - t;  // time to the end
     s.xDDot = -a;
     s.xDot = a * r;
     s.x = distance - 0.5 * a * r * r;
@@ -33,8 +35,12 @@ BangBangState bangBang(double distance, double duration, double tau, Limit limit
   return s;
 }
 
+BangBangState bangBang(double distance, double duration, double tau, Limit limit) {
+  return bangBangAt(distance, 0.0, duration, tau, limit);
+}
+
 RotationState evaluateSegment(const RotationSegment& seg, double t, Limit limit) {
-  const BangBangState phi = bangBang(seg.phiRef, seg.tf - seg.t0, t - seg.t0, limit);
+  const BangBangState phi = bangBangAt(seg.phiRef, seg.t0, seg.tf, t, limit);
   RotationState out;
   out.dcm_PM = phi.x == 0.0 ? seg.dcm_P0M
                             : Mat3(principalRotationToDcm(seg.axis_P, phi.x) * seg.dcm_P0M);

@@ -21,6 +21,12 @@ struct BangBangState {
 //! (tau = 0, duration/2, duration) `limit` picks the side; x and xDot are continuous.
 BangBangState bangBang(double distance, double duration, double tau, Limit limit = Limit::kRight);
 
+//! The same move on [t0, tf] at absolute time t. The phase is chosen by comparing t with t0, the
+//! switch time 0.5 (t0 + tf) and tf themselves (not t - t0 with (tf - t0) / 2, which can differ
+//! by an ulp), so the jumps sit exactly at the instants an integrator splits its steps at.
+BangBangState bangBangAt(double distance, double t0, double tf, double t,
+                         Limit limit = Limit::kRight);
+
 //! Prescribed rotation of P relative to M.
 struct RotationState {
   Mat3 dcm_PM{Mat3::Identity()};
@@ -29,7 +35,7 @@ struct RotationState {
   Vec3 omegaPrime_PM_P{Vec3::Zero()};  //!< [rad/s^2]
 };
 
-//! [P(t)M] = R(Phi(t), axis) [P0M], Phi(t) = bangBang(phiRef, tf - t0, t - t0) (ERRATA items 3-4):
+//! [P(t)M] = R(Phi(t), axis) [P0M], Phi(t) = bangBangAt(phiRef, t0, tf, t) (ERRATA items 3-4):
 //! omega_PM_P = PhiDot axis, omegaPrime_PM_P = PhiDDot axis.
 struct RotationSegment {
   double t0{0.0};                   //!< [s] start

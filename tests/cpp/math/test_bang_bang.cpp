@@ -82,5 +82,22 @@ TEST(RotationSegment, RatesAreDerivativesOfAttitude) {
   EXPECT_EQ(evaluateSegment(seg, 4.0).omega_PM_P, Vec3::Zero());
 }
 
+TEST(BangBangAt, JumpsExactlyAtTheReportedSwitchTime) {
+  // Times where ts - t0 and (tf - t0)/2 differ by an ulp: the phase must follow ts = (t0 + tf)/2,
+  // the switch instant consumers split their steps at.
+  int differing = 0;
+  for (int k = 0; k < 1000; ++k) {
+    const double t0 = 0.0371 + 0.77 * k, tf = t0 + 0.77, ts = 0.5 * (t0 + tf);
+    if (ts - t0 != 0.5 * (tf - t0)) ++differing;  // where tau-based phase tests went wrong
+    EXPECT_GT(bangBangAt(0.1, t0, tf, ts, Limit::kLeft).xDDot, 0.0) << k;
+    EXPECT_LT(bangBangAt(0.1, t0, tf, ts, Limit::kRight).xDDot, 0.0) << k;
+    EXPECT_LT(bangBangAt(0.1, t0, tf, tf, Limit::kLeft).xDDot, 0.0);
+    EXPECT_EQ(bangBangAt(0.1, t0, tf, tf, Limit::kRight).xDDot, 0.0);
+    EXPECT_EQ(bangBangAt(0.1, t0, tf, t0, Limit::kLeft).xDDot, 0.0);
+    EXPECT_GT(bangBangAt(0.1, t0, tf, t0, Limit::kRight).xDDot, 0.0);
+  }
+  EXPECT_GT(differing, 0);  // the case this guards against does occur
+}
+
 }  // namespace
 }  // namespace gimbalkit
