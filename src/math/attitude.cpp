@@ -202,8 +202,10 @@ Mat3 epToDcm(const Vec4& betaIn) {
   return m;
 }
 
-Vec4 dcmToEp(const Mat3& c) {
-  requireDcm("dcm", c);
+namespace {
+
+// Sheppard's method on a matrix already known to be a rotation.
+Vec4 sheppard(const Mat3& c) {
   const double tr = c.trace();
   // Squares of the four EPs; the largest is the best-conditioned pivot.
   const Vec4 sq(0.25 * (1.0 + tr), 0.25 * (1.0 + 2.0 * c(0, 0) - tr),
@@ -228,6 +230,13 @@ Vec4 dcmToEp(const Mat3& c) {
       break;
   }
   return shortEp(b / b.norm());
+}
+
+}  // namespace
+
+Vec4 dcmToEp(const Mat3& c) {
+  requireDcm("dcm", c);
+  return sheppard(c);
 }
 
 Vec4 prvToEp(const Vec3& gamma) {
@@ -277,6 +286,8 @@ Vec4 epRelative(const Vec4& bFN, const Vec4& bBN) {
 Mat3 mrpToDcm(const Vec3& sigma) { return epToDcm(mrpToEp(sigma)); }
 
 Vec3 dcmToMrp(const Mat3& dcm) { return epToMrp(dcmToEp(dcm)); }
+
+Vec3 dcmToMrpUnchecked(const Mat3& dcm) { return epToMrp(sheppard(dcm)); }
 
 Vec3 epToMrp(const Vec4& betaIn) {
   const Vec4 b = shortEp(normalizedEp("beta", betaIn));

@@ -89,6 +89,9 @@ Vec4 epRelative(const Vec4& beta_FN, const Vec4& beta_BN);
 Mat3 mrpToDcm(const Vec3& sigma);
 // Short set (|sigma| <= 1).
 Vec3 dcmToMrp(const Mat3& dcm);
+// dcmToMrp without the orthonormality check, for hot paths whose DCM is a product of rotations
+// built here (finite by construction); anything else must use dcmToMrp.
+Vec3 dcmToMrpUnchecked(const Mat3& dcm);
 Vec3 epToMrp(const Vec4& beta);  // short set
 Vec4 mrpToEp(const Vec3& sigma);  // beta0 >= 0 when |sigma| <= 1
 Vec3 prvToMrp(const Vec3& gamma);  // short set

@@ -44,7 +44,7 @@ RotationState evaluateSegment(const RotationSegment& seg, double t, Limit limit)
   RotationState out;
   out.dcm_PM = phi.x == 0.0 ? seg.dcm_P0M
                             : Mat3(principalRotationToDcm(seg.axis_P, phi.x) * seg.dcm_P0M);
-  out.sigma_PM = dcmToMrp(out.dcm_PM);
+  out.sigma_PM = dcmToMrpUnchecked(out.dcm_PM);  // a rotation times a rotation
   out.omega_PM_P = phi.xDot * seg.axis_P;
   out.omegaPrime_PM_P = phi.xDDot * seg.axis_P;
   return out;

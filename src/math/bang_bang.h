@@ -48,6 +48,8 @@ struct RotationSegment {
   double ts() const { return 0.5 * (t0 + tf); }
 };
 
+//! seg.dcm_P0M must be a rotation: the sources that build segments validate it once, and this
+//! per-stage evaluation does not check it again.
 RotationState evaluateSegment(const RotationSegment& seg, double t, Limit limit = Limit::kRight);
 
 }  // namespace gimbalkit

@@ -193,9 +193,20 @@ void SpacecraftHubDynamics::readInputs(double t_s) {
   const bool exact = c.couplingMode == CouplingMode::kExact;
   try {
     if (exact && prescribedRotationProfileInMsg.isWritten()) {
-      state_.source =
-          ModulePrescribedSource::fromProfile(prescribedRotationProfileInMsg(), translation, t_s);
+      // The profile changes only when the profiler writes it: rebuild the source then.
+      const uint64_t profileWritten = prescribedRotationProfileInMsg.timeWritten();
+      const uint64_t translationWritten =
+          prescribedTranslationInMsg.isWritten() ? prescribedTranslationInMsg.timeWritten() : 0;
+      if (!state_.sourceFromProfile || profileWritten != state_.sourceProfileWritten ||
+          translationWritten != state_.sourceTranslationWritten) {
+        state_.source =
+            ModulePrescribedSource::fromProfile(prescribedRotationProfileInMsg(), translation, t_s);
+        state_.sourceFromProfile = true;
+        state_.sourceProfileWritten = profileWritten;
+        state_.sourceTranslationWritten = translationWritten;
+      }
     } else {
+      state_.sourceFromProfile = false;
       PrescribedRotationMsgPayload rotation;
       if (prescribedRotationInMsg.isWritten()) {
         rotation = prescribedRotationInMsg();

@@ -256,6 +256,13 @@ TEST(Mrp, RoundTripShortSetAndShadow) {
   EXPECT_THROW(mrpShadow(Vec3::Zero()), std::invalid_argument);
 }
 
+TEST(Mrp, UncheckedMatchesChecked) {
+  for (const auto& c : awkwardCases()) {
+    const Mat3 dcm = referenceDcm(c.axis, c.angle);
+    EXPECT_EQ(dcmToMrpUnchecked(dcm), dcmToMrp(dcm));
+  }
+}
+
 TEST(Mrp, SwitchAtJustBelowAndAboveThreshold) {
   const Vec3 e = Vec3(1, 2, 2) / 3.0;
   const Vec3 below = e * (1.0 - 1e-12), at = e, above = e * (1.0 + 1e-12);
