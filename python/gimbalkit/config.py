@@ -306,21 +306,39 @@ def parse_config(data: dict[str, Any], *, source: str = "<defaults>", text: str 
     return ScenarioConfig(values=v, base_dir=base_dir or Path.cwd(), source=source)
 
 
-def _check_inertia(chk: _Checker, body: str, inertia: list[list[float]]) -> None:
-    import numpy as np
+def _sym3_eigenvalues(a: list[list[float]]) -> list[float]:
+    """Ascending eigenvalues of a symmetric 3x3 matrix (closed form; avoids waking BLAS threads,
+    which would then compete with the simulation for the cores)."""
+    p1 = a[0][1] ** 2 + a[0][2] ** 2 + a[1][2] ** 2
+    q = (a[0][0] + a[1][1] + a[2][2]) / 3.0
+    if p1 == 0.0:
+        return sorted([a[0][0], a[1][1], a[2][2]])
+    p2 = sum((a[i][i] - q) ** 2 for i in range(3)) + 2.0 * p1
+    p = math.sqrt(p2 / 6.0)
+    b = [[(a[i][j] - (q if i == j else 0.0)) / p for j in range(3)] for i in range(3)]
+    det_b = (b[0][0] * (b[1][1] * b[2][2] - b[1][2] * b[2][1])
+             - b[0][1] * (b[1][0] * b[2][2] - b[1][2] * b[2][0])
+             + b[0][2] * (b[1][0] * b[2][1] - b[1][1] * b[2][0]))
+    r = max(-1.0, min(1.0, det_b / 2.0))
+    phi = math.acos(r) / 3.0
+    e1 = q + 2.0 * p * math.cos(phi)
+    e3 = q + 2.0 * p * math.cos(phi + 2.0 * math.pi / 3.0)
+    return sorted([e1, 3.0 * q - e1 - e3, e3])
 
-    a = np.array(inertia)
-    if not np.allclose(a, a.T, rtol=0.0, atol=1e-12 * max(1.0, float(np.abs(a).max()))):
+
+def _check_inertia(chk: _Checker, body: str, inertia: list[list[float]]) -> None:
+    scale = max(1.0, max(abs(x) for row in inertia for x in row))
+    if any(abs(inertia[i][j] - inertia[j][i]) > 1e-12 * scale for i in range(3) for j in range(3)):
         raise chk.fail(body, "inertia_kg_m2", inertia, "a symmetric matrix")
-    w = np.linalg.eigvalsh(0.5 * (a + a.T))
-    if not np.all(w > 0.0):
+    w = _sym3_eigenvalues([[0.5 * (inertia[i][j] + inertia[j][i]) for j in range(3)]
+                           for i in range(3)])
+    if not all(x > 0.0 for x in w):
         raise chk.fail(body, "inertia_kg_m2", inertia,
-                       f"a positive definite matrix (principal moments {w.tolist()})")
-    tol = 1e-12 * float(w.max())
-    if w[2] > w[0] + w[1] + tol:
+                       f"a positive definite matrix (principal moments {w})")
+    if w[2] > w[0] + w[1] + 1e-12 * w[2]:
         raise chk.fail(body, "inertia_kg_m2", inertia,
                        "physically possible principal moments (each at most the sum of the "
-                       f"other two), got {w.tolist()}")
+                       f"other two), got {w}")
 
 
 def load_config(path: str | Path | None) -> ScenarioConfig:

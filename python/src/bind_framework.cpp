@@ -41,6 +41,7 @@ void bindSysModel(py::module_& m) {
       .def_readonly("isWritten", &MsgHeader::isWritten)
       .def_readonly("timeWritten", &MsgHeader::timeWritten)
       .def_readonly("moduleID", &MsgHeader::moduleID)
+      .def_readonly("writeCount", &MsgHeader::writeCount)
       .def("__repr__", [](const MsgHeader& h) {
         return "MsgHeader(isLinked=" + std::string(h.isLinked ? "True" : "False") +
                ", isWritten=" + (h.isWritten ? "True" : "False") +

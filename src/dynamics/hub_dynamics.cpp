@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -184,11 +185,11 @@ HubAccelerations HubDynamics::accelerations(const HubState& x, const PlatformKin
   const Vec3 c = (mHub * config_.hub.r_BcB_B + mP * r) / mSc_;
   const Vec3 cPrime = (mP / mSc_) * rP;
 
-  // System inertia about B and its B-frame derivative.
-  const Mat3 rT = tilde(r), rPT = tilde(rP), wT = tilde(w), wPT = tilde(k.omega_PB_B);
-  const Mat3 IPPrime = wPT * k.IPntPc_B - k.IPntPc_B * wPT;
-  const Mat3 IScB = IHubPntB_B_ + k.IPntPc_B - mP * rT * rT;
-  const Mat3 IScBPrime = IPPrime - mP * (rPT * rT + rT * rPT);
+  // System inertia about B: [I_hub,B] + [I_P,Pc] - m_P [r~][r~], with [r~][r~] = r r^T - r^2 I.
+  const Vec3& wP = k.omega_PB_B;
+  const Mat3& IP = k.IPntPc_B;
+  Mat3 IScB = IHubPntB_B_ + IP - mP * (r * r.transpose());
+  IScB.diagonal().array() += mP * r.squaredNorm();
 
   // Forces and torques about B.
   HubAccelerations a;
@@ -213,13 +214,20 @@ HubAccelerations HubDynamics::accelerations(const HubState& x, const PlatformKin
 
   // Eq. 27: m_sc rDDot - m_sc [c~] omegaDot = R27.
   const Vec3 R27 = F - mP * rPP - 2.0 * mSc_ * w.cross(cPrime) - mSc_ * w.cross(w.cross(c));
-  // Eq. 28: m_sc [c~] rDDot + [I_sc,B] omegaDot = R28.
-  const Vec3 R28 = L - mP * r.cross(rPP) - (IScBPrime + wT * IScB) * w -
-                   (IPPrime + wT * k.IPntPc_B) * k.omega_PB_B - k.IPntPc_B * k.omegaPrime_PB_B -
+  // Eq. 28: m_sc [c~] rDDot + [I_sc,B] omegaDot = R28, with the matrix products applied to
+  // vectors: [I'_P] v = wP x (I_P v) - I_P (wP x v) (B-frame derivative of [BP] I_P [PB]) and
+  // [I'_sc,B] v = [I'_P] v - m_P (r' x (r x v) + r x (r' x v)).
+  const Vec3 IPw = IP * w, IPwP = IP * wP;
+  const Vec3 IScBPrime_w = wP.cross(IPw) - IP * wP.cross(w) -
+                           mP * (rP.cross(r.cross(w)) + r.cross(rP.cross(w)));
+  const Vec3 R28 = L - mP * r.cross(rPP) - IScBPrime_w - w.cross(IScB * w) -
+                   (wP.cross(IPwP) + w.cross(IPwP)) - IP * k.omegaPrime_PB_B -
                    mP * w.cross(r.cross(rP));
-  const Mat3 cT = tilde(c);
-  const Mat3 IScC = IScB + mSc_ * cT * cT;
-  a.omegaDot_BN_B = IScC.llt().solve(R28 - cT * R27);
+  // Eliminate rDDot: ([I_sc,B] + m_sc [c~][c~]) omegaDot = R28 - [c~] R27, i.e. the system
+  // inertia about C (symmetric positive definite: closed-form 3x3 inverse).
+  Mat3 IScC = IScB + mSc_ * (c * c.transpose());
+  IScC.diagonal().array() -= mSc_ * c.squaredNorm();
+  a.omegaDot_BN_B = IScC.inverse() * (R28 - c.cross(R27));
   a.rDDot_BN_B = R27 / mSc_ + c.cross(a.omegaDot_BN_B);
   return a;
 }
@@ -298,7 +306,8 @@ HubState hubStep(const HubDynamics& model, const HubState& x0, double t0, double
   const double mSc = model.systemMass();
 
   // Sub-interval ends: t0, the breakpoints strictly inside (t0, t1), t1.
-  std::vector<double> knots;
+  thread_local std::vector<double> knots;  // reused: no allocation per step
+  knots.clear();
   knots.push_back(t0);
   const bool exact = options.mode == CouplingMode::kExact;
   if (exact && options.splitAtBreakpoints) {
@@ -326,13 +335,19 @@ HubState hubStep(const HubDynamics& model, const HubState& x0, double t0, double
   StateVec v = pack(x0);
   for (std::size_t s = 0; s + 1 < knots.size(); ++s) {
     const double ta = knots[s], tb = knots[s + 1], h = tb - ta;
+    // Stages at the same time and side (RK4's two midpoint stages) share one evaluation.
+    double lastT = std::numeric_limits<double>::quiet_NaN();
+    Limit lastSide = Limit::kRight;
+    PrescribedState p = held;
     auto f = [&](int i, const StateVec& xi) -> StateVec {
       const double c = kRk4Tableau.c[static_cast<std::size_t>(i)];
       const double t = c == 0.0 ? ta : (c == 1.0 ? tb : ta + c * h);
-      PrescribedState p = held;
-      if (exact) {
-        p = source.at(t, c == 1.0 ? Limit::kLeft : Limit::kRight);
+      const Limit side = c == 1.0 ? Limit::kLeft : Limit::kRight;
+      if (exact && !(t == lastT && side == lastSide)) {
+        p = source.at(t, side);
         requireFiniteState(p, "prescribed state", t);
+        lastT = t;
+        lastSide = side;
       }
       const HubState xs = unpack(xi);
       if (!xi.allFinite()) requireFiniteRun(xs, t);  // overflow inside the step

@@ -17,6 +17,7 @@ struct MsgHeader {
   bool isWritten{false};     //!< written at least once
   uint64_t timeWritten{0};   //!< [ns] time of the last write
   int64_t moduleID{0};       //!< writer of the last write (0 when written from outside a module)
+  uint64_t writeCount{0};    //!< number of writes so far (tells rewrites at the same time apart)
 };
 
 template <typename T>
@@ -33,6 +34,7 @@ class Message {
     header_.isWritten = true;
     header_.timeWritten = nanos;
     header_.moduleID = moduleID;
+    ++header_.writeCount;
   }
   const T& read() const { return payload_; }
   const MsgHeader& header() const { return header_; }

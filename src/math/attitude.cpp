@@ -283,7 +283,14 @@ Vec4 epRelative(const Vec4& bFN, const Vec4& bBN) {
   return epCompose(bFN, inv);
 }
 
-Mat3 mrpToDcm(const Vec3& sigma) { return epToDcm(mrpToEp(sigma)); }
+Mat3 mrpToDcm(const Vec3& sigma) {
+  // S&J Eq. 3.153: [C] = I + (8 [s~]^2 - 4 (1 - s^2) [s~]) / (1 + s^2)^2
+  requireFiniteImpl("sigma", sigma);
+  const double s2 = sigma.squaredNorm();
+  const double d = 1.0 / ((1.0 + s2) * (1.0 + s2));
+  const Mat3 st = tilde(sigma);
+  return Mat3::Identity() + (8.0 * d) * (st * st) - (4.0 * (1.0 - s2) * d) * st;
+}
 
 Vec3 dcmToMrp(const Mat3& dcm) { return epToMrp(dcmToEp(dcm)); }
 

@@ -194,16 +194,17 @@ void SpacecraftHubDynamics::readInputs(double t_s) {
   try {
     if (exact && prescribedRotationProfileInMsg.isWritten()) {
       // The profile changes only when the profiler writes it: rebuild the source then.
-      const uint64_t profileWritten = prescribedRotationProfileInMsg.timeWritten();
-      const uint64_t translationWritten =
-          prescribedTranslationInMsg.isWritten() ? prescribedTranslationInMsg.timeWritten() : 0;
-      if (!state_.sourceFromProfile || profileWritten != state_.sourceProfileWritten ||
-          translationWritten != state_.sourceTranslationWritten) {
+      const uint64_t profileWrites = prescribedRotationProfileInMsg.header().writeCount;
+      const uint64_t translationWrites =
+          prescribedTranslationInMsg.isWritten() ? prescribedTranslationInMsg.header().writeCount
+                                                 : 0;
+      if (!state_.sourceFromProfile || profileWrites != state_.sourceProfileWrites ||
+          translationWrites != state_.sourceTranslationWrites) {
         state_.source =
             ModulePrescribedSource::fromProfile(prescribedRotationProfileInMsg(), translation, t_s);
         state_.sourceFromProfile = true;
-        state_.sourceProfileWritten = profileWritten;
-        state_.sourceTranslationWritten = translationWritten;
+        state_.sourceProfileWrites = profileWrites;
+        state_.sourceTranslationWrites = translationWrites;
       }
     } else {
       state_.sourceFromProfile = false;

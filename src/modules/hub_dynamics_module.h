@@ -97,8 +97,8 @@ class SpacecraftHubDynamics : public SysModel {
     uint64_t sampledFallbackSteps{0};    //!< kExact updates integrated without a profile
     ModulePrescribedSource source{};     //!< motion read at lastUpdateTime, for the next step
     bool sourceFromProfile{false};       //!< source was built from the two messages below
-    uint64_t sourceProfileWritten{0};    //!< [ns] their timeWritten when source was built
-    uint64_t sourceTranslationWritten{0};
+    uint64_t sourceProfileWrites{0};     //!< their header writeCount when source was built
+    uint64_t sourceTranslationWrites{0};
     HubInputs inputs{};                  //!< forces read at lastUpdateTime, for the next step
     HubOutputs outputs{};                //!< outputs written at lastUpdateTime
   };

@@ -96,3 +96,16 @@ def test_dump_toml_round_trips(tmp_path):
     back = tomllib.loads(text)
     assert back["a"] == values["a"]
     assert "none" not in back["b"]
+
+
+def test_inertia_eigenvalues_match_numpy():
+    import numpy as np
+
+    from gimbalkit.config import _sym3_eigenvalues
+
+    rng = np.random.default_rng(7)
+    cases = [np.diag([3.0, 1.0, 2.0]), np.eye(3), np.ones((3, 3))]
+    cases += [(lambda a: a + a.T)(rng.normal(size=(3, 3))) for _ in range(200)]
+    for a in cases:
+        np.testing.assert_allclose(_sym3_eigenvalues(a.tolist()), np.linalg.eigvalsh(a),
+                                   atol=1e-12 * max(1.0, np.abs(a).max()))

@@ -310,3 +310,40 @@ TEST(SpacecraftHubDynamics, NonFiniteInputIsRejectedNamingThePort) {
 
 }  // namespace
 }  // namespace gimbalkit
+
+namespace gimbalkit {
+namespace {
+
+// A profile rewritten at the same time (as the profiler does at Reset and again at the first
+// tick) must replace the one the module read first.
+TEST(SpacecraftHubDynamicsModule, TakesAProfileRewrittenAtTheSameTime) {
+  const SpacecraftHubDynamics::Config cfg = moduleConfig();
+  const Mat3 dcm0 = euler3ToDcm(3, 1, 3, Vec3(0.5, 0.3, -0.2));
+  RotationSegment seg;
+  seg.t0 = 0.0;
+  seg.tf = 0.04;
+  seg.dcm_P0M = dcm0;
+  seg.axis_P = Vec3(0.0, 0.6, 0.8);
+  seg.phiRef = 0.3;
+  const PrescribedRotationProfileMsgPayload rest = makePrescribedProfile({}, 0, kHorizon, dcm0);
+  const PrescribedRotationProfileMsgPayload moving =
+      makePrescribedProfile({seg}, 0, kHorizon, dcm0);
+
+  auto run = [&](bool restFirst) {
+    Message<PrescribedRotationProfileMsgPayload> msg;
+    SpacecraftHubDynamics hub;
+    hub.config = cfg;
+    hub.prescribedRotationProfileInMsg.subscribeTo(&msg);
+    msg.write(restFirst ? rest : moving, 0, 0);
+    hub.Reset(0);
+    msg.write(moving, 0, 0);
+    for (uint64_t t = 0; t <= 4 * kPeriod; t += kPeriod) hub.UpdateState(t);
+    return hub.state().hub;
+  };
+  const HubState rewritten = run(true), direct = run(false);
+  EXPECT_LT(stateError(rewritten, direct), kTolSameComputation);
+  EXPECT_GT((rewritten.omega_BN_B - cfg.omega_BN_BInit).norm(), 1e-6);  // the motion acted
+}
+
+}  // namespace
+}  // namespace gimbalkit
