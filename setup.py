@@ -64,6 +64,6 @@ setup(
     cmdclass={"build_ext": CMakeBuild},
     packages=["gimbalkit"],
     package_dir={"": "python"},
-    package_data={"gimbalkit": ["py.typed", "*.pyi", "data/*.csv"]},
+    package_data={"gimbalkit": ["py.typed", "_core/*.pyi", "data/*.csv"]},
     zip_safe=False,
 )
