@@ -1,4 +1,5 @@
 """The main job: gimbal thruster pointing scenario, command line, output contract."""
+import io
 import math
 import subprocess
 import sys
@@ -10,6 +11,7 @@ import pytest
 
 import gimbalkit as gk
 from gimbalkit.cli import main
+from gimbalkit.config import parse_config
 from gimbalkit.scenario import CSV_COLUMNS, run_scenario
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -170,3 +172,24 @@ def test_scenario_script_run_returns_data_and_figures(tmp_path):
     assert data["motor2_theta_deg"][-1] == pytest.approx(1.0, abs=kTolClosedForm)
     assert set(figures) == FIGURES
     assert (tmp_path / "o" / "fig9a_tip_tilt.png").is_file()
+
+
+class _Tty(io.StringIO):
+    def __init__(self, tty):
+        super().__init__()
+        self.tty = tty
+
+    def isatty(self):
+        return self.tty
+
+
+@pytest.mark.parametrize("tty, quiet, shown", [(True, False, True), (True, True, False),
+                                               (False, False, False)])
+def test_progress_bar_only_on_a_terminal_and_not_quiet(monkeypatch, tty, quiet, shown):
+    import gimbalkit.scenario as scenario
+
+    err = _Tty(tty)
+    monkeypatch.setattr(sys, "stderr", err)
+    monkeypatch.setattr(scenario, "_PROGRESS_AFTER_S", 0.0)  # as if the run were long
+    run_scenario(parse_config({"command": {"steps": [2, 1]}}), None, plots=False, quiet=quiet)
+    assert ("100.0%" in err.getvalue()) is shown
