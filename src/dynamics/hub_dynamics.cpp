@@ -1,4 +1,5 @@
 #include "dynamics/hub_dynamics.h"
+#include "math/format.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -22,16 +23,9 @@ constexpr double kInertiaTriangleTol = 1e-12;
 
 using StateVec = Eigen::Matrix<double, 21, 1>;
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
-}
-
 void requirePositiveFinite(const std::string& name, double v, const char* unit) {
   if (!std::isfinite(v) || !(v > 0.0)) {
-    throw std::invalid_argument(name + " must be finite and > 0 " + unit + ", got " + num(v));
+    throw std::invalid_argument(name + " must be finite and > 0 " + unit + ", got " + formatDouble(v));
   }
 }
 
@@ -40,13 +34,13 @@ void requireInertia(const std::string& name, const Mat3& I) {
   const double scale = I.cwiseAbs().maxCoeff();
   const double asym = (I - I.transpose()).cwiseAbs().maxCoeff();
   if (asym > kInertiaSymmetryTol * scale) {
-    throw std::invalid_argument(name + " must be symmetric, got max|I - I^T| = " + num(asym) +
+    throw std::invalid_argument(name + " must be symmetric, got max|I - I^T| = " + formatDouble(asym) +
                                 " kg m^2");
   }
   const Eigen::SelfAdjointEigenSolver<Mat3> eig(0.5 * (I + I.transpose()),
                                                 Eigen::EigenvaluesOnly);
   const Vec3 l = eig.eigenvalues();  // ascending
-  const std::string moments = "(" + num(l(0)) + ", " + num(l(1)) + ", " + num(l(2)) + ") kg m^2";
+  const std::string moments = "(" + formatDouble(l(0)) + ", " + formatDouble(l(1)) + ", " + formatDouble(l(2)) + ") kg m^2";
   if (!(l(0) > 0.0)) {
     throw std::invalid_argument(name + " must be positive definite, got principal moments " +
                                 moments);
@@ -81,7 +75,7 @@ HubState unpack(const StateVec& v) {
 void requireFiniteRun(const char* field, const Vec3& v, double t) {
   if (!v.allFinite()) {
     throw std::runtime_error("hub dynamics: non-finite " + std::string(field) + " at t = " +
-                             num(t) + " s");
+                             formatDouble(t) + " s");
   }
 }
 
@@ -101,7 +95,7 @@ void requireFiniteInputs(const HubInputs& in, double t) {
   requireFiniteRun("input torque_B", in.torque_B, t);
   if (!std::isfinite(in.thrust) || in.thrust < 0.0) {
     throw std::runtime_error("hub dynamics: input thrust must be finite and >= 0 N, got " +
-                             num(in.thrust) + " at t = " + num(t) + " s");
+                             formatDouble(in.thrust) + " at t = " + formatDouble(t) + " s");
   }
 }
 
@@ -127,7 +121,7 @@ void validateConfig(const HubDynamicsConfig& c) {
   (void)normalizedAxis("thruster.thrDir_P", c.thruster.thrDir_P);
   if (!std::isfinite(c.mu) || c.mu < 0.0) {
     throw std::invalid_argument("mu must be finite and >= 0 m^3/s^2 (0 disables gravity), got " +
-                                num(c.mu));
+                                formatDouble(c.mu));
   }
 }
 
@@ -299,8 +293,8 @@ HubState hubStep(const HubDynamics& model, const HubState& x0, double t0, double
                  const PrescribedMotionSource& source, const HubInputs& inputs,
                  const IntegrationOptions& options, IntegrationStats& stats) {
   if (!std::isfinite(t0) || !std::isfinite(t1) || !(t1 > t0)) {
-    throw std::invalid_argument("hubStep needs finite t0 < t1, got t0 = " + num(t0) +
-                                " s, t1 = " + num(t1) + " s");
+    throw std::invalid_argument("hubStep needs finite t0 < t1, got t0 = " + formatDouble(t0) +
+                                " s, t1 = " + formatDouble(t1) + " s");
   }
   requireFiniteInputs(inputs, t0);
   const double mSc = model.systemMass();
@@ -315,7 +309,7 @@ HubState hubStep(const HubDynamics& model, const HubState& x0, double t0, double
     for (std::size_t i = 1; i < knots.size(); ++i) {
       if (!std::isfinite(knots[i])) {
         throw std::runtime_error("hub dynamics: non-finite breakpoint in the step from t = " +
-                                 num(t0) + " s to " + num(t1) + " s");
+                                 formatDouble(t0) + " s to " + formatDouble(t1) + " s");
       }
     }
     std::sort(knots.begin() + 1, knots.end());
@@ -355,9 +349,9 @@ HubState hubStep(const HubDynamics& model, const HubState& x0, double t0, double
       const HubAccelerations a =
           model.accelerations(xs, model.platformKinematics(p), inputs, dcm_NB);
       if (!a.forceGravity_B.allFinite()) {
-        throw std::runtime_error("hub dynamics: non-finite gravity force at t = " + num(t) +
-                                 " s (r_BN_N = " + num(xs.r_BN_N(0)) + ", " +
-                                 num(xs.r_BN_N(1)) + ", " + num(xs.r_BN_N(2)) + " m)");
+        throw std::runtime_error("hub dynamics: non-finite gravity force at t = " + formatDouble(t) +
+                                 " s (r_BN_N = " + formatDouble(xs.r_BN_N(0)) + ", " +
+                                 formatDouble(xs.r_BN_N(1)) + ", " + formatDouble(xs.r_BN_N(2)) + " m)");
       }
       requireFiniteRun("rDDot_BN_B", a.rDDot_BN_B, t);
       requireFiniteRun("omegaDot_BN_B", a.omegaDot_BN_B, t);
@@ -384,14 +378,14 @@ HubPropagator::HubPropagator(const HubDynamicsConfig& config, const HubState& in
     : model_(config), state_(initial), time_(t0) {
   validateState(initial);
   if (!std::isfinite(t0)) {
-    throw std::invalid_argument("HubPropagator t0 must be finite, got " + num(t0));
+    throw std::invalid_argument("HubPropagator t0 must be finite, got " + formatDouble(t0));
   }
 }
 
 void HubPropagator::step(double h, const PrescribedMotionSource& source, const HubInputs& inputs,
                          const IntegrationOptions& options) {
   if (!std::isfinite(h) || !(h > 0.0)) {
-    throw std::invalid_argument("step h must be finite and > 0 s, got " + num(h));
+    throw std::invalid_argument("step h must be finite and > 0 s, got " + formatDouble(h));
   }
   state_ = hubStep(model_, state_, time_, time_ + h, source, inputs, options, stats_);
   time_ += h;
@@ -400,11 +394,11 @@ void HubPropagator::step(double h, const PrescribedMotionSource& source, const H
 void HubPropagator::propagate(double tEnd, double h, const PrescribedMotionSource& source,
                               const HubInputs& inputs, const IntegrationOptions& options) {
   if (!std::isfinite(h) || !(h > 0.0)) {
-    throw std::invalid_argument("step h must be finite and > 0 s, got " + num(h));
+    throw std::invalid_argument("step h must be finite and > 0 s, got " + formatDouble(h));
   }
   if (!std::isfinite(tEnd) || !(tEnd > time_)) {
-    throw std::invalid_argument("tEnd must be finite and after the current time " + num(time_) +
-                                " s, got " + num(tEnd) + " s");
+    throw std::invalid_argument("tEnd must be finite and after the current time " + formatDouble(time_) +
+                                " s, got " + formatDouble(tEnd) + " s");
   }
   const double start = time_;
   // Steps of h; a remainder below 1e-9 h is absorbed into the last step.

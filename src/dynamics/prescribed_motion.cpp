@@ -1,4 +1,5 @@
 #include "dynamics/prescribed_motion.h"
+#include "math/format.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -10,18 +11,11 @@
 namespace gimbalkit {
 namespace {
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
-}
-
 template <typename Derived>
 void checkFiniteField(const char* field, const Eigen::MatrixBase<Derived>& m, const char* what,
                       double t) {
   if (!m.allFinite()) {
-    throw std::runtime_error(std::string(what) + ": non-finite " + field + " at t = " + num(t) +
+    throw std::runtime_error(std::string(what) + ": non-finite " + field + " at t = " + formatDouble(t) +
                              " s");
   }
 }
@@ -91,17 +85,17 @@ SegmentRotationSource::SegmentRotationSource(const Mat3& dcm_PM_initial,
     RotationSegment& s = segments_[k];
     const std::string where = "segments[" + std::to_string(k) + "]";
     if (!std::isfinite(s.t0) || !std::isfinite(s.tf) || !(s.tf > s.t0)) {
-      throw std::invalid_argument(where + " must have finite t0 < tf, got t0 = " + num(s.t0) +
-                                  " s, tf = " + num(s.tf) + " s");
+      throw std::invalid_argument(where + " must have finite t0 < tf, got t0 = " + formatDouble(s.t0) +
+                                  " s, tf = " + formatDouble(s.tf) + " s");
     }
     if (s.t0 < previousTf) {
-      throw std::invalid_argument(where + " starts at t0 = " + num(s.t0) +
+      throw std::invalid_argument(where + " starts at t0 = " + formatDouble(s.t0) +
                                   " s, before the previous segment ends (tf = " +
-                                  num(previousTf) + " s): segments must be sorted and must not "
+                                  formatDouble(previousTf) + " s): segments must be sorted and must not "
                                   "overlap");
     }
     if (!std::isfinite(s.phiRef)) {
-      throw std::invalid_argument(where + ".phiRef must be finite, got " + num(s.phiRef));
+      throw std::invalid_argument(where + ".phiRef must be finite, got " + formatDouble(s.phiRef));
     }
     requireDcm((where + ".dcm_P0M").c_str(), s.dcm_P0M);
     s.axis_P = normalizedAxis((where + ".axis_P").c_str(), s.axis_P);
@@ -110,8 +104,8 @@ SegmentRotationSource::SegmentRotationSource(const Mat3& dcm_PM_initial,
       throw std::invalid_argument(where + ".dcm_P0M must equal the attitude where the " +
                                   (k == 0 ? std::string("initial attitude dcm_PM_initial")
                                           : std::string("previous segment ends")) +
-                                  " (max |difference| <= " + num(kSegmentContinuityTol) +
-                                  "), got a difference of " + num(jump));
+                                  " (max |difference| <= " + formatDouble(kSegmentContinuityTol) +
+                                  "), got a difference of " + formatDouble(jump));
     }
     previousEnd = principalRotationToDcm(s.axis_P, s.phiRef) * s.dcm_P0M;
     previousTf = s.tf;
@@ -166,7 +160,7 @@ SmoothPrescribedSource::SmoothPrescribedSource(const SmoothMotionParams& params)
   for (double v : scalars) {
     if (!std::isfinite(v)) {
       throw std::invalid_argument("SmoothMotionParams amplitudes, frequencies and phases must be "
-                                  "finite, got " + num(v));
+                                  "finite, got " + formatDouble(v));
     }
   }
   requireFinite("SmoothMotionParams.r0_PM_M", p_.r0_PM_M);

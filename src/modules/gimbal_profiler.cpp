@@ -1,4 +1,5 @@
 #include "modules/gimbal_profiler.h"
+#include "math/format.h"
 
 #include <cmath>
 #include <limits>
@@ -14,13 +15,6 @@ namespace {
 
 // [rad] a description's final angle may move by this (rounding) and still be the same plan.
 constexpr double kPlanAngleTol = 1e-12;
-
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(15);
-  os << v;
-  return os.str();
-}
 
 bool sameValue(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
 
@@ -68,7 +62,7 @@ void GimbalProfiler::Reset(uint64_t CurrentSimNanos) {
   if (!c.table) throw std::invalid_argument(who + "table must be set (a LookupTable)");
   if (!std::isfinite(c.profileHorizon) || !(c.profileHorizon > 0.0)) {
     throw std::invalid_argument(who + "profileHorizon must be finite and > 0 [s], got " +
-                                num(c.profileHorizon));
+                                formatDouble(c.profileHorizon));
   }
   if (c.limitAction != LimitAction::kReject && c.limitAction != LimitAction::kFlag) {
     throw std::invalid_argument(who + "limitAction must be kReject or kFlag");
@@ -81,7 +75,7 @@ void GimbalProfiler::Reset(uint64_t CurrentSimNanos) {
   }
   if (horizonNanos_ == 0) {
     throw std::invalid_argument(who + "profileHorizon must be at least 1 ns, got " +
-                                num(c.profileHorizon) + " s");
+                                formatDouble(c.profileHorizon) + " s");
   }
   motor1ProfileInMsg.requireLinked();
   motor2ProfileInMsg.requireLinked();
@@ -108,9 +102,9 @@ void GimbalProfiler::UpdateState(uint64_t CurrentSimNanos) {
   if (state_.hasOutput && CurrentSimNanos - state_.lastUpdateTime > horizonNanos_) {
     throw std::invalid_argument(
         displayName() + ": this update comes " +
-        num(nano2sec(CurrentSimNanos - state_.lastUpdateTime)) +
+        formatDouble(nano2sec(CurrentSimNanos - state_.lastUpdateTime)) +
         " s after the previous one, beyond the profileHorizon of " +
-        num(configUsed_.profileHorizon) +
+        formatDouble(configUsed_.profileHorizon) +
         " s that prescribedRotationProfileOutMsg covered: set config.profileHorizon to at least "
         "the task period");
   }
@@ -178,9 +172,9 @@ void GimbalProfiler::step(uint64_t t) {
     const double theta = in().theta;
     if (!(std::abs(theta - thetas[k]) <= kMotorAngleConsistencyTol)) {
       throw std::invalid_argument(
-          who + ": " + in.portName() + ".theta = " + num(theta) + " rad disagrees with motor" +
-          std::to_string(k + 1) + "ProfileInMsg, which gives " + num(thetas[k]) +
-          " rad at t = " + num(ts) + " s: are the two inputs connected to the same motor?");
+          who + ": " + in.portName() + ".theta = " + formatDouble(theta) + " rad disagrees with motor" +
+          std::to_string(k + 1) + "ProfileInMsg, which gives " + formatDouble(thetas[k]) +
+          " rad at t = " + formatDouble(ts) + " s: are the two inputs connected to the same motor?");
     }
   }
 
@@ -192,11 +186,11 @@ void GimbalProfiler::step(uint64_t t) {
     const double d =
         std::max(m1.totalSteps() ? m1.stepDuration : 0.0, m2.totalSteps() ? m2.stepDuration : 0.0);
     throw std::invalid_argument(
-        who + ": profileHorizon = " + num(configUsed_.profileHorizon) + " s spans " +
-        std::to_string(count) + " motor steps (step time " + num(d) + " s) but " +
+        who + ": profileHorizon = " + formatDouble(configUsed_.profileHorizon) + " s spans " +
+        std::to_string(count) + " motor steps (step time " + formatDouble(d) + " s) but " +
         "PrescribedRotationProfileMsgPayload holds at most kMaxProfileSegments = " +
         std::to_string(kMaxProfileSegments) + " segments: use profileHorizon <= " +
-        num((kMaxProfileSegments - 2) * d) + " s (and at least the task period)");
+        formatDouble((kMaxProfileSegments - 2) * d) + " s (and at least the task period)");
   }
   const std::vector<GimbalStep> steps = gimbalStepsInWindow(table, m1, m2, ts, te, flag);
   PrescribedRotationProfileMsgPayload prof;

@@ -1,4 +1,5 @@
 #include "modules/hub_dynamics_module.h"
+#include "math/format.h"
 
 #include <cmath>
 #include <sstream>
@@ -10,13 +11,6 @@
 
 namespace gimbalkit {
 namespace {
-
-std::string num(double x) {
-  std::ostringstream os;
-  os.precision(17);
-  os << x;
-  return os.str();
-}
 
 Vec3 vec(const double (&a)[3]) { return Vec3(a[0], a[1], a[2]); }
 
@@ -85,8 +79,8 @@ PrescribedState ModulePrescribedSource::at(double t, Limit limit) const {
   PrescribedState s = held_;
   if (rotation_) {
     if (!(t >= validFrom_ - kWindowTol_s && t <= validUntil_ + kWindowTol_s)) {
-      throw std::runtime_error("prescribed rotation profile valid on [" + num(validFrom_) + ", " +
-                               num(validUntil_) + "] s evaluated at t = " + num(t) +
+      throw std::runtime_error("prescribed rotation profile valid on [" + formatDouble(validFrom_) + ", " +
+                               formatDouble(validUntil_) + "] s evaluated at t = " + formatDouble(t) +
                                " s: the profile must cover every step (raise the profiler's "
                                "profileHorizon to at least the dynamics' period)");
     }
@@ -129,7 +123,7 @@ void SpacecraftHubDynamics::Reset(uint64_t CurrentSimNanos) {
     requireFinite("sigma_PM", c.sigma_PM);
     requireFinite("r_PM_M", c.r_PM_M);
     if (!std::isfinite(c.thrust) || c.thrust < 0.0) {
-      throw std::invalid_argument("thrust must be finite and >= 0 N, got " + num(c.thrust));
+      throw std::invalid_argument("thrust must be finite and >= 0 N, got " + formatDouble(c.thrust));
     }
     if (c.couplingMode != CouplingMode::kExact && c.couplingMode != CouplingMode::kSampled) {
       throw std::invalid_argument("couplingMode must be kExact or kSampled");
@@ -168,8 +162,8 @@ void SpacecraftHubDynamics::UpdateState(uint64_t CurrentSimNanos) {
     const ModulePrescribedSource& src = state_.source;
     if (src.isProfile() && t1 > src.validUntil() + ModulePrescribedSource::kWindowTol_s) {
       throw std::runtime_error(displayName() + ": the prescribed rotation profile read at " +
-                               num(t0) + " s is valid until " + num(src.validUntil()) +
-                               " s, short of this update at " + num(t1) +
+                               formatDouble(t0) + " s is valid until " + formatDouble(src.validUntil()) +
+                               " s, short of this update at " + formatDouble(t1) +
                                " s (raise the profiler's profileHorizon)");
     }
     IntegrationOptions options;
@@ -217,7 +211,7 @@ void SpacecraftHubDynamics::readInputs(double t_s) {
       state_.source = ModulePrescribedSource::held(rotation, translation, t_s, exact);
     }
   } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(displayName() + " input at " + num(t_s) + " s: " + e.what());
+    throw std::invalid_argument(displayName() + " input at " + formatDouble(t_s) + " s: " + e.what());
   }
   HubInputs in;
   if (extForceTorqueInMsg.isWritten()) {
@@ -226,7 +220,7 @@ void SpacecraftHubDynamics::readInputs(double t_s) {
     in.force_B = vec(f.forceRequestBody);
     in.torque_B = vec(f.torqueRequestBody);
     if (!in.force_N.allFinite() || !in.force_B.allFinite() || !in.torque_B.allFinite()) {
-      throw std::invalid_argument(displayName() + ".extForceTorqueInMsg at " + num(t_s) +
+      throw std::invalid_argument(displayName() + ".extForceTorqueInMsg at " + formatDouble(t_s) +
                                   " s holds a non-finite force or torque");
     }
   }
@@ -277,7 +271,7 @@ void SpacecraftHubDynamics::writeOutputs(uint64_t t, double t_s) {
       !std::isfinite(hd.rotKineticEnergy) || !std::isfinite(hd.orbKineticEnergy) ||
       !finite(&hd.mountForce_B[0], 3) || !finite(&hd.mountTorque_B[0], 3) ||
       !finite(&sc.r_CN_N[0], 3) || !finite(&sc.v_CN_N[0], 3) || !finite(&sc.omegaDot_BN_B[0], 3)) {
-    throw std::runtime_error(displayName() + ": non-finite output at t = " + num(t_s) + " s");
+    throw std::runtime_error(displayName() + ": non-finite output at t = " + formatDouble(t_s) + " s");
   }
   scStateOutMsg.write(sc, moduleID, t);
   hubDynamicsOutMsg.write(hd, moduleID, t);

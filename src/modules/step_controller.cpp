@@ -1,4 +1,5 @@
 #include "modules/step_controller.h"
+#include "math/format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,13 +10,6 @@
 
 namespace gimbalkit {
 namespace {
-
-std::string num(double x) {
-  std::ostringstream os;
-  os.precision(17);
-  os << x;
-  return os.str();
-}
 
 bool sameValue(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
 
@@ -54,7 +48,7 @@ void StepController::Reset(uint64_t /*CurrentSimNanos*/) {
     }
     if (!std::isfinite(c.stepAngle) || !(c.stepAngle > 0.0)) {
       throw std::invalid_argument(who + "stepAngle must be finite and > 0 [rad] when "
-                                  "tipTiltRefInMsg is connected, got " + num(c.stepAngle));
+                                  "tipTiltRefInMsg is connected, got " + formatDouble(c.stepAngle));
     }
   } else if (c.table || c.stepAngle != 0.0) {
     throw std::invalid_argument(who + "table and stepAngle are used only when tipTiltRefInMsg "
@@ -99,7 +93,7 @@ void StepController::UpdateState(uint64_t CurrentSimNanos) {
         const GimbalTipTiltRefMsgPayload& r = tipTiltRefInMsg();
         if (!std::isfinite(r.tipRef) || !std::isfinite(r.tiltRef)) {
           throw std::invalid_argument(displayName() + ": tipTiltRefInMsg must be finite, got (" +
-                                      num(r.tipRef) + ", " + num(r.tiltRef) + ") rad");
+                                      formatDouble(r.tipRef) + ", " + formatDouble(r.tiltRef) + ") rad");
         }
         state_.tipRef = r.tipRef;
         state_.tiltRef = r.tiltRef;
@@ -188,9 +182,9 @@ void StepController::startFirst(uint64_t t) {
       state_.solution = stepCountsForTipTilt(*configUsed_.table, state_.tipRef, state_.tiltRef,
                                              theta1, theta2, configUsed_.stepAngle);
     } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(displayName() + ": tip/tilt reference (" + num(state_.tipRef) +
-                                  ", " + num(state_.tiltRef) + ") rad from motor angles (" +
-                                  num(theta1) + ", " + num(theta2) + ") rad: " + e.what());
+      throw std::invalid_argument(displayName() + ": tip/tilt reference (" + formatDouble(state_.tipRef) +
+                                  ", " + formatDouble(state_.tiltRef) + ") rad from motor angles (" +
+                                  formatDouble(theta1) + ", " + formatDouble(theta2) + ") rad: " + e.what());
     }
     state_.hasSolution = true;
     state_.steps = {state_.solution.steps1, state_.solution.steps2};

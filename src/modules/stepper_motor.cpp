@@ -1,4 +1,5 @@
 #include "modules/stepper_motor.h"
+#include "math/format.h"
 
 #include <cmath>
 #include <limits>
@@ -8,13 +9,6 @@
 
 namespace gimbalkit {
 namespace {
-
-std::string num(double x) {
-  std::ostringstream os;
-  os.precision(17);
-  os << x;
-  return os.str();
-}
 
 int toInt(int64_t v, const char* name) {
   if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) {
@@ -64,14 +58,14 @@ void StepperMotor::Reset(uint64_t CurrentSimNanos) {
   const std::string who = displayName() + " config: ";
   const Config& c = config;
   if (!std::isfinite(c.thetaInit)) {
-    throw std::invalid_argument(who + "thetaInit must be finite [rad], got " + num(c.thetaInit));
+    throw std::invalid_argument(who + "thetaInit must be finite [rad], got " + formatDouble(c.thetaInit));
   }
   const bool byTime = c.stepTime != 0.0;
   const bool byAccel = c.thetaDDotMax != 0.0;
   if (byTime == byAccel) {
     throw std::invalid_argument(who + "set exactly one of stepTime [s] and thetaDDotMax "
-                                "[rad/s^2] (the other 0), got stepTime = " + num(c.stepTime) +
-                                ", thetaDDotMax = " + num(c.thetaDDotMax));
+                                "[rad/s^2] (the other 0), got stepTime = " + formatDouble(c.stepTime) +
+                                ", thetaDDotMax = " + formatDouble(c.thetaDDotMax));
   }
   std::optional<StepperParams> params;
   try {

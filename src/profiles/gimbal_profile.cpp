@@ -1,4 +1,5 @@
 #include "profiles/gimbal_profile.h"
+#include "math/format.h"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -12,15 +13,8 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(15);
-  os << v;
-  return os.str();
-}
-
 std::string degPair(double a, double b) {
-  return "(" + num(a * kRadToDeg) + ", " + num(b * kRadToDeg) + ") deg";
+  return "(" + formatDouble(a * kRadToDeg) + ", " + formatDouble(b * kRadToDeg) + ") deg";
 }
 
 const MotorMotion& pick(int motor, const MotorMotion& m1, const MotorMotion& m2) {
@@ -55,8 +49,8 @@ void validateMotorMotion(const MotorMotion& m, const char* name) {
     throw std::invalid_argument(n +
                                 ": stepStartTime, stepDuration, thetaStepStart and stepAngle "
                                 "must be finite, got " +
-                                num(m.stepStartTime) + ", " + num(m.stepDuration) + ", " +
-                                num(m.thetaStepStart) + ", " + num(m.stepAngle));
+                                formatDouble(m.stepStartTime) + ", " + formatDouble(m.stepDuration) + ", " +
+                                formatDouble(m.thetaStepStart) + ", " + formatDouble(m.stepAngle));
   }
   if (m.stepsRemaining < 0) {
     throw std::invalid_argument(n + ": stepsRemaining must be >= 0, got " +
@@ -64,7 +58,7 @@ void validateMotorMotion(const MotorMotion& m, const char* name) {
   }
   if (m.totalSteps() > 0 && !(m.stepDuration > 0.0)) {
     throw std::invalid_argument(n + ": stepDuration must be > 0 while steps remain, got " +
-                                num(m.stepDuration) + " s with " + std::to_string(m.totalSteps()) +
+                                formatDouble(m.stepDuration) + " s with " + std::to_string(m.totalSteps()) +
                                 " steps described");
   }
   if (m.stepsPending != 0 && m.stepAngle == 0.0) {
@@ -117,8 +111,8 @@ void requireSequential(const MotorMotion& m1, const MotorMotion& m2) {
       std::min(m1.endTime(), m2.endTime()) - std::max(m1.stepStartTime, m2.stepStartTime);
   if (overlap > kStepBoundarySnap * std::min(m1.stepDuration, m2.stepDuration)) {
     throw std::invalid_argument(
-        "motor 1 steps over [" + num(m1.stepStartTime) + ", " + num(m1.endTime()) +
-        "] s and motor 2 over [" + num(m2.stepStartTime) + ", " + num(m2.endTime()) +
+        "motor 1 steps over [" + formatDouble(m1.stepStartTime) + ", " + formatDouble(m1.endTime()) +
+        "] s and motor 2 over [" + formatDouble(m2.stepStartTime) + ", " + formatDouble(m2.endTime()) +
         "] s: the gimbal profiler supports sequential actuation only (one motor stepping at a "
         "time, as in the paper); finish one motor's command before commanding the other");
   }
@@ -131,12 +125,12 @@ void TipTiltLimits::validate() const {
     if (std::isnan(*v)) throw std::invalid_argument(std::string("limits.") + name + " is NaN");
   }
   if (!(tipMin <= tipMax)) {
-    throw std::invalid_argument("limits: tipMin (" + num(tipMin) +
-                                " rad) must not exceed tipMax (" + num(tipMax) + " rad)");
+    throw std::invalid_argument("limits: tipMin (" + formatDouble(tipMin) +
+                                " rad) must not exceed tipMax (" + formatDouble(tipMax) + " rad)");
   }
   if (!(tiltMin <= tiltMax)) {
-    throw std::invalid_argument("limits: tiltMin (" + num(tiltMin) +
-                                " rad) must not exceed tiltMax (" + num(tiltMax) + " rad)");
+    throw std::invalid_argument("limits: tiltMin (" + formatDouble(tiltMin) +
+                                " rad) must not exceed tiltMax (" + formatDouble(tiltMax) + " rad)");
   }
 }
 
@@ -181,7 +175,7 @@ RotationSegment stepSegment(const LookupTable& table, int motor, double thetaSta
 GimbalState evaluateGimbal(const LookupTable& table, const MotorMotion& m1, const MotorMotion& m2,
                            double t, Limit limit, bool clampToTable) {
   if (!std::isfinite(t))
-    throw std::invalid_argument("evaluateGimbal: t must be finite, got " + num(t));
+    throw std::invalid_argument("evaluateGimbal: t must be finite, got " + formatDouble(t));
   validateMotorMotion(m1, "motor 1 motion");
   validateMotorMotion(m2, "motor 2 motion");
   requireSequential(m1, m2);
@@ -221,8 +215,8 @@ std::vector<GimbalStep> gimbalStepsInWindow(const LookupTable& table, const Moto
                                             const MotorMotion& m2, double t0, double t1,
                                             bool clampToTable) {
   if (!std::isfinite(t0) || !std::isfinite(t1) || t1 < t0) {
-    throw std::invalid_argument("gimbalStepsInWindow: need finite t0 <= t1, got [" + num(t0) +
-                                ", " + num(t1) + "] s");
+    throw std::invalid_argument("gimbalStepsInWindow: need finite t0 <= t1, got [" + formatDouble(t0) +
+                                ", " + formatDouble(t1) + "] s");
   }
   validateMotorMotion(m1, "motor 1 motion");
   validateMotorMotion(m2, "motor 2 motion");
@@ -272,9 +266,9 @@ std::optional<std::string> findLimitViolation(const LookupTable& table, const Mo
                                 const std::string& where) -> std::optional<std::string> {
     if (!limits.contains(tt(0), tt(1))) {
       return "tip/tilt " + degPair(tt(0), tt(1)) + " " + where + " leaves the limits tip [" +
-             num(limits.tipMin * kRadToDeg) + ", " + num(limits.tipMax * kRadToDeg) +
-             "] deg, tilt [" + num(limits.tiltMin * kRadToDeg) + ", " +
-             num(limits.tiltMax * kRadToDeg) + "] deg";
+             formatDouble(limits.tipMin * kRadToDeg) + ", " + formatDouble(limits.tipMax * kRadToDeg) +
+             "] deg, tilt [" + formatDouble(limits.tiltMin * kRadToDeg) + ", " +
+             formatDouble(limits.tiltMax * kRadToDeg) + "] deg";
     }
     return std::nullopt;
   };
@@ -284,7 +278,7 @@ std::optional<std::string> findLimitViolation(const LookupTable& table, const Mo
   {
     const double th1 = motorPhaseAt(m1, tFirst, Limit::kLeft).thetaStart;
     const double th2 = motorPhaseAt(m2, tFirst, Limit::kLeft).thetaStart;
-    const std::string where = "at the start (t = " + num(tFirst) + " s)";
+    const std::string where = "at the start (t = " + formatDouble(tFirst) + " s)";
     if (auto v = checkAngles(th1, th2, where)) return v;
     if (auto v = checkTipTilt(table.tipTilt(th1, th2, true), where)) return v;
   }
@@ -297,7 +291,7 @@ std::optional<std::string> findLimitViolation(const LookupTable& table, const Mo
       const double th0 = m.stepStartAngle(k);
       const double thf = m.stepStartAngle(k + 1);
       const std::string where = "at the end of step " + std::to_string(k) + " of motor " +
-                                std::to_string(motor) + " (t = " + num(start + m.stepDuration) +
+                                std::to_string(motor) + " (t = " + formatDouble(start + m.stepDuration) +
                                 " s)";
       if (auto v = motor == 1 ? checkAngles(thf, otherTheta, where)
                               : checkAngles(otherTheta, thf, where)) {
@@ -311,7 +305,7 @@ std::optional<std::string> findLimitViolation(const LookupTable& table, const Mo
       if (auto v = checkTipTilt(dcmToEuler2(i, j, mid),
                                 "halfway through step " + std::to_string(k) + " of motor " +
                                     std::to_string(motor) +
-                                    " (t = " + num(start + 0.5 * m.stepDuration) + " s)")) {
+                                    " (t = " + formatDouble(start + 0.5 * m.stepDuration) + " s)")) {
         return v;
       }
     }

@@ -1,4 +1,5 @@
 #include "profiles/lookup_table.h"
+#include "math/format.h"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -30,14 +31,7 @@ constexpr double kInverseMaxStep = 0.5;
 // widened by this fraction of the box's larger side (cell edges are curved in tip/tilt).
 constexpr double kCandidateMargin = 0.5;
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(15);
-  os << v;
-  return os.str();
-}
-
-std::string pairDeg(double a, double b) { return "(" + num(a) + ", " + num(b) + ") deg"; }
+std::string pairDeg(double a, double b) { return "(" + formatDouble(a) + ", " + formatDouble(b) + ") deg"; }
 
 double wrapPi(double a) {
   double w = std::remainder(a, 2.0 * kPi);
@@ -425,12 +419,12 @@ void checkNodes(const char* name, const std::vector<double>& n) {
   for (size_t k = 0; k < n.size(); ++k) {
     if (!std::isfinite(n[k])) {
       throw std::invalid_argument(std::string(name) + "[" + std::to_string(k) +
-                                  "] must be finite, got " + num(n[k]));
+                                  "] must be finite, got " + formatDouble(n[k]));
     }
     if (k > 0 && !(n[k] > n[k - 1])) {
-      throw std::invalid_argument(std::string(name) + "[" + std::to_string(k) + "] = " + num(n[k]) +
+      throw std::invalid_argument(std::string(name) + "[" + std::to_string(k) + "] = " + formatDouble(n[k]) +
                                   " must be greater than " + name + "[" + std::to_string(k - 1) +
-                                  "] = " + num(n[k - 1]) + ": nodes must increase strictly");
+                                  "] = " + formatDouble(n[k - 1]) + ": nodes must increase strictly");
     }
   }
 }
@@ -539,7 +533,7 @@ LookupTable LookupTable::fromRows(const Eigen::MatrixXd& rows_deg,
       r.v[c] = rows_deg(k, c);
       if (!std::isfinite(r.v[c])) {
         throw std::invalid_argument(r.where + ": column " + std::to_string(c) + " (" +
-                                    kRoleNames[c] + ") is " + num(r.v[c]) +
+                                    kRoleNames[c] + ") is " + formatDouble(r.v[c]) +
                                     "; values must be finite numbers");
       }
     }
@@ -575,7 +569,7 @@ LookupTable LookupTable::fromGrid(const std::vector<double>& motor1_deg,
         if (!std::isfinite((*m)(a, b))) {
           throw std::invalid_argument(std::string(name) + "[" + std::to_string(a) + ", " +
                                       std::to_string(b) + "] must be finite, got " +
-                                      num((*m)(a, b)));
+                                      formatDouble((*m)(a, b)));
         }
       }
     }
@@ -620,8 +614,8 @@ void LookupTable::build(std::vector<double> nodes1_deg, std::vector<double> node
               " and " +
               pairDeg(nodes1_deg[static_cast<size_t>(a + da)],
                       nodes2_deg[static_cast<size_t>(b + db)]) +
-              " differ by a rotation of " + num(rot / kDegToRad) +
-              " deg; neighbouring nodes may differ by at most " + num(kMaxNeighbourRotation_deg) +
+              " differ by a rotation of " + formatDouble(rot / kDegToRad) +
+              " deg; neighbouring nodes may differ by at most " + formatDouble(kMaxNeighbourRotation_deg) +
               " deg for the interpolation to be defined");
         }
       }
@@ -643,15 +637,15 @@ void LookupTable::locate(const std::vector<double>& nodes, double theta, bool cl
                          const char* what, int& cell, double& u) const {
   const double lo = nodes.front(), hi = nodes.back();
   if (!std::isfinite(theta)) {
-    throw std::invalid_argument(std::string(what) + " must be finite, got " + num(theta));
+    throw std::invalid_argument(std::string(what) + " must be finite, got " + formatDouble(theta));
   }
   if (theta < lo || theta > hi) {
     const bool nearEdge = theta >= lo - kTableEdgeTol && theta <= hi + kTableEdgeTol;
     if (!clamp && !nearEdge) {
-      throw std::invalid_argument(std::string(what) + " = " + num(theta) + " rad (" +
-                                  num(theta / kDegToRad) +
-                                  " deg) lies outside the table's range [" + num(lo / kDegToRad) +
-                                  ", " + num(hi / kDegToRad) + "] deg (" + source_ +
+      throw std::invalid_argument(std::string(what) + " = " + formatDouble(theta) + " rad (" +
+                                  formatDouble(theta / kDegToRad) +
+                                  " deg) lies outside the table's range [" + formatDouble(lo / kDegToRad) +
+                                  ", " + formatDouble(hi / kDegToRad) + "] deg (" + source_ +
                                   "); the table clamps only when built with clamp");
     }
     theta = theta < lo ? lo : hi;
@@ -735,8 +729,8 @@ Eigen::MatrixX2d LookupTable::reachableBoundary() const {
 
 bool LookupTable::inReachableSet(double tip, double tilt) const {
   if (!std::isfinite(tip) || !std::isfinite(tilt)) {
-    throw std::invalid_argument("inReachableSet: tip and tilt must be finite, got (" + num(tip) +
-                                ", " + num(tilt) + ")");
+    throw std::invalid_argument("inReachableSet: tip and tilt must be finite, got (" + formatDouble(tip) +
+                                ", " + formatDouble(tilt) + ")");
   }
   return insidePolygon(reachableBoundary(), tip, tilt);
 }
@@ -791,12 +785,12 @@ bool solveInCell(const LookupTable& t, int a, int b, const Vec2& ref, Vec2& u) {
 Vec2 motorAnglesForTipTilt(const LookupTable& table, double tipRef_rad, double tiltRef_rad,
                            double theta1_0_rad, double theta2_0_rad) {
   if (!std::isfinite(tipRef_rad) || !std::isfinite(tiltRef_rad)) {
-    throw std::invalid_argument("tip/tilt reference must be finite, got (" + num(tipRef_rad) +
-                                ", " + num(tiltRef_rad) + ") rad");
+    throw std::invalid_argument("tip/tilt reference must be finite, got (" + formatDouble(tipRef_rad) +
+                                ", " + formatDouble(tiltRef_rad) + ") rad");
   }
   if (!std::isfinite(theta1_0_rad) || !std::isfinite(theta2_0_rad)) {
-    throw std::invalid_argument("initial motor angles must be finite, got (" + num(theta1_0_rad) +
-                                ", " + num(theta2_0_rad) + ") rad");
+    throw std::invalid_argument("initial motor angles must be finite, got (" + formatDouble(theta1_0_rad) +
+                                ", " + formatDouble(theta2_0_rad) + ") rad");
   }
   const Vec2 ref(tipRef_rad, tiltRef_rad);
   const auto& n1 = table.motor1Nodes();
@@ -854,7 +848,7 @@ StepCountSolution stepCountsForTipTilt(const LookupTable& table, double tipRef_r
                                        double tiltRef_rad, double theta1_0_rad, double theta2_0_rad,
                                        double stepAngle_rad) {
   if (!(stepAngle_rad > 0.0) || !std::isfinite(stepAngle_rad)) {
-    throw std::invalid_argument("stepAngle_rad must be finite and > 0, got " + num(stepAngle_rad));
+    throw std::invalid_argument("stepAngle_rad must be finite and > 0, got " + formatDouble(stepAngle_rad));
   }
   const Vec2 thetaRef =
       motorAnglesForTipTilt(table, tipRef_rad, tiltRef_rad, theta1_0_rad, theta2_0_rad);
@@ -868,8 +862,8 @@ StepCountSolution stepCountsForTipTilt(const LookupTable& table, double tipRef_r
   for (int m = 0; m < 2; ++m) {
     const double n = std::round((thetaRef(m) - start[m]) / stepAngle_rad);
     if (std::abs(n) > static_cast<double>(std::numeric_limits<int>::max() - 2)) {
-      throw std::invalid_argument("motor " + std::to_string(m + 1) + " would need " + num(n) +
-                                  " steps of " + num(stepAngle_rad) +
+      throw std::invalid_argument("motor " + std::to_string(m + 1) + " would need " + formatDouble(n) +
+                                  " steps of " + formatDouble(stepAngle_rad) +
                                   " rad: more than an int holds");
     }
     int k = static_cast<int>(n);
@@ -880,8 +874,8 @@ StepCountSolution stepCountsForTipTilt(const LookupTable& table, double tipRef_r
     f = start[m] + k * stepAngle_rad;
     if (f > hi || f < lo) {
       throw std::invalid_argument("motor " + std::to_string(m + 1) + " cannot reach " +
-                                  num(thetaRef(m)) + " rad in whole steps of " +
-                                  num(stepAngle_rad) + " rad from " + num(start[m]) +
+                                  formatDouble(thetaRef(m)) + " rad in whole steps of " +
+                                  formatDouble(stepAngle_rad) + " rad from " + formatDouble(start[m]) +
                                   " rad without leaving the table's range");
     }
     steps[m] = k;

@@ -1,4 +1,5 @@
 #include "profiles/stepper_profile.h"
+#include "math/format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -19,13 +20,6 @@ double seconds(uint64_t ns) { return static_cast<double>(ns) * 1e-9; }
 
 int64_t absSteps(int64_t n) { return n < 0 ? -n : n; }
 int signOf(int64_t n) { return n > 0 ? 1 : (n < 0 ? -1 : 0); }
-
-std::string num(double x) {
-  std::ostringstream os;
-  os.precision(17);
-  os << x;
-  return os.str();
-}
 
 // A run of n back-to-back steps from `start`; the angle at boundary j is
 // base + (offset + sign j) * dtheta and the step position there positionStart + sign j.
@@ -109,7 +103,7 @@ void requireEndRepresentable(uint64_t start, int64_t n, uint64_t dt, const std::
 uint64_t StepperParams::roundNanos(const char* name, double t_s) {
   if (!std::isfinite(t_s) || t_s < 0.0 || t_s * kNanosPerSecond >= 9.2e18) {
     throw std::invalid_argument(std::string(name) + " must be a finite time in [0, 9.2e9] s, got " +
-                                num(t_s));
+                                formatDouble(t_s));
   }
   if (t_s == 0.0) return 0;
   // t_s = M 2^shift exactly, M < 2^53; t_s * 1e9 = M * 1e9 * 2^shift, rounded in integers.
@@ -135,7 +129,7 @@ StepperParams::StepperParams(double stepAngle, uint64_t stepNanos)
       thetaDDotMax_(4.0 * stepAngle / (stepTime_ * stepTime_)) {
   if (!std::isfinite(thetaDDotMax_)) {
     throw std::invalid_argument("stepper: 4 stepAngle / stepTime^2 must be finite, got stepAngle = " +
-                                num(stepAngle) + " rad, stepTime = " + num(stepTime_) + " s");
+                                formatDouble(stepAngle) + " rad, stepTime = " + formatDouble(stepTime_) + " s");
   }
 }
 
@@ -143,7 +137,7 @@ namespace {
 void requirePositive(const char* name, double x, const char* unit) {
   if (!std::isfinite(x) || !(x > 0.0)) {
     throw std::invalid_argument(std::string(name) + " must be finite and > 0 [" + unit +
-                                "], got " + num(x));
+                                "], got " + formatDouble(x));
   }
 }
 }  // namespace
@@ -153,7 +147,7 @@ StepperParams StepperParams::fromStepTime(double stepAngle, double stepTime) {
   requirePositive("stepTime", stepTime, "s");
   const uint64_t ns = roundNanos("stepTime", stepTime);
   if (ns == 0) {
-    throw std::invalid_argument("stepTime must round to at least 1 ns, got " + num(stepTime) +
+    throw std::invalid_argument("stepTime must round to at least 1 ns, got " + formatDouble(stepTime) +
                                 " s");
   }
   return StepperParams(stepAngle, ns);
@@ -165,14 +159,14 @@ StepperParams StepperParams::fromMaxAcceleration(double stepAngle, double thetaD
   const double dt = 2.0 * std::sqrt(stepAngle / thetaDDotMax);  // Eq. 2
   if (!std::isfinite(dt) || dt * kNanosPerSecond >= 9.2e18) {
     throw std::invalid_argument("step time 2 sqrt(stepAngle/thetaDDotMax) must be at most 9.2e9 s, "
-                                "got stepAngle = " + num(stepAngle) + " rad, thetaDDotMax = " +
-                                num(thetaDDotMax) + " rad/s^2");
+                                "got stepAngle = " + formatDouble(stepAngle) + " rad, thetaDDotMax = " +
+                                formatDouble(thetaDDotMax) + " rad/s^2");
   }
   const uint64_t ns = roundNanos("step time 2 sqrt(stepAngle/thetaDDotMax)", dt);
   if (ns == 0) {
-    throw std::invalid_argument("step time 2 sqrt(stepAngle/thetaDDotMax) = " + num(dt) +
-                                " s must round to at least 1 ns (stepAngle = " + num(stepAngle) +
-                                " rad, thetaDDotMax = " + num(thetaDDotMax) + " rad/s^2)");
+    throw std::invalid_argument("step time 2 sqrt(stepAngle/thetaDDotMax) = " + formatDouble(dt) +
+                                " s must round to at least 1 ns (stepAngle = " + formatDouble(stepAngle) +
+                                " rad, thetaDDotMax = " + formatDouble(thetaDDotMax) + " rad/s^2)");
   }
   return StepperParams(stepAngle, ns);
 }
@@ -195,12 +189,12 @@ MotionRuns motionRuns(const StepperMotion& m) {
   }
   if (!std::isfinite(m.thetaStepStart) || !std::isfinite(m.stepAngle)) {
     throw std::invalid_argument(who + ": thetaStepStart and stepAngle must be finite, got " +
-                                num(m.thetaStepStart) + ", " + num(m.stepAngle));
+                                formatDouble(m.thetaStepStart) + ", " + formatDouble(m.stepAngle));
   }
   const bool steps = m.stepsRemaining > 0 || m.stepsPending != 0;
   if (steps && (m.stepDuration == 0 || m.stepAngle == 0.0)) {
     throw std::invalid_argument(who + ": steps need stepDuration > 0 and stepAngle != 0, got " +
-                                std::to_string(m.stepDuration) + " ns, " + num(m.stepAngle) +
+                                std::to_string(m.stepDuration) + " ns, " + formatDouble(m.stepAngle) +
                                 " rad");
   }
   if (m.stepsPending != 0 && (m.stepsRemaining == 0 || !m.moving)) {
@@ -285,7 +279,7 @@ StopPoint stopIfCommandedAt(const StepperMotion& m, uint64_t t) {
 StepperProfile::StepperProfile(const StepperParams& params, double thetaInit, uint64_t startTime)
     : params_(params), thetaInit_(thetaInit), startTime_(startTime), lastCommandTime_(startTime) {
   if (!std::isfinite(thetaInit)) {
-    throw std::invalid_argument("thetaInit must be finite [rad], got " + num(thetaInit));
+    throw std::invalid_argument("thetaInit must be finite [rad], got " + formatDouble(thetaInit));
   }
 }
 

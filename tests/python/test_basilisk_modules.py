@@ -164,6 +164,13 @@ def test_reset_errors_reach_python_with_the_module_message():
         sim.InitializeSimulation()
 
 
+def test_config_is_read_only_after_reset():
+    pair = MotorPair(0.1, DEG, 1.0, 2)
+    pair.gk.setStepAngle(2 * DEG)
+    with pytest.raises(RuntimeError, match="gimbalkitMotor: config changed after Reset"):
+        pair.run_to(1.0)
+
+
 def test_getters_report_the_values_used_after_reset():
     pair = MotorPair(0.1, 0.5 * DEG, 1.0, 0)
     assert pair.gk.getStepTime() == pytest.approx(1.0, abs=1e-15)
