@@ -15,8 +15,10 @@ if [ ! -f /usr/include/gtest/gtest.h ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq libgtest-dev
 fi
 
-echo "== installing gimbalkit with its test requirements"
-python -m pip install --quiet --disable-pip-version-check ".[test]"
+echo "== installing gimbalkit, its test requirements, Basilisk 2.12.1 and the gimbalkit_bsk extension"
+python -m pip install --quiet --disable-pip-version-check ".[test,basilisk]" ./swig
+# The Basilisk cross-validation must run here, never skip.
+export GIMBALKIT_REQUIRE_BASILISK=1
 
 PREFIX="$(python -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')/cmeel.prefix"
 cpp_suite() {  # name, extra cmake args...

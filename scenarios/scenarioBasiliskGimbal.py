@@ -1,0 +1,306 @@
+"""The paper's gimbal maneuver inside Basilisk: Basilisk's spacecraft and prescribed-motion effector
+driven by gimbalkit's modules (the gimbalkit_bsk extension, docs/basilisk.md).
+
+Each motor takes 256 steps of 0.5 deg at 2 deg/s^2 (1 s a step), motor 1 then motor 2, through the
+shipped default table (``gimbalkit.defaultTablePath()``). The chain is the one of
+``gimbalkit.scenario`` with Basilisk in place of gimbalkit's scheduler and dynamics:
+
+    gimbalkit_bsk StepController -> StepperMotor 1, 2 -> GimbalProfiler   (profiler task)
+    Basilisk Spacecraft (RK4) + PrescribedMotionStateEffector            (dynamics task)
+    recorders and a momentum logger                                      (output task)
+
+The scenario takes the same TOML configuration as ``scenarioGimbalThrusterPointing.py`` (default:
+every default value). Basilisk's effector holds each prescribed-rotation sample over its dynamics
+step (it integrates sigma_PM from omega_PM_P = omega + omegaPrime * dt), so the default profiler
+period of 0.1 s leaves the platform stale between samples; ``profiler_step_s=0.01`` (the dynamics
+step) gives the consistent, sample-aligned coupling. Run ``python scenarios/scenarioBasiliskGimbal.py``
+to show the figures, or call ``run(show_plots=False)``.
+"""
+from __future__ import annotations
+
+import math
+import os
+import time
+from dataclasses import dataclass, field
+from typing import Any, Optional
+
+import numpy as np
+
+import gimbalkit
+from gimbalkit.config import ConfigError, ScenarioConfig, load_config
+from gimbalkit.scenario import CSV_COLUMNS, resolve_table_path
+
+from Basilisk.simulation import prescribedMotionStateEffector, spacecraft
+from Basilisk.utilities import RigidBodyKinematics as rbk
+from Basilisk.utilities import SimulationBaseClass
+
+import gimbalkit_bsk
+from gimbalkit_bsk import gimbalProfiler, stepController, stepperMotor
+
+CONFIG = os.path.join(os.path.dirname(os.path.abspath(__file__)), "gimbalThrusterPointing.toml")
+
+
+@dataclass
+class BasiliskGimbalSim:
+    """A built, initialised Basilisk simulation of the maneuver."""
+
+    sim: Any
+    modules: dict[str, Any]  #: every module, by name (kept alive with the simulation)
+    recorders: dict[str, Any]  #: message recorders and the momentum logger, by name
+    stop_ns: int  #: end of the run [ns]
+    motion_end_s: float  #: end of the commanded motion [s]
+    steps: tuple[int, int]  #: step counts of motors 1 and 2
+    config: ScenarioConfig
+    keep: list = field(default_factory=list)  #: messages written from Python
+
+    def execute(self) -> float:
+        """Run to stop_ns in one ExecuteSimulation; returns the wall time [s]."""
+        self.sim.ConfigureStopTime(self.stop_ns)
+        start = time.perf_counter()
+        self.sim.ExecuteSimulation()
+        return time.perf_counter() - start
+
+
+def _ns(seconds: float) -> int:
+    return int(round(seconds * 1e9))
+
+
+def _check_supported(cfg: ScenarioConfig) -> None:
+    if cfg["thruster"]["thrust_N"] != 0.0:
+        raise ConfigError(f"{cfg.source}: [thruster] thrust_N = {cfg['thruster']['thrust_N']}: the "
+                          "Basilisk scenario models no thruster; allowed: 0")
+    if cfg["gravity"]["mu_m3_s2"] != 0.0:
+        raise ConfigError(f"{cfg.source}: [gravity] mu_m3_s2 = {cfg['gravity']['mu_m3_s2']}: the "
+                          "Basilisk scenario runs in free space; allowed: 0")
+
+
+def _step_counts(cfg: ScenarioConfig, table_path: str) -> tuple[int, int]:
+    cmd, mot = cfg["command"], cfg["motors"]
+    if "tip_tilt_deg" not in cmd:
+        return int(cmd["steps"][0]), int(cmd["steps"][1])
+    i, j = cfg["gimbal"]["euler_sequence"]
+    table = gimbalkit.LookupTable.fromFile(table_path, eulerI=i, eulerJ=j)
+    sol = gimbalkit.stepCountsForTipTilt(
+        table, *(math.radians(a) for a in cmd["tip_tilt_deg"]),
+        *(math.radians(a) for a in mot["initial_angles_deg"]), math.radians(mot["step_angle_deg"]))
+    return sol.steps1, sol.steps2
+
+
+PARTS = ("motors", "gimbal", "dynamics", "output")
+
+
+def build(config: ScenarioConfig | str | None = None, *,
+          profiler_step_s: Optional[float] = None, parts: tuple = PARTS) -> BasiliskGimbalSim:
+    """Build and initialise the simulation from ``config`` (a ScenarioConfig, a TOML path or None
+    for the defaults). ``profiler_step_s`` overrides the config's profiler period. ``parts``
+    leaves out the later stages of the chain (for benchmarks): "motors" (controller and motors),
+    "gimbal", "dynamics", "output"; the tasks are created either way."""
+    if tuple(parts) != PARTS[:len(parts)]:
+        raise ValueError(f"parts = {parts!r}: allowed: a leading part of {PARTS!r}")
+    cfg = config if isinstance(config, ScenarioConfig) else load_config(config)
+    _check_supported(cfg)
+    sim_c, mot_c, gim_c = cfg["simulation"], cfg["motors"], cfg["gimbal"]
+    hub_c, plat_c = cfg["hub"], cfg["platform"]
+    deg = math.radians
+    prof_s = sim_c["profiler_step_s"] if profiler_step_s is None else profiler_step_s
+    table_path = resolve_table_path(cfg)
+    eulerI, eulerJ = gim_c["euler_sequence"]
+    steps = _step_counts(cfg, table_path)
+    theta0 = [deg(a) for a in mot_c["initial_angles_deg"]]
+
+    first, second = mot_c["order"][0] - 1, mot_c["order"][1] - 1
+    first_end = abs(steps[first]) * mot_c["step_time_s"]
+    second_start = (math.ceil(round(first_end / prof_s, 9)) * prof_s if steps[second]
+                    else first_end)
+    motion_end = (second_start + abs(steps[second]) * mot_c["step_time_s"]
+                  if abs(steps[0]) + abs(steps[1]) else 0.0)
+    stop_s = sim_c["stop_time_s"] if sim_c["stop_time_s"] is not None else motion_end + 8.0
+
+    sim = SimulationBaseClass.SimBaseClass()
+    proc = sim.CreateNewProcess("gimbalProcess", 10)
+    proc.addTask(sim.CreateNewTask("profilerTask", _ns(prof_s)), 30)
+    proc.addTask(sim.CreateNewTask("dynamicsTask", _ns(sim_c["dynamics_step_s"])), 20)
+    proc.addTask(sim.CreateNewTask("outputTask", _ns(sim_c["output_step_s"])), 10)
+    keep: list = []
+
+    controller = stepController.StepController()
+    controller.ModelTag = "stepController"
+    controller.setFirstMotor(mot_c["order"][0])
+    if "tip_tilt_deg" in cfg["command"]:  # the controller solves the inverse lookup itself
+        controller.setTableFile(table_path, eulerI, eulerJ)
+        controller.setStepAngle(deg(mot_c["step_angle_deg"]))
+        ref = gimbalkit_bsk.messaging.GimbalTipTiltRefMsgPayload()
+        ref.tipRef, ref.tiltRef = (deg(a) for a in cfg["command"]["tip_tilt_deg"])
+        ref_msg = gimbalkit_bsk.messaging.GimbalTipTiltRefMsg().write(ref)
+        controller.tipTiltRefInMsg.subscribeTo(ref_msg)
+        keep.append(ref_msg)
+    else:
+        controller.setMotorSteps(*steps)
+
+    motors = []
+    for k in (0, 1):
+        motor = stepperMotor.StepperMotor()
+        motor.ModelTag = f"stepperMotor{k + 1}"
+        motor.setThetaInit(theta0[k])
+        motor.setStepAngle(deg(mot_c["step_angle_deg"]))
+        motor.setThetaDDotMax(deg(mot_c["max_accel_deg_s2"]))
+        motors.append(motor)
+    controller.motor1ProfileInMsg.subscribeTo(motors[0].stepperMotorProfileOutMsg)
+    controller.motor2ProfileInMsg.subscribeTo(motors[1].stepperMotorProfileOutMsg)
+    motors[0].motorStepCommandInMsg.subscribeTo(controller.motor1StepCommandOutMsg)
+    motors[1].motorStepCommandInMsg.subscribeTo(controller.motor2StepCommandOutMsg)
+
+    gimbal = gimbalProfiler.GimbalProfiler()
+    gimbal.ModelTag = "gimbalProfiler"
+    gimbal.setTableFile(table_path, eulerI, eulerJ)
+    gimbal.setProfileHorizon(prof_s)
+    if gim_c["tip_limits_deg"] is not None:
+        gimbal.setTipLimits(*(deg(a) for a in gim_c["tip_limits_deg"]))
+    if gim_c["tilt_limits_deg"] is not None:
+        gimbal.setTiltLimits(*(deg(a) for a in gim_c["tilt_limits_deg"]))
+    gimbal.setLimitAction(gim_c["limit_action"])
+    gimbal.motor1InMsg.subscribeTo(motors[0].stepperMotorOutMsg)
+    gimbal.motor2InMsg.subscribeTo(motors[1].stepperMotorOutMsg)
+    gimbal.motor1ProfileInMsg.subscribeTo(motors[0].stepperMotorProfileOutMsg)
+    gimbal.motor2ProfileInMsg.subscribeTo(motors[1].stepperMotorProfileOutMsg)
+
+    # Basilisk's spacecraft: hub plus the gimbaled platform as a prescribed-motion effector.
+    sc = spacecraft.Spacecraft()
+    sc.ModelTag = "spacecraft"
+    sc.hub.mHub = hub_c["mass_kg"]
+    sc.hub.IHubPntBc_B = np.array(hub_c["inertia_kg_m2"])
+    sc.hub.r_BcB_B = np.array(hub_c["r_BcB_B_m"])
+    sc.hub.sigma_BNInit = np.array(hub_c["sigma_BN"])
+    sc.hub.omega_BN_BInit = np.array(hub_c["omega_BN_B_rad_s"])
+    eff = prescribedMotionStateEffector.PrescribedMotionStateEffector()
+    eff.ModelTag = "gimbalPlatform"
+    eff.setMass(plat_c["mass_kg"])
+    eff.setIPntPc_P(np.array(plat_c["inertia_kg_m2"]))
+    eff.setR_PcP_P(np.array(plat_c["r_PcP_P_m"]))
+    eff.setR_MB_B(np.array(plat_c["r_MB_B_m"]))
+    eff.setSigma_MB(np.array(plat_c["sigma_MB"]))
+    table = gimbalkit.LookupTable.fromFile(table_path, eulerI=eulerI, eulerJ=eulerJ)
+    sigma_PM0 = np.asarray(table.mrp(theta0[0], theta0[1]))
+    eff.setSigma_PM(sigma_PM0)  # the platform's initial attitude, before the first message
+    eff.prescribedRotationInMsg.subscribeTo(gimbal.prescribedRotationOutMsg)
+    eff.prescribedTranslationInMsg.subscribeTo(gimbal.prescribedTranslationOutMsg)
+    sc.addStateEffector(eff)
+    # Basilisk initialises the system centre of mass: place it where gimbalkit's B-based initial
+    # state puts it (the platform at rest at sigma_PM0).
+    r_CN, v_CN = _initial_cm_state(cfg, sigma_PM0)
+    sc.hub.r_CN_NInit = r_CN
+    sc.hub.v_CN_NInit = v_CN
+
+    if "motors" in parts:
+        sim.AddModelToTask("profilerTask", controller, 40)
+        sim.AddModelToTask("profilerTask", motors[0], 30)
+        sim.AddModelToTask("profilerTask", motors[1], 29)
+    if "gimbal" in parts:
+        sim.AddModelToTask("profilerTask", gimbal, 20)
+    if "dynamics" in parts:
+        # The effector after the spacecraft: the sample read at t drives the step [t, t + dt].
+        sim.AddModelToTask("dynamicsTask", sc, 20)
+        sim.AddModelToTask("dynamicsTask", eff, 10)
+
+    recorders = {
+        "m1": motors[0].stepperMotorOutMsg.recorder(),
+        "m2": motors[1].stepperMotorOutMsg.recorder(),
+        "rot": gimbal.prescribedRotationOutMsg.recorder(),
+        "ang": gimbal.gimbalAnglesOutMsg.recorder(),
+        "sc": sc.scStateOutMsg.recorder(),
+        "momentum": sc.logger(["totOrbAngMomPntN_N", "totRotAngMomPntC_N"]),
+    }
+    if "output" in parts:
+        for rec in recorders.values():
+            sim.AddModelToTask("outputTask", rec)
+
+    sim.InitializeSimulation()
+    modules = {"controller": controller, "motor1": motors[0], "motor2": motors[1],
+               "gimbal": gimbal, "spacecraft": sc, "effector": eff}
+    return BasiliskGimbalSim(sim=sim, modules=modules, recorders=recorders, stop_ns=_ns(stop_s),
+                             motion_end_s=motion_end, steps=steps, config=cfg, keep=keep)
+
+
+def _initial_cm_state(cfg: ScenarioConfig, sigma_PM0: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Position and velocity of the system centre of mass for gimbalkit's initial r_BN, v_BN."""
+    hub_c, plat_c = cfg["hub"], cfg["platform"]
+    dcm_BM = rbk.MRP2C(np.array(plat_c["sigma_MB"])).T  # MRP2C gives [MB]
+    dcm_MP = rbk.MRP2C(sigma_PM0).T
+    r_PcB = np.array(plat_c["r_MB_B_m"]) + dcm_BM @ dcm_MP @ np.array(plat_c["r_PcP_P_m"])
+    m_hub, m_p = hub_c["mass_kg"], plat_c["mass_kg"]
+    c_B = (m_hub * np.array(hub_c["r_BcB_B_m"]) + m_p * r_PcB) / (m_hub + m_p)
+    dcm_NB = rbk.MRP2C(np.array(hub_c["sigma_BN"])).T
+    omega = np.array(hub_c["omega_BN_B_rad_s"])
+    r_CN = np.array(hub_c["r_BN_N_m"]) + dcm_NB @ c_B
+    v_CN = np.array(hub_c["v_BN_N_m_s"]) + dcm_NB @ np.cross(omega, c_B)
+    return r_CN, v_CN
+
+
+def columns(run_: BasiliskGimbalSim) -> dict[str, np.ndarray]:
+    """The states.csv columns of gimbalkit.scenario (CSV_COLUMNS) from the recorded outputs."""
+    rec = run_.recorders
+    times = rec["sc"].times()
+    for name in ("m1", "m2", "rot", "ang"):
+        if not np.array_equal(rec[name].times(), times):
+            raise RuntimeError(f"recorder {name} sampled at different times than the spacecraft")
+    d: dict[str, np.ndarray] = {"time_s": times * 1e-9}
+    for k, key in ((1, "m1"), (2, "m2")):
+        r = rec[key]
+        d[f"motor{k}_theta_deg"] = np.degrees(r.theta)
+        d[f"motor{k}_thetaDot_deg_s"] = np.degrees(r.thetaDot)
+        d[f"motor{k}_thetaDDot_deg_s2"] = np.degrees(r.thetaDDot)
+        d[f"motor{k}_stepCount"] = np.asarray(r.stepCount, dtype=float)
+    d["tip_deg"] = np.degrees(rec["ang"].tip)
+    d["tilt_deg"] = np.degrees(rec["ang"].tilt)
+
+    def vec(name: str, arr: Any) -> None:
+        a = np.asarray(arr)
+        for i in range(3):
+            d[f"{name}_{i + 1}"] = a[:, i]
+
+    vec("sigma_PM", rec["rot"].sigma_PM)
+    vec("omega_PM_P", rec["rot"].omega_PM_P)
+    vec("omegaPrime_PM_P", rec["rot"].omegaPrime_PM_P)
+    vec("r_BN_N", rec["sc"].r_BN_N)
+    vec("v_BN_N", rec["sc"].v_BN_N)
+    vec("sigma_BN", rec["sc"].sigma_BN)
+    vec("omega_BN_B", rec["sc"].omega_BN_B)
+    cfg = run_.config
+    m_sc = cfg["hub"]["mass_kg"] + cfg["platform"]["mass_kg"]
+    vec("P_N", m_sc * np.asarray(rec["sc"].v_CN_N))
+    # About N's origin: the orbital part (m r_CN x v_CN) plus the part about the centre of mass.
+    vec("H_N", np.asarray(rec["momentum"].totOrbAngMomPntN_N)
+        + np.asarray(rec["momentum"].totRotAngMomPntC_N))
+    return {name: d[name] for name in CSV_COLUMNS}
+
+
+def run(show_plots: bool = False, config: Optional[str] = CONFIG,
+        profiler_step_s: Optional[float] = None):
+    """Run the maneuver; returns ``(data, figures)``: the states.csv columns of gimbalkit's scenario
+    as numpy arrays and the matplotlib figures by name."""
+    if not show_plots:
+        import matplotlib
+
+        matplotlib.use("Agg")
+    built = build(config, profiler_step_s=profiler_step_s)
+    built.execute()
+    data = columns(built)
+    from gimbalkit import plots
+
+    cfg = built.config
+    i, j = cfg["gimbal"]["euler_sequence"]
+    table = gimbalkit.LookupTable.fromFile(resolve_table_path(cfg), eulerI=i, eulerJ=j)
+    figures = plots.make_figures(
+        data, boundary_deg=np.degrees(table.reachableBoundary()),
+        tip_limits_deg=cfg["gimbal"]["tip_limits_deg"],
+        tilt_limits_deg=cfg["gimbal"]["tilt_limits_deg"],
+        direction_P=cfg["thruster"]["direction_P"], sigma_MB=cfg["platform"]["sigma_MB"])
+    if show_plots:
+        import matplotlib.pyplot as plt
+
+        plt.show()
+    return data, figures
+
+
+if __name__ == "__main__":
+    run(show_plots=True)

@@ -1,0 +1,67 @@
+// gimbalkit's GimbalProfiler (src/modules/gimbal_profiler.h) as a Basilisk module: a thin
+// SysModel that owns the gimbalkit module, mirrors its inputs into it before each update and
+// copies its outputs to Basilisk messages after. prescribedRotationOutMsg feeds Basilisk's
+// prescribedMotionStateEffector.prescribedRotationInMsg.
+//
+// motor1ProfileInMsg / motor2ProfileInMsg (the extension's StepperMotorProfileMsg, written by
+// gimbalkit_bsk's StepperMotor) are required: the gimbal's motion is computed exactly from the
+// motors' analytic step descriptions. motor1InMsg / motor2InMsg (Basilisk's StepperMotorMsg)
+// are optional consistency checks, as in gimbalkit. Basilisk's own stepperMotor writes no
+// profile, so it cannot drive this module (docs/basilisk.md says what that would need).
+// gimbalkit's prescribedRotationProfileOutMsg has no Basilisk consumer and is not bridged.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "architecture/_GeneralModuleFiles/sys_model.h"
+#include "architecture/messaging/messaging.h"
+#include "architecture/msgPayloadDefC/PrescribedRotationMsgPayload.h"
+#include "architecture/msgPayloadDefC/PrescribedTranslationMsgPayload.h"
+#include "architecture/msgPayloadDefC/StepperMotorMsgPayload.h"
+#include "msgPayloadDefC/GimbalAnglesMsgPayload.h"
+#include "msgPayloadDefC/StepperMotorProfileMsgPayload.h"
+
+namespace gkbsk {
+
+class GimbalProfiler : public SysModel {
+ public:
+  GimbalProfiler();
+  ~GimbalProfiler() override;
+
+  void Reset(uint64_t CurrentSimNanos) override;
+  void UpdateState(uint64_t CurrentSimNanos) override;
+
+  //! Load the motor-to-gimbal lookup table (CSV in degrees, docs/gimbal.md) with the (i-j)
+  //! tip/tilt sequence; clamp: queries beyond the motor range are clamped to its edge.
+  void setTableFile(const std::string& path, int eulerI = 1, int eulerJ = 2, bool clamp = false);
+  //! Path of the table loaded ("" before setTableFile).
+  std::string getTableFile() const;
+  //! [s] window that the profile covers ahead of each update (>= the module's period).
+  void setProfileHorizon(double profileHorizon);
+  double getProfileHorizon() const;
+  //! [rad] tip and tilt limits (min <= max; +-inf: none).
+  void setTipLimits(double tipMin, double tipMax);
+  void setTiltLimits(double tiltMin, double tiltMax);
+  //! What a commanded path leaving the limits does: "reject" (throw) or "flag" (count it).
+  void setLimitAction(const std::string& action);
+  std::string getLimitAction() const;
+  //! Commands whose path left the limits ("flag"), and the message of the last one.
+  int getLimitViolationCount() const;
+  std::string getLastLimitViolation() const;
+
+  ReadFunctor<StepperMotorMsgPayload> motor1InMsg;                   //!< optional check
+  ReadFunctor<StepperMotorMsgPayload> motor2InMsg;                   //!< optional check
+  ReadFunctor<StepperMotorProfileMsgPayload> motor1ProfileInMsg;     //!< required
+  ReadFunctor<StepperMotorProfileMsgPayload> motor2ProfileInMsg;     //!< required
+  Message<PrescribedRotationMsgPayload> prescribedRotationOutMsg;    //!< sigma_PM, rates
+  Message<PrescribedTranslationMsgPayload> prescribedTranslationOutMsg;  //!< zeros (fixed mount)
+  Message<GimbalAnglesMsgPayload> gimbalAnglesOutMsg;                //!< tip, tilt and rates
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gkbsk
