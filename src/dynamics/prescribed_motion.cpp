@@ -107,6 +107,7 @@ SegmentRotationSource::SegmentRotationSource(const Mat3& dcm_PM_initial,
                                   " (max |difference| <= " + formatDouble(kSegmentContinuityTol) +
                                   "), got a difference of " + formatDouble(jump));
     }
+    beta_P0M_.push_back(dcmToEp(s.dcm_P0M));
     previousEnd = principalRotationToDcm(s.axis_P, s.phiRef) * s.dcm_P0M;
     previousTf = s.tf;
   }
@@ -128,7 +129,8 @@ PrescribedState SegmentRotationSource::at(double t, Limit limit) const {
   }
   // evaluateSegment picks the phase by comparing t with the t0, ts(), tf that breakpoints()
   // reports, so the one-sided limits jump exactly there.
-  const RotationState rot = evaluateSegment(*(it - 1), t, limit);
+  const auto k = static_cast<std::size_t>(it - 1 - segments_.begin());
+  const RotationState rot = evaluateSegment(segments_[k], beta_P0M_[k], t, limit);
   out.dcm_PM = rot.dcm_PM;
   out.sigma_PM = rot.sigma_PM;
   out.omega_PM_P = rot.omega_PM_P;

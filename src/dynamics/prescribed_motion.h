@@ -73,6 +73,7 @@ class SegmentRotationSource final : public PrescribedMotionSource {
   Mat3 dcm_PM_initial_{Mat3::Identity()};
   Vec3 sigma_PM_initial_{Vec3::Zero()};
   std::vector<RotationSegment> segments_{};
+  std::vector<Vec4> beta_P0M_{};  // Euler parameters of each segment's dcm_P0M
   Vec3 r_PM_M_{Vec3::Zero()};
 };
 

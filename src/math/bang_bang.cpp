@@ -40,11 +40,27 @@ BangBangState bangBang(double distance, double duration, double tau, Limit limit
 }
 
 RotationState evaluateSegment(const RotationSegment& seg, double t, Limit limit) {
+  RotationSegment unit = seg;
+  unit.axis_P = normalizedAxis("segment axis_P", seg.axis_P);
+  return evaluateSegment(unit, dcmToEp(seg.dcm_P0M), t, limit);
+}
+
+RotationState evaluateSegment(const RotationSegment& seg, const Vec4& beta_P0M, double t,
+                              Limit limit) {
   const BangBangState phi = bangBangAt(seg.phiRef, seg.t0, seg.tf, t, limit);
   RotationState out;
-  out.dcm_PM = phi.x == 0.0 ? seg.dcm_P0M
-                            : Mat3(principalRotationToDcm(seg.axis_P, phi.x) * seg.dcm_P0M);
-  out.sigma_PM = dcmToMrpUnchecked(out.dcm_PM);  // a rotation times a rotation
+  Vec4 beta = beta_P0M;
+  if (phi.x == 0.0) {
+    out.dcm_PM = seg.dcm_P0M;
+  } else {
+    const double half = 0.5 * phi.x;
+    Vec4 rel;
+    rel << std::cos(half), std::sin(half) * seg.axis_P;
+    beta = epCompose(rel, beta_P0M);
+    out.dcm_PM = epToDcm(beta);
+  }
+  if (beta(0) < 0.0) beta = -beta;  // short-set MRP
+  out.sigma_PM = beta.tail<3>() / (1.0 + beta(0));
   out.omega_PM_P = phi.xDot * seg.axis_P;
   out.omegaPrime_PM_P = phi.xDDot * seg.axis_P;
   return out;

@@ -48,8 +48,11 @@ struct RotationSegment {
   double ts() const { return 0.5 * (t0 + tf); }
 };
 
-//! seg.dcm_P0M must be a rotation: the sources that build segments validate it once, and this
-//! per-stage evaluation does not check it again.
+//! Validates seg.dcm_P0M and normalises seg.axis_P, then evaluates as below.
 RotationState evaluateSegment(const RotationSegment& seg, double t, Limit limit = Limit::kRight);
+//! The per-stage form for a segment validated once: seg.axis_P a unit vector and beta_P0M =
+//! dcmToEp(seg.dcm_P0M); composes Euler parameters, beta_PM = beta(Phi(t), axis) (x) beta_P0M.
+RotationState evaluateSegment(const RotationSegment& seg, const Vec4& beta_P0M, double t,
+                              Limit limit);
 
 }  // namespace gimbalkit
