@@ -21,7 +21,9 @@ constexpr double kInertiaSymmetryTol = 1e-12;
 // Triangle inequality slack, relative to the trace (a thin plate meets it with equality).
 constexpr double kInertiaTriangleTol = 1e-12;
 
-using StateVec = Eigen::Matrix<double, 21, 1>;
+// Hub state (21) and, in kSampled, the platform's MRP integrated over the step (3).
+using StateVec = Eigen::Matrix<double, 24, 1>;
+constexpr int kSigmaPMSlot = 21;
 
 void requirePositiveFinite(const std::string& name, double v, const char* unit) {
   if (!std::isfinite(v) || !(v > 0.0)) {
@@ -56,7 +58,7 @@ void requireFiniteVec(const std::string& name, const Vec3& v) { requireFinite(na
 StateVec pack(const HubState& x) {
   StateVec v;
   v << x.r_BN_N, x.v_BN_N, x.sigma_BN, x.omega_BN_B, x.TotalAccumDV_CN_N, x.TotalAccumDVBdy,
-      x.TotalAccumDV_BN_B;
+      x.TotalAccumDV_BN_B, Vec3::Zero();
   return v;
 }
 
@@ -327,6 +329,7 @@ HubState hubStep(const HubDynamics& model, const HubState& x0, double t0, double
   }
 
   StateVec v = pack(x0);
+  if (!exact) v.segment<3>(kSigmaPMSlot) = held.sigma_PM;
   for (std::size_t s = 0; s + 1 < knots.size(); ++s) {
     const double ta = knots[s], tb = knots[s + 1], h = tb - ta;
     // Stages at the same time and side (RK4's two midpoint stages) share one evaluation.
@@ -342,6 +345,13 @@ HubState hubStep(const HubDynamics& model, const HubState& x0, double t0, double
         requireFiniteState(p, "prescribed state", t);
         lastT = t;
         lastSide = side;
+      } else if (!exact) {  // first-order hold of the rates, attitude integrated
+        const double tau = t - t0;
+        p.sigma_PM = xi.segment<3>(kSigmaPMSlot);
+        p.dcm_PM = mrpToDcm(p.sigma_PM);
+        p.omega_PM_P = held.omega_PM_P + tau * held.omegaPrime_PM_P;
+        p.r_PM_M = held.r_PM_M + tau * held.rPrime_PM_M + (0.5 * tau * tau) * held.rPrimePrime_PM_M;
+        p.rPrime_PM_M = held.rPrime_PM_M + tau * held.rPrimePrime_PM_M;
       }
       const HubState xs = unpack(xi);
       if (!xi.allFinite()) requireFiniteRun(xs, t);  // overflow inside the step
@@ -358,7 +368,8 @@ HubState hubStep(const HubDynamics& model, const HubState& x0, double t0, double
       const Vec3 aNc_B = a.forceNonConservative_B / mSc;
       StateVec d;
       d << xs.v_BN_N, dcm_NB * a.rDDot_BN_B, 0.25 * (bmatMrp(xs.sigma_BN) * xs.omega_BN_B),
-          a.omegaDot_BN_B, dcm_NB * aNc_B, aNc_B, a.rDDot_BN_B - a.forceGravity_B / mSc;
+          a.omegaDot_BN_B, dcm_NB * aNc_B, aNc_B, a.rDDot_BN_B - a.forceGravity_B / mSc,
+          exact ? Vec3::Zero() : Vec3(0.25 * (bmatMrp(p.sigma_PM) * p.omega_PM_P));
       return d;
     };
     v = explicitRkStep(kRk4Tableau, f, v, h);

@@ -138,8 +138,10 @@ class HubDynamics {
 };
 
 //! kExact: the source is evaluated at every stage time and each step is split at its
-//! breakpoints. kSampled: the state read at the step start is held over the whole step
-//! (Basilisk's PrescribedMotionStateEffector reading its messages once per step).
+//! breakpoints. kSampled: as Basilisk's prescribedMotionStateEffector, the state read at the
+//! step start t0 seeds the step and only the accelerations are held: omega_PM_P(t) =
+//! omega0 + omegaPrime0 (t - t0), sigma_PM integrated with the hub state (sigmaDot =
+//! B(sigma) omega / 4) from sigma0, r_PM_M and rPrime_PM_M from the held rPrimePrime_PM_M.
 enum class CouplingMode { kExact, kSampled };
 
 struct IntegrationOptions {

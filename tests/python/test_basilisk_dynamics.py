@@ -4,10 +4,10 @@ the tolerances derived in docs/basilisk.md:
 
 - exact coupling vs Basilisk with sample-aligned messages: both integrate the same piecewise-smooth
   motion with RK4 on the same grid, so they differ by round-off only (n_steps * eps * scale);
-- sampled coupling vs Basilisk: gimbalkit holds sigma_PM, omega_PM_P and omegaPrime_PM_P over a
-  step where Basilisk extrapolates omega and integrates sigma, a first-order hold error bounded by
-  (h / 2) * (total variation of the platform's force and torque on the hub);
-- momentum drift of each, on the same case and at the paper's rates.
+- sampled coupling vs Basilisk: both hold only omegaPrime_PM_P (and rPrimePrime_PM_M) over a step,
+  extrapolate omega_PM_P and integrate sigma_PM from the sample: round-off only again;
+- momentum drift of each, on the same case and at the paper's rates, where the samples are stale
+  for nine of every ten dynamics steps.
 
 Skipped when Basilisk or the extension is not installed (pip install '.[basilisk]' ./swig);
 GIMBALKIT_REQUIRE_BASILISK=1 turns the skip into a failure (CI)."""
@@ -39,8 +39,6 @@ from gimbalkit.config import parse_config  # noqa: E402
 from gimbalkit.scenario import run_scenario  # noqa: E402
 
 EPS = np.finfo(float).eps
-kHoldBoundMargin = 1.25  # the hold-error bound is first order: room for the O(h^2) rest
-kFirstOrderRatio = (1.6, 2.4)  # error(2h) / error(h) of a first-order difference
 
 
 def _scenario():
@@ -111,45 +109,27 @@ def test_exact_coupling_equals_basilisk_with_sample_aligned_messages():
         assert err <= n_steps * EPS * scale, f"{stem}: {err:.3e} > {n_steps * EPS * scale:.3e}"
 
 
-def hold_error_bound(exact, h):
-    """(h / 2) * total variation of the platform's force and of its torque about N's origin on
-    the hub, over the intervals without an acceleration jump (docs/basilisk.md)."""
-    dcm_NB = np.array([np.asarray(gimbalkit.mrpToDcm(s)).T for s in vec(exact, "sigma_BN")])
-    force_N = np.einsum("kij,kj->ki", dcm_NB, vec(exact, "mountForce_B"))
-    torque_N = (np.einsum("kij,kj->ki", dcm_NB, vec(exact, "mountTorque_B"))
-                + np.cross(vec(exact, "r_BN_N"), force_N))
-    # omegaPrime_PM_P is constant between jumps (each half step): an interval over which it
-    # changes holds a jump, whose step the bound does not cover (the held sample is exact there).
-    alpha = vec(exact, "omegaPrime_PM_P")
-    smooth = np.all(np.diff(alpha, axis=0) == 0.0, axis=1)
-
-    def tv(x):
-        return np.linalg.norm(np.diff(x, axis=0)[smooth], axis=1).sum()
-
-    return 0.5 * h * tv(torque_N), 0.5 * h * tv(force_N)
+def sampled_and_basilisk(cfg_extra, **kw):
+    return (gimbalkit_run(config(0.01, coupling="sampled", extra=cfg_extra, **kw)),
+            basilisk(config(0.01, extra=cfg_extra, **kw)))
 
 
-def sampled_minus_basilisk(h):
-    sampled = gimbalkit_run(config(h, coupling="sampled", extra=SHORT))
-    bsk = basilisk(config(h, extra=SHORT))
-    return sampled, bsk
+def round_off_bound(ref, cfg, stem, h=0.01):
+    n_steps = round(cfg["simulation"]["stop_time_s"] / h)
+    scale = max_norm(vec(ref, stem))
+    if stem == "H_N":  # about N's origin: made of m r_CN x v_CN terms
+        mass = cfg["hub"]["mass_kg"] + cfg["platform"]["mass_kg"]
+        scale += mass * max_norm(vec(ref, "r_BN_N")) * max_norm(vec(ref, "v_BN_N"))
+    return n_steps * EPS * scale
 
 
-def test_sampled_coupling_differs_from_basilisk_by_the_hold_error():
-    h = 0.01
-    sampled, bsk = sampled_minus_basilisk(h)
-    exact = gimbalkit_run(config(h, extra=SHORT))
-    bound_H, bound_P = hold_error_bound(exact, h)
-    dH = max_norm(vec(sampled, "H_N") - vec(bsk, "H_N"))
-    dP = max_norm(vec(sampled, "P_N") - vec(bsk, "P_N"))
-    assert dH <= kHoldBoundMargin * bound_H, f"|dH| {dH:.3e} > bound {bound_H:.3e}"
-    assert dP <= kHoldBoundMargin * bound_P, f"|dP| {dP:.3e} > bound {bound_P:.3e}"
-    # The difference is the hold error, not noise: first order in h.
-    sampled2, bsk2 = sampled_minus_basilisk(2 * h)
-    dH2 = max_norm(vec(sampled2, "H_N") - vec(bsk2, "H_N"))
-    dP2 = max_norm(vec(sampled2, "P_N") - vec(bsk2, "P_N"))
-    assert kFirstOrderRatio[0] <= dH2 / dH <= kFirstOrderRatio[1], dH2 / dH
-    assert kFirstOrderRatio[0] <= dP2 / dP <= kFirstOrderRatio[1], dP2 / dP
+def test_sampled_coupling_equals_basilisk():
+    cfg = config(0.01, extra=FUZZED)
+    sampled, bsk = sampled_and_basilisk(FUZZED)  # a fresh sample at every step
+    for stem in ("r_BN_N", "v_BN_N", "sigma_BN", "omega_BN_B", "P_N", "H_N"):
+        err = max_norm(vec(bsk, stem) - vec(sampled, stem))
+        bound = round_off_bound(sampled, cfg, stem)
+        assert err <= bound, f"{stem}: {err:.3e} > {bound:.3e}"
 
 
 def drift(data, stem):
@@ -165,19 +145,18 @@ def exchanged_momentum_scale(data, cfg):
             cfg["hub"]["mass_kg"] * max_norm(vec(data, "v_BN_N")))
 
 
-def test_exact_coupling_conserves_momentum_where_sampled_coupling_drifts():
+def test_with_a_fresh_sample_every_step_every_coupling_conserves_momentum():
+    # Profiler at the dynamics step and every acceleration jump on a step boundary: holding the
+    # sampled acceleration over a step is then exact too.
     h = 0.01
     cfg = config(h, extra=SHORT)
     n_steps = round(SHORT["simulation"]["stop_time_s"] / h)
     exact = gimbalkit_run(cfg)
-    sampled, bsk = sampled_minus_basilisk(h)
+    sampled, bsk = sampled_and_basilisk(SHORT)
     scale_H, scale_P = exchanged_momentum_scale(exact, cfg)
-    bound_H, _ = hold_error_bound(exact, h)
-    for data in (exact, bsk):  # gimbalkit exact, Basilisk sample-aligned: round-off only
+    for data in (exact, sampled, bsk):
         assert drift(data, "H_N") <= n_steps * EPS * scale_H
         assert drift(data, "P_N") <= n_steps * EPS * scale_P
-    # gimbalkit sampled: the hold error, within its bound, far above round-off.
-    assert 1e3 * n_steps * EPS * scale_H < drift(sampled, "H_N") <= kHoldBoundMargin * bound_H
 
 
 def test_at_the_papers_rates_only_exact_coupling_conserves_momentum():
@@ -193,3 +172,9 @@ def test_at_the_papers_rates_only_exact_coupling_conserves_momentum():
     # Basilisk: errors of the size of the momentum exchanged over a profiler period.
     assert drift(bsk, "H_N") > 1e-3 * scale_H
     assert drift(bsk, "P_N") > 1e-3 * scale_P
+    # gimbalkit's sampled mode re-seeds each step from the stale sample too: far above
+    # round-off, though smaller than Basilisk's (docs/basilisk.md).
+    sampled = gimbalkit_run(config(0.01, coupling="sampled", profiler_step_s=0.1,
+                                   output_step_s=0.1, extra=SHORT))
+    assert drift(sampled, "H_N") > 1e3 * n_steps * EPS * scale_H
+    assert drift(sampled, "P_N") > 1e3 * n_steps * EPS * scale_P

@@ -95,8 +95,12 @@ TEST(HubIntegration, Table4ManeuverConservesMomentumInExactMode) {
   EXPECT_LE(exact.P, kTolConservation);
   EXPECT_LE(exact.H_N, kTolConservation);
   EXPECT_LE(exact.H_C, kTolConservation);
-  // Holding the prescribed state over a step does not conserve momentum.
-  EXPECT_GT(sampled.H_C, 1e3 * std::max(exact.H_C, 1e-16));
+  // kSampled holds only the accelerations (as Basilisk's effector): with a fresh sample at
+  // every step and every acceleration jump on a step boundary (Table 4: 1 s steps, 10 ms
+  // steps) that hold is exact, so it conserves too. Off-grid jumps are where it loses (see
+  // ConvergenceOrder below and the module tests, whose samples are also stale).
+  EXPECT_LE(sampled.P, kTolConservation);
+  EXPECT_LE(sampled.H_C, kTolConservation);
 }
 
 TEST(HubIntegration, RotationalEnergyIsNotConservedButOrbitalIs) {
