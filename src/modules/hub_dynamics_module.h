@@ -17,9 +17,11 @@
 //   end (exact coupling). The window [validFrom, validUntil] must cover [t_prev, t], else the
 //   update throws. The translation (prescribedTranslationInMsg) is extrapolated with the
 //   constant acceleration read at t_prev (exact for the fixed mount the profiler reports).
-// - kSampled, or kExact without a written profile (counted in state().sampledFallbackSteps):
-//   sigma_PM, omega_PM_P, omegaPrime_PM_P of prescribedRotationInMsg read at t_prev are held
-//   over the whole step, as are r_PM_M, rPrime_PM_M, rPrimePrime_PM_M (Basilisk's effector).
+// - kSampled: the messages read at t_prev seed the step and only their accelerations are held
+//   (Basilisk's effector): omega_PM_P extrapolated with omegaPrime_PM_P, sigma_PM integrated,
+//   r_PM_M and rPrime_PM_M from rPrimePrime_PM_M (see CouplingMode).
+// - kExact without a written profile (counted in state().sampledFallbackSteps): the rotation
+//   message read at t_prev is held as it is over the step.
 // - An unconnected rotation or translation input means a fixed platform at config.sigma_PM /
 //   config.r_PM_M.
 // extForceTorqueInMsg (optional) is held over the step; its force acts at B. The gimbaled
