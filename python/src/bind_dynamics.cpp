@@ -47,12 +47,11 @@ void bindSharedMathTypes(py::module_& m) {
   if (!py::detail::get_type_info(typeid(RotationSegment))) {
     py::class_<RotationSegment>(m, "RotationSegment",
                                 "Rest-to-rest bang-bang rotation [P(t)M] = R(Phi(t), axis) [P0M].")
-        .def(py::init([](double t0, double tf, const Mat3& dcm_P0M, const Vec3& axis_P,
-                         double phiRef) {
-               return RotationSegment{t0, tf, dcm_P0M, axis_P, phiRef};
-             }),
-             py::arg("t0"), py::arg("tf"), py::arg("dcm_P0M"), py::arg("axis_P"),
-             py::arg("phiRef"))
+        .def(py::init(
+                 [](double t0, double tf, const Mat3& dcm_P0M, const Vec3& axis_P, double phiRef) {
+                   return RotationSegment{t0, tf, dcm_P0M, axis_P, phiRef};
+                 }),
+             py::arg("t0"), py::arg("tf"), py::arg("dcm_P0M"), py::arg("axis_P"), py::arg("phiRef"))
         .def_readwrite("t0", &RotationSegment::t0, "[s] start")
         .def_readwrite("tf", &RotationSegment::tf, "[s] end")
         .def_readwrite("dcm_P0M", &RotationSegment::dcm_P0M, "attitude at t0")
@@ -262,12 +261,11 @@ void bindCore(py::module_& m) {
       .def("step", &HubPropagator::step, py::arg("h"), py::arg("source"),
            py::arg("inputs") = HubInputs{}, py::arg("options") = IntegrationOptions{},
            "One step of h [s].")
-      .def("propagate", &HubPropagator::propagate, py::arg("tEnd"), py::arg("h"),
-           py::arg("source"), py::arg("inputs") = HubInputs{},
-           py::arg("options") = IntegrationOptions{},
+      .def("propagate", &HubPropagator::propagate, py::arg("tEnd"), py::arg("h"), py::arg("source"),
+           py::arg("inputs") = HubInputs{}, py::arg("options") = IntegrationOptions{},
            "Steps of h [s] up to tEnd (the last one lands on tEnd).")
-      .def("outputs", &HubPropagator::outputs, py::arg("source"),
-           py::arg("inputs") = HubInputs{}, "Outputs at the current time.")
+      .def("outputs", &HubPropagator::outputs, py::arg("source"), py::arg("inputs") = HubInputs{},
+           "Outputs at the current time.")
       .def_property_readonly("model", &HubPropagator::model, py::return_value_policy::copy)
       .def_property_readonly("state", &HubPropagator::state, py::return_value_policy::copy)
       .def_property_readonly("time", &HubPropagator::time, "[s]")

@@ -190,12 +190,15 @@ void bindTime(py::module_& m) {
   m.def("sec2nano", &sec2nano, py::arg("seconds"),
         "[s] -> [ns], exactly rounded (ties to even); negative, NaN, inf or too large raise.");
   m.def("nano2sec", &nano2sec, py::arg("nanos"), "[ns] -> [s], correctly rounded.");
-  m.def("min2nano", [](double v) { return unitsToNanos(v, kNanosPerMin, "minutes"); },
-        py::arg("minutes"), "[min] -> [ns], exactly rounded.");
-  m.def("hour2nano", [](double v) { return unitsToNanos(v, kNanosPerHour, "hours"); },
-        py::arg("hours"), "[h] -> [ns], exactly rounded.");
-  m.def("day2nano", [](double v) { return unitsToNanos(v, kNanosPerDay, "days"); },
-        py::arg("days"), "[day] -> [ns], exactly rounded.");
+  m.def(
+      "min2nano", [](double v) { return unitsToNanos(v, kNanosPerMin, "minutes"); },
+      py::arg("minutes"), "[min] -> [ns], exactly rounded.");
+  m.def(
+      "hour2nano", [](double v) { return unitsToNanos(v, kNanosPerHour, "hours"); },
+      py::arg("hours"), "[h] -> [ns], exactly rounded.");
+  m.def(
+      "day2nano", [](double v) { return unitsToNanos(v, kNanosPerDay, "days"); }, py::arg("days"),
+      "[day] -> [ns], exactly rounded.");
   m.def("nano2min", [](uint64_t n) { return nanosToUnits(n, kNanosPerMin); }, py::arg("nanos"));
   m.def("nano2hour", [](uint64_t n) { return nanosToUnits(n, kNanosPerHour); }, py::arg("nanos"));
   m.def("nano2day", [](uint64_t n) { return nanosToUnits(n, kNanosPerDay); }, py::arg("nanos"));
@@ -234,8 +237,8 @@ void bindScheduler(py::module_& m) {
       .def_readonly("modelPriority", &ExecutionEntry::modelPriority)
       .def("__repr__", [](const ExecutionEntry& e) {
         return "ExecutionEntry(" + e.processName + "[" + std::to_string(e.processPriority) +
-               "] / " + e.taskName + "[" + std::to_string(e.taskPriority) + "] / " +
-               e.modelName + "[" + std::to_string(e.modelPriority) + "])";
+               "] / " + e.taskName + "[" + std::to_string(e.taskPriority) + "] / " + e.modelName +
+               "[" + std::to_string(e.modelPriority) + "])";
       });
 
   py::class_<Simulation>(m, "SimBaseClass",
@@ -249,8 +252,8 @@ void bindScheduler(py::module_& m) {
           [](Simulation& sim, const std::string& name, py::handle rate, py::handle inputDelay,
              py::handle firstStart) -> SysModelTask& {
             if (toNanos(inputDelay, "InputDelay") != 0) {
-              throw std::invalid_argument("CreateNewTask('" + name + "'): InputDelay = " +
-                                          std::string(py::str(inputDelay)) +
+              throw std::invalid_argument("CreateNewTask('" + name +
+                                          "'): InputDelay = " + std::string(py::str(inputDelay)) +
                                           " is not supported; use FirstStart for an offset");
             }
             return sim.CreateNewTask(name, toNanos(rate, "TaskRate"),
@@ -259,8 +262,8 @@ void bindScheduler(py::module_& m) {
           py::arg("TaskName"), py::arg("TaskRate"), py::arg("InputDelay") = 0,
           py::arg("FirstStart") = 0, py::return_value_policy::reference_internal,
           "New task ticking at FirstStart + k * TaskRate [ns]; add it to a process.")
-      .def("AddModelToTask", &Simulation::AddModelToTask, py::arg("TaskName"),
-           py::arg("NewModel"), py::arg("ModelPriority") = -1, py::keep_alive<1, 3>(),
+      .def("AddModelToTask", &Simulation::AddModelToTask, py::arg("TaskName"), py::arg("NewModel"),
+           py::arg("ModelPriority") = -1, py::keep_alive<1, 3>(),
            "Add a model (kept alive by the simulation); higher priority runs first.")
       .def("InitializeSimulation", &Simulation::InitializeSimulation,
            py::call_guard<py::gil_scoped_release>(),

@@ -74,7 +74,7 @@ py::class_<Module, SysModel, Options...> bindModule(py::module_& m, const char* 
 
 //! Read-only property `name` returning the module's output message (keeps the module alive).
 template <class Cls, class Owner, class T>
-void bindOutMsg(Cls& cls, const char* name, Message<T> Owner::*member, const char* doc = "") {
+void bindOutMsg(Cls& cls, const char* name, Message<T> Owner::* member, const char* doc = "") {
   using Module = typename Cls::type;
   cls.def_property_readonly(
       name, [member](Module& self) -> Message<T>& { return self.*member; },
@@ -83,7 +83,7 @@ void bindOutMsg(Cls& cls, const char* name, Message<T> Owner::*member, const cha
 
 //! Read-only property `name` returning the module's input port (keeps the module alive).
 template <class Cls, class Owner, class T>
-void bindInMsg(Cls& cls, const char* name, ReadFunctor<T> Owner::*member, const char* doc = "") {
+void bindInMsg(Cls& cls, const char* name, ReadFunctor<T> Owner::* member, const char* doc = "") {
   using Module = typename Cls::type;
   cls.def_property_readonly(
       name, [member](Module& self) -> ReadFunctor<T>& { return self.*member; },
@@ -150,8 +150,7 @@ void assignNumericArray(A& dst, py::handle src, const std::string& where) {
   constexpr std::size_t kCount = sizeof(A) / sizeof(E);
   py::array arr = py::array::ensure(src);
   if (!arr) {
-    throw py::type_error(where + ": expected a sequence of " + std::to_string(kCount) +
-                         " numbers");
+    throw py::type_error(where + ": expected a sequence of " + std::to_string(kCount) + " numbers");
   }
   const char kind = arr.dtype().kind();
   const bool numeric = kind == 'f' || kind == 'i' || kind == 'u' || kind == 'b';
@@ -184,20 +183,20 @@ class StructBinder {
     info_->className = className;
     detail::structInfo<S>() = info_;
     auto info = info_;
-    cls_.def(py::init([info](const py::kwargs& kwargs) {
-               S s{};
-               for (const auto& item : kwargs) {
-                 const std::string key = py::str(item.first);
-                 auto it = info->setters.find(key);
-                 if (it == info->setters.end()) {
-                   throw py::type_error(info->className + "() got an unexpected keyword '" +
-                                        key + "'");
-                 }
-                 it->second(s, item.second);
-               }
-               return s;
-             }),
-             "Default payload, then any field=value keywords.");
+    cls_.def(
+        py::init([info](const py::kwargs& kwargs) {
+          S s{};
+          for (const auto& item : kwargs) {
+            const std::string key = py::str(item.first);
+            auto it = info->setters.find(key);
+            if (it == info->setters.end()) {
+              throw py::type_error(info->className + "() got an unexpected keyword '" + key + "'");
+            }
+            it->second(s, item.second);
+          }
+          return s;
+        }),
+        "Default payload, then any field=value keywords.");
     cls_.def(py::init([](const S& other) { return S(other); }), py::arg("other"), "Copy.");
     cls_.def("__repr__", [info](const S& s) {
       std::string out = info->className + "(";
@@ -210,14 +209,14 @@ class StructBinder {
 
   //! Adds attribute `name` for `member` (scalar, numeric array, struct, or array of structs).
   template <class F>
-  StructBinder& field(const char* name, F S::*member, const char* doc = "") {
+  StructBinder& field(const char* name, F S::* member, const char* doc = "") {
     const std::string key = name;
     const std::string where = info_->className + "." + key;
     info_->fieldNames.push_back(key);
     if constexpr (std::is_arithmetic_v<F>) {
       cls_.def_property(
-          name, [member](const S& s) { return s.*member; },
-          [member](S& s, F v) { s.*member = v; }, doc);
+          name, [member](const S& s) { return s.*member; }, [member](S& s, F v) { s.*member = v; },
+          doc);
       info_->setters[key] = [member, where](S& s, py::handle v) {
         try {
           s.*member = v.cast<F>();
@@ -379,8 +378,7 @@ class PayloadBinder {
   PayloadBinder(py::module_& m, const std::string& name, const char* doc)
       : payload_(m, name + "MsgPayload", doc),
         msg_(m, (name + "Msg").c_str(), ("Message carrying a " + name + "MsgPayload.").c_str()),
-        reader_(m, (name + "MsgReader").c_str(),
-                ("Input port reading a " + name + "Msg.").c_str()),
+        reader_(m, (name + "MsgReader").c_str(), ("Input port reading a " + name + "Msg.").c_str()),
         recorder_(m, (name + "MsgRecorder").c_str(),
                   ("Recorder of a " + name + "Msg (a SysModel: add it to a task).").c_str()) {
     auto info = payload_.info();
@@ -401,7 +399,8 @@ class PayloadBinder {
             py::arg("payload"), py::arg("time") = 0, py::arg("moduleID") = 0,
             py::return_value_policy::reference,
             "Store a copy of payload as written at `time` [ns]; returns this message.")
-        .def("read", [](const Msg& msg) { return msg.read(); }, "Copy of the payload.")
+        .def(
+            "read", [](const Msg& msg) { return msg.read(); }, "Copy of the payload.")
         .def("header", [](const Msg& msg) { return msg.header(); })
         .def("isWritten", &Msg::isWritten)
         .def("isLinked", &Msg::isLinked)
@@ -424,9 +423,9 @@ class PayloadBinder {
             },
             py::keep_alive<0, 1>(), "New stand-alone reader subscribed to this message.")
         .def("__repr__", [msgName](const Msg& msg) {
-          return "<" + msgName + (msg.isWritten() ? " written at " +
-                                                        std::to_string(msg.timeWritten()) + " ns>"
-                                                  : " never written>");
+          return "<" + msgName +
+                 (msg.isWritten() ? " written at " + std::to_string(msg.timeWritten()) + " ns>"
+                                  : " never written>");
         });
 
     reader_
@@ -440,8 +439,8 @@ class PayloadBinder {
             [](py::object self, Msg& msg) {
               Reader& r = self.cast<Reader&>();
               r.subscribeTo(&msg);
-              detail::keepAliveWhileReaderLives(
-                  self, r.owner(), py::cast(&msg, py::return_value_policy::reference));
+              detail::keepAliveWhileReaderLives(self, r.owner(),
+                                                py::cast(&msg, py::return_value_policy::reference));
             },
             py::arg("msg"),
             "Read `msg` from now on (keeps it alive while the reader's module lives).")
@@ -452,7 +451,8 @@ class PayloadBinder {
         .def("header", [](const Reader& r) { return r.header(); })
         .def("requireLinked", &Reader::requireLinked)
         .def_property_readonly("portName", &Reader::portName)
-        .def("__call__", [](const Reader& r) { return r(); }, "Copy of the linked payload.")
+        .def(
+            "__call__", [](const Reader& r) { return r(); }, "Copy of the linked payload.")
         .def(
             "recorder",
             [recName](Reader& r, uint64_t timeDiff, bool onChange) {
@@ -513,7 +513,7 @@ class PayloadBinder {
 
   //! Adds a payload field; numeric fields also get a recorder column of the same name.
   template <class F>
-  PayloadBinder& field(const char* name, F T::*member, const char* doc = "") {
+  PayloadBinder& field(const char* name, F T::* member, const char* doc = "") {
     payload_.field(name, member, doc);
     using E = std::remove_all_extents_t<F>;
     if constexpr (std::is_arithmetic_v<E>) {

@@ -36,8 +36,7 @@ void bindMath(py::module_& m) {
   m.def("prvToEp", &prvToEp, py::arg("gamma"));
   m.def("epToPrv", &epToPrv, py::arg("beta"));
   m.def("epCompose", &epCompose, py::arg("beta_FB"), py::arg("beta_BN"), "EP of [FB][BN].");
-  m.def("epRelative", &epRelative, py::arg("beta_FN"), py::arg("beta_BN"),
-        "EP of [FN][BN]^T.");
+  m.def("epRelative", &epRelative, py::arg("beta_FN"), py::arg("beta_BN"), "EP of [FN][BN]^T.");
   m.def("mrpToDcm", &mrpToDcm, py::arg("sigma"));
   m.def("dcmToMrp", &dcmToMrp, py::arg("dcm"), "Short-set MRP.");
   m.def("epToMrp", &epToMrp, py::arg("beta"));
@@ -46,8 +45,7 @@ void bindMath(py::module_& m) {
   m.def("mrpToPrv", &mrpToPrv, py::arg("sigma"));
   m.def("mrpShadow", &mrpShadow, py::arg("sigma"));
   m.def("mrpSwitch", &mrpSwitch, py::arg("sigma"), py::arg("threshold") = 1.0);
-  m.def("mrpCompose", &mrpCompose, py::arg("sigma_FB"), py::arg("sigma_BN"),
-        "MRP of [FB][BN].");
+  m.def("mrpCompose", &mrpCompose, py::arg("sigma_FB"), py::arg("sigma_BN"), "MRP of [FB][BN].");
   m.def("mrpRelative", &mrpRelative, py::arg("sigma_FN"), py::arg("sigma_BN"),
         "MRP of [FN][BN]^T.");
   m.def("bmatMrp", &bmatMrp, py::arg("sigma"), "[B(sigma)] of MRP kinematics.");

@@ -108,8 +108,8 @@ void bindProfileCore(py::module_& m) {
       .def("evaluate", &StepperProfile::evaluate, py::arg("t"), py::arg("limit") = Limit::kRight)
       .def(
           "evaluateMany",
-          [](const StepperProfile& p, py::array_t<uint64_t, py::array::c_style | py::array::forcecast> t,
-             Limit limit) {
+          [](const StepperProfile& p,
+             py::array_t<uint64_t, py::array::c_style | py::array::forcecast> t, Limit limit) {
             const auto n = t.size();
             py::array_t<double> theta(n), thetaDot(n), thetaDDot(n);
             py::array_t<int64_t> position(n);
@@ -192,8 +192,7 @@ void bindStepController(py::module_& m) {
       .def_readwrite("motor2Steps", &Mod::Config::motor2Steps, "[steps]")
       .def_readwrite("firstMotor", &Mod::Config::firstMotor, "motor that moves first: 1 or 2")
       .def_property(
-          "table",
-          [](const Mod::Config& c) { return c.table.get(); },
+          "table", [](const Mod::Config& c) { return c.table.get(); },
           [](Mod::Config& c, const LookupTable* t) {
             c.table = t == nullptr ? nullptr : std::make_shared<const LookupTable>(*t);
           },

@@ -27,7 +27,8 @@ constexpr int kSigmaPMSlot = 21;
 
 void requirePositiveFinite(const std::string& name, double v, const char* unit) {
   if (!std::isfinite(v) || !(v > 0.0)) {
-    throw std::invalid_argument(name + " must be finite and > 0 " + unit + ", got " + formatDouble(v));
+    throw std::invalid_argument(name + " must be finite and > 0 " + unit + ", got " +
+                                formatDouble(v));
   }
 }
 
@@ -36,20 +37,22 @@ void requireInertia(const std::string& name, const Mat3& I) {
   const double scale = I.cwiseAbs().maxCoeff();
   const double asym = (I - I.transpose()).cwiseAbs().maxCoeff();
   if (asym > kInertiaSymmetryTol * scale) {
-    throw std::invalid_argument(name + " must be symmetric, got max|I - I^T| = " + formatDouble(asym) +
-                                " kg m^2");
+    throw std::invalid_argument(
+        name + " must be symmetric, got max|I - I^T| = " + formatDouble(asym) + " kg m^2");
   }
-  const Eigen::SelfAdjointEigenSolver<Mat3> eig(0.5 * (I + I.transpose()),
-                                                Eigen::EigenvaluesOnly);
+  const Eigen::SelfAdjointEigenSolver<Mat3> eig(0.5 * (I + I.transpose()), Eigen::EigenvaluesOnly);
   const Vec3 l = eig.eigenvalues();  // ascending
-  const std::string moments = "(" + formatDouble(l(0)) + ", " + formatDouble(l(1)) + ", " + formatDouble(l(2)) + ") kg m^2";
+  const std::string moments =
+      "(" + formatDouble(l(0)) + ", " + formatDouble(l(1)) + ", " + formatDouble(l(2)) + ") kg m^2";
   if (!(l(0) > 0.0)) {
     throw std::invalid_argument(name + " must be positive definite, got principal moments " +
                                 moments);
   }
   if (l(2) > l(0) + l(1) + kInertiaTriangleTol * l.sum()) {
-    throw std::invalid_argument(name + " is not physically possible: the largest principal "
-                                "moment must be at most the sum of the other two, got " + moments);
+    throw std::invalid_argument(name +
+                                " is not physically possible: the largest principal "
+                                "moment must be at most the sum of the other two, got " +
+                                moments);
   }
 }
 
@@ -76,8 +79,8 @@ HubState unpack(const StateVec& v) {
 
 void requireFiniteRun(const char* field, const Vec3& v, double t) {
   if (!v.allFinite()) {
-    throw std::runtime_error("hub dynamics: non-finite " + std::string(field) + " at t = " +
-                             formatDouble(t) + " s");
+    throw std::runtime_error("hub dynamics: non-finite " + std::string(field) +
+                             " at t = " + formatDouble(t) + " s");
   }
 }
 
@@ -157,8 +160,8 @@ PlatformKinematics HubDynamics::platformKinematics(const PrescribedState& p) con
   k.omegaPrime_PB_B = k.dcm_BP * p.omegaPrime_PM_P;
   const Vec3 wxr = k.omega_PB_B.cross(r_PcP_B);
   k.rPrime_PcB_B = dcm_BM_ * p.rPrime_PM_M + wxr;
-  k.rPrimePrime_PcB_B = dcm_BM_ * p.rPrimePrime_PM_M + k.omegaPrime_PB_B.cross(r_PcP_B) +
-                        k.omega_PB_B.cross(wxr);
+  k.rPrimePrime_PcB_B =
+      dcm_BM_ * p.rPrimePrime_PM_M + k.omegaPrime_PB_B.cross(r_PcP_B) + k.omega_PB_B.cross(wxr);
   k.IPntPc_B = k.dcm_BP * config_.prescribed.IPntPc_P * k.dcm_BP.transpose();
   return k;
 }
@@ -200,8 +203,8 @@ HubAccelerations HubDynamics::accelerations(const HubState& x, const PlatformKin
   a.forceNonConservative_B = F;
   if (config_.mu != 0.0) {
     const Mat3 dcm_BN = dcm_NB.transpose();
-    const Vec3 gHub = dcm_BN * pointMassGravity(config_.mu, mHub,
-                                                x.r_BN_N + dcm_NB * config_.hub.r_BcB_B);
+    const Vec3 gHub =
+        dcm_BN * pointMassGravity(config_.mu, mHub, x.r_BN_N + dcm_NB * config_.hub.r_BcB_B);
     const Vec3 gP = dcm_BN * pointMassGravity(config_.mu, mP, x.r_BN_N + dcm_NB * r);
     a.forceGravity_B = gHub + gP;
     F += a.forceGravity_B;
@@ -214,8 +217,8 @@ HubAccelerations HubDynamics::accelerations(const HubState& x, const PlatformKin
   // vectors: [I'_P] v = wP x (I_P v) - I_P (wP x v) (B-frame derivative of [BP] I_P [PB]) and
   // [I'_sc,B] v = [I'_P] v - m_P (r' x (r x v) + r x (r' x v)).
   const Vec3 IPw = IP * w, IPwP = IP * wP;
-  const Vec3 IScBPrime_w = wP.cross(IPw) - IP * wP.cross(w) -
-                           mP * (rP.cross(r.cross(w)) + r.cross(rP.cross(w)));
+  const Vec3 IScBPrime_w =
+      wP.cross(IPw) - IP * wP.cross(w) - mP * (rP.cross(r.cross(w)) + r.cross(rP.cross(w)));
   const Vec3 R28 = L - mP * r.cross(rPP) - IScBPrime_w - w.cross(IScB * w) -
                    (wP.cross(IPwP) + w.cross(IPwP)) - IP * k.omegaPrime_PB_B -
                    mP * w.cross(r.cross(rP));
@@ -260,9 +263,9 @@ HubOutputs HubDynamics::outputs(const HubState& x, const PrescribedState& p,
                      mHub * rhoHub.cross(rhoDotHub) + mP * rhoP.cross(rhoDotP);
   o.H_C_N = dcm_NB * H_C_B;
   o.H_N = o.H_C_N + o.r_CN_N.cross(o.P_N);
-  o.rotKineticEnergy = 0.5 * (w.dot(config_.hub.IHubPntBc_B * w) +
-                              omega_PN_B.dot(k.IPntPc_B * omega_PN_B) +
-                              mHub * rhoDotHub.squaredNorm() + mP * rhoDotP.squaredNorm());
+  o.rotKineticEnergy =
+      0.5 * (w.dot(config_.hub.IHubPntBc_B * w) + omega_PN_B.dot(k.IPntPc_B * omega_PN_B) +
+             mHub * rhoDotHub.squaredNorm() + mP * rhoDotP.squaredNorm());
   o.orbKineticEnergy = 0.5 * mSc_ * v_CN_B.squaredNorm();
 
   // Platform attitude and rate.
@@ -276,8 +279,8 @@ HubOutputs HubDynamics::outputs(const HubState& x, const PrescribedState& p,
 
   // Mount reaction from the platform's Newton-Euler equations.
   const Vec3& wDot = o.accel.omegaDot_BN_B;
-  const Vec3 aPc = o.accel.rDDot_BN_B + k.rPrimePrime_PcB_B + 2.0 * w.cross(rP) +
-                   wDot.cross(r) + w.cross(w.cross(r));
+  const Vec3 aPc = o.accel.rDDot_BN_B + k.rPrimePrime_PcB_B + 2.0 * w.cross(rP) + wDot.cross(r) +
+                   w.cross(w.cross(r));
   const Vec3 gP = dcm_BN * pointMassGravity(config_.mu, mP, x.r_BN_N + dcm_NB * r);
   const Vec3 forceMountOnP = mP * aPc - o.thrustForce_B - gP;
   const Vec3 omegaDot_PN_B = wDot + k.omegaPrime_PB_B + w.cross(k.omega_PB_B);
@@ -359,9 +362,10 @@ HubState hubStep(const HubDynamics& model, const HubState& x0, double t0, double
       const HubAccelerations a =
           model.accelerations(xs, model.platformKinematics(p), inputs, dcm_NB);
       if (!a.forceGravity_B.allFinite()) {
-        throw std::runtime_error("hub dynamics: non-finite gravity force at t = " + formatDouble(t) +
-                                 " s (r_BN_N = " + formatDouble(xs.r_BN_N(0)) + ", " +
-                                 formatDouble(xs.r_BN_N(1)) + ", " + formatDouble(xs.r_BN_N(2)) + " m)");
+        throw std::runtime_error(
+            "hub dynamics: non-finite gravity force at t = " + formatDouble(t) +
+            " s (r_BN_N = " + formatDouble(xs.r_BN_N(0)) + ", " + formatDouble(xs.r_BN_N(1)) +
+            ", " + formatDouble(xs.r_BN_N(2)) + " m)");
       }
       requireFiniteRun("rDDot_BN_B", a.rDDot_BN_B, t);
       requireFiniteRun("omegaDot_BN_B", a.omegaDot_BN_B, t);
@@ -408,8 +412,8 @@ void HubPropagator::propagate(double tEnd, double h, const PrescribedMotionSourc
     throw std::invalid_argument("step h must be finite and > 0 s, got " + formatDouble(h));
   }
   if (!std::isfinite(tEnd) || !(tEnd > time_)) {
-    throw std::invalid_argument("tEnd must be finite and after the current time " + formatDouble(time_) +
-                                " s, got " + formatDouble(tEnd) + " s");
+    throw std::invalid_argument("tEnd must be finite and after the current time " +
+                                formatDouble(time_) + " s, got " + formatDouble(tEnd) + " s");
   }
   const double start = time_;
   // Steps of h; a remainder below 1e-9 h is absorbed into the last step.

@@ -18,25 +18,25 @@ namespace gimbalkit {
 
 //! Rigid hub (Basilisk's spacecraft.hub).
 struct HubConfig {
-  double mHub{1.0};                        //!< [kg] hub mass (> 0)
-  Mat3 IHubPntBc_B{Mat3::Identity()};      //!< [kg m^2] hub inertia about Bc, B components
-  Vec3 r_BcB_B{Vec3::Zero()};              //!< [m] hub centre of mass relative to B
+  double mHub{1.0};                    //!< [kg] hub mass (> 0)
+  Mat3 IHubPntBc_B{Mat3::Identity()};  //!< [kg m^2] hub inertia about Bc, B components
+  Vec3 r_BcB_B{Vec3::Zero()};          //!< [m] hub centre of mass relative to B
 };
 
 //! Prescribed body (Basilisk's PrescribedMotionStateEffector body parameters).
 struct PrescribedBodyConfig {
-  double mass{1.0};                        //!< [kg] platform mass (> 0)
-  Mat3 IPntPc_P{Mat3::Identity()};         //!< [kg m^2] platform inertia about Pc, P components
-  Vec3 r_PcP_P{Vec3::Zero()};              //!< [m] platform centre of mass relative to P
-  Vec3 r_MB_B{Vec3::Zero()};               //!< [m] mount origin relative to B
-  Vec3 sigma_MB{Vec3::Zero()};             //!< [-] MRP of the mount frame relative to B
+  double mass{1.0};                 //!< [kg] platform mass (> 0)
+  Mat3 IPntPc_P{Mat3::Identity()};  //!< [kg m^2] platform inertia about Pc, P components
+  Vec3 r_PcP_P{Vec3::Zero()};       //!< [m] platform centre of mass relative to P
+  Vec3 r_MB_B{Vec3::Zero()};        //!< [m] mount origin relative to B
+  Vec3 sigma_MB{Vec3::Zero()};      //!< [-] MRP of the mount frame relative to B
 };
 
 //! Thruster fixed in P: the force thrust * thrDir_P (the direction of the force on the
 //! spacecraft) acts at the point thrLoc_P, so force and torque turn with the platform.
 struct GimbaledThrusterConfig {
-  Vec3 thrLoc_P{Vec3::Zero()};             //!< [m] application point relative to P, P components
-  Vec3 thrDir_P{Vec3::UnitX()};            //!< [-] force direction, P components (normalised)
+  Vec3 thrLoc_P{Vec3::Zero()};   //!< [m] application point relative to P, P components
+  Vec3 thrDir_P{Vec3::UnitX()};  //!< [-] force direction, P components (normalised)
 };
 
 struct HubDynamicsConfig {
@@ -56,59 +56,59 @@ void validateConfig(const HubDynamicsConfig& config);
 
 //! Inputs held over an integration step.
 struct HubInputs {
-  Vec3 force_N{Vec3::Zero()};    //!< [N] external force acting at B, N components
-  Vec3 force_B{Vec3::Zero()};    //!< [N] external force acting at B, B components
-  Vec3 torque_B{Vec3::Zero()};   //!< [N m] external torque about B, B components
-  double thrust{0.0};            //!< [N] gimbaled thruster force magnitude (>= 0)
+  Vec3 force_N{Vec3::Zero()};   //!< [N] external force acting at B, N components
+  Vec3 force_B{Vec3::Zero()};   //!< [N] external force acting at B, B components
+  Vec3 torque_B{Vec3::Zero()};  //!< [N m] external torque about B, B components
+  double thrust{0.0};           //!< [N] gimbaled thruster force magnitude (>= 0)
 };
 
 //! Integrated state. The three Delta-V accumulators do not feed back into the motion.
 struct HubState {
-  Vec3 r_BN_N{Vec3::Zero()};              //!< [m]
-  Vec3 v_BN_N{Vec3::Zero()};              //!< [m/s]
-  Vec3 sigma_BN{Vec3::Zero()};            //!< [-] MRP, switched to the short set after each step
-  Vec3 omega_BN_B{Vec3::Zero()};          //!< [rad/s]
-  Vec3 TotalAccumDV_CN_N{Vec3::Zero()};   //!< [m/s] integral of F_nc / m_sc, N components
-  Vec3 TotalAccumDVBdy{Vec3::Zero()};     //!< [m/s] integral of F_nc / m_sc, B components
-  Vec3 TotalAccumDV_BN_B{Vec3::Zero()};   //!< [m/s] integral of nonConservativeAccelpntB_B
+  Vec3 r_BN_N{Vec3::Zero()};             //!< [m]
+  Vec3 v_BN_N{Vec3::Zero()};             //!< [m/s]
+  Vec3 sigma_BN{Vec3::Zero()};           //!< [-] MRP, switched to the short set after each step
+  Vec3 omega_BN_B{Vec3::Zero()};         //!< [rad/s]
+  Vec3 TotalAccumDV_CN_N{Vec3::Zero()};  //!< [m/s] integral of F_nc / m_sc, N components
+  Vec3 TotalAccumDVBdy{Vec3::Zero()};    //!< [m/s] integral of F_nc / m_sc, B components
+  Vec3 TotalAccumDV_BN_B{Vec3::Zero()};  //!< [m/s] integral of nonConservativeAccelpntB_B
 };
 
 //! Platform kinematics relative to B, B components (' = B-frame derivative).
 struct PlatformKinematics {
   Mat3 dcm_BP{Mat3::Identity()};
-  Vec3 r_PB_B{Vec3::Zero()};               //!< [m] r_MB + [BM] r_PM_M
-  Vec3 r_PcB_B{Vec3::Zero()};              //!< [m] r_PB + [BP] r_PcP_P
-  Vec3 rPrime_PcB_B{Vec3::Zero()};         //!< [m/s]
-  Vec3 rPrimePrime_PcB_B{Vec3::Zero()};    //!< [m/s^2]
-  Vec3 omega_PB_B{Vec3::Zero()};           //!< [rad/s] [BP] omega_PM_P (M fixed in B)
-  Vec3 omegaPrime_PB_B{Vec3::Zero()};      //!< [rad/s^2] [BP] omegaPrime_PM_P
-  Mat3 IPntPc_B{Mat3::Identity()};         //!< [kg m^2] [BP] IPntPc_P [PB]
+  Vec3 r_PB_B{Vec3::Zero()};             //!< [m] r_MB + [BM] r_PM_M
+  Vec3 r_PcB_B{Vec3::Zero()};            //!< [m] r_PB + [BP] r_PcP_P
+  Vec3 rPrime_PcB_B{Vec3::Zero()};       //!< [m/s]
+  Vec3 rPrimePrime_PcB_B{Vec3::Zero()};  //!< [m/s^2]
+  Vec3 omega_PB_B{Vec3::Zero()};         //!< [rad/s] [BP] omega_PM_P (M fixed in B)
+  Vec3 omegaPrime_PB_B{Vec3::Zero()};    //!< [rad/s^2] [BP] omegaPrime_PM_P
+  Mat3 IPntPc_B{Mat3::Identity()};       //!< [kg m^2] [BP] IPntPc_P [PB]
 };
 
 struct HubAccelerations {
-  Vec3 rDDot_BN_B{Vec3::Zero()};           //!< [m/s^2] inertial acceleration of B
-  Vec3 omegaDot_BN_B{Vec3::Zero()};        //!< [rad/s^2]
+  Vec3 rDDot_BN_B{Vec3::Zero()};              //!< [m/s^2] inertial acceleration of B
+  Vec3 omegaDot_BN_B{Vec3::Zero()};           //!< [rad/s^2]
   Vec3 forceNonConservative_B{Vec3::Zero()};  //!< [N] external + thrust force
-  Vec3 forceGravity_B{Vec3::Zero()};       //!< [N] total gravity force on the system
+  Vec3 forceGravity_B{Vec3::Zero()};          //!< [N] total gravity force on the system
 };
 
 //! Everything the outputs report at one instant.
 struct HubOutputs {
-  Vec3 r_CN_N{Vec3::Zero()};               //!< [m] system centre of mass
-  Vec3 v_CN_N{Vec3::Zero()};               //!< [m/s]
+  Vec3 r_CN_N{Vec3::Zero()};  //!< [m] system centre of mass
+  Vec3 v_CN_N{Vec3::Zero()};  //!< [m/s]
   HubAccelerations accel{};
   Vec3 nonConservativeAccelpntB_B{Vec3::Zero()};  //!< [m/s^2] rDDot_BN - F_gravity / m_sc
-  Vec3 P_N{Vec3::Zero()};                  //!< [kg m/s] total linear momentum
-  Vec3 H_N{Vec3::Zero()};                  //!< [kg m^2/s] total angular momentum about N's origin
-  Vec3 H_C_N{Vec3::Zero()};                //!< [kg m^2/s] about the system centre of mass
-  double rotKineticEnergy{0.0};            //!< [J] kinetic energy of the motion relative to C
-  double orbKineticEnergy{0.0};            //!< [J] 1/2 m_sc |v_CN|^2
-  Vec3 sigma_PN{Vec3::Zero()};             //!< [-] platform attitude, short-set MRP
-  Vec3 omega_PN_P{Vec3::Zero()};           //!< [rad/s] platform angular velocity, P components
-  Vec3 mountForce_B{Vec3::Zero()};         //!< [N] force of the mount on the hub
-  Vec3 mountTorque_B{Vec3::Zero()};        //!< [N m] torque of the mount on the hub about B
-  Vec3 thrustForce_B{Vec3::Zero()};        //!< [N] thruster force
-  Vec3 thrustTorque_B{Vec3::Zero()};       //!< [N m] thruster torque about B
+  Vec3 P_N{Vec3::Zero()};                         //!< [kg m/s] total linear momentum
+  Vec3 H_N{Vec3::Zero()};             //!< [kg m^2/s] total angular momentum about N's origin
+  Vec3 H_C_N{Vec3::Zero()};           //!< [kg m^2/s] about the system centre of mass
+  double rotKineticEnergy{0.0};       //!< [J] kinetic energy of the motion relative to C
+  double orbKineticEnergy{0.0};       //!< [J] 1/2 m_sc |v_CN|^2
+  Vec3 sigma_PN{Vec3::Zero()};        //!< [-] platform attitude, short-set MRP
+  Vec3 omega_PN_P{Vec3::Zero()};      //!< [rad/s] platform angular velocity, P components
+  Vec3 mountForce_B{Vec3::Zero()};    //!< [N] force of the mount on the hub
+  Vec3 mountTorque_B{Vec3::Zero()};   //!< [N m] torque of the mount on the hub about B
+  Vec3 thrustForce_B{Vec3::Zero()};   //!< [N] thruster force
+  Vec3 thrustTorque_B{Vec3::Zero()};  //!< [N m] thruster torque about B
 };
 
 //! The validated configuration with its constant derived quantities.
@@ -130,10 +130,9 @@ class HubDynamics {
   HubOutputs outputs(const HubState& x, const PrescribedState& p, const HubInputs& in) const;
 
  private:
-
   HubDynamicsConfig config_{};
   Mat3 dcm_BM_{Mat3::Identity()};
-  Mat3 IHubPntB_B_{Mat3::Identity()};      //!< hub inertia about B
+  Mat3 IHubPntB_B_{Mat3::Identity()};  //!< hub inertia about B
   double mSc_{0.0};
 };
 

@@ -15,8 +15,8 @@ template <typename Derived>
 void checkFiniteField(const char* field, const Eigen::MatrixBase<Derived>& m, const char* what,
                       double t) {
   if (!m.allFinite()) {
-    throw std::runtime_error(std::string(what) + ": non-finite " + field + " at t = " + formatDouble(t) +
-                             " s");
+    throw std::runtime_error(std::string(what) + ": non-finite " + field +
+                             " at t = " + formatDouble(t) + " s");
   }
 }
 
@@ -64,9 +64,7 @@ ConstantPrescribedSource::ConstantPrescribedSource(const PrescribedState& state)
   requireFinite("ConstantPrescribedSource rPrimePrime_PM_M", state.rPrimePrime_PM_M);
 }
 
-PrescribedState ConstantPrescribedSource::at(double /*t*/, Limit /*limit*/) const {
-  return state_;
-}
+PrescribedState ConstantPrescribedSource::at(double /*t*/, Limit /*limit*/) const { return state_; }
 
 void ConstantPrescribedSource::breakpoints(double, double, std::vector<double>&) const {}
 
@@ -85,14 +83,15 @@ SegmentRotationSource::SegmentRotationSource(const Mat3& dcm_PM_initial,
     RotationSegment& s = segments_[k];
     const std::string where = "segments[" + std::to_string(k) + "]";
     if (!std::isfinite(s.t0) || !std::isfinite(s.tf) || !(s.tf > s.t0)) {
-      throw std::invalid_argument(where + " must have finite t0 < tf, got t0 = " + formatDouble(s.t0) +
-                                  " s, tf = " + formatDouble(s.tf) + " s");
+      throw std::invalid_argument(where + " must have finite t0 < tf, got t0 = " +
+                                  formatDouble(s.t0) + " s, tf = " + formatDouble(s.tf) + " s");
     }
     if (s.t0 < previousTf) {
-      throw std::invalid_argument(where + " starts at t0 = " + formatDouble(s.t0) +
-                                  " s, before the previous segment ends (tf = " +
-                                  formatDouble(previousTf) + " s): segments must be sorted and must not "
-                                  "overlap");
+      throw std::invalid_argument(
+          where + " starts at t0 = " + formatDouble(s.t0) +
+          " s, before the previous segment ends (tf = " + formatDouble(previousTf) +
+          " s): segments must be sorted and must not "
+          "overlap");
     }
     if (!std::isfinite(s.phiRef)) {
       throw std::invalid_argument(where + ".phiRef must be finite, got " + formatDouble(s.phiRef));
@@ -157,12 +156,14 @@ SmoothPrescribedSource::SmoothPrescribedSource(const SmoothMotionParams& params)
   requireDcm("SmoothMotionParams.dcm_P0M", p_.dcm_P0M);
   p_.axis1 = normalizedAxis("SmoothMotionParams.axis1", p_.axis1);
   p_.axis2 = normalizedAxis("SmoothMotionParams.axis2", p_.axis2);
-  const double scalars[] = {p_.amplitude1, p_.frequency1, p_.phase1, p_.amplitude2,
-                            p_.frequency2, p_.phase2, p_.rFrequency};
+  const double scalars[] = {p_.amplitude1, p_.frequency1, p_.phase1,    p_.amplitude2,
+                            p_.frequency2, p_.phase2,     p_.rFrequency};
   for (double v : scalars) {
     if (!std::isfinite(v)) {
-      throw std::invalid_argument("SmoothMotionParams amplitudes, frequencies and phases must be "
-                                  "finite, got " + formatDouble(v));
+      throw std::invalid_argument(
+          "SmoothMotionParams amplitudes, frequencies and phases must be "
+          "finite, got " +
+          formatDouble(v));
     }
   }
   requireFinite("SmoothMotionParams.r0_PM_M", p_.r0_PM_M);
@@ -186,8 +187,8 @@ PrescribedState SmoothPrescribedSource::at(double t, Limit /*limit*/) const {
   s.sigma_PM = dcmToMrp(s.dcm_PM);
   s.omega_PM_P = omega_PI_P + omega_IM_P;
   // d/dt [PI] = -[omega_PI_P~] [PI].
-  s.omegaPrime_PM_P = phi2DDot * p_.axis2 + dcm_PI * (phi1DDot * p_.axis1) -
-                      omega_PI_P.cross(omega_IM_P);
+  s.omegaPrime_PM_P =
+      phi2DDot * p_.axis2 + dcm_PI * (phi1DDot * p_.axis1) - omega_PI_P.cross(omega_IM_P);
   const double ar = p_.rFrequency * t;
   s.r_PM_M = p_.r0_PM_M + p_.rAmplitude_PM_M * std::sin(ar);
   s.rPrime_PM_M = p_.rAmplitude_PM_M * (p_.rFrequency * std::cos(ar));

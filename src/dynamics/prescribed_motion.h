@@ -13,13 +13,13 @@ namespace gimbalkit {
 //! Prescribed rotational and translational state of P relative to M at one instant (the fields
 //! of PrescribedRotationMsgPayload and PrescribedTranslationMsgPayload, plus [PM]).
 struct PrescribedState {
-  Mat3 dcm_PM{Mat3::Identity()};         //!< [-] maps M components into P components
-  Vec3 sigma_PM{Vec3::Zero()};           //!< [-] MRP of P relative to M (same attitude)
-  Vec3 omega_PM_P{Vec3::Zero()};         //!< [rad/s] P components
-  Vec3 omegaPrime_PM_P{Vec3::Zero()};    //!< [rad/s^2] P-frame derivative, P components
-  Vec3 r_PM_M{Vec3::Zero()};             //!< [m] P's origin relative to M's, M components
-  Vec3 rPrime_PM_M{Vec3::Zero()};        //!< [m/s] M-frame derivative
-  Vec3 rPrimePrime_PM_M{Vec3::Zero()};   //!< [m/s^2] M-frame derivative of rPrime_PM_M
+  Mat3 dcm_PM{Mat3::Identity()};        //!< [-] maps M components into P components
+  Vec3 sigma_PM{Vec3::Zero()};          //!< [-] MRP of P relative to M (same attitude)
+  Vec3 omega_PM_P{Vec3::Zero()};        //!< [rad/s] P components
+  Vec3 omegaPrime_PM_P{Vec3::Zero()};   //!< [rad/s^2] P-frame derivative, P components
+  Vec3 r_PM_M{Vec3::Zero()};            //!< [m] P's origin relative to M's, M components
+  Vec3 rPrime_PM_M{Vec3::Zero()};       //!< [m/s] M-frame derivative
+  Vec3 rPrimePrime_PM_M{Vec3::Zero()};  //!< [m/s^2] M-frame derivative of rPrime_PM_M
 };
 
 //! The state from an MRP and the rates (fills dcm_PM). Throws std::invalid_argument when a
@@ -82,14 +82,14 @@ class SegmentRotationSource final : public PrescribedMotionSource {
 //! r_PM_M(t) = r0_PM_M + rAmplitude_PM_M sin(rFrequency t). Rates and accelerations are exact.
 struct SmoothMotionParams {
   Mat3 dcm_P0M{Mat3::Identity()};
-  Vec3 axis1{Vec3::UnitX()};     //!< [-] first rotation axis (normalised)
-  double amplitude1{0.0};        //!< [rad]
-  double frequency1{0.0};        //!< [rad/s]
-  double phase1{0.0};            //!< [rad]
-  Vec3 axis2{Vec3::UnitY()};     //!< [-] second rotation axis (normalised)
-  double amplitude2{0.0};        //!< [rad]
-  double frequency2{0.0};        //!< [rad/s]
-  double phase2{0.0};            //!< [rad]
+  Vec3 axis1{Vec3::UnitX()};           //!< [-] first rotation axis (normalised)
+  double amplitude1{0.0};              //!< [rad]
+  double frequency1{0.0};              //!< [rad/s]
+  double phase1{0.0};                  //!< [rad]
+  Vec3 axis2{Vec3::UnitY()};           //!< [-] second rotation axis (normalised)
+  double amplitude2{0.0};              //!< [rad]
+  double frequency2{0.0};              //!< [rad/s]
+  double phase2{0.0};                  //!< [rad]
   Vec3 r0_PM_M{Vec3::Zero()};          //!< [m]
   Vec3 rAmplitude_PM_M{Vec3::Zero()};  //!< [m]
   double rFrequency{0.0};              //!< [rad/s]

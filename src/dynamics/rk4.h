@@ -16,13 +16,12 @@ struct ButcherTableau {
 };
 
 //! The classical fourth-order method.
-inline constexpr ButcherTableau<4> kRk4Tableau{
-    {{{{0.0, 0.0, 0.0, 0.0}},
-      {{0.5, 0.0, 0.0, 0.0}},
-      {{0.0, 0.5, 0.0, 0.0}},
-      {{0.0, 0.0, 1.0, 0.0}}}},
-    {{1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0}},
-    {{0.0, 0.5, 0.5, 1.0}}};
+inline constexpr ButcherTableau<4> kRk4Tableau{{{{{0.0, 0.0, 0.0, 0.0}},
+                                                 {{0.5, 0.0, 0.0, 0.0}},
+                                                 {{0.0, 0.5, 0.0, 0.0}},
+                                                 {{0.0, 0.0, 1.0, 0.0}}}},
+                                               {{1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0}},
+                                               {{0.0, 0.5, 0.5, 1.0}}};
 
 //! One explicit step of size h from x. f(i, x_i) returns the derivative at stage i (the caller
 //! knows the stage time t + c[i] h and, at c = 0 or 1, which one-sided limit to use). Vec is any

@@ -13,11 +13,11 @@
 namespace gimbalkit {
 
 struct MsgHeader {
-  bool isLinked{false};      //!< some reader subscribed
-  bool isWritten{false};     //!< written at least once
-  uint64_t timeWritten{0};   //!< [ns] time of the last write
-  int64_t moduleID{0};       //!< writer of the last write (0 when written from outside a module)
-  uint64_t writeCount{0};    //!< number of writes so far (tells rewrites at the same time apart)
+  bool isLinked{false};     //!< some reader subscribed
+  bool isWritten{false};    //!< written at least once
+  uint64_t timeWritten{0};  //!< [ns] time of the last write
+  int64_t moduleID{0};      //!< writer of the last write (0 when written from outside a module)
+  uint64_t writeCount{0};   //!< number of writes so far (tells rewrites at the same time apart)
 };
 
 template <typename T>

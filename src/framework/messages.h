@@ -63,16 +63,16 @@ struct StepperMotorProfileMsgPayload {
   uint64_t stepDuration{0};    //!< [ns] duration of every step
   double thetaStepStart{0.0};  //!< [rad] angle at stepStartTime
   double stepAngle{0.0};       //!< [rad] signed angle of each step of the command in progress
-  int stepsRemaining{0};       //!< [steps] steps from stepStartTime on, the one in progress included
-  int stepsPending{0};         //!< [steps] signed steps of a command starting when those end
+  int stepsRemaining{0};  //!< [steps] steps from stepStartTime on, the one in progress included
+  int stepsPending{0};    //!< [steps] signed steps of a command starting when those end
 };
 
 //! Two-axis gimbal angles and their rates.
 struct GimbalAnglesMsgPayload {
-  double tip{0.0};       //!< [rad] first (tip) angle of the (i-j) sequence
-  double tilt{0.0};      //!< [rad] second (tilt) angle
-  double tipDot{0.0};    //!< [rad/s] tip rate
-  double tiltDot{0.0};   //!< [rad/s] tilt rate
+  double tip{0.0};      //!< [rad] first (tip) angle of the (i-j) sequence
+  double tilt{0.0};     //!< [rad] second (tilt) angle
+  double tipDot{0.0};   //!< [rad/s] tip rate
+  double tiltDot{0.0};  //!< [rad/s] tilt rate
 };
 
 //! Tip/tilt reference command for the step controller.
@@ -93,35 +93,35 @@ constexpr int kMaxProfileSegments = 64;
 //! One rest-to-rest bang-bang rotation: [P(t)M] = R(Phi(t), axis) [P0M] on [t0, tf], switching
 //! at the midpoint (paper Eqs. 20-22 with ERRATA item 3).
 struct PrescribedRotationSegmentPayload {
-  uint64_t t0{0};          //!< [ns] segment start
-  uint64_t tf{0};          //!< [ns] segment end
-  double sigma_P0M[3]{};   //!< [-] MRP of the attitude at t0 relative to M
+  uint64_t t0{0};                   //!< [ns] segment start
+  uint64_t tf{0};                   //!< [ns] segment end
+  double sigma_P0M[3]{};            //!< [-] MRP of the attitude at t0 relative to M
   double axis_P[3]{1.0, 0.0, 0.0};  //!< [-] unit rotation axis (same components in P0 and P)
-  double phiRef{0.0};      //!< [rad] principal angle covered over the segment
+  double phiRef{0.0};               //!< [rad] principal angle covered over the segment
 };
 
 //! Analytic prescribed rotation over [validFrom, validUntil]: the attitude is sigma_PM_rest,
 //! at rest, outside the listed segments (which are sorted and do not overlap). Consumers such
 //! as the exactly coupled dynamics evaluate it at any time in that window.
 struct PrescribedRotationProfileMsgPayload {
-  uint64_t validFrom{0};    //!< [ns] start of the window this description covers
-  uint64_t validUntil{0};   //!< [ns] end of that window
+  uint64_t validFrom{0};       //!< [ns] start of the window this description covers
+  uint64_t validUntil{0};      //!< [ns] end of that window
   double sigma_PM_start[3]{};  //!< [-] attitude at validFrom when no segment is in progress there
-  int numSegments{0};       //!< [-] number of valid entries in segments
+  int numSegments{0};          //!< [-] number of valid entries in segments
   PrescribedRotationSegmentPayload segments[kMaxProfileSegments]{};  //!< the segments
 };
 
 //! Hub + prescribed-body dynamics outputs beyond SCStatesMsgPayload.
 struct HubDynamicsMsgPayload {
-  double P_N[3]{};              //!< [kg m/s] total linear momentum, N components
-  double H_N[3]{};              //!< [kg m^2/s] total angular momentum about N's origin, N
-  double H_C_N[3]{};            //!< [kg m^2/s] total angular momentum about the system CM, N
-  double rotKineticEnergy{0.0};    //!< [J] rotational kinetic energy
-  double orbKineticEnergy{0.0};    //!< [J] orbital (translational) kinetic energy
-  double sigma_PN[3]{};         //!< [-] MRP of the platform relative to N
-  double omega_PN_P[3]{};       //!< [rad/s] platform angular velocity, P components
-  double mountForce_B[3]{};     //!< [N] force the mount exerts on the hub, B components
-  double mountTorque_B[3]{};    //!< [N m] torque of the mount on the hub about B, B components
+  double P_N[3]{};               //!< [kg m/s] total linear momentum, N components
+  double H_N[3]{};               //!< [kg m^2/s] total angular momentum about N's origin, N
+  double H_C_N[3]{};             //!< [kg m^2/s] total angular momentum about the system CM, N
+  double rotKineticEnergy{0.0};  //!< [J] rotational kinetic energy
+  double orbKineticEnergy{0.0};  //!< [J] orbital (translational) kinetic energy
+  double sigma_PN[3]{};          //!< [-] MRP of the platform relative to N
+  double omega_PN_P[3]{};        //!< [rad/s] platform angular velocity, P components
+  double mountForce_B[3]{};      //!< [N] force the mount exerts on the hub, B components
+  double mountTorque_B[3]{};     //!< [N m] torque of the mount on the hub about B, B components
 };
 
 //! External force and torque on the hub.

@@ -158,9 +158,8 @@ SysProcess* Simulation::findProcess(const std::string& name) const {
 void Simulation::checkModelNotAdded(const SysModel* model) const {
   for (const auto& t : tasks_) {
     if (std::find(t->models_.begin(), t->models_.end(), model) != t->models_.end()) {
-      throw std::invalid_argument("model '" + model->displayName() +
-                                  "' is already in task '" + t->name() +
-                                  "' (a model belongs to one task)");
+      throw std::invalid_argument("model '" + model->displayName() + "' is already in task '" +
+                                  t->name() + "' (a model belongs to one task)");
     }
   }
 }
@@ -234,8 +233,8 @@ void Simulation::ExecuteSimulation() {
   const uint64_t stop = stopNanos_;
   if (stop < currentNanos_) {
     throw std::invalid_argument("ExecuteSimulation: stop time " + std::to_string(stop) +
-                                " ns is before the current time " +
-                                std::to_string(currentNanos_) + " ns");
+                                " ns is before the current time " + std::to_string(currentNanos_) +
+                                " ns");
   }
   SysModelTask* const* tasks = schedule_.data();
   const std::size_t n = schedule_.size();

@@ -50,8 +50,8 @@ uint64_t unitsToNanos(double value, uint64_t nanosPerUnit, const char* name) {
   const auto mant = static_cast<uint64_t>(std::ldexp(frac, 53));
   exp -= 53;
   const U128 product = static_cast<U128>(mant) * nanosPerUnit;  // < 2^117: exact
-  const std::string tooLarge = std::string(name) + " = " + show(value) +
-                               ": too large, the result exceeds 2^64 - 1 ns";
+  const std::string tooLarge =
+      std::string(name) + " = " + show(value) + ": too large, the result exceeds 2^64 - 1 ns";
   U128 result = 0;
   if (exp >= 0) {
     if (bitLength(product) + exp > 64) throw std::invalid_argument(tooLarge);
@@ -93,8 +93,7 @@ double nanosToUnits(uint64_t nanos, uint64_t nanosPerUnit) {
     const U128 half = static_cast<U128>(1) << (drop - 1);
     if (rem > half || (rem == half && (sticky || (mant & 1) != 0))) ++mant;
   }
-  return std::ldexp(static_cast<double>(static_cast<uint64_t>(mant)),
-                    (drop > 0 ? drop : 0) - s);
+  return std::ldexp(static_cast<double>(static_cast<uint64_t>(mant)), (drop > 0 ? drop : 0) - s);
 }
 
 }  // namespace gimbalkit

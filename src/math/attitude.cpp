@@ -20,8 +20,10 @@ std::string format(const Eigen::MatrixBase<Derived>& m) {
     for (Eigen::Index c = 0; c < m.cols(); ++c) {
       os << (c ? ", " : "") << m(r, c);
     }
-    if (m.cols() > 1) os << "]";
-    else if (r + 1 < m.rows()) os << ", ";
+    if (m.cols() > 1)
+      os << "]";
+    else if (r + 1 < m.rows())
+      os << ", ";
   }
   os << "]";
   return os.str();
@@ -72,8 +74,8 @@ void requireDcm(const char* name, const Mat3& m) {
     std::ostringstream os;
     os.precision(3);
     os << name << " must be a proper orthonormal matrix (max|C^T C - I| <= " << kDcmOrthoTol
-       << ", det > 0), got max|C^T C - I| = " << err << ", det = " << m.determinant()
-       << " for " << format(m);
+       << ", det > 0), got max|C^T C - I| = " << err << ", det = " << m.determinant() << " for "
+       << format(m);
     throw std::invalid_argument(os.str());
   }
 }
@@ -125,9 +127,12 @@ Mat3 singleAxisDcm(int axis, double angle) {
     throw std::invalid_argument("angle must be finite, got " + std::to_string(angle));
   }
   switch (axis) {
-    case 1: return c1(angle);
-    case 2: return c2(angle);
-    default: return c3(angle);
+    case 1:
+      return c1(angle);
+    case 2:
+      return c2(angle);
+    default:
+      return c3(angle);
   }
 }
 
@@ -387,8 +392,7 @@ PrincipalRotation prvSubtract(const PrincipalRotation& finalIn,
   // Corrected Eq. 16a: cos(Phi_rel/2) = c2 c1 + s2 s1 e2.e1.
   double cosHalf = c2h * c1h + s2h * s1h * p2.axis.dot(p1.axis);
   // Eq. 16b numerator = sin(Phi_rel/2) e_rel.
-  Vec3 sinHalfAxis =
-      c1h * s2h * p2.axis - c2h * s1h * p1.axis + s2h * s1h * p2.axis.cross(p1.axis);
+  Vec3 sinHalfAxis = c1h * s2h * p2.axis - c2h * s1h * p1.axis + s2h * s1h * p2.axis.cross(p1.axis);
   if (cosHalf < 0.0) {  // the same rotation with Phi_rel in [0, pi]
     cosHalf = -cosHalf;
     sinHalfAxis = -sinHalfAxis;

@@ -92,8 +92,8 @@ Vec3 dcmToMrp(const Mat3& dcm);
 // dcmToMrp without the orthonormality check, for hot paths whose DCM is a product of rotations
 // built here (finite by construction); anything else must use dcmToMrp.
 Vec3 dcmToMrpUnchecked(const Mat3& dcm);
-Vec3 epToMrp(const Vec4& beta);  // short set
-Vec4 mrpToEp(const Vec3& sigma);  // beta0 >= 0 when |sigma| <= 1
+Vec3 epToMrp(const Vec4& beta);    // short set
+Vec4 mrpToEp(const Vec3& sigma);   // beta0 >= 0 when |sigma| <= 1
 Vec3 prvToMrp(const Vec3& gamma);  // short set
 Vec3 mrpToPrv(const Vec3& sigma);  // Phi in [0, pi]
 // Shadow set sigma_s = -sigma / |sigma|^2 (throws at sigma = 0, which has no shadow).

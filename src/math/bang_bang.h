@@ -38,11 +38,11 @@ struct RotationState {
 //! [P(t)M] = R(Phi(t), axis) [P0M], Phi(t) = bangBangAt(phiRef, t0, tf, t) (ERRATA items 3-4):
 //! omega_PM_P = PhiDot axis, omegaPrime_PM_P = PhiDDot axis.
 struct RotationSegment {
-  double t0{0.0};                   //!< [s] start
-  double tf{0.0};                   //!< [s] end (> t0)
-  Mat3 dcm_P0M{Mat3::Identity()};   //!< attitude at t0
-  Vec3 axis_P{Vec3::UnitX()};       //!< unit axis
-  double phiRef{0.0};               //!< [rad] angle covered
+  double t0{0.0};                  //!< [s] start
+  double tf{0.0};                  //!< [s] end (> t0)
+  Mat3 dcm_P0M{Mat3::Identity()};  //!< attitude at t0
+  Vec3 axis_P{Vec3::UnitX()};      //!< unit axis
+  double phiRef{0.0};              //!< [rad] angle covered
 
   //! Switch time (midpoint).
   double ts() const { return 0.5 * (t0 + tf); }

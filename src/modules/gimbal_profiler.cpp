@@ -171,10 +171,11 @@ void GimbalProfiler::step(uint64_t t) {
     if (!in.isLinked() || !in.isWritten() || in.timeWritten() != t) continue;
     const double theta = in().theta;
     if (!(std::abs(theta - thetas[k]) <= kMotorAngleConsistencyTol)) {
-      throw std::invalid_argument(
-          who + ": " + in.portName() + ".theta = " + formatDouble(theta) + " rad disagrees with motor" +
-          std::to_string(k + 1) + "ProfileInMsg, which gives " + formatDouble(thetas[k]) +
-          " rad at t = " + formatDouble(ts) + " s: are the two inputs connected to the same motor?");
+      throw std::invalid_argument(who + ": " + in.portName() + ".theta = " + formatDouble(theta) +
+                                  " rad disagrees with motor" + std::to_string(k + 1) +
+                                  "ProfileInMsg, which gives " + formatDouble(thetas[k]) +
+                                  " rad at t = " + formatDouble(ts) +
+                                  " s: are the two inputs connected to the same motor?");
     }
   }
 

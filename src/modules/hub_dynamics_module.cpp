@@ -28,9 +28,8 @@ bool sameConfig(const SpacecraftHubDynamics::Config& a, const SpacecraftHubDynam
          x.prescribed.r_PcP_P == y.prescribed.r_PcP_P &&
          x.prescribed.r_MB_B == y.prescribed.r_MB_B &&
          x.prescribed.sigma_MB == y.prescribed.sigma_MB &&
-         x.thruster.thrLoc_P == y.thruster.thrLoc_P &&
-         x.thruster.thrDir_P == y.thruster.thrDir_P && x.mu == y.mu &&
-         a.couplingMode == b.couplingMode && a.thrust == b.thrust &&
+         x.thruster.thrLoc_P == y.thruster.thrLoc_P && x.thruster.thrDir_P == y.thruster.thrDir_P &&
+         x.mu == y.mu && a.couplingMode == b.couplingMode && a.thrust == b.thrust &&
          a.r_BN_NInit == b.r_BN_NInit && a.v_BN_NInit == b.v_BN_NInit &&
          a.sigma_BNInit == b.sigma_BNInit && a.omega_BN_BInit == b.omega_BN_BInit &&
          a.sigma_PM == b.sigma_PM && a.r_PM_M == b.r_PM_M;
@@ -79,8 +78,9 @@ PrescribedState ModulePrescribedSource::at(double t, Limit limit) const {
   PrescribedState s = held_;
   if (rotation_) {
     if (!(t >= validFrom_ - kWindowTol_s && t <= validUntil_ + kWindowTol_s)) {
-      throw std::runtime_error("prescribed rotation profile valid on [" + formatDouble(validFrom_) + ", " +
-                               formatDouble(validUntil_) + "] s evaluated at t = " + formatDouble(t) +
+      throw std::runtime_error("prescribed rotation profile valid on [" + formatDouble(validFrom_) +
+                               ", " + formatDouble(validUntil_) +
+                               "] s evaluated at t = " + formatDouble(t) +
                                " s: the profile must cover every step (raise the profiler's "
                                "profileHorizon to at least the dynamics' period)");
     }
@@ -123,7 +123,8 @@ void SpacecraftHubDynamics::Reset(uint64_t CurrentSimNanos) {
     requireFinite("sigma_PM", c.sigma_PM);
     requireFinite("r_PM_M", c.r_PM_M);
     if (!std::isfinite(c.thrust) || c.thrust < 0.0) {
-      throw std::invalid_argument("thrust must be finite and >= 0 N, got " + formatDouble(c.thrust));
+      throw std::invalid_argument("thrust must be finite and >= 0 N, got " +
+                                  formatDouble(c.thrust));
     }
     if (c.couplingMode != CouplingMode::kExact && c.couplingMode != CouplingMode::kSampled) {
       throw std::invalid_argument("couplingMode must be kExact or kSampled");
@@ -148,7 +149,8 @@ void SpacecraftHubDynamics::UpdateState(uint64_t CurrentSimNanos) {
     throw std::runtime_error(displayName() + ": UpdateState before Reset");
   }
   if (!sameConfig(config, configUsed_)) {
-    throw std::runtime_error(displayName() + ": config changed after Reset (it is read-only; "
+    throw std::runtime_error(displayName() +
+                             ": config changed after Reset (it is read-only; "
                              "call Reset again to apply a new one)");
   }
   const uint64_t last = state_.lastUpdateTime;
@@ -162,9 +164,9 @@ void SpacecraftHubDynamics::UpdateState(uint64_t CurrentSimNanos) {
     const ModulePrescribedSource& src = state_.source;
     if (src.isProfile() && t1 > src.validUntil() + ModulePrescribedSource::kWindowTol_s) {
       throw std::runtime_error(displayName() + ": the prescribed rotation profile read at " +
-                               formatDouble(t0) + " s is valid until " + formatDouble(src.validUntil()) +
-                               " s, short of this update at " + formatDouble(t1) +
-                               " s (raise the profiler's profileHorizon)");
+                               formatDouble(t0) + " s is valid until " +
+                               formatDouble(src.validUntil()) + " s, short of this update at " +
+                               formatDouble(t1) + " s (raise the profiler's profileHorizon)");
     }
     IntegrationOptions options;
     options.mode = configUsed_.couplingMode;
@@ -189,9 +191,9 @@ void SpacecraftHubDynamics::readInputs(double t_s) {
     if (exact && prescribedRotationProfileInMsg.isWritten()) {
       // The profile changes only when the profiler writes it: rebuild the source then.
       const uint64_t profileWrites = prescribedRotationProfileInMsg.header().writeCount;
-      const uint64_t translationWrites =
-          prescribedTranslationInMsg.isWritten() ? prescribedTranslationInMsg.header().writeCount
-                                                 : 0;
+      const uint64_t translationWrites = prescribedTranslationInMsg.isWritten()
+                                             ? prescribedTranslationInMsg.header().writeCount
+                                             : 0;
       if (!state_.sourceFromProfile || profileWrites != state_.sourceProfileWrites ||
           translationWrites != state_.sourceTranslationWrites) {
         state_.source =
@@ -211,7 +213,8 @@ void SpacecraftHubDynamics::readInputs(double t_s) {
       state_.source = ModulePrescribedSource::held(rotation, translation, t_s, exact);
     }
   } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(displayName() + " input at " + formatDouble(t_s) + " s: " + e.what());
+    throw std::invalid_argument(displayName() + " input at " + formatDouble(t_s) +
+                                " s: " + e.what());
   }
   HubInputs in;
   if (extForceTorqueInMsg.isWritten()) {
@@ -271,7 +274,8 @@ void SpacecraftHubDynamics::writeOutputs(uint64_t t, double t_s) {
       !std::isfinite(hd.rotKineticEnergy) || !std::isfinite(hd.orbKineticEnergy) ||
       !finite(&hd.mountForce_B[0], 3) || !finite(&hd.mountTorque_B[0], 3) ||
       !finite(&sc.r_CN_N[0], 3) || !finite(&sc.v_CN_N[0], 3) || !finite(&sc.omegaDot_BN_B[0], 3)) {
-    throw std::runtime_error(displayName() + ": non-finite output at t = " + formatDouble(t_s) + " s");
+    throw std::runtime_error(displayName() + ": non-finite output at t = " + formatDouble(t_s) +
+                             " s");
   }
   scStateOutMsg.write(sc, moduleID, t);
   hubDynamicsOutMsg.write(hd, moduleID, t);

@@ -80,29 +80,29 @@ class ModulePrescribedSource final : public PrescribedMotionSource {
 class SpacecraftHubDynamics : public SysModel {
  public:
   struct Config {
-    HubDynamicsConfig dynamics{};               //!< hub, platform, thruster geometry, mu
+    HubDynamicsConfig dynamics{};  //!< hub, platform, thruster geometry, mu
     CouplingMode couplingMode{CouplingMode::kExact};
-    double thrust{0.0};                         //!< [N] gimbaled thruster force (>= 0)
-    Vec3 r_BN_NInit{Vec3::Zero()};              //!< [m] initial position of B
-    Vec3 v_BN_NInit{Vec3::Zero()};              //!< [m/s] initial velocity of B
-    Vec3 sigma_BNInit{Vec3::Zero()};            //!< [-] initial hub attitude
-    Vec3 omega_BN_BInit{Vec3::Zero()};          //!< [rad/s] initial hub rate
-    Vec3 sigma_PM{Vec3::Zero()};                //!< [-] platform attitude when no rotation input
-    Vec3 r_PM_M{Vec3::Zero()};                  //!< [m] platform position when no translation input
+    double thrust{0.0};                 //!< [N] gimbaled thruster force (>= 0)
+    Vec3 r_BN_NInit{Vec3::Zero()};      //!< [m] initial position of B
+    Vec3 v_BN_NInit{Vec3::Zero()};      //!< [m/s] initial velocity of B
+    Vec3 sigma_BNInit{Vec3::Zero()};    //!< [-] initial hub attitude
+    Vec3 omega_BN_BInit{Vec3::Zero()};  //!< [rad/s] initial hub rate
+    Vec3 sigma_PM{Vec3::Zero()};        //!< [-] platform attitude when no rotation input
+    Vec3 r_PM_M{Vec3::Zero()};          //!< [m] platform position when no translation input
   };
 
   struct State {
     bool isReset{false};
-    uint64_t lastUpdateTime{0};          //!< [ns] time of the state below
-    HubState hub{};                      //!< integrated state at lastUpdateTime
-    IntegrationStats stats{};            //!< MRP switches and RK4 (sub-)steps so far
-    uint64_t sampledFallbackSteps{0};    //!< kExact updates integrated without a profile
-    ModulePrescribedSource source{};     //!< motion read at lastUpdateTime, for the next step
-    bool sourceFromProfile{false};       //!< source was built from the two messages below
-    uint64_t sourceProfileWrites{0};     //!< their header writeCount when source was built
+    uint64_t lastUpdateTime{0};        //!< [ns] time of the state below
+    HubState hub{};                    //!< integrated state at lastUpdateTime
+    IntegrationStats stats{};          //!< MRP switches and RK4 (sub-)steps so far
+    uint64_t sampledFallbackSteps{0};  //!< kExact updates integrated without a profile
+    ModulePrescribedSource source{};   //!< motion read at lastUpdateTime, for the next step
+    bool sourceFromProfile{false};     //!< source was built from the two messages below
+    uint64_t sourceProfileWrites{0};   //!< their header writeCount when source was built
     uint64_t sourceTranslationWrites{0};
-    HubInputs inputs{};                  //!< forces read at lastUpdateTime, for the next step
-    HubOutputs outputs{};                //!< outputs written at lastUpdateTime
+    HubInputs inputs{};    //!< forces read at lastUpdateTime, for the next step
+    HubOutputs outputs{};  //!< outputs written at lastUpdateTime
   };
 
   SpacecraftHubDynamics() = default;
@@ -126,8 +126,8 @@ class SpacecraftHubDynamics : public SysModel {
   Message<HubDynamicsMsgPayload> hubDynamicsOutMsg;
 
  private:
-  void readInputs(double t_s);                 // state_.source and state_.inputs from t_s on
-  void writeOutputs(uint64_t t, double t_s);   // outputs of state_.hub at t (t_s = t in s)
+  void readInputs(double t_s);                // state_.source and state_.inputs from t_s on
+  void writeOutputs(uint64_t t, double t_s);  // outputs of state_.hub at t (t_s = t in s)
 
   Config configUsed_{};
   std::optional<HubDynamics> model_{};

@@ -47,11 +47,14 @@ void StepController::Reset(uint64_t /*CurrentSimNanos*/) {
       throw std::invalid_argument(who + "table must be set when tipTiltRefInMsg is connected");
     }
     if (!std::isfinite(c.stepAngle) || !(c.stepAngle > 0.0)) {
-      throw std::invalid_argument(who + "stepAngle must be finite and > 0 [rad] when "
-                                  "tipTiltRefInMsg is connected, got " + formatDouble(c.stepAngle));
+      throw std::invalid_argument(who +
+                                  "stepAngle must be finite and > 0 [rad] when "
+                                  "tipTiltRefInMsg is connected, got " +
+                                  formatDouble(c.stepAngle));
     }
   } else if (c.table || c.stepAngle != 0.0) {
-    throw std::invalid_argument(who + "table and stepAngle are used only when tipTiltRefInMsg "
+    throw std::invalid_argument(who +
+                                "table and stepAngle are used only when tipTiltRefInMsg "
                                 "is connected (connect it, or leave them unset)");
   }
   configUsed_ = c;
@@ -93,7 +96,8 @@ void StepController::UpdateState(uint64_t CurrentSimNanos) {
         const GimbalTipTiltRefMsgPayload& r = tipTiltRefInMsg();
         if (!std::isfinite(r.tipRef) || !std::isfinite(r.tiltRef)) {
           throw std::invalid_argument(displayName() + ": tipTiltRefInMsg must be finite, got (" +
-                                      formatDouble(r.tipRef) + ", " + formatDouble(r.tiltRef) + ") rad");
+                                      formatDouble(r.tipRef) + ", " + formatDouble(r.tiltRef) +
+                                      ") rad");
         }
         state_.tipRef = r.tipRef;
         state_.tiltRef = r.tiltRef;
@@ -104,9 +108,8 @@ void StepController::UpdateState(uint64_t CurrentSimNanos) {
   }
   if (fresh && source_ != Source::kConfig) {
     state_.requestSeen = true;
-    state_.lastRequestTimeWritten = source_ == Source::kStepCounts
-                                        ? stepCountsInMsg.timeWritten()
-                                        : tipTiltRefInMsg.timeWritten();
+    state_.lastRequestTimeWritten = source_ == Source::kStepCounts ? stepCountsInMsg.timeWritten()
+                                                                   : tipTiltRefInMsg.timeWritten();
   }
   if (fresh) {
     startRequest(t);
@@ -140,10 +143,11 @@ uint64_t commandEnd(const StepperMotion& m, int steps, uint64_t t, const std::st
   const int64_t n = absSteps(steps);
   if (n == 0) return stop.time;
   if (m.stepDuration == 0 ||
-      static_cast<uint64_t>(n) > (std::numeric_limits<uint64_t>::max() - stop.time) / m.stepDuration) {
-    throw std::invalid_argument(who + ": " + std::to_string(steps) + " steps of " +
-                                std::to_string(m.stepDuration) + " ns from t = " +
-                                std::to_string(stop.time) + " ns cannot be timed");
+      static_cast<uint64_t>(n) >
+          (std::numeric_limits<uint64_t>::max() - stop.time) / m.stepDuration) {
+    throw std::invalid_argument(
+        who + ": " + std::to_string(steps) + " steps of " + std::to_string(m.stepDuration) +
+        " ns from t = " + std::to_string(stop.time) + " ns cannot be timed");
   }
   return stop.time + static_cast<uint64_t>(n) * m.stepDuration;
 }
@@ -182,9 +186,10 @@ void StepController::startFirst(uint64_t t) {
       state_.solution = stepCountsForTipTilt(*configUsed_.table, state_.tipRef, state_.tiltRef,
                                              theta1, theta2, configUsed_.stepAngle);
     } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(displayName() + ": tip/tilt reference (" + formatDouble(state_.tipRef) +
-                                  ", " + formatDouble(state_.tiltRef) + ") rad from motor angles (" +
-                                  formatDouble(theta1) + ", " + formatDouble(theta2) + ") rad: " + e.what());
+      throw std::invalid_argument(
+          displayName() + ": tip/tilt reference (" + formatDouble(state_.tipRef) + ", " +
+          formatDouble(state_.tiltRef) + ") rad from motor angles (" + formatDouble(theta1) + ", " +
+          formatDouble(theta2) + ") rad: " + e.what());
     }
     state_.hasSolution = true;
     state_.steps = {state_.solution.steps1, state_.solution.steps2};

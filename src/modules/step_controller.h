@@ -58,7 +58,7 @@ class StepController : public SysModel {
 
   struct State {
     Phase phase{Phase::kIdle};
-    bool requestSeen{false};            //!< a request message has been taken
+    bool requestSeen{false};             //!< a request message has been taken
     uint64_t lastRequestTimeWritten{0};  //!< [ns] its timeWritten
     bool configRequestDone{false};       //!< the config request has been issued
     bool tipTiltRequest{false};          //!< the request in progress is a tip/tilt reference
@@ -93,10 +93,10 @@ class StepController : public SysModel {
 
   StepperMotion motion(int motor) const;  // description read from motor 1 or 2's profile
   void command(int motor, int steps, uint64_t t);
-  void startRequest(uint64_t t);                  // from state_ (counts or reference)
-  void startFirst(uint64_t t);                    // both motors at rest or the first moving
+  void startRequest(uint64_t t);  // from state_ (counts or reference)
+  void startFirst(uint64_t t);    // both motors at rest or the first moving
   void startSecond(uint64_t t);
-  void advance(uint64_t t);                       // phase transitions due at t
+  void advance(uint64_t t);  // phase transitions due at t
   int first() const { return configUsed_.firstMotor; }
   int second() const { return 3 - configUsed_.firstMotor; }
 

@@ -58,13 +58,16 @@ void StepperMotor::Reset(uint64_t CurrentSimNanos) {
   const std::string who = displayName() + " config: ";
   const Config& c = config;
   if (!std::isfinite(c.thetaInit)) {
-    throw std::invalid_argument(who + "thetaInit must be finite [rad], got " + formatDouble(c.thetaInit));
+    throw std::invalid_argument(who + "thetaInit must be finite [rad], got " +
+                                formatDouble(c.thetaInit));
   }
   const bool byTime = c.stepTime != 0.0;
   const bool byAccel = c.thetaDDotMax != 0.0;
   if (byTime == byAccel) {
-    throw std::invalid_argument(who + "set exactly one of stepTime [s] and thetaDDotMax "
-                                "[rad/s^2] (the other 0), got stepTime = " + formatDouble(c.stepTime) +
+    throw std::invalid_argument(who +
+                                "set exactly one of stepTime [s] and thetaDDotMax "
+                                "[rad/s^2] (the other 0), got stepTime = " +
+                                formatDouble(c.stepTime) +
                                 ", thetaDDotMax = " + formatDouble(c.thetaDDotMax));
   }
   std::optional<StepperParams> params;

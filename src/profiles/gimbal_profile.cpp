@@ -49,7 +49,8 @@ void validateMotorMotion(const MotorMotion& m, const char* name) {
     throw std::invalid_argument(n +
                                 ": stepStartTime, stepDuration, thetaStepStart and stepAngle "
                                 "must be finite, got " +
-                                formatDouble(m.stepStartTime) + ", " + formatDouble(m.stepDuration) + ", " +
+                                formatDouble(m.stepStartTime) + ", " +
+                                formatDouble(m.stepDuration) + ", " +
                                 formatDouble(m.thetaStepStart) + ", " + formatDouble(m.stepAngle));
   }
   if (m.stepsRemaining < 0) {
@@ -58,8 +59,8 @@ void validateMotorMotion(const MotorMotion& m, const char* name) {
   }
   if (m.totalSteps() > 0 && !(m.stepDuration > 0.0)) {
     throw std::invalid_argument(n + ": stepDuration must be > 0 while steps remain, got " +
-                                formatDouble(m.stepDuration) + " s with " + std::to_string(m.totalSteps()) +
-                                " steps described");
+                                formatDouble(m.stepDuration) + " s with " +
+                                std::to_string(m.totalSteps()) + " steps described");
   }
   if (m.stepsPending != 0 && m.stepAngle == 0.0) {
     throw std::invalid_argument(n + ": " + std::to_string(m.stepsPending) +
@@ -111,8 +112,9 @@ void requireSequential(const MotorMotion& m1, const MotorMotion& m2) {
       std::min(m1.endTime(), m2.endTime()) - std::max(m1.stepStartTime, m2.stepStartTime);
   if (overlap > kStepBoundarySnap * std::min(m1.stepDuration, m2.stepDuration)) {
     throw std::invalid_argument(
-        "motor 1 steps over [" + formatDouble(m1.stepStartTime) + ", " + formatDouble(m1.endTime()) +
-        "] s and motor 2 over [" + formatDouble(m2.stepStartTime) + ", " + formatDouble(m2.endTime()) +
+        "motor 1 steps over [" + formatDouble(m1.stepStartTime) + ", " +
+        formatDouble(m1.endTime()) + "] s and motor 2 over [" + formatDouble(m2.stepStartTime) +
+        ", " + formatDouble(m2.endTime()) +
         "] s: the gimbal profiler supports sequential actuation only (one motor stepping at a "
         "time, as in the paper); finish one motor's command before commanding the other");
   }
@@ -130,7 +132,8 @@ void TipTiltLimits::validate() const {
   }
   if (!(tiltMin <= tiltMax)) {
     throw std::invalid_argument("limits: tiltMin (" + formatDouble(tiltMin) +
-                                " rad) must not exceed tiltMax (" + formatDouble(tiltMax) + " rad)");
+                                " rad) must not exceed tiltMax (" + formatDouble(tiltMax) +
+                                " rad)");
   }
 }
 
@@ -215,8 +218,8 @@ std::vector<GimbalStep> gimbalStepsInWindow(const LookupTable& table, const Moto
                                             const MotorMotion& m2, double t0, double t1,
                                             bool clampToTable) {
   if (!std::isfinite(t0) || !std::isfinite(t1) || t1 < t0) {
-    throw std::invalid_argument("gimbalStepsInWindow: need finite t0 <= t1, got [" + formatDouble(t0) +
-                                ", " + formatDouble(t1) + "] s");
+    throw std::invalid_argument("gimbalStepsInWindow: need finite t0 <= t1, got [" +
+                                formatDouble(t0) + ", " + formatDouble(t1) + "] s");
   }
   validateMotorMotion(m1, "motor 1 motion");
   validateMotorMotion(m2, "motor 2 motion");
@@ -266,8 +269,9 @@ std::optional<std::string> findLimitViolation(const LookupTable& table, const Mo
                                 const std::string& where) -> std::optional<std::string> {
     if (!limits.contains(tt(0), tt(1))) {
       return "tip/tilt " + degPair(tt(0), tt(1)) + " " + where + " leaves the limits tip [" +
-             formatDouble(limits.tipMin * kRadToDeg) + ", " + formatDouble(limits.tipMax * kRadToDeg) +
-             "] deg, tilt [" + formatDouble(limits.tiltMin * kRadToDeg) + ", " +
+             formatDouble(limits.tipMin * kRadToDeg) + ", " +
+             formatDouble(limits.tipMax * kRadToDeg) + "] deg, tilt [" +
+             formatDouble(limits.tiltMin * kRadToDeg) + ", " +
              formatDouble(limits.tiltMax * kRadToDeg) + "] deg";
     }
     return std::nullopt;
@@ -291,8 +295,8 @@ std::optional<std::string> findLimitViolation(const LookupTable& table, const Mo
       const double th0 = m.stepStartAngle(k);
       const double thf = m.stepStartAngle(k + 1);
       const std::string where = "at the end of step " + std::to_string(k) + " of motor " +
-                                std::to_string(motor) + " (t = " + formatDouble(start + m.stepDuration) +
-                                " s)";
+                                std::to_string(motor) +
+                                " (t = " + formatDouble(start + m.stepDuration) + " s)";
       if (auto v = motor == 1 ? checkAngles(thf, otherTheta, where)
                               : checkAngles(otherTheta, thf, where)) {
         return v;
@@ -302,10 +306,10 @@ std::optional<std::string> findLimitViolation(const LookupTable& table, const Mo
           motor == 1 ? table.tipTilt(thf, otherTheta, true) : table.tipTilt(otherTheta, thf, true);
       if (auto v = checkTipTilt(end, where)) return v;
       const Mat3 mid = principalRotationToDcm(seg.axis_P, 0.5 * seg.phiRef) * seg.dcm_P0M;
-      if (auto v = checkTipTilt(dcmToEuler2(i, j, mid),
-                                "halfway through step " + std::to_string(k) + " of motor " +
-                                    std::to_string(motor) +
-                                    " (t = " + formatDouble(start + 0.5 * m.stepDuration) + " s)")) {
+      if (auto v = checkTipTilt(
+              dcmToEuler2(i, j, mid),
+              "halfway through step " + std::to_string(k) + " of motor " + std::to_string(motor) +
+                  " (t = " + formatDouble(start + 0.5 * m.stepDuration) + " s)")) {
         return v;
       }
     }

@@ -31,7 +31,9 @@ constexpr double kInverseMaxStep = 0.5;
 // widened by this fraction of the box's larger side (cell edges are curved in tip/tilt).
 constexpr double kCandidateMargin = 0.5;
 
-std::string pairDeg(double a, double b) { return "(" + formatDouble(a) + ", " + formatDouble(b) + ") deg"; }
+std::string pairDeg(double a, double b) {
+  return "(" + formatDouble(a) + ", " + formatDouble(b) + ") deg";
+}
 
 double wrapPi(double a) {
   double w = std::remainder(a, 2.0 * kPi);
@@ -422,9 +424,10 @@ void checkNodes(const char* name, const std::vector<double>& n) {
                                   "] must be finite, got " + formatDouble(n[k]));
     }
     if (k > 0 && !(n[k] > n[k - 1])) {
-      throw std::invalid_argument(std::string(name) + "[" + std::to_string(k) + "] = " + formatDouble(n[k]) +
-                                  " must be greater than " + name + "[" + std::to_string(k - 1) +
-                                  "] = " + formatDouble(n[k - 1]) + ": nodes must increase strictly");
+      throw std::invalid_argument(std::string(name) + "[" + std::to_string(k) +
+                                  "] = " + formatDouble(n[k]) + " must be greater than " + name +
+                                  "[" + std::to_string(k - 1) + "] = " + formatDouble(n[k - 1]) +
+                                  ": nodes must increase strictly");
     }
   }
 }
@@ -615,8 +618,8 @@ void LookupTable::build(std::vector<double> nodes1_deg, std::vector<double> node
               pairDeg(nodes1_deg[static_cast<size_t>(a + da)],
                       nodes2_deg[static_cast<size_t>(b + db)]) +
               " differ by a rotation of " + formatDouble(rot / kDegToRad) +
-              " deg; neighbouring nodes may differ by at most " + formatDouble(kMaxNeighbourRotation_deg) +
-              " deg for the interpolation to be defined");
+              " deg; neighbouring nodes may differ by at most " +
+              formatDouble(kMaxNeighbourRotation_deg) + " deg for the interpolation to be defined");
         }
       }
     }
@@ -642,11 +645,11 @@ void LookupTable::locate(const std::vector<double>& nodes, double theta, bool cl
   if (theta < lo || theta > hi) {
     const bool nearEdge = theta >= lo - kTableEdgeTol && theta <= hi + kTableEdgeTol;
     if (!clamp && !nearEdge) {
-      throw std::invalid_argument(std::string(what) + " = " + formatDouble(theta) + " rad (" +
-                                  formatDouble(theta / kDegToRad) +
-                                  " deg) lies outside the table's range [" + formatDouble(lo / kDegToRad) +
-                                  ", " + formatDouble(hi / kDegToRad) + "] deg (" + source_ +
-                                  "); the table clamps only when built with clamp");
+      throw std::invalid_argument(
+          std::string(what) + " = " + formatDouble(theta) + " rad (" +
+          formatDouble(theta / kDegToRad) + " deg) lies outside the table's range [" +
+          formatDouble(lo / kDegToRad) + ", " + formatDouble(hi / kDegToRad) + "] deg (" + source_ +
+          "); the table clamps only when built with clamp");
     }
     theta = theta < lo ? lo : hi;
   }
@@ -729,8 +732,8 @@ Eigen::MatrixX2d LookupTable::reachableBoundary() const {
 
 bool LookupTable::inReachableSet(double tip, double tilt) const {
   if (!std::isfinite(tip) || !std::isfinite(tilt)) {
-    throw std::invalid_argument("inReachableSet: tip and tilt must be finite, got (" + formatDouble(tip) +
-                                ", " + formatDouble(tilt) + ")");
+    throw std::invalid_argument("inReachableSet: tip and tilt must be finite, got (" +
+                                formatDouble(tip) + ", " + formatDouble(tilt) + ")");
   }
   return insidePolygon(reachableBoundary(), tip, tilt);
 }
@@ -785,12 +788,14 @@ bool solveInCell(const LookupTable& t, int a, int b, const Vec2& ref, Vec2& u) {
 Vec2 motorAnglesForTipTilt(const LookupTable& table, double tipRef_rad, double tiltRef_rad,
                            double theta1_0_rad, double theta2_0_rad) {
   if (!std::isfinite(tipRef_rad) || !std::isfinite(tiltRef_rad)) {
-    throw std::invalid_argument("tip/tilt reference must be finite, got (" + formatDouble(tipRef_rad) +
-                                ", " + formatDouble(tiltRef_rad) + ") rad");
+    throw std::invalid_argument("tip/tilt reference must be finite, got (" +
+                                formatDouble(tipRef_rad) + ", " + formatDouble(tiltRef_rad) +
+                                ") rad");
   }
   if (!std::isfinite(theta1_0_rad) || !std::isfinite(theta2_0_rad)) {
-    throw std::invalid_argument("initial motor angles must be finite, got (" + formatDouble(theta1_0_rad) +
-                                ", " + formatDouble(theta2_0_rad) + ") rad");
+    throw std::invalid_argument("initial motor angles must be finite, got (" +
+                                formatDouble(theta1_0_rad) + ", " + formatDouble(theta2_0_rad) +
+                                ") rad");
   }
   const Vec2 ref(tipRef_rad, tiltRef_rad);
   const auto& n1 = table.motor1Nodes();
@@ -848,7 +853,8 @@ StepCountSolution stepCountsForTipTilt(const LookupTable& table, double tipRef_r
                                        double tiltRef_rad, double theta1_0_rad, double theta2_0_rad,
                                        double stepAngle_rad) {
   if (!(stepAngle_rad > 0.0) || !std::isfinite(stepAngle_rad)) {
-    throw std::invalid_argument("stepAngle_rad must be finite and > 0, got " + formatDouble(stepAngle_rad));
+    throw std::invalid_argument("stepAngle_rad must be finite and > 0, got " +
+                                formatDouble(stepAngle_rad));
   }
   const Vec2 thetaRef =
       motorAnglesForTipTilt(table, tipRef_rad, tiltRef_rad, theta1_0_rad, theta2_0_rad);
@@ -862,8 +868,8 @@ StepCountSolution stepCountsForTipTilt(const LookupTable& table, double tipRef_r
   for (int m = 0; m < 2; ++m) {
     const double n = std::round((thetaRef(m) - start[m]) / stepAngle_rad);
     if (std::abs(n) > static_cast<double>(std::numeric_limits<int>::max() - 2)) {
-      throw std::invalid_argument("motor " + std::to_string(m + 1) + " would need " + formatDouble(n) +
-                                  " steps of " + formatDouble(stepAngle_rad) +
+      throw std::invalid_argument("motor " + std::to_string(m + 1) + " would need " +
+                                  formatDouble(n) + " steps of " + formatDouble(stepAngle_rad) +
                                   " rad: more than an int holds");
     }
     int k = static_cast<int>(n);
@@ -873,10 +879,10 @@ StepCountSolution stepCountsForTipTilt(const LookupTable& table, double tipRef_r
     if (f < lo) ++k;
     f = start[m] + k * stepAngle_rad;
     if (f > hi || f < lo) {
-      throw std::invalid_argument("motor " + std::to_string(m + 1) + " cannot reach " +
-                                  formatDouble(thetaRef(m)) + " rad in whole steps of " +
-                                  formatDouble(stepAngle_rad) + " rad from " + formatDouble(start[m]) +
-                                  " rad without leaving the table's range");
+      throw std::invalid_argument(
+          "motor " + std::to_string(m + 1) + " cannot reach " + formatDouble(thetaRef(m)) +
+          " rad in whole steps of " + formatDouble(stepAngle_rad) + " rad from " +
+          formatDouble(start[m]) + " rad without leaving the table's range");
     }
     steps[m] = k;
     fin[m] = f;

@@ -112,7 +112,7 @@ uint64_t StepperParams::roundNanos(const char* name, double t_s) {
   const auto mant = static_cast<uint64_t>(std::ldexp(m, 53));
   const int shift = e - 53;
   const Uint128 p = static_cast<Uint128>(mant) * 1000000000u;  // < 2^83
-  if (shift >= 0) return static_cast<uint64_t>(p << shift);     // < 9.2e18 checked above
+  if (shift >= 0) return static_cast<uint64_t>(p << shift);    // < 9.2e18 checked above
   const int s = -shift;
   if (s >= 100) return 0;  // p / 2^s < 2^-17
   const Uint128 q = p >> s;
@@ -128,16 +128,17 @@ StepperParams::StepperParams(double stepAngle, uint64_t stepNanos)
       stepTime_(seconds(stepNanos)),
       thetaDDotMax_(4.0 * stepAngle / (stepTime_ * stepTime_)) {
   if (!std::isfinite(thetaDDotMax_)) {
-    throw std::invalid_argument("stepper: 4 stepAngle / stepTime^2 must be finite, got stepAngle = " +
-                                formatDouble(stepAngle) + " rad, stepTime = " + formatDouble(stepTime_) + " s");
+    throw std::invalid_argument(
+        "stepper: 4 stepAngle / stepTime^2 must be finite, got stepAngle = " +
+        formatDouble(stepAngle) + " rad, stepTime = " + formatDouble(stepTime_) + " s");
   }
 }
 
 namespace {
 void requirePositive(const char* name, double x, const char* unit) {
   if (!std::isfinite(x) || !(x > 0.0)) {
-    throw std::invalid_argument(std::string(name) + " must be finite and > 0 [" + unit +
-                                "], got " + formatDouble(x));
+    throw std::invalid_argument(std::string(name) + " must be finite and > 0 [" + unit + "], got " +
+                                formatDouble(x));
   }
 }
 }  // namespace
@@ -147,8 +148,8 @@ StepperParams StepperParams::fromStepTime(double stepAngle, double stepTime) {
   requirePositive("stepTime", stepTime, "s");
   const uint64_t ns = roundNanos("stepTime", stepTime);
   if (ns == 0) {
-    throw std::invalid_argument("stepTime must round to at least 1 ns, got " + formatDouble(stepTime) +
-                                " s");
+    throw std::invalid_argument("stepTime must round to at least 1 ns, got " +
+                                formatDouble(stepTime) + " s");
   }
   return StepperParams(stepAngle, ns);
 }
@@ -158,15 +159,18 @@ StepperParams StepperParams::fromMaxAcceleration(double stepAngle, double thetaD
   requirePositive("thetaDDotMax", thetaDDotMax, "rad/s^2");
   const double dt = 2.0 * std::sqrt(stepAngle / thetaDDotMax);  // Eq. 2
   if (!std::isfinite(dt) || dt * kNanosPerSecond >= 9.2e18) {
-    throw std::invalid_argument("step time 2 sqrt(stepAngle/thetaDDotMax) must be at most 9.2e9 s, "
-                                "got stepAngle = " + formatDouble(stepAngle) + " rad, thetaDDotMax = " +
-                                formatDouble(thetaDDotMax) + " rad/s^2");
+    throw std::invalid_argument(
+        "step time 2 sqrt(stepAngle/thetaDDotMax) must be at most 9.2e9 s, "
+        "got stepAngle = " +
+        formatDouble(stepAngle) + " rad, thetaDDotMax = " + formatDouble(thetaDDotMax) +
+        " rad/s^2");
   }
   const uint64_t ns = roundNanos("step time 2 sqrt(stepAngle/thetaDDotMax)", dt);
   if (ns == 0) {
-    throw std::invalid_argument("step time 2 sqrt(stepAngle/thetaDDotMax) = " + formatDouble(dt) +
-                                " s must round to at least 1 ns (stepAngle = " + formatDouble(stepAngle) +
-                                " rad, thetaDDotMax = " + formatDouble(thetaDDotMax) + " rad/s^2)");
+    throw std::invalid_argument(
+        "step time 2 sqrt(stepAngle/thetaDDotMax) = " + formatDouble(dt) +
+        " s must round to at least 1 ns (stepAngle = " + formatDouble(stepAngle) +
+        " rad, thetaDDotMax = " + formatDouble(thetaDDotMax) + " rad/s^2)");
   }
   return StepperParams(stepAngle, ns);
 }
@@ -194,8 +198,8 @@ MotionRuns motionRuns(const StepperMotion& m) {
   const bool steps = m.stepsRemaining > 0 || m.stepsPending != 0;
   if (steps && (m.stepDuration == 0 || m.stepAngle == 0.0)) {
     throw std::invalid_argument(who + ": steps need stepDuration > 0 and stepAngle != 0, got " +
-                                std::to_string(m.stepDuration) + " ns, " + formatDouble(m.stepAngle) +
-                                " rad");
+                                std::to_string(m.stepDuration) + " ns, " +
+                                formatDouble(m.stepAngle) + " rad");
   }
   if (m.stepsPending != 0 && (m.stepsRemaining == 0 || !m.moving)) {
     throw std::invalid_argument(who + ": stepsPending (" + std::to_string(m.stepsPending) +
@@ -286,9 +290,8 @@ StepperProfile::StepperProfile(const StepperParams& params, double thetaInit, ui
 int64_t StepperProfile::runAt(uint64_t t, Limit limit) const {
   const auto byStart = [](uint64_t time, const Run& r) { return time < r.start; };
   const auto before = [](const Run& r, uint64_t time) { return r.start < time; };
-  const auto it = limit == Limit::kRight
-                      ? std::upper_bound(runs_.begin(), runs_.end(), t, byStart)
-                      : std::lower_bound(runs_.begin(), runs_.end(), t, before);
+  const auto it = limit == Limit::kRight ? std::upper_bound(runs_.begin(), runs_.end(), t, byStart)
+                                         : std::lower_bound(runs_.begin(), runs_.end(), t, before);
   return static_cast<int64_t>(it - runs_.begin()) - 1;
 }
 
@@ -361,9 +364,8 @@ StepperState StepperProfile::evaluate(uint64_t t, Limit limit) const {
   if (i < 0) return s;
   const Run& run = runs_[static_cast<size_t>(i)];
   RunLocation loc;
-  static_cast<StepperKinematics&>(s) = runKinematics(geometryOf(run, thetaInit_),
-                                                     params_.stepNanos(), params_.stepAngle(), t,
-                                                     limit, &loc);
+  static_cast<StepperKinematics&>(s) = runKinematics(
+      geometryOf(run, thetaInit_), params_.stepNanos(), params_.stepAngle(), t, limit, &loc);
   s.stepsCommanded = run.commanded;
   s.stepCount = static_cast<int>(signOf(run.steps) * loc.completed);
   return s;
@@ -411,7 +413,8 @@ int64_t StepperProfile::stepsRemaining(uint64_t t) const {
   const int64_t i = runAt(t, Limit::kRight);
   if (i < 0) return 0;
   const Run& run = runs_[static_cast<size_t>(i)];
-  const RunLocation loc = locate(geometryOf(run, thetaInit_), params_.stepNanos(), t, Limit::kRight);
+  const RunLocation loc =
+      locate(geometryOf(run, thetaInit_), params_.stepNanos(), t, Limit::kRight);
   return loc.inStep ? absSteps(run.steps) - loc.k : 0;
 }
 

@@ -49,9 +49,9 @@ class StepperParams {
   static uint64_t roundNanos(const char* name, double t_s);
 
   double stepAngle() const { return stepAngle_; }        //!< [rad] dtheta > 0
-  uint64_t stepNanos() const { return stepNanos_; }       //!< [ns] dt
-  double stepTime() const { return stepTime_; }           //!< [s] stepNanos * 1e-9
-  double thetaDDotMax() const { return thetaDDotMax_; }   //!< [rad/s^2] 4 dtheta / dt^2
+  uint64_t stepNanos() const { return stepNanos_; }      //!< [ns] dt
+  double stepTime() const { return stepTime_; }          //!< [s] stepNanos * 1e-9
+  double thetaDDotMax() const { return thetaDDotMax_; }  //!< [rad/s^2] 4 dtheta / dt^2
 
  private:
   StepperParams(double stepAngle, uint64_t stepNanos);
@@ -78,13 +78,13 @@ struct StepperState : StepperKinematics {
 
 //! One step: [t0, tf], switching at ts, from theta0 to thetaRef.
 struct StepDescription {
-  uint64_t t0{0};         //!< [ns] start
-  uint64_t tf{0};         //!< [ns] end, t0 + step duration
-  double ts{0.0};         //!< [ns] switch time t0 + duration/2 (half-integer for an odd duration)
-  double theta0{0.0};     //!< [rad] angle at t0
-  double thetaRef{0.0};   //!< [rad] angle at tf, theta0 +- stepAngle
-  int direction{0};       //!< +1 forward, -1 backward, 0 before any step
-  bool inProgress{false}; //!< the step is in progress (false: the last step taken, at rest)
+  uint64_t t0{0};          //!< [ns] start
+  uint64_t tf{0};          //!< [ns] end, t0 + step duration
+  double ts{0.0};          //!< [ns] switch time t0 + duration/2 (half-integer for an odd duration)
+  double theta0{0.0};      //!< [rad] angle at t0
+  double thetaRef{0.0};    //!< [rad] angle at tf, theta0 +- stepAngle
+  int direction{0};        //!< +1 forward, -1 backward, 0 before any step
+  bool inProgress{false};  //!< the step is in progress (false: the last step taken, at rest)
 };
 
 //! The motion from stepStartTime on, as carried by StepperMotorProfileMsgPayload: stepsRemaining
@@ -95,14 +95,14 @@ struct StepDescription {
 //! stepsRemaining 0 and stepAngle 0. Enough to evaluate the motor at any later time while no new
 //! command arrives.
 struct StepperMotion {
-  int64_t stepPosition{0};     //!< [steps] cumulative signed steps completed at the description time
-  bool moving{false};          //!< a step is in progress at the description time
-  uint64_t stepStartTime{0};   //!< [ns] start of the step in progress (or of the last one taken)
-  uint64_t stepDuration{0};    //!< [ns] duration of every step
+  int64_t stepPosition{0};    //!< [steps] cumulative signed steps completed at the description time
+  bool moving{false};         //!< a step is in progress at the description time
+  uint64_t stepStartTime{0};  //!< [ns] start of the step in progress (or of the last one taken)
+  uint64_t stepDuration{0};   //!< [ns] duration of every step
   double thetaStepStart{0.0};  //!< [rad] angle at stepStartTime
   double stepAngle{0.0};       //!< [rad] signed angle of each of those steps
-  int64_t stepsRemaining{0};   //!< [steps] steps from stepStartTime on, the one in progress included
-  int64_t stepsPending{0};     //!< [steps] signed steps of the command that starts after them
+  int64_t stepsRemaining{0};  //!< [steps] steps from stepStartTime on, the one in progress included
+  int64_t stepsPending{0};    //!< [steps] signed steps of the command that starts after them
 };
 
 //! End of the described motion: stepStartTime + (stepsRemaining + |stepsPending|) stepDuration.
@@ -162,10 +162,10 @@ class StepperProfile {
   //! One command as executed: |steps| back-to-back steps from `start` (steps is the commanded
   //! count, truncated if a later command interrupted it).
   struct Run {
-    uint64_t start{0};        //!< [ns] start of its first step
-    int commanded{0};         //!< [steps] signed count as commanded
-    int64_t steps{0};         //!< [steps] signed count executed
-    int64_t positionStart{0}; //!< [steps] step position at start
+    uint64_t start{0};         //!< [ns] start of its first step
+    int commanded{0};          //!< [steps] signed count as commanded
+    int64_t steps{0};          //!< [steps] signed count executed
+    int64_t positionStart{0};  //!< [steps] step position at start
   };
   const std::vector<Run>& runs() const { return runs_; }
 

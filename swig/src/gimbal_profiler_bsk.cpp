@@ -71,14 +71,13 @@ void GimbalProfiler::setLimitAction(const std::string& action) {
   } else if (action == "flag") {
     impl_->core.config.limitAction = A::kFlag;
   } else {
-    throw std::invalid_argument("GimbalProfiler.limitAction must be \"reject\" or \"flag\", got \"" +
-                                action + "\"");
+    throw std::invalid_argument(
+        "GimbalProfiler.limitAction must be \"reject\" or \"flag\", got \"" + action + "\"");
   }
 }
 std::string GimbalProfiler::getLimitAction() const {
-  return impl_->core.config.limitAction == gimbalkit::GimbalProfiler::LimitAction::kFlag
-             ? "flag"
-             : "reject";
+  return impl_->core.config.limitAction == gimbalkit::GimbalProfiler::LimitAction::kFlag ? "flag"
+                                                                                         : "reject";
 }
 
 int GimbalProfiler::getLimitViolationCount() const {

@@ -51,13 +51,13 @@ class GimbalProfiler : public SysModel {
   int getLimitViolationCount() const;
   std::string getLastLimitViolation() const;
 
-  ReadFunctor<StepperMotorMsgPayload> motor1InMsg;                   //!< optional check
-  ReadFunctor<StepperMotorMsgPayload> motor2InMsg;                   //!< optional check
-  ReadFunctor<StepperMotorProfileMsgPayload> motor1ProfileInMsg;     //!< required
-  ReadFunctor<StepperMotorProfileMsgPayload> motor2ProfileInMsg;     //!< required
-  Message<PrescribedRotationMsgPayload> prescribedRotationOutMsg;    //!< sigma_PM, rates
+  ReadFunctor<StepperMotorMsgPayload> motor1InMsg;                       //!< optional check
+  ReadFunctor<StepperMotorMsgPayload> motor2InMsg;                       //!< optional check
+  ReadFunctor<StepperMotorProfileMsgPayload> motor1ProfileInMsg;         //!< required
+  ReadFunctor<StepperMotorProfileMsgPayload> motor2ProfileInMsg;         //!< required
+  Message<PrescribedRotationMsgPayload> prescribedRotationOutMsg;        //!< sigma_PM, rates
   Message<PrescribedTranslationMsgPayload> prescribedTranslationOutMsg;  //!< zeros (fixed mount)
-  Message<GimbalAnglesMsgPayload> gimbalAnglesOutMsg;                //!< tip, tilt and rates
+  Message<GimbalAnglesMsgPayload> gimbalAnglesOutMsg;                    //!< tip, tilt and rates
 
  private:
   struct Impl;

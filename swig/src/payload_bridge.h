@@ -23,7 +23,8 @@
 namespace gkbsk {
 
 // A field added on one side only changes the size: caught here rather than copied silently.
-static_assert(sizeof(::MotorStepCommandMsgPayload) == sizeof(gimbalkit::MotorStepCommandMsgPayload));
+static_assert(sizeof(::MotorStepCommandMsgPayload) ==
+              sizeof(gimbalkit::MotorStepCommandMsgPayload));
 static_assert(sizeof(::StepperMotorMsgPayload) == sizeof(gimbalkit::StepperMotorMsgPayload));
 static_assert(sizeof(::PrescribedRotationMsgPayload) ==
               sizeof(gimbalkit::PrescribedRotationMsgPayload));

@@ -49,12 +49,12 @@ class StepController : public SysModel {
   //! [rad] pointing residual of the last tip/tilt solve (0 before one).
   double getPointingResidual() const;
 
-  ReadFunctor<MotorStepCountsMsgPayload> stepCountsInMsg;          //!< optional request
-  ReadFunctor<GimbalTipTiltRefMsgPayload> tipTiltRefInMsg;         //!< optional request
-  ReadFunctor<StepperMotorProfileMsgPayload> motor1ProfileInMsg;   //!< required
-  ReadFunctor<StepperMotorProfileMsgPayload> motor2ProfileInMsg;   //!< required
-  Message<MotorStepCommandMsgPayload> motor1StepCommandOutMsg;     //!< to motor 1
-  Message<MotorStepCommandMsgPayload> motor2StepCommandOutMsg;     //!< to motor 2
+  ReadFunctor<MotorStepCountsMsgPayload> stepCountsInMsg;         //!< optional request
+  ReadFunctor<GimbalTipTiltRefMsgPayload> tipTiltRefInMsg;        //!< optional request
+  ReadFunctor<StepperMotorProfileMsgPayload> motor1ProfileInMsg;  //!< required
+  ReadFunctor<StepperMotorProfileMsgPayload> motor2ProfileInMsg;  //!< required
+  Message<MotorStepCommandMsgPayload> motor1StepCommandOutMsg;    //!< to motor 1
+  Message<MotorStepCommandMsgPayload> motor2StepCommandOutMsg;    //!< to motor 2
 
  private:
   struct Impl;

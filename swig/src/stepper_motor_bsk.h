@@ -24,10 +24,10 @@ class StepperMotor : public SysModel {
   void Reset(uint64_t CurrentSimNanos) override;
   void UpdateState(uint64_t CurrentSimNanos) override;
 
-  void setThetaInit(double thetaInit);        //!< [rad] initial angle
-  double getThetaInit() const;                //!< [rad]
-  void setStepAngle(double stepAngle);        //!< [rad] step angle (> 0)
-  double getStepAngle() const;                //!< [rad]
+  void setThetaInit(double thetaInit);  //!< [rad] initial angle
+  double getThetaInit() const;          //!< [rad]
+  void setStepAngle(double stepAngle);  //!< [rad] step angle (> 0)
+  double getStepAngle() const;          //!< [rad]
   //! [s] step time (> 0); clears thetaDDotMax (give one of the two).
   void setStepTime(double stepTime);
   //! [s] the step time set, or after Reset the one used (rounded to whole ns).
@@ -38,9 +38,9 @@ class StepperMotor : public SysModel {
   //! [rad/s^2] the value set, or after Reset the one used (4 stepAngle / stepTime^2).
   double getThetaDDotMax() const;
 
-  ReadFunctor<MotorStepCommandMsgPayload> motorStepCommandInMsg;       //!< step commands
-  Message<StepperMotorMsgPayload> stepperMotorOutMsg;                  //!< motor state
-  Message<StepperMotorProfileMsgPayload> stepperMotorProfileOutMsg;    //!< analytic motion
+  ReadFunctor<MotorStepCommandMsgPayload> motorStepCommandInMsg;     //!< step commands
+  Message<StepperMotorMsgPayload> stepperMotorOutMsg;                //!< motor state
+  Message<StepperMotorProfileMsgPayload> stepperMotorProfileOutMsg;  //!< analytic motion
 
  private:
   struct Impl;

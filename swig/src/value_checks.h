@@ -26,8 +26,7 @@ inline double requireFinite(const char* name, double v) {
 
 inline double requirePositive(const char* name, double v) {
   if (!std::isfinite(v) || !(v > 0.0)) {
-    throw std::invalid_argument(std::string(name) + " must be finite and > 0, got " +
-                                numText(v));
+    throw std::invalid_argument(std::string(name) + " must be finite and > 0, got " + numText(v));
   }
   return v;
 }

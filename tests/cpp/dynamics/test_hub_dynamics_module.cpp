@@ -24,8 +24,8 @@ using testing::stateError;
 constexpr double kTolSameComputation = 1e-13;  // module vs core with the same stage times
 constexpr double kTolConservationStrongMotion = 1e-10;
 constexpr double kTolClosedForm = 1e-12;
-constexpr uint64_t kPeriod = 10'000'000;       // [ns] 10 ms
-constexpr uint64_t kHorizon = 50'000'000;      // [ns] profile window
+constexpr uint64_t kPeriod = 10'000'000;   // [ns] 10 ms
+constexpr uint64_t kHorizon = 50'000'000;  // [ns] profile window
 
 // Segments with whole-ns times that fall inside steps: start 37.1 ms, duration 770 ms.
 std::vector<RotationSegment> offGridSegments() {
@@ -160,9 +160,9 @@ TEST(ModulePrescribedSource, AgreesWithTheProfileAndJumpsAtItsBreakpoints) {
   src.breakpoints(nano2sec(from), nano2sec(until), b);
   EXPECT_EQ(b, profileBreakpoints(profile, nano2sec(from), nano2sec(until)));
   for (double t : b) {  // each breakpoint is a switch or a segment boundary: the limits differ
-    EXPECT_GT((src.at(t, Limit::kLeft).omegaPrime_PM_P - src.at(t, Limit::kRight).omegaPrime_PM_P)
-                  .norm(),
-              1.0)
+    EXPECT_GT(
+        (src.at(t, Limit::kLeft).omegaPrime_PM_P - src.at(t, Limit::kRight).omegaPrime_PM_P).norm(),
+        1.0)
         << t;
   }
   EXPECT_THROW(src.at(nano2sec(until) + 1e-3, Limit::kLeft), std::runtime_error);
@@ -259,8 +259,7 @@ TEST(SpacecraftHubDynamics, ExternalForceAndThrustMoveTheCentreOfMass) {
   const double m = cfg.dynamics.hub.mHub + cfg.dynamics.prescribed.mass;
   EXPECT_LT((v3(sc.v_CN_N) - Vec3(3.0, -1.0, 2.0) / m).norm(), kTolClosedForm);
   EXPECT_LT((v3(sc.TotalAccumDV_CN_N) - Vec3(3.0, -1.0, 2.0) / m).norm(), kTolClosedForm);
-  EXPECT_LT((v3(sc.nonConservativeAccelpntB_B) - Vec3(3.0, -1.0, 2.0) / m).norm(),
-            kTolClosedForm);
+  EXPECT_LT((v3(sc.nonConservativeAccelpntB_B) - Vec3(3.0, -1.0, 2.0) / m).norm(), kTolClosedForm);
   EXPECT_EQ(sc.MRPSwitchCount, 0u);
 }
 
@@ -303,8 +302,7 @@ TEST(SpacecraftHubDynamics, NonFiniteInputIsRejectedNamingThePort) {
     hub.Reset(0);
     FAIL() << "infinite torque accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("sc.extForceTorqueInMsg"), std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find("sc.extForceTorqueInMsg"), std::string::npos) << e.what();
   }
 }
 

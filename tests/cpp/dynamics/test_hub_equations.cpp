@@ -53,7 +53,7 @@ NewtonEulerSolution solveNewtonEuler(const HubDynamicsConfig& cfg, const HubStat
 
   // Applied loads.
   const Vec3 Fext = in.force_N + NB * in.force_B;  // at B
-  const Vec3 Text = NB * in.torque_B;               // about B
+  const Vec3 Text = NB * in.torque_B;              // about B
   const Vec3 Fthr = in.thrust * (NP * cfg.thruster.thrDir_P.normalized());
   const Vec3 rhoThr = rhoP + NP * cfg.thruster.thrLoc_P;
   auto grav = [&](double m, const Vec3& r) -> Vec3 {

@@ -22,9 +22,9 @@ using testing::kSlowBuild;
 using testing::makeSegments;
 using testing::stateError;
 
-constexpr double kTolConservation = 1e-11;      // relative momentum drift over the maneuver
-constexpr double kTolRecoveredOmega = 1e-12;    // [rad/s] omega from H_C vs integrated, h = 5 ms
-constexpr double kTolImpulse = 1e-10;           // relative, impulse vs momentum change
+constexpr double kTolConservation = 1e-11;    // relative momentum drift over the maneuver
+constexpr double kTolRecoveredOmega = 1e-12;  // [rad/s] omega from H_C vs integrated, h = 5 ms
+constexpr double kTolImpulse = 1e-10;         // relative, impulse vs momentum change
 constexpr double kTolClosedForm = 1e-12;
 constexpr double kOrderFourLow = 13.0, kOrderFourHigh = 19.5;  // error ratio when h halves
 constexpr double kDeg = M_PI / 180.0;
@@ -88,10 +88,10 @@ TEST(HubIntegration, Table4ManeuverConservesMomentumInExactMode) {
   double seconds = 0.0;
   const Drift exact = runManeuver(CouplingMode::kExact, 0.01, &seconds);
   const Drift sampled = runManeuver(CouplingMode::kSampled, 0.01);
-  std::printf("%.0f s at 10 ms: exact drift P %.3g H_N %.3g H_C %.3g (%.3f s); "
-              "sampled drift P %.3g H_N %.3g H_C %.3g\n",
-              kManeuverTime, exact.P, exact.H_N, exact.H_C, seconds, sampled.P, sampled.H_N,
-              sampled.H_C);
+  std::printf(
+      "%.0f s at 10 ms: exact drift P %.3g H_N %.3g H_C %.3g (%.3f s); "
+      "sampled drift P %.3g H_N %.3g H_C %.3g\n",
+      kManeuverTime, exact.P, exact.H_N, exact.H_C, seconds, sampled.P, sampled.H_N, sampled.H_C);
   EXPECT_LE(exact.P, kTolConservation);
   EXPECT_LE(exact.H_N, kTolConservation);
   EXPECT_LE(exact.H_C, kTolConservation);

@@ -175,9 +175,9 @@ TEST(PrescribedState, MakeFillsDcmAndRejectsNonFinite) {
                                                 Vec3::Zero(), Vec3::Zero());
   EXPECT_LT((s.dcm_PM - mrpToDcm(sigma)).cwiseAbs().maxCoeff(), kTolClosedForm);
   const Vec3 bad(0.0, std::numeric_limits<double>::infinity(), 0.0);
-  EXPECT_THROW(makePrescribedState(sigma, bad, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(),
-                                   Vec3::Zero()),
-               std::invalid_argument);
+  EXPECT_THROW(
+      makePrescribedState(sigma, bad, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()),
+      std::invalid_argument);
   PrescribedState n = s;
   n.rPrime_PM_M(2) = std::numeric_limits<double>::quiet_NaN();
   try {

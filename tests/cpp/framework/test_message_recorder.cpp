@@ -167,9 +167,8 @@ std::vector<uint64_t> recordedTimes(Recorder<StepperMotorMsgPayload>& rec, Write
   sim.ConfigureStopTime(stop);
   sim.ExecuteSimulation();
   std::vector<uint64_t> out{};
-  rec.samples().forEach([&](const RecordedSample<StepperMotorMsgPayload>& s) {
-    out.push_back(s.time);
-  });
+  rec.samples().forEach(
+      [&](const RecordedSample<StepperMotorMsgPayload>& s) { out.push_back(s.time); });
   return out;
 }
 

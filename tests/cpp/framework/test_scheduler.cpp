@@ -91,10 +91,9 @@ TEST(Scheduler, ModelsByPriorityThenInsertionOrder) {
   sim.InitializeSimulation();
   sim.ConfigureStopTime(10);
   sim.ExecuteSimulation();
-  const std::vector<Call> expected{{"reset:b", 0}, {"reset:a", 0}, {"reset:c", 0},
-                                   {"reset:d", 0}, {"b", 0},       {"a", 0},
-                                   {"c", 0},       {"d", 0},       {"b", 10},
-                                   {"a", 10},      {"c", 10},      {"d", 10}};
+  const std::vector<Call> expected{{"reset:b", 0}, {"reset:a", 0}, {"reset:c", 0}, {"reset:d", 0},
+                                   {"b", 0},       {"a", 0},       {"c", 0},       {"d", 0},
+                                   {"b", 10},      {"a", 10},      {"c", 10},      {"d", 10}};
   EXPECT_EQ(log, expected);
 }
 
@@ -104,8 +103,8 @@ TEST(Scheduler, OrderAcrossProcessesAndTasksWithPeriodsAndOffsets) {
   Simulation sim{};
   SysProcess& low = sim.CreateNewProcess("low", 1);
   SysProcess& high = sim.CreateNewProcess("high", 5);
-  SysModelTask& fswTask = sim.CreateNewTask("fswTask", 20, 5);   // 5, 25, 45
-  SysModelTask& dynTask = sim.CreateNewTask("dynTask", 10);      // 0, 10, 20, ...
+  SysModelTask& fswTask = sim.CreateNewTask("fswTask", 20, 5);    // 5, 25, 45
+  SysModelTask& dynTask = sim.CreateNewTask("dynTask", 10);       // 0, 10, 20, ...
   SysModelTask& sensTask = sim.CreateNewTask("sensTask", 10, 5);  // 5, 15, 25, ...
   SysModelTask& slowTask = sim.CreateNewTask("slowTask", 25);     // 0, 25, 50
   low.addTask(fswTask, 3);
@@ -120,9 +119,9 @@ TEST(Scheduler, OrderAcrossProcessesAndTasksWithPeriodsAndOffsets) {
   sim.ConfigureStopTime(50);
   sim.ExecuteSimulation();
   const std::vector<Call> expected{
-      {"dyn", 0},   {"slow", 0}, {"sens", 5},  {"fsw", 5},   {"dyn", 10},  {"sens", 15},
-      {"dyn", 20},  {"sens", 25}, {"slow", 25}, {"fsw", 25}, {"dyn", 30},  {"sens", 35},
-      {"dyn", 40},  {"sens", 45}, {"fsw", 45},  {"dyn", 50}, {"slow", 50}};
+      {"dyn", 0},  {"slow", 0},  {"sens", 5},  {"fsw", 5},  {"dyn", 10}, {"sens", 15},
+      {"dyn", 20}, {"sens", 25}, {"slow", 25}, {"fsw", 25}, {"dyn", 30}, {"sens", 35},
+      {"dyn", 40}, {"sens", 45}, {"fsw", 45},  {"dyn", 50}, {"slow", 50}};
   EXPECT_EQ(updatesOnly(log), expected);
   // Reset order = same-time execution order.
   const std::vector<Call> resets(log.begin(), log.begin() + 4);
@@ -145,8 +144,8 @@ TEST(Scheduler, OrderMatchesBruteForceSort) {
     int prio;
   };
   const int procPrio[] = {0, 3, 0};
-  const std::vector<TaskSpec> specs{{0, 3, 0, 0},  {1, 4, 1, 0},  {2, 6, 0, 1},
-                                    {1, 4, 1, 0},  {0, 5, 2, 2},  {2, 7, 3, -1}};
+  const std::vector<TaskSpec> specs{{0, 3, 0, 0}, {1, 4, 1, 0}, {2, 6, 0, 1},
+                                    {1, 4, 1, 0}, {0, 5, 2, 2}, {2, 7, 3, -1}};
   std::vector<Call> log{};
   std::vector<std::unique_ptr<Logger>> models{};
   Simulation sim{};

@@ -96,7 +96,7 @@ TEST(SimTime, Sec2NanoHoursAndDays) {
   EXPECT_EQ(unitsToNanos(0x1.999999999999ap-4, kNanosPerMin), 6000000000ULL);
   EXPECT_EQ(unitsToNanos(0x1.03bbbbbbbbbbcp-2, kNanosPerMin), 15218750000ULL);
   EXPECT_EQ(unitsToNanos(0x1.999999999999ap-4, kNanosPerHour), 360000000000ULL);
-  EXPECT_EQ(unitsToNanos(0x1.19799812dea11p-40, kNanosPerHour), 4ULL);  // 1e-12 h
+  EXPECT_EQ(unitsToNanos(0x1.19799812dea11p-40, kNanosPerHour), 4ULL);                // 1e-12 h
   EXPECT_EQ(unitsToNanos(0x1.6d40000000000p+8, kNanosPerDay), 31557600000000000ULL);  // 365.25
   EXPECT_EQ(unitsToNanos(0x1.19799812dea11p-40, kNanosPerDay), 86ULL);
   EXPECT_EQ(sec2nano(86400.0 * 365.25), 31557600000000000ULL);

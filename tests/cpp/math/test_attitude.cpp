@@ -158,8 +158,7 @@ TEST(PrincipalRotation, DcmMatchesReference) {
   for (const auto& c : awkwardCases()) {
     EXPECT_LT(maxAbs(principalRotationToDcm(c.axis, c.angle), referenceDcm(c.axis, c.angle)),
               kTolClosedForm);
-    EXPECT_LT(maxAbs(prvToDcm(c.axis * c.angle), referenceDcm(c.axis, c.angle)),
-              kTolClosedForm);
+    EXPECT_LT(maxAbs(prvToDcm(c.axis * c.angle), referenceDcm(c.axis, c.angle)), kTolClosedForm);
   }
   EXPECT_THROW(principalRotationToDcm(Vec3::Zero(), 0.1), std::invalid_argument);
   EXPECT_THROW(principalRotationToDcm(Vec3(1e-13, 0, 0), 0.1), std::invalid_argument);
@@ -181,8 +180,8 @@ TEST(Ep, SheppardRoundTripOverAwkwardCases) {
 
 TEST(Ep, SheppardEachPivot) {
   // Each of the four pivots is the largest for one of these attitudes.
-  const std::vector<Mat3> dcms = {Mat3::Identity(), c1(kPi), c2(kPi), c3(kPi), c1(3.0), c2(3.0),
-                                  c3(3.0)};
+  const std::vector<Mat3> dcms = {Mat3::Identity(), c1(kPi), c2(kPi), c3(kPi),
+                                  c1(3.0),          c2(3.0), c3(3.0)};
   for (const Mat3& d : dcms) {
     EXPECT_LT(maxAbs(epToDcm(dcmToEp(d)), d), kTolRoundTrip);
   }
@@ -215,8 +214,7 @@ TEST(Prv, RoundTripBothSidesOfSmallAngleThreshold) {
     const Vec3 gamma = Vec3(0.6, -0.8, 0.0) * phi;
     const Vec4 b = prvToEp(gamma);
     EXPECT_NEAR(b(0), std::cos(phi / 2), 1e-16);
-    EXPECT_LT((b.tail<3>() - Vec3(0.6, -0.8, 0.0) * std::sin(phi / 2)).norm(),
-              1e-16 + 1e-15 * phi);
+    EXPECT_LT((b.tail<3>() - Vec3(0.6, -0.8, 0.0) * std::sin(phi / 2)).norm(), 1e-16 + 1e-15 * phi);
     const Vec3 back = epToPrv(b);
     EXPECT_LT((back - gamma).norm(), 1e-15 * std::max(phi, 1e-300) + 1e-300) << phi;
   }

@@ -42,8 +42,7 @@ TEST(BangBang, OneSidedLimitsAtJumps) {
   // Position and rate are continuous at every jump.
   for (double t : {0.0, 0.5, 1.0}) {
     EXPECT_NEAR(bangBang(d, T, t, Limit::kLeft).x, bangBang(d, T, t, Limit::kRight).x, 1e-15);
-    EXPECT_NEAR(bangBang(d, T, t, Limit::kLeft).xDot, bangBang(d, T, t, Limit::kRight).xDot,
-                1e-15);
+    EXPECT_NEAR(bangBang(d, T, t, Limit::kLeft).xDot, bangBang(d, T, t, Limit::kRight).xDot, 1e-15);
   }
   EXPECT_EQ(bangBang(d, T, 1.0).x, d);
   EXPECT_EQ(bangBang(d, T, -1.0).x, 0.0);
@@ -71,8 +70,7 @@ TEST(RotationSegment, RatesAreDerivativesOfAttitude) {
         (evaluateSegment(seg, t + h).dcm_PM - evaluateSegment(seg, t - h).dcm_PM) / (2 * h);
     EXPECT_LT((dotNum + tilde(s.omega_PM_P) * s.dcm_PM).cwiseAbs().maxCoeff(), 1e-9);
     const Vec3 wDotNum =
-        (evaluateSegment(seg, t + h).omega_PM_P - evaluateSegment(seg, t - h).omega_PM_P) /
-        (2 * h);
+        (evaluateSegment(seg, t + h).omega_PM_P - evaluateSegment(seg, t - h).omega_PM_P) / (2 * h);
     EXPECT_LT((wDotNum - s.omegaPrime_PM_P).norm(), 1e-9);
     EXPECT_LT((mrpToDcm(s.sigma_PM) - s.dcm_PM).cwiseAbs().maxCoeff(), 1e-14);
   }

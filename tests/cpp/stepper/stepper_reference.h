@@ -60,7 +60,8 @@ class RefSchedule {
       const double tf = t0 + dtS;
       const double tt = static_cast<double>(t) * 1e-9;
       const double th0 = static_cast<double>(s.theta0);
-      const double thRef = static_cast<double>(s.theta0 + s.sign * static_cast<long double>(dtheta_));
+      const double thRef =
+          static_cast<double>(s.theta0 + s.sign * static_cast<long double>(dtheta_));
       if (t >= s.t0 + dt_) {  // step ended
         r.theta = thRef;
         r.thetaDot = 0.0;

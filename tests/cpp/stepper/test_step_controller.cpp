@@ -101,7 +101,7 @@ TEST(StepController, GapBelowOnePeriodWhenStepTimeIsNotAMultiple) {
     c.run(6 * kSec, period);
     const uint64_t end1 = lastEnd(c.m1), start2 = firstStart(c.m2);
     EXPECT_EQ(end1, 7 * 300 * kMs);
-    EXPECT_GE(start2, end1) << period;          // never overlapping
+    EXPECT_GE(start2, end1) << period;           // never overlapping
     EXPECT_LT(start2 - end1, period) << period;  // gap below one period
     EXPECT_EQ(start2 % period, 0u);              // it starts at a tick
   }

@@ -210,7 +210,7 @@ INSTANTIATE_TEST_SUITE_P(AllCombinations, StepperMotorMatrix,
 TEST(StepperMotor, InterruptionAtFractionsOfAStep) {
   const double dtheta = 0.5 * kDeg;
   constexpr uint64_t kPeriod = 250 * kMs;  // a quarter step
-  for (int q = 0; q <= 4; ++q) {         // fractions 0, 0.25, 0.5, 0.75, 1 of step 2
+  for (int q = 0; q <= 4; ++q) {           // fractions 0, 0.25, 0.5, 0.75, 1 of step 2
     Rig rig(0.0, dtheta, 1.0);
     RefSchedule ref(0.0, dtheta, kSec);
     rig.motor.Reset(0);
@@ -273,8 +273,7 @@ TEST(StepperMotor, StepTimeNotAMultipleOfTheTaskPeriod) {
     expectOutput(rig.motor, ref.at(t), t);
   }
   EXPECT_EQ(rig.motor.profile().runs().back().start, 600 * kMs);
-  EXPECT_NEAR(rig.motor.stepperMotorOutMsg.read().theta, 10.0 * kDeg - 5 * dtheta,
-              kTolClosedForm);
+  EXPECT_NEAR(rig.motor.stepperMotorOutMsg.read().theta, 10.0 * kDeg - 5 * dtheta, kTolClosedForm);
 }
 
 }  // namespace

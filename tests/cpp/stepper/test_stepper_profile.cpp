@@ -181,7 +181,8 @@ TEST(StepperProfile, InterruptionAtFractionsOfAStep) {
     RefSchedule ref(-5.0 * kDeg, dtheta, dt);
     prof.command(6, 1000);
     ref.command(6, 1000);
-    const uint64_t arrival = 1000 + 2 * dt + static_cast<uint64_t>(std::llround(f * static_cast<double>(dt)));
+    const uint64_t arrival =
+        1000 + 2 * dt + static_cast<uint64_t>(std::llround(f * static_cast<double>(dt)));
     prof.command(-4, arrival);
     ref.command(-4, arrival);
     // The new command starts at the arrival when on a boundary, else at the end of step 2.
@@ -286,8 +287,8 @@ TEST(StepperProfile, DescriptionEvaluatesLikeTheProfile) {
   prof.command(4, 100);
   prof.command(-3, 100 + dt + dt / 3);  // pending: described with stepsPending
   EXPECT_THROW(prof.describe(100 + dt), std::invalid_argument);  // before the latest command
-  for (uint64_t tw : {100 + dt + dt / 3, 100 + dt + dt / 2, 100 + 2 * dt, 100 + 3 * dt + 7,
-                      100 + 10 * dt}) {
+  for (uint64_t tw :
+       {100 + dt + dt / 3, 100 + dt + dt / 2, 100 + 2 * dt, 100 + 3 * dt + 7, 100 + 10 * dt}) {
     const StepperMotion m = prof.describe(tw);
     EXPECT_EQ(m.stepDuration, dt);
     EXPECT_EQ(motionEndTime(m), prof.motionEndTime()) << tw;
