@@ -36,6 +36,10 @@ def _drift(v: np.ndarray) -> float:
 def _run(args: argparse.Namespace) -> int:
     from .scenario import run_scenario
 
+    if not args.no_plots:
+        import matplotlib
+
+        matplotlib.use("Agg")  # files only, never a window
     out = Path(args.out)
     res = run_scenario(args.config, out, plots=not args.no_plots, quiet=args.quiet)
     d = res.data

@@ -8,11 +8,12 @@ from __future__ import annotations
 import math
 import re
 import tomllib
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
-__all__ = ["ConfigError", "ScenarioConfig", "load_config", "parse_config", "DEFAULTS", "dump_toml"]
+__all__ = ["ConfigError", "ScenarioConfig", "load_config", "parse_config", "DEFAULTS", "dump_toml",
+           "STOP_MARGIN_S"]
 
 
 class ConfigError(ValueError):
@@ -75,7 +76,7 @@ DEFAULTS: dict[str, dict[str, Any]] = {
 }
 
 _DEFAULT_STEPS = [256, 256]
-_STOP_MARGIN_S = 8.0
+STOP_MARGIN_S = 8.0  # default stop time: end of the commanded motion + this
 _MAX_STEPS = 10_000_000
 
 
@@ -115,9 +116,15 @@ class ScenarioConfig:
     values: dict[str, dict[str, Any]]  # every section and key, defaults filled in
     base_dir: Path  # relative table paths resolve against this
     source: str  # file name, or "<defaults>"
+    lines: dict[tuple[str, str], int] = field(default_factory=dict)  # (section, key) -> line
 
     def __getitem__(self, section: str) -> dict[str, Any]:
         return self.values[section]
+
+    def where(self, section: str, key: str) -> str:
+        """'file:line' of a key given in the file, else the file name."""
+        line = self.lines.get((section, key))
+        return f"{self.source}:{line}" if line else self.source
 
 
 def _fmt(value: Any) -> str:
@@ -253,8 +260,8 @@ def parse_config(data: dict[str, Any], *, source: str = "<defaults>", text: str 
         raise chk.fail("gimbal", "euler_sequence", g["euler_sequence"],
                        "two different axes from {1, 2, 3}")
     gv["euler_sequence"] = seq
-    for key in ("tip_limits_deg", "tilt_limits_deg"):
-        gv[key] = None if g[key] is None else chk.interval("gimbal", key, g[key])
+    for key in ("tip_limits_deg", "tilt_limits_deg"):  # [] means no limit
+        gv[key] = None if g[key] == [] else chk.interval("gimbal", key, g[key])
     gv["limit_action"] = chk.choice("gimbal", "limit_action", g["limit_action"],
                                     ("reject", "flag"))
 
@@ -303,7 +310,9 @@ def parse_config(data: dict[str, Any], *, source: str = "<defaults>", text: str 
         sv["stop_time_s"] = chk.number("simulation", "stop_time_s", s["stop_time_s"],
                                        positive=True)
 
-    return ScenarioConfig(values=v, base_dir=base_dir or Path.cwd(), source=source)
+    lines = {(sec, key): loc.line(sec, key) for sec, body in data.items() for key in body}
+    return ScenarioConfig(values=v, base_dir=base_dir or Path.cwd(), source=source,
+                          lines={k: n for k, n in lines.items() if n})
 
 
 def _sym3_eigenvalues(a: list[list[float]]) -> list[float]:

@@ -14,14 +14,7 @@ __all__ = ["make_figures", "save_all"]
 
 
 def _plt():
-    import matplotlib
-
-    if matplotlib.get_backend().lower() not in ("agg", "module://matplotlib_inline.backend_inline"):
-        try:
-            matplotlib.use("Agg", force=False)
-        except Exception:  # a GUI backend already in use: keep it
-            pass
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # the caller chooses the backend (the CLI: Agg)
 
     return plt
 

@@ -23,7 +23,7 @@ from typing import Any
 import numpy as np
 
 from . import _core as gk
-from .config import ConfigError, ScenarioConfig, dump_toml, load_config, parse_config
+from .config import STOP_MARGIN_S, ConfigError, ScenarioConfig, dump_toml, load_config
 from .tables import defaultTablePath
 
 __all__ = ["CSV_COLUMNS", "ScenarioResult", "run_scenario", "resolve_table_path"]
@@ -75,9 +75,9 @@ def _load_table(cfg: ScenarioConfig):
     path = resolve_table_path(cfg)
     i, j = cfg["gimbal"]["euler_sequence"]
     if not Path(path).is_file():
-        raise ConfigError(f"{cfg.source}: [gimbal] table = {cfg['gimbal']['table']!r}: no such "
-                          f"file {path!r}: expected \"default\" or a CSV path relative to the "
-                          "config file")
+        raise ConfigError(f"{cfg.where('gimbal', 'table')}: [gimbal] table = "
+                          f"{cfg['gimbal']['table']!r}: no such file {path!r}: expected "
+                          "\"default\" or a CSV path relative to the config file")
     return gk.LookupTable.fromFile(path, eulerI=i, eulerJ=j)
 
 
@@ -143,7 +143,8 @@ def run_scenario(config: ScenarioConfig | str | Path | None = None, out_dir: str
         "profiler_step_s"] if steps[mot_c["order"][1] - 1] else first_end
     motion_end = second_start + abs(steps[mot_c["order"][1] - 1]) * step_time_s \
         if motion_steps else 0.0
-    stop_s = sim_c["stop_time_s"] if sim_c["stop_time_s"] is not None else motion_end + 8.0
+    stop_s = (sim_c["stop_time_s"] if sim_c["stop_time_s"] is not None
+              else motion_end + STOP_MARGIN_S)
     stop_ns = gk.sec2nano(stop_s)
 
     sim = gk.SimBaseClass()
@@ -182,9 +183,11 @@ def run_scenario(config: ScenarioConfig | str | Path | None = None, out_dir: str
     profiler = gk.GimbalProfiler()
     profiler.ModelTag = "gimbalProfiler"
     profiler.config.table = table
-    profiler.config.profileHorizon = sim_c["profiler_step_s"]
+    # The profile written at a profiler tick must cover the dynamics steps that start before
+    # the next one: one profiler period plus one dynamics step.
+    profiler.config.profileHorizon = sim_c["profiler_step_s"] + sim_c["dynamics_step_s"]
     limits = gk.TipTiltLimits()
-    if gim_c["tip_limits_deg"] is not None:
+    if gim_c["tip_limits_deg"] is not None:  # [] in the config: no limit
         limits.tipMin, limits.tipMax = (deg(a) for a in gim_c["tip_limits_deg"])
     if gim_c["tilt_limits_deg"] is not None:
         limits.tiltMin, limits.tiltMax = (deg(a) for a in gim_c["tilt_limits_deg"])
@@ -353,11 +356,11 @@ def _resolved(cfg: ScenarioConfig, stop_s: float) -> dict[str, dict[str, Any]]:
     values["motors"].pop("step_time_s", None)
     if "tip_tilt_deg" in values["command"]:
         values["command"].pop("steps", None)
+    for key in ("tip_limits_deg", "tilt_limits_deg"):  # no limit is written as []
+        if values["gimbal"][key] is None:
+            values["gimbal"][key] = []
     # A table path is written absolute so the resolved file works from any directory.
     if values["gimbal"]["table"] != "default":
         values["gimbal"]["table"] = resolve_table_path(cfg)
     return values
 
-
-def default_config() -> ScenarioConfig:
-    return parse_config({})

@@ -64,7 +64,9 @@ void bindSharedMathTypes(py::module_& m) {
 void bindCore(py::module_& m) {
   py::enum_<CouplingMode>(m, "CouplingMode",
                           "kExact: prescribed motion evaluated at every RK4 stage, steps split "
-                          "at its jumps; kSampled: held from the step start (Basilisk).")
+                          "at its jumps; kSampled: as Basilisk's effector, the sample at the step "
+                          "start seeds the step, its accelerations held, omega extrapolated and "
+                          "sigma_PM integrated.")
       .value("kExact", CouplingMode::kExact)
       .value("kSampled", CouplingMode::kSampled);
 

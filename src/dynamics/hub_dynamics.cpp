@@ -1,7 +1,6 @@
 #include "dynamics/hub_dynamics.h"
 #include "math/format.h"
 
-#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -10,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "dynamics/rk4.h"
 
@@ -291,6 +291,25 @@ HubOutputs HubDynamics::outputs(const HubState& x, const PrescribedState& p,
   o.mountTorque_B = -(torqueMountOnPAboutPc + r.cross(forceMountOnP));
 
   o.nonConservativeAccelpntB_B = o.accel.rDDot_BN_B - o.accel.forceGravity_B / mSc_;
+  // No NaN leaves: e.g. gravity evaluated at a centre of mass sitting at the central body.
+  const std::pair<const char*, Vec3> vectors[] = {{"r_CN_N", o.r_CN_N},
+                                                  {"v_CN_N", o.v_CN_N},
+                                                  {"P_N", o.P_N},
+                                                  {"H_N", o.H_N},
+                                                  {"H_C_N", o.H_C_N},
+                                                  {"sigma_PN", o.sigma_PN},
+                                                  {"omega_PN_P", o.omega_PN_P},
+                                                  {"mountForce_B", o.mountForce_B},
+                                                  {"mountTorque_B", o.mountTorque_B},
+                                                  {"omegaDot_BN_B", o.accel.omegaDot_BN_B}};
+  for (const auto& [name, v] : vectors) {
+    if (!v.allFinite()) {
+      throw std::runtime_error(std::string("hub dynamics output ") + name + " is not finite");
+    }
+  }
+  if (!std::isfinite(o.rotKineticEnergy) || !std::isfinite(o.orbKineticEnergy)) {
+    throw std::runtime_error("hub dynamics output kinetic energy is not finite");
+  }
   return o;
 }
 

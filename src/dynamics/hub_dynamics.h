@@ -153,9 +153,10 @@ struct IntegrationStats {
   uint64_t rkSteps{0};         //!< [-] RK4 steps taken (sub-steps included)
 };
 
-//! Advance x from t0 to t1 > t0 [s] with RK4 (kRk4Tableau), splitting [t0, t1] at the source's
-//! breakpoints in kExact mode: each sub-interval is one RK4 step whose first stage uses the
-//! right limit at its start and last stage the left limit at its end. sigma_BN is switched to
+//! Advance x from t0 to t1 > t0 [s] with RK4 (kRk4Tableau). kExact: [t0, t1] is split at the
+//! source's breakpoints, each sub-interval one RK4 step whose first stage uses the right limit
+//! at its start and last stage the left limit at its end. kSampled: source.at(t0) seeds the step
+//! and only its accelerations are held (see CouplingMode). sigma_BN is switched to
 //! the short set after each RK4 step, never inside one. Throws std::runtime_error naming the
 //! quantity and the time when the prescribed state, an input or the new state is not finite.
 HubState hubStep(const HubDynamics& model, const HubState& x, double t0, double t1,

@@ -72,9 +72,11 @@ def test_output_contract(default_run):
     t = d["time_s"]
     np.testing.assert_allclose(t, np.arange(len(t)) * 0.1, atol=1e-12)
     assert len(t) == 5201
-    # Full precision: the text of a value parses back to the same double.
-    line = (out / "states.csv").read_text().splitlines()[1234].split(",")
-    assert all(float(x) == float(repr(float(x))) for x in line)
+    # Full precision: every field is written with 17 significant digits (%.17g), which reads
+    # back as the same double.
+    for row in (out / "states.csv").read_text().splitlines()[1:2000:97]:
+        for text in row.split(","):
+            assert text == format(float(text), ".17g")
     assert all(np.all(np.isfinite(v)) for v in d.values())
     assert {p.stem for p in out.glob("*.png")} == FIGURES
     # Momentum conserved (no external force): drift at roundoff.
@@ -157,6 +159,36 @@ def test_console_script_and_module_entry_points(tmp_path):
     r = subprocess.run([sys.executable, "-m", "gimbalkit", "run", "--help"], capture_output=True,
                        text=True, check=True)
     assert "--no-plots" in r.stdout and "--quiet" in r.stdout
+    script = Path(sys.executable).parent / "gimbalkit"
+    if not script.exists():  # a development run without pip install
+        pytest.skip("the gimbalkit console script is not installed next to this Python")
+    r = subprocess.run([str(script), "demo"], capture_output=True, text=True, check=True)
+    assert "slerp" in r.stdout
+
+
+def test_limits_can_be_switched_off_and_the_resolved_config_keeps_that(tmp_path):
+    cfg = tmp_path / "nolim.toml"
+    cfg.write_text("[gimbal]\ntip_limits_deg = []\n[command]\nsteps = [1, 0]\n")
+    out = tmp_path / "o"
+    assert main(["run", str(cfg), "--out", str(out), "--no-plots", "--quiet"]) == 0
+    resolved = tomllib.loads((out / "config.resolved.toml").read_text())
+    assert resolved["gimbal"]["tip_limits_deg"] == []
+    assert resolved["gimbal"]["tilt_limits_deg"] == [-30.0, 30.0]
+
+
+def test_missing_table_error_names_the_line(tmp_path, capsys):
+    cfg = tmp_path / "t.toml"
+    cfg.write_text('# x\n[gimbal]\neuler_sequence = [1, 2]\ntable = "none.csv"\n')
+    assert main(["run", str(cfg), "--out", str(tmp_path / "o"), "--quiet"]) == 2
+    assert f"{cfg}:4:" in capsys.readouterr().err
+
+
+def test_dynamics_step_longer_than_the_profiler_step_runs_exactly(tmp_path):
+    cfg = parse_config({"simulation": {"dynamics_step_s": 0.03, "profiler_step_s": 0.02,
+                                       "output_step_s": 0.06, "stop_time_s": 3.0},
+                        "command": {"steps": [2, 1]}})
+    res = run_scenario(cfg, None, plots=False)
+    assert res.data["motor2_theta_deg"][-1] == pytest.approx(0.5, abs=kTolClosedForm)
 
 
 def test_scenario_script_run_returns_data_and_figures(tmp_path):

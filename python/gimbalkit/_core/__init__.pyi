@@ -3764,7 +3764,7 @@ class GimbalProfiler(SysModel):
         ...
 class CouplingMode:
     """
-    kExact: prescribed motion evaluated at every RK4 stage, steps split at its jumps; kSampled: held from the step start (Basilisk).
+    kExact: prescribed motion evaluated at every RK4 stage, steps split at its jumps; kSampled: as Basilisk's effector, the sample at the step start seeds the step, its accelerations held, omega extrapolated and sigma_PM integrated.
     
     Members:
     

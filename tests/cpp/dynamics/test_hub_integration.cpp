@@ -84,7 +84,7 @@ Drift runManeuver(CouplingMode mode, double h, double* seconds = nullptr) {
           (o1.H_C_N - o0.H_C_N).norm() / o0.H_C_N.norm()};
 }
 
-TEST(HubIntegration, Table4ManeuverConservesMomentumInExactMode) {
+TEST(HubIntegration, Table4ManeuverConservesMomentum) {
   double seconds = 0.0;
   const Drift exact = runManeuver(CouplingMode::kExact, 0.01, &seconds);
   const Drift sampled = runManeuver(CouplingMode::kSampled, 0.01);
@@ -97,9 +97,10 @@ TEST(HubIntegration, Table4ManeuverConservesMomentumInExactMode) {
   EXPECT_LE(exact.H_C, kTolConservation);
   // kSampled holds only the accelerations (as Basilisk's effector): with a fresh sample at
   // every step and every acceleration jump on a step boundary (Table 4: 1 s steps, 10 ms
-  // steps) that hold is exact, so it conserves too. Off-grid jumps are where it loses (see
-  // ConvergenceOrder below and the module tests, whose samples are also stale).
+  // steps) that hold is exact, so it conserves too. Off-grid jumps are where it loses (the
+  // convergence test below); stale samples are the other case (tests/python/test_basilisk_*).
   EXPECT_LE(sampled.P, kTolConservation);
+  EXPECT_LE(sampled.H_N, kTolConservation);
   EXPECT_LE(sampled.H_C, kTolConservation);
 }
 

@@ -249,7 +249,8 @@ TEST(Mrp, RoundTripShortSetAndShadow) {
       EXPECT_NEAR(sh.norm() * s.norm(), 1.0, kTolRoundTrip);
     }
     EXPECT_LT(maxAbs(prvToDcm(mrpToPrv(s)), dcm), kTolRoundTrip);
-    EXPECT_LT((prvToMrp(dcmToPrv(dcm)) - s).norm(), 1e-9 + (c.angle > 3.14 ? 2.0 : 0.0));
+    // PRV -> MRP gives the same attitude (near pi possibly the other set of the pair).
+    EXPECT_LT(maxAbs(mrpToDcm(prvToMrp(dcmToPrv(dcm))), dcm), kTolRoundTrip);
   }
   EXPECT_THROW(mrpShadow(Vec3::Zero()), std::invalid_argument);
 }
