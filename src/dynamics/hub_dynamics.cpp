@@ -370,6 +370,7 @@ HubState hubStep(const HubDynamics& model, const HubState& x0, double t0, double
       } else if (!exact) {  // first-order hold of the rates, attitude integrated
         const double tau = t - t0;
         p.sigma_PM = xi.segment<3>(kSigmaPMSlot);
+        requireFiniteRun("integrated sigma_PM", p.sigma_PM, t);
         p.dcm_PM = mrpToDcm(p.sigma_PM);
         p.omega_PM_P = held.omega_PM_P + tau * held.omegaPrime_PM_P;
         p.r_PM_M = held.r_PM_M + tau * held.rPrime_PM_M + (0.5 * tau * tau) * held.rPrimePrime_PM_M;

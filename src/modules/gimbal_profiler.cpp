@@ -65,7 +65,8 @@ void GimbalProfiler::Reset(uint64_t CurrentSimNanos) {
                                 formatDouble(c.profileHorizon));
   }
   if (c.limitAction != LimitAction::kReject && c.limitAction != LimitAction::kFlag) {
-    throw std::invalid_argument(who + "limitAction must be kReject or kFlag");
+    throw std::invalid_argument(who + "limitAction must be kReject or kFlag, got " +
+                                std::to_string(static_cast<int>(c.limitAction)));
   }
   try {
     c.limits.validate();

@@ -127,7 +127,8 @@ void SpacecraftHubDynamics::Reset(uint64_t CurrentSimNanos) {
                                   formatDouble(c.thrust));
     }
     if (c.couplingMode != CouplingMode::kExact && c.couplingMode != CouplingMode::kSampled) {
-      throw std::invalid_argument("couplingMode must be kExact or kSampled");
+      throw std::invalid_argument("couplingMode must be kExact or kSampled, got " +
+                                  std::to_string(static_cast<int>(c.couplingMode)));
     }
     state_ = State{};
     state_.hub = x;

@@ -192,10 +192,12 @@ TEST(SpacecraftHubDynamics, SampledModeHoldsTheStatesOfTheStepStart) {
   Scenario s(cfg);
   constexpr uint64_t kEnd = 1'000'000'000;
   s.runTo(kEnd);
-  // The core's kSampled mode holds source.at(t_prev): the module holds the message of t_prev.
+  // The core's kSampled mode seeds each step with source.at(t_prev): the module seeds it with
+  // the message written at t_prev, so the two agree.
   const HubState ref = coreRun(cfg, s.writer.source(), kEnd, CouplingMode::kSampled);
   EXPECT_LT(stateError(s.hub.state().hub, ref), kTolSameComputation);
-  // A lagged module (holding the message of t_prev - h) would differ by far more.
+  // And the test discriminates: the segments' jumps fall inside steps, where sampling differs
+  // from exact coupling.
   const HubState exact = coreRun(cfg, s.writer.source(), kEnd, CouplingMode::kExact);
   EXPECT_GT(stateError(s.hub.state().hub, exact), 1e4 * kTolSameComputation);
 }
