@@ -37,30 +37,6 @@ std::vector<double> breakpointList(const PrescribedMotionSource& s, double t0, d
   return out;
 }
 
-void bindSharedMathTypes(py::module_& m) {
-  // Limit and RotationSegment live in src/math; bind them here unless another component did.
-  if (!py::detail::get_type_info(typeid(Limit))) {
-    py::enum_<Limit>(m, "Limit", "Which one-sided limit to take where an acceleration jumps.")
-        .value("kLeft", Limit::kLeft)
-        .value("kRight", Limit::kRight);
-  }
-  if (!py::detail::get_type_info(typeid(RotationSegment))) {
-    py::class_<RotationSegment>(m, "RotationSegment",
-                                "Rest-to-rest bang-bang rotation [P(t)M] = R(Phi(t), axis) [P0M].")
-        .def(py::init(
-                 [](double t0, double tf, const Mat3& dcm_P0M, const Vec3& axis_P, double phiRef) {
-                   return RotationSegment{t0, tf, dcm_P0M, axis_P, phiRef};
-                 }),
-             py::arg("t0"), py::arg("tf"), py::arg("dcm_P0M"), py::arg("axis_P"), py::arg("phiRef"))
-        .def_readwrite("t0", &RotationSegment::t0, "[s] start")
-        .def_readwrite("tf", &RotationSegment::tf, "[s] end")
-        .def_readwrite("dcm_P0M", &RotationSegment::dcm_P0M, "attitude at t0")
-        .def_readwrite("axis_P", &RotationSegment::axis_P, "unit rotation axis")
-        .def_readwrite("phiRef", &RotationSegment::phiRef, "[rad] angle covered")
-        .def("ts", &RotationSegment::ts, "[s] switch time");
-  }
-}
-
 void bindCore(py::module_& m) {
   py::enum_<CouplingMode>(m, "CouplingMode",
                           "kExact: prescribed motion evaluated at every RK4 stage, steps split "
@@ -311,7 +287,6 @@ void bindHubModule(py::module_& m) {
 }  // namespace
 
 void bindDynamics(py::module_& m) {
-  bindSharedMathTypes(m);
   bindCore(m);
   bindHubModule(m);
 }

@@ -85,38 +85,6 @@ py::array_t<double> toArray(const std::vector<double>& v) {
 
 using DArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
-void bindSharedTypes(py::module_& m) {
-  // Limit, RotationSegment and RotationState live in src/math; bind them unless already bound.
-  if (!py::detail::get_type_info(typeid(Limit))) {
-    py::enum_<Limit>(m, "Limit", "Which one-sided limit to take where an acceleration jumps.")
-        .value("kLeft", Limit::kLeft)
-        .value("kRight", Limit::kRight);
-  }
-  if (!py::detail::get_type_info(typeid(RotationSegment))) {
-    py::class_<RotationSegment>(m, "RotationSegment",
-                                "Rest-to-rest bang-bang rotation [P(t)M] = R(Phi(t), axis) [P0M].")
-        .def(py::init(
-                 [](double t0, double tf, const Mat3& dcm_P0M, const Vec3& axis_P, double phiRef) {
-                   return RotationSegment{t0, tf, dcm_P0M, axis_P, phiRef};
-                 }),
-             py::arg("t0"), py::arg("tf"), py::arg("dcm_P0M"), py::arg("axis_P"), py::arg("phiRef"))
-        .def_readwrite("t0", &RotationSegment::t0, "[s] start")
-        .def_readwrite("tf", &RotationSegment::tf, "[s] end")
-        .def_readwrite("dcm_P0M", &RotationSegment::dcm_P0M, "attitude at t0")
-        .def_readwrite("axis_P", &RotationSegment::axis_P, "unit rotation axis")
-        .def_readwrite("phiRef", &RotationSegment::phiRef, "[rad] angle covered")
-        .def("ts", &RotationSegment::ts, "[s] switch time");
-  }
-  if (!py::detail::get_type_info(typeid(RotationState))) {
-    py::class_<RotationState>(m, "RotationState", "Prescribed rotation of P relative to M.")
-        .def(py::init<>())
-        .def_readonly("dcm_PM", &RotationState::dcm_PM, "[PM]")
-        .def_readonly("sigma_PM", &RotationState::sigma_PM, "short-set MRP of [PM]")
-        .def_readonly("omega_PM_P", &RotationState::omega_PM_P, "[rad/s]")
-        .def_readonly("omegaPrime_PM_P", &RotationState::omegaPrime_PM_P, "[rad/s^2]");
-  }
-}
-
 void bindTable(py::module_& m) {
   py::class_<StepCountSolution>(m, "StepCountSolution",
                                 "Whole step counts for a tip/tilt reference and the residual.")
@@ -425,7 +393,6 @@ void bindProfiler(py::module_& m) {
 }  // namespace
 
 void bindGimbal(py::module_& m) {
-  bindSharedTypes(m);
   bindTable(m);
   bindCore(m);
   bindProfiler(m);

@@ -20,13 +20,6 @@ namespace gimbalkit::python {
 namespace {
 
 void bindProfileCore(py::module_& m) {
-  // Limit belongs to src/math; bind it here unless another component already has.
-  if (py::detail::get_type_info(typeid(Limit)) == nullptr) {
-    py::enum_<Limit>(m, "Limit", "One-sided limit at a jump instant.")
-        .value("kLeft", Limit::kLeft)
-        .value("kRight", Limit::kRight);
-  }
-
   py::class_<StepperParams>(m, "StepperParams",
                             "Validated step parameters; the step time is whole nanoseconds.")
       .def_static("fromStepTime", &StepperParams::fromStepTime, py::arg("stepAngle"),

@@ -19,6 +19,129 @@ class PrincipalRotation:
     @property
     def axis(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         ...
+class Limit:
+    """
+    Which one-sided limit to take where an acceleration jumps.
+    
+    Members:
+    
+      kLeft
+    
+      kRight
+    """
+    __members__: typing.ClassVar[dict[str, Limit]]
+    kLeft: typing.ClassVar[Limit]
+    kRight: typing.ClassVar[Limit]
+    @typing.overload
+    def __eq__(self, other: Limit) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Limit) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class RotationSegment:
+    """
+    Rest-to-rest bang-bang rotation [P(t)M] = R(Phi(t), axis) [P0M].
+    """
+    def __init__(self, t0: typing.SupportsFloat | typing.SupportsIndex, tf: typing.SupportsFloat | typing.SupportsIndex, dcm_P0M: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 3]"], axis_P: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], phiRef: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def ts(self) -> float:
+        """
+        [s] switch time
+        """
+    @property
+    def axis_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        unit rotation axis
+        """
+    @axis_P.setter
+    def axis_P(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+        ...
+    @property
+    def dcm_P0M(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
+        """
+        attitude at t0
+        """
+    @dcm_P0M.setter
+    def dcm_P0M(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 3]"]) -> None:
+        ...
+    @property
+    def phiRef(self) -> float:
+        """
+        [rad] angle covered
+        """
+    @phiRef.setter
+    def phiRef(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def t0(self) -> float:
+        """
+        [s] start
+        """
+    @t0.setter
+    def t0(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def tf(self) -> float:
+        """
+        [s] end
+        """
+    @tf.setter
+    def tf(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class RotationState:
+    """
+    Prescribed rotation of P relative to M.
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def dcm_PM(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
+        """
+        [PM]
+        """
+    @property
+    def omegaPrime_PM_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [rad/s^2]
+        """
+    @property
+    def omega_PM_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [rad/s]
+        """
+    @property
+    def sigma_PM(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        short-set MRP of [PM]
+        """
 class SysModel:
     """
     Base of every module; subclass it in Python to prototype a module (override Reset and UpdateState, call super().__init__()).
@@ -2516,53 +2639,6 @@ class ExtForceTorqueMsgRecorder(SysModel):
         """
         [N m] torque about B, B components (one row per sample)
         """
-class Limit:
-    """
-    One-sided limit at a jump instant.
-    
-    Members:
-    
-      kLeft
-    
-      kRight
-    """
-    __members__: typing.ClassVar[dict[str, Limit]]
-    kLeft: typing.ClassVar[Limit]
-    kRight: typing.ClassVar[Limit]
-    @typing.overload
-    def __eq__(self, other: Limit) -> bool:
-        ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: Limit) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
-        ...
 class StepperParams:
     """
     Validated step parameters; the step time is whole nanoseconds.
@@ -3230,82 +3306,6 @@ class StepController(SysModel):
     @property
     def tipTiltRefInMsg(self) -> GimbalTipTiltRefMsgReader:
         ...
-class RotationSegment:
-    """
-    Rest-to-rest bang-bang rotation [P(t)M] = R(Phi(t), axis) [P0M].
-    """
-    def __init__(self, t0: typing.SupportsFloat | typing.SupportsIndex, tf: typing.SupportsFloat | typing.SupportsIndex, dcm_P0M: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 3]"], axis_P: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], phiRef: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    def ts(self) -> float:
-        """
-        [s] switch time
-        """
-    @property
-    def axis_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        """
-        unit rotation axis
-        """
-    @axis_P.setter
-    def axis_P(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
-        ...
-    @property
-    def dcm_P0M(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
-        """
-        attitude at t0
-        """
-    @dcm_P0M.setter
-    def dcm_P0M(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 3]"]) -> None:
-        ...
-    @property
-    def phiRef(self) -> float:
-        """
-        [rad] angle covered
-        """
-    @phiRef.setter
-    def phiRef(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def t0(self) -> float:
-        """
-        [s] start
-        """
-    @t0.setter
-    def t0(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def tf(self) -> float:
-        """
-        [s] end
-        """
-    @tf.setter
-    def tf(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-class RotationState:
-    """
-    Prescribed rotation of P relative to M.
-    """
-    def __init__(self) -> None:
-        ...
-    @property
-    def dcm_PM(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
-        """
-        [PM]
-        """
-    @property
-    def omegaPrime_PM_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        """
-        [rad/s^2]
-        """
-    @property
-    def omega_PM_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        """
-        [rad/s]
-        """
-    @property
-    def sigma_PM(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        """
-        short-set MRP of [PM]
-        """
 class StepCountSolution:
     """
     Whole step counts for a tip/tilt reference and the residual.
