@@ -28,7 +28,8 @@ import numpy as np
 
 import gimbalkit
 from gimbalkit.config import ConfigError, ScenarioConfig, load_config
-from gimbalkit.scenario import CSV_COLUMNS, resolve_table_path
+from gimbalkit.scenario import (CSV_COLUMNS, add_vector_columns, recorder_columns,
+                                resolve_table_path, scenario_figures)
 
 from Basilisk.simulation import prescribedMotionStateEffector, spacecraft
 from Basilisk.utilities import RigidBodyKinematics as rbk
@@ -239,38 +240,13 @@ def _initial_cm_state(cfg: ScenarioConfig, sigma_PM0: np.ndarray) -> tuple[np.nd
 def columns(run_: BasiliskGimbalSim) -> dict[str, np.ndarray]:
     """The states.csv columns of gimbalkit.scenario (CSV_COLUMNS) from the recorded outputs."""
     rec = run_.recorders
-    times = rec["sc"].times()
-    for name in ("m1", "m2", "rot", "ang"):
-        if not np.array_equal(rec[name].times(), times):
-            raise RuntimeError(f"recorder {name} sampled at different times than the spacecraft")
-    d: dict[str, np.ndarray] = {"time_s": times * 1e-9}
-    for k, key in ((1, "m1"), (2, "m2")):
-        r = rec[key]
-        d[f"motor{k}_theta_deg"] = np.degrees(r.theta)
-        d[f"motor{k}_thetaDot_deg_s"] = np.degrees(r.thetaDot)
-        d[f"motor{k}_thetaDDot_deg_s2"] = np.degrees(r.thetaDDot)
-        d[f"motor{k}_stepCount"] = np.asarray(r.stepCount, dtype=float)
-    d["tip_deg"] = np.degrees(rec["ang"].tip)
-    d["tilt_deg"] = np.degrees(rec["ang"].tilt)
-
-    def vec(name: str, arr: Any) -> None:
-        a = np.asarray(arr)
-        for i in range(3):
-            d[f"{name}_{i + 1}"] = a[:, i]
-
-    vec("sigma_PM", rec["rot"].sigma_PM)
-    vec("omega_PM_P", rec["rot"].omega_PM_P)
-    vec("omegaPrime_PM_P", rec["rot"].omegaPrime_PM_P)
-    vec("r_BN_N", rec["sc"].r_BN_N)
-    vec("v_BN_N", rec["sc"].v_BN_N)
-    vec("sigma_BN", rec["sc"].sigma_BN)
-    vec("omega_BN_B", rec["sc"].omega_BN_B)
+    d = recorder_columns(rec)
     cfg = run_.config
     m_sc = cfg["hub"]["mass_kg"] + cfg["platform"]["mass_kg"]
-    vec("P_N", m_sc * np.asarray(rec["sc"].v_CN_N))
+    add_vector_columns(d, "P_N", m_sc * np.asarray(rec["sc"].v_CN_N))
     # About N's origin: the orbital part (m r_CN x v_CN) plus the part about the centre of mass.
-    vec("H_N", np.asarray(rec["momentum"].totOrbAngMomPntN_N)
-        + np.asarray(rec["momentum"].totRotAngMomPntC_N))
+    add_vector_columns(d, "H_N", np.asarray(rec["momentum"].totOrbAngMomPntN_N)
+                       + np.asarray(rec["momentum"].totRotAngMomPntC_N))
     return {name: d[name] for name in CSV_COLUMNS}
 
 
@@ -285,16 +261,10 @@ def run(show_plots: bool = False, config: Optional[str] = CONFIG,
     built = build(config, profiler_step_s=profiler_step_s)
     built.execute()
     data = columns(built)
-    from gimbalkit import plots
-
     cfg = built.config
     i, j = cfg["gimbal"]["euler_sequence"]
     table = gimbalkit.LookupTable.fromFile(resolve_table_path(cfg), eulerI=i, eulerJ=j)
-    figures = plots.make_figures(
-        data, boundary_deg=np.degrees(table.reachableBoundary()),
-        tip_limits_deg=cfg["gimbal"]["tip_limits_deg"],
-        tilt_limits_deg=cfg["gimbal"]["tilt_limits_deg"],
-        direction_P=cfg["thruster"]["direction_P"], sigma_MB=cfg["platform"]["sigma_MB"])
+    figures = scenario_figures(data, cfg, table)
     if show_plots:
         import matplotlib.pyplot as plt
 

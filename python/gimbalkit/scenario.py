@@ -26,7 +26,8 @@ from . import _core as gk
 from .config import STOP_MARGIN_S, ConfigError, ScenarioConfig, dump_toml, load_config
 from .tables import defaultTablePath
 
-__all__ = ["CSV_COLUMNS", "ScenarioResult", "run_scenario", "resolve_table_path"]
+__all__ = ["CSV_COLUMNS", "EXTRA_COLUMNS", "ScenarioResult", "run_scenario", "resolve_table_path",
+           "recorder_columns", "add_vector_columns", "scenario_figures"]
 
 #: Contract of states.csv: these columns, in this order; further columns follow them.
 CSV_COLUMNS = (
@@ -264,10 +265,7 @@ def run_scenario(config: ScenarioConfig | str | Path | None = None, out_dir: str
     if plots:
         from . import plots as plotting
 
-        result.figures = plotting.make_figures(
-            data, boundary_deg=np.degrees(table.reachableBoundary()),
-            tip_limits_deg=gim_c["tip_limits_deg"], tilt_limits_deg=gim_c["tilt_limits_deg"],
-            direction_P=cfg["thruster"]["direction_P"], sigma_MB=cfg["platform"]["sigma_MB"])
+        result.figures = scenario_figures(data, cfg, table)
         if out_dir is not None:
             result.files += plotting.save_all(result.figures, out_dir)
     return result
@@ -305,11 +303,15 @@ def _configure_dynamics(dyn, cfg: ScenarioConfig) -> None:
     dyn.config = c
 
 
-def _columns(recs: dict) -> dict[str, np.ndarray]:
+def recorder_columns(recs: dict) -> dict[str, np.ndarray]:
+    """time_s and the motor, gimbal and hub-state columns of states.csv from recorders keyed
+    "m1", "m2" (stepper motor), "rot" (prescribed rotation), "ang" (gimbal angles) and "sc"
+    (spacecraft states), all sampled at the same times. Basilisk's recorders of the same messages
+    have the same field names, so scenarios/scenarioBasiliskGimbal.py uses this too."""
     times = recs["sc"].times()
-    for name, rec in recs.items():
-        if not np.array_equal(rec.times(), times):
-            raise RuntimeError(f"recorder {name} sampled at different times than the dynamics")
+    for name in ("m1", "m2", "rot", "ang"):
+        if not np.array_equal(recs[name].times(), times):
+            raise RuntimeError(f"recorder {name} sampled at different times than the spacecraft")
     d: dict[str, np.ndarray] = {"time_s": times * 1e-9}
     for k, key in ((1, "m1"), (2, "m2")):
         r = recs[key]
@@ -319,26 +321,43 @@ def _columns(recs: dict) -> dict[str, np.ndarray]:
         d[f"motor{k}_stepCount"] = np.asarray(r.stepCount, dtype=float)
     d["tip_deg"] = np.degrees(recs["ang"].tip)
     d["tilt_deg"] = np.degrees(recs["ang"].tilt)
+    for stem, arr in (("sigma_PM", recs["rot"].sigma_PM), ("omega_PM_P", recs["rot"].omega_PM_P),
+                      ("omegaPrime_PM_P", recs["rot"].omegaPrime_PM_P),
+                      ("r_BN_N", recs["sc"].r_BN_N), ("v_BN_N", recs["sc"].v_BN_N),
+                      ("sigma_BN", recs["sc"].sigma_BN), ("omega_BN_B", recs["sc"].omega_BN_B)):
+        add_vector_columns(d, stem, arr)
+    return d
 
-    def vec(name: str, arr: np.ndarray) -> None:
-        for i in range(3):
-            d[f"{name}_{i + 1}"] = np.asarray(arr)[:, i]
 
-    vec("sigma_PM", recs["rot"].sigma_PM)
-    vec("omega_PM_P", recs["rot"].omega_PM_P)
-    vec("omegaPrime_PM_P", recs["rot"].omegaPrime_PM_P)
-    vec("r_BN_N", recs["sc"].r_BN_N)
-    vec("v_BN_N", recs["sc"].v_BN_N)
-    vec("sigma_BN", recs["sc"].sigma_BN)
-    vec("omega_BN_B", recs["sc"].omega_BN_B)
-    vec("P_N", recs["hub"].P_N)
-    vec("H_N", recs["hub"].H_N)
-    vec("H_C_N", recs["hub"].H_C_N)
-    d["rotKineticEnergy_J"] = np.asarray(recs["hub"].rotKineticEnergy)
-    d["orbKineticEnergy_J"] = np.asarray(recs["hub"].orbKineticEnergy)
-    vec("mountForce_B", recs["hub"].mountForce_B)
-    vec("mountTorque_B", recs["hub"].mountTorque_B)
+def add_vector_columns(d: dict[str, np.ndarray], stem: str, arr: Any) -> None:
+    """d["<stem>_1"], d["<stem>_2"], d["<stem>_3"] from an (N, 3) array."""
+    a = np.asarray(arr)
+    for i in range(3):
+        d[f"{stem}_{i + 1}"] = a[:, i]
+
+
+def _columns(recs: dict) -> dict[str, np.ndarray]:
+    d = recorder_columns(recs)
+    if not np.array_equal(recs["hub"].times(), recs["sc"].times()):
+        raise RuntimeError("recorder hub sampled at different times than the spacecraft")
+    hub = recs["hub"]
+    for stem in ("P_N", "H_N", "H_C_N", "mountForce_B", "mountTorque_B"):
+        add_vector_columns(d, stem, getattr(hub, stem))
+    d["rotKineticEnergy_J"] = np.asarray(hub.rotKineticEnergy)
+    d["orbKineticEnergy_J"] = np.asarray(hub.orbKineticEnergy)
     return {name: d[name] for name in CSV_COLUMNS + EXTRA_COLUMNS}
+
+
+def scenario_figures(data: dict[str, np.ndarray], cfg: ScenarioConfig, table) -> dict:
+    """The scenario's figures (gimbalkit.plots) with the table's boundary and the config's
+    limits, thruster direction and mount attitude."""
+    from . import plots as plotting
+
+    return plotting.make_figures(
+        data, boundary_deg=np.degrees(table.reachableBoundary()),
+        tip_limits_deg=cfg["gimbal"]["tip_limits_deg"],
+        tilt_limits_deg=cfg["gimbal"]["tilt_limits_deg"],
+        direction_P=cfg["thruster"]["direction_P"], sigma_MB=cfg["platform"]["sigma_MB"])
 
 
 def write_states_csv(path: Path, data: dict[str, np.ndarray]) -> Path:
