@@ -11,30 +11,16 @@ the tolerances derived in docs/basilisk.md:
 
 Skipped when Basilisk or the extension is not installed (pip install '.[basilisk]' ./swig);
 GIMBALKIT_REQUIRE_BASILISK=1 turns the skip into a failure (CI)."""
-import importlib
 import importlib.util
-import os
 import sys
 from pathlib import Path
 
 import numpy as np
-import pytest
+from basilisk_required import require_basilisk_and_extension
 
 
-def _require(module: str, how: str):
-    try:
-        return importlib.import_module(module)
-    except ImportError as exc:
-        if os.environ.get("GIMBALKIT_REQUIRE_BASILISK") == "1":
-            raise
-        pytest.skip(f"{module} is not importable ({exc}); install it with {how}",
-                    allow_module_level=True)
+require_basilisk_and_extension()
 
-
-_require("Basilisk", "pip install '.[basilisk]' (bsk==2.12.1)")
-_require("gimbalkit_bsk", "pip install ./swig (the gimbalkit-basilisk extension)")
-
-import gimbalkit  # noqa: E402
 from gimbalkit.config import parse_config  # noqa: E402
 from gimbalkit.scenario import run_scenario  # noqa: E402
 

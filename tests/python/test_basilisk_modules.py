@@ -5,27 +5,15 @@ documented difference shown).
 
 Skipped when Basilisk or the extension is not installed (pip install '.[basilisk]' ./swig);
 GIMBALKIT_REQUIRE_BASILISK=1 turns the skip into a failure (CI)."""
-import importlib
 import math
-import os
 from pathlib import Path
 
 import numpy as np
 import pytest
+from basilisk_required import require_basilisk_and_extension
 
 
-def _require(module: str, how: str):
-    try:
-        return importlib.import_module(module)
-    except ImportError as exc:
-        if os.environ.get("GIMBALKIT_REQUIRE_BASILISK") == "1":
-            raise
-        pytest.skip(f"{module} is not importable ({exc}); install it with {how}",
-                    allow_module_level=True)
-
-
-_require("Basilisk", "pip install '.[basilisk]' (bsk==2.12.1)")
-gimbalkit_bsk = _require("gimbalkit_bsk", "pip install ./swig (the gimbalkit-basilisk extension)")
+gimbalkit_bsk = require_basilisk_and_extension()
 
 import gimbalkit  # noqa: E402
 from Basilisk.architecture import messaging  # noqa: E402
