@@ -10,6 +10,10 @@ import pytest
 import gimbalkit as gk
 
 TOL_SAME = 1e-15  # the same computation through a different source adapter
+kTolConservationP = 1e-12  # relative, linear momentum over the short runs here
+kTolConservationH = 1e-10  # relative, angular momentum about the system CM
+kTolDeltaV = 1e-6  # relative, accumulated DV of a constant force
+kTolFreeFallRel = 1e-3  # relative, position under constant acceleration vs 1/2 a t^2
 
 
 def spacecraft_config():
@@ -74,8 +78,8 @@ def test_propagator_with_segment_source_numpy_out():
     for name in ("P_N", "H_N", "H_C_N", "sigma_PN", "omega_PN_P", "mountForce_B"):
         value = getattr(out1, name)
         assert isinstance(value, np.ndarray) and value.shape == (3,) and np.all(np.isfinite(value))
-    np.testing.assert_allclose(out1.P_N, out0.P_N, rtol=1e-12)
-    np.testing.assert_allclose(out1.H_C_N, out0.H_C_N, rtol=1e-10)
+    np.testing.assert_allclose(out1.P_N, out0.P_N, rtol=kTolConservationP)
+    np.testing.assert_allclose(out1.H_C_N, out0.H_C_N, rtol=kTolConservationH)
     state = prop.state
     assert state.omega_BN_B.shape == (3,)
     assert prop.stats.rkSteps > 320  # split at breakpoints inside steps
@@ -177,8 +181,8 @@ def test_module_in_simulation_with_recorders_and_ports():
     assert hub.state.lastUpdateTime == 1_000_000_000
     assert hub.state.sampledFallbackSteps == 100  # exact mode without a profile input
     m = hub.model.systemMass()
-    np.testing.assert_allclose(rec.TotalAccumDVBdy[-1], [1.0 / m, 0, 0], rtol=1e-6, atol=1e-12)
-    assert rec.r_BN_N[-1][1] == pytest.approx(7.5e3, rel=1e-3)
+    np.testing.assert_allclose(rec.TotalAccumDVBdy[-1], [1.0 / m, 0, 0], rtol=kTolDeltaV, atol=kTolConservationP)
+    assert rec.r_BN_N[-1][1] == pytest.approx(7.5e3, rel=kTolFreeFallRel)
     hub.config.thrust = 1.0
     with pytest.raises(RuntimeError, match="config changed after Reset"):
         sim.ConfigureStopTime(1_100_000_000)

@@ -12,6 +12,8 @@ from gimbalkit import macros
 D2R = macros.D2R
 TABLES = os.path.join(os.path.dirname(__file__), "..", "data", "tables")
 KTOL_PROFILE = 1e-14  # profile payload vs the core at the same time
+KTOL_INVERSE = 1e-9  # [rad] motor angles solved by the inverse lookup
+KTOL_SAME = 1e-15  # [rad] the same evaluation through two APIs
 
 
 def corpus_grid():
@@ -113,7 +115,7 @@ def test_repeated_rows_warn_and_bad_files_raise_with_file_and_line():
 def test_inverse_lookup(table):
     ref = table.tipTilt(40.3 * D2R, 77.1 * D2R)
     theta = gk.motorAnglesForTipTilt(table, ref[0], ref[1])
-    np.testing.assert_allclose(theta, [40.3 * D2R, 77.1 * D2R], atol=1e-9)
+    np.testing.assert_allclose(theta, [40.3 * D2R, 77.1 * D2R], atol=KTOL_INVERSE)
     s = gk.stepCountsForTipTilt(table, ref[0], ref[1], 0.0, 0.0, 0.5 * D2R)
     assert (s.steps1, s.steps2) == (81, 154)
     assert s.tipResidual == s.tipReached - ref[0]
@@ -133,7 +135,7 @@ def test_core_evaluates_numpy_times(table):
     out = gk.evaluateGimbalMany(table, m1, m2, np.linspace(0.0, 4.0, 9))
     assert out["sigma_PM"].shape == (9, 3) and out["tipTilt"].shape == (9, 4)
     np.testing.assert_array_equal(out["sigma_PM"][4], gk.evaluateGimbal(table, m1, m2, 2.0).rotation.sigma_PM)
-    np.testing.assert_allclose(out["theta"][-1], [2 * D2R, 10 * D2R], rtol=0, atol=1e-15)
+    np.testing.assert_allclose(out["theta"][-1], [2 * D2R, 10 * D2R], rtol=0, atol=KTOL_SAME)
     steps = gk.gimbalStepsInWindow(table, m1, m2, 0.5, 2.5)
     assert [s.step for s in steps] == [0, 1, 2]
     limits = gk.TipTiltLimits(tiltMin=-1 * D2R)  # motor 2 at 10 deg tilts by about -1.8 deg

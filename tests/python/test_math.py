@@ -4,18 +4,21 @@ import pytest
 
 import gimbalkit as gk
 
+kTolClosedForm = 1e-12
+kTolRoundTrip = 1e-13
+
 
 def test_numpy_in_and_out():
     dcm = gk.euler2ToDcm(1, 2, 0.3, -0.2)
     assert isinstance(dcm, np.ndarray) and dcm.shape == (3, 3) and dcm.dtype == np.float64
     ab = gk.dcmToEuler2(1, 2, dcm)
     assert ab.shape == (2,)
-    np.testing.assert_allclose(ab, [0.3, -0.2], atol=1e-12)
+    np.testing.assert_allclose(ab, [0.3, -0.2], atol=kTolClosedForm)
     sigma = gk.dcmToMrp(dcm)
     assert sigma.shape == (3,)
     beta = gk.mrpToEp(sigma)
     assert beta.shape == (4,)
-    np.testing.assert_allclose(gk.epToDcm(beta), dcm, atol=1e-13)
+    np.testing.assert_allclose(gk.epToDcm(beta), dcm, atol=kTolRoundTrip)
     # Lists are accepted where arrays are expected.
     np.testing.assert_allclose(gk.tilde([1.0, 2.0, 3.0]) @ [0.0, 0.0, 1.0], [2.0, -1.0, 0.0])
 

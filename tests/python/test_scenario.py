@@ -17,6 +17,8 @@ from gimbalkit.scenario import CSV_COLUMNS, run_scenario
 ROOT = Path(__file__).resolve().parents[2]
 DEFAULT_CONFIG = ROOT / "scenarios" / "gimbalThrusterPointing.toml"
 kTolClosedForm = 1e-12
+kTolTime = 1e-9  # [s] a row time read back from text
+kTolMomentum = 1e-11  # [kg m/s], [kg m^2/s] drift of momenta that start at 0
 FIGURES = {"fig7_motor_angles", "fig8_prescribed_states", "fig9a_tip_tilt",
            "fig9b_thrust_direction", "fig10_orientations", "hub_attitude_rate", "momentum_drift"}
 
@@ -60,7 +62,7 @@ def test_default_motion_lasts_512_s_motor_1_first(default_run):
     assert moving2.min() > 256.0 and moving2.max() < 512.0
     # Motor 2 rests while motor 1 moves and vice versa; angles exact at whole seconds.
     assert np.all(d["motor2_theta_deg"][t <= 256.0] == 0.0)
-    whole = np.isclose(t, np.round(t), atol=1e-9) & (t <= 256.0)
+    whole = np.isclose(t, np.round(t), atol=kTolTime) & (t <= 256.0)
     np.testing.assert_allclose(d["motor1_theta_deg"][whole], 0.5 * np.round(t[whole]),
                                atol=kTolClosedForm)
     assert t[-1] == pytest.approx(520.0)  # default stop: end of the motion + 8 s
@@ -70,7 +72,7 @@ def test_output_contract(default_run):
     out, header, d = default_run
     assert header[:len(CSV_COLUMNS)] == CSV_COLUMNS
     t = d["time_s"]
-    np.testing.assert_allclose(t, np.arange(len(t)) * 0.1, atol=1e-12)
+    np.testing.assert_allclose(t, np.arange(len(t)) * 0.1, atol=kTolClosedForm)
     assert len(t) == 5201
     # Full precision: every field is written with 17 significant digits (%.17g), which reads
     # back as the same double.
@@ -82,7 +84,7 @@ def test_output_contract(default_run):
     # Momentum conserved (no external force): drift at roundoff.
     for stem in ("P_N", "H_N"):
         v = np.column_stack([d[f"{stem}_{i}"] for i in (1, 2, 3)])
-        assert np.max(np.abs(v - v[0])) < 1e-11
+        assert np.max(np.abs(v - v[0])) < kTolMomentum
 
 
 def test_resolved_config_reproduces_the_run(default_run, tmp_path):

@@ -11,6 +11,9 @@ from gimbalkit import macros
 
 DEG = math.pi / 180.0
 SEC = 10**9
+kTolClosedForm = 1e-12  # [rad], relative for derived parameters
+kTolSameEvaluation = 1e-15  # [rad] the same core through two APIs
+kTolPointing = 1e-9  # [rad] residual of a reference on a whole-step node
 
 
 def make_motor(tag="motor", step_deg=0.5, accel_deg_s2=2.0, theta0=0.0):
@@ -27,7 +30,7 @@ def make_motor(tag="motor", step_deg=0.5, accel_deg_s2=2.0, theta0=0.0):
 def test_params_and_errors_map_to_value_error():
     p = gk.StepperParams.fromMaxAcceleration(0.5 * DEG, 2.0 * DEG)
     assert p.stepNanos == SEC and p.stepTime == 1.0
-    assert p.thetaDDotMax == pytest.approx(2.0 * DEG, rel=1e-12)
+    assert p.thetaDDotMax == pytest.approx(2.0 * DEG, rel=kTolClosedForm)
     with pytest.raises(ValueError, match="stepAngle must be finite and > 0"):
         gk.StepperParams.fromStepTime(-0.1, 1.0)
     with pytest.raises(ValueError, match="thetaDDotMax"):
@@ -64,7 +67,7 @@ def test_profile_description_round_trip():
     assert (m.stepsRemaining, m.stepsPending, m.moving) == (1, -2, True)
     assert gk.motionEndTime(m) == 4 * SEC
     k = gk.evaluateMotion(m, 3 * SEC + SEC // 4)
-    assert k.theta == pytest.approx(prof.evaluate(3 * SEC + SEC // 4).theta, abs=1e-15)
+    assert k.theta == pytest.approx(prof.evaluate(3 * SEC + SEC // 4).theta, abs=kTolSameEvaluation)
     stop = gk.stopIfCommandedAt(m, SEC + SEC // 2)
     assert stop.time == 2 * SEC and stop.stepPosition == 2
     payload = gk.toProfilePayload(m)
@@ -108,7 +111,7 @@ def test_motor_through_the_scheduler_matches_the_profile():
     np.testing.assert_array_equal(rec.theta[-1:], expected["theta"])
     with pytest.raises(ValueError, match="precedes the history kept"):
         motor.profile.evaluate(0)
-    assert rec.theta[-1] == pytest.approx(10 * DEG - 5 * 0.1 * DEG, abs=1e-12)
+    assert rec.theta[-1] == pytest.approx(10 * DEG - 5 * 0.1 * DEG, abs=kTolClosedForm)
     assert rec.stepsCommanded[-1] == -7 and rec.stepCount[-1] == -7
     assert prof_rec.stepPosition[-1] == -5 and prof_rec.moving[-1] == 0
     assert prof_rec.stepDuration[0] == macros.sec2nano(0.3)
@@ -184,8 +187,8 @@ def test_controller_request_message_from_python():
     # Motor 2 first (0..2 s), then motor 1 (2..5 s), no gap.
     assert m2.profile.motionEndTime() == 2 * SEC
     assert m1.profile.runs[-1].start == 2 * SEC
-    assert m1.stepperMotorOutMsg.read().theta == pytest.approx(1.5 * DEG, abs=1e-12)
-    assert m2.stepperMotorOutMsg.read().theta == pytest.approx(-1.0 * DEG, abs=1e-12)
+    assert m1.stepperMotorOutMsg.read().theta == pytest.approx(1.5 * DEG, abs=kTolClosedForm)
+    assert m2.stepperMotorOutMsg.read().theta == pytest.approx(-1.0 * DEG, abs=kTolClosedForm)
     state = ctrl.state
     assert state.phase == gk.StepController.Phase.kIdle
     assert list(state.steps) == [3, -2] and state.commandsWritten == 2
@@ -223,7 +226,7 @@ def test_controller_tip_tilt_mode_with_a_python_table():
     sim.ExecuteSimulation()
     sol = ctrl.state.solution
     assert ctrl.state.hasSolution and (sol.steps1, sol.steps2) == (12, 7)
-    assert sol.pointingResidual < 1e-9
-    assert m1.stepperMotorOutMsg.read().theta == pytest.approx(6.0 * DEG, abs=1e-12)
-    assert m2.stepperMotorOutMsg.read().theta == pytest.approx(3.5 * DEG, abs=1e-12)
+    assert sol.pointingResidual < kTolPointing
+    assert m1.stepperMotorOutMsg.read().theta == pytest.approx(6.0 * DEG, abs=kTolClosedForm)
+    assert m2.stepperMotorOutMsg.read().theta == pytest.approx(3.5 * DEG, abs=kTolClosedForm)
     assert m2.profile.runs[-1].start == m1.profile.motionEndTime() == 12 * SEC

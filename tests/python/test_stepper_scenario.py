@@ -7,6 +7,7 @@ import pytest
 
 SCENARIO = Path(__file__).resolve().parents[2] / "scenarios" / "scenarioStepperMotor.py"
 TOL = 1e-12
+TOL_TIME = 1e-9  # relative, sample spacing read from the recorder
 
 
 def load_scenario():
@@ -25,7 +26,7 @@ def test_fig6_scenario(tmp_path):
 
     t = data["time_s"]
     assert data["stepTime_s"] == 1.0  # Eq. 2 with Table 4's values
-    np.testing.assert_allclose(np.diff(t), 0.01, rtol=1e-9)
+    np.testing.assert_allclose(np.diff(t), 0.01, rtol=TOL_TIME)
     th1, th2 = data["theta1_deg"], data["theta2_deg"]
     assert th1[-1] == pytest.approx(5.0, abs=TOL) and th2[-1] == pytest.approx(5.0, abs=TOL)
     # Sequential: motor 2 at rest until motor 1's last step ends at 10 s, then 10 s of motion.
