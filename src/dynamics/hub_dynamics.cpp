@@ -315,7 +315,8 @@ HubOutputs HubDynamics::outputs(const HubState& x, const PrescribedState& p,
 
 HubState hubStep(const HubDynamics& model, const HubState& x0, double t0, double t1,
                  const PrescribedMotionSource& source, const HubInputs& inputs,
-                 const IntegrationOptions& options, IntegrationStats& stats) {
+                 const IntegrationOptions& options, IntegrationStats& stats,
+                 const HubAccelerations* firstStage) {
   if (!std::isfinite(t0) || !std::isfinite(t1) || !(t1 > t0)) {
     throw std::invalid_argument("hubStep needs finite t0 < t1, got t0 = " + formatDouble(t0) +
                                 " s, t1 = " + formatDouble(t1) + " s");
@@ -362,12 +363,15 @@ HubState hubStep(const HubDynamics& model, const HubState& x0, double t0, double
       const double c = kRk4Tableau.c[static_cast<std::size_t>(i)];
       const double t = c == 0.0 ? ta : (c == 1.0 ? tb : ta + c * h);
       const Limit side = c == 1.0 ? Limit::kLeft : Limit::kRight;
-      if (exact && !(t == lastT && side == lastSide)) {
+      // The first stage of the step may be the caller's accelerations at (x0, t0); p then
+      // holds the sample at t0 (needed in kSampled only, for sigma_PM's rate).
+      const bool reuse = firstStage != nullptr && s == 0 && i == 0;
+      if (!reuse && exact && !(t == lastT && side == lastSide)) {
         p = source.at(t, side);
         requireFiniteState(p, "prescribed state", t);
         lastT = t;
         lastSide = side;
-      } else if (!exact) {  // first-order hold of the rates, attitude integrated
+      } else if (!reuse && !exact) {  // first-order hold of the rates, attitude integrated
         const double tau = t - t0;
         p.sigma_PM = xi.segment<3>(kSigmaPMSlot);
         requireFiniteRun("integrated sigma_PM", p.sigma_PM, t);
@@ -380,7 +384,8 @@ HubState hubStep(const HubDynamics& model, const HubState& x0, double t0, double
       if (!xi.allFinite()) requireFiniteRun(xs, t);  // overflow inside the step
       const Mat3 dcm_NB = mrpToDcm(xs.sigma_BN).transpose();
       const HubAccelerations a =
-          model.accelerations(xs, model.platformKinematics(p), inputs, dcm_NB);
+          reuse ? *firstStage
+                : model.accelerations(xs, model.platformKinematics(p), inputs, dcm_NB);
       if (!a.forceGravity_B.allFinite()) {
         throw std::runtime_error(
             "hub dynamics: non-finite gravity force at t = " + formatDouble(t) +

@@ -159,9 +159,13 @@ struct IntegrationStats {
 //! and only its accelerations are held (see CouplingMode). sigma_BN is switched to
 //! the short set after each RK4 step, never inside one. Throws std::runtime_error naming the
 //! quantity and the time when the prescribed state, an input or the new state is not finite.
+//! firstStage, when given, must be model.accelerations at (x, source.at(t0, kRight), inputs)
+//! (what HubDynamics::outputs computed at t0): the first RK4 stage reuses it instead of
+//! evaluating it again (first same as last).
 HubState hubStep(const HubDynamics& model, const HubState& x, double t0, double t1,
                  const PrescribedMotionSource& source, const HubInputs& inputs,
-                 const IntegrationOptions& options, IntegrationStats& stats);
+                 const IntegrationOptions& options, IntegrationStats& stats,
+                 const HubAccelerations* firstStage = nullptr);
 
 //! Validate an initial state (finite values); throws std::invalid_argument.
 void validateState(const HubState& x);

@@ -172,7 +172,9 @@ void SpacecraftHubDynamics::UpdateState(uint64_t CurrentSimNanos) {
     IntegrationOptions options;
     options.mode = configUsed_.couplingMode;
     if (options.mode == CouplingMode::kExact && !src.isProfile()) ++state_.sampledFallbackSteps;
-    state_.hub = hubStep(*model_, state_.hub, t0, t1, src, state_.inputs, options, state_.stats);
+    // The outputs written at t_prev evaluated the accelerations the first stage needs.
+    state_.hub = hubStep(*model_, state_.hub, t0, t1, src, state_.inputs, options, state_.stats,
+                         &state_.outputs.accel);
   }
   state_.lastUpdateTime = CurrentSimNanos;
   readInputs(t1);

@@ -445,3 +445,34 @@ TEST(HubRunErrors, NonFiniteStateStopsTheRunNamingTimeAndQuantity) {
 
 }  // namespace
 }  // namespace gimbalkit
+
+namespace gimbalkit {
+namespace {
+
+// First same as last: a step given the accelerations the outputs computed at t0 equals the
+// step that evaluates them itself, in both coupling modes and across a switch inside the step.
+TEST(HubIntegration, FirstStageReuseGivesTheSameStep) {
+  constexpr double kTolSameStep = 1e-15;
+  const SegmentRotationSource src = table4Source();
+  const HubDynamics model(spacecraftConfig());
+  const HubInputs none{};
+  for (CouplingMode mode : {CouplingMode::kExact, CouplingMode::kSampled}) {
+    for (double t0 : {0.0, 0.495, 3.2}) {
+      const HubState x0 = initialState();
+      const HubOutputs o = model.outputs(x0, src.at(t0, Limit::kRight), none);
+      IntegrationStats a, b;
+      const HubState plain = hubStep(model, x0, t0, t0 + 0.01, src, none, {mode, true}, a);
+      const HubState reused =
+          hubStep(model, x0, t0, t0 + 0.01, src, none, {mode, true}, b, &o.accel);
+      EXPECT_LT(stateError(plain, reused), kTolSameStep) << t0;
+      EXPECT_EQ(a.rkSteps, b.rkSteps);
+      HubAccelerations wrong = o.accel;  // and the given accelerations are really used
+      wrong.omegaDot_BN_B += Vec3(1e-3, 0.0, 0.0);
+      const HubState off = hubStep(model, x0, t0, t0 + 0.01, src, none, {mode, true}, b, &wrong);
+      EXPECT_GT(stateError(plain, off), 1e3 * kTolSameStep);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace gimbalkit
