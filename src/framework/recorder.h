@@ -5,8 +5,9 @@
 // (t0 = the Reset time). interval 0 records every tick. A task slower than the interval records
 // every tick; no backlog builds up. The message is recorded even before its first write (then
 // the payload is the default one and timeWritten 0).
-// On-change mode: a sample is stored at a tick when the message has been written and its
-// timeWritten differs from the last stored sample's (or nothing is stored yet).
+// On-change mode: a sample is stored at a tick when the message has been written since the
+// last stored sample (its header's writeCount changed; a rewrite at the same time counts), or
+// when it has been written and nothing is stored yet.
 // Reset clears the samples. Storage grows in fixed-size blocks: no reallocation of samples.
 #pragma once
 
@@ -107,11 +108,12 @@ class Recorder : public SysModel {
     const Message<T>& msg = *inMsg.linkedMessage();  // Reset checked the link
     if (mode_ == RecordMode::kOnChange) {
       if (!msg.isWritten()) return;
-      if (!samples_.empty() && samples_.back().timeWritten == msg.timeWritten()) return;
+      if (!samples_.empty() && lastWriteCount_ == msg.header().writeCount) return;
     } else {
       if (dueExhausted_ || CurrentSimNanos < nextDue_) return;
     }
     samples_.push_back(Sample{CurrentSimNanos, msg.timeWritten(), msg.read()});
+    lastWriteCount_ = msg.header().writeCount;
     if (mode_ == RecordMode::kInterval) advanceDue(CurrentSimNanos);
   }
 
@@ -168,6 +170,7 @@ class Recorder : public SysModel {
   uint64_t t0_{0};
   uint64_t nextDue_{0};
   bool dueExhausted_{false};
+  uint64_t lastWriteCount_{0};  // writeCount of the message at the last stored sample
   ChunkedStore<Sample> samples_{};
 };
 

@@ -227,6 +227,20 @@ TEST(Recorder, OnChangeRecordsOnlyNewWrites) {
   EXPECT_DOUBLE_EQ(rec.sample(1).payload.theta, 50e-9);
 }
 
+TEST(Recorder, OnChangeRecordsARewriteAtTheSameTime) {
+  Message<MotorStepCommandMsgPayload> msg{};
+  Recorder<MotorStepCommandMsgPayload> rec{&msg, 0, RecordMode::kOnChange};
+  rec.Reset(0);
+  msg.write(MotorStepCommandMsgPayload{1}, 0, 0);
+  rec.UpdateState(0);
+  rec.UpdateState(1);                              // no new write: nothing stored
+  msg.write(MotorStepCommandMsgPayload{2}, 0, 0);  // new content, same timeWritten
+  rec.UpdateState(2);
+  ASSERT_EQ(rec.size(), 2u);
+  EXPECT_EQ(rec.sample(1).payload.stepsCommanded, 2);
+  EXPECT_EQ(rec.sample(1).timeWritten, 0u);
+}
+
 TEST(Recorder, OnChangeWaitsForFirstWriteAndSeesWritesFromOtherTasks) {
   Message<MotorStepCommandMsgPayload> msg{};
   Recorder<MotorStepCommandMsgPayload> rec{&msg, 0, RecordMode::kOnChange};
