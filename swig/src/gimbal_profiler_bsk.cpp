@@ -17,8 +17,8 @@ using GkProfileMsg = gimbalkit::Message<gimbalkit::StepperMotorProfileMsgPayload
 void checkLimits(const char* name, double lo, double hi) {
   if (std::isnan(lo) || std::isnan(hi) || lo > hi) {
     throw std::invalid_argument(std::string("GimbalProfiler.") + name +
-                                " [rad] must satisfy min <= max (not NaN), got [" + numText(lo) +
-                                ", " + numText(hi) + "]");
+                                " [rad] must satisfy min <= max (not NaN), got [" +
+                                formatDouble(lo) + ", " + formatDouble(hi) + "]");
   }
 }
 
@@ -37,12 +37,7 @@ GimbalProfiler::GimbalProfiler() : impl_(std::make_unique<Impl>()) {}
 GimbalProfiler::~GimbalProfiler() = default;
 
 void GimbalProfiler::setTableFile(const std::string& path, int eulerI, int eulerJ, bool clamp) {
-  gimbalkit::LookupTableOptions options;
-  options.eulerI = eulerI;
-  options.eulerJ = eulerJ;
-  options.clamp = clamp;
-  impl_->core.config.table = std::make_shared<const gimbalkit::LookupTable>(
-      gimbalkit::LookupTable::fromFile(path, options));
+  impl_->core.config.table = loadTable(path, eulerI, eulerJ, clamp);
   impl_->tablePath = path;
 }
 std::string GimbalProfiler::getTableFile() const { return impl_->tablePath; }

@@ -38,12 +38,7 @@ void StepController::setFirstMotor(int firstMotor) {
 int StepController::getFirstMotor() const { return impl_->core.config.firstMotor; }
 
 void StepController::setTableFile(const std::string& path, int eulerI, int eulerJ, bool clamp) {
-  gimbalkit::LookupTableOptions options;
-  options.eulerI = eulerI;
-  options.eulerJ = eulerJ;
-  options.clamp = clamp;
-  impl_->core.config.table = std::make_shared<const gimbalkit::LookupTable>(
-      gimbalkit::LookupTable::fromFile(path, options));
+  impl_->core.config.table = loadTable(path, eulerI, eulerJ, clamp);
   impl_->tablePath = path;
 }
 std::string StepController::getTableFile() const { return impl_->tablePath; }

@@ -1,32 +1,42 @@
-// Checks of the values given to the adapters' setters (std::invalid_argument, which the
-// extension's SWIG wrappers raise as ValueError). Everything else is validated by the gimbalkit
-// module's own Reset.
+// Helpers of the adapters' setters: value checks (std::invalid_argument, which the extension's
+// SWIG wrappers raise as ValueError) and table loading. Everything else is validated by the
+// gimbalkit module's own Reset.
 #pragma once
 
 #include <cmath>
-#include <sstream>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
+#include "math/format.h"
+#include "profiles/lookup_table.h"
+
 namespace gkbsk {
 
-inline std::string numText(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
+using gimbalkit::formatDouble;
+
+//! The lookup table in a CSV file, for the adapters' setTableFile.
+inline std::shared_ptr<const gimbalkit::LookupTable> loadTable(const std::string& path, int eulerI,
+                                                               int eulerJ, bool clamp) {
+  gimbalkit::LookupTableOptions options;
+  options.eulerI = eulerI;
+  options.eulerJ = eulerJ;
+  options.clamp = clamp;
+  return std::make_shared<const gimbalkit::LookupTable>(
+      gimbalkit::LookupTable::fromFile(path, options));
 }
 
 inline double requireFinite(const char* name, double v) {
   if (!std::isfinite(v)) {
-    throw std::invalid_argument(std::string(name) + " must be finite, got " + numText(v));
+    throw std::invalid_argument(std::string(name) + " must be finite, got " + formatDouble(v));
   }
   return v;
 }
 
 inline double requirePositive(const char* name, double v) {
   if (!std::isfinite(v) || !(v > 0.0)) {
-    throw std::invalid_argument(std::string(name) + " must be finite and > 0, got " + numText(v));
+    throw std::invalid_argument(std::string(name) + " must be finite and > 0, got " +
+                                formatDouble(v));
   }
   return v;
 }
