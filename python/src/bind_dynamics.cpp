@@ -20,7 +20,14 @@ namespace {
 class PyPrescribedMotionSource : public PrescribedMotionSource {
  public:
   PrescribedState at(double t, Limit limit) const override {
-    PYBIND11_OVERRIDE_PURE(PrescribedState, PrescribedMotionSource, at, t, limit);
+    PrescribedState s = callAt(t, limit);
+    requireValidState(s, "prescribed state", t);  // the integrator trusts sources
+    return s;
+  }
+
+ private:
+  PrescribedState callAt(double t, Limit limit) const {
+    PYBIND11_OVERRIDE_PURE_NAME(PrescribedState, PrescribedMotionSource, "at", at, t, limit);
   }
   void breakpoints(double t0, double t1, std::vector<double>& out) const override {
     py::gil_scoped_acquire gil;
@@ -170,7 +177,16 @@ void bindCore(py::module_& m) {
       .def_readonly("rPrimePrime_PcB_B", &PlatformKinematics::rPrimePrime_PcB_B, "[m/s^2]")
       .def_readonly("omega_PB_B", &PlatformKinematics::omega_PB_B, "[rad/s]")
       .def_readonly("omegaPrime_PB_B", &PlatformKinematics::omegaPrime_PB_B, "[rad/s^2]")
-      .def_readonly("IPntPc_B", &PlatformKinematics::IPntPc_B, "[kg m^2]");
+      .def_readonly("IPntPc_B", &PlatformKinematics::IPntPc_B, "[kg m^2]")
+      .def_readonly("r_CB_B", &PlatformKinematics::r_CB_B, "[m] system centre of mass")
+      .def_readonly("rPrime_CB_B", &PlatformKinematics::rPrime_CB_B, "[m/s]")
+      .def_readonly("IScPntB_B", &PlatformKinematics::IScPntB_B, "[kg m^2] system inertia about B")
+      .def_readonly("IScPntBPrime_B", &PlatformKinematics::IScPntBPrime_B,
+                    "[kg m^2/s] B-frame derivative of IScPntB_B")
+      .def_readonly("IScPntCInv_B", &PlatformKinematics::IScPntCInv_B,
+                    "[1/(kg m^2)] inverse of the system inertia about C")
+      .def_readonly("hRel_B", &PlatformKinematics::hRel_B,
+                    "[kg m^2/s] IPntPc_B omega_PB_B + m_P r_PcB_B x rPrime_PcB_B");
 
   py::class_<HubAccelerations>(m, "HubAccelerations", "Solution of Eqs. 27-28.")
       .def_readonly("rDDot_BN_B", &HubAccelerations::rDDot_BN_B, "[m/s^2]")
@@ -205,8 +221,10 @@ void bindCore(py::module_& m) {
            py::overload_cast<const HubState&, const PrescribedState&, const HubInputs&>(
                &HubDynamics::accelerations, py::const_),
            py::arg("state"), py::arg("prescribed"), py::arg("inputs") = HubInputs{})
-      .def("outputs", &HubDynamics::outputs, py::arg("state"), py::arg("prescribed"),
-           py::arg("inputs") = HubInputs{});
+      .def("outputs",
+           py::overload_cast<const HubState&, const PrescribedState&, const HubInputs&>(
+               &HubDynamics::outputs, py::const_),
+           py::arg("state"), py::arg("prescribed"), py::arg("inputs") = HubInputs{});
 
   py::class_<IntegrationOptions>(m, "IntegrationOptions")
       .def(py::init([](CouplingMode mode, bool split) { return IntegrationOptions{mode, split}; }),

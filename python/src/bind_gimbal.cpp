@@ -283,9 +283,13 @@ void bindCore(py::module_& m) {
       .def_readonly("step", &GimbalStep::step)
       .def_readonly("segment", &GimbalStep::segment);
 
-  m.def("evaluateGimbal", &evaluateGimbal, py::arg("table"), py::arg("motion1"), py::arg("motion2"),
-        py::arg("t"), py::arg("limit") = Limit::kRight, py::arg("clampToTable") = false,
-        "Gimbal state at t [s] (analytic).");
+  m.def(
+      "evaluateGimbal",
+      [](const LookupTable& table, const MotorMotion& m1, const MotorMotion& m2, double t,
+         Limit limit, bool clamp) { return evaluateGimbal(table, m1, m2, t, limit, clamp); },
+      py::arg("table"), py::arg("motion1"), py::arg("motion2"), py::arg("t"),
+      py::arg("limit") = Limit::kRight, py::arg("clampToTable") = false,
+      "Gimbal state at t [s] (analytic).");
   m.def(
       "evaluateGimbalMany",
       [](const LookupTable& table, const MotorMotion& m1, const MotorMotion& m2, const DArray& t) {
@@ -329,8 +333,12 @@ void bindCore(py::module_& m) {
   m.def("stepSegment", &stepSegment, py::arg("table"), py::arg("motor"), py::arg("thetaStart"),
         py::arg("thetaEnd"), py::arg("otherTheta"), py::arg("t0"), py::arg("duration"),
         py::arg("clampToTable") = false);
-  m.def("gimbalStepsInWindow", &gimbalStepsInWindow, py::arg("table"), py::arg("motion1"),
-        py::arg("motion2"), py::arg("t0"), py::arg("t1"), py::arg("clampToTable") = false);
+  m.def(
+      "gimbalStepsInWindow",
+      [](const LookupTable& table, const MotorMotion& m1, const MotorMotion& m2, double t0,
+         double t1, bool clamp) { return gimbalStepsInWindow(table, m1, m2, t0, t1, clamp); },
+      py::arg("table"), py::arg("motion1"), py::arg("motion2"), py::arg("t0"), py::arg("t1"),
+      py::arg("clampToTable") = false);
   m.def("findLimitViolation", &findLimitViolation, py::arg("table"), py::arg("motion1"),
         py::arg("motion2"), py::arg("limits"),
         "Message of the first place the motion leaves the limits or the table, else None.");

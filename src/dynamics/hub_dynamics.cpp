@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "dynamics/rk4.h"
+#include "math/attitude_kernels.h"
 
 namespace gimbalkit {
 namespace {
@@ -60,8 +61,14 @@ void requireFiniteVec(const std::string& name, const Vec3& v) { requireFinite(na
 
 StateVec pack(const HubState& x) {
   StateVec v;
-  v << x.r_BN_N, x.v_BN_N, x.sigma_BN, x.omega_BN_B, x.TotalAccumDV_CN_N, x.TotalAccumDVBdy,
-      x.TotalAccumDV_BN_B, Vec3::Zero();
+  v.segment<3>(0) = x.r_BN_N;
+  v.segment<3>(3) = x.v_BN_N;
+  v.segment<3>(6) = x.sigma_BN;
+  v.segment<3>(9) = x.omega_BN_B;
+  v.segment<3>(12) = x.TotalAccumDV_CN_N;
+  v.segment<3>(15) = x.TotalAccumDVBdy;
+  v.segment<3>(18) = x.TotalAccumDV_BN_B;
+  v.segment<3>(kSigmaPMSlot).setZero();
   return v;
 }
 
@@ -144,6 +151,7 @@ HubDynamics::HubDynamics(const HubDynamicsConfig& config) : config_(config) {
   validateConfig(config_);
   config_.thruster.thrDir_P = normalizedAxis("thruster.thrDir_P", config_.thruster.thrDir_P);
   dcm_BM_ = mrpToDcm(config_.prescribed.sigma_MB).transpose();
+  beta_MB_ = mrpToEp(config_.prescribed.sigma_MB);
   const Mat3 rTilde = tilde(config_.hub.r_BcB_B);
   IHubPntB_B_ = config_.hub.IHubPntBc_B + config_.hub.mHub * rTilde * rTilde.transpose();
   mSc_ = config_.hub.mHub + config_.prescribed.mass;
@@ -163,11 +171,37 @@ PlatformKinematics HubDynamics::platformKinematics(const PrescribedState& p) con
   k.rPrimePrime_PcB_B =
       dcm_BM_ * p.rPrimePrime_PM_M + k.omegaPrime_PB_B.cross(r_PcP_B) + k.omega_PB_B.cross(wxr);
   k.IPntPc_B = k.dcm_BP * config_.prescribed.IPntPc_P * k.dcm_BP.transpose();
+
+  const double mP = config_.prescribed.mass;
+  const Vec3& r = k.r_PcB_B;
+  const Vec3& rP = k.rPrime_PcB_B;
+  const Vec3& wP = k.omega_PB_B;
+  const Mat3& IP = k.IPntPc_B;
+  k.r_CB_B = (config_.hub.mHub * config_.hub.r_BcB_B + mP * r) / mSc_;
+  k.rPrime_CB_B = (mP / mSc_) * rP;
+  // [I_sc,B] = [I_hub,B] + [I_P,Pc] - m_P [r~][r~], with [r~][r~] = r r^T - r^2 I.
+  k.IScPntB_B = IHubPntB_B_ + IP - mP * (r * r.transpose());
+  k.IScPntB_B.diagonal().array() += mP * r.squaredNorm();
+  // [I'_sc,B] = [wP~][I_P] - [I_P][wP~] - m_P ([r'~][r~] + [r~][r'~]); with [I_P] symmetric the
+  // first two terms are A + A^T for A = [wP~][I_P], and [a~][b~] = b a^T - (a . b) I.
+  const Mat3 A = tilde(wP) * IP;
+  k.IScPntBPrime_B = A + A.transpose() - mP * (r * rP.transpose() + rP * r.transpose());
+  k.IScPntBPrime_B.diagonal().array() += 2.0 * mP * r.dot(rP);
+  // System inertia about C: [I_sc,B] + m_sc [c~][c~] (symmetric positive definite).
+  const Vec3& c = k.r_CB_B;
+  Mat3 IScC = k.IScPntB_B + mSc_ * (c * c.transpose());
+  IScC.diagonal().array() -= mSc_ * c.squaredNorm();
+  k.IScPntCInv_B = IScC.inverse();
+  const Vec3 IPwP = IP * wP;
+  k.hRel_B = IPwP + mP * r.cross(rP);
+  k.eq27Platform = -mP * k.rPrimePrime_PcB_B;
+  k.eq28Platform = -mP * r.cross(k.rPrimePrime_PcB_B) - wP.cross(IPwP) - IP * k.omegaPrime_PB_B;
   return k;
 }
 
 HubAccelerations HubDynamics::accelerations(const HubState& x, const PrescribedState& p,
                                             const HubInputs& in) const {
+  requireValidState(p, "prescribed state", 0.0);
   return accelerations(x, platformKinematics(p), in, mrpToDcm(x.sigma_BN).transpose());
 }
 
@@ -177,18 +211,7 @@ HubAccelerations HubDynamics::accelerations(const HubState& x, const PlatformKin
   const double mHub = config_.hub.mHub;
   const Vec3& w = x.omega_BN_B;
   const Vec3& r = k.r_PcB_B;
-  const Vec3& rP = k.rPrime_PcB_B;
-  const Vec3& rPP = k.rPrimePrime_PcB_B;
-
-  // System centre of mass and its B-frame derivative.
-  const Vec3 c = (mHub * config_.hub.r_BcB_B + mP * r) / mSc_;
-  const Vec3 cPrime = (mP / mSc_) * rP;
-
-  // System inertia about B: [I_hub,B] + [I_P,Pc] - m_P [r~][r~], with [r~][r~] = r r^T - r^2 I.
-  const Vec3& wP = k.omega_PB_B;
-  const Mat3& IP = k.IPntPc_B;
-  Mat3 IScB = IHubPntB_B_ + IP - mP * (r * r.transpose());
-  IScB.diagonal().array() += mP * r.squaredNorm();
+  const Vec3& c = k.r_CB_B;
 
   // Forces and torques about B.
   HubAccelerations a;
@@ -212,29 +235,26 @@ HubAccelerations HubDynamics::accelerations(const HubState& x, const PlatformKin
   }
 
   // Eq. 27: m_sc rDDot - m_sc [c~] omegaDot = R27.
-  const Vec3 R27 = F - mP * rPP - 2.0 * mSc_ * w.cross(cPrime) - mSc_ * w.cross(w.cross(c));
-  // Eq. 28: m_sc [c~] rDDot + [I_sc,B] omegaDot = R28, with the matrix products applied to
-  // vectors: [I'_P] v = wP x (I_P v) - I_P (wP x v) (B-frame derivative of [BP] I_P [PB]) and
-  // [I'_sc,B] v = [I'_P] v - m_P (r' x (r x v) + r x (r' x v)).
-  const Vec3 IPw = IP * w, IPwP = IP * wP;
-  const Vec3 IScBPrime_w =
-      wP.cross(IPw) - IP * wP.cross(w) - mP * (rP.cross(r.cross(w)) + r.cross(rP.cross(w)));
-  const Vec3 R28 = L - mP * r.cross(rPP) - IScBPrime_w - w.cross(IScB * w) -
-                   (wP.cross(IPwP) + w.cross(IPwP)) - IP * k.omegaPrime_PB_B -
-                   mP * w.cross(r.cross(rP));
-  // Eliminate rDDot: ([I_sc,B] + m_sc [c~][c~]) omegaDot = R28 - [c~] R27, i.e. the system
-  // inertia about C (symmetric positive definite: closed-form 3x3 inverse).
-  Mat3 IScC = IScB + mSc_ * (c * c.transpose());
-  IScC.diagonal().array() -= mSc_ * c.squaredNorm();
-  a.omegaDot_BN_B = IScC.inverse() * (R28 - c.cross(R27));
+  const Vec3 R27 =
+      F + k.eq27Platform - 2.0 * mSc_ * w.cross(k.rPrime_CB_B) - mSc_ * w.cross(w.cross(c));
+  // Eq. 28: m_sc [c~] rDDot + [I_sc,B] omegaDot = R28, where the terms that are products with
+  // omega are [I'_sc,B] omega, omega x ([I_sc,B] omega) and omega x hRel.
+  const Vec3 R28 = L + k.eq28Platform - k.IScPntBPrime_B * w - w.cross(k.IScPntB_B * w + k.hRel_B);
+  // Eliminate rDDot: ([I_sc,B] + m_sc [c~][c~]) omegaDot = R28 - [c~] R27.
+  a.omegaDot_BN_B = k.IScPntCInv_B * (R28 - c.cross(R27));
   a.rDDot_BN_B = R27 / mSc_ + c.cross(a.omegaDot_BN_B);
   return a;
 }
 
 HubOutputs HubDynamics::outputs(const HubState& x, const PrescribedState& p,
                                 const HubInputs& in) const {
-  const PlatformKinematics k = platformKinematics(p);
-  const Mat3 dcm_BN = mrpToDcm(x.sigma_BN);
+  requireValidState(p, "prescribed state", 0.0);
+  return outputs(x, p, platformKinematics(p), in);
+}
+
+HubOutputs HubDynamics::outputs(const HubState& x, const PrescribedState& p,
+                                const PlatformKinematics& k, const HubInputs& in) const {
+  const Mat3 dcm_BN = kernels::mrpToDcm(x.sigma_BN);
   const Mat3 dcm_NB = dcm_BN.transpose();
   HubOutputs o;
   o.accel = accelerations(x, k, in, dcm_NB);
@@ -244,8 +264,8 @@ HubOutputs HubDynamics::outputs(const HubState& x, const PrescribedState& p,
   const Vec3& rBc = config_.hub.r_BcB_B;
   const Vec3& r = k.r_PcB_B;
   const Vec3& rP = k.rPrime_PcB_B;
-  const Vec3 c = (mHub * rBc + mP * r) / mSc_;
-  const Vec3 cPrime = (mP / mSc_) * rP;
+  const Vec3& c = k.r_CB_B;
+  const Vec3& cPrime = k.rPrime_CB_B;
 
   // Centre of mass and linear momentum.
   const Vec3 v_BN_B = dcm_BN * x.v_BN_N;
@@ -269,7 +289,9 @@ HubOutputs HubDynamics::outputs(const HubState& x, const PrescribedState& p,
   o.orbKineticEnergy = 0.5 * mSc_ * v_CN_B.squaredNorm();
 
   // Platform attitude and rate.
-  o.sigma_PN = dcmToMrp(p.dcm_PM * dcm_BM_.transpose() * dcm_BN);
+  // beta_PN = beta_PM (x) beta_MB (x) beta_BN (p.sigma_PM and p.dcm_PM are the same attitude).
+  o.sigma_PN = kernels::epToMrp(kernels::epCompose(
+      kernels::mrpToEp(p.sigma_PM), kernels::epCompose(beta_MB_, kernels::mrpToEp(x.sigma_BN))));
   o.omega_PN_P = k.dcm_BP.transpose() * omega_PN_B;
 
   // Thruster.
@@ -316,7 +338,7 @@ HubOutputs HubDynamics::outputs(const HubState& x, const PrescribedState& p,
 HubState hubStep(const HubDynamics& model, const HubState& x0, double t0, double t1,
                  const PrescribedMotionSource& source, const HubInputs& inputs,
                  const IntegrationOptions& options, IntegrationStats& stats,
-                 const HubAccelerations* firstStage) {
+                 const HubAccelerations* firstStage, StageMotion* lastStage) {
   if (!std::isfinite(t0) || !std::isfinite(t1) || !(t1 > t0)) {
     throw std::invalid_argument("hubStep needs finite t0 < t1, got t0 = " + formatDouble(t0) +
                                 " s, t1 = " + formatDouble(t1) + " s");
@@ -337,11 +359,13 @@ HubState hubStep(const HubDynamics& model, const HubState& x0, double t0, double
                                  formatDouble(t0) + " s to " + formatDouble(t1) + " s");
       }
     }
-    std::sort(knots.begin() + 1, knots.end());
-    knots.erase(std::remove_if(knots.begin() + 1, knots.end(),
-                               [&](double b) { return !(b > t0 && b < t1); }),
-                knots.end());
-    knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
+    if (knots.size() > 1) {
+      std::sort(knots.begin() + 1, knots.end());
+      knots.erase(std::remove_if(knots.begin() + 1, knots.end(),
+                                 [&](double b) { return !(b > t0 && b < t1); }),
+                  knots.end());
+      knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
+    }
   }
   knots.push_back(t1);
 
@@ -355,10 +379,12 @@ HubState hubStep(const HubDynamics& model, const HubState& x0, double t0, double
   if (!exact) v.segment<3>(kSigmaPMSlot) = held.sigma_PM;
   for (std::size_t s = 0; s + 1 < knots.size(); ++s) {
     const double ta = knots[s], tb = knots[s + 1], h = tb - ta;
-    // Stages at the same time and side (RK4's two midpoint stages) share one evaluation.
+    // The platform's motion and kinematics depend on the stage time only (kExact): stages at the
+    // same time and side (RK4's two midpoint stages) share one evaluation.
     double lastT = std::numeric_limits<double>::quiet_NaN();
     Limit lastSide = Limit::kRight;
     PrescribedState p = held;
+    PlatformKinematics k;
     auto f = [&](int i, const StateVec& xi) -> StateVec {
       const double c = kRk4Tableau.c[static_cast<std::size_t>(i)];
       const double t = c == 0.0 ? ta : (c == 1.0 ? tb : ta + c * h);
@@ -369,46 +395,61 @@ HubState hubStep(const HubDynamics& model, const HubState& x0, double t0, double
       if (!reuse && exact && !(t == lastT && side == lastSide)) {
         p = source.at(t, side);
         requireFiniteState(p, "prescribed state", t);
+        k = model.platformKinematics(p);
         lastT = t;
         lastSide = side;
       } else if (!reuse && !exact) {  // first-order hold of the rates, attitude integrated
         const double tau = t - t0;
         p.sigma_PM = xi.segment<3>(kSigmaPMSlot);
-        requireFiniteRun("integrated sigma_PM", p.sigma_PM, t);
-        p.dcm_PM = mrpToDcm(p.sigma_PM);
+        p.dcm_PM = kernels::mrpToDcm(p.sigma_PM);
         p.omega_PM_P = held.omega_PM_P + tau * held.omegaPrime_PM_P;
         p.r_PM_M = held.r_PM_M + tau * held.rPrime_PM_M + (0.5 * tau * tau) * held.rPrimePrime_PM_M;
         p.rPrime_PM_M = held.rPrime_PM_M + tau * held.rPrimePrime_PM_M;
+        k = model.platformKinematics(p);
       }
       const HubState xs = unpack(xi);
-      if (!xi.allFinite()) requireFiniteRun(xs, t);  // overflow inside the step
-      const Mat3 dcm_NB = mrpToDcm(xs.sigma_BN).transpose();
-      const HubAccelerations a =
-          reuse ? *firstStage
-                : model.accelerations(xs, model.platformKinematics(p), inputs, dcm_NB);
-      if (!a.forceGravity_B.allFinite()) {
-        throw std::runtime_error(
-            "hub dynamics: non-finite gravity force at t = " + formatDouble(t) +
-            " s (r_BN_N = " + formatDouble(xs.r_BN_N(0)) + ", " + formatDouble(xs.r_BN_N(1)) +
-            ", " + formatDouble(xs.r_BN_N(2)) + " m)");
-      }
-      requireFiniteRun("rDDot_BN_B", a.rDDot_BN_B, t);
-      requireFiniteRun("omegaDot_BN_B", a.omegaDot_BN_B, t);
+      const Mat3 dcm_NB = kernels::mrpToDcm(xs.sigma_BN).transpose();
+      const HubAccelerations a = reuse ? *firstStage : model.accelerations(xs, k, inputs, dcm_NB);
       const Vec3 aNc_B = a.forceNonConservative_B / mSc;
-      StateVec d;
-      d << xs.v_BN_N, dcm_NB * a.rDDot_BN_B, 0.25 * (bmatMrp(xs.sigma_BN) * xs.omega_BN_B),
-          a.omegaDot_BN_B, dcm_NB * aNc_B, aNc_B, a.rDDot_BN_B - a.forceGravity_B / mSc,
-          exact ? Vec3::Zero() : Vec3(0.25 * (bmatMrp(p.sigma_PM) * p.omega_PM_P));
+      StateVec d;  // by segments: Eigen's comma initializer is slow here
+      d.segment<3>(0) = xs.v_BN_N;
+      d.segment<3>(3) = dcm_NB * a.rDDot_BN_B;
+      d.segment<3>(6) = kernels::mrpRate(xs.sigma_BN, xs.omega_BN_B);
+      d.segment<3>(9) = a.omegaDot_BN_B;
+      d.segment<3>(12) = dcm_NB * aNc_B;
+      d.segment<3>(15) = aNc_B;
+      d.segment<3>(18) = a.rDDot_BN_B - a.forceGravity_B / mSc;
+      d.segment<3>(kSigmaPMSlot) =
+          exact ? Vec3::Zero() : kernels::mrpRate(p.sigma_PM, p.omega_PM_P);
+      if (!d.allFinite()) {  // name the cause: overflow inside the step, or the accelerations
+        if (!exact) requireFiniteRun("integrated sigma_PM", p.sigma_PM, t);
+        requireFiniteRun(xs, t);
+        if (!a.forceGravity_B.allFinite()) {
+          throw std::runtime_error(
+              "hub dynamics: non-finite gravity force at t = " + formatDouble(t) +
+              " s (r_BN_N = " + formatDouble(xs.r_BN_N(0)) + ", " + formatDouble(xs.r_BN_N(1)) +
+              ", " + formatDouble(xs.r_BN_N(2)) + " m)");
+        }
+        requireFiniteRun("rDDot_BN_B", a.rDDot_BN_B, t);
+        requireFiniteRun("omegaDot_BN_B", a.omegaDot_BN_B, t);
+        throw std::runtime_error(
+            "hub dynamics: non-finite state derivative at t = " + formatDouble(t) + " s");
+      }
       return d;
     };
     v = explicitRkStep(kRk4Tableau, f, v, h);
     ++stats.rkSteps;
-    HubState xn = unpack(v);
-    requireFiniteRun(xn, tb);
-    const Vec3 switched = mrpSwitch(xn.sigma_BN);
-    if (switched != xn.sigma_BN) {
+    if (exact && lastStage != nullptr && s + 2 == knots.size()) {
+      lastStage->t = tb;
+      lastStage->side = Limit::kLeft;
+      lastStage->p = p;
+      lastStage->k = k;
+    }
+    if (!v.allFinite()) requireFiniteRun(unpack(v), tb);
+    const Vec3 sigma = v.segment<3>(6);
+    if (sigma.norm() > 1.0) {  // mrpSwitch's test
       ++stats.mrpSwitchCount;
-      v.segment<3>(6) = switched;
+      v.segment<3>(6) = mrpShadow(sigma);
     }
   }
   return unpack(v);
@@ -454,7 +495,7 @@ HubOutputs HubPropagator::outputs(const PrescribedMotionSource& source,
                                   const HubInputs& inputs) const {
   const PrescribedState p = source.at(time_, Limit::kRight);
   requireFiniteState(p, "prescribed state", time_);
-  return model_.outputs(state_, p, inputs);
+  return model_.outputs(state_, p, model_.platformKinematics(p), inputs);
 }
 
 }  // namespace gimbalkit

@@ -73,7 +73,9 @@ struct HubState {
   Vec3 TotalAccumDV_BN_B{Vec3::Zero()};  //!< [m/s] integral of nonConservativeAccelpntB_B
 };
 
-//! Platform kinematics relative to B, B components (' = B-frame derivative).
+//! Platform kinematics relative to B, B components (' = B-frame derivative), and the terms of
+//! Eqs. 27-28 that depend on them and the mass properties only (not on the hub's state), so
+//! that stages sharing one platform state share them.
 struct PlatformKinematics {
   Mat3 dcm_BP{Mat3::Identity()};
   Vec3 r_PB_B{Vec3::Zero()};             //!< [m] r_MB + [BM] r_PM_M
@@ -83,6 +85,23 @@ struct PlatformKinematics {
   Vec3 omega_PB_B{Vec3::Zero()};         //!< [rad/s] [BP] omega_PM_P (M fixed in B)
   Vec3 omegaPrime_PB_B{Vec3::Zero()};    //!< [rad/s^2] [BP] omegaPrime_PM_P
   Mat3 IPntPc_B{Mat3::Identity()};       //!< [kg m^2] [BP] IPntPc_P [PB]
+  Vec3 r_CB_B{Vec3::Zero()};             //!< [m] system centre of mass c
+  Vec3 rPrime_CB_B{Vec3::Zero()};        //!< [m/s] c'
+  Mat3 IScPntB_B{Mat3::Identity()};      //!< [kg m^2] system inertia about B
+  Mat3 IScPntBPrime_B{Mat3::Zero()};     //!< [kg m^2/s] its B-frame derivative
+  Mat3 IScPntCInv_B{Mat3::Identity()};   //!< [1/(kg m^2)] inverse of the system inertia about C
+  Vec3 hRel_B{Vec3::Zero()};             //!< [kg m^2/s] IPntPc_B omega_PB + m_P r_PcB x r'_PcB
+  Vec3 eq27Platform{Vec3::Zero()};       //!< [N] -m_P r''_PcB
+  //! [N m] -m_P r_PcB x r''_PcB - omega_PB x (IPntPc_B omega_PB) - IPntPc_B omega'_PB
+  Vec3 eq28Platform{Vec3::Zero()};
+};
+
+//! The platform's motion at one RK4 stage: time, side, prescribed state and its kinematics.
+struct StageMotion {
+  double t{0.0};  //!< [s]
+  Limit side{Limit::kRight};
+  PrescribedState p{};
+  PlatformKinematics k{};
 };
 
 struct HubAccelerations {
@@ -128,10 +147,14 @@ class HubDynamics {
   HubAccelerations accelerations(const HubState& x, const PlatformKinematics& k,
                                  const HubInputs& in, const Mat3& dcm_NB) const;
   HubOutputs outputs(const HubState& x, const PrescribedState& p, const HubInputs& in) const;
+  //! The same with k = platformKinematics(p) already computed.
+  HubOutputs outputs(const HubState& x, const PrescribedState& p, const PlatformKinematics& k,
+                     const HubInputs& in) const;
 
  private:
   HubDynamicsConfig config_{};
   Mat3 dcm_BM_{Mat3::Identity()};
+  Vec4 beta_MB_{1.0, 0.0, 0.0, 0.0};   // Euler parameters of [MB]
   Mat3 IHubPntB_B_{Mat3::Identity()};  //!< hub inertia about B
   double mSc_{0.0};
 };
@@ -161,11 +184,13 @@ struct IntegrationStats {
 //! quantity and the time when the prescribed state, an input or the new state is not finite.
 //! firstStage, when given, must be model.accelerations at (x, source.at(t0, kRight), inputs)
 //! (what HubDynamics::outputs computed at t0): the first RK4 stage reuses it instead of
-//! evaluating it again (first same as last).
+//! evaluating it again (first same as last). lastStage, when given, receives the motion of the
+//! last stage (t1, kLeft) in kExact, for outputs at t1 where the motion is continuous; in
+//! kSampled it is left unchanged.
 HubState hubStep(const HubDynamics& model, const HubState& x, double t0, double t1,
                  const PrescribedMotionSource& source, const HubInputs& inputs,
                  const IntegrationOptions& options, IntegrationStats& stats,
-                 const HubAccelerations* firstStage = nullptr);
+                 const HubAccelerations* firstStage = nullptr, StageMotion* lastStage = nullptr);
 
 //! Validate an initial state (finite values); throws std::invalid_argument.
 void validateState(const HubState& x);

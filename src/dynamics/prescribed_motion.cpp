@@ -42,7 +42,16 @@ PrescribedState makePrescribedState(const Vec3& sigma_PM, const Vec3& omega_PM_P
   return s;
 }
 
+bool isFinite(const PrescribedState& s) {
+  // A non-finite entry makes the sum non-finite; a finite sum that overflows only sends the
+  // caller to the field-by-field check.
+  return std::isfinite(s.dcm_PM.sum() + s.sigma_PM.sum() + s.omega_PM_P.sum() +
+                       s.omegaPrime_PM_P.sum() + s.r_PM_M.sum() + s.rPrime_PM_M.sum() +
+                       s.rPrimePrime_PM_M.sum());
+}
+
 void requireFiniteState(const PrescribedState& s, const char* what, double t) {
+  if (isFinite(s)) return;
   checkFiniteField("dcm_PM", s.dcm_PM, what, t);
   checkFiniteField("sigma_PM", s.sigma_PM, what, t);
   checkFiniteField("omega_PM_P", s.omega_PM_P, what, t);
@@ -50,6 +59,34 @@ void requireFiniteState(const PrescribedState& s, const char* what, double t) {
   checkFiniteField("r_PM_M", s.r_PM_M, what, t);
   checkFiniteField("rPrime_PM_M", s.rPrime_PM_M, what, t);
   checkFiniteField("rPrimePrime_PM_M", s.rPrimePrime_PM_M, what, t);
+}
+
+namespace {
+
+// Why dcm_PM is not a proper rotation or not the attitude sigma_PM gives ("" when it is).
+std::string attitudeProblem(const PrescribedState& s) {
+  try {
+    requireDcm("dcm_PM", s.dcm_PM);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  const double gap = (mrpToDcm(s.sigma_PM) - s.dcm_PM).cwiseAbs().maxCoeff();
+  if (gap > kStateConsistencyTol) {
+    return "sigma_PM and dcm_PM must be the same attitude (max |[C(sigma_PM)] - dcm_PM| <= " +
+           formatDouble(kStateConsistencyTol) + "), got a difference of " + formatDouble(gap);
+  }
+  return {};
+}
+
+}  // namespace
+
+void requireValidState(const PrescribedState& s, const char* what, double t) {
+  requireFiniteState(s, what, t);
+  const std::string problem = attitudeProblem(s);
+  if (!problem.empty()) {
+    throw std::runtime_error(std::string(what) + ": " + problem + " at t = " + formatDouble(t) +
+                             " s");
+  }
 }
 
 // ---- ConstantPrescribedSource ----------------------------------------------------------------
@@ -62,6 +99,8 @@ ConstantPrescribedSource::ConstantPrescribedSource(const PrescribedState& state)
   requireFinite("ConstantPrescribedSource r_PM_M", state.r_PM_M);
   requireFinite("ConstantPrescribedSource rPrime_PM_M", state.rPrime_PM_M);
   requireFinite("ConstantPrescribedSource rPrimePrime_PM_M", state.rPrimePrime_PM_M);
+  const std::string problem = attitudeProblem(state);
+  if (!problem.empty()) throw std::invalid_argument("ConstantPrescribedSource: " + problem);
 }
 
 PrescribedState ConstantPrescribedSource::at(double /*t*/, Limit /*limit*/) const { return state_; }
@@ -205,7 +244,11 @@ FunctionPrescribedSource::FunctionPrescribedSource(AtFn at, BreakpointsFn breakp
   if (!at_) throw std::invalid_argument("FunctionPrescribedSource: the 'at' callable is empty");
 }
 
-PrescribedState FunctionPrescribedSource::at(double t, Limit limit) const { return at_(t, limit); }
+PrescribedState FunctionPrescribedSource::at(double t, Limit limit) const {
+  const PrescribedState s = at_(t, limit);
+  requireValidState(s, "prescribed state", t);
+  return s;
+}
 
 void FunctionPrescribedSource::breakpoints(double t0, double t1, std::vector<double>& out) const {
   if (!breakpoints_) return;

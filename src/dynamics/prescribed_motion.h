@@ -28,10 +28,18 @@ PrescribedState makePrescribedState(const Vec3& sigma_PM, const Vec3& omega_PM_P
                                     const Vec3& omegaPrime_PM_P, const Vec3& r_PM_M,
                                     const Vec3& rPrime_PM_M, const Vec3& rPrimePrime_PM_M);
 
+//! True when every field is finite (one pass; for hot loops, before requireFiniteState).
+bool isFinite(const PrescribedState& state);
 //! Throw std::runtime_error naming the first non-finite field, `what` and the time t [s].
 void requireFiniteState(const PrescribedState& state, const char* what, double t);
+//! requireFiniteState, and dcm_PM a proper rotation (kDcmOrthoTol) with sigma_PM its MRP
+//! (max |[C(sigma_PM)] - dcm_PM| <= kStateConsistencyTol): for states from outside the library
+//! (Python sources, the public single-instant functions).
+constexpr double kStateConsistencyTol = 1e-9;
+void requireValidState(const PrescribedState& state, const char* what, double t);
 
-//! Analytic prescribed motion. at(t, limit) is the state at time t [s]; where the acceleration
+//! Analytic prescribed motion. at(t, limit) is the state at time t [s] (finite, with dcm_PM and
+//! sigma_PM the same rotation: the integrator uses them unchecked); where the acceleration
 //! jumps, limit picks the one-sided value. breakpoints(t0, t1, out) appends, ascending and
 //! once each, every jump instant strictly inside (t0, t1). Contract: the jumps of at() lie
 //! exactly at the reported doubles (at(b, kLeft) is the limit from below of the piece that

@@ -1,5 +1,7 @@
 #include "math/attitude.h"
 
+#include "math/attitude_kernels.h"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -197,15 +199,7 @@ Mat3 prvToDcm(const Vec3& gamma) { return epToDcm(prvToEp(gamma)); }
 
 Vec3 dcmToPrv(const Mat3& dcm) { return epToPrv(dcmToEp(dcm)); }
 
-Mat3 epToDcm(const Vec4& betaIn) {
-  const Vec4 b = normalizedEp("beta", betaIn);
-  const double b0 = b(0), b1 = b(1), b2 = b(2), b3 = b(3);
-  Mat3 m;
-  m << b0 * b0 + b1 * b1 - b2 * b2 - b3 * b3, 2.0 * (b1 * b2 + b0 * b3), 2.0 * (b1 * b3 - b0 * b2),
-      2.0 * (b1 * b2 - b0 * b3), b0 * b0 - b1 * b1 + b2 * b2 - b3 * b3, 2.0 * (b2 * b3 + b0 * b1),
-      2.0 * (b1 * b3 + b0 * b2), 2.0 * (b2 * b3 - b0 * b1), b0 * b0 - b1 * b1 - b2 * b2 + b3 * b3;
-  return m;
-}
+Mat3 epToDcm(const Vec4& beta) { return kernels::unitEpToDcm(normalizedEp("beta", beta)); }
 
 namespace {
 
@@ -272,14 +266,7 @@ Vec3 epToPrv(const Vec4& betaIn) {
 Vec4 epCompose(const Vec4& bFB, const Vec4& bBN) {
   requireFiniteImpl("beta_FB", bFB);
   requireFiniteImpl("beta_BN", bBN);
-  const double a0 = bFB(0);
-  const Vec3 a = bFB.tail<3>();
-  const double c0 = bBN(0);
-  const Vec3 c = bBN.tail<3>();
-  Vec4 out;
-  out(0) = a0 * c0 - a.dot(c);
-  out.tail<3>() = a0 * c + c0 * a + c.cross(a);
-  return out;
+  return kernels::epCompose(bFB, bBN);
 }
 
 Vec4 epRelative(const Vec4& bFN, const Vec4& bBN) {
@@ -289,29 +276,19 @@ Vec4 epRelative(const Vec4& bFN, const Vec4& bBN) {
 }
 
 Mat3 mrpToDcm(const Vec3& sigma) {
-  // S&J Eq. 3.153: [C] = I + (8 [s~]^2 - 4 (1 - s^2) [s~]) / (1 + s^2)^2
   requireFiniteImpl("sigma", sigma);
-  const double s2 = sigma.squaredNorm();
-  const double d = 1.0 / ((1.0 + s2) * (1.0 + s2));
-  const Mat3 st = tilde(sigma);
-  return Mat3::Identity() + (8.0 * d) * (st * st) - (4.0 * (1.0 - s2) * d) * st;
+  return kernels::mrpToDcm(sigma);
 }
 
 Vec3 dcmToMrp(const Mat3& dcm) { return epToMrp(dcmToEp(dcm)); }
 
 Vec3 dcmToMrpUnchecked(const Mat3& dcm) { return epToMrp(sheppard(dcm)); }
 
-Vec3 epToMrp(const Vec4& betaIn) {
-  const Vec4 b = shortEp(normalizedEp("beta", betaIn));
-  return b.tail<3>() / (1.0 + b(0));
-}
+Vec3 epToMrp(const Vec4& beta) { return kernels::epToMrp(normalizedEp("beta", beta)); }
 
 Vec4 mrpToEp(const Vec3& sigma) {
   requireFiniteImpl("sigma", sigma);
-  const double s2 = sigma.squaredNorm();
-  Vec4 b;
-  b << (1.0 - s2) / (1.0 + s2), 2.0 * sigma / (1.0 + s2);
-  return b;
+  return kernels::mrpToEp(sigma);
 }
 
 Vec3 prvToMrp(const Vec3& gamma) { return epToMrp(prvToEp(gamma)); }
@@ -348,7 +325,7 @@ Mat3 bmatMrp(const Vec3& s) {
   return (1.0 - s.squaredNorm()) * Mat3::Identity() + 2.0 * tilde(s) + 2.0 * s * s.transpose();
 }
 
-Vec3 mrpRate(const Vec3& sigma, const Vec3& omega) { return 0.25 * (bmatMrp(sigma) * omega); }
+Vec3 mrpRate(const Vec3& sigma, const Vec3& omega) { return kernels::mrpRate(sigma, omega); }
 
 namespace {
 

@@ -1,5 +1,7 @@
 #include "math/bang_bang.h"
 
+#include "math/attitude_kernels.h"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -56,8 +58,8 @@ RotationState evaluateSegment(const RotationSegment& seg, const Vec4& beta_P0M, 
     const double half = 0.5 * phi.x;
     Vec4 rel;
     rel << std::cos(half), std::sin(half) * seg.axis_P;
-    beta = epCompose(rel, beta_P0M);
-    out.dcm_PM = epToDcm(beta);
+    beta = kernels::epCompose(rel, beta_P0M);  // unit: both factors are
+    out.dcm_PM = kernels::unitEpToDcm(beta);
   }
   if (beta(0) < 0.0) beta = -beta;  // short-set MRP
   out.sigma_PM = beta.tail<3>() / (1.0 + beta(0));

@@ -81,6 +81,7 @@ void GimbalProfiler::Reset(uint64_t CurrentSimNanos) {
   motor1ProfileInMsg.requireLinked();
   motor2ProfileInMsg.requireLinked();
   configUsed_ = c;
+  segmentCache_.clear();
   state_ = State{};
   state_.isReset = true;
   state_.lastUpdateTime = CurrentSimNanos;
@@ -163,7 +164,7 @@ void GimbalProfiler::step(uint64_t t) {
   }
 
   const double ts = nano2sec(t);
-  const GimbalState g = evaluateGimbal(table, m1, m2, ts, Limit::kRight, flag);
+  const GimbalState g = evaluateGimbal(table, m1, m2, ts, Limit::kRight, flag, &segmentCache_);
 
   const ReadFunctor<StepperMotorMsgPayload>* basilisk[2] = {&motor1InMsg, &motor2InMsg};
   const double thetas[2] = {g.theta1, g.theta2};
@@ -194,7 +195,8 @@ void GimbalProfiler::step(uint64_t t) {
         std::to_string(kMaxProfileSegments) + " segments: use profileHorizon <= " +
         formatDouble((kMaxProfileSegments - 2) * d) + " s (and at least the task period)");
   }
-  const std::vector<GimbalStep> steps = gimbalStepsInWindow(table, m1, m2, ts, te, flag);
+  const std::vector<GimbalStep> steps =
+      gimbalStepsInWindow(table, m1, m2, ts, te, flag, &segmentCache_);
   PrescribedRotationProfileMsgPayload prof;
   prof.validFrom = t;
   prof.validUntil = until;
@@ -206,7 +208,7 @@ void GimbalProfiler::step(uint64_t t) {
     PrescribedRotationSegmentPayload& out = prof.segments[n];
     out.t0 = stepTime(p.stepStartTime, s.step, p.stepDuration, who);
     out.tf = stepTime(out.t0, 1, p.stepDuration, who);
-    store(dcmToMrp(s.segment.dcm_P0M), out.sigma_P0M);
+    store(dcmToMrpUnchecked(s.segment.dcm_P0M), out.sigma_P0M);  // a table attitude
     store(s.segment.axis_P, out.axis_P);
     out.phiRef = s.segment.phiRef;
   }

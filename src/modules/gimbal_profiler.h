@@ -97,6 +97,7 @@ class GimbalProfiler : public SysModel {
   Config configUsed_{};
   uint64_t horizonNanos_{0};
   State state_{};
+  StepSegmentCache segmentCache_{};  // geodesics of the steps in progress (cleared by Reset)
 };
 
 }  // namespace gimbalkit

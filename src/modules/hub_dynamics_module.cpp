@@ -2,9 +2,11 @@
 #include "math/format.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "framework/sim_time.h"
 #include "modules/prescribed_profile.h"
@@ -141,7 +143,7 @@ void SpacecraftHubDynamics::Reset(uint64_t CurrentSimNanos) {
   state_.lastUpdateTime = CurrentSimNanos;
   const double t_s = nano2sec(CurrentSimNanos);
   readInputs(t_s);
-  writeOutputs(CurrentSimNanos, t_s);
+  writeOutputs(CurrentSimNanos, t_s, false);
   state_.isReset = true;
 }
 
@@ -173,15 +175,17 @@ void SpacecraftHubDynamics::UpdateState(uint64_t CurrentSimNanos) {
     options.mode = configUsed_.couplingMode;
     if (options.mode == CouplingMode::kExact && !src.isProfile()) ++state_.sampledFallbackSteps;
     // The outputs written at t_prev evaluated the accelerations the first stage needs.
+    lastStage_.t = std::numeric_limits<double>::quiet_NaN();
     state_.hub = hubStep(*model_, state_.hub, t0, t1, src, state_.inputs, options, state_.stats,
-                         &state_.outputs.accel);
+                         &state_.outputs.accel, &lastStage_);
   }
   state_.lastUpdateTime = CurrentSimNanos;
-  readInputs(t1);
-  writeOutputs(CurrentSimNanos, t1);
+  const bool rebuilt = readInputs(t1);
+  writeOutputs(CurrentSimNanos, t1, CurrentSimNanos > last && !rebuilt);
 }
 
-void SpacecraftHubDynamics::readInputs(double t_s) {
+bool SpacecraftHubDynamics::readInputs(double t_s) {
+  bool rebuilt = true;
   const Config& c = configUsed_;
   PrescribedTranslationMsgPayload translation;
   if (prescribedTranslationInMsg.isWritten()) {
@@ -204,6 +208,8 @@ void SpacecraftHubDynamics::readInputs(double t_s) {
         state_.sourceFromProfile = true;
         state_.sourceProfileWrites = profileWrites;
         state_.sourceTranslationWrites = translationWrites;
+      } else {
+        rebuilt = false;
       }
     } else {
       state_.sourceFromProfile = false;
@@ -232,12 +238,27 @@ void SpacecraftHubDynamics::readInputs(double t_s) {
   }
   in.thrust = c.thrust;
   state_.inputs = in;
+  return rebuilt;
 }
 
-void SpacecraftHubDynamics::writeOutputs(uint64_t t, double t_s) {
-  const PrescribedState p = state_.source.at(t_s, Limit::kRight);
-  requireFiniteState(p, (displayName() + " prescribed state").c_str(), t_s);
-  const HubOutputs o = model_->outputs(state_.hub, p, state_.inputs);
+void SpacecraftHubDynamics::writeOutputs(uint64_t t, double t_s, bool reuseLastStage) {
+  // The last stage's motion (t_s, left limit) is the right limit there unless the motion jumps
+  // at t_s: breakpoints strictly inside (t_s - ulp, t_s + ulp) are those at t_s.
+  bool reuse = reuseLastStage && lastStage_.t == t_s;
+  if (reuse) {
+    thread_local std::vector<double> jumps;
+    jumps.clear();
+    state_.source.breakpoints(std::nextafter(t_s, -INFINITY), std::nextafter(t_s, INFINITY), jumps);
+    reuse = jumps.empty();
+  }
+  HubOutputs o;
+  if (reuse) {
+    o = model_->outputs(state_.hub, lastStage_.p, lastStage_.k, state_.inputs);
+  } else {
+    const PrescribedState p = state_.source.at(t_s, Limit::kRight);
+    if (!isFinite(p)) requireFiniteState(p, (displayName() + " prescribed state").c_str(), t_s);
+    o = model_->outputs(state_.hub, p, state_.inputs);
+  }
   state_.outputs = o;
   const HubState& x = state_.hub;
 

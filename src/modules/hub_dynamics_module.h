@@ -126,12 +126,16 @@ class SpacecraftHubDynamics : public SysModel {
   Message<HubDynamicsMsgPayload> hubDynamicsOutMsg;
 
  private:
-  void readInputs(double t_s);                // state_.source and state_.inputs from t_s on
-  void writeOutputs(uint64_t t, double t_s);  // outputs of state_.hub at t (t_s = t in s)
+  // state_.source and state_.inputs from t_s on; true when state_.source was rebuilt.
+  bool readInputs(double t_s);
+  // Outputs of state_.hub at t (t_s = t in s). With reuseLastStage, the motion of the step's last
+  // stage is used where it equals the right limit at t (same source, no jump at t).
+  void writeOutputs(uint64_t t, double t_s, bool reuseLastStage);
 
   Config configUsed_{};
   std::optional<HubDynamics> model_{};
   State state_{};
+  StageMotion lastStage_{};  // last RK4 stage of the latest step (kExact)
 };
 
 }  // namespace gimbalkit

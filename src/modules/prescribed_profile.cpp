@@ -51,41 +51,40 @@ RotationState atRest(const Mat3& dcm) {
 
 void validatePrescribedProfile(const PrescribedRotationProfileMsgPayload& profile,
                                const char* name) {
-  const std::string n(name);
   if (profile.numSegments < 0 || profile.numSegments > kMaxProfileSegments) {
-    throw std::invalid_argument(n + ": numSegments must be in [0, " +
+    throw std::invalid_argument(std::string(name) + ": numSegments must be in [0, " +
                                 std::to_string(kMaxProfileSegments) + "], got " +
                                 std::to_string(profile.numSegments));
   }
   if (profile.validFrom > profile.validUntil) {
-    throw std::invalid_argument(n + ": validFrom (" + std::to_string(profile.validFrom) +
-                                " ns) must not exceed validUntil (" +
-                                std::to_string(profile.validUntil) + " ns)");
+    throw std::invalid_argument(
+        std::string(name) + ": validFrom (" + std::to_string(profile.validFrom) +
+        " ns) must not exceed validUntil (" + std::to_string(profile.validUntil) + " ns)");
   }
   if (!vec(profile.sigma_PM_start).allFinite()) {
-    throw std::invalid_argument(n + ": sigma_PM_start must be finite");
+    throw std::invalid_argument(std::string(name) + ": sigma_PM_start must be finite");
   }
   for (int k = 0; k < profile.numSegments; ++k) {
     const PrescribedRotationSegmentPayload& s = profile.segments[k];
-    const std::string where = n + ": segment " + std::to_string(k);
+    auto where = [&] { return std::string(name) + ": segment " + std::to_string(k); };
     if (s.tf <= s.t0) {
-      throw std::invalid_argument(where + " must have tf > t0, got t0 = " + std::to_string(s.t0) +
+      throw std::invalid_argument(where() + " must have tf > t0, got t0 = " + std::to_string(s.t0) +
                                   " ns, tf = " + std::to_string(s.tf) + " ns");
     }
     if (k > 0 && s.t0 < profile.segments[k - 1].tf) {
-      throw std::invalid_argument(where + " starts at " + std::to_string(s.t0) +
+      throw std::invalid_argument(where() + " starts at " + std::to_string(s.t0) +
                                   " ns, before the previous segment ends (" +
                                   std::to_string(profile.segments[k - 1].tf) +
                                   " ns): segments must be sorted and must not overlap");
     }
     if (!vec(s.sigma_P0M).allFinite() || !vec(s.axis_P).allFinite() || !std::isfinite(s.phiRef)) {
-      throw std::invalid_argument(where + " has a non-finite sigma_P0M, axis_P or phiRef");
+      throw std::invalid_argument(where() + " has a non-finite sigma_P0M, axis_P or phiRef");
     }
     const double norm = vec(s.axis_P).norm();
     if (std::abs(norm - 1.0) > kProfileAxisNormTol) {
       std::ostringstream os;
       os.precision(17);
-      os << where << ": axis_P must be a unit vector (|axis| = 1 within " << kProfileAxisNormTol
+      os << where() << ": axis_P must be a unit vector (|axis| = 1 within " << kProfileAxisNormTol
          << "), got |axis| = " << norm;
       throw std::invalid_argument(os.str());
     }

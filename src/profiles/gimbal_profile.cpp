@@ -42,11 +42,10 @@ long long stepsInWindow(const MotorMotion& m, double t0, double t1) {
   return last >= first ? last - first + 1 : 0;
 }
 
-void validateMotorMotion(const MotorMotion& m, const char* name) {
-  const std::string n(name);
+void validateMotorMotion(const MotorMotion& m, const char* n) {
   if (!std::isfinite(m.stepStartTime) || !std::isfinite(m.stepDuration) ||
       !std::isfinite(m.thetaStepStart) || !std::isfinite(m.stepAngle)) {
-    throw std::invalid_argument(n +
+    throw std::invalid_argument(std::string(n) +
                                 ": stepStartTime, stepDuration, thetaStepStart and stepAngle "
                                 "must be finite, got " +
                                 formatDouble(m.stepStartTime) + ", " +
@@ -54,16 +53,17 @@ void validateMotorMotion(const MotorMotion& m, const char* name) {
                                 formatDouble(m.thetaStepStart) + ", " + formatDouble(m.stepAngle));
   }
   if (m.stepsRemaining < 0) {
-    throw std::invalid_argument(n + ": stepsRemaining must be >= 0, got " +
+    throw std::invalid_argument(std::string(n) + ": stepsRemaining must be >= 0, got " +
                                 std::to_string(m.stepsRemaining));
   }
   if (m.totalSteps() > 0 && !(m.stepDuration > 0.0)) {
-    throw std::invalid_argument(n + ": stepDuration must be > 0 while steps remain, got " +
+    throw std::invalid_argument(std::string(n) +
+                                ": stepDuration must be > 0 while steps remain, got " +
                                 formatDouble(m.stepDuration) + " s with " +
                                 std::to_string(m.totalSteps()) + " steps described");
   }
   if (m.stepsPending != 0 && m.stepAngle == 0.0) {
-    throw std::invalid_argument(n + ": " + std::to_string(m.stepsPending) +
+    throw std::invalid_argument(std::string(n) + ": " + std::to_string(m.stepsPending) +
                                 " steps are pending but stepAngle is 0, so their size is unknown");
   }
 }
@@ -175,8 +175,36 @@ RotationSegment stepSegment(const LookupTable& table, int motor, double thetaSta
   return seg;
 }
 
+RotationSegment StepSegmentCache::get(const LookupTable& table, int motor, double thetaStart,
+                                      double thetaEnd, double otherTheta, double t0,
+                                      double duration, bool clampToTable, Vec4* beta_P0M) {
+  for (const Entry& e : entries_) {
+    if (e.table == &table && e.motor == motor && e.thetaStart == thetaStart &&
+        e.thetaEnd == thetaEnd && e.otherTheta == otherTheta && e.clampToTable == clampToTable) {
+      RotationSegment seg = e.segment;
+      seg.t0 = t0;
+      seg.tf = t0 + duration;
+      if (beta_P0M != nullptr) *beta_P0M = e.beta_P0M;
+      return seg;
+    }
+  }
+  Entry& e = entries_[next_];
+  const RotationSegment seg =
+      stepSegment(table, motor, thetaStart, thetaEnd, otherTheta, t0, duration, clampToTable);
+  e = Entry{&table,     motor,        thetaStart, thetaEnd,
+            otherTheta, clampToTable, seg,        dcmToEp(seg.dcm_P0M)};
+  next_ = (next_ + 1) % kEntries;
+  if (beta_P0M != nullptr) *beta_P0M = e.beta_P0M;
+  return seg;
+}
+
+void StepSegmentCache::clear() {
+  entries_ = {};
+  next_ = 0;
+}
+
 GimbalState evaluateGimbal(const LookupTable& table, const MotorMotion& m1, const MotorMotion& m2,
-                           double t, Limit limit, bool clampToTable) {
+                           double t, Limit limit, bool clampToTable, StepSegmentCache* cache) {
   if (!std::isfinite(t))
     throw std::invalid_argument("evaluateGimbal: t must be finite, got " + formatDouble(t));
   validateMotorMotion(m1, "motor 1 motion");
@@ -194,9 +222,14 @@ GimbalState evaluateGimbal(const LookupTable& table, const MotorMotion& m1, cons
     const MotorPhase& other = p1.moving ? p2 : p1;
     const double d = pick(motor, m1, m2).stepDuration;
     // Local time: the segment starts at 0 so that tau = 0 and tau = D are hit exactly.
-    const RotationSegment seg =
-        stepSegment(table, motor, p.thetaStart, p.thetaEnd, other.thetaStart, 0.0, d, clampToTable);
-    g.rotation = evaluateSegment(seg, p.tau, limit);
+    Vec4 beta_P0M;
+    const RotationSegment seg = cache != nullptr
+                                    ? cache->get(table, motor, p.thetaStart, p.thetaEnd,
+                                                 other.thetaStart, 0.0, d, clampToTable, &beta_P0M)
+                                    : stepSegment(table, motor, p.thetaStart, p.thetaEnd,
+                                                  other.thetaStart, 0.0, d, clampToTable);
+    if (cache == nullptr) beta_P0M = dcmToEp(seg.dcm_P0M);
+    g.rotation = evaluateSegment(seg, beta_P0M, p.tau, limit);  // seg.axis_P is a unit vector
     g.movingMotor = motor;
     const Vec2 tt = dcmToEuler2(i, j, g.rotation.dcm_PM);
     g.tip = tt(0);
@@ -216,7 +249,7 @@ GimbalState evaluateGimbal(const LookupTable& table, const MotorMotion& m1, cons
 
 std::vector<GimbalStep> gimbalStepsInWindow(const LookupTable& table, const MotorMotion& m1,
                                             const MotorMotion& m2, double t0, double t1,
-                                            bool clampToTable) {
+                                            bool clampToTable, StepSegmentCache* cache) {
   if (!std::isfinite(t0) || !std::isfinite(t1) || t1 < t0) {
     throw std::invalid_argument("gimbalStepsInWindow: need finite t0 <= t1, got [" +
                                 formatDouble(t0) + ", " + formatDouble(t1) + "] s");
@@ -236,8 +269,11 @@ std::vector<GimbalStep> gimbalStepsInWindow(const LookupTable& table, const Moto
       GimbalStep s;
       s.motor = motor;
       s.step = k;
-      s.segment = stepSegment(table, motor, m.stepStartAngle(k), m.stepStartAngle(k + 1),
-                              otherTheta, start, m.stepDuration, clampToTable);
+      s.segment = cache != nullptr
+                      ? cache->get(table, motor, m.stepStartAngle(k), m.stepStartAngle(k + 1),
+                                   otherTheta, start, m.stepDuration, clampToTable)
+                      : stepSegment(table, motor, m.stepStartAngle(k), m.stepStartAngle(k + 1),
+                                    otherTheta, start, m.stepDuration, clampToTable);
       out.push_back(s);
     }
   }

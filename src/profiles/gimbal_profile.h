@@ -7,6 +7,7 @@
 // whose steps overlap in time is rejected (std::invalid_argument).
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -129,10 +130,40 @@ RotationSegment stepSegment(const LookupTable& table, int motor, double thetaSta
                             double otherTheta, double t0, double duration,
                             bool clampToTable = false);
 
+//! The few most recently computed step geodesics, for callers that evaluate the same step many
+//! times (the profiler at every tick of a step). An entry is keyed on the table's address and the
+//! exact (motor, thetaStart, thetaEnd, otherTheta, clampToTable): clear() the cache before a
+//! table it has seen is destroyed or changed.
+class StepSegmentCache {
+ public:
+  static constexpr std::size_t kEntries = 4;
+
+  //! stepSegment(table, motor, thetaStart, thetaEnd, otherTheta, t0, duration, clampToTable),
+  //! and in beta_P0M the Euler parameters of its dcm_P0M.
+  RotationSegment get(const LookupTable& table, int motor, double thetaStart, double thetaEnd,
+                      double otherTheta, double t0, double duration, bool clampToTable,
+                      Vec4* beta_P0M = nullptr);
+  void clear();
+
+ private:
+  struct Entry {
+    const LookupTable* table{nullptr};
+    int motor{0};
+    double thetaStart{0.0}, thetaEnd{0.0}, otherTheta{0.0};
+    bool clampToTable{false};
+    RotationSegment segment{};
+    Vec4 beta_P0M{1.0, 0.0, 0.0, 0.0};
+  };
+  std::array<Entry, kEntries> entries_{};
+  std::size_t next_{0};
+};
+
 //! Gimbal state at t (analytic): inside a step, evaluateSegment of its geodesic; at rest, the
-//! table attitude at the motor angles. Throws if the motors step simultaneously.
+//! table attitude at the motor angles. Throws if the motors step simultaneously. cache, when
+//! given, supplies the step's geodesic.
 GimbalState evaluateGimbal(const LookupTable& table, const MotorMotion& m1, const MotorMotion& m2,
-                           double t, Limit limit = Limit::kRight, bool clampToTable = false);
+                           double t, Limit limit = Limit::kRight, bool clampToTable = false,
+                           StepSegmentCache* cache = nullptr);
 
 //! Number of steps of m whose interval meets [t0, t1] (closed).
 long long stepsInWindow(const MotorMotion& m, double t0, double t1);
@@ -140,7 +171,8 @@ long long stepsInWindow(const MotorMotion& m, double t0, double t1);
 //! Every step of either motor whose interval meets [t0, t1] (closed), in time order.
 std::vector<GimbalStep> gimbalStepsInWindow(const LookupTable& table, const MotorMotion& m1,
                                             const MotorMotion& m2, double t0, double t1,
-                                            bool clampToTable = false);
+                                            bool clampToTable = false,
+                                            StepSegmentCache* cache = nullptr);
 
 //! First place where the described motion (every remaining step's end attitude and geodesic
 //! midpoint, and the initial rest attitude) leaves the tip/tilt limits or the table's motor

@@ -4227,8 +4227,28 @@ class PlatformKinematics:
         [kg m^2]
         """
     @property
+    def IScPntBPrime_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
+        """
+        [kg m^2/s] B-frame derivative of IScPntB_B
+        """
+    @property
+    def IScPntB_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
+        """
+        [kg m^2] system inertia about B
+        """
+    @property
+    def IScPntCInv_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
+        """
+        [1/(kg m^2)] inverse of the system inertia about C
+        """
+    @property
     def dcm_BP(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
         ...
+    @property
+    def hRel_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [kg m^2/s] IPntPc_B omega_PB_B + m_P r_PcB_B x rPrime_PcB_B
+        """
     @property
     def omegaPrime_PB_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
@@ -4245,9 +4265,19 @@ class PlatformKinematics:
         [m/s^2]
         """
     @property
+    def rPrime_CB_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [m/s]
+        """
+    @property
     def rPrime_PcB_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
         [m/s]
+        """
+    @property
+    def r_CB_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [m] system centre of mass
         """
     @property
     def r_PB_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
