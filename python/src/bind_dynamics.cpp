@@ -216,7 +216,9 @@ void bindCore(py::module_& m) {
       .def(py::init<const HubDynamicsConfig&>(), py::arg("config"))
       .def_property_readonly("config", &HubDynamics::config)
       .def("systemMass", &HubDynamics::systemMass, "[kg]")
-      .def("platformKinematics", &HubDynamics::platformKinematics, py::arg("prescribed"))
+      .def("platformKinematics",
+           py::overload_cast<const PrescribedState&>(&HubDynamics::platformKinematics, py::const_),
+           py::arg("prescribed"))
       .def("accelerations",
            py::overload_cast<const HubState&, const PrescribedState&, const HubInputs&>(
                &HubDynamics::accelerations, py::const_),

@@ -155,11 +155,17 @@ HubDynamics::HubDynamics(const HubDynamicsConfig& config) : config_(config) {
   const Mat3 rTilde = tilde(config_.hub.r_BcB_B);
   IHubPntB_B_ = config_.hub.IHubPntBc_B + config_.hub.mHub * rTilde * rTilde.transpose();
   mSc_ = config_.hub.mHub + config_.prescribed.mass;
+  invMSc_ = 1.0 / mSc_;
 }
 
 PlatformKinematics HubDynamics::platformKinematics(const PrescribedState& p) const {
   PlatformKinematics k;
-  k.dcm_BP = dcm_BM_ * p.dcm_PM.transpose();
+  platformKinematics(p, k);
+  return k;
+}
+
+void HubDynamics::platformKinematics(const PrescribedState& p, PlatformKinematics& k) const {
+  k.dcm_BP.noalias() = dcm_BM_ * p.dcm_PM.transpose();
   const Vec3 r_PcP_B = k.dcm_BP * config_.prescribed.r_PcP_P;
   k.r_PB_B = config_.prescribed.r_MB_B + dcm_BM_ * p.r_PM_M;
   k.r_PcB_B = k.r_PB_B + r_PcP_B;
@@ -170,33 +176,53 @@ PlatformKinematics HubDynamics::platformKinematics(const PrescribedState& p) con
   k.rPrime_PcB_B = dcm_BM_ * p.rPrime_PM_M + wxr;
   k.rPrimePrime_PcB_B =
       dcm_BM_ * p.rPrimePrime_PM_M + k.omegaPrime_PB_B.cross(r_PcP_B) + k.omega_PB_B.cross(wxr);
-  k.IPntPc_B = k.dcm_BP * config_.prescribed.IPntPc_P * k.dcm_BP.transpose();
+  // [BP] IPntPc_P [PB], symmetric by construction (upper triangle, mirrored).
+  const Mat3 T = k.dcm_BP * config_.prescribed.IPntPc_P;
+  Mat3& IP = k.IPntPc_B;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = i; j < 3; ++j) IP(i, j) = IP(j, i) = T.row(i).dot(k.dcm_BP.row(j));
+  }
 
   const double mP = config_.prescribed.mass;
   const Vec3& r = k.r_PcB_B;
   const Vec3& rP = k.rPrime_PcB_B;
   const Vec3& wP = k.omega_PB_B;
-  const Mat3& IP = k.IPntPc_B;
-  k.r_CB_B = (config_.hub.mHub * config_.hub.r_BcB_B + mP * r) / mSc_;
-  k.rPrime_CB_B = (mP / mSc_) * rP;
-  // [I_sc,B] = [I_hub,B] + [I_P,Pc] - m_P [r~][r~], with [r~][r~] = r r^T - r^2 I.
-  k.IScPntB_B = IHubPntB_B_ + IP - mP * (r * r.transpose());
-  k.IScPntB_B.diagonal().array() += mP * r.squaredNorm();
+  k.r_CB_B = (config_.hub.mHub * config_.hub.r_BcB_B + mP * r) * invMSc_;
+  k.rPrime_CB_B = (mP * invMSc_) * rP;
+  const Vec3& c = k.r_CB_B;
+  // [I_sc,B] = [I_hub,B] + [I_P,Pc] - m_P [r~][r~] and [I_sc,C] = [I_sc,B] + m_sc [c~][c~], with
+  // [v~][v~] = v v^T - v^2 I.
   // [I'_sc,B] = [wP~][I_P] - [I_P][wP~] - m_P ([r'~][r~] + [r~][r'~]); with [I_P] symmetric the
   // first two terms are A + A^T for A = [wP~][I_P], and [a~][b~] = b a^T - (a . b) I.
-  const Mat3 A = tilde(wP) * IP;
-  k.IScPntBPrime_B = A + A.transpose() - mP * (r * rP.transpose() + rP * r.transpose());
-  k.IScPntBPrime_B.diagonal().array() += 2.0 * mP * r.dot(rP);
-  // System inertia about C: [I_sc,B] + m_sc [c~][c~] (symmetric positive definite).
-  const Vec3& c = k.r_CB_B;
-  Mat3 IScC = k.IScPntB_B + mSc_ * (c * c.transpose());
-  IScC.diagonal().array() -= mSc_ * c.squaredNorm();
-  k.IScPntCInv_B = IScC.inverse();
+  Mat3 A;
+  for (int j = 0; j < 3; ++j) A.col(j) = wP.cross(IP.col(j));
+  Mat3 IScC;
+  const double rr = mP * r.squaredNorm(), cc = mSc_ * c.squaredNorm(), rrP = 2.0 * mP * r.dot(rP);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = i; j < 3; ++j) {
+      const double diag = i == j ? 1.0 : 0.0;
+      const double iscB = IHubPntB_B_(i, j) + IP(i, j) - mP * r(i) * r(j) + diag * rr;
+      k.IScPntB_B(i, j) = k.IScPntB_B(j, i) = iscB;
+      IScC(i, j) = IScC(j, i) = iscB + mSc_ * c(i) * c(j) - diag * cc;
+      k.IScPntBPrime_B(i, j) = k.IScPntBPrime_B(j, i) =
+          A(i, j) + A(j, i) - mP * (r(i) * rP(j) + rP(i) * r(j)) + diag * rrP;
+    }
+  }
+  // Inverse of the symmetric positive definite [I_sc,C] by cofactors.
+  const Mat3& S = IScC;
+  const double c00 = S(1, 1) * S(2, 2) - S(1, 2) * S(1, 2);
+  const double c01 = S(0, 2) * S(1, 2) - S(0, 1) * S(2, 2);
+  const double c02 = S(0, 1) * S(1, 2) - S(0, 2) * S(1, 1);
+  const double c11 = S(0, 0) * S(2, 2) - S(0, 2) * S(0, 2);
+  const double c12 = S(0, 1) * S(0, 2) - S(0, 0) * S(1, 2);
+  const double c22 = S(0, 0) * S(1, 1) - S(0, 1) * S(0, 1);
+  const double invDet = 1.0 / (S(0, 0) * c00 + S(0, 1) * c01 + S(0, 2) * c02);
+  k.IScPntCInv_B << c00, c01, c02, c01, c11, c12, c02, c12, c22;
+  k.IScPntCInv_B *= invDet;
   const Vec3 IPwP = IP * wP;
   k.hRel_B = IPwP + mP * r.cross(rP);
   k.eq27Platform = -mP * k.rPrimePrime_PcB_B;
   k.eq28Platform = -mP * r.cross(k.rPrimePrime_PcB_B) - wP.cross(IPwP) - IP * k.omegaPrime_PB_B;
-  return k;
 }
 
 HubAccelerations HubDynamics::accelerations(const HubState& x, const PrescribedState& p,
@@ -207,9 +233,14 @@ HubAccelerations HubDynamics::accelerations(const HubState& x, const PrescribedS
 
 HubAccelerations HubDynamics::accelerations(const HubState& x, const PlatformKinematics& k,
                                             const HubInputs& in, const Mat3& dcm_NB) const {
+  return accelerations(x.r_BN_N, x.omega_BN_B, k, in, dcm_NB);
+}
+
+HubAccelerations HubDynamics::accelerations(const Vec3& r_BN_N, const Vec3& w,
+                                            const PlatformKinematics& k, const HubInputs& in,
+                                            const Mat3& dcm_NB) const {
   const double mP = config_.prescribed.mass;
   const double mHub = config_.hub.mHub;
-  const Vec3& w = x.omega_BN_B;
   const Vec3& r = k.r_PcB_B;
   const Vec3& c = k.r_CB_B;
 
@@ -227,8 +258,8 @@ HubAccelerations HubDynamics::accelerations(const HubState& x, const PlatformKin
   if (config_.mu != 0.0) {
     const Mat3 dcm_BN = dcm_NB.transpose();
     const Vec3 gHub =
-        dcm_BN * pointMassGravity(config_.mu, mHub, x.r_BN_N + dcm_NB * config_.hub.r_BcB_B);
-    const Vec3 gP = dcm_BN * pointMassGravity(config_.mu, mP, x.r_BN_N + dcm_NB * r);
+        dcm_BN * pointMassGravity(config_.mu, mHub, r_BN_N + dcm_NB * config_.hub.r_BcB_B);
+    const Vec3 gP = dcm_BN * pointMassGravity(config_.mu, mP, r_BN_N + dcm_NB * r);
     a.forceGravity_B = gHub + gP;
     F += a.forceGravity_B;
     L += config_.hub.r_BcB_B.cross(gHub) + r.cross(gP);
@@ -242,7 +273,7 @@ HubAccelerations HubDynamics::accelerations(const HubState& x, const PlatformKin
   const Vec3 R28 = L + k.eq28Platform - k.IScPntBPrime_B * w - w.cross(k.IScPntB_B * w + k.hRel_B);
   // Eliminate rDDot: ([I_sc,B] + m_sc [c~][c~]) omegaDot = R28 - [c~] R27.
   a.omegaDot_BN_B = k.IScPntCInv_B * (R28 - c.cross(R27));
-  a.rDDot_BN_B = R27 / mSc_ + c.cross(a.omegaDot_BN_B);
+  a.rDDot_BN_B = R27 * invMSc_ + c.cross(a.omegaDot_BN_B);
   return a;
 }
 
@@ -313,24 +344,29 @@ HubOutputs HubDynamics::outputs(const HubState& x, const PrescribedState& p,
   o.mountTorque_B = -(torqueMountOnPAboutPc + r.cross(forceMountOnP));
 
   o.nonConservativeAccelpntB_B = o.accel.rDDot_BN_B - o.accel.forceGravity_B / mSc_;
-  // No NaN leaves: e.g. gravity evaluated at a centre of mass sitting at the central body.
-  const std::pair<const char*, Vec3> vectors[] = {{"r_CN_N", o.r_CN_N},
-                                                  {"v_CN_N", o.v_CN_N},
-                                                  {"P_N", o.P_N},
-                                                  {"H_N", o.H_N},
-                                                  {"H_C_N", o.H_C_N},
-                                                  {"sigma_PN", o.sigma_PN},
-                                                  {"omega_PN_P", o.omega_PN_P},
-                                                  {"mountForce_B", o.mountForce_B},
-                                                  {"mountTorque_B", o.mountTorque_B},
-                                                  {"omegaDot_BN_B", o.accel.omegaDot_BN_B}};
-  for (const auto& [name, v] : vectors) {
-    if (!v.allFinite()) {
-      throw std::runtime_error(std::string("hub dynamics output ") + name + " is not finite");
+  // No NaN leaves: e.g. gravity evaluated at a centre of mass sitting at the central body. One
+  // sum tests them all; a non-finite (or overflowing) sum names the field.
+  const std::pair<const char*, const Vec3*> vectors[] = {{"r_CN_N", &o.r_CN_N},
+                                                         {"v_CN_N", &o.v_CN_N},
+                                                         {"P_N", &o.P_N},
+                                                         {"H_N", &o.H_N},
+                                                         {"H_C_N", &o.H_C_N},
+                                                         {"sigma_PN", &o.sigma_PN},
+                                                         {"omega_PN_P", &o.omega_PN_P},
+                                                         {"mountForce_B", &o.mountForce_B},
+                                                         {"mountTorque_B", &o.mountTorque_B},
+                                                         {"omegaDot_BN_B", &o.accel.omegaDot_BN_B}};
+  Vec3 sum = Vec3::Constant(o.rotKineticEnergy + o.orbKineticEnergy);
+  for (const auto& entry : vectors) sum += *entry.second;
+  if (!sum.allFinite()) {
+    for (const auto& [name, v] : vectors) {
+      if (!v->allFinite()) {
+        throw std::runtime_error(std::string("hub dynamics output ") + name + " is not finite");
+      }
     }
-  }
-  if (!std::isfinite(o.rotKineticEnergy) || !std::isfinite(o.orbKineticEnergy)) {
-    throw std::runtime_error("hub dynamics output kinetic energy is not finite");
+    if (!std::isfinite(o.rotKineticEnergy) || !std::isfinite(o.orbKineticEnergy)) {
+      throw std::runtime_error("hub dynamics output kinetic energy is not finite");
+    }
   }
   return o;
 }
@@ -344,7 +380,7 @@ HubState hubStep(const HubDynamics& model, const HubState& x0, double t0, double
                                 " s, t1 = " + formatDouble(t1) + " s");
   }
   requireFiniteInputs(inputs, t0);
-  const double mSc = model.systemMass();
+  const double invMSc = 1.0 / model.systemMass();
 
   // Sub-interval ends: t0, the breakpoints strictly inside (t0, t1), t1.
   thread_local std::vector<double> knots;  // reused: no allocation per step
@@ -395,7 +431,7 @@ HubState hubStep(const HubDynamics& model, const HubState& x0, double t0, double
       if (!reuse && exact && !(t == lastT && side == lastSide)) {
         p = source.at(t, side);
         requireFiniteState(p, "prescribed state", t);
-        k = model.platformKinematics(p);
+        model.platformKinematics(p, k);
         lastT = t;
         lastSide = side;
       } else if (!reuse && !exact) {  // first-order hold of the rates, attitude integrated
@@ -405,35 +441,39 @@ HubState hubStep(const HubDynamics& model, const HubState& x0, double t0, double
         p.omega_PM_P = held.omega_PM_P + tau * held.omegaPrime_PM_P;
         p.r_PM_M = held.r_PM_M + tau * held.rPrime_PM_M + (0.5 * tau * tau) * held.rPrimePrime_PM_M;
         p.rPrime_PM_M = held.rPrime_PM_M + tau * held.rPrimePrime_PM_M;
-        k = model.platformKinematics(p);
+        model.platformKinematics(p, k);
       }
-      const HubState xs = unpack(xi);
-      const Mat3 dcm_NB = kernels::mrpToDcm(xs.sigma_BN).transpose();
-      const HubAccelerations a = reuse ? *firstStage : model.accelerations(xs, k, inputs, dcm_NB);
-      const Vec3 aNc_B = a.forceNonConservative_B / mSc;
+      const Vec3 r_BN_N = xi.segment<3>(0), sigma_BN = xi.segment<3>(6),
+                 omega_BN_B = xi.segment<3>(9);
+      const Mat3 dcm_NB = kernels::mrpToDcm(sigma_BN).transpose();
+      const HubAccelerations a =
+          reuse ? *firstStage : model.accelerations(r_BN_N, omega_BN_B, k, inputs, dcm_NB);
+      const Vec3 aNc_B = a.forceNonConservative_B * invMSc;
       StateVec d;  // by segments: Eigen's comma initializer is slow here
-      d.segment<3>(0) = xs.v_BN_N;
+      d.segment<3>(0) = xi.segment<3>(3);
       d.segment<3>(3) = dcm_NB * a.rDDot_BN_B;
-      d.segment<3>(6) = kernels::mrpRate(xs.sigma_BN, xs.omega_BN_B);
+      d.segment<3>(6) = kernels::mrpRate(sigma_BN, omega_BN_B);
       d.segment<3>(9) = a.omegaDot_BN_B;
       d.segment<3>(12) = dcm_NB * aNc_B;
       d.segment<3>(15) = aNc_B;
-      d.segment<3>(18) = a.rDDot_BN_B - a.forceGravity_B / mSc;
+      d.segment<3>(18) = a.rDDot_BN_B - a.forceGravity_B * invMSc;
       d.segment<3>(kSigmaPMSlot) =
           exact ? Vec3::Zero() : kernels::mrpRate(p.sigma_PM, p.omega_PM_P);
-      if (!d.allFinite()) {  // name the cause: overflow inside the step, or the accelerations
+      // One sum tests every entry; when it is not finite, name the cause: overflow inside the
+      // step, or the accelerations (a finite derivative whose sum overflows passes).
+      if (!std::isfinite(d.sum()) && !d.allFinite()) {
         if (!exact) requireFiniteRun("integrated sigma_PM", p.sigma_PM, t);
-        requireFiniteRun(xs, t);
+        requireFiniteRun(unpack(xi), t);
         if (!a.forceGravity_B.allFinite()) {
           throw std::runtime_error(
               "hub dynamics: non-finite gravity force at t = " + formatDouble(t) +
-              " s (r_BN_N = " + formatDouble(xs.r_BN_N(0)) + ", " + formatDouble(xs.r_BN_N(1)) +
-              ", " + formatDouble(xs.r_BN_N(2)) + " m)");
+              " s (r_BN_N = " + formatDouble(r_BN_N(0)) + ", " + formatDouble(r_BN_N(1)) + ", " +
+              formatDouble(r_BN_N(2)) + " m)");
         }
         requireFiniteRun("rDDot_BN_B", a.rDDot_BN_B, t);
         requireFiniteRun("omegaDot_BN_B", a.omegaDot_BN_B, t);
-        throw std::runtime_error(
-            "hub dynamics: non-finite state derivative at t = " + formatDouble(t) + " s");
+        throw std::runtime_error("hub dynamics: non-finite state derivative at t = " +
+                                 formatDouble(t) + " s");
       }
       return d;
     };

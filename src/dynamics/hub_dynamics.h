@@ -140,12 +140,18 @@ class HubDynamics {
   const Mat3& dcm_BM() const { return dcm_BM_; }
 
   PlatformKinematics platformKinematics(const PrescribedState& p) const;
+  //! The same, written into k (no allocation or initialisation: for the integrator's stages).
+  void platformKinematics(const PrescribedState& p, PlatformKinematics& k) const;
   //! Eqs. 27-28 at one instant.
   HubAccelerations accelerations(const HubState& x, const PrescribedState& p,
                                  const HubInputs& in) const;
   //! The same with the platform kinematics of p and dcm_NB = [BN]^T of x already computed.
   HubAccelerations accelerations(const HubState& x, const PlatformKinematics& k,
                                  const HubInputs& in, const Mat3& dcm_NB) const;
+  //! The same from the only state entries it needs, r_BN_N and omega_BN_B.
+  HubAccelerations accelerations(const Vec3& r_BN_N, const Vec3& omega_BN_B,
+                                 const PlatformKinematics& k, const HubInputs& in,
+                                 const Mat3& dcm_NB) const;
   HubOutputs outputs(const HubState& x, const PrescribedState& p, const HubInputs& in) const;
   //! The same with k = platformKinematics(p) already computed.
   HubOutputs outputs(const HubState& x, const PrescribedState& p, const PlatformKinematics& k,
@@ -157,6 +163,7 @@ class HubDynamics {
   Vec4 beta_MB_{1.0, 0.0, 0.0, 0.0};   // Euler parameters of [MB]
   Mat3 IHubPntB_B_{Mat3::Identity()};  //!< hub inertia about B
   double mSc_{0.0};
+  double invMSc_{0.0};
 };
 
 //! kExact: the source is evaluated at every stage time and each step is split at its

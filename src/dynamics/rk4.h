@@ -28,7 +28,7 @@ inline constexpr ButcherTableau<4> kRk4Tableau{{{{{0.0, 0.0, 0.0, 0.0}},
 //! vector type with + and scalar *.
 template <int S, typename Vec, typename F>
 Vec explicitRkStep(const ButcherTableau<S>& tableau, F&& f, const Vec& x, double h) {
-  std::array<Vec, S> k{};
+  std::array<Vec, S> k;  // each written before it is read
   Vec sum = x;
   for (int i = 0; i < S; ++i) {
     Vec xi = x;

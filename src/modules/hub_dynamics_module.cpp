@@ -287,20 +287,7 @@ void SpacecraftHubDynamics::writeOutputs(uint64_t t, double t_s, bool reuseLastS
   store(o.mountForce_B, hd.mountForce_B);
   store(o.mountTorque_B, hd.mountTorque_B);
 
-  // The core keeps NaN out of the state; outputs are checked once more before they leave.
-  auto finite = [](const double* v, int n) {
-    for (int i = 0; i < n; ++i) {
-      if (!std::isfinite(v[i])) return false;
-    }
-    return true;
-  };
-  if (!finite(&hd.P_N[0], 3) || !finite(&hd.H_N[0], 3) || !finite(&hd.H_C_N[0], 3) ||
-      !std::isfinite(hd.rotKineticEnergy) || !std::isfinite(hd.orbKineticEnergy) ||
-      !finite(&hd.mountForce_B[0], 3) || !finite(&hd.mountTorque_B[0], 3) ||
-      !finite(&sc.r_CN_N[0], 3) || !finite(&sc.v_CN_N[0], 3) || !finite(&sc.omegaDot_BN_B[0], 3)) {
-    throw std::runtime_error(displayName() + ": non-finite output at t = " + formatDouble(t_s) +
-                             " s");
-  }
+  // HubDynamics::outputs has checked every output and hubStep the state: no NaN leaves.
   scStateOutMsg.write(sc, moduleID, t);
   hubDynamicsOutMsg.write(hd, moduleID, t);
 }

@@ -21,6 +21,7 @@ from basilisk_required import require_basilisk_and_extension
 
 require_basilisk_and_extension()
 
+import gimbalkit  # noqa: E402
 from gimbalkit.config import parse_config  # noqa: E402
 from gimbalkit.scenario import run_scenario  # noqa: E402
 
@@ -164,3 +165,59 @@ def test_at_the_papers_rates_only_exact_coupling_conserves_momentum():
                                    output_step_s=0.1, extra=SHORT))
     assert drift(sampled, "H_N") > 1e3 * n_steps * EPS * scale_H
     assert drift(sampled, "P_N") > 1e3 * n_steps * EPS * scale_P
+
+
+def test_with_stale_samples_basilisk_reports_momentum_before_the_reseed():
+    """Profiler every 0.1 s, dynamics every 0.01 s. At every tick Basilisk's effector re-seeds
+    sigma_PM (a spacecraft state) from the message and restarts the omega extrapolation at the
+    tick, whether or not the message was rewritten, exactly as kSampled does: the hub states agree
+    to round-off. The momenta differ only in when they are evaluated. The spacecraft integrates
+    [t - h, t] and computes c_B, cDot_B, H and P at the end of its integration, with the platform
+    where the step left it (sample at t_prev extrapolated over h), before the effector re-seeds
+    from the sample written at t. gimbalkit evaluates its outputs after the re-seed."""
+    h = 0.01
+    cfg = config(h, profiler_step_s=0.1, output_step_s=0.1, extra=FUZZED)
+    bsk = basilisk(cfg)
+    sampled = gimbalkit_run(config(h, coupling="sampled", profiler_step_s=0.1,
+                                   output_step_s=0.1, extra=FUZZED))
+    for stem in ("r_BN_N", "v_BN_N", "sigma_BN", "omega_BN_B"):
+        err = max_norm(vec(bsk, stem) - vec(sampled, stem))
+        bound = round_off_bound(bsk, cfg, stem)
+        assert err <= bound, f"{stem}: {err:.3e} > {bound:.3e}"
+
+    hub, plat = cfg["hub"], cfg["platform"]
+    d = gimbalkit.HubDynamicsConfig()
+    d.hub.mHub = hub["mass_kg"]
+    d.hub.IHubPntBc_B = np.array(hub["inertia_kg_m2"])
+    d.hub.r_BcB_B = np.array(hub["r_BcB_B_m"])
+    d.prescribed.mass = plat["mass_kg"]
+    d.prescribed.IPntPc_P = np.array(plat["inertia_kg_m2"])
+    d.prescribed.r_PcP_P = np.array(plat["r_PcP_P_m"])
+    d.prescribed.r_MB_B = np.array(plat["r_MB_B_m"])
+    d.prescribed.sigma_MB = np.array(plat["sigma_MB"])
+    model = gimbalkit.HubDynamics(d)
+
+    def end_of_step(sigma, omega, omega_prime):
+        """The sample seeds the step; omega extrapolated, sigma_PM integrated by RK4 over h."""
+        rate = lambda tau, s: gimbalkit.mrpRate(s, omega + tau * omega_prime)  # noqa: E731
+        k1 = rate(0.0, sigma)
+        k2 = rate(0.5 * h, sigma + 0.5 * h * k1)
+        k3 = rate(0.5 * h, sigma + 0.5 * h * k2)
+        k4 = rate(h, sigma + h * k3)
+        return gimbalkit.PrescribedState(sigma + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4),
+                                         omega + h * omega_prime, omega_prime)
+
+    samples = [vec(bsk, stem) for stem in ("sigma_PM", "omega_PM_P", "omegaPrime_PM_P")]
+    hub_states = [vec(bsk, stem) for stem in ("r_BN_N", "v_BN_N", "sigma_BN", "omega_BN_B")]
+    emulated = {"H_N": [], "P_N": []}
+    for j in range(1, len(bsk["time_s"])):  # the last step before t_j used the sample of t_{j-1}
+        x = gimbalkit.HubState(*(s[j] for s in hub_states))
+        out = model.outputs(x, end_of_step(*(s[j - 1] for s in samples)), gimbalkit.HubInputs())
+        emulated["H_N"].append(out.H_N)
+        emulated["P_N"].append(out.P_N)
+    for stem, values in emulated.items():
+        bound = round_off_bound(bsk, cfg, stem)
+        err = max_norm(vec(bsk, stem)[1:] - np.array(values))
+        assert err <= bound, f"{stem}: {err:.3e} > {bound:.3e}"
+        # gimbalkit's outputs, after the re-seed, are another evaluation: far from Basilisk's.
+        assert max_norm(vec(bsk, stem) - vec(sampled, stem)) > 1e3 * bound

@@ -198,3 +198,37 @@ def test_module_reset_errors_map_to_value_error():
         hub.Reset(0)
     with pytest.raises(RuntimeError, match="Reset"):
         hub.model
+
+
+def test_python_source_state_must_be_one_attitude():
+    """The integrator trusts a source's dcm_PM and sigma_PM to be the same rotation; a Python
+    source is checked at the boundary."""
+    def at(t, limit):
+        p = gk.PrescribedState(sigma_PM=[0.1, 0.0, 0.0])
+        if t > 0.15:
+            p.dcm_PM = gk.principalRotationToDcm([0.0, 0.0, 1.0], 0.3)  # not sigma_PM's attitude
+        return p
+
+    prop = gk.HubPropagator(spacecraft_config(), initial_state())
+    with pytest.raises(RuntimeError, match=r"sigma_PM and dcm_PM must be the same attitude.*"
+                                           r"at t = 0\.15"):  # the second step's midpoint
+        prop.propagate(1.0, 0.1, gk.FunctionPrescribedSource(at))
+    assert prop.time == pytest.approx(0.1)  # the failed step left the state as it was
+
+    class Skewed(gk.PrescribedMotionSource):
+        def __init__(self):
+            super().__init__()
+
+        def at(self, t, limit):
+            p = gk.PrescribedState()
+            p.dcm_PM = 1.1 * np.eye(3)  # not a rotation
+            return p
+
+    with pytest.raises(RuntimeError, match="dcm_PM must be a proper orthonormal matrix"):
+        gk.HubPropagator(spacecraft_config()).step(0.1, Skewed())
+    held = gk.PrescribedState(sigma_PM=[0.1, 0.0, 0.0])
+    held.dcm_PM = np.eye(3)
+    with pytest.raises(ValueError, match="ConstantPrescribedSource: sigma_PM and dcm_PM"):
+        gk.ConstantPrescribedSource(held)
+    with pytest.raises(RuntimeError, match="sigma_PM and dcm_PM"):
+        gk.HubDynamics(spacecraft_config()).outputs(initial_state(), held)

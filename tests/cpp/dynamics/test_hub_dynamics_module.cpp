@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dynamics/hub_dynamics.h"
@@ -97,10 +98,12 @@ HubState initial(const SpacecraftHubDynamics::Config& c) {
 
 // Profiler task before dynamics task at every tick (process priority), as in a scenario.
 struct Scenario {
-  ProfileWriter writer{offGridSegments()};
+  ProfileWriter writer;
   SpacecraftHubDynamics hub;
   Simulation sim;
-  explicit Scenario(const SpacecraftHubDynamics::Config& cfg, bool linkProfile = true) {
+  explicit Scenario(const SpacecraftHubDynamics::Config& cfg, bool linkProfile = true,
+                    std::vector<RotationSegment> segs = offGridSegments())
+      : writer(std::move(segs)) {
     hub.ModelTag = "hub";
     hub.config = cfg;
     if (linkProfile) hub.prescribedRotationProfileInMsg.subscribeTo(&writer.profileOutMsg);
@@ -184,6 +187,47 @@ TEST(SpacecraftHubDynamics, ExactModeMatchesTheCoreWithNoLag) {
                       mrpToDcm(cfg.dynamics.prescribed.sigma_MB) * mrpToDcm(ref.sigma_BN);
   const Vec3 sigma_PN = v3(s.hub.hubDynamicsOutMsg.read().sigma_PN);
   EXPECT_LT((mrpToDcm(sigma_PN) - dcm_PN).cwiseAbs().maxCoeff(), kTolClosedForm);
+}
+
+TEST(SpacecraftHubDynamics, OutputsReusingTheLastStageEqualFreshOnes) {
+  // Where the motion is continuous at a tick the outputs reuse the step's last stage; at a
+  // switch or a segment boundary (on the tick grid here) they must not. Either way they equal
+  // the outputs computed from scratch with the right-hand limit at the tick.
+  const SpacecraftHubDynamics::Config cfg = moduleConfig();
+  std::vector<RotationSegment> segs = offGridSegments();
+  // Starts at 0.53 s + i s: switches and boundaries on the dynamics grid, between profile writes.
+  for (std::size_t i = 0; i < segs.size(); ++i) {
+    segs[i].t0 = nano2sec(530'000'000 + 1'000'000'000 * i);
+    segs[i].tf = nano2sec(1'530'000'000 + 1'000'000'000 * i);
+  }
+  for (const uint64_t tEnd : {1'030'000'000ull, 1'530'000'000ull, 1'230'000'000ull}) {
+    // The profile written every 10th tick, as at the paper's rates: 9 ticks in 10 keep it.
+    ProfileWriter writer(segs);
+    writer.horizon = 110'000'000;
+    SpacecraftHubDynamics hub;
+    hub.config = cfg;
+    hub.prescribedRotationProfileInMsg.subscribeTo(&writer.profileOutMsg);
+    Simulation sim;
+    sim.CreateNewProcess("fsw", 10).addTask(sim.CreateNewTask("profiler", 10 * kPeriod));
+    sim.CreateNewProcess("dyn", 0).addTask(sim.CreateNewTask("dynamics", kPeriod));
+    sim.AddModelToTask("profiler", &writer);
+    sim.AddModelToTask("dynamics", &hub);
+    sim.InitializeSimulation();
+    sim.ConfigureStopTime(tEnd);
+    sim.ExecuteSimulation();
+    const HubDynamics model(cfg.dynamics);
+    const HubOutputs ref =
+        model.outputs(hub.state().hub, writer.source().at(nano2sec(tEnd), Limit::kRight), {});
+    const HubDynamicsMsgPayload out = hub.hubDynamicsOutMsg.read();
+    auto close = [](const Vec3& a, const Vec3& b) {
+      return (a - b).norm() <= kTolSameComputation * (b.norm() + 1.0);
+    };
+    EXPECT_TRUE(close(v3(out.mountTorque_B), ref.mountTorque_B)) << tEnd;
+    EXPECT_TRUE(close(v3(out.mountForce_B), ref.mountForce_B)) << tEnd;
+    EXPECT_TRUE(close(v3(out.H_N), ref.H_N)) << tEnd;
+    EXPECT_TRUE(close(v3(hub.scStateOutMsg.read().omegaDot_BN_B), ref.accel.omegaDot_BN_B))
+        << tEnd;
+  }
 }
 
 TEST(SpacecraftHubDynamics, SampledModeHoldsTheStatesOfTheStepStart) {

@@ -18,6 +18,9 @@ using testing::randomState;
 using testing::randomVec;
 
 constexpr double kTolEquations = 1e-12;  // relative to the size of the compared quantity
+// Central difference over +-kFdStep on a smooth motion: truncation ~ kFdStep^2 |third derivative|.
+constexpr double kFdStep = 1e-4;               // [s]
+constexpr double kTolFiniteDifference = 1e-7;  // relative
 constexpr int kFuzzCases = 200;
 constexpr double kMuEarth = 3.986004418e14;  // [m^3/s^2]
 
@@ -145,6 +148,50 @@ TEST(HubEquations, RigidlyHeldPlatformMakesOneRigidBody) {
   EXPECT_LT(relErr(a.omegaDot_BN_B, wDot), kTolEquations);
   const Vec3 aC = a.rDDot_BN_B + a.omegaDot_BN_B.cross(c);
   EXPECT_LT(relErr(aC, in.force_B / m), kTolEquations);
+}
+
+TEST(HubEquations, PlatformTermsAreTheMassPropertiesAndTheirRates) {
+  // The terms platformKinematics shares between stages, against their definitions: the system
+  // inertia about B built body by body, its B-frame derivative by central differences along a
+  // smooth motion, the inverse about C, the platform's relative angular momentum about B.
+  std::mt19937 rng(5);
+  SmoothMotionParams sm;
+  sm.dcm_P0M = euler3ToDcm(3, 2, 1, Vec3(0.4, -0.3, 0.2));
+  sm.axis1 = Vec3(1.0, 0.2, -0.3);
+  sm.amplitude1 = 0.7;
+  sm.frequency1 = 1.3;
+  sm.phase1 = 0.2;
+  sm.axis2 = Vec3(-0.1, 1.0, 0.4);
+  sm.amplitude2 = 0.5;
+  sm.frequency2 = 0.8;
+  sm.r0_PM_M = Vec3(0.1, -0.2, 0.05);
+  sm.rAmplitude_PM_M = Vec3(0.03, 0.02, -0.04);
+  sm.rFrequency = 1.7;
+  const SmoothPrescribedSource src(sm);
+  auto parallelAxis = [](double mass, const Vec3& d) -> Mat3 {
+    return mass * (d.squaredNorm() * Mat3::Identity() - d * d.transpose());
+  };
+  for (int n = 0; n < 20; ++n) {
+    const HubDynamicsConfig cfg = randomConfig(rng);
+    const HubDynamics model(cfg);
+    const double t = 0.37 * n, mH = cfg.hub.mHub, mP = cfg.prescribed.mass, m = mH + mP;
+    const PlatformKinematics k = model.platformKinematics(src.at(t, Limit::kRight));
+    const Vec3 rBc = cfg.hub.r_BcB_B, r = k.r_PcB_B;
+    const Mat3 IB = cfg.hub.IHubPntBc_B + parallelAxis(mH, rBc) + k.IPntPc_B + parallelAxis(mP, r);
+    EXPECT_LT((k.IScPntB_B - IB).norm(), kTolEquations * IB.norm()) << n;
+    const Vec3 c = (mH * rBc + mP * r) / m;
+    EXPECT_LT((k.r_CB_B - c).norm(), kTolEquations * (c.norm() + 1.0)) << n;
+    const Mat3 IC = IB - parallelAxis(m, c);
+    EXPECT_LT((k.IScPntCInv_B * IC - Mat3::Identity()).norm(), kTolEquations) << n;
+    const Vec3 h = k.IPntPc_B * k.omega_PB_B + mP * r.cross(k.rPrime_PcB_B);
+    EXPECT_LT((k.hRel_B - h).norm(), kTolEquations * (h.norm() + 1.0)) << n;
+    const PlatformKinematics kPlus = model.platformKinematics(src.at(t + kFdStep, Limit::kRight));
+    const PlatformKinematics kMinus = model.platformKinematics(src.at(t - kFdStep, Limit::kRight));
+    const Mat3 IPrime = (kPlus.IScPntB_B - kMinus.IScPntB_B) / (2.0 * kFdStep);
+    EXPECT_LT((k.IScPntBPrime_B - IPrime).norm(), kTolFiniteDifference * IB.norm()) << n;
+    const Vec3 cPrime = (kPlus.r_CB_B - kMinus.r_CB_B) / (2.0 * kFdStep);
+    EXPECT_LT((k.rPrime_CB_B - cPrime).norm(), kTolFiniteDifference) << n;
+  }
 }
 
 }  // namespace
