@@ -15,6 +15,18 @@ step (it integrates sigma_PM from omega_PM_P = omega + omegaPrime * dt), so the 
 period of 0.1 s leaves the platform stale between samples; ``profiler_step_s=0.01`` (the dynamics
 step) gives the consistent, sample-aligned coupling. Run ``python scenarios/scenarioBasiliskGimbal.py``
 to show the figures, or call ``run(show_plots=False)``.
+
+``basilisk_motors=True`` (``--basilisk-motors``) drives the gimbal with Basilisk's own
+``stepperMotor`` modules instead, through the profiler's motor-state input
+(``setMotorInput("state")``, docs/basilisk.md):
+
+    Basilisk stepperMotor 1, 2 -> GimbalProfiler ("state")              (profiler task)
+
+There is no step controller then (it needs gimbalkit's motor profiles): the first motor's command
+is written before the start and the second motor's from Python at the end of the first motor's
+motion (Basilisk's stepper anchors it there). Basilisk's stepper needs a step time that is a
+multiple of the profiler period (docs/basilisk.md, difference 4), and at the samples completing a
+step the platform inherits its stale thetaDDot (difference 1).
 """
 from __future__ import annotations
 
@@ -53,11 +65,18 @@ class BasiliskGimbalSim:
     steps: tuple[int, int]  #: step counts of motors 1 and 2
     config: ScenarioConfig
     keep: list = field(default_factory=list)  #: messages written from Python
+    #: (time [ns], message, payload): commands written from Python at that time (basilisk_motors)
+    commands: list = field(default_factory=list)
 
     def execute(self) -> float:
-        """Run to stop_ns in one ExecuteSimulation; returns the wall time [s]."""
-        self.sim.ConfigureStopTime(self.stop_ns)
+        """Run to stop_ns (in one ExecuteSimulation unless commands are scheduled); returns the
+        wall time [s]."""
         start = time.perf_counter()
+        for t_ns, msg, payload in self.commands:
+            self.sim.ConfigureStopTime(t_ns)
+            self.sim.ExecuteSimulation()
+            msg.write(payload, self.sim.TotalSim.CurrentNanos)
+        self.sim.ConfigureStopTime(self.stop_ns)
         self.sim.ExecuteSimulation()
         return time.perf_counter() - start
 
@@ -91,11 +110,13 @@ PARTS = ("motors", "gimbal", "dynamics", "output")
 
 
 def build(config: ScenarioConfig | str | None = None, *,
-          profiler_step_s: Optional[float] = None, parts: tuple = PARTS) -> BasiliskGimbalSim:
+          profiler_step_s: Optional[float] = None, parts: tuple = PARTS,
+          basilisk_motors: bool = False) -> BasiliskGimbalSim:
     """Build and initialise the simulation from ``config`` (a ScenarioConfig, a TOML path or None
     for the defaults). ``profiler_step_s`` overrides the config's profiler period. ``parts``
     leaves out the later stages of the chain (for benchmarks): "motors" (controller and motors),
-    "gimbal", "dynamics", "output"; the tasks are created either way."""
+    "gimbal", "dynamics", "output"; the tasks are created either way. ``basilisk_motors``: use
+    Basilisk's stepperMotor modules and the profiler's motor-state input (module docstring)."""
     if tuple(parts) != PARTS[:len(parts)]:
         raise ValueError(f"parts = {parts!r}: allowed: a leading part of {PARTS!r}")
     cfg = config if isinstance(config, ScenarioConfig) else load_config(config)
@@ -139,17 +160,40 @@ def build(config: ScenarioConfig | str | None = None, *,
         controller.setMotorSteps(*steps)
 
     motors = []
-    for k in (0, 1):
-        motor = stepperMotor.StepperMotor()
-        motor.ModelTag = f"stepperMotor{k + 1}"
-        motor.setThetaInit(theta0[k])
-        motor.setStepAngle(deg(mot_c["step_angle_deg"]))
-        motor.setThetaDDotMax(deg(mot_c["max_accel_deg_s2"]))
-        motors.append(motor)
-    controller.motor1ProfileInMsg.subscribeTo(motors[0].stepperMotorProfileOutMsg)
-    controller.motor2ProfileInMsg.subscribeTo(motors[1].stepperMotorProfileOutMsg)
-    motors[0].motorStepCommandInMsg.subscribeTo(controller.motor1StepCommandOutMsg)
-    motors[1].motorStepCommandInMsg.subscribeTo(controller.motor2StepCommandOutMsg)
+    commands: list = []
+    if basilisk_motors:
+        from Basilisk.architecture import messaging
+        from Basilisk.simulation import stepperMotor as bskStepperMotor
+
+        cmd_msgs = [messaging.MotorStepCommandMsg() for _ in (0, 1)]
+        cmd_msgs[first].write(messaging.MotorStepCommandMsgPayload(stepsCommanded=steps[first]))
+        second_cmd = messaging.MotorStepCommandMsgPayload(stepsCommanded=steps[second])
+        if steps[second] and second_start > 0.0:
+            cmd_msgs[second].write(messaging.MotorStepCommandMsgPayload(stepsCommanded=0))
+            commands.append((_ns(second_start), cmd_msgs[second], second_cmd))
+        else:
+            cmd_msgs[second].write(second_cmd)
+        keep.extend(cmd_msgs)
+        for k in (0, 1):
+            motor = bskStepperMotor.StepperMotor()
+            motor.ModelTag = f"stepperMotor{k + 1}"
+            motor.setThetaInit(theta0[k])
+            motor.setStepAngle(deg(mot_c["step_angle_deg"]))
+            motor.setStepTime(mot_c["step_time_s"])
+            motor.motorStepCommandInMsg.subscribeTo(cmd_msgs[k])
+            motors.append(motor)
+    else:
+        for k in (0, 1):
+            motor = stepperMotor.StepperMotor()
+            motor.ModelTag = f"stepperMotor{k + 1}"
+            motor.setThetaInit(theta0[k])
+            motor.setStepAngle(deg(mot_c["step_angle_deg"]))
+            motor.setThetaDDotMax(deg(mot_c["max_accel_deg_s2"]))
+            motors.append(motor)
+        controller.motor1ProfileInMsg.subscribeTo(motors[0].stepperMotorProfileOutMsg)
+        controller.motor2ProfileInMsg.subscribeTo(motors[1].stepperMotorProfileOutMsg)
+        motors[0].motorStepCommandInMsg.subscribeTo(controller.motor1StepCommandOutMsg)
+        motors[1].motorStepCommandInMsg.subscribeTo(controller.motor2StepCommandOutMsg)
 
     gimbal = gimbalProfiler.GimbalProfiler()
     gimbal.ModelTag = "gimbalProfiler"
@@ -162,8 +206,11 @@ def build(config: ScenarioConfig | str | None = None, *,
     gimbal.setLimitAction(gim_c["limit_action"])
     gimbal.motor1InMsg.subscribeTo(motors[0].stepperMotorOutMsg)
     gimbal.motor2InMsg.subscribeTo(motors[1].stepperMotorOutMsg)
-    gimbal.motor1ProfileInMsg.subscribeTo(motors[0].stepperMotorProfileOutMsg)
-    gimbal.motor2ProfileInMsg.subscribeTo(motors[1].stepperMotorProfileOutMsg)
+    if basilisk_motors:
+        gimbal.setMotorInput("state")  # Basilisk's stepper writes no step profile
+    else:
+        gimbal.motor1ProfileInMsg.subscribeTo(motors[0].stepperMotorProfileOutMsg)
+        gimbal.motor2ProfileInMsg.subscribeTo(motors[1].stepperMotorProfileOutMsg)
 
     # Basilisk's spacecraft: hub plus the gimbaled platform as a prescribed-motion effector.
     sc = spacecraft.Spacecraft()
@@ -193,7 +240,8 @@ def build(config: ScenarioConfig | str | None = None, *,
     sc.hub.v_CN_NInit = v_CN
 
     if "motors" in parts:
-        sim.AddModelToTask("profilerTask", controller, 40)
+        if not basilisk_motors:
+            sim.AddModelToTask("profilerTask", controller, 40)
         sim.AddModelToTask("profilerTask", motors[0], 30)
         sim.AddModelToTask("profilerTask", motors[1], 29)
     if "gimbal" in parts:
@@ -216,10 +264,13 @@ def build(config: ScenarioConfig | str | None = None, *,
             sim.AddModelToTask("outputTask", rec)
 
     sim.InitializeSimulation()
-    modules = {"controller": controller, "motor1": motors[0], "motor2": motors[1],
-               "gimbal": gimbal, "spacecraft": sc, "effector": eff}
+    modules = {"motor1": motors[0], "motor2": motors[1], "gimbal": gimbal, "spacecraft": sc,
+               "effector": eff}
+    if not basilisk_motors:
+        modules["controller"] = controller
     return BasiliskGimbalSim(sim=sim, modules=modules, recorders=recorders, stop_ns=_ns(stop_s),
-                             motion_end_s=motion_end, steps=steps, config=cfg, keep=keep)
+                             motion_end_s=motion_end, steps=steps, config=cfg, keep=keep,
+                             commands=commands)
 
 
 def _initial_cm_state(cfg: ScenarioConfig, sigma_PM0: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -251,14 +302,15 @@ def columns(run_: BasiliskGimbalSim) -> dict[str, np.ndarray]:
 
 
 def run(show_plots: bool = False, config: Optional[str] = CONFIG,
-        profiler_step_s: Optional[float] = None):
+        profiler_step_s: Optional[float] = None, basilisk_motors: bool = False):
     """Run the maneuver; returns ``(data, figures)``: the states.csv columns of gimbalkit's scenario
-    as numpy arrays and the matplotlib figures by name."""
+    as numpy arrays and the matplotlib figures by name. ``basilisk_motors``: Basilisk's
+    stepperMotor modules drive the gimbal (module docstring)."""
     if not show_plots:
         import matplotlib
 
         matplotlib.use("Agg")
-    built = build(config, profiler_step_s=profiler_step_s)
+    built = build(config, profiler_step_s=profiler_step_s, basilisk_motors=basilisk_motors)
     built.execute()
     data = columns(built)
     cfg = built.config
@@ -273,4 +325,14 @@ def run(show_plots: bool = False, config: Optional[str] = CONFIG,
 
 
 if __name__ == "__main__":
-    run(show_plots=True)
+    import argparse
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--config", default=CONFIG, help="TOML configuration (default: %(default)s)")
+    parser.add_argument("--profiler-step", type=float, default=None, metavar="S",
+                        help="profiler period [s] (default: the configuration's)")
+    parser.add_argument("--basilisk-motors", action="store_true",
+                        help="drive the gimbal with Basilisk's stepperMotor modules")
+    args = parser.parse_args()
+    run(show_plots=True, config=args.config, profiler_step_s=args.profiler_step,
+        basilisk_motors=args.basilisk_motors)

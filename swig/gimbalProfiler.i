@@ -1,4 +1,5 @@
 // SWIG interface of gimbalkit_bsk.gimbalProfiler (a bsk-sdk extension module; see docs/basilisk.md).
+// GimbalProfiler: setMotorInput("profile" | "state") chooses the inputs that drive it.
 %module gimbalProfiler
 
 %{

@@ -343,6 +343,19 @@ void bindCore(py::module_& m) {
         py::arg("motion2"), py::arg("limits"),
         "Message of the first place the motion leaves the limits or the table, else None.");
   m.def("requireSequential", &requireSequential, py::arg("motion1"), py::arg("motion2"));
+  m.def("gimbalFromMotorStates", &gimbalFromMotorStates, py::arg("table"), py::arg("theta1"),
+        py::arg("thetaDot1"), py::arg("thetaDDot1"), py::arg("theta2"), py::arg("thetaDot2"),
+        py::arg("thetaDDot2"), py::arg("clampToTable") = false,
+        "Gimbal state from the motors' sampled theta [rad], thetaDot [rad/s], thetaDDot "
+        "[rad/s^2] (StepperMotorMsgPayload): the table attitude and rates along the moving "
+        "motor's cell.");
+  m.def("tableRateAxis", &tableRateAxis, py::arg("table"), py::arg("motor"), py::arg("theta1"),
+        py::arg("theta2"), py::arg("direction"), py::arg("clampToTable") = false,
+        "Rate axis w [rad/rad] (numpy (3,)) of the table attitude along one motor, in the cell "
+        "that motion towards direction (+1/-1) enters: omega_PM_P = w thetaDot.");
+  m.def("findAngleLimitViolation", &findAngleLimitViolation, py::arg("table"), py::arg("theta1"),
+        py::arg("theta2"), py::arg("limits"), py::arg("where") = "",
+        "Message if the gimbal at these motor angles leaves the table or the limits, else None.");
   m.def("euler2Rates", &euler2Rates, py::arg("i"), py::arg("j"), py::arg("dcm_FM"),
         py::arg("omega_FM_F"), "(tipDot, tiltDot) of the angles dcmToEuler2 reads.");
 
@@ -362,11 +375,15 @@ void bindCore(py::module_& m) {
 void bindProfiler(py::module_& m) {
   using Mod = GimbalProfiler;
   auto cls = bindModule<Mod>(m, "GimbalProfiler",
-                             "Two-axis lookup-table gimbal driven by two stepper motors (see "
-                             "docs/gimbal.md).");
+                             "Two-axis lookup-table gimbal driven by two stepper motors, from "
+                             "their profiles (kProfile) or their states (kState); see "
+                             "docs/gimbal.md.");
   py::enum_<Mod::LimitAction>(cls, "LimitAction")
       .value("kReject", Mod::LimitAction::kReject)
       .value("kFlag", Mod::LimitAction::kFlag);
+  py::enum_<Mod::MotorInput>(cls, "MotorInput")
+      .value("kProfile", Mod::MotorInput::kProfile)
+      .value("kState", Mod::MotorInput::kState);
   py::class_<Mod::Config>(cls, "Config", "Set before Reset; read-only afterwards.")
       .def(py::init<>())
       .def_property(
@@ -377,13 +394,17 @@ void bindProfiler(py::module_& m) {
       .def_readwrite("profileHorizon", &Mod::Config::profileHorizon,
                      "[s] window of prescribedRotationProfileOutMsg (>= the task period)")
       .def_readwrite("limits", &Mod::Config::limits, "TipTiltLimits [rad]")
-      .def_readwrite("limitAction", &Mod::Config::limitAction, "kReject (raise) or kFlag (count)");
+      .def_readwrite("limitAction", &Mod::Config::limitAction, "kReject (raise) or kFlag (count)")
+      .def_readwrite("motorInput", &Mod::Config::motorInput,
+                     "kProfile (motor1/2ProfileInMsg, exact) or kState (motor1/2InMsg alone)");
   py::class_<Mod::State>(cls, "State", "Read-only copy of the module's state.")
       .def_readonly("isReset", &Mod::State::isReset)
       .def_readonly("lastUpdateTime", &Mod::State::lastUpdateTime, "[ns]")
       .def_readonly("hasOutput", &Mod::State::hasOutput)
       .def_readonly("limitViolationCount", &Mod::State::limitViolationCount,
-                    "commands whose path left the limits (kFlag)")
+                    "commands (kProfile) or excursions (kState) that left the limits (kFlag)")
+      .def_readonly("outsideLimits", &Mod::State::outsideLimits,
+                    "kState: the last update was outside the limits")
       .def_readonly("lastLimitViolation", &Mod::State::lastLimitViolation)
       .def_readonly("output", &Mod::State::output, "GimbalState written at lastUpdateTime");
   cls.def_readwrite("config", &Mod::config)

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "framework/sim_time.h"
 #include "modules/prescribed_profile.h"
@@ -23,7 +24,8 @@ bool sameConfig(const GimbalProfiler::Config& a, const GimbalProfiler::Config& b
          sameValue(a.limits.tipMin, b.limits.tipMin) &&
          sameValue(a.limits.tipMax, b.limits.tipMax) &&
          sameValue(a.limits.tiltMin, b.limits.tiltMin) &&
-         sameValue(a.limits.tiltMax, b.limits.tiltMax) && a.limitAction == b.limitAction;
+         sameValue(a.limits.tiltMax, b.limits.tiltMax) && a.limitAction == b.limitAction &&
+         a.motorInput == b.motorInput;
 }
 
 void store(const Vec3& v, double (&a)[3]) {
@@ -78,14 +80,37 @@ void GimbalProfiler::Reset(uint64_t CurrentSimNanos) {
     throw std::invalid_argument(who + "profileHorizon must be at least 1 ns, got " +
                                 formatDouble(c.profileHorizon) + " s");
   }
-  motor1ProfileInMsg.requireLinked();
-  motor2ProfileInMsg.requireLinked();
+  if (c.motorInput != MotorInput::kProfile && c.motorInput != MotorInput::kState) {
+    throw std::invalid_argument(who + "motorInput must be kProfile or kState, got " +
+                                std::to_string(static_cast<int>(c.motorInput)));
+  }
+  const bool fromState = c.motorInput == MotorInput::kState;
+  try {
+    if (fromState) {
+      motor1InMsg.requireLinked();
+      motor2InMsg.requireLinked();
+    } else {
+      motor1ProfileInMsg.requireLinked();
+      motor2ProfileInMsg.requireLinked();
+    }
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(
+        std::string(e.what()) +
+        (fromState ? " (config.motorInput = kState reads motor1InMsg and motor2InMsg)"
+                   : " (config.motorInput = kProfile reads motor1ProfileInMsg and "
+                     "motor2ProfileInMsg; set kState to be driven by motor1InMsg and "
+                     "motor2InMsg alone)"));
+  }
   configUsed_ = c;
   segmentCache_.clear();
   state_ = State{};
   state_.isReset = true;
   state_.lastUpdateTime = CurrentSimNanos;
-  if (motor1ProfileInMsg.isWritten() && motor2ProfileInMsg.isWritten()) step(CurrentSimNanos);
+  if (fromState) {
+    if (motor1InMsg.isWritten() && motor2InMsg.isWritten()) stepState(CurrentSimNanos);
+  } else if (motor1ProfileInMsg.isWritten() && motor2ProfileInMsg.isWritten()) {
+    step(CurrentSimNanos);
+  }
 }
 
 void GimbalProfiler::UpdateState(uint64_t CurrentSimNanos) {
@@ -100,6 +125,17 @@ void GimbalProfiler::UpdateState(uint64_t CurrentSimNanos) {
     throw std::invalid_argument(displayName() + ": update time " + std::to_string(CurrentSimNanos) +
                                 " ns precedes the previous one, " +
                                 std::to_string(state_.lastUpdateTime) + " ns");
+  }
+  if (configUsed_.motorInput == MotorInput::kState) {
+    for (const auto* in : {&motor1InMsg, &motor2InMsg}) {
+      if (!in->isWritten()) {
+        throw std::runtime_error(displayName() + "." + in->portName() +
+                                 " has not been written: update the stepper motor before the "
+                                 "gimbal profiler (config.motorInput = kState)");
+      }
+    }
+    stepState(CurrentSimNanos);
+    return;
   }
   if (state_.hasOutput && CurrentSimNanos - state_.lastUpdateTime > horizonNanos_) {
     throw std::invalid_argument(
@@ -214,6 +250,54 @@ void GimbalProfiler::step(uint64_t t) {
   }
   validatePrescribedProfile(prof, "GimbalProfiler.prescribedRotationProfileOutMsg");
 
+  prescribedRotationProfileOutMsg.write(prof, moduleID, t);
+  publish(g, t);
+}
+
+void GimbalProfiler::stepState(uint64_t t) {
+  const StepperMotorMsgPayload& s1 = motor1InMsg();
+  const StepperMotorMsgPayload& s2 = motor2InMsg();
+  const bool flag = configUsed_.limitAction == LimitAction::kFlag;
+  const LookupTable& table = *configUsed_.table;
+  const double ts = nano2sec(t);
+  const StepperMotorMsgPayload* pays[2] = {&s1, &s2};
+  for (int k = 0; k < 2; ++k) {
+    const StepperMotorMsgPayload& p = *pays[k];
+    const std::pair<const char*, double> fields[] = {
+        {"theta", p.theta}, {"thetaDot", p.thetaDot}, {"thetaDDot", p.thetaDDot}};
+    for (const auto& [name, v] : fields) {
+      if (!std::isfinite(v)) {
+        throw std::invalid_argument(displayName() + ": motor" + std::to_string(k + 1) + "InMsg." +
+                                    name + " must be finite, got " + formatDouble(v) +
+                                    " at t = " + formatDouble(ts) + " s");
+      }
+    }
+  }
+  // The message (with the time) is built only when there is a violation.
+  auto v = findAngleLimitViolation(table, s1.theta, s2.theta, configUsed_.limits, "");
+  if (v) {
+    v = findAngleLimitViolation(table, s1.theta, s2.theta, configUsed_.limits,
+                                "at t = " + formatDouble(ts) + " s");
+    if (!flag) {
+      throw std::invalid_argument(displayName() + ": the motor state is rejected: " + *v +
+                                  " (config.limitAction = kReject)");
+    }
+    if (!state_.outsideLimits) ++state_.limitViolationCount;
+    state_.lastLimitViolation = *v;
+  }
+  state_.outsideLimits = v.has_value();
+  GimbalState g;
+  try {
+    g = gimbalFromMotorStates(table, s1.theta, s1.thetaDot, s1.thetaDDot, s2.theta, s2.thetaDot,
+                              s2.thetaDDot, flag);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(displayName() + " (motor1InMsg, motor2InMsg at t = " +
+                                formatDouble(ts) + " s): " + e.what());
+  }
+  publish(g, t);
+}
+
+void GimbalProfiler::publish(const GimbalState& g, uint64_t t) {
   PrescribedRotationMsgPayload rot;
   store(g.rotation.omega_PM_P, rot.omega_PM_P);
   store(g.rotation.omegaPrime_PM_P, rot.omegaPrime_PM_P);
@@ -227,7 +311,6 @@ void GimbalProfiler::step(uint64_t t) {
   prescribedRotationOutMsg.write(rot, moduleID, t);
   prescribedTranslationOutMsg.write(PrescribedTranslationMsgPayload{}, moduleID, t);
   gimbalAnglesOutMsg.write(angles, moduleID, t);
-  prescribedRotationProfileOutMsg.write(prof, moduleID, t);
   state_.output = g;
   state_.lastUpdateTime = t;
   state_.hasOutput = true;

@@ -2,6 +2,7 @@
 #include "math/format.h"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -98,6 +99,11 @@ PrescribedState ModulePrescribedSource::at(double t, Limit limit) const {
     s.rPrime_PM_M = held_.rPrime_PM_M + tau * held_.rPrimePrime_PM_M;
   }
   return s;
+}
+
+void ModulePrescribedSource::setWindow(double validFrom, double validUntil) {
+  validFrom_ = validFrom;
+  validUntil_ = validUntil;
 }
 
 void ModulePrescribedSource::breakpoints(double t0, double t1, std::vector<double>& out) const {
@@ -203,8 +209,27 @@ bool SpacecraftHubDynamics::readInputs(double t_s) {
                                              : 0;
       if (!state_.sourceFromProfile || profileWrites != state_.sourceProfileWrites ||
           translationWrites != state_.sourceTranslationWrites) {
-        state_.source =
-            ModulePrescribedSource::fromProfile(prescribedRotationProfileInMsg(), translation, t_s);
+        const PrescribedRotationProfileMsgPayload& profile = prescribedRotationProfileInMsg();
+        // A rewrite with the same segments (a step spans many profiler updates) and the same
+        // fixed translation describes the same motion: only the window moves.
+        const auto n = static_cast<std::size_t>(profile.numSegments);
+        const bool sameMotion =
+            state_.sourceFromProfile && profile.numSegments == sourceProfile_.numSegments &&
+            n <= static_cast<std::size_t>(kMaxProfileSegments) &&
+            std::memcmp(profile.segments, sourceProfile_.segments,
+                        n * sizeof(PrescribedRotationSegmentPayload)) == 0 &&
+            std::memcmp(&translation, &sourceTranslation_, sizeof(translation)) == 0 &&
+            vec(translation.rPrime_PM_M).isZero(0.0) &&
+            vec(translation.rPrimePrime_PM_M).isZero(0.0) && profile.validFrom <= profile.validUntil;
+        if (sameMotion) {
+          validatePrescribedProfile(profile, "prescribedRotationProfileInMsg");
+          state_.source.setWindow(nano2sec(profile.validFrom), nano2sec(profile.validUntil));
+          rebuilt = false;
+        } else {
+          state_.source = ModulePrescribedSource::fromProfile(profile, translation, t_s);
+          sourceProfile_ = profile;
+          sourceTranslation_ = translation;
+        }
         state_.sourceFromProfile = true;
         state_.sourceProfileWrites = profileWrites;
         state_.sourceTranslationWrites = translationWrites;

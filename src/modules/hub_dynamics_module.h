@@ -64,6 +64,9 @@ class ModulePrescribedSource final : public PrescribedMotionSource {
   PrescribedState at(double t, Limit limit) const override;
   void breakpoints(double t0, double t1, std::vector<double>& out) const override;
 
+  //! A later profile with the same segments (and translation) moves only the window.
+  void setWindow(double validFrom, double validUntil);
+
   bool isProfile() const { return rotation_.has_value(); }
   double validFrom() const { return validFrom_; }
   double validUntil() const { return validUntil_; }
@@ -136,6 +139,9 @@ class SpacecraftHubDynamics : public SysModel {
   std::optional<HubDynamics> model_{};
   State state_{};
   StageMotion lastStage_{};  // last RK4 stage of the latest step (kExact)
+  // The profile and translation state_.source was built from (for same-segment rewrites).
+  PrescribedRotationProfileMsgPayload sourceProfile_{};
+  PrescribedTranslationMsgPayload sourceTranslation_{};
 };
 
 }  // namespace gimbalkit

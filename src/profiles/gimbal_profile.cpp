@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace gimbalkit {
 namespace {
@@ -32,6 +34,54 @@ void stepRange(const MotorMotion& m, double t0, double t1, long long& first, lon
   const double n = static_cast<double>(m.totalSteps());
   first = static_cast<long long>(std::clamp(lo, 0.0, n));
   last = static_cast<long long>(std::clamp(hi, -1.0, n - 1.0));
+}
+
+std::optional<std::string> tableRangeViolation(const LookupTable& table, double th1, double th2,
+                                               const std::string& where) {
+  if (table.contains(th1, th2)) return std::nullopt;
+  const auto& n1 = table.motor1Nodes();
+  const auto& n2 = table.motor2Nodes();
+  return "motor angles " + degPair(th1, th2) + " " + where + " leave the table's range " +
+         degPair(n1.front(), n1.back()) + " x " + degPair(n2.front(), n2.back()) + " (" +
+         table.source() + ")";
+}
+
+std::optional<std::string> tipTiltViolation(const TipTiltLimits& limits, const Vec2& tt,
+                                            const std::string& where) {
+  if (limits.contains(tt(0), tt(1))) return std::nullopt;
+  return "tip/tilt " + degPair(tt(0), tt(1)) + " " + where + " leaves the limits tip [" +
+         formatDouble(limits.tipMin * kRadToDeg) + ", " + formatDouble(limits.tipMax * kRadToDeg) +
+         "] deg, tilt [" + formatDouble(limits.tiltMin * kRadToDeg) + ", " +
+         formatDouble(limits.tiltMax * kRadToDeg) + "] deg";
+}
+
+// Node index lo of the cell [nodes[lo], nodes[lo + 1]] that motion from theta towards
+// direction enters (at a node within kMotorNodeSnap: the cell on that side); false when that
+// motion leaves the range.
+bool motionCell(const std::vector<double>& nodes, double theta, int direction, std::size_t& lo) {
+  const std::size_t n = nodes.size();
+  const std::size_t k =
+      static_cast<std::size_t>(std::upper_bound(nodes.begin(), nodes.end(), theta) - nodes.begin());
+  // nodes[k - 1] <= theta < nodes[k]
+  std::size_t on = n;
+  if (k > 0 && theta - nodes[k - 1] <= kMotorNodeSnap) {
+    on = k - 1;
+  } else if (k < n && nodes[k] - theta <= kMotorNodeSnap) {
+    on = k;
+  }
+  if (on < n) {
+    if (direction > 0) {
+      if (on + 1 >= n) return false;
+      lo = on;
+    } else {
+      if (on == 0) return false;
+      lo = on - 1;
+    }
+    return true;
+  }
+  if (k == 0 || k >= n) return false;  // beyond the range (clamped): the attitude is held
+  lo = k - 1;
+  return true;
 }
 
 }  // namespace
@@ -283,6 +333,94 @@ std::vector<GimbalStep> gimbalStepsInWindow(const LookupTable& table, const Moto
   return out;
 }
 
+Vec3 tableRateAxis(const LookupTable& table, int motor, double theta1, double theta2, int direction,
+                   bool clampToTable) {
+  if (motor != 1 && motor != 2) {
+    throw std::invalid_argument("tableRateAxis: motor must be 1 or 2, got " +
+                                std::to_string(motor));
+  }
+  if (direction != 1 && direction != -1) {
+    throw std::invalid_argument("tableRateAxis: direction must be +1 or -1, got " +
+                                std::to_string(direction));
+  }
+  const std::vector<double>& nodes = motor == 1 ? table.motor1Nodes() : table.motor2Nodes();
+  std::size_t lo = 0;
+  if (!motionCell(nodes, motor == 1 ? theta1 : theta2, direction, lo)) return Vec3::Zero();
+  const double nLo = nodes[lo], nHi = nodes[lo + 1];
+  const Mat3 a =
+      motor == 1 ? table.dcm(nLo, theta2, clampToTable) : table.dcm(theta1, nLo, clampToTable);
+  const Mat3 b =
+      motor == 1 ? table.dcm(nHi, theta2, clampToTable) : table.dcm(theta1, nHi, clampToTable);
+  const Vec4 rel = dcmToEp(Mat3(b * a.transpose()));  // beta0 >= 0: the short geodesic
+  const Vec3 v = rel.tail<3>();
+  const double s = v.norm();
+  if (s == 0.0) return Vec3::Zero();
+  return (2.0 * std::atan2(s, rel(0)) / (nHi - nLo)) * Vec3(v / s);
+}
+
+GimbalState gimbalFromMotorStates(const LookupTable& table, double theta1, double thetaDot1,
+                                  double thetaDDot1, double theta2, double thetaDot2,
+                                  double thetaDDot2, bool clampToTable) {
+  const std::pair<const char*, double> inputs[] = {{"theta1 [rad]", theta1},
+                                                   {"thetaDot1 [rad/s]", thetaDot1},
+                                                   {"thetaDDot1 [rad/s^2]", thetaDDot1},
+                                                   {"theta2 [rad]", theta2},
+                                                   {"thetaDot2 [rad/s]", thetaDot2},
+                                                   {"thetaDDot2 [rad/s^2]", thetaDDot2}};
+  for (const auto& [name, v] : inputs) {
+    if (!std::isfinite(v)) {
+      throw std::invalid_argument(std::string("gimbalFromMotorStates: ") + name +
+                                  " must be finite, got " + formatDouble(v));
+    }
+  }
+  if (thetaDot1 != 0.0 && thetaDot2 != 0.0) {
+    throw std::invalid_argument(
+        "gimbalFromMotorStates: both motors move (thetaDot1 = " + formatDouble(thetaDot1) +
+        ", thetaDot2 = " + formatDouble(thetaDot2) +
+        " rad/s): the gimbal profiler supports sequential actuation only (one motor stepping at "
+        "a time, as in the paper); finish one motor's command before commanding the other");
+  }
+  GimbalState g;
+  g.theta1 = theta1;
+  g.theta2 = theta2;
+  g.rotation.dcm_PM = table.dcm(theta1, theta2, clampToTable);
+  g.rotation.sigma_PM = dcmToMrp(g.rotation.dcm_PM);
+  const double rate[2] = {thetaDot1, thetaDot2};
+  const double accel[2] = {thetaDDot1, thetaDDot2};
+  for (int k = 0; k < 2; ++k) {
+    const double lead = rate[k] != 0.0 ? rate[k] : accel[k];
+    if (lead == 0.0) continue;
+    const Vec3 w = tableRateAxis(table, k + 1, theta1, theta2, lead > 0.0 ? 1 : -1, clampToTable);
+    g.rotation.omega_PM_P += w * rate[k];
+    g.rotation.omegaPrime_PM_P += w * accel[k];
+  }
+  if (thetaDot1 != 0.0) {
+    g.movingMotor = 1;
+  } else if (thetaDot2 != 0.0) {
+    g.movingMotor = 2;
+  } else if (thetaDDot1 != 0.0) {
+    g.movingMotor = 1;
+  } else if (thetaDDot2 != 0.0) {
+    g.movingMotor = 2;
+  }
+  const Vec2 tt = table.tipTilt(theta1, theta2, clampToTable);
+  g.tip = tt(0);
+  g.tilt = tt(1);
+  const Vec2 rates =
+      euler2Rates(table.eulerI(), table.eulerJ(), g.rotation.dcm_PM, g.rotation.omega_PM_P);
+  g.tipDot = rates(0);
+  g.tiltDot = rates(1);
+  return g;
+}
+
+std::optional<std::string> findAngleLimitViolation(const LookupTable& table, double theta1,
+                                                   double theta2, const TipTiltLimits& limits,
+                                                   const std::string& where) {
+  limits.validate();
+  if (auto v = tableRangeViolation(table, theta1, theta2, where)) return v;
+  return tipTiltViolation(limits, table.tipTilt(theta1, theta2, true), where);
+}
+
 std::optional<std::string> findLimitViolation(const LookupTable& table, const MotorMotion& m1,
                                               const MotorMotion& m2, const TipTiltLimits& limits) {
   validateMotorMotion(m1, "motor 1 motion");
@@ -290,27 +428,11 @@ std::optional<std::string> findLimitViolation(const LookupTable& table, const Mo
   requireSequential(m1, m2);
   limits.validate();
   const int i = table.eulerI(), j = table.eulerJ();
-  const auto checkAngles = [&](double th1, double th2,
-                               const std::string& where) -> std::optional<std::string> {
-    if (!table.contains(th1, th2)) {
-      const auto& n1 = table.motor1Nodes();
-      const auto& n2 = table.motor2Nodes();
-      return "motor angles " + degPair(th1, th2) + " " + where + " leave the table's range " +
-             degPair(n1.front(), n1.back()) + " x " + degPair(n2.front(), n2.back()) + " (" +
-             table.source() + ")";
-    }
-    return std::nullopt;
+  const auto checkAngles = [&](double th1, double th2, const std::string& where) {
+    return tableRangeViolation(table, th1, th2, where);
   };
-  const auto checkTipTilt = [&](const Vec2& tt,
-                                const std::string& where) -> std::optional<std::string> {
-    if (!limits.contains(tt(0), tt(1))) {
-      return "tip/tilt " + degPair(tt(0), tt(1)) + " " + where + " leaves the limits tip [" +
-             formatDouble(limits.tipMin * kRadToDeg) + ", " +
-             formatDouble(limits.tipMax * kRadToDeg) + "] deg, tilt [" +
-             formatDouble(limits.tiltMin * kRadToDeg) + ", " +
-             formatDouble(limits.tiltMax * kRadToDeg) + "] deg";
-    }
-    return std::nullopt;
+  const auto checkTipTilt = [&](const Vec2& tt, const std::string& where) {
+    return tipTiltViolation(limits, tt, where);
   };
   // The configuration before the first step of either motor.
   const double tFirst = std::min(m1.totalSteps() > 0 ? m1.stepStartTime : m2.stepStartTime,

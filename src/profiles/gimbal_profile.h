@@ -174,6 +174,40 @@ std::vector<GimbalStep> gimbalStepsInWindow(const LookupTable& table, const Moto
                                             bool clampToTable = false,
                                             StepSegmentCache* cache = nullptr);
 
+// ---- motor-state input (sampled motors, e.g. Basilisk's stepperMotor) -----------------------
+
+//! [rad] a motor angle within this of a table node counts as on it when the cell of its motion
+//! is chosen (the attitude itself uses the angle as given).
+constexpr double kMotorNodeSnap = 1e-9;
+
+//! Rate axis w [rad/rad] of the table attitude along motor `motor` (1 or 2) at (theta1, theta2),
+//! the other motor held, in the cell that motion towards `direction` (+1 or -1) enters (at a
+//! node, the cell on that side): w = (Phi / (n_hi - n_lo)) e, (Phi, e) = PRV([C_hi][C_lo]^T) of
+//! the table attitudes at the cell's two nodes of the moving motor and the other motor's angle,
+//! so omega_PM_P = w thetaDot. Exact when the table's attitude moves along that geodesic: for
+//! motor 2 always (the second slerp stage), for motor 1 when theta2 is on a node; with theta2
+//! off the grid the two-stage interpolation is not a geodesic in theta1 and w is the cell's
+//! chord at theta2 (docs/gimbal.md). Zero when the motion leaves the table at its edge.
+Vec3 tableRateAxis(const LookupTable& table, int motor, double theta1, double theta2, int direction,
+                   bool clampToTable = false);
+
+//! Gimbal state from the motors' sampled states (StepperMotorMsgPayload theta [rad], thetaDot
+//! [rad/s], thetaDDot [rad/s^2]): [PM] = table.dcm(theta1, theta2); omega_PM_P = sum_k w_k
+//! thetaDot_k, omegaPrime_PM_P = sum_k w_k thetaDDot_k, w_k = tableRateAxis in the direction of
+//! motor k's motion (sign of thetaDot, or of thetaDDot when thetaDot = 0). A value that is not
+//! finite, or both thetaDot nonzero (simultaneous motion), throws std::invalid_argument.
+//! Inside one table cell with one motor moving this equals evaluateGimbal at the same instant
+//! (ERRATA item 5) whenever w is exact (above). clampToTable forces clamping into the table.
+GimbalState gimbalFromMotorStates(const LookupTable& table, double theta1, double thetaDot1,
+                                  double thetaDDot1, double theta2, double thetaDot2,
+                                  double thetaDDot2, bool clampToTable = false);
+
+//! The gimbal at motor angles (theta1, theta2) outside the table's motor range or the tip/tilt
+//! limits, as a message naming the values and `where`; nullopt when inside.
+std::optional<std::string> findAngleLimitViolation(const LookupTable& table, double theta1,
+                                                   double theta2, const TipTiltLimits& limits,
+                                                   const std::string& where);
+
 //! First place where the described motion (every remaining step's end attitude and geodesic
 //! midpoint, and the initial rest attitude) leaves the tip/tilt limits or the table's motor
 //! range, as a message; nullopt when it stays inside.

@@ -75,6 +75,22 @@ std::string GimbalProfiler::getLimitAction() const {
                                                                                          : "reject";
 }
 
+void GimbalProfiler::setMotorInput(const std::string& input) {
+  using I = gimbalkit::GimbalProfiler::MotorInput;
+  if (input == "profile") {
+    impl_->core.config.motorInput = I::kProfile;
+  } else if (input == "state") {
+    impl_->core.config.motorInput = I::kState;
+  } else {
+    throw std::invalid_argument(
+        "GimbalProfiler.motorInput must be \"profile\" or \"state\", got \"" + input + "\"");
+  }
+}
+std::string GimbalProfiler::getMotorInput() const {
+  return impl_->core.config.motorInput == gimbalkit::GimbalProfiler::MotorInput::kState ? "state"
+                                                                                        : "profile";
+}
+
 int GimbalProfiler::getLimitViolationCount() const {
   return impl_->core.state().limitViolationCount;
 }

@@ -3,11 +3,12 @@
 // copies its outputs to Basilisk messages after. prescribedRotationOutMsg feeds Basilisk's
 // prescribedMotionStateEffector.prescribedRotationInMsg.
 //
-// motor1ProfileInMsg / motor2ProfileInMsg (the extension's StepperMotorProfileMsg, written by
-// gimbalkit_bsk's StepperMotor) are required: the gimbal's motion is computed exactly from the
-// motors' analytic step descriptions. motor1InMsg / motor2InMsg (Basilisk's StepperMotorMsg)
-// are optional consistency checks, as in gimbalkit. Basilisk's own stepperMotor writes no
-// profile, so it cannot drive this module (docs/basilisk.md says what that would need).
+// setMotorInput("profile") (default): motor1ProfileInMsg / motor2ProfileInMsg (the extension's
+// StepperMotorProfileMsg, written by gimbalkit_bsk's StepperMotor) are required and the gimbal's
+// motion is computed exactly from the motors' analytic step descriptions; motor1InMsg /
+// motor2InMsg (Basilisk's StepperMotorMsg) are optional consistency checks, as in gimbalkit.
+// setMotorInput("state"): motor1InMsg / motor2InMsg alone drive the gimbal (theta, thetaDot,
+// thetaDDot at each update), so Basilisk's own stepperMotor can drive it (docs/basilisk.md).
 // gimbalkit's prescribedRotationProfileOutMsg has no Basilisk consumer and is not bridged.
 #pragma once
 
@@ -47,14 +48,19 @@ class GimbalProfiler : public SysModel {
   //! What a commanded path leaving the limits does: "reject" (throw) or "flag" (count it).
   void setLimitAction(const std::string& action);
   std::string getLimitAction() const;
-  //! Commands whose path left the limits ("flag"), and the message of the last one.
+  //! Which inputs drive the gimbal: "profile" (motor1/2ProfileInMsg, exact) or "state"
+  //! (motor1/2InMsg alone, e.g. Basilisk's stepperMotor).
+  void setMotorInput(const std::string& input);
+  std::string getMotorInput() const;
+  //! Commands ("profile") or excursions ("state") that left the limits ("flag"), and the
+  //! message of the last one.
   int getLimitViolationCount() const;
   std::string getLastLimitViolation() const;
 
-  ReadFunctor<StepperMotorMsgPayload> motor1InMsg;                       //!< optional check
-  ReadFunctor<StepperMotorMsgPayload> motor2InMsg;                       //!< optional check
-  ReadFunctor<StepperMotorProfileMsgPayload> motor1ProfileInMsg;         //!< required
-  ReadFunctor<StepperMotorProfileMsgPayload> motor2ProfileInMsg;         //!< required
+  ReadFunctor<StepperMotorMsgPayload> motor1InMsg;                       //!< "state": required
+  ReadFunctor<StepperMotorMsgPayload> motor2InMsg;                       //!< "state": required
+  ReadFunctor<StepperMotorProfileMsgPayload> motor1ProfileInMsg;         //!< "profile": required
+  ReadFunctor<StepperMotorProfileMsgPayload> motor2ProfileInMsg;         //!< "profile": required
   Message<PrescribedRotationMsgPayload> prescribedRotationOutMsg;        //!< sigma_PM, rates
   Message<PrescribedTranslationMsgPayload> prescribedTranslationOutMsg;  //!< zeros (fixed mount)
   Message<GimbalAnglesMsgPayload> gimbalAnglesOutMsg;                    //!< tip, tilt and rates

@@ -17,7 +17,7 @@ gimbalkit_bsk = require_basilisk_and_extension()
 
 import gimbalkit  # noqa: E402
 from Basilisk.architecture import messaging  # noqa: E402
-from Basilisk.simulation import prescribedMotionStateEffector  # noqa: E402
+from Basilisk.simulation import prescribedMotionStateEffector, spacecraft  # noqa: E402
 from Basilisk.simulation import stepperMotor as bskStepperMotor  # noqa: E402
 from Basilisk.utilities import SimulationBaseClass, macros  # noqa: E402
 from gimbalkit_bsk import gimbalProfiler, stepController, stepperMotor  # noqa: E402
@@ -96,7 +96,7 @@ def test_gimbal_inputs_accept_basilisk_types_and_effector_takes_our_rotation():
                       gimbalkit_bsk.messaging.StepperMotorProfileMsg)
 
 
-def test_gimbal_driven_by_basilisk_stepper_alone_names_the_missing_profile_input():
+def test_gimbal_profile_mode_with_basilisk_steppers_names_the_missing_profile_input():
     sim = SimulationBaseClass.SimBaseClass()
     sim.CreateNewProcess("p").addTask(sim.CreateNewTask("t", macros.sec2nano(0.1)))
     cmd = messaging.MotorStepCommandMsg().write(messaging.MotorStepCommandMsgPayload())
@@ -111,11 +111,172 @@ def test_gimbal_driven_by_basilisk_stepper_alone_names_the_missing_profile_input
     gimbal = gimbalProfiler.GimbalProfiler()
     gimbal.ModelTag = "gimbal"
     gimbal.setTableFile(TABLE)
+    assert gimbal.getMotorInput() == "profile"  # the default
     gimbal.motor1InMsg.subscribeTo(motors[0].stepperMotorOutMsg)
     gimbal.motor2InMsg.subscribeTo(motors[1].stepperMotorOutMsg)
     sim.AddModelToTask("t", gimbal)
-    with pytest.raises(RuntimeError, match="gimbal.motor1ProfileInMsg is not connected"):
+    with pytest.raises(RuntimeError, match="gimbal.motor1ProfileInMsg is not connected.*kState"):
         sim.InitializeSimulation()
+
+
+def test_gimbal_state_mode_names_the_missing_motor_input():
+    sim = SimulationBaseClass.SimBaseClass()
+    sim.CreateNewProcess("p").addTask(sim.CreateNewTask("t", macros.sec2nano(0.1)))
+    motor = bskStepperMotor.StepperMotor()
+    gimbal = gimbalProfiler.GimbalProfiler()
+    gimbal.ModelTag = "gimbal"
+    gimbal.setTableFile(TABLE)
+    gimbal.setMotorInput("state")
+    assert gimbal.getMotorInput() == "state"
+    with pytest.raises(ValueError, match='"profile" or "state", got "sampled"'):
+        gimbal.setMotorInput("sampled")
+    gimbal.motor1InMsg.subscribeTo(motor.stepperMotorOutMsg)
+    sim.AddModelToTask("t", gimbal)
+    with pytest.raises(RuntimeError,
+                       match=r"gimbal.motor2InMsg is not connected.*config.motorInput = kState"):
+        sim.InitializeSimulation()
+
+
+def test_basilisk_steppers_drive_the_gimbal_and_the_effector():
+    """Basilisk stepperMotor x2 -> gimbalkit_bsk GimbalProfiler ("state") -> Basilisk's
+    prescribedMotionStateEffector on a spacecraft, beside gimbalkit's exact chain (StepController,
+    StepperMotor x2, GimbalProfiler "profile") on the same step counts. Motor 1 steps backwards
+    with motor 2 on a table node, then motor 2 forwards with motor 1 off the grid: inside each
+    table cell the table's attitude moves along the cell's geodesic, so the two gimbals agree to
+    round-off wherever the motors report the same state. At the samples completing a Basilisk
+    step its thetaDDot is the stale -a (difference 1), which only the state-driven gimbal's
+    omegaPrime_PM_P inherits."""
+    dt_s, step_time = 0.1, 1.0
+    theta0 = (10 * DEG, 20 * DEG)
+    steps = (-3, 4)
+    sim = SimulationBaseClass.SimBaseClass()
+    proc = sim.CreateNewProcess("proc")
+    proc.addTask(sim.CreateNewTask("task", macros.sec2nano(dt_s)))
+    # Basilisk's chain: each motor has its own command message, written from Python.
+    cmds = [messaging.MotorStepCommandMsg() for _ in (1, 2)]
+    cmds[0].write(messaging.MotorStepCommandMsgPayload(stepsCommanded=steps[0]))
+    cmds[1].write(messaging.MotorStepCommandMsgPayload(stepsCommanded=0))
+    bsk = []
+    for k in (0, 1):
+        m = bskStepperMotor.StepperMotor()
+        m.ModelTag = f"basiliskMotor{k + 1}"
+        m.setThetaInit(theta0[k])
+        m.setStepAngle(0.5 * DEG)
+        m.setStepTime(step_time)
+        m.motorStepCommandInMsg.subscribeTo(cmds[k])
+        sim.AddModelToTask("task", m, 30)
+        bsk.append(m)
+    gimbal = gimbalProfiler.GimbalProfiler()
+    gimbal.ModelTag = "stateGimbal"
+    gimbal.setTableFile(TABLE)
+    gimbal.setMotorInput("state")
+    gimbal.motor1InMsg.subscribeTo(bsk[0].stepperMotorOutMsg)
+    gimbal.motor2InMsg.subscribeTo(bsk[1].stepperMotorOutMsg)
+    sim.AddModelToTask("task", gimbal, 20)
+    # gimbalkit's exact chain.
+    controller = stepController.StepController()
+    controller.setMotorSteps(*steps)
+    ours = []
+    for k in (0, 1):
+        m = stepperMotor.StepperMotor()
+        m.ModelTag = f"gimbalkitMotor{k + 1}"
+        m.setThetaInit(theta0[k])
+        m.setStepAngle(0.5 * DEG)
+        m.setStepTime(step_time)
+        ours.append(m)
+    controller.motor1ProfileInMsg.subscribeTo(ours[0].stepperMotorProfileOutMsg)
+    controller.motor2ProfileInMsg.subscribeTo(ours[1].stepperMotorProfileOutMsg)
+    ours[0].motorStepCommandInMsg.subscribeTo(controller.motor1StepCommandOutMsg)
+    ours[1].motorStepCommandInMsg.subscribeTo(controller.motor2StepCommandOutMsg)
+    exact = gimbalProfiler.GimbalProfiler()
+    exact.ModelTag = "exactGimbal"
+    exact.setTableFile(TABLE)
+    exact.setProfileHorizon(dt_s)
+    exact.motor1ProfileInMsg.subscribeTo(ours[0].stepperMotorProfileOutMsg)
+    exact.motor2ProfileInMsg.subscribeTo(ours[1].stepperMotorProfileOutMsg)
+    sim.AddModelToTask("task", controller, 40)
+    sim.AddModelToTask("task", ours[0], 30)
+    sim.AddModelToTask("task", ours[1], 29)
+    sim.AddModelToTask("task", exact, 20)
+    # Basilisk's spacecraft with the state-driven platform.
+    sc = spacecraft.Spacecraft()
+    sc.ModelTag = "spacecraft"
+    sc.hub.mHub = 800.0
+    sc.hub.IHubPntBc_B = np.diag([900.0, 800.0, 600.0])
+    eff = prescribedMotionStateEffector.PrescribedMotionStateEffector()
+    eff.ModelTag = "platform"
+    eff.setMass(100.0)
+    eff.setIPntPc_P(np.diag([50.0, 60.0, 40.0]))
+    eff.setR_PcP_P(np.array([0.0, 0.0, 0.5]))
+    eff.setR_MB_B(np.array([1.0, 0.0, 0.0]))
+    table = gimbalkit.LookupTable.fromFile(TABLE)
+    eff.setSigma_PM(np.asarray(table.mrp(*theta0)))
+    eff.prescribedRotationInMsg.subscribeTo(gimbal.prescribedRotationOutMsg)
+    eff.prescribedTranslationInMsg.subscribeTo(gimbal.prescribedTranslationOutMsg)
+    sc.addStateEffector(eff)
+    sim.AddModelToTask("task", sc, 10)
+    sim.AddModelToTask("task", eff, 9)
+    recs = {name: msg.recorder() for name, msg in (
+        ("state", gimbal.prescribedRotationOutMsg), ("exact", exact.prescribedRotationOutMsg),
+        ("m1", bsk[0].stepperMotorOutMsg), ("m2", bsk[1].stepperMotorOutMsg),
+        ("g1", ours[0].stepperMotorOutMsg), ("g2", ours[1].stepperMotorOutMsg),
+        ("sc", sc.scStateOutMsg))}
+    for r in recs.values():
+        sim.AddModelToTask("task", r)
+    sim.InitializeSimulation()
+    first_end = abs(steps[0]) * step_time
+    sim.ConfigureStopTime(macros.sec2nano(first_end))
+    sim.ExecuteSimulation()
+    # Written at the end of motor 1's last step: Basilisk anchors it there (difference 2), which
+    # is where gimbalkit's controller starts motor 2.
+    cmds[1].write(messaging.MotorStepCommandMsgPayload(stepsCommanded=steps[1]),
+                  sim.TotalSim.CurrentNanos)
+    sim.ConfigureStopTime(macros.sec2nano(first_end + abs(steps[1]) * step_time + 1.0))
+    sim.ExecuteSimulation()
+
+    get = {k: {f: np.asarray(getattr(r, f)) for f in ("sigma_PM", "omega_PM_P",
+                                                       "omegaPrime_PM_P")}
+           for k, r in recs.items() if k in ("state", "exact")}
+    b1, b2 = ({f: np.asarray(getattr(recs[k], f)) for f in ("theta", "thetaDDot", "stepCount")}
+              for k in ("m1", "m2"))
+    g1, g2 = ({f: np.asarray(getattr(recs[k], f)) for f in ("theta", "thetaDDot")}
+              for k in ("g1", "g2"))
+    n = len(b1["theta"])
+    assert n == 81  # 0 to 8 s
+    np.testing.assert_allclose(b1["theta"], g1["theta"], rtol=0, atol=kTolAngle)
+    np.testing.assert_allclose(b2["theta"], g2["theta"], rtol=0, atol=kTolAngle)
+    stale = np.union1d(completion_samples(b1), completion_samples(b2))
+    assert len(stale) == abs(steps[0]) + abs(steps[1])
+    agree = np.setdiff1d(np.arange(n), stale)
+    # Where the motors report the same state the gimbals agree to round-off...
+    same = ((np.abs(b1["thetaDDot"] - g1["thetaDDot"]) <= kTolAngle)
+            & (np.abs(b2["thetaDDot"] - g2["thetaDDot"]) <= kTolAngle))
+    np.testing.assert_array_equal(np.flatnonzero(same), agree)
+    for f in ("sigma_PM", "omega_PM_P", "omegaPrime_PM_P"):
+        np.testing.assert_allclose(get["state"][f][agree], get["exact"][f][agree], rtol=0,
+                                   atol=kTolAngle, err_msg=f)
+    assert np.abs(get["exact"]["omega_PM_P"][agree]).max() > 1e-3  # the comparison saw motion
+    # ...and at completion samples attitude and rate still agree, the acceleration does not:
+    # the state-driven gimbal turns Basilisk's stale thetaDDot into omegaPrime_PM_P.
+    for f in ("sigma_PM", "omega_PM_P"):
+        np.testing.assert_allclose(get["state"][f][stale], get["exact"][f][stale], rtol=0,
+                                   atol=kTolAngle, err_msg=f)
+    accel = 4.0 * 0.5 * DEG / step_time ** 2
+    for k in stale:
+        th1, th2 = b1["theta"][k], b2["theta"][k]
+        want = np.zeros(3)
+        for motor, b in ((1, b1), (2, b2)):
+            a = b["thetaDDot"][k]
+            if a != 0.0:
+                assert abs(a) == pytest.approx(accel, rel=1e-12)  # the stale value
+                want += a * gimbalkit.tableRateAxis(table, motor, th1, th2, 1 if a > 0 else -1)
+        np.testing.assert_allclose(get["state"]["omegaPrime_PM_P"][k], want, rtol=0,
+                                   atol=kTolAngle)
+        assert np.linalg.norm(get["state"]["omegaPrime_PM_P"][k]
+                              - get["exact"]["omegaPrime_PM_P"][k]) > 1e-3
+    # The effector drove Basilisk's spacecraft: the hub, starting at rest, reacts.
+    omega_B = np.asarray(recs["sc"].omega_BN_B)
+    assert np.all(np.isfinite(omega_B)) and np.abs(omega_B).max() > 1e-6
 
 
 def test_setters_validate_and_classes_reject_unknown_attributes():
@@ -368,3 +529,32 @@ def test_basilisk_scenario_matches_gimbalkit_scenario():
             assert np.abs(ours[name] - ref[name]).max() <= tol, name
         else:
             np.testing.assert_array_equal(ours[name], ref[name], err_msg=name)  # time_s
+
+
+def test_basilisk_scenario_with_basilisk_motors():
+    """--basilisk-motors: Basilisk's stepperMotor modules drive the gimbal (motor-state input).
+    The motor angles and the platform's attitude and rate are those of the default chain; the
+    acceleration differs only at Basilisk's step-completion samples (difference 1)."""
+    from gimbalkit.config import parse_config
+
+    scenario = _scenario_module()
+    cfg = parse_config({"command": {"steps": [3, 2]}, "simulation": {"stop_time_s": 7.0}})
+    runs = {}
+    for name, bsk_motors in (("ours", False), ("basilisk", True)):
+        built = scenario.build(cfg, profiler_step_s=0.1, basilisk_motors=bsk_motors)
+        assert ("controller" in built.modules) == (not bsk_motors)
+        built.execute()
+        runs[name] = scenario.columns(built)
+    ours, bsk = runs["ours"], runs["basilisk"]
+    for name in ("motor1_theta_deg", "motor2_theta_deg"):
+        np.testing.assert_allclose(bsk[name], ours[name], rtol=0, atol=kTolAngle / DEG,
+                                   err_msg=name)
+    for name in (f"{stem}_{i}" for stem in ("sigma_PM", "omega_PM_P") for i in (1, 2, 3)):
+        np.testing.assert_allclose(bsk[name], ours[name], rtol=0, atol=kTolAngle, err_msg=name)
+    assert np.abs(ours["omega_PM_P_1"]).max() > 1e-3
+    prime = np.column_stack([bsk[f"omegaPrime_PM_P_{i}"] - ours[f"omegaPrime_PM_P_{i}"]
+                             for i in (1, 2, 3)])
+    differs = np.flatnonzero(np.linalg.norm(prime, axis=1) > kTolAngle)
+    np.testing.assert_allclose(ours["time_s"][differs], [1.0, 2.0, 3.0, 4.0, 5.0], rtol=0,
+                               atol=1e-9)  # one output sample per completed step
+    assert np.all(np.isfinite(bsk["H_N_1"]))

@@ -245,3 +245,68 @@ def test_profiler_config_errors(table):
         prof.Reset(0)
     with pytest.raises(AttributeError):
         prof.config.horizon = 2.0  # noqa: B018  (typo: no dynamic attributes)
+
+
+# ---- motor-state input (kState) -----------------------------------------------------------------
+
+KTOL_STATE_VS_PROFILE = 1e-12  # kState vs kProfile on steps inside one table cell (ERRATA 5)
+
+
+def test_core_gimbal_from_motor_states(table):
+    g = gk.gimbalFromMotorStates(table, 3.3 * D2R, 0.0, 0.0, 10 * D2R, -0.01, 0.02)
+    assert g.movingMotor == 2 and g.rotation.omega_PM_P.shape == (3,)
+    np.testing.assert_array_equal(g.rotation.dcm_PM, table.dcm(3.3 * D2R, 10 * D2R))
+    w = gk.tableRateAxis(table, 2, 3.3 * D2R, 10 * D2R, -1)
+    assert isinstance(w, np.ndarray) and w.shape == (3,)
+    np.testing.assert_allclose(g.rotation.omega_PM_P, -0.01 * w, rtol=0, atol=KTOL_SAME)
+    np.testing.assert_allclose(g.rotation.omegaPrime_PM_P, 0.02 * w, rtol=0, atol=KTOL_SAME)
+    with pytest.raises(ValueError, match="thetaDDot1 .* must be finite, got nan"):
+        gk.gimbalFromMotorStates(table, 0.1, 0.0, float("nan"), 0.2, 0.0, 0.0)
+    with pytest.raises(ValueError, match="sequential actuation"):
+        gk.gimbalFromMotorStates(table, 0.1, 0.01, 0.0, 0.2, 0.01, 0.0)
+    with pytest.raises(ValueError, match="theta1 .* outside the table's range"):
+        gk.gimbalFromMotorStates(table, 3.0, 0.0, 0.0, 0.2, 0.0, 0.0)
+    clamped = gk.gimbalFromMotorStates(table, 3.0, 0.01, 0.0, 0.2, 0.0, 0.0, clampToTable=True)
+    np.testing.assert_array_equal(clamped.rotation.omega_PM_P, np.zeros(3))
+    assert "leaves the limits" in gk.findAngleLimitViolation(
+        table, 0.0, 0.0, gk.TipTiltLimits(tipMax=10 * D2R), "here")
+    assert gk.findAngleLimitViolation(table, 0.0, 0.0, gk.TipTiltLimits()) is None
+
+
+def test_profiler_state_mode_matches_profile_mode(table):
+    sim, motors, cmds, prof = build_sim(table)
+    state = gk.GimbalProfiler()
+    state.ModelTag = "gimbalFromStates"
+    state.config.table = table
+    state.config.motorInput = gk.GimbalProfiler.MotorInput.kState
+    assert state.config.motorInput == gk.GimbalProfiler.MotorInput.kState
+    state.motor1InMsg.subscribeTo(motors[0].stepperMotorOutMsg)
+    state.motor2InMsg.subscribeTo(motors[1].stepperMotorOutMsg)
+    sim.AddModelToTask("task", state, 5)
+    recs = [p.prescribedRotationOutMsg.recorder() for p in (prof, state)]
+    for r in recs:
+        sim.AddModelToTask("task", r, 1)
+    cmds[0].write(gk.MotorStepCommandMsgPayload(stepsCommanded=6))  # 0 -> 3 deg, motor 2 at 0
+    sim.InitializeSimulation()
+    sim.ConfigureStopTime(macros.sec2nano(7.0))
+    sim.ExecuteSimulation()
+    a, b = recs
+    assert b.sigma_PM.shape == (15, 3)
+    for field in ("sigma_PM", "omega_PM_P", "omegaPrime_PM_P"):
+        np.testing.assert_allclose(getattr(b, field), getattr(a, field), rtol=0,
+                                   atol=KTOL_STATE_VS_PROFILE, err_msg=field)
+    assert np.abs(b.omega_PM_P).max() > 0.0
+    assert not state.prescribedRotationProfileOutMsg.isWritten()  # no analytic motion known
+    assert state.state.output.theta1 == pytest.approx(3 * D2R, abs=KTOL_SAME)
+
+
+def test_profiler_state_mode_errors(table):
+    prof = gk.GimbalProfiler()
+    prof.ModelTag = "gimbal"
+    prof.config.table = table
+    prof.config.motorInput = gk.GimbalProfiler.MotorInput.kState
+    with pytest.raises(RuntimeError,
+                       match=r"gimbal.motor1InMsg is not connected.*config.motorInput = kState"):
+        prof.Reset(0)
+    with pytest.raises(TypeError):
+        prof.config.motorInput = "state"  # an enum, not a string

@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import typing
 from . import _testing
-__all__: list[str] = ['ConstantPrescribedSource', 'CouplingMode', 'ExecutionEntry', 'ExtForceTorqueMsg', 'ExtForceTorqueMsgPayload', 'ExtForceTorqueMsgReader', 'ExtForceTorqueMsgRecorder', 'FunctionPrescribedSource', 'GimbalAnglesMsg', 'GimbalAnglesMsgPayload', 'GimbalAnglesMsgReader', 'GimbalAnglesMsgRecorder', 'GimbalProfiler', 'GimbalState', 'GimbalStep', 'GimbalTipTiltRefMsg', 'GimbalTipTiltRefMsgPayload', 'GimbalTipTiltRefMsgReader', 'GimbalTipTiltRefMsgRecorder', 'GimbaledThrusterConfig', 'HingedRigidBodyMsg', 'HingedRigidBodyMsgPayload', 'HingedRigidBodyMsgReader', 'HingedRigidBodyMsgRecorder', 'HubAccelerations', 'HubConfig', 'HubDynamics', 'HubDynamicsConfig', 'HubDynamicsMsg', 'HubDynamicsMsgPayload', 'HubDynamicsMsgReader', 'HubDynamicsMsgRecorder', 'HubInputs', 'HubOutputs', 'HubPropagator', 'HubState', 'IntegrationOptions', 'IntegrationStats', 'Limit', 'LookupTable', 'MotorMotion', 'MotorStepCommandMsg', 'MotorStepCommandMsgPayload', 'MotorStepCommandMsgReader', 'MotorStepCommandMsgRecorder', 'MotorStepCountsMsg', 'MotorStepCountsMsgPayload', 'MotorStepCountsMsgReader', 'MotorStepCountsMsgRecorder', 'MsgHeader', 'PlatformKinematics', 'PrescribedBodyConfig', 'PrescribedMotionSource', 'PrescribedRotationMsg', 'PrescribedRotationMsgPayload', 'PrescribedRotationMsgReader', 'PrescribedRotationMsgRecorder', 'PrescribedRotationProfileMsg', 'PrescribedRotationProfileMsgPayload', 'PrescribedRotationProfileMsgReader', 'PrescribedRotationProfileMsgRecorder', 'PrescribedRotationSegmentPayload', 'PrescribedState', 'PrescribedTranslationMsg', 'PrescribedTranslationMsgPayload', 'PrescribedTranslationMsgReader', 'PrescribedTranslationMsgRecorder', 'PrincipalRotation', 'RotationSegment', 'RotationState', 'SCStatesMsg', 'SCStatesMsgPayload', 'SCStatesMsgReader', 'SCStatesMsgRecorder', 'SegmentRotationSource', 'SimBaseClass', 'SmoothMotionParams', 'SmoothPrescribedSource', 'SpacecraftHubDynamics', 'StepController', 'StepCountSolution', 'StepDescription', 'StepperKinematics', 'StepperMotion', 'StepperMotor', 'StepperMotorMsg', 'StepperMotorMsgPayload', 'StepperMotorMsgReader', 'StepperMotorMsgRecorder', 'StepperMotorProfileMsg', 'StepperMotorProfileMsgPayload', 'StepperMotorProfileMsgReader', 'StepperMotorProfileMsgRecorder', 'StepperParams', 'StepperProfile', 'StepperRun', 'StepperState', 'StopPoint', 'SysModel', 'SysModelTask', 'SysProcess', 'TipTiltLimits', 'bmatMrp', 'c1', 'c2', 'c3', 'day2nano', 'dcmToEp', 'dcmToEuler2', 'dcmToMrp', 'dcmToPrv', 'epCompose', 'epRelative', 'epToDcm', 'epToMrp', 'epToPrv', 'euler2Rates', 'euler2ToDcm', 'euler3ToDcm', 'evaluateGimbal', 'evaluateGimbalMany', 'evaluateMotion', 'evaluatePrescribedProfile', 'findLimitViolation', 'gimbalStepsInWindow', 'hour2nano', 'hubStep', 'kDcmOrthoTol', 'kEuler2Singular', 'kMaxProfileSegments', 'kPrvSmallAngle', 'kSlerpSmallAngle', 'makePrescribedProfile', 'min2nano', 'motionEndTime', 'motionFromPayload', 'motorAnglesForTipTilt', 'motorMotionFromPayload', 'mrpCompose', 'mrpRate', 'mrpRelative', 'mrpShadow', 'mrpSwitch', 'mrpToDcm', 'mrpToEp', 'mrpToPrv', 'nano2day', 'nano2hour', 'nano2min', 'nano2sec', 'normalizeColumnName', 'principalRotationToDcm', 'profileBreakpoints', 'profileSegments', 'prvAdd', 'prvSubtract', 'prvToDcm', 'prvToEp', 'prvToMrp', 'requireSequential', 'sec2nano', 'singleAxisDcm', 'slerp', 'stepCountsForTipTilt', 'stepSegment', 'stopIfCommandedAt', 'tableColumnAliases', 'tilde', 'toProfilePayload', 'validateConfig', 'validatePrescribedProfile']
+__all__: list[str] = ['ConstantPrescribedSource', 'CouplingMode', 'ExecutionEntry', 'ExtForceTorqueMsg', 'ExtForceTorqueMsgPayload', 'ExtForceTorqueMsgReader', 'ExtForceTorqueMsgRecorder', 'FunctionPrescribedSource', 'GimbalAnglesMsg', 'GimbalAnglesMsgPayload', 'GimbalAnglesMsgReader', 'GimbalAnglesMsgRecorder', 'GimbalProfiler', 'GimbalState', 'GimbalStep', 'GimbalTipTiltRefMsg', 'GimbalTipTiltRefMsgPayload', 'GimbalTipTiltRefMsgReader', 'GimbalTipTiltRefMsgRecorder', 'GimbaledThrusterConfig', 'HingedRigidBodyMsg', 'HingedRigidBodyMsgPayload', 'HingedRigidBodyMsgReader', 'HingedRigidBodyMsgRecorder', 'HubAccelerations', 'HubConfig', 'HubDynamics', 'HubDynamicsConfig', 'HubDynamicsMsg', 'HubDynamicsMsgPayload', 'HubDynamicsMsgReader', 'HubDynamicsMsgRecorder', 'HubInputs', 'HubOutputs', 'HubPropagator', 'HubState', 'IntegrationOptions', 'IntegrationStats', 'Limit', 'LookupTable', 'MotorMotion', 'MotorStepCommandMsg', 'MotorStepCommandMsgPayload', 'MotorStepCommandMsgReader', 'MotorStepCommandMsgRecorder', 'MotorStepCountsMsg', 'MotorStepCountsMsgPayload', 'MotorStepCountsMsgReader', 'MotorStepCountsMsgRecorder', 'MsgHeader', 'PlatformKinematics', 'PrescribedBodyConfig', 'PrescribedMotionSource', 'PrescribedRotationMsg', 'PrescribedRotationMsgPayload', 'PrescribedRotationMsgReader', 'PrescribedRotationMsgRecorder', 'PrescribedRotationProfileMsg', 'PrescribedRotationProfileMsgPayload', 'PrescribedRotationProfileMsgReader', 'PrescribedRotationProfileMsgRecorder', 'PrescribedRotationSegmentPayload', 'PrescribedState', 'PrescribedTranslationMsg', 'PrescribedTranslationMsgPayload', 'PrescribedTranslationMsgReader', 'PrescribedTranslationMsgRecorder', 'PrincipalRotation', 'RotationSegment', 'RotationState', 'SCStatesMsg', 'SCStatesMsgPayload', 'SCStatesMsgReader', 'SCStatesMsgRecorder', 'SegmentRotationSource', 'SimBaseClass', 'SmoothMotionParams', 'SmoothPrescribedSource', 'SpacecraftHubDynamics', 'StepController', 'StepCountSolution', 'StepDescription', 'StepperKinematics', 'StepperMotion', 'StepperMotor', 'StepperMotorMsg', 'StepperMotorMsgPayload', 'StepperMotorMsgReader', 'StepperMotorMsgRecorder', 'StepperMotorProfileMsg', 'StepperMotorProfileMsgPayload', 'StepperMotorProfileMsgReader', 'StepperMotorProfileMsgRecorder', 'StepperParams', 'StepperProfile', 'StepperRun', 'StepperState', 'StopPoint', 'SysModel', 'SysModelTask', 'SysProcess', 'TipTiltLimits', 'bmatMrp', 'c1', 'c2', 'c3', 'day2nano', 'dcmToEp', 'dcmToEuler2', 'dcmToMrp', 'dcmToPrv', 'epCompose', 'epRelative', 'epToDcm', 'epToMrp', 'epToPrv', 'euler2Rates', 'euler2ToDcm', 'euler3ToDcm', 'evaluateGimbal', 'evaluateGimbalMany', 'evaluateMotion', 'evaluatePrescribedProfile', 'findAngleLimitViolation', 'findLimitViolation', 'gimbalFromMotorStates', 'gimbalStepsInWindow', 'hour2nano', 'hubStep', 'kDcmOrthoTol', 'kEuler2Singular', 'kMaxProfileSegments', 'kPrvSmallAngle', 'kSlerpSmallAngle', 'makePrescribedProfile', 'min2nano', 'motionEndTime', 'motionFromPayload', 'motorAnglesForTipTilt', 'motorMotionFromPayload', 'mrpCompose', 'mrpRate', 'mrpRelative', 'mrpShadow', 'mrpSwitch', 'mrpToDcm', 'mrpToEp', 'mrpToPrv', 'nano2day', 'nano2hour', 'nano2min', 'nano2sec', 'normalizeColumnName', 'principalRotationToDcm', 'profileBreakpoints', 'profileSegments', 'prvAdd', 'prvSubtract', 'prvToDcm', 'prvToEp', 'prvToMrp', 'requireSequential', 'sec2nano', 'singleAxisDcm', 'slerp', 'stepCountsForTipTilt', 'stepSegment', 'stopIfCommandedAt', 'tableColumnAliases', 'tableRateAxis', 'tilde', 'toProfilePayload', 'validateConfig', 'validatePrescribedProfile']
 class PrincipalRotation:
     def __init__(self, axis: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], angle: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
@@ -3619,7 +3619,7 @@ class GimbalStep:
         ...
 class GimbalProfiler(SysModel):
     """
-    Two-axis lookup-table gimbal driven by two stepper motors (see docs/gimbal.md).
+    Two-axis lookup-table gimbal driven by two stepper motors, from their profiles (kProfile) or their states (kState); see docs/gimbal.md.
     """
     class LimitAction:
         """
@@ -3666,6 +3666,51 @@ class GimbalProfiler(SysModel):
         @property
         def value(self) -> int:
             ...
+    class MotorInput:
+        """
+        Members:
+        
+          kProfile
+        
+          kState
+        """
+        __members__: typing.ClassVar[dict[str, GimbalProfiler.MotorInput]]
+        kProfile: typing.ClassVar[GimbalProfiler.MotorInput]
+        kState: typing.ClassVar[GimbalProfiler.MotorInput]
+        @typing.overload
+        def __eq__(self, other: GimbalProfiler.MotorInput) -> bool:
+            ...
+        @typing.overload
+        def __eq__(self, other: typing.Any) -> bool:
+            ...
+        def __getstate__(self) -> int:
+            ...
+        def __hash__(self) -> int:
+            ...
+        def __index__(self) -> int:
+            ...
+        def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+            ...
+        def __int__(self) -> int:
+            ...
+        @typing.overload
+        def __ne__(self, other: GimbalProfiler.MotorInput) -> bool:
+            ...
+        @typing.overload
+        def __ne__(self, other: typing.Any) -> bool:
+            ...
+        def __repr__(self) -> str:
+            ...
+        def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+            ...
+        def __str__(self) -> str:
+            ...
+        @property
+        def name(self) -> str:
+            ...
+        @property
+        def value(self) -> int:
+            ...
     class Config:
         """
         Set before Reset; read-only afterwards.
@@ -3687,6 +3732,14 @@ class GimbalProfiler(SysModel):
             """
         @limits.setter
         def limits(self, arg0: TipTiltLimits) -> None:
+            ...
+        @property
+        def motorInput(self) -> GimbalProfiler.MotorInput:
+            """
+            kProfile (motor1/2ProfileInMsg, exact) or kState (motor1/2InMsg alone)
+            """
+        @motorInput.setter
+        def motorInput(self, arg0: GimbalProfiler.MotorInput) -> None:
             ...
         @property
         def profileHorizon(self) -> float:
@@ -3725,12 +3778,17 @@ class GimbalProfiler(SysModel):
         @property
         def limitViolationCount(self) -> int:
             """
-            commands whose path left the limits (kFlag)
+            commands (kProfile) or excursions (kState) that left the limits (kFlag)
             """
         @property
         def output(self) -> GimbalState:
             """
             GimbalState written at lastUpdateTime
+            """
+        @property
+        def outsideLimits(self) -> bool:
+            """
+            kState: the last update was outside the limits
             """
     config: GimbalProfiler.Config
     def __init__(self) -> None:
@@ -4654,9 +4712,17 @@ def evaluatePrescribedProfile(profile: PrescribedRotationProfileMsgPayload, t_s:
     """
     RotationState of the profile at t_s [s] (at rest between segments).
     """
+def findAngleLimitViolation(table: LookupTable, theta1: typing.SupportsFloat | typing.SupportsIndex, theta2: typing.SupportsFloat | typing.SupportsIndex, limits: TipTiltLimits, where: str = '') -> str | None:
+    """
+    Message if the gimbal at these motor angles leaves the table or the limits, else None.
+    """
 def findLimitViolation(table: LookupTable, motion1: MotorMotion, motion2: MotorMotion, limits: TipTiltLimits) -> str | None:
     """
     Message of the first place the motion leaves the limits or the table, else None.
+    """
+def gimbalFromMotorStates(table: LookupTable, theta1: typing.SupportsFloat | typing.SupportsIndex, thetaDot1: typing.SupportsFloat | typing.SupportsIndex, thetaDDot1: typing.SupportsFloat | typing.SupportsIndex, theta2: typing.SupportsFloat | typing.SupportsIndex, thetaDot2: typing.SupportsFloat | typing.SupportsIndex, thetaDDot2: typing.SupportsFloat | typing.SupportsIndex, clampToTable: bool = False) -> GimbalState:
+    """
+    Gimbal state from the motors' sampled theta [rad], thetaDot [rad/s], thetaDDot [rad/s^2] (StepperMotorMsgPayload): the table attitude and rates along the moving motor's cell.
     """
 def gimbalStepsInWindow(table: LookupTable, motion1: MotorMotion, motion2: MotorMotion, t0: typing.SupportsFloat | typing.SupportsIndex, t1: typing.SupportsFloat | typing.SupportsIndex, clampToTable: bool = False) -> list[GimbalStep]:
     ...
@@ -4775,6 +4841,10 @@ def stopIfCommandedAt(motion: StepperMotion, t: typing.SupportsInt | typing.Supp
 def tableColumnAliases() -> dict:
     """
     dict role -> accepted (normalised) header names.
+    """
+def tableRateAxis(table: LookupTable, motor: typing.SupportsInt | typing.SupportsIndex, theta1: typing.SupportsFloat | typing.SupportsIndex, theta2: typing.SupportsFloat | typing.SupportsIndex, direction: typing.SupportsInt | typing.SupportsIndex, clampToTable: bool = False) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+    """
+    Rate axis w [rad/rad] (numpy (3,)) of the table attitude along one motor, in the cell that motion towards direction (+1/-1) enters: omega_PM_P = w thetaDot.
     """
 def tilde(v: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
     """
