@@ -22,6 +22,11 @@ function(gimbalkit_layer name)
 endfunction()
 
 gimbalkit_layer(gk_math SOURCES ${GK_MATH_SOURCES} DEPS Eigen3::Eigen)
+# Scalar Eigen everywhere (PUBLIC: every target that sees our headers compiles Eigen the same
+# way). The work here is 3-vectors and 3x3 matrices, which SSE2 splits into a packet and a
+# scalar with shuffles: the scalar code runs an RK4 step 10-30 % faster
+# (benchmarks/bench_dynamics.py). Alignment, hence layout, is unchanged.
+target_compile_definitions(gk_math PUBLIC EIGEN_DONT_VECTORIZE)
 gimbalkit_layer(gk_profiles SOURCES ${GK_PROFILES_SOURCES} DEPS gk_math)
 gimbalkit_layer(gk_dynamics SOURCES ${GK_DYNAMICS_SOURCES} DEPS gk_math)
 gimbalkit_layer(gk_framework SOURCES ${GK_FRAMEWORK_SOURCES} DEPS gk_math)

@@ -310,13 +310,12 @@ HubOutputs HubDynamics::outputs(const HubState& x, const PrescribedState& p,
   const Vec3 rhoHub = rBc - c, rhoP = r - c;
   const Vec3 rhoDotHub = w.cross(rhoHub) - cPrime;
   const Vec3 rhoDotP = rP + w.cross(rhoP) - cPrime;
-  const Vec3 H_C_B = config_.hub.IHubPntBc_B * w + k.IPntPc_B * omega_PN_B +
-                     mHub * rhoHub.cross(rhoDotHub) + mP * rhoP.cross(rhoDotP);
+  const Vec3 IHubW = config_.hub.IHubPntBc_B * w, IPW = k.IPntPc_B * omega_PN_B;
+  const Vec3 H_C_B = IHubW + IPW + mHub * rhoHub.cross(rhoDotHub) + mP * rhoP.cross(rhoDotP);
   o.H_C_N = dcm_NB * H_C_B;
   o.H_N = o.H_C_N + o.r_CN_N.cross(o.P_N);
-  o.rotKineticEnergy =
-      0.5 * (w.dot(config_.hub.IHubPntBc_B * w) + omega_PN_B.dot(k.IPntPc_B * omega_PN_B) +
-             mHub * rhoDotHub.squaredNorm() + mP * rhoDotP.squaredNorm());
+  o.rotKineticEnergy = 0.5 * (w.dot(IHubW) + omega_PN_B.dot(IPW) + mHub * rhoDotHub.squaredNorm() +
+                              mP * rhoDotP.squaredNorm());
   o.orbKineticEnergy = 0.5 * mSc_ * v_CN_B.squaredNorm();
 
   // Platform attitude and rate.
@@ -325,20 +324,24 @@ HubOutputs HubDynamics::outputs(const HubState& x, const PrescribedState& p,
       kernels::mrpToEp(p.sigma_PM), kernels::epCompose(beta_MB_, kernels::mrpToEp(x.sigma_BN))));
   o.omega_PN_P = k.dcm_BP.transpose() * omega_PN_B;
 
-  // Thruster.
-  const Vec3 rThr = k.r_PB_B + k.dcm_BP * config_.thruster.thrLoc_P;
-  o.thrustForce_B = in.thrust * (k.dcm_BP * config_.thruster.thrDir_P);
-  o.thrustTorque_B = rThr.cross(o.thrustForce_B);
+  // Thruster (o's thrust fields stay zero without thrust).
+  Vec3 rThr = Vec3::Zero();
+  if (in.thrust != 0.0) {
+    rThr = k.r_PB_B + k.dcm_BP * config_.thruster.thrLoc_P;
+    o.thrustForce_B = in.thrust * (k.dcm_BP * config_.thruster.thrDir_P);
+    o.thrustTorque_B = rThr.cross(o.thrustForce_B);
+  }
 
   // Mount reaction from the platform's Newton-Euler equations.
   const Vec3& wDot = o.accel.omegaDot_BN_B;
   const Vec3 aPc = o.accel.rDDot_BN_B + k.rPrimePrime_PcB_B + 2.0 * w.cross(rP) + wDot.cross(r) +
                    w.cross(w.cross(r));
-  const Vec3 gP = dcm_BN * pointMassGravity(config_.mu, mP, x.r_BN_N + dcm_NB * r);
+  const Vec3 gP = config_.mu == 0.0
+                     ? Vec3::Zero()
+                     : Vec3(dcm_BN * pointMassGravity(config_.mu, mP, x.r_BN_N + dcm_NB * r));
   const Vec3 forceMountOnP = mP * aPc - o.thrustForce_B - gP;
   const Vec3 omegaDot_PN_B = wDot + k.omegaPrime_PB_B + w.cross(k.omega_PB_B);
-  const Vec3 torqueMountOnPAboutPc = k.IPntPc_B * omegaDot_PN_B +
-                                     omega_PN_B.cross(k.IPntPc_B * omega_PN_B) -
+  const Vec3 torqueMountOnPAboutPc = k.IPntPc_B * omegaDot_PN_B + omega_PN_B.cross(IPW) -
                                      (rThr - r).cross(o.thrustForce_B);
   o.mountForce_B = -forceMountOnP;
   o.mountTorque_B = -(torqueMountOnPAboutPc + r.cross(forceMountOnP));
@@ -413,36 +416,42 @@ HubState hubStep(const HubDynamics& model, const HubState& x0, double t0, double
 
   StateVec v = pack(x0);
   if (!exact) v.segment<3>(kSigmaPMSlot) = held.sigma_PM;
+  // The platform's motion and kinematics depend on the stage time only (kExact): stages at the
+  // same time and side (RK4's two midpoint stages) share one evaluation. The stages at c = 1 are
+  // evaluated into `end`, which is the caller's lastStage when given (no copy afterwards).
+  constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  StageMotion inner, ownEnd;
+  StageMotion& end = exact && lastStage != nullptr ? *lastStage : ownEnd;
+  inner.t = end.t = kNone;
+  inner.p = held;  // kSampled: the sample at t0
   for (std::size_t s = 0; s + 1 < knots.size(); ++s) {
     const double ta = knots[s], tb = knots[s + 1], h = tb - ta;
-    // The platform's motion and kinematics depend on the stage time only (kExact): stages at the
-    // same time and side (RK4's two midpoint stages) share one evaluation.
-    double lastT = std::numeric_limits<double>::quiet_NaN();
-    Limit lastSide = Limit::kRight;
-    PrescribedState p = held;
-    PlatformKinematics k;
     auto f = [&](int i, const StateVec& xi) -> StateVec {
       const double c = kRk4Tableau.c[static_cast<std::size_t>(i)];
       const double t = c == 0.0 ? ta : (c == 1.0 ? tb : ta + c * h);
       const Limit side = c == 1.0 ? Limit::kLeft : Limit::kRight;
-      // The first stage of the step may be the caller's accelerations at (x0, t0); p then
+      // The first stage of the step may be the caller's accelerations at (x0, t0); inner.p then
       // holds the sample at t0 (needed in kSampled only, for sigma_PM's rate).
       const bool reuse = firstStage != nullptr && s == 0 && i == 0;
-      if (!reuse && exact && !(t == lastT && side == lastSide)) {
-        p = source.at(t, side);
-        requireFiniteState(p, "prescribed state", t);
-        model.platformKinematics(p, k);
-        lastT = t;
-        lastSide = side;
+      StageMotion& m = exact && c == 1.0 ? end : inner;
+      if (!reuse && exact && !(t == m.t && side == m.side)) {
+        m.p = source.at(t, side);
+        requireFiniteState(m.p, "prescribed state", t);
+        model.platformKinematics(m.p, m.k);
+        m.t = t;
+        m.side = side;
       } else if (!reuse && !exact) {  // first-order hold of the rates, attitude integrated
         const double tau = t - t0;
+        PrescribedState& p = m.p;
         p.sigma_PM = xi.segment<3>(kSigmaPMSlot);
         p.dcm_PM = kernels::mrpToDcm(p.sigma_PM);
         p.omega_PM_P = held.omega_PM_P + tau * held.omegaPrime_PM_P;
         p.r_PM_M = held.r_PM_M + tau * held.rPrime_PM_M + (0.5 * tau * tau) * held.rPrimePrime_PM_M;
         p.rPrime_PM_M = held.rPrime_PM_M + tau * held.rPrimePrime_PM_M;
-        model.platformKinematics(p, k);
+        model.platformKinematics(p, m.k);
       }
+      const PrescribedState& p = m.p;
+      const PlatformKinematics& k = m.k;
       const Vec3 r_BN_N = xi.segment<3>(0), sigma_BN = xi.segment<3>(6),
                  omega_BN_B = xi.segment<3>(9);
       const Mat3 dcm_NB = kernels::mrpToDcm(sigma_BN).transpose();
@@ -479,12 +488,6 @@ HubState hubStep(const HubDynamics& model, const HubState& x0, double t0, double
     };
     v = explicitRkStep(kRk4Tableau, f, v, h);
     ++stats.rkSteps;
-    if (exact && lastStage != nullptr && s + 2 == knots.size()) {
-      lastStage->t = tb;
-      lastStage->side = Limit::kLeft;
-      lastStage->p = p;
-      lastStage->k = k;
-    }
     if (!v.allFinite()) requireFiniteRun(unpack(v), tb);
     const Vec3 sigma = v.segment<3>(6);
     if (sigma.norm() > 1.0) {  // mrpSwitch's test
