@@ -334,5 +334,14 @@ if __name__ == "__main__":
     parser.add_argument("--basilisk-motors", action="store_true",
                         help="drive the gimbal with Basilisk's stepperMotor modules")
     args = parser.parse_args()
-    run(show_plots=True, config=args.config, profiler_step_s=args.profiler_step,
-        basilisk_motors=args.basilisk_motors)
+    data, _ = run(show_plots=True, config=args.config, profiler_step_s=args.profiler_step,
+                  basilisk_motors=args.basilisk_motors)
+
+    def max_drift(stem):
+        x = np.column_stack([data[f"{stem}_{i}"] for i in (1, 2, 3)])
+        return float(np.linalg.norm(x - x[0], axis=1).max())
+
+    print(f"t = {data['time_s'][-1]:.1f} s: motors at ({data['motor1_theta_deg'][-1]:.4f}, "
+          f"{data['motor2_theta_deg'][-1]:.4f}) deg, gimbal (tip, tilt) = "
+          f"({data['tip_deg'][-1]:.4f}, {data['tilt_deg'][-1]:.4f}) deg; "
+          f"max drift |H_N| = {max_drift('H_N'):.3g} kg m^2/s, |P_N| = {max_drift('P_N'):.3g} kg m/s")

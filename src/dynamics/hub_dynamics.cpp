@@ -102,6 +102,10 @@ void requireFiniteRun(const HubState& x, double t) {
 }
 
 void requireFiniteInputs(const HubInputs& in, double t) {
+  if (std::isfinite(in.force_N.sum() + in.force_B.sum() + in.torque_B.sum() + in.thrust) &&
+      in.thrust >= 0.0) {
+    return;  // the common case in one test; otherwise name the field below
+  }
   requireFiniteRun("input force_N", in.force_N, t);
   requireFiniteRun("input force_B", in.force_B, t);
   requireFiniteRun("input torque_B", in.torque_B, t);

@@ -78,25 +78,24 @@ ModulePrescribedSource ModulePrescribedSource::fromProfile(
 }
 
 PrescribedState ModulePrescribedSource::at(double t, Limit limit) const {
-  PrescribedState s = held_;
-  if (rotation_) {
-    if (!(t >= validFrom_ - kWindowTol_s && t <= validUntil_ + kWindowTol_s)) {
-      throw std::runtime_error("prescribed rotation profile valid on [" + formatDouble(validFrom_) +
-                               ", " + formatDouble(validUntil_) +
-                               "] s evaluated at t = " + formatDouble(t) +
-                               " s: the profile must cover every step (raise the profiler's "
-                               "profileHorizon to at least the dynamics' period)");
-    }
-    const PrescribedState r = rotation_->at(t, limit);
-    s.dcm_PM = r.dcm_PM;
-    s.sigma_PM = r.sigma_PM;
-    s.omega_PM_P = r.omega_PM_P;
-    s.omegaPrime_PM_P = r.omegaPrime_PM_P;
+  if (rotation_ && !(t >= validFrom_ - kWindowTol_s && t <= validUntil_ + kWindowTol_s)) {
+    throw std::runtime_error("prescribed rotation profile valid on [" + formatDouble(validFrom_) +
+                             ", " + formatDouble(validUntil_) + "] s evaluated at t = " +
+                             formatDouble(t) +
+                             " s: the profile must cover every step (raise the profiler's "
+                             "profileHorizon to at least the dynamics' period)");
   }
+  // The rotation from the profile (its translation fields are zero) or the held one.
+  PrescribedState s = rotation_ ? rotation_->at(t, limit) : held_;
   if (extrapolate_) {
     const double tau = t - tRef_;
     s.r_PM_M = held_.r_PM_M + tau * held_.rPrime_PM_M + (0.5 * tau * tau) * held_.rPrimePrime_PM_M;
     s.rPrime_PM_M = held_.rPrime_PM_M + tau * held_.rPrimePrime_PM_M;
+    s.rPrimePrime_PM_M = held_.rPrimePrime_PM_M;
+  } else if (rotation_) {
+    s.r_PM_M = held_.r_PM_M;
+    s.rPrime_PM_M = held_.rPrime_PM_M;
+    s.rPrimePrime_PM_M = held_.rPrimePrime_PM_M;
   }
   return s;
 }
