@@ -308,6 +308,7 @@ std::vector<GimbalStep> gimbalStepsInWindow(const LookupTable& table, const Moto
   validateMotorMotion(m2, "motor 2 motion");
   requireSequential(m1, m2);
   std::vector<GimbalStep> out;
+  out.reserve(4);  // a window usually holds one or two steps
   for (int motor = 1; motor <= 2; ++motor) {
     const MotorMotion& m = pick(motor, m1, m2);
     const MotorMotion& other = pick(3 - motor, m1, m2);
@@ -327,9 +328,13 @@ std::vector<GimbalStep> gimbalStepsInWindow(const LookupTable& table, const Moto
       out.push_back(s);
     }
   }
-  std::stable_sort(out.begin(), out.end(), [](const GimbalStep& a, const GimbalStep& b) {
-    return a.segment.t0 < b.segment.t0;
-  });
+  // Stable insertion sort by start time: a window holds a few steps, and std::stable_sort would
+  // allocate a buffer at every profiler update.
+  for (std::size_t i = 1; i < out.size(); ++i) {
+    for (std::size_t j = i; j > 0 && out[j].segment.t0 < out[j - 1].segment.t0; --j) {
+      std::swap(out[j], out[j - 1]);
+    }
+  }
   return out;
 }
 
