@@ -341,12 +341,12 @@ HubOutputs HubDynamics::outputs(const HubState& x, const PrescribedState& p,
   const Vec3 aPc = o.accel.rDDot_BN_B + k.rPrimePrime_PcB_B + 2.0 * w.cross(rP) + wDot.cross(r) +
                    w.cross(w.cross(r));
   const Vec3 gP = config_.mu == 0.0
-                     ? Vec3::Zero()
-                     : Vec3(dcm_BN * pointMassGravity(config_.mu, mP, x.r_BN_N + dcm_NB * r));
+                      ? Vec3::Zero()
+                      : Vec3(dcm_BN * pointMassGravity(config_.mu, mP, x.r_BN_N + dcm_NB * r));
   const Vec3 forceMountOnP = mP * aPc - o.thrustForce_B - gP;
   const Vec3 omegaDot_PN_B = wDot + k.omegaPrime_PB_B + w.cross(k.omega_PB_B);
-  const Vec3 torqueMountOnPAboutPc = k.IPntPc_B * omegaDot_PN_B + omega_PN_B.cross(IPW) -
-                                     (rThr - r).cross(o.thrustForce_B);
+  const Vec3 torqueMountOnPAboutPc =
+      k.IPntPc_B * omegaDot_PN_B + omega_PN_B.cross(IPW) - (rThr - r).cross(o.thrustForce_B);
   o.mountForce_B = -forceMountOnP;
   o.mountTorque_B = -(torqueMountOnPAboutPc + r.cross(forceMountOnP));
 
@@ -485,8 +485,8 @@ HubState hubStep(const HubDynamics& model, const HubState& x0, double t0, double
         }
         requireFiniteRun("rDDot_BN_B", a.rDDot_BN_B, t);
         requireFiniteRun("omegaDot_BN_B", a.omegaDot_BN_B, t);
-        throw std::runtime_error("hub dynamics: non-finite state derivative at t = " +
-                                 formatDouble(t) + " s");
+        throw std::runtime_error(
+            "hub dynamics: non-finite state derivative at t = " + formatDouble(t) + " s");
       }
       return d;
     };

@@ -80,8 +80,8 @@ ModulePrescribedSource ModulePrescribedSource::fromProfile(
 PrescribedState ModulePrescribedSource::at(double t, Limit limit) const {
   if (rotation_ && !(t >= validFrom_ - kWindowTol_s && t <= validUntil_ + kWindowTol_s)) {
     throw std::runtime_error("prescribed rotation profile valid on [" + formatDouble(validFrom_) +
-                             ", " + formatDouble(validUntil_) + "] s evaluated at t = " +
-                             formatDouble(t) +
+                             ", " + formatDouble(validUntil_) +
+                             "] s evaluated at t = " + formatDouble(t) +
                              " s: the profile must cover every step (raise the profiler's "
                              "profileHorizon to at least the dynamics' period)");
   }
@@ -219,7 +219,8 @@ bool SpacecraftHubDynamics::readInputs(double t_s) {
                         n * sizeof(PrescribedRotationSegmentPayload)) == 0 &&
             std::memcmp(&translation, &sourceTranslation_, sizeof(translation)) == 0 &&
             vec(translation.rPrime_PM_M).isZero(0.0) &&
-            vec(translation.rPrimePrime_PM_M).isZero(0.0) && profile.validFrom <= profile.validUntil;
+            vec(translation.rPrimePrime_PM_M).isZero(0.0) &&
+            profile.validFrom <= profile.validUntil;
         if (sameMotion) {
           validatePrescribedProfile(profile, "prescribedRotationProfileInMsg");
           state_.source.setWindow(nano2sec(profile.validFrom), nano2sec(profile.validUntil));

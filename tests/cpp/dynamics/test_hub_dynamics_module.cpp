@@ -225,8 +225,7 @@ TEST(SpacecraftHubDynamics, OutputsReusingTheLastStageEqualFreshOnes) {
     EXPECT_TRUE(close(v3(out.mountTorque_B), ref.mountTorque_B)) << tEnd;
     EXPECT_TRUE(close(v3(out.mountForce_B), ref.mountForce_B)) << tEnd;
     EXPECT_TRUE(close(v3(out.H_N), ref.H_N)) << tEnd;
-    EXPECT_TRUE(close(v3(hub.scStateOutMsg.read().omegaDot_BN_B), ref.accel.omegaDot_BN_B))
-        << tEnd;
+    EXPECT_TRUE(close(v3(hub.scStateOutMsg.read().omegaDot_BN_B), ref.accel.omegaDot_BN_B)) << tEnd;
   }
 }
 
