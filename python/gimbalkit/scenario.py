@@ -277,10 +277,11 @@ def _version() -> str:
     return __version__
 
 
-def _configure_dynamics(dyn, cfg: ScenarioConfig) -> None:
+def dynamics_config(cfg: ScenarioConfig) -> gk.HubDynamicsConfig:
+    """The hub, platform, thruster geometry and gravity of a configuration, as the core's
+    HubDynamicsConfig (gimbalkit.HubDynamics(dynamics_config(cfg)) for single-instant use)."""
     hub, plat, thr = cfg["hub"], cfg["platform"], cfg["thruster"]
-    c = dyn.config
-    d = c.dynamics
+    d = gk.HubDynamicsConfig()
     d.hub.mHub = hub["mass_kg"]
     d.hub.IHubPntBc_B = np.array(hub["inertia_kg_m2"])
     d.hub.r_BcB_B = np.array(hub["r_BcB_B_m"])
@@ -292,8 +293,14 @@ def _configure_dynamics(dyn, cfg: ScenarioConfig) -> None:
     d.thruster.thrLoc_P = np.array(thr["location_P_m"])
     d.thruster.thrDir_P = np.array(thr["direction_P"])
     d.mu = cfg["gravity"]["mu_m3_s2"]
-    c.dynamics = d
-    c.thrust = thr["thrust_N"]
+    return d
+
+
+def _configure_dynamics(dyn, cfg: ScenarioConfig) -> None:
+    hub = cfg["hub"]
+    c = dyn.config
+    c.dynamics = dynamics_config(cfg)
+    c.thrust = cfg["thruster"]["thrust_N"]
     c.couplingMode = (gk.CouplingMode.kExact if cfg["simulation"]["coupling"] == "exact"
                       else gk.CouplingMode.kSampled)
     c.r_BN_NInit = np.array(hub["r_BN_N_m"])

@@ -23,7 +23,7 @@ require_basilisk_and_extension()
 
 import gimbalkit  # noqa: E402
 from gimbalkit.config import parse_config  # noqa: E402
-from gimbalkit.scenario import run_scenario  # noqa: E402
+from gimbalkit.scenario import dynamics_config, run_scenario  # noqa: E402
 
 EPS = np.finfo(float).eps
 
@@ -185,17 +185,7 @@ def test_with_stale_samples_basilisk_reports_momentum_before_the_reseed():
         bound = round_off_bound(bsk, cfg, stem)
         assert err <= bound, f"{stem}: {err:.3e} > {bound:.3e}"
 
-    hub, plat = cfg["hub"], cfg["platform"]
-    d = gimbalkit.HubDynamicsConfig()
-    d.hub.mHub = hub["mass_kg"]
-    d.hub.IHubPntBc_B = np.array(hub["inertia_kg_m2"])
-    d.hub.r_BcB_B = np.array(hub["r_BcB_B_m"])
-    d.prescribed.mass = plat["mass_kg"]
-    d.prescribed.IPntPc_P = np.array(plat["inertia_kg_m2"])
-    d.prescribed.r_PcP_P = np.array(plat["r_PcP_P_m"])
-    d.prescribed.r_MB_B = np.array(plat["r_MB_B_m"])
-    d.prescribed.sigma_MB = np.array(plat["sigma_MB"])
-    model = gimbalkit.HubDynamics(d)
+    model = gimbalkit.HubDynamics(dynamics_config(cfg))
 
     def end_of_step(sigma, omega, omega_prime):
         """The sample seeds the step; omega extrapolated, sigma_PM integrated by RK4 over h."""
