@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -424,8 +425,9 @@ HubState hubStep(const HubDynamics& model, const HubState& x0, double t0, double
   // same time and side (RK4's two midpoint stages) share one evaluation. The stages at c = 1 are
   // evaluated into `end`, which is the caller's lastStage when given (no copy afterwards).
   constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
-  StageMotion inner, ownEnd;
-  StageMotion& end = exact && lastStage != nullptr ? *lastStage : ownEnd;
+  StageMotion inner;
+  std::optional<StageMotion> ownEnd;  // only without the caller's lastStage
+  StageMotion& end = exact && lastStage != nullptr ? *lastStage : ownEnd.emplace();
   inner.t = end.t = kNone;
   inner.p = held;  // kSampled: the sample at t0
   for (std::size_t s = 0; s + 1 < knots.size(); ++s) {

@@ -3,7 +3,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -180,7 +179,6 @@ void SpacecraftHubDynamics::UpdateState(uint64_t CurrentSimNanos) {
     options.mode = configUsed_.couplingMode;
     if (options.mode == CouplingMode::kExact && !src.isProfile()) ++state_.sampledFallbackSteps;
     // The outputs written at t_prev evaluated the accelerations the first stage needs.
-    lastStage_.t = std::numeric_limits<double>::quiet_NaN();
     state_.hub = hubStep(*model_, state_.hub, t0, t1, src, state_.inputs, options, state_.stats,
                          &state_.outputs.accel, &lastStage_);
   }
@@ -211,16 +209,15 @@ bool SpacecraftHubDynamics::readInputs(double t_s) {
         const PrescribedRotationProfileMsgPayload& profile = prescribedRotationProfileInMsg();
         // A rewrite with the same segments (a step spans many profiler updates) and the same
         // fixed translation describes the same motion: only the window moves.
-        const auto n = static_cast<std::size_t>(profile.numSegments);
+        // (sourceProfile_ was validated: an equal numSegments is in range.)
         const bool sameMotion =
             state_.sourceFromProfile && profile.numSegments == sourceProfile_.numSegments &&
-            n <= static_cast<std::size_t>(kMaxProfileSegments) &&
             std::memcmp(profile.segments, sourceProfile_.segments,
-                        n * sizeof(PrescribedRotationSegmentPayload)) == 0 &&
+                        static_cast<std::size_t>(profile.numSegments) *
+                            sizeof(PrescribedRotationSegmentPayload)) == 0 &&
             std::memcmp(&translation, &sourceTranslation_, sizeof(translation)) == 0 &&
             vec(translation.rPrime_PM_M).isZero(0.0) &&
-            vec(translation.rPrimePrime_PM_M).isZero(0.0) &&
-            profile.validFrom <= profile.validUntil;
+            vec(translation.rPrimePrime_PM_M).isZero(0.0);
         if (sameMotion) {
           validatePrescribedProfile(profile, "prescribedRotationProfileInMsg");
           state_.source.setWindow(nano2sec(profile.validFrom), nano2sec(profile.validUntil));

@@ -272,13 +272,11 @@ GimbalState evaluateGimbal(const LookupTable& table, const MotorMotion& m1, cons
     const MotorPhase& other = p1.moving ? p2 : p1;
     const double d = pick(motor, m1, m2).stepDuration;
     // Local time: the segment starts at 0 so that tau = 0 and tau = D are hit exactly.
+    StepSegmentCache local;  // without a caller's cache: computed here
     Vec4 beta_P0M;
-    const RotationSegment seg = cache != nullptr
-                                    ? cache->get(table, motor, p.thetaStart, p.thetaEnd,
-                                                 other.thetaStart, 0.0, d, clampToTable, &beta_P0M)
-                                    : stepSegment(table, motor, p.thetaStart, p.thetaEnd,
-                                                  other.thetaStart, 0.0, d, clampToTable);
-    if (cache == nullptr) beta_P0M = dcmToEp(seg.dcm_P0M);
+    const RotationSegment seg = (cache != nullptr ? *cache : local)
+                                    .get(table, motor, p.thetaStart, p.thetaEnd, other.thetaStart,
+                                         0.0, d, clampToTable, &beta_P0M);
     g.rotation = evaluateSegment(seg, beta_P0M, p.tau, limit);  // seg.axis_P is a unit vector
     g.movingMotor = motor;
     const Vec2 tt = dcmToEuler2(i, j, g.rotation.dcm_PM);
@@ -307,6 +305,8 @@ std::vector<GimbalStep> gimbalStepsInWindow(const LookupTable& table, const Moto
   validateMotorMotion(m1, "motor 1 motion");
   validateMotorMotion(m2, "motor 2 motion");
   requireSequential(m1, m2);
+  StepSegmentCache local;  // without a caller's cache: computed here
+  StepSegmentCache& steps = cache != nullptr ? *cache : local;
   std::vector<GimbalStep> out;
   out.reserve(4);  // a window usually holds one or two steps
   for (int motor = 1; motor <= 2; ++motor) {
@@ -320,11 +320,8 @@ std::vector<GimbalStep> gimbalStepsInWindow(const LookupTable& table, const Moto
       GimbalStep s;
       s.motor = motor;
       s.step = k;
-      s.segment = cache != nullptr
-                      ? cache->get(table, motor, m.stepStartAngle(k), m.stepStartAngle(k + 1),
-                                   otherTheta, start, m.stepDuration, clampToTable)
-                      : stepSegment(table, motor, m.stepStartAngle(k), m.stepStartAngle(k + 1),
-                                    otherTheta, start, m.stepDuration, clampToTable);
+      s.segment = steps.get(table, motor, m.stepStartAngle(k), m.stepStartAngle(k + 1), otherTheta,
+                            start, m.stepDuration, clampToTable);
       out.push_back(s);
     }
   }
