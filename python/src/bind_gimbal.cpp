@@ -232,28 +232,6 @@ void bindTable(py::module_& m) {
 }
 
 void bindCore(py::module_& m) {
-  py::class_<MotorMotion>(m, "MotorMotion",
-                          "A stepper motor's described motion in seconds (see gimbal_profile.h).")
-      .def(py::init([](double stepStartTime, double stepDuration, double thetaStepStart,
-                       double stepAngle, int stepsRemaining, int stepsPending) {
-             return MotorMotion{stepStartTime, stepDuration,   thetaStepStart,
-                                stepAngle,     stepsRemaining, stepsPending};
-           }),
-           py::kw_only(), py::arg("stepStartTime") = 0.0, py::arg("stepDuration") = 0.0,
-           py::arg("thetaStepStart") = 0.0, py::arg("stepAngle") = 0.0,
-           py::arg("stepsRemaining") = 0, py::arg("stepsPending") = 0)
-      .def_readwrite("stepStartTime", &MotorMotion::stepStartTime, "[s]")
-      .def_readwrite("stepDuration", &MotorMotion::stepDuration, "[s]")
-      .def_readwrite("thetaStepStart", &MotorMotion::thetaStepStart, "[rad]")
-      .def_readwrite("stepAngle", &MotorMotion::stepAngle, "[rad] signed")
-      .def_readwrite("stepsRemaining", &MotorMotion::stepsRemaining, "[steps]")
-      .def_readwrite("stepsPending", &MotorMotion::stepsPending, "[steps] signed")
-      .def("totalSteps", &MotorMotion::totalSteps)
-      .def("endTime", &MotorMotion::endTime, "[s]")
-      .def("finalAngle", &MotorMotion::finalAngle, "[rad]");
-  m.def("motorMotionFromPayload", &motorMotionFromPayload, py::arg("payload"),
-        "StepperMotorProfileMsgPayload (ns) -> MotorMotion (s).");
-
   py::class_<TipTiltLimits>(m, "TipTiltLimits", "Tip and tilt limits [rad]; +-inf: no limit.")
       .def(py::init([](double tipMin, double tipMax, double tiltMin, double tiltMax) {
              TipTiltLimits l{tipMin, tipMax, tiltMin, tiltMax};
@@ -278,21 +256,23 @@ void bindCore(py::module_& m) {
       .def_readonly("theta1", &GimbalState::theta1, "[rad]")
       .def_readonly("theta2", &GimbalState::theta2, "[rad]")
       .def_readonly("movingMotor", &GimbalState::movingMotor);
-  py::class_<GimbalStep>(m, "GimbalStep", "The rotation segment of one motor step.")
+  py::class_<GimbalStep>(m, "GimbalStep",
+                         "One motor step and its geodesic in the step's local time [s].")
       .def_readonly("motor", &GimbalStep::motor)
       .def_readonly("step", &GimbalStep::step)
       .def_readonly("segment", &GimbalStep::segment);
 
   m.def(
       "evaluateGimbal",
-      [](const LookupTable& table, const MotorMotion& m1, const MotorMotion& m2, double t,
+      [](const LookupTable& table, const StepperMotion& m1, const StepperMotion& m2, uint64_t t,
          Limit limit, bool clamp) { return evaluateGimbal(table, m1, m2, t, limit, clamp); },
       py::arg("table"), py::arg("motion1"), py::arg("motion2"), py::arg("t"),
       py::arg("limit") = Limit::kRight, py::arg("clampToTable") = false,
-      "Gimbal state at t [s] (analytic).");
+      "Gimbal state at t [ns] (analytic).");
   m.def(
       "evaluateGimbalMany",
-      [](const LookupTable& table, const MotorMotion& m1, const MotorMotion& m2, const DArray& t) {
+      [](const LookupTable& table, const StepperMotion& m1, const StepperMotion& m2,
+         const py::array_t<uint64_t, py::array::c_style | py::array::forcecast>& t) {
         const py::ssize_t n = t.size();
         py::array_t<double> sigma({n, static_cast<py::ssize_t>(3)});
         py::array_t<double> omega({n, static_cast<py::ssize_t>(3)});
@@ -304,7 +284,7 @@ void bindCore(py::module_& m) {
         auto wp = omegaPrime.mutable_unchecked<2>();
         auto a = angles.mutable_unchecked<2>();
         auto th = theta.mutable_unchecked<2>();
-        const double* tp = t.data();
+        const uint64_t* tp = t.data();
         for (py::ssize_t k = 0; k < n; ++k) {
           const GimbalState g = evaluateGimbal(table, m1, m2, tp[k]);
           for (int c = 0; c < 3; ++c) {
@@ -328,15 +308,15 @@ void bindCore(py::module_& m) {
         return out;
       },
       py::arg("table"), py::arg("motion1"), py::arg("motion2"), py::arg("t"),
-      "evaluateGimbal at an array of times [s]: dict of numpy arrays sigma_PM (N, 3), omega_PM_P, "
+      "evaluateGimbal at an array of times [ns]: dict of numpy arrays sigma_PM (N, 3), omega_PM_P, "
       "omegaPrime_PM_P, tipTilt (N, 4: tip, tilt, tipDot, tiltDot) and theta (N, 2).");
   m.def("stepSegment", &stepSegment, py::arg("table"), py::arg("motor"), py::arg("thetaStart"),
         py::arg("thetaEnd"), py::arg("otherTheta"), py::arg("t0"), py::arg("duration"),
         py::arg("clampToTable") = false);
   m.def(
       "gimbalStepsInWindow",
-      [](const LookupTable& table, const MotorMotion& m1, const MotorMotion& m2, double t0,
-         double t1, bool clamp) { return gimbalStepsInWindow(table, m1, m2, t0, t1, clamp); },
+      [](const LookupTable& table, const StepperMotion& m1, const StepperMotion& m2, uint64_t t0,
+         uint64_t t1, bool clamp) { return gimbalStepsInWindow(table, m1, m2, t0, t1, clamp); },
       py::arg("table"), py::arg("motion1"), py::arg("motion2"), py::arg("t0"), py::arg("t1"),
       py::arg("clampToTable") = false);
   m.def("findLimitViolation", &findLimitViolation, py::arg("table"), py::arg("motion1"),

@@ -65,6 +65,16 @@ void bindProfileCore(py::module_& m) {
   py::class_<StepperMotion>(m, "StepperMotion",
                             "The motion from stepStartTime on (StepperMotorProfileMsgPayload).")
       .def(py::init<>())
+      .def(py::init([](int64_t stepPosition, bool moving, uint64_t stepStartTime,
+                       uint64_t stepDuration, double thetaStepStart, double stepAngle,
+                       int64_t stepsRemaining, int64_t stepsPending) {
+             return StepperMotion{stepPosition,   moving,    stepStartTime,  stepDuration,
+                                  thetaStepStart, stepAngle, stepsRemaining, stepsPending};
+           }),
+           py::kw_only(), py::arg("stepPosition") = 0, py::arg("moving") = false,
+           py::arg("stepStartTime") = 0, py::arg("stepDuration") = 0,
+           py::arg("thetaStepStart") = 0.0, py::arg("stepAngle") = 0.0,
+           py::arg("stepsRemaining") = 0, py::arg("stepsPending") = 0)
       .def_readwrite("stepPosition", &StepperMotion::stepPosition, "[steps]")
       .def_readwrite("moving", &StepperMotion::moving)
       .def_readwrite("stepStartTime", &StepperMotion::stepStartTime, "[ns]")
@@ -80,6 +90,29 @@ void bindProfileCore(py::module_& m) {
       .def_readonly("stepPosition", &StopPoint::stepPosition, "[steps]");
 
   m.def("motionEndTime", &motionEndTime, py::arg("motion"), "[ns] end of the described motion.");
+  py::class_<MotionStep>(m, "MotionStep", "Step k of a described motion, in integer ns.")
+      .def_readonly("index", &MotionStep::index)
+      .def_readonly("t0", &MotionStep::t0, "[ns] start")
+      .def_readonly("duration", &MotionStep::duration, "[ns]")
+      .def_readonly("thetaStart", &MotionStep::thetaStart, "[rad]")
+      .def_readonly("thetaEnd", &MotionStep::thetaEnd, "[rad]")
+      .def("tf", &MotionStep::tf, "[ns] end");
+  py::class_<MotionPhase>(m, "MotionPhase", "Where a described motor is at an instant.")
+      .def_readonly("moving", &MotionPhase::moving)
+      .def_readonly("step", &MotionPhase::step)
+      .def_readonly("tau", &MotionPhase::tau, "[ns] since the step's start")
+      .def_readonly("theta", &MotionPhase::theta, "[rad] rest angle or the step's start angle");
+  py::class_<StepRange>(m, "StepRange", "Described steps first..last (none when first > last).")
+      .def_readonly("first", &StepRange::first)
+      .def_readonly("last", &StepRange::last)
+      .def("count", &StepRange::count);
+  m.def("describedSteps", &describedSteps, py::arg("motion"));
+  m.def("describedStep", &describedStep, py::arg("motion"), py::arg("k"));
+  m.def("motionPhaseAt", py::overload_cast<const StepperMotion&, uint64_t, Limit>(&motionPhaseAt),
+        py::arg("motion"), py::arg("t"),
+        py::arg("limit") = Limit::kRight, "Phase of the described motor at t [ns].");
+  m.def("stepsMeeting", &stepsMeeting, py::arg("motion"), py::arg("t0"), py::arg("t1"),
+        "Described steps whose interval meets [t0, t1] [ns].");
   m.def("evaluateMotion", &evaluateMotion, py::arg("motion"), py::arg("t"),
         py::arg("limit") = Limit::kRight, "Kinematics of the described motion at t [ns].");
   m.def("stopIfCommandedAt", &stopIfCommandedAt, py::arg("motion"), py::arg("t"),

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -24,6 +25,14 @@ class SysModel {
 
   //! "ModelTag" or "<unnamed module N>" for messages.
   std::string displayName() const;
+
+  //! Where warn() sends a module's warnings: the default writes "gimbalkit warning: ..." to
+  //! stderr; the Python package sends them to warnings.warn. An empty handler restores the
+  //! default.
+  using WarningHandler = std::function<void(const std::string& message)>;
+  static void setWarningHandler(WarningHandler handler);
+  //! One warning "<displayName()>: message" through the handler.
+  void warn(const std::string& message) const;
 
   //! Expires when this model is destroyed (lets a detached input port name its owner safely).
   std::weak_ptr<const int> lifeToken() const { return lifeToken_; }

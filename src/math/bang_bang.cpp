@@ -41,6 +41,34 @@ BangBangState bangBang(double distance, double duration, double tau, Limit limit
   return bangBangAt(distance, 0.0, duration, tau, limit);
 }
 
+BangBangState bangBangNs(double distance, uint64_t duration, uint64_t tau, Limit limit) {
+  if (duration == 0) throw std::invalid_argument("bang-bang duration must be > 0 ns, got 0");
+  const bool left = limit == Limit::kLeft;
+  BangBangState s;
+  if (tau == 0 && left) return s;
+  if (tau > duration || (tau == duration && !left)) {
+    s.x = distance;
+    return s;
+  }
+  const double d = static_cast<double>(duration) * 1e-9;  // [s]
+  const double a = 4.0 * distance / (d * d);
+  // tau < duration / 2, or at it from the left; 2 tau <= 2 duration < 2^65 does not overflow
+  // for tau <= duration < 2^63, and the comparison tau < duration - tau avoids it always.
+  const uint64_t rest = duration - tau;
+  if (tau < rest || (tau == rest && left)) {
+    const double t = static_cast<double>(tau) * 1e-9;
+    s.xDDot = a;
+    s.xDot = a * t;
+    s.x = 0.5 * a * t * t;
+  } else {
+    const double r = static_cast<double>(rest) * 1e-9;  // time to the end, exact in ns
+    s.xDDot = -a;
+    s.xDot = a * r;
+    s.x = distance - 0.5 * a * r * r;
+  }
+  return s;
+}
+
 RotationState evaluateSegment(const RotationSegment& seg, double t, Limit limit) {
   RotationSegment unit = seg;
   unit.axis_P = normalizedAxis("segment axis_P", seg.axis_P);
@@ -49,7 +77,11 @@ RotationState evaluateSegment(const RotationSegment& seg, double t, Limit limit)
 
 RotationState evaluateSegment(const RotationSegment& seg, const Vec4& beta_P0M, double t,
                               Limit limit) {
-  const BangBangState phi = bangBangAt(seg.phiRef, seg.t0, seg.tf, t, limit);
+  return rotateAlong(seg, beta_P0M, bangBangAt(seg.phiRef, seg.t0, seg.tf, t, limit));
+}
+
+RotationState rotateAlong(const RotationSegment& seg, const Vec4& beta_P0M,
+                          const BangBangState& phi) {
   RotationState out;
   Vec4 beta = beta_P0M;
   if (phi.x == 0.0) {

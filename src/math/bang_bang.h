@@ -2,6 +2,8 @@
 // gimbal's principal angle (Eqs. 20-22), and a rotation along a fixed axis driven by it.
 #pragma once
 
+#include <cstdint>
+
 #include "math/attitude.h"
 
 namespace gimbalkit {
@@ -27,6 +29,12 @@ BangBangState bangBang(double distance, double duration, double tau, Limit limit
 BangBangState bangBangAt(double distance, double t0, double tf, double t,
                          Limit limit = Limit::kRight);
 
+//! bangBang over [0, duration] at tau, both in integer ns, the phase chosen in integers (2 tau
+//! against duration, so an odd duration's half-ns switch is never hit); the values are the
+//! formulas of bangBangAt in seconds (ns * 1e-9, derived once here). Needs duration > 0.
+BangBangState bangBangNs(double distance, uint64_t duration, uint64_t tau,
+                         Limit limit = Limit::kRight);
+
 //! Prescribed rotation of P relative to M.
 struct RotationState {
   Mat3 dcm_PM{Mat3::Identity()};
@@ -47,6 +55,12 @@ struct RotationSegment {
   //! Switch time (midpoint).
   double ts() const { return 0.5 * (t0 + tf); }
 };
+
+//! The rotation of seg driven by the principal angle phi (phi.x, phi.xDot, phi.xDDot): [PM] =
+//! R(phi.x, axis) [P0M], omega_PM_P = phi.xDot axis, omegaPrime_PM_P = phi.xDDot axis, with
+//! beta_P0M = dcmToEp(seg.dcm_P0M) and seg.axis_P a unit vector (unchecked).
+RotationState rotateAlong(const RotationSegment& seg, const Vec4& beta_P0M,
+                          const BangBangState& phi);
 
 //! Validates seg.dcm_P0M and normalises seg.axis_P, then evaluates as below.
 RotationState evaluateSegment(const RotationSegment& seg, double t, Limit limit = Limit::kRight);

@@ -10,6 +10,7 @@
 
 #include "framework/sim_time.h"
 #include "modules/prescribed_profile.h"
+#include "modules/stepper_motor.h"
 
 namespace gimbalkit {
 namespace {
@@ -34,29 +35,22 @@ void store(const Vec3& v, double (&a)[3]) {
   a[2] = v(2);
 }
 
-// [ns] start + k * duration, throwing on overflow.
-uint64_t stepTime(uint64_t start, long long k, uint64_t duration, const std::string& who) {
-  const auto kk = static_cast<uint64_t>(k);
-  if (duration != 0 && kk > (std::numeric_limits<uint64_t>::max() - start) / duration) {
-    throw std::invalid_argument(who + ": step " + std::to_string(k) + " of " +
-                                std::to_string(duration) + " ns from " + std::to_string(start) +
-                                " ns overflows the 64-bit time");
+// [ns] start + duration, throwing on overflow.
+uint64_t later(uint64_t start, uint64_t duration, const std::string& who) {
+  if (duration > std::numeric_limits<uint64_t>::max() - start) {
+    throw std::invalid_argument(who + ": " + std::to_string(duration) + " ns after " +
+                                std::to_string(start) + " ns overflows the 64-bit time");
   }
-  return start + kk * duration;
+  return start + duration;
+}
+
+// [rad] angle after the described motion.
+double finalAngle(const StepperMotion& m) {
+  const int64_t n = describedSteps(m);
+  return n == 0 ? m.thetaStepStart : describedStep(m, n - 1).thetaEnd;
 }
 
 }  // namespace
-
-MotorMotion motorMotionFromPayload(const StepperMotorProfileMsgPayload& p) {
-  MotorMotion m;
-  m.stepStartTime = nano2sec(p.stepStartTime);
-  m.stepDuration = nano2sec(p.stepDuration);
-  m.thetaStepStart = p.thetaStepStart;
-  m.stepAngle = p.stepAngle;
-  m.stepsRemaining = p.stepsRemaining;
-  m.stepsPending = p.stepsPending;
-  return m;
-}
 
 void GimbalProfiler::Reset(uint64_t CurrentSimNanos) {
   const std::string who = displayName() + " config: ";
@@ -158,16 +152,24 @@ void GimbalProfiler::UpdateState(uint64_t CurrentSimNanos) {
 
 void GimbalProfiler::step(uint64_t t) {
   const std::string who = displayName();
-  const StepperMotorProfileMsgPayload& pay1 = motor1ProfileInMsg();
-  const StepperMotorProfileMsgPayload& pay2 = motor2ProfileInMsg();
-  const StepperMotorProfileMsgPayload* pays[2] = {&pay1, &pay2};
-  const MotorMotion m1 = motorMotionFromPayload(pay1);
-  const MotorMotion m2 = motorMotionFromPayload(pay2);
+  const StepperMotorProfileMsgPayload* pays[2] = {&motor1ProfileInMsg(), &motor2ProfileInMsg()};
+  const StepperMotion m1 = motionFromPayload(*pays[0]);
+  const StepperMotion m2 = motionFromPayload(*pays[1]);
+  const StepperMotion* motions[2] = {&m1, &m2};
   const LookupTable& table = *configUsed_.table;
   const bool flag = configUsed_.limitAction == LimitAction::kFlag;
+  uint64_t ends[2] = {0, 0};
+  double finals[2] = {0.0, 0.0};
+  for (int k = 0; k < 2; ++k) {
+    try {
+      ends[k] = motionEndTime(*motions[k]);
+      finals[k] = finalAngle(*motions[k]);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(who + ": motor" + std::to_string(k + 1) + "ProfileInMsg: " +
+                                  e.what());
+    }
+  }
   try {
-    validateMotorMotion(m1, "motor1ProfileInMsg");
-    validateMotorMotion(m2, "motor2ProfileInMsg");
     requireSequential(m1, m2);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(who + ": " + e.what());
@@ -175,18 +177,14 @@ void GimbalProfiler::step(uint64_t t) {
 
   // A changed description (new command): check its whole path once.
   bool changed = false;
-  const MotorMotion* motions[2] = {&m1, &m2};
   for (int k = 0; k < 2; ++k) {
-    const uint64_t end =
-        stepTime(pays[k]->stepStartTime, motions[k]->totalSteps(), pays[k]->stepDuration, who);
-    const double fin = motions[k]->finalAngle();
-    if (!state_.planSeen[k] || end != state_.planEndTime[k] ||
-        !(std::abs(fin - state_.planFinalAngle[k]) <= kPlanAngleTol)) {
+    if (!state_.planSeen[k] || ends[k] != state_.planEndTime[k] ||
+        !(std::abs(finals[k] - state_.planFinalAngle[k]) <= kPlanAngleTol)) {
       changed = true;
     }
     state_.planSeen[k] = true;
-    state_.planEndTime[k] = end;
-    state_.planFinalAngle[k] = fin;
+    state_.planEndTime[k] = ends[k];
+    state_.planFinalAngle[k] = finals[k];
   }
   if (changed) {
     if (const auto v = findLimitViolation(table, m1, m2, configUsed_.limits)) {
@@ -199,8 +197,7 @@ void GimbalProfiler::step(uint64_t t) {
     }
   }
 
-  const double ts = nano2sec(t);
-  const GimbalState g = evaluateGimbal(table, m1, m2, ts, Limit::kRight, flag, &segmentCache_);
+  const GimbalState g = evaluateGimbal(table, m1, m2, t, Limit::kRight, flag, &segmentCache_);
 
   const ReadFunctor<StepperMotorMsgPayload>* basilisk[2] = {&motor1InMsg, &motor2InMsg};
   const double thetas[2] = {g.theta1, g.theta2};
@@ -212,27 +209,26 @@ void GimbalProfiler::step(uint64_t t) {
       throw std::invalid_argument(who + ": " + in.portName() + ".theta = " + formatDouble(theta) +
                                   " rad disagrees with motor" + std::to_string(k + 1) +
                                   "ProfileInMsg, which gives " + formatDouble(thetas[k]) +
-                                  " rad at t = " + formatDouble(ts) +
+                                  " rad at t = " + formatNanos(t) +
                                   " s: are the two inputs connected to the same motor?");
     }
   }
 
   // Analytic profile over [t, t + horizon].
-  const uint64_t until = stepTime(t, 1, horizonNanos_, who);
-  const double te = nano2sec(until);
-  const long long count = stepsInWindow(m1, ts, te) + stepsInWindow(m2, ts, te);
+  const uint64_t until = later(t, horizonNanos_, who);
+  const int64_t count = stepsMeeting(m1, t, until).count() + stepsMeeting(m2, t, until).count();
   if (count > kMaxProfileSegments) {
-    const double d =
-        std::max(m1.totalSteps() ? m1.stepDuration : 0.0, m2.totalSteps() ? m2.stepDuration : 0.0);
+    const uint64_t d = std::max(describedSteps(m1) ? m1.stepDuration : 0,
+                                describedSteps(m2) ? m2.stepDuration : 0);
     throw std::invalid_argument(
         who + ": profileHorizon = " + formatDouble(configUsed_.profileHorizon) + " s spans " +
-        std::to_string(count) + " motor steps (step time " + formatDouble(d) + " s) but " +
+        std::to_string(count) + " motor steps (step time " + formatNanos(d) + " s) but " +
         "PrescribedRotationProfileMsgPayload holds at most kMaxProfileSegments = " +
         std::to_string(kMaxProfileSegments) + " segments: use profileHorizon <= " +
-        formatDouble((kMaxProfileSegments - 2) * d) + " s (and at least the task period)");
+        formatNanos((kMaxProfileSegments - 2) * d) + " s (and at least the task period)");
   }
   const std::vector<GimbalStep> steps =
-      gimbalStepsInWindow(table, m1, m2, ts, te, flag, &segmentCache_);
+      gimbalStepsInWindow(table, m1, m2, t, until, flag, &segmentCache_);
   PrescribedRotationProfileMsgPayload prof;
   prof.validFrom = t;
   prof.validUntil = until;
@@ -240,10 +236,9 @@ void GimbalProfiler::step(uint64_t t) {
   prof.numSegments = static_cast<int>(steps.size());
   for (size_t n = 0; n < steps.size(); ++n) {
     const GimbalStep& s = steps[n];
-    const StepperMotorProfileMsgPayload& p = *pays[s.motor - 1];
     PrescribedRotationSegmentPayload& out = prof.segments[n];
-    out.t0 = stepTime(p.stepStartTime, s.step, p.stepDuration, who);
-    out.tf = stepTime(out.t0, 1, p.stepDuration, who);
+    out.t0 = s.step.t0;
+    out.tf = s.step.tf();
     store(dcmToMrpUnchecked(s.segment.dcm_P0M), out.sigma_P0M);  // a table attitude
     store(s.segment.axis_P, out.axis_P);
     out.phiRef = s.segment.phiRef;

@@ -59,9 +59,6 @@ namespace gimbalkit {
 //! [rad] allowed difference between a motor's Basilisk theta and its profile's angle.
 constexpr double kMotorAngleConsistencyTol = 1e-9;
 
-//! Payload (ns) -> the core's description (s, via nano2sec).
-MotorMotion motorMotionFromPayload(const StepperMotorProfileMsgPayload& p);
-
 class GimbalProfiler : public SysModel {
  public:
   enum class LimitAction { kReject, kFlag };

@@ -43,32 +43,40 @@ bool sameConfig(const SpacecraftHubDynamics::Config& a, const SpacecraftHubDynam
 
 ModulePrescribedSource ModulePrescribedSource::held(
     const PrescribedRotationMsgPayload& rotation,
-    const PrescribedTranslationMsgPayload& translation, double tRef, bool extrapolateTranslation) {
+    const PrescribedTranslationMsgPayload& translation, uint64_t tRef,
+    bool extrapolateTranslation) {
   ModulePrescribedSource s;
   s.held_ = makePrescribedState(vec(rotation.sigma_PM), vec(rotation.omega_PM_P),
                                 vec(rotation.omegaPrime_PM_P), vec(translation.r_PM_M),
                                 vec(translation.rPrime_PM_M), vec(translation.rPrimePrime_PM_M));
-  s.tRef_ = tRef;
+  s.origin_ = tRef;
   s.extrapolate_ = extrapolateTranslation;
   return s;
 }
 
+double ModulePrescribedSource::local(uint64_t t) const {
+  return t >= origin_ ? nano2sec(t - origin_) : -nano2sec(origin_ - t);
+}
+
 ModulePrescribedSource ModulePrescribedSource::fromProfile(
     const PrescribedRotationProfileMsgPayload& profile,
-    const PrescribedTranslationMsgPayload& translation, double tRef) {
+    const PrescribedTranslationMsgPayload& translation, uint64_t tRef) {
   PrescribedRotationMsgPayload rest;  // rotation fields unused: the segments give them
   ModulePrescribedSource s = held(rest, translation, tRef, true);
-  const std::vector<RotationSegment> segs = profileSegments(profile);
-  s.validFrom_ = nano2sec(profile.validFrom);
-  s.validUntil_ = nano2sec(profile.validUntil);
+  validatePrescribedProfile(profile);
+  s.setWindow(profile.validFrom, profile.validUntil);
+  // The segments in local time: each instant converted once from its integer offset to tRef, so
+  // the breakpoints reported and the phases chosen in at() compare the same doubles.
+  std::vector<RotationSegment> segs = profileSegments(profile);
+  for (int k = 0; k < profile.numSegments; ++k) {
+    segs[static_cast<std::size_t>(k)].t0 = s.local(profile.segments[k].t0);
+    segs[static_cast<std::size_t>(k)].tf = s.local(profile.segments[k].tf);
+  }
   // sigma_PM_start is the attitude only while no segment has started at validFrom.
-  const Mat3 initial = !segs.empty() && segs.front().t0 <= s.validFrom_
+  const Mat3 initial = profile.numSegments > 0 && profile.segments[0].t0 <= profile.validFrom
                            ? segs.front().dcm_P0M
                            : mrpToDcm(vec(profile.sigma_PM_start));
   try {
-    // Evaluated here rather than with evaluatePrescribedProfile: SegmentRotationSource jumps
-    // exactly at the breakpoints it reports (0.5 (t0 + tf) - t0 may differ from (tf - t0) / 2
-    // by an ulp, which would put a stage on the wrong side of a switch).
     s.rotation_.emplace(initial, segs, Vec3::Zero());
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("prescribed rotation profile: ") + e.what());
@@ -77,17 +85,18 @@ ModulePrescribedSource ModulePrescribedSource::fromProfile(
 }
 
 PrescribedState ModulePrescribedSource::at(double t, Limit limit) const {
-  if (rotation_ && !(t >= validFrom_ - kWindowTol_s && t <= validUntil_ + kWindowTol_s)) {
-    throw std::runtime_error("prescribed rotation profile valid on [" + formatDouble(validFrom_) +
-                             ", " + formatDouble(validUntil_) +
-                             "] s evaluated at t = " + formatDouble(t) +
+  if (rotation_ &&
+      !(t >= validFromLocal_ - kWindowTol_s && t <= validUntilLocal_ + kWindowTol_s)) {
+    throw std::runtime_error("prescribed rotation profile valid on [" + formatNanos(validFrom_) +
+                             ", " + formatNanos(validUntil_) + "] s evaluated " +
+                             formatDouble(t) + " s after " + formatNanos(origin_) +
                              " s: the profile must cover every step (raise the profiler's "
                              "profileHorizon to at least the dynamics' period)");
   }
   // The rotation from the profile (its translation fields are zero) or the held one.
   PrescribedState s = rotation_ ? rotation_->at(t, limit) : held_;
   if (extrapolate_) {
-    const double tau = t - tRef_;
+    const double tau = t;  // local time: seconds since tRef
     s.r_PM_M = held_.r_PM_M + tau * held_.rPrime_PM_M + (0.5 * tau * tau) * held_.rPrimePrime_PM_M;
     s.rPrime_PM_M = held_.rPrime_PM_M + tau * held_.rPrimePrime_PM_M;
     s.rPrimePrime_PM_M = held_.rPrimePrime_PM_M;
@@ -99,9 +108,11 @@ PrescribedState ModulePrescribedSource::at(double t, Limit limit) const {
   return s;
 }
 
-void ModulePrescribedSource::setWindow(double validFrom, double validUntil) {
+void ModulePrescribedSource::setWindow(uint64_t validFrom, uint64_t validUntil) {
   validFrom_ = validFrom;
   validUntil_ = validUntil;
+  validFromLocal_ = local(validFrom);
+  validUntilLocal_ = local(validUntil);
 }
 
 void ModulePrescribedSource::breakpoints(double t0, double t1, std::vector<double>& out) const {
@@ -145,9 +156,8 @@ void SpacecraftHubDynamics::Reset(uint64_t CurrentSimNanos) {
   }
   configUsed_ = c;
   state_.lastUpdateTime = CurrentSimNanos;
-  const double t_s = nano2sec(CurrentSimNanos);
-  readInputs(t_s);
-  writeOutputs(CurrentSimNanos, t_s, false);
+  readInputs(CurrentSimNanos);
+  writeOutputs(CurrentSimNanos, false);
   state_.isReset = true;
 }
 
@@ -165,29 +175,44 @@ void SpacecraftHubDynamics::UpdateState(uint64_t CurrentSimNanos) {
     throw std::runtime_error(displayName() + ": UpdateState at " + std::to_string(CurrentSimNanos) +
                              " ns, before the previous update at " + std::to_string(last) + " ns");
   }
-  const double t1 = nano2sec(CurrentSimNanos);
   if (CurrentSimNanos > last) {
-    const double t0 = nano2sec(last);
     const ModulePrescribedSource& src = state_.source;
-    if (src.isProfile() && t1 > src.validUntil() + ModulePrescribedSource::kWindowTol_s) {
+    if (src.isProfile() && CurrentSimNanos > src.validUntil()) {
       throw std::runtime_error(displayName() + ": the prescribed rotation profile read at " +
-                               formatDouble(t0) + " s is valid until " +
-                               formatDouble(src.validUntil()) + " s, short of this update at " +
-                               formatDouble(t1) + " s (raise the profiler's profileHorizon)");
+                               formatNanos(last) + " s is valid until " +
+                               formatNanos(src.validUntil()) + " s, short of this update at " +
+                               formatNanos(CurrentSimNanos) +
+                               " s (raise the profiler's profileHorizon)");
     }
     IntegrationOptions options;
     options.mode = configUsed_.couplingMode;
-    if (options.mode == CouplingMode::kExact && !src.isProfile()) ++state_.sampledFallbackSteps;
+    if (options.mode == CouplingMode::kExact && !src.isProfile() &&
+        prescribedRotationInMsg.isWritten()) {
+      // A sampled rotation has no exact motion: hold its accelerations and integrate sigma_PM
+      // (kSampled) rather than freeze an attitude that has a rate.
+      options.mode = CouplingMode::kSampled;
+      if (state_.sampledFallbackSteps == 0) {
+        warn("couplingMode kExact, but prescribedRotationProfileInMsg " +
+             std::string(prescribedRotationProfileInMsg.isLinked() ? "has not been written"
+                                                                   : "is not connected") +
+             " at t = " + formatNanos(last) +
+             " s: integrating the sampled prescribedRotationInMsg as kSampled (accelerations "
+             "held, sigma_PM integrated); momentum is then conserved only to the sampling "
+             "error. Connect the profiler's prescribedRotationProfileOutMsg for exact "
+             "coupling.");
+      }
+      ++state_.sampledFallbackSteps;
+    }
     // The outputs written at t_prev evaluated the accelerations the first stage needs.
-    state_.hub = hubStep(*model_, state_.hub, t0, t1, src, state_.inputs, options, state_.stats,
-                         &state_.outputs.accel, &lastStage_);
+    state_.hub = hubStep(*model_, state_.hub, src.local(last), src.local(CurrentSimNanos), src,
+                         state_.inputs, options, state_.stats, &state_.outputs.accel, &lastStage_);
   }
   state_.lastUpdateTime = CurrentSimNanos;
-  const bool rebuilt = readInputs(t1);
-  writeOutputs(CurrentSimNanos, t1, CurrentSimNanos > last && !rebuilt);
+  const bool rebuilt = readInputs(CurrentSimNanos);
+  writeOutputs(CurrentSimNanos, CurrentSimNanos > last && !rebuilt);
 }
 
-bool SpacecraftHubDynamics::readInputs(double t_s) {
+bool SpacecraftHubDynamics::readInputs(uint64_t t) {
   bool rebuilt = true;
   const Config& c = configUsed_;
   PrescribedTranslationMsgPayload translation;
@@ -220,10 +245,10 @@ bool SpacecraftHubDynamics::readInputs(double t_s) {
             vec(translation.rPrimePrime_PM_M).isZero(0.0);
         if (sameMotion) {
           validatePrescribedProfile(profile, "prescribedRotationProfileInMsg");
-          state_.source.setWindow(nano2sec(profile.validFrom), nano2sec(profile.validUntil));
+          state_.source.setWindow(profile.validFrom, profile.validUntil);
           rebuilt = false;
         } else {
-          state_.source = ModulePrescribedSource::fromProfile(profile, translation, t_s);
+          state_.source = ModulePrescribedSource::fromProfile(profile, translation, t);
           sourceProfile_ = profile;
           sourceTranslation_ = translation;
         }
@@ -241,10 +266,10 @@ bool SpacecraftHubDynamics::readInputs(double t_s) {
       } else {
         store(c.sigma_PM, rotation.sigma_PM);
       }
-      state_.source = ModulePrescribedSource::held(rotation, translation, t_s, exact);
+      state_.source = ModulePrescribedSource::held(rotation, translation, t, exact);
     }
   } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(displayName() + " input at " + formatDouble(t_s) +
+    throw std::invalid_argument(displayName() + " input at " + formatNanos(t) +
                                 " s: " + e.what());
   }
   HubInputs in;
@@ -254,7 +279,7 @@ bool SpacecraftHubDynamics::readInputs(double t_s) {
     in.force_B = vec(f.forceRequestBody);
     in.torque_B = vec(f.torqueRequestBody);
     if (!in.force_N.allFinite() || !in.force_B.allFinite() || !in.torque_B.allFinite()) {
-      throw std::invalid_argument(displayName() + ".extForceTorqueInMsg at " + formatDouble(t_s) +
+      throw std::invalid_argument(displayName() + ".extForceTorqueInMsg at " + formatNanos(t) +
                                   " s holds a non-finite force or torque");
     }
   }
@@ -263,7 +288,8 @@ bool SpacecraftHubDynamics::readInputs(double t_s) {
   return rebuilt;
 }
 
-void SpacecraftHubDynamics::writeOutputs(uint64_t t, double t_s, bool reuseLastStage) {
+void SpacecraftHubDynamics::writeOutputs(uint64_t t, bool reuseLastStage) {
+  const double t_s = state_.source.local(t);
   // The last stage's motion (t_s, left limit) is the right limit there unless the motion jumps
   // at t_s: breakpoints strictly inside (t_s - ulp, t_s + ulp) are those at t_s.
   bool reuse = reuseLastStage && lastStage_.t == t_s;
@@ -278,7 +304,9 @@ void SpacecraftHubDynamics::writeOutputs(uint64_t t, double t_s, bool reuseLastS
     o = model_->outputs(state_.hub, lastStage_.p, lastStage_.k, state_.inputs);
   } else {
     const PrescribedState p = state_.source.at(t_s, Limit::kRight);
-    if (!isFinite(p)) requireFiniteState(p, (displayName() + " prescribed state").c_str(), t_s);
+    if (!isFinite(p)) {
+      requireFiniteState(p, (displayName() + " prescribed state").c_str(), nano2sec(t));
+    }
     o = model_->outputs(state_.hub, p, state_.inputs);
   }
   state_.outputs = o;

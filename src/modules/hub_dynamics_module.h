@@ -20,8 +20,10 @@
 // - kSampled: the messages read at t_prev seed the step and only their accelerations are held
 //   (Basilisk's effector): omega_PM_P extrapolated with omegaPrime_PM_P, sigma_PM integrated,
 //   r_PM_M and rPrime_PM_M from rPrimePrime_PM_M (see CouplingMode).
-// - kExact without a written profile (counted in state().sampledFallbackSteps): the rotation
-//   message read at t_prev is held as it is over the step.
+// - kExact without a written profile (e.g. the gimbal profiler in motor-state mode): no exact
+//   motion is known, so the step is integrated with the kSampled semantics below (never a
+//   frozen attitude with a nonzero rate); the first such step warns once (SysModel::warn) and
+//   each is counted in state().sampledFallbackSteps.
 // - An unconnected rotation or translation input means a fixed platform at config.sigma_PM /
 //   config.r_PM_M.
 // extForceTorqueInMsg (optional) is held over the step; its force acts at B. The gimbaled
@@ -44,10 +46,12 @@
 namespace gimbalkit {
 
 //! The prescribed motion the module integrates over one update interval, built from the inputs
-//! read at tRef: profile segments (exact) or a held rotation, plus a translation.
+//! read at tRef: profile segments (exact) or a held rotation, plus a translation. Its time is
+//! local: seconds since tRef, derived once from integer ns differences (local()), so that the
+//! integrator's stage times stay small and exact however long the run.
 class ModulePrescribedSource final : public PrescribedMotionSource {
  public:
-  //! [s] evaluation may leave the profile window by this much (ns -> s rounding).
+  //! [s] a stage may leave the profile window by this much (local-time rounding).
   static constexpr double kWindowTol_s = 1e-9;
 
   //! A fixed platform.
@@ -55,29 +59,42 @@ class ModulePrescribedSource final : public PrescribedMotionSource {
   //! Rotation held at rotation (sigma, omega, omegaPrime); translation held or extrapolated.
   static ModulePrescribedSource held(const PrescribedRotationMsgPayload& rotation,
                                      const PrescribedTranslationMsgPayload& translation,
-                                     double tRef, bool extrapolateTranslation);
+                                     uint64_t tRef, bool extrapolateTranslation);
   //! Rotation from the profile (validated; throws std::invalid_argument on a malformed one).
   static ModulePrescribedSource fromProfile(const PrescribedRotationProfileMsgPayload& profile,
                                             const PrescribedTranslationMsgPayload& translation,
-                                            double tRef);
+                                            uint64_t tRef);
 
+  // Instants are integer ns: a time in seconds must not convert silently.
+  static ModulePrescribedSource held(const PrescribedRotationMsgPayload&,
+                                     const PrescribedTranslationMsgPayload&, double, bool) = delete;
+  static ModulePrescribedSource fromProfile(const PrescribedRotationProfileMsgPayload&,
+                                            const PrescribedTranslationMsgPayload&,
+                                            double) = delete;
+
+  //! [s] the instant t [ns] in this source's local time (t - tRef, signed).
+  double local(uint64_t t) const;
+
+  //! t, and the breakpoints, in local seconds.
   PrescribedState at(double t, Limit limit) const override;
   void breakpoints(double t0, double t1, std::vector<double>& out) const override;
 
-  //! A later profile with the same segments (and translation) moves only the window.
-  void setWindow(double validFrom, double validUntil);
+  //! A later profile with the same segments (and translation) moves only the window [ns].
+  void setWindow(uint64_t validFrom, uint64_t validUntil);
 
   bool isProfile() const { return rotation_.has_value(); }
-  double validFrom() const { return validFrom_; }
-  double validUntil() const { return validUntil_; }
+  uint64_t validFrom() const { return validFrom_; }    //!< [ns]
+  uint64_t validUntil() const { return validUntil_; }  //!< [ns]
 
  private:
   std::optional<SegmentRotationSource> rotation_{};
   PrescribedState held_{};  // rotation when there is no profile; translation at tRef
-  double tRef_{0.0};
+  uint64_t origin_{0};      // [ns] tRef, local time 0
   bool extrapolate_{false};
-  double validFrom_{0.0};
-  double validUntil_{0.0};
+  uint64_t validFrom_{0};
+  uint64_t validUntil_{0};
+  double validFromLocal_{0.0};
+  double validUntilLocal_{0.0};
 };
 
 class SpacecraftHubDynamics : public SysModel {
@@ -99,7 +116,7 @@ class SpacecraftHubDynamics : public SysModel {
     uint64_t lastUpdateTime{0};        //!< [ns] time of the state below
     HubState hub{};                    //!< integrated state at lastUpdateTime
     IntegrationStats stats{};          //!< MRP switches and RK4 (sub-)steps so far
-    uint64_t sampledFallbackSteps{0};  //!< kExact updates integrated without a profile
+    uint64_t sampledFallbackSteps{0};  //!< kExact updates integrated as kSampled (no profile)
     ModulePrescribedSource source{};   //!< motion read at lastUpdateTime, for the next step
     bool sourceFromProfile{false};     //!< source was built from the two messages below
     uint64_t sourceProfileWrites{0};   //!< their header writeCount when source was built
@@ -129,11 +146,11 @@ class SpacecraftHubDynamics : public SysModel {
   Message<HubDynamicsMsgPayload> hubDynamicsOutMsg;
 
  private:
-  // state_.source and state_.inputs from t_s on; true when state_.source was rebuilt.
-  bool readInputs(double t_s);
-  // Outputs of state_.hub at t (t_s = t in s). With reuseLastStage, the motion of the step's last
-  // stage is used where it equals the right limit at t (same source, no jump at t).
-  void writeOutputs(uint64_t t, double t_s, bool reuseLastStage);
+  // state_.source and state_.inputs from t on; true when state_.source was rebuilt.
+  bool readInputs(uint64_t t);
+  // Outputs of state_.hub at t. With reuseLastStage, the motion of the step's last stage is used
+  // where it equals the right limit at t (same source, no jump at t).
+  void writeOutputs(uint64_t t, bool reuseLastStage);
 
   Config configUsed_{};
   std::optional<HubDynamics> model_{};

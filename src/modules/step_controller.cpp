@@ -15,7 +15,16 @@ bool sameValue(double a, double b) { return a == b || (std::isnan(a) && std::isn
 
 bool sameConfig(const StepController::Config& a, const StepController::Config& b) {
   return a.motor1Steps == b.motor1Steps && a.motor2Steps == b.motor2Steps &&
-         a.firstMotor == b.firstMotor && a.table == b.table && sameValue(a.stepAngle, b.stepAngle);
+         a.firstMotor == b.firstMotor && a.table == b.table &&
+         sameValue(a.stepAngle, b.stepAngle) && sameValue(a.limits.tipMin, b.limits.tipMin) &&
+         sameValue(a.limits.tipMax, b.limits.tipMax) &&
+         sameValue(a.limits.tiltMin, b.limits.tiltMin) &&
+         sameValue(a.limits.tiltMax, b.limits.tiltMax);
+}
+
+bool anyLimit(const TipTiltLimits& l) {
+  return std::isfinite(l.tipMin) || std::isfinite(l.tipMax) || std::isfinite(l.tiltMin) ||
+         std::isfinite(l.tiltMax);
 }
 
 int64_t absSteps(int steps) { return steps < 0 ? -static_cast<int64_t>(steps) : steps; }
@@ -42,20 +51,23 @@ void StepController::Reset(uint64_t /*CurrentSimNanos*/) {
                                 ", " + std::to_string(c.motor2Steps) +
                                 ") are used only when no request message is connected; set 0");
   }
-  if (tipTilt) {
-    if (!c.table) {
-      throw std::invalid_argument(who + "table must be set when tipTiltRefInMsg is connected");
-    }
+  try {
+    c.limits.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(who + e.what());
+  }
+  const bool limits = anyLimit(c.limits);
+  if (tipTilt || limits) {
+    const char* why = tipTilt ? "tipTiltRefInMsg is connected" : "limits are set";
+    if (!c.table) throw std::invalid_argument(who + "table must be set when " + why);
     if (!std::isfinite(c.stepAngle) || !(c.stepAngle > 0.0)) {
-      throw std::invalid_argument(who +
-                                  "stepAngle must be finite and > 0 [rad] when "
-                                  "tipTiltRefInMsg is connected, got " +
-                                  formatDouble(c.stepAngle));
+      throw std::invalid_argument(who + "stepAngle must be finite and > 0 [rad] when " + why +
+                                  ", got " + formatDouble(c.stepAngle));
     }
   } else if (c.table || c.stepAngle != 0.0) {
     throw std::invalid_argument(who +
                                 "table and stepAngle are used only when tipTiltRefInMsg "
-                                "is connected (connect it, or leave them unset)");
+                                "is connected or limits are set (or leave them unset)");
   }
   configUsed_ = c;
   source_ = tipTilt ? Source::kTipTilt : (counts ? Source::kStepCounts : Source::kConfig);
@@ -194,6 +206,7 @@ void StepController::startFirst(uint64_t t) {
     state_.hasSolution = true;
     state_.steps = {state_.solution.steps1, state_.solution.steps2};
   }
+  if (anyLimit(configUsed_.limits)) checkPlan(mA, motion(second()), t);
   const int steps = state_.steps[static_cast<size_t>(a - 1)];
   const uint64_t end = commandEnd(mA, steps, t, displayName());
   command(a, steps, t);
@@ -202,6 +215,45 @@ void StepController::startFirst(uint64_t t) {
   state_.commandTime = t;
   state_.waitUntil = end;
   if (end <= t) startSecond(t);
+}
+
+namespace {
+// The motion of `steps` steps of stepAngle from the rest point `from`, starting at `start`.
+StepperMotion plannedMotion(const StepperMotion& m, const StopPoint& from, int steps,
+                            uint64_t start, double stepAngle) {
+  StepperMotion p;
+  p.stepPosition = from.stepPosition;
+  p.stepStartTime = start;
+  p.stepDuration = m.stepDuration;
+  p.thetaStepStart = from.theta;
+  if (steps != 0) {
+    p.moving = true;
+    p.stepAngle = steps > 0 ? stepAngle : -stepAngle;
+    p.stepsRemaining = absSteps(steps);
+  }
+  return p;
+}
+}  // namespace
+
+void StepController::checkPlan(const StepperMotion& mA, const StepperMotion& mB,
+                               uint64_t t) const {
+  const int a = first(), b = second();
+  const int stepsA = state_.steps[static_cast<size_t>(a - 1)];
+  const int stepsB = state_.steps[static_cast<size_t>(b - 1)];
+  const StopPoint fromA = stopIfCommandedAt(mA, t);
+  const uint64_t endA = commandEnd(mA, stepsA, t, displayName());
+  const StopPoint fromB = stopIfCommandedAt(mB, std::max(t, mB.stepStartTime));
+  const double dtheta = configUsed_.stepAngle;
+  const StepperMotion pa = plannedMotion(mA, fromA, stepsA, fromA.time, dtheta);
+  const StepperMotion pb = plannedMotion(mB, fromB, stepsB, std::max(endA, fromB.time), dtheta);
+  const StepperMotion& p1 = a == 1 ? pa : pb;
+  const StepperMotion& p2 = a == 1 ? pb : pa;
+  if (const auto v = findLimitViolation(*configUsed_.table, p1, p2, configUsed_.limits)) {
+    throw std::invalid_argument(displayName() + ": the planned motion of steps (" +
+                                std::to_string(state_.steps[0]) + ", " +
+                                std::to_string(state_.steps[1]) + "), motor " +
+                                std::to_string(a) + " first, is rejected before it starts: " + *v);
+  }
 }
 
 void StepController::startSecond(uint64_t t) {

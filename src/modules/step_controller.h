@@ -23,6 +23,9 @@
 // less than one period. The controller must update before the motors in each tick (higher
 // priority), so that a command written at t starts at t; the motors' Reset writes the profile
 // message that the controller reads in the first tick.
+//
+// Limits (config.limits, with config.table and config.stepAngle): the plan of each request is
+// known when its first motor is commanded (both counts), so it is checked then, whole.
 #pragma once
 
 #include <array>
@@ -32,6 +35,7 @@
 #include "framework/message.h"
 #include "framework/messages.h"
 #include "framework/sys_model.h"
+#include "profiles/gimbal_profile.h"
 #include "profiles/lookup_table.h"
 #include "modules/stepper_motor.h"
 #include "profiles/stepper_profile.h"
@@ -44,9 +48,15 @@ class StepController : public SysModel {
     int motor1Steps{0};  //!< [steps] request without input message (0 when one is connected)
     int motor2Steps{0};  //!< [steps]
     int firstMotor{1};   //!< motor that moves first: 1 or 2
-    //! Tip/tilt mode: table of the inverse lookup (required when tipTiltRefInMsg is connected).
+    //! Table of the inverse lookup (tip/tilt mode) and of the plan check (limits set).
     std::shared_ptr<const LookupTable> table{};
-    double stepAngle{0.0};  //!< [rad] motor step angle of the tip/tilt mode (> 0 there)
+    //! [rad] motor step angle (> 0), needed by the tip/tilt mode and the plan check.
+    double stepAngle{0.0};
+    //! [rad] tip/tilt limits (default: none). When any is finite, each request's whole plan
+    //! (first motor's steps, then the second's, along the gimbal's step geodesics) is checked
+    //! when it starts, before any motion, and a plan leaving the limits or the table throws
+    //! std::invalid_argument naming the motor and the step.
+    TipTiltLimits limits{};
   };
 
   enum class Phase {
@@ -96,6 +106,7 @@ class StepController : public SysModel {
   void startRequest(uint64_t t);  // from state_ (counts or reference)
   void startFirst(uint64_t t);    // both motors at rest or the first moving
   void startSecond(uint64_t t);
+  void checkPlan(const StepperMotion& mA, const StepperMotion& mB, uint64_t t) const;
   void advance(uint64_t t);  // phase transitions due at t
   int first() const { return configUsed_.firstMotor; }
   int second() const { return 3 - configUsed_.firstMotor; }

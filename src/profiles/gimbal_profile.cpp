@@ -16,25 +16,19 @@ namespace {
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 std::string degPair(double a, double b) {
-  return "(" + formatDouble(a * kRadToDeg) + ", " + formatDouble(b * kRadToDeg) + ") deg";
+  return "(" + formatConverted(a * kRadToDeg) + ", " + formatConverted(b * kRadToDeg) + ") deg";
 }
 
-const MotorMotion& pick(int motor, const MotorMotion& m1, const MotorMotion& m2) {
+const StepperMotion& pick(int motor, const StepperMotion& m1, const StepperMotion& m2) {
   return motor == 1 ? m1 : m2;
 }
 
-// Steps of m with interval meeting [t0, t1]: indices [first, last] (first > last: none).
-void stepRange(const MotorMotion& m, double t0, double t1, long long& first, long long& last) {
-  first = 0;
-  last = -1;
-  if (m.totalSteps() <= 0) return;
-  const double d = m.stepDuration;
-  const double lo = std::ceil((t0 - m.stepStartTime) / d - 1.0 - kStepBoundarySnap);
-  const double hi = std::floor((t1 - m.stepStartTime) / d + kStepBoundarySnap);
-  const double n = static_cast<double>(m.totalSteps());
-  first = static_cast<long long>(std::clamp(lo, 0.0, n));
-  last = static_cast<long long>(std::clamp(hi, -1.0, n - 1.0));
+// The other motor's angle during a step of the moving one (it rests then: sequential motion).
+double otherAngle(const StepperMotion& other, const MotionStep& step) {
+  return motionPhaseAt(other, step.t0 + step.duration / 2, Limit::kRight).theta;
 }
+
+std::string seconds(uint64_t ns) { return formatNanos(ns) + " s"; }
 
 std::optional<std::string> tableRangeViolation(const LookupTable& table, double th1, double th2,
                                                const std::string& where) {
@@ -50,9 +44,10 @@ std::optional<std::string> tipTiltViolation(const TipTiltLimits& limits, const V
                                             const std::string& where) {
   if (limits.contains(tt(0), tt(1))) return std::nullopt;
   return "tip/tilt " + degPair(tt(0), tt(1)) + " " + where + " leaves the limits tip [" +
-         formatDouble(limits.tipMin * kRadToDeg) + ", " + formatDouble(limits.tipMax * kRadToDeg) +
-         "] deg, tilt [" + formatDouble(limits.tiltMin * kRadToDeg) + ", " +
-         formatDouble(limits.tiltMax * kRadToDeg) + "] deg";
+         formatConverted(limits.tipMin * kRadToDeg) + ", " +
+         formatConverted(limits.tipMax * kRadToDeg) + "] deg, tilt [" +
+         formatConverted(limits.tiltMin * kRadToDeg) + ", " +
+         formatConverted(limits.tiltMax * kRadToDeg) + "] deg";
 }
 
 // Node index lo of the cell [nodes[lo], nodes[lo + 1]] that motion from theta towards
@@ -86,85 +81,14 @@ bool motionCell(const std::vector<double>& nodes, double theta, int direction, s
 
 }  // namespace
 
-long long stepsInWindow(const MotorMotion& m, double t0, double t1) {
-  long long first = 0, last = -1;
-  stepRange(m, t0, t1, first, last);
-  return last >= first ? last - first + 1 : 0;
-}
-
-void validateMotorMotion(const MotorMotion& m, const char* n) {
-  if (!std::isfinite(m.stepStartTime) || !std::isfinite(m.stepDuration) ||
-      !std::isfinite(m.thetaStepStart) || !std::isfinite(m.stepAngle)) {
-    throw std::invalid_argument(std::string(n) +
-                                ": stepStartTime, stepDuration, thetaStepStart and stepAngle "
-                                "must be finite, got " +
-                                formatDouble(m.stepStartTime) + ", " +
-                                formatDouble(m.stepDuration) + ", " +
-                                formatDouble(m.thetaStepStart) + ", " + formatDouble(m.stepAngle));
-  }
-  if (m.stepsRemaining < 0) {
-    throw std::invalid_argument(std::string(n) + ": stepsRemaining must be >= 0, got " +
-                                std::to_string(m.stepsRemaining));
-  }
-  if (m.totalSteps() > 0 && !(m.stepDuration > 0.0)) {
-    throw std::invalid_argument(std::string(n) +
-                                ": stepDuration must be > 0 while steps remain, got " +
-                                formatDouble(m.stepDuration) + " s with " +
-                                std::to_string(m.totalSteps()) + " steps described");
-  }
-  if (m.stepsPending != 0 && m.stepAngle == 0.0) {
-    throw std::invalid_argument(std::string(n) + ": " + std::to_string(m.stepsPending) +
-                                " steps are pending but stepAngle is 0, so their size is unknown");
-  }
-}
-
-MotorPhase motorPhaseAt(const MotorMotion& m, double t, Limit limit) {
-  MotorPhase p;
-  p.thetaStart = p.thetaEnd = m.thetaStepStart;
-  p.theta.x = m.thetaStepStart;
-  if (m.totalSteps() <= 0) return p;
-  const double d = m.stepDuration;
-  const double x = (t - m.stepStartTime) / d;
-  double k = std::floor(x);
-  double r = x - k;
-  if (r >= 1.0 - kStepBoundarySnap) {
-    k += 1.0;
-    r = 0.0;
-  } else if (r <= kStepBoundarySnap) {
-    r = 0.0;
-  }
-  if (r == 0.0 && limit == Limit::kLeft) {  // the step ending here
-    k -= 1.0;
-    r = 1.0;
-  }
-  const double n = static_cast<double>(m.totalSteps());
-  if (k < 0.0 || k >= n) {
-    const double rest = k < 0.0 ? m.thetaStepStart : m.finalAngle();
-    p.thetaStart = p.thetaEnd = rest;
-    p.theta.x = rest;
-    return p;
-  }
-  const long long step = static_cast<long long>(k);
-  p.moving = true;
-  p.step = step;
-  p.tau = r * d;
-  p.thetaStart = m.stepStartAngle(step);
-  p.thetaEnd = m.stepStartAngle(step + 1);
-  p.theta = bangBang(m.angleOfStep(step), d, p.tau, limit);
-  // At the step's end the angle is exactly the next step's start angle.
-  p.theta.x = p.tau == d ? p.thetaEnd : p.thetaStart + p.theta.x;
-  return p;
-}
-
-void requireSequential(const MotorMotion& m1, const MotorMotion& m2) {
-  if (m1.totalSteps() <= 0 || m2.totalSteps() <= 0) return;
-  const double overlap =
-      std::min(m1.endTime(), m2.endTime()) - std::max(m1.stepStartTime, m2.stepStartTime);
-  if (overlap > kStepBoundarySnap * std::min(m1.stepDuration, m2.stepDuration)) {
+void requireSequential(const StepperMotion& m1, const StepperMotion& m2) {
+  const int64_t n1 = describedSteps(m1), n2 = describedSteps(m2);
+  if (n1 == 0 || n2 == 0) return;
+  const uint64_t end1 = motionEndTime(m1), end2 = motionEndTime(m2);
+  if (std::max(m1.stepStartTime, m2.stepStartTime) < std::min(end1, end2)) {
     throw std::invalid_argument(
-        "motor 1 steps over [" + formatDouble(m1.stepStartTime) + ", " +
-        formatDouble(m1.endTime()) + "] s and motor 2 over [" + formatDouble(m2.stepStartTime) +
-        ", " + formatDouble(m2.endTime()) +
+        "motor 1 steps over [" + formatNanos(m1.stepStartTime) + ", " + formatNanos(end1) +
+        "] s and motor 2 over [" + formatNanos(m2.stepStartTime) + ", " + formatNanos(end2) +
         "] s: the gimbal profiler supports sequential actuation only (one motor stepping at a "
         "time, as in the paper); finish one motor's command before commanding the other");
   }
@@ -253,31 +177,31 @@ void StepSegmentCache::clear() {
   next_ = 0;
 }
 
-GimbalState evaluateGimbal(const LookupTable& table, const MotorMotion& m1, const MotorMotion& m2,
-                           double t, Limit limit, bool clampToTable, StepSegmentCache* cache) {
-  if (!std::isfinite(t))
-    throw std::invalid_argument("evaluateGimbal: t must be finite, got " + formatDouble(t));
-  validateMotorMotion(m1, "motor 1 motion");
-  validateMotorMotion(m2, "motor 2 motion");
+GimbalState evaluateGimbal(const LookupTable& table, const StepperMotion& m1,
+                           const StepperMotion& m2, uint64_t t, Limit limit, bool clampToTable,
+                           StepSegmentCache* cache) {
   requireSequential(m1, m2);
-  const MotorPhase p1 = motorPhaseAt(m1, t, limit);
-  const MotorPhase p2 = motorPhaseAt(m2, t, limit);
+  const MotionPhase p1 = motionPhaseAt(m1, t, limit);
+  const MotionPhase p2 = motionPhaseAt(m2, t, limit);
   GimbalState g;
-  g.theta1 = p1.theta.x;
-  g.theta2 = p2.theta.x;
   const int i = table.eulerI(), j = table.eulerJ();
   if (p1.moving || p2.moving) {
     const int motor = p1.moving ? 1 : 2;
-    const MotorPhase& p = p1.moving ? p1 : p2;
-    const MotorPhase& other = p1.moving ? p2 : p1;
-    const double d = pick(motor, m1, m2).stepDuration;
-    // Local time: the segment starts at 0 so that tau = 0 and tau = D are hit exactly.
+    const MotionPhase& p = p1.moving ? p1 : p2;
+    const double otherTheta = p1.moving ? p2.theta : p1.theta;
+    // In the step's local time: tau is the integer ns since its start.
     StepSegmentCache local;  // without a caller's cache: computed here
     Vec4 beta_P0M;
-    const RotationSegment seg = (cache != nullptr ? *cache : local)
-                                    .get(table, motor, p.thetaStart, p.thetaEnd, other.thetaStart,
-                                         0.0, d, clampToTable, &beta_P0M);
-    g.rotation = evaluateSegment(seg, beta_P0M, p.tau, limit);  // seg.axis_P is a unit vector
+    const RotationSegment seg =
+        (cache != nullptr ? *cache : local)
+            .get(table, motor, p.step.thetaStart, p.step.thetaEnd, otherTheta, 0.0,
+                 static_cast<double>(p.step.duration) * 1e-9, clampToTable, &beta_P0M);
+    g.rotation =
+        rotateAlong(seg, beta_P0M, bangBangNs(seg.phiRef, p.step.duration, p.tau, limit));
+    // The motor angle from the stepper's own evaluation of the same instant.
+    const double theta = evaluateMotion(pick(motor, m1, m2), t, limit).theta;
+    g.theta1 = motor == 1 ? theta : otherTheta;
+    g.theta2 = motor == 2 ? theta : otherTheta;
     g.movingMotor = motor;
     const Vec2 tt = dcmToEuler2(i, j, g.rotation.dcm_PM);
     g.tip = tt(0);
@@ -286,49 +210,47 @@ GimbalState evaluateGimbal(const LookupTable& table, const MotorMotion& m1, cons
     g.tipDot = rates(0);
     g.tiltDot = rates(1);
   } else {
-    g.rotation.dcm_PM = table.dcm(p1.thetaStart, p2.thetaStart, clampToTable);
+    g.theta1 = p1.theta;
+    g.theta2 = p2.theta;
+    g.rotation.dcm_PM = table.dcm(p1.theta, p2.theta, clampToTable);
     g.rotation.sigma_PM = dcmToMrp(g.rotation.dcm_PM);
-    const Vec2 tt = table.tipTilt(p1.thetaStart, p2.thetaStart, clampToTable);
+    const Vec2 tt = table.tipTilt(p1.theta, p2.theta, clampToTable);
     g.tip = tt(0);
     g.tilt = tt(1);
   }
   return g;
 }
 
-std::vector<GimbalStep> gimbalStepsInWindow(const LookupTable& table, const MotorMotion& m1,
-                                            const MotorMotion& m2, double t0, double t1,
+std::vector<GimbalStep> gimbalStepsInWindow(const LookupTable& table, const StepperMotion& m1,
+                                            const StepperMotion& m2, uint64_t t0, uint64_t t1,
                                             bool clampToTable, StepSegmentCache* cache) {
-  if (!std::isfinite(t0) || !std::isfinite(t1) || t1 < t0) {
-    throw std::invalid_argument("gimbalStepsInWindow: need finite t0 <= t1, got [" +
-                                formatDouble(t0) + ", " + formatDouble(t1) + "] s");
+  if (t1 < t0) {
+    throw std::invalid_argument("gimbalStepsInWindow: need t0 <= t1, got [" + formatNanos(t0) +
+                                ", " + formatNanos(t1) + "] s");
   }
-  validateMotorMotion(m1, "motor 1 motion");
-  validateMotorMotion(m2, "motor 2 motion");
   requireSequential(m1, m2);
   StepSegmentCache local;  // without a caller's cache: computed here
   StepSegmentCache& steps = cache != nullptr ? *cache : local;
   std::vector<GimbalStep> out;
   out.reserve(4);  // a window usually holds one or two steps
   for (int motor = 1; motor <= 2; ++motor) {
-    const MotorMotion& m = pick(motor, m1, m2);
-    const MotorMotion& other = pick(3 - motor, m1, m2);
-    long long first = 0, last = -1;
-    stepRange(m, t0, t1, first, last);
-    for (long long k = first; k <= last; ++k) {
-      const double start = m.stepStartTime + static_cast<double>(k) * m.stepDuration;
-      const double otherTheta = motorPhaseAt(other, start + 0.5 * m.stepDuration).thetaStart;
+    const StepperMotion& m = pick(motor, m1, m2);
+    const StepperMotion& other = pick(3 - motor, m1, m2);
+    const StepRange range = stepsMeeting(m, t0, t1);
+    for (int64_t k = range.first; k <= range.last; ++k) {
       GimbalStep s;
       s.motor = motor;
-      s.step = k;
-      s.segment = steps.get(table, motor, m.stepStartAngle(k), m.stepStartAngle(k + 1), otherTheta,
-                            start, m.stepDuration, clampToTable);
+      s.step = describedStep(m, k);
+      s.segment = steps.get(table, motor, s.step.thetaStart, s.step.thetaEnd,
+                            otherAngle(other, s.step), 0.0,
+                            static_cast<double>(s.step.duration) * 1e-9, clampToTable);
       out.push_back(s);
     }
   }
   // Stable insertion sort by start time: a window holds a few steps, and std::stable_sort would
   // allocate a buffer at every profiler update.
   for (std::size_t i = 1; i < out.size(); ++i) {
-    for (std::size_t j = i; j > 0 && out[j].segment.t0 < out[j - 1].segment.t0; --j) {
+    for (std::size_t j = i; j > 0 && out[j].step.t0 < out[j - 1].step.t0; --j) {
       std::swap(out[j], out[j - 1]);
     }
   }
@@ -423,53 +345,43 @@ std::optional<std::string> findAngleLimitViolation(const LookupTable& table, dou
   return tipTiltViolation(limits, table.tipTilt(theta1, theta2, true), where);
 }
 
-std::optional<std::string> findLimitViolation(const LookupTable& table, const MotorMotion& m1,
-                                              const MotorMotion& m2, const TipTiltLimits& limits) {
-  validateMotorMotion(m1, "motor 1 motion");
-  validateMotorMotion(m2, "motor 2 motion");
+std::optional<std::string> findLimitViolation(const LookupTable& table, const StepperMotion& m1,
+                                              const StepperMotion& m2,
+                                              const TipTiltLimits& limits) {
   requireSequential(m1, m2);
   limits.validate();
   const int i = table.eulerI(), j = table.eulerJ();
-  const auto checkAngles = [&](double th1, double th2, const std::string& where) {
-    return tableRangeViolation(table, th1, th2, where);
-  };
-  const auto checkTipTilt = [&](const Vec2& tt, const std::string& where) {
-    return tipTiltViolation(limits, tt, where);
-  };
   // The configuration before the first step of either motor.
-  const double tFirst = std::min(m1.totalSteps() > 0 ? m1.stepStartTime : m2.stepStartTime,
-                                 m2.totalSteps() > 0 ? m2.stepStartTime : m1.stepStartTime);
+  const int64_t n1 = describedSteps(m1), n2 = describedSteps(m2);
+  const uint64_t tFirst = std::min(n1 > 0 ? m1.stepStartTime : m2.stepStartTime,
+                                   n2 > 0 ? m2.stepStartTime : m1.stepStartTime);
   {
-    const double th1 = motorPhaseAt(m1, tFirst, Limit::kLeft).thetaStart;
-    const double th2 = motorPhaseAt(m2, tFirst, Limit::kLeft).thetaStart;
-    const std::string where = "at the start (t = " + formatDouble(tFirst) + " s)";
-    if (auto v = checkAngles(th1, th2, where)) return v;
-    if (auto v = checkTipTilt(table.tipTilt(th1, th2, true), where)) return v;
+    const double th1 = motionPhaseAt(m1, tFirst, Limit::kLeft).theta;
+    const double th2 = motionPhaseAt(m2, tFirst, Limit::kLeft).theta;
+    const std::string where = "at the start (t = " + seconds(tFirst) + ")";
+    if (auto v = tableRangeViolation(table, th1, th2, where)) return v;
+    if (auto v = tipTiltViolation(limits, table.tipTilt(th1, th2, true), where)) return v;
   }
   for (int motor = 1; motor <= 2; ++motor) {
-    const MotorMotion& m = pick(motor, m1, m2);
-    const MotorMotion& other = pick(3 - motor, m1, m2);
-    for (long long k = 0; k < m.totalSteps(); ++k) {
-      const double start = m.stepStartTime + static_cast<double>(k) * m.stepDuration;
-      const double otherTheta = motorPhaseAt(other, start + 0.5 * m.stepDuration).thetaStart;
-      const double th0 = m.stepStartAngle(k);
-      const double thf = m.stepStartAngle(k + 1);
-      const std::string where = "at the end of step " + std::to_string(k) + " of motor " +
-                                std::to_string(motor) +
-                                " (t = " + formatDouble(start + m.stepDuration) + " s)";
-      if (auto v = motor == 1 ? checkAngles(thf, otherTheta, where)
-                              : checkAngles(otherTheta, thf, where)) {
-        return v;
-      }
-      const RotationSegment seg = stepSegment(table, motor, th0, thf, otherTheta, 0.0, 1.0, true);
-      const Vec2 end =
-          motor == 1 ? table.tipTilt(thf, otherTheta, true) : table.tipTilt(otherTheta, thf, true);
-      if (auto v = checkTipTilt(end, where)) return v;
+    const StepperMotion& m = pick(motor, m1, m2);
+    const StepperMotion& other = pick(3 - motor, m1, m2);
+    const int64_t n = motor == 1 ? n1 : n2;
+    for (int64_t k = 0; k < n; ++k) {
+      const MotionStep step = describedStep(m, k);
+      const double otherTheta = otherAngle(other, step);
+      const double th1 = motor == 1 ? step.thetaEnd : otherTheta;
+      const double th2 = motor == 1 ? otherTheta : step.thetaEnd;
+      const std::string name = "step " + std::to_string(k + 1) + " of " + std::to_string(n) +
+                               " of motor " + std::to_string(motor);
+      const std::string where = "at the end of " + name + " (t = " + seconds(step.tf()) + ")";
+      if (auto v = tableRangeViolation(table, th1, th2, where)) return v;
+      if (auto v = tipTiltViolation(limits, table.tipTilt(th1, th2, true), where)) return v;
+      const RotationSegment seg =
+          stepSegment(table, motor, step.thetaStart, step.thetaEnd, otherTheta, 0.0, 1.0, true);
       const Mat3 mid = principalRotationToDcm(seg.axis_P, 0.5 * seg.phiRef) * seg.dcm_P0M;
-      if (auto v = checkTipTilt(
-              dcmToEuler2(i, j, mid),
-              "halfway through step " + std::to_string(k) + " of motor " + std::to_string(motor) +
-                  " (t = " + formatDouble(start + 0.5 * m.stepDuration) + " s)")) {
+      if (auto v = tipTiltViolation(
+              limits, dcmToEuler2(i, j, mid),
+              "halfway through " + name + " (t = " + seconds(step.t0 + step.duration / 2) + ")")) {
         return v;
       }
     }

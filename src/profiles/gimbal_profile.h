@@ -3,8 +3,10 @@
 // the step's start and end angles, [F(t)M] = R(Phi(t), e) [F0M], with Phi(t) the bang-bang of
 // Eqs. 20-22 over the motor's step time. Pure functions of (table, motor motions, t).
 //
-// The motors move one at a time (sequential actuation, as the paper assumes): a pair of motions
-// whose steps overlap in time is rejected (std::invalid_argument).
+// A motor's motion is the stepper's own description (StepperMotion, integer ns): every instant
+// is compared as an integer, and seconds are derived once, inside a step, from the integer time
+// since its start. The motors move one at a time (sequential actuation, as the paper assumes): a
+// pair of motions whose steps overlap in time is rejected (std::invalid_argument).
 #pragma once
 
 #include <array>
@@ -17,70 +19,14 @@
 
 #include "math/bang_bang.h"
 #include "profiles/lookup_table.h"
+#include "profiles/stepper_profile.h"
 
 namespace gimbalkit {
 
-//! A step boundary within this fraction of a step of t (rounding of times) counts as at t.
-constexpr double kStepBoundarySnap = 1e-12;
-
-//! One stepper motor's motion as StepperMotorProfileMsgPayload describes it, in seconds: first
-//! stepsRemaining steps of stepAngle, then |stepsPending| steps of sign(stepsPending)|stepAngle|
-//! (a command waiting for them), back to back. Step k runs over
-//! [stepStartTime + k D, stepStartTime + (k + 1) D] from stepStartAngle(k) to
-//! stepStartAngle(k + 1); before the first step the motor rests at thetaStepStart, after the last
-//! at finalAngle().
-struct MotorMotion {
-  double stepStartTime{0.0};   //!< [s]
-  double stepDuration{0.0};    //!< [s] D (> 0 when steps remain)
-  double thetaStepStart{0.0};  //!< [rad]
-  double stepAngle{0.0};       //!< [rad] signed angle of each of the first stepsRemaining steps
-  int stepsRemaining{0};       //!< [steps] >= 0
-  int stepsPending{0};         //!< [steps] signed steps of the command after those
-
-  //! Number of steps described.
-  long long totalSteps() const {
-    return static_cast<long long>(stepsRemaining) +
-           std::llabs(static_cast<long long>(stepsPending));
-  }
-  //! [rad] signed angle of step k.
-  double angleOfStep(long long k) const {
-    if (k < stepsRemaining) return stepAngle;
-    return stepsPending < 0 ? -std::abs(stepAngle) : std::abs(stepAngle);
-  }
-  //! [rad] angle at the start of step k (0 <= k <= totalSteps()).
-  double stepStartAngle(long long k) const {
-    if (k <= stepsRemaining) return thetaStepStart + static_cast<double>(k) * stepAngle;
-    return thetaStepStart + stepsRemaining * stepAngle +
-           static_cast<double>(k - stepsRemaining) * angleOfStep(k);
-  }
-  //! [s] end of the last step (stepStartTime when no step is described).
-  double endTime() const {
-    return stepStartTime + static_cast<double>(totalSteps()) * stepDuration;
-  }
-  //! [rad] angle after the last step.
-  double finalAngle() const { return stepStartAngle(totalSteps()); }
-};
-
-//! Throw unless the motion is well formed (finite, stepsRemaining >= 0, D > 0 when steps are
-//! described, stepAngle != 0 when steps are pending).
-void validateMotorMotion(const MotorMotion& m, const char* name);
-
-//! Where a motor is at time t.
-struct MotorPhase {
-  bool moving{false};      //!< a step is in progress (for the chosen one-sided limit)
-  long long step{-1};      //!< index of that step, else -1
-  double tau{0.0};         //!< [s] time since the step's start, in [0, D]
-  double thetaStart{0.0};  //!< [rad] angle at the step's start (the rest angle when not moving)
-  double thetaEnd{0.0};    //!< [rad] angle at the step's end (the rest angle when not moving)
-  BangBangState theta{};   //!< motor angle (x = angle [rad]), rate and acceleration at t
-};
-
-//! The motor's phase at t; at a step boundary Limit::kLeft takes the step ending there and
-//! Limit::kRight the step starting there.
-MotorPhase motorPhaseAt(const MotorMotion& m, double t, Limit limit = Limit::kRight);
-
-//! Throw std::invalid_argument when the two motions have steps at the same time.
-void requireSequential(const MotorMotion& m1, const MotorMotion& m2);
+//! Throw std::invalid_argument when the two motors' described steps overlap in time: the
+//! intervals [first step's start, last step's end] of m1 and m2 (integer ns) share more than an
+//! instant. A motor whose steps end exactly where the other's begin is sequential.
+void requireSequential(const StepperMotion& m1, const StepperMotion& m2);
 
 //! Tip and tilt limits [rad]; +-infinity means no limit. A NaN or min > max is rejected.
 struct TipTiltLimits {
@@ -116,10 +62,11 @@ struct GimbalState {
   int movingMotor{0};   //!< 1 or 2 while that motor steps, else 0
 };
 
-//! One gimbal step: the rotation segment (absolute times [s]) of step `step` of motor `motor`.
+//! One gimbal step: step `step` of motor `motor`, with its geodesic in the step's local time
+//! (segment.t0 = 0, segment.tf = step.duration in s).
 struct GimbalStep {
-  int motor{0};       //!< 1 or 2
-  long long step{0};  //!< index in that motor's motion
+  int motor{0};      //!< 1 or 2
+  MotionStep step{};  //!< the motor's step (exact times in ns)
   RotationSegment segment{};
 };
 
@@ -158,19 +105,19 @@ class StepSegmentCache {
   std::size_t next_{0};
 };
 
-//! Gimbal state at t (analytic): inside a step, evaluateSegment of its geodesic; at rest, the
-//! table attitude at the motor angles. Throws if the motors step simultaneously. cache, when
-//! given, supplies the step's geodesic.
-GimbalState evaluateGimbal(const LookupTable& table, const MotorMotion& m1, const MotorMotion& m2,
-                           double t, Limit limit = Limit::kRight, bool clampToTable = false,
-                           StepSegmentCache* cache = nullptr);
+//! Gimbal state at t [ns] (analytic): inside a step, its geodesic at the integer time since the
+//! step's start; at rest, the table attitude at the motor angles. Throws if the motors step
+//! simultaneously. cache, when given, supplies the step's geodesic.
+GimbalState evaluateGimbal(const LookupTable& table, const StepperMotion& m1,
+                           const StepperMotion& m2, uint64_t t, Limit limit = Limit::kRight,
+                           bool clampToTable = false, StepSegmentCache* cache = nullptr);
+//! Time is integer ns: a time in seconds must not convert silently.
+GimbalState evaluateGimbal(const LookupTable&, const StepperMotion&, const StepperMotion&, double,
+                           Limit = Limit::kRight, bool = false, StepSegmentCache* = nullptr) = delete;
 
-//! Number of steps of m whose interval meets [t0, t1] (closed).
-long long stepsInWindow(const MotorMotion& m, double t0, double t1);
-
-//! Every step of either motor whose interval meets [t0, t1] (closed), in time order.
-std::vector<GimbalStep> gimbalStepsInWindow(const LookupTable& table, const MotorMotion& m1,
-                                            const MotorMotion& m2, double t0, double t1,
+//! Every step of either motor whose interval meets [t0, t1] [ns] (closed), in time order.
+std::vector<GimbalStep> gimbalStepsInWindow(const LookupTable& table, const StepperMotion& m1,
+                                            const StepperMotion& m2, uint64_t t0, uint64_t t1,
                                             bool clampToTable = false,
                                             StepSegmentCache* cache = nullptr);
 
@@ -208,10 +155,11 @@ std::optional<std::string> findAngleLimitViolation(const LookupTable& table, dou
                                                    double theta2, const TipTiltLimits& limits,
                                                    const std::string& where);
 
-//! First place where the described motion (every remaining step's end attitude and geodesic
+//! First place where the described motion (every described step's end attitude and geodesic
 //! midpoint, and the initial rest attitude) leaves the tip/tilt limits or the table's motor
-//! range, as a message; nullopt when it stays inside.
-std::optional<std::string> findLimitViolation(const LookupTable& table, const MotorMotion& m1,
-                                              const MotorMotion& m2, const TipTiltLimits& limits);
+//! range, as a message naming the motor, the step and its time; nullopt when it stays inside.
+std::optional<std::string> findLimitViolation(const LookupTable& table, const StepperMotion& m1,
+                                              const StepperMotion& m2,
+                                              const TipTiltLimits& limits);
 
 }  // namespace gimbalkit

@@ -74,7 +74,7 @@ StepperKinematics runKinematics(const RunGeometry& g, uint64_t dt, double dtheta
   }
   const double dtS = seconds(dt);
   const double distance = g.sign * dtheta;
-  const BangBangState bb = bangBang(distance, dtS, seconds(loc.tau), limit);
+  const BangBangState bb = bangBangNs(distance, dt, loc.tau, limit);
   s.thetaDot = bb.xDot;
   s.thetaDDot = bb.xDDot;
   s.moving = bb.xDDot != 0.0;
@@ -253,6 +253,79 @@ StepperKinematics evaluateMotion(const StepperMotion& m, uint64_t t, Limit limit
   const uint64_t dt = durationOf(m);
   const bool inB = r.b.n > 0 && (t > r.endA || (t == r.endA && limit == Limit::kRight));
   return runKinematics(inB ? r.b : r.a, dt, dtheta, t, limit);
+}
+
+int64_t describedSteps(const StepperMotion& m) {
+  const MotionRuns r = motionRuns(m);
+  return r.a.n + r.b.n;
+}
+
+namespace {
+MotionStep stepOf(const StepperMotion& m, const MotionRuns& r, int64_t k) {
+  const double dtheta = std::abs(m.stepAngle);
+  const bool inB = k >= r.a.n;
+  const RunGeometry& g = inB ? r.b : r.a;
+  const int64_t j = inB ? k - r.a.n : k;
+  MotionStep s;
+  s.index = k;
+  s.duration = m.stepDuration;
+  s.t0 = g.start + static_cast<uint64_t>(j) * m.stepDuration;
+  s.thetaStart = g.boundaryAngle(j, dtheta);
+  s.thetaEnd = g.boundaryAngle(j + 1, dtheta);
+  return s;
+}
+}  // namespace
+
+MotionStep describedStep(const StepperMotion& m, int64_t k) {
+  const MotionRuns r = motionRuns(m);
+  if (k < 0 || k >= r.a.n + r.b.n) {
+    throw std::invalid_argument("stepper motion description: step " + std::to_string(k) +
+                                " is not described (it holds " + std::to_string(r.a.n + r.b.n) +
+                                " steps)");
+  }
+  return stepOf(m, r, k);
+}
+
+MotionPhase motionPhaseAt(const StepperMotion& m, uint64_t t, Limit limit) {
+  const MotionRuns r = motionRuns(m);
+  const int64_t n = r.a.n + r.b.n;
+  MotionPhase p;
+  p.theta = m.thetaStepStart;
+  if (n == 0 || t < m.stepStartTime || (t == m.stepStartTime && limit == Limit::kLeft)) return p;
+  const uint64_t dt = m.stepDuration;
+  const uint64_t e = t - m.stepStartTime;
+  // Steps are back to back from stepStartTime: step k covers [k dt, (k + 1) dt] of e.
+  const uint64_t k = limit == Limit::kLeft ? (e - 1) / dt : e / dt;
+  if (k >= static_cast<uint64_t>(n)) {
+    p.theta = stepOf(m, r, n - 1).thetaEnd;
+    return p;
+  }
+  p.moving = true;
+  p.step = stepOf(m, r, static_cast<int64_t>(k));
+  p.tau = t - p.step.t0;
+  p.theta = p.step.thetaStart;
+  return p;
+}
+
+StepRange stepsMeeting(const StepperMotion& m, uint64_t t0, uint64_t t1) {
+  if (t1 < t0) {
+    throw std::invalid_argument("stepsMeeting: need t0 <= t1, got [" + std::to_string(t0) + ", " +
+                                std::to_string(t1) + "] ns");
+  }
+  const MotionRuns r = motionRuns(m);
+  const int64_t n = r.a.n + r.b.n;
+  StepRange out;
+  if (n == 0) return out;
+  const uint64_t dt = m.stepDuration;
+  const uint64_t start = m.stepStartTime;
+  const uint64_t end = start + static_cast<uint64_t>(n) * dt;  // representable (motionRuns)
+  if (t1 < start || t0 > end) return out;
+  // Step k meets [t0, t1] iff k dt <= t1 - start and (k + 1) dt >= t0 - start.
+  const uint64_t e0 = t0 > start ? t0 - start : 0;
+  const uint64_t lo = e0 / dt + (e0 % dt != 0 ? 1 : 0);  // ceil((t0 - start) / dt)
+  out.first = lo == 0 ? 0 : static_cast<int64_t>(lo) - 1;
+  out.last = std::min<int64_t>(n - 1, static_cast<int64_t>((t1 - start) / dt));
+  return out;
 }
 
 StopPoint stopIfCommandedAt(const StepperMotion& m, uint64_t t) {

@@ -108,6 +108,44 @@ struct StepperMotion {
 //! End of the described motion: stepStartTime + (stepsRemaining + |stepsPending|) stepDuration.
 uint64_t motionEndTime(const StepperMotion& m);
 
+//! Number of steps described: stepsRemaining + |stepsPending| (throws for an inconsistent
+//! description, as every function below).
+int64_t describedSteps(const StepperMotion& m);
+
+//! Step k of a description (0: the step at stepStartTime), in exact integer time.
+struct MotionStep {
+  int64_t index{0};        //!< [-] k
+  uint64_t t0{0};          //!< [ns] start, stepStartTime + k stepDuration
+  uint64_t duration{0};    //!< [ns] stepDuration
+  double thetaStart{0.0};  //!< [rad] angle at t0 (the same double evaluateMotion gives there)
+  double thetaEnd{0.0};    //!< [rad] angle at t0 + duration
+  uint64_t tf() const { return t0 + duration; }  //!< [ns] end
+};
+//! Described step k, 0 <= k < describedSteps(m).
+MotionStep describedStep(const StepperMotion& m, int64_t k);
+
+//! Where the described motor is at t, decided in integer ns: inside a step (at a boundary,
+//! Limit::kLeft takes the step ending there and Limit::kRight the one starting there) or at
+//! rest. Before stepStartTime, and at it from the left, the motor rests at thetaStepStart (what
+//! came before is not described); after the last step it rests at that step's end angle.
+struct MotionPhase {
+  bool moving{false};  //!< inside a step on the chosen side
+  MotionStep step{};   //!< that step (moving only)
+  uint64_t tau{0};     //!< [ns] t - step.t0, in [0, step.duration] (moving only)
+  double theta{0.0};   //!< [rad] the rest angle (not moving) or step.thetaStart (moving)
+};
+MotionPhase motionPhaseAt(const StepperMotion& m, uint64_t t, Limit limit = Limit::kRight);
+MotionPhase motionPhaseAt(const StepperMotion&, double, Limit = Limit::kRight) = delete;  // ns
+
+//! Described steps whose closed interval [t0_k, tf_k] meets [t0, t1] (t0 <= t1): indices
+//! first..last, first > last when there are none.
+struct StepRange {
+  int64_t first{0};
+  int64_t last{-1};
+  int64_t count() const { return last >= first ? last - first + 1 : 0; }
+};
+StepRange stepsMeeting(const StepperMotion& m, uint64_t t0, uint64_t t1);
+
 //! Kinematics of the described motion at t. Throws std::invalid_argument for an inconsistent
 //! description, for t < stepStartTime, and for the left limit at stepStartTime when a step starts
 //! there (what came before is not described).

@@ -179,7 +179,7 @@ def test_module_in_simulation_with_recorders_and_ports():
     assert rec.r_BN_N.shape == (101, 3) and hrec.H_N.shape == (101, 3)
     assert np.all(rec.times() == np.arange(101) * 10_000_000)
     assert hub.state.lastUpdateTime == 1_000_000_000
-    assert hub.state.sampledFallbackSteps == 100  # exact mode without a profile input
+    assert hub.state.sampledFallbackSteps == 0  # no rotation input: a fixed platform, exact
     m = hub.model.systemMass()
     np.testing.assert_allclose(rec.TotalAccumDVBdy[-1], [1.0 / m, 0, 0], rtol=kTolDeltaV, atol=kTolConservationP)
     assert rec.r_BN_N[-1][1] == pytest.approx(7.5e3, rel=kTolFreeFallRel)

@@ -127,25 +127,29 @@ def test_inverse_lookup(table):
 # ---- profile core -----------------------------------------------------------------------------
 
 def test_core_evaluates_numpy_times(table):
-    m1 = gk.MotorMotion(stepStartTime=0.0, stepDuration=1.0, thetaStepStart=0.0,
-                        stepAngle=0.5 * D2R, stepsRemaining=4)
-    m2 = gk.MotorMotion(thetaStepStart=10 * D2R)
-    g = gk.evaluateGimbal(table, m1, m2, 1.25)
+    sec = 1_000_000_000
+    m1 = gk.StepperMotion(moving=True, stepStartTime=0, stepDuration=sec, thetaStepStart=0.0,
+                          stepAngle=0.5 * D2R, stepsRemaining=4)
+    m2 = gk.StepperMotion(thetaStepStart=10 * D2R)
+    g = gk.evaluateGimbal(table, m1, m2, 1_250_000_000)
     assert g.movingMotor == 1 and g.rotation.omega_PM_P.shape == (3,)
-    out = gk.evaluateGimbalMany(table, m1, m2, np.linspace(0.0, 4.0, 9))
+    out = gk.evaluateGimbalMany(table, m1, m2, np.arange(9, dtype=np.uint64) * (sec // 2))
     assert out["sigma_PM"].shape == (9, 3) and out["tipTilt"].shape == (9, 4)
-    np.testing.assert_array_equal(out["sigma_PM"][4], gk.evaluateGimbal(table, m1, m2, 2.0).rotation.sigma_PM)
+    np.testing.assert_array_equal(out["sigma_PM"][4], gk.evaluateGimbal(table, m1, m2, 2 * sec).rotation.sigma_PM)
     np.testing.assert_allclose(out["theta"][-1], [2 * D2R, 10 * D2R], rtol=0, atol=KTOL_SAME)
-    steps = gk.gimbalStepsInWindow(table, m1, m2, 0.5, 2.5)
-    assert [s.step for s in steps] == [0, 1, 2]
+    steps = gk.gimbalStepsInWindow(table, m1, m2, sec // 2, 5 * sec // 2)
+    assert [s.step.index for s in steps] == [0, 1, 2]
+    assert [s.step.t0 for s in steps] == [0, sec, 2 * sec]
     limits = gk.TipTiltLimits(tiltMin=-1 * D2R)  # motor 2 at 10 deg tilts by about -1.8 deg
     assert "at the start" in gk.findLimitViolation(table, m1, m2, limits)
     assert gk.findLimitViolation(table, m1, m2, gk.TipTiltLimits()) is None
     with pytest.raises(ValueError, match="must not exceed"):
         gk.TipTiltLimits(tipMin=1.0, tipMax=0.0)
     with pytest.raises(ValueError, match="sequential actuation"):
-        gk.evaluateGimbal(table, m1, gk.MotorMotion(stepDuration=1.0, stepAngle=0.01,
-                                                    stepsRemaining=2), 0.5)
+        gk.evaluateGimbal(table, m1, gk.StepperMotion(moving=True, stepDuration=sec, stepAngle=0.01,
+                                                      stepsRemaining=2), sec // 2)
+    with pytest.raises(TypeError):  # time is integer ns, never seconds
+        gk.evaluateGimbal(table, m1, m2, 1.25)
 
 
 # ---- module -----------------------------------------------------------------------------------
@@ -194,9 +198,9 @@ def test_profiler_in_a_simulation(table):
     assert rec.tip.shape == (13,) and rot.sigma_PM.shape == (13, 3)
     assert rec.tip[0] == 25 * (np.pi / 180)
     # Outputs equal the core evaluated on the motor's description.
-    m1 = gk.motorMotionFromPayload(motors[0].stepperMotorProfileOutMsg.read())
-    m2 = gk.motorMotionFromPayload(motors[1].stepperMotorProfileOutMsg.read())
-    g = gk.evaluateGimbal(table, m1, m2, 6.0)
+    m1 = gk.motionFromPayload(motors[0].stepperMotorProfileOutMsg.read())
+    m2 = gk.motionFromPayload(motors[1].stepperMotorProfileOutMsg.read())
+    g = gk.evaluateGimbal(table, m1, m2, macros.sec2nano(6.0))
     np.testing.assert_array_equal(rot.sigma_PM[-1], g.rotation.sigma_PM)
     assert rec.tipDot[-1] == g.tipDot
     # The analytic profile message evaluates anywhere in its window.
@@ -204,7 +208,7 @@ def test_profiler_in_a_simulation(table):
     assert payload.numSegments == 2
     for t in (6.0, 6.3, 6.5, 7.0):
         p = gk.evaluatePrescribedProfile(payload, t)
-        c = gk.evaluateGimbal(table, m1, m2, t)
+        c = gk.evaluateGimbal(table, m1, m2, macros.sec2nano(t))
         np.testing.assert_allclose(p.dcm_PM, c.rotation.dcm_PM, rtol=0, atol=KTOL_PROFILE)
     assert gk.profileBreakpoints(payload, 6.0, 7.0) == [6.5]
     with pytest.raises(ValueError, match="outside the profile's window"):

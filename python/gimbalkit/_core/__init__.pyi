@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import typing
 from . import _testing
-__all__: list[str] = ['ConstantPrescribedSource', 'CouplingMode', 'ExecutionEntry', 'ExtForceTorqueMsg', 'ExtForceTorqueMsgPayload', 'ExtForceTorqueMsgReader', 'ExtForceTorqueMsgRecorder', 'FunctionPrescribedSource', 'GimbalAnglesMsg', 'GimbalAnglesMsgPayload', 'GimbalAnglesMsgReader', 'GimbalAnglesMsgRecorder', 'GimbalProfiler', 'GimbalState', 'GimbalStep', 'GimbalTipTiltRefMsg', 'GimbalTipTiltRefMsgPayload', 'GimbalTipTiltRefMsgReader', 'GimbalTipTiltRefMsgRecorder', 'GimbaledThrusterConfig', 'HingedRigidBodyMsg', 'HingedRigidBodyMsgPayload', 'HingedRigidBodyMsgReader', 'HingedRigidBodyMsgRecorder', 'HubAccelerations', 'HubConfig', 'HubDynamics', 'HubDynamicsConfig', 'HubDynamicsMsg', 'HubDynamicsMsgPayload', 'HubDynamicsMsgReader', 'HubDynamicsMsgRecorder', 'HubInputs', 'HubOutputs', 'HubPropagator', 'HubState', 'IntegrationOptions', 'IntegrationStats', 'Limit', 'LookupTable', 'MotorMotion', 'MotorStepCommandMsg', 'MotorStepCommandMsgPayload', 'MotorStepCommandMsgReader', 'MotorStepCommandMsgRecorder', 'MotorStepCountsMsg', 'MotorStepCountsMsgPayload', 'MotorStepCountsMsgReader', 'MotorStepCountsMsgRecorder', 'MsgHeader', 'PlatformKinematics', 'PrescribedBodyConfig', 'PrescribedMotionSource', 'PrescribedRotationMsg', 'PrescribedRotationMsgPayload', 'PrescribedRotationMsgReader', 'PrescribedRotationMsgRecorder', 'PrescribedRotationProfileMsg', 'PrescribedRotationProfileMsgPayload', 'PrescribedRotationProfileMsgReader', 'PrescribedRotationProfileMsgRecorder', 'PrescribedRotationSegmentPayload', 'PrescribedState', 'PrescribedTranslationMsg', 'PrescribedTranslationMsgPayload', 'PrescribedTranslationMsgReader', 'PrescribedTranslationMsgRecorder', 'PrincipalRotation', 'RotationSegment', 'RotationState', 'SCStatesMsg', 'SCStatesMsgPayload', 'SCStatesMsgReader', 'SCStatesMsgRecorder', 'SegmentRotationSource', 'SimBaseClass', 'SmoothMotionParams', 'SmoothPrescribedSource', 'SpacecraftHubDynamics', 'StepController', 'StepCountSolution', 'StepDescription', 'StepperKinematics', 'StepperMotion', 'StepperMotor', 'StepperMotorMsg', 'StepperMotorMsgPayload', 'StepperMotorMsgReader', 'StepperMotorMsgRecorder', 'StepperMotorProfileMsg', 'StepperMotorProfileMsgPayload', 'StepperMotorProfileMsgReader', 'StepperMotorProfileMsgRecorder', 'StepperParams', 'StepperProfile', 'StepperRun', 'StepperState', 'StopPoint', 'SysModel', 'SysModelTask', 'SysProcess', 'TipTiltLimits', 'bmatMrp', 'c1', 'c2', 'c3', 'day2nano', 'dcmToEp', 'dcmToEuler2', 'dcmToMrp', 'dcmToPrv', 'epCompose', 'epRelative', 'epToDcm', 'epToMrp', 'epToPrv', 'euler2Rates', 'euler2ToDcm', 'euler3ToDcm', 'evaluateGimbal', 'evaluateGimbalMany', 'evaluateMotion', 'evaluatePrescribedProfile', 'findAngleLimitViolation', 'findLimitViolation', 'gimbalFromMotorStates', 'gimbalStepsInWindow', 'hour2nano', 'hubStep', 'kDcmOrthoTol', 'kEuler2Singular', 'kMaxProfileSegments', 'kPrvSmallAngle', 'kSlerpSmallAngle', 'makePrescribedProfile', 'min2nano', 'motionEndTime', 'motionFromPayload', 'motorAnglesForTipTilt', 'motorMotionFromPayload', 'mrpCompose', 'mrpRate', 'mrpRelative', 'mrpShadow', 'mrpSwitch', 'mrpToDcm', 'mrpToEp', 'mrpToPrv', 'nano2day', 'nano2hour', 'nano2min', 'nano2sec', 'normalizeColumnName', 'principalRotationToDcm', 'profileBreakpoints', 'profileSegments', 'prvAdd', 'prvSubtract', 'prvToDcm', 'prvToEp', 'prvToMrp', 'requireSequential', 'sec2nano', 'singleAxisDcm', 'slerp', 'stepCountsForTipTilt', 'stepSegment', 'stopIfCommandedAt', 'tableColumnAliases', 'tableRateAxis', 'tilde', 'toProfilePayload', 'validateConfig', 'validatePrescribedProfile']
+__all__: list[str] = ['ConstantPrescribedSource', 'CouplingMode', 'ExecutionEntry', 'ExtForceTorqueMsg', 'ExtForceTorqueMsgPayload', 'ExtForceTorqueMsgReader', 'ExtForceTorqueMsgRecorder', 'FunctionPrescribedSource', 'GimbalAnglesMsg', 'GimbalAnglesMsgPayload', 'GimbalAnglesMsgReader', 'GimbalAnglesMsgRecorder', 'GimbalProfiler', 'GimbalState', 'GimbalStep', 'GimbalTipTiltRefMsg', 'GimbalTipTiltRefMsgPayload', 'GimbalTipTiltRefMsgReader', 'GimbalTipTiltRefMsgRecorder', 'GimbaledThrusterConfig', 'HingedRigidBodyMsg', 'HingedRigidBodyMsgPayload', 'HingedRigidBodyMsgReader', 'HingedRigidBodyMsgRecorder', 'HubAccelerations', 'HubConfig', 'HubDynamics', 'HubDynamicsConfig', 'HubDynamicsMsg', 'HubDynamicsMsgPayload', 'HubDynamicsMsgReader', 'HubDynamicsMsgRecorder', 'HubInputs', 'HubOutputs', 'HubPropagator', 'HubState', 'IntegrationOptions', 'IntegrationStats', 'Limit', 'LookupTable', 'MotionPhase', 'MotionStep', 'MotorStepCommandMsg', 'MotorStepCommandMsgPayload', 'MotorStepCommandMsgReader', 'MotorStepCommandMsgRecorder', 'MotorStepCountsMsg', 'MotorStepCountsMsgPayload', 'MotorStepCountsMsgReader', 'MotorStepCountsMsgRecorder', 'MsgHeader', 'PlatformKinematics', 'PrescribedBodyConfig', 'PrescribedMotionSource', 'PrescribedRotationMsg', 'PrescribedRotationMsgPayload', 'PrescribedRotationMsgReader', 'PrescribedRotationMsgRecorder', 'PrescribedRotationProfileMsg', 'PrescribedRotationProfileMsgPayload', 'PrescribedRotationProfileMsgReader', 'PrescribedRotationProfileMsgRecorder', 'PrescribedRotationSegmentPayload', 'PrescribedState', 'PrescribedTranslationMsg', 'PrescribedTranslationMsgPayload', 'PrescribedTranslationMsgReader', 'PrescribedTranslationMsgRecorder', 'PrincipalRotation', 'RotationSegment', 'RotationState', 'SCStatesMsg', 'SCStatesMsgPayload', 'SCStatesMsgReader', 'SCStatesMsgRecorder', 'SegmentRotationSource', 'SimBaseClass', 'SmoothMotionParams', 'SmoothPrescribedSource', 'SpacecraftHubDynamics', 'StepController', 'StepCountSolution', 'StepDescription', 'StepRange', 'StepperKinematics', 'StepperMotion', 'StepperMotor', 'StepperMotorMsg', 'StepperMotorMsgPayload', 'StepperMotorMsgReader', 'StepperMotorMsgRecorder', 'StepperMotorProfileMsg', 'StepperMotorProfileMsgPayload', 'StepperMotorProfileMsgReader', 'StepperMotorProfileMsgRecorder', 'StepperParams', 'StepperProfile', 'StepperRun', 'StepperState', 'StopPoint', 'SysModel', 'SysModelTask', 'SysProcess', 'TipTiltLimits', 'bmatMrp', 'c1', 'c2', 'c3', 'day2nano', 'dcmToEp', 'dcmToEuler2', 'dcmToMrp', 'dcmToPrv', 'describedStep', 'describedSteps', 'epCompose', 'epRelative', 'epToDcm', 'epToMrp', 'epToPrv', 'euler2Rates', 'euler2ToDcm', 'euler3ToDcm', 'evaluateGimbal', 'evaluateGimbalMany', 'evaluateMotion', 'evaluatePrescribedProfile', 'findAngleLimitViolation', 'findLimitViolation', 'gimbalFromMotorStates', 'gimbalStepsInWindow', 'hour2nano', 'hubStep', 'kDcmOrthoTol', 'kEuler2Singular', 'kMaxProfileSegments', 'kPrvSmallAngle', 'kSlerpSmallAngle', 'makePrescribedProfile', 'min2nano', 'motionEndTime', 'motionFromPayload', 'motionPhaseAt', 'motorAnglesForTipTilt', 'mrpCompose', 'mrpRate', 'mrpRelative', 'mrpShadow', 'mrpSwitch', 'mrpToDcm', 'mrpToEp', 'mrpToPrv', 'nano2day', 'nano2hour', 'nano2min', 'nano2sec', 'normalizeColumnName', 'principalRotationToDcm', 'profileBreakpoints', 'profileSegments', 'prvAdd', 'prvSubtract', 'prvToDcm', 'prvToEp', 'prvToMrp', 'requireSequential', 'sec2nano', 'singleAxisDcm', 'slerp', 'stepCountsForTipTilt', 'stepSegment', 'stepsMeeting', 'stopIfCommandedAt', 'tableColumnAliases', 'tableRateAxis', 'tilde', 'toProfilePayload', 'validateConfig', 'validatePrescribedProfile']
 class PrincipalRotation:
     def __init__(self, axis: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], angle: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
@@ -2769,7 +2769,11 @@ class StepperMotion:
     The motion from stepStartTime on (StepperMotorProfileMsgPayload).
     """
     moving: bool
+    @typing.overload
     def __init__(self) -> None:
+        ...
+    @typing.overload
+    def __init__(self, *, stepPosition: typing.SupportsInt | typing.SupportsIndex = 0, moving: bool = False, stepStartTime: typing.SupportsInt | typing.SupportsIndex = 0, stepDuration: typing.SupportsInt | typing.SupportsIndex = 0, thetaStepStart: typing.SupportsFloat | typing.SupportsIndex = 0.0, stepAngle: typing.SupportsFloat | typing.SupportsIndex = 0.0, stepsRemaining: typing.SupportsInt | typing.SupportsIndex = 0, stepsPending: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
         ...
     @property
     def stepAngle(self) -> float:
@@ -2846,6 +2850,69 @@ class StopPoint:
         """
         [ns]
         """
+class MotionStep:
+    """
+    Step k of a described motion, in integer ns.
+    """
+    def tf(self) -> int:
+        """
+        [ns] end
+        """
+    @property
+    def duration(self) -> int:
+        """
+        [ns]
+        """
+    @property
+    def index(self) -> int:
+        ...
+    @property
+    def t0(self) -> int:
+        """
+        [ns] start
+        """
+    @property
+    def thetaEnd(self) -> float:
+        """
+        [rad]
+        """
+    @property
+    def thetaStart(self) -> float:
+        """
+        [rad]
+        """
+class MotionPhase:
+    """
+    Where a described motor is at an instant.
+    """
+    @property
+    def moving(self) -> bool:
+        ...
+    @property
+    def step(self) -> MotionStep:
+        ...
+    @property
+    def tau(self) -> int:
+        """
+        [ns] since the step's start
+        """
+    @property
+    def theta(self) -> float:
+        """
+        [rad] rest angle or the step's start angle
+        """
+class StepRange:
+    """
+    Described steps first..last (none when first > last).
+    """
+    def count(self) -> int:
+        ...
+    @property
+    def first(self) -> int:
+        ...
+    @property
+    def last(self) -> int:
+        ...
 class StepperRun:
     """
     One command as executed.
@@ -3458,70 +3525,6 @@ class LookupTable:
     @property
     def warnings(self) -> list[str]:
         ...
-class MotorMotion:
-    """
-    A stepper motor's described motion in seconds (see gimbal_profile.h).
-    """
-    def __init__(self, *, stepStartTime: typing.SupportsFloat | typing.SupportsIndex = 0.0, stepDuration: typing.SupportsFloat | typing.SupportsIndex = 0.0, thetaStepStart: typing.SupportsFloat | typing.SupportsIndex = 0.0, stepAngle: typing.SupportsFloat | typing.SupportsIndex = 0.0, stepsRemaining: typing.SupportsInt | typing.SupportsIndex = 0, stepsPending: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
-        ...
-    def endTime(self) -> float:
-        """
-        [s]
-        """
-    def finalAngle(self) -> float:
-        """
-        [rad]
-        """
-    def totalSteps(self) -> int:
-        ...
-    @property
-    def stepAngle(self) -> float:
-        """
-        [rad] signed
-        """
-    @stepAngle.setter
-    def stepAngle(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def stepDuration(self) -> float:
-        """
-        [s]
-        """
-    @stepDuration.setter
-    def stepDuration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def stepStartTime(self) -> float:
-        """
-        [s]
-        """
-    @stepStartTime.setter
-    def stepStartTime(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def stepsPending(self) -> int:
-        """
-        [steps] signed
-        """
-    @stepsPending.setter
-    def stepsPending(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def stepsRemaining(self) -> int:
-        """
-        [steps]
-        """
-    @stepsRemaining.setter
-    def stepsRemaining(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def thetaStepStart(self) -> float:
-        """
-        [rad]
-        """
-    @thetaStepStart.setter
-    def thetaStepStart(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
 class TipTiltLimits:
     """
     Tip and tilt limits [rad]; +-inf: no limit.
@@ -3606,7 +3609,7 @@ class GimbalState:
         """
 class GimbalStep:
     """
-    The rotation segment of one motor step.
+    One motor step and its geodesic in the step's local time [s].
     """
     @property
     def motor(self) -> int:
@@ -3615,7 +3618,7 @@ class GimbalStep:
     def segment(self) -> RotationSegment:
         ...
     @property
-    def step(self) -> int:
+    def step(self) -> MotionStep:
         ...
 class GimbalProfiler(SysModel):
     """
@@ -4670,6 +4673,10 @@ def dcmToPrv(dcm: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 3
     """
     PRV with Phi in [0, pi].
     """
+def describedStep(motion: StepperMotion, k: typing.SupportsInt | typing.SupportsIndex) -> MotionStep:
+    ...
+def describedSteps(motion: StepperMotion) -> int:
+    ...
 def epCompose(beta_FB: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], beta_BN: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
     """
     EP of [FB][BN].
@@ -4696,13 +4703,13 @@ def euler3ToDcm(i: typing.SupportsInt | typing.SupportsIndex, j: typing.Supports
     """
     [C_k(angles[2])][C_j(angles[1])][C_i(angles[0])].
     """
-def evaluateGimbal(table: LookupTable, motion1: MotorMotion, motion2: MotorMotion, t: typing.SupportsFloat | typing.SupportsIndex, limit: Limit = ..., clampToTable: bool = False) -> GimbalState:
+def evaluateGimbal(table: LookupTable, motion1: StepperMotion, motion2: StepperMotion, t: typing.SupportsInt | typing.SupportsIndex, limit: Limit = ..., clampToTable: bool = False) -> GimbalState:
     """
-    Gimbal state at t [s] (analytic).
+    Gimbal state at t [ns] (analytic).
     """
-def evaluateGimbalMany(table: LookupTable, motion1: MotorMotion, motion2: MotorMotion, t: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> dict:
+def evaluateGimbalMany(table: LookupTable, motion1: StepperMotion, motion2: StepperMotion, t: typing.Annotated[numpy.typing.ArrayLike, numpy.uint64]) -> dict:
     """
-    evaluateGimbal at an array of times [s]: dict of numpy arrays sigma_PM (N, 3), omega_PM_P, omegaPrime_PM_P, tipTilt (N, 4: tip, tilt, tipDot, tiltDot) and theta (N, 2).
+    evaluateGimbal at an array of times [ns]: dict of numpy arrays sigma_PM (N, 3), omega_PM_P, omegaPrime_PM_P, tipTilt (N, 4: tip, tilt, tipDot, tiltDot) and theta (N, 2).
     """
 def evaluateMotion(motion: StepperMotion, t: typing.SupportsInt | typing.SupportsIndex, limit: Limit = ...) -> StepperKinematics:
     """
@@ -4716,7 +4723,7 @@ def findAngleLimitViolation(table: LookupTable, theta1: typing.SupportsFloat | t
     """
     Message if the gimbal at these motor angles leaves the table or the limits, else None.
     """
-def findLimitViolation(table: LookupTable, motion1: MotorMotion, motion2: MotorMotion, limits: TipTiltLimits) -> str | None:
+def findLimitViolation(table: LookupTable, motion1: StepperMotion, motion2: StepperMotion, limits: TipTiltLimits) -> str | None:
     """
     Message of the first place the motion leaves the limits or the table, else None.
     """
@@ -4724,7 +4731,7 @@ def gimbalFromMotorStates(table: LookupTable, theta1: typing.SupportsFloat | typ
     """
     Gimbal state from the motors' sampled theta [rad], thetaDot [rad/s], thetaDDot [rad/s^2] (StepperMotorMsgPayload): the table attitude and rates along the moving motor's cell.
     """
-def gimbalStepsInWindow(table: LookupTable, motion1: MotorMotion, motion2: MotorMotion, t0: typing.SupportsFloat | typing.SupportsIndex, t1: typing.SupportsFloat | typing.SupportsIndex, clampToTable: bool = False) -> list[GimbalStep]:
+def gimbalStepsInWindow(table: LookupTable, motion1: StepperMotion, motion2: StepperMotion, t0: typing.SupportsInt | typing.SupportsIndex, t1: typing.SupportsInt | typing.SupportsIndex, clampToTable: bool = False) -> list[GimbalStep]:
     ...
 def hour2nano(hours: typing.SupportsFloat | typing.SupportsIndex) -> int:
     """
@@ -4746,13 +4753,13 @@ def motionEndTime(motion: StepperMotion) -> int:
     """
 def motionFromPayload(payload: StepperMotorProfileMsgPayload) -> StepperMotion:
     ...
+def motionPhaseAt(motion: StepperMotion, t: typing.SupportsInt | typing.SupportsIndex, limit: Limit = ...) -> MotionPhase:
+    """
+    Phase of the described motor at t [ns].
+    """
 def motorAnglesForTipTilt(table: LookupTable, tipRef_rad: typing.SupportsFloat | typing.SupportsIndex, tiltRef_rad: typing.SupportsFloat | typing.SupportsIndex, theta1_0_rad: typing.SupportsFloat | typing.SupportsIndex = 0.0, theta2_0_rad: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
     """
     Motor angles [rad] reaching the reference (nearest the start); ValueError outside the reachable set.
-    """
-def motorMotionFromPayload(payload: StepperMotorProfileMsgPayload) -> MotorMotion:
-    """
-    StepperMotorProfileMsgPayload (ns) -> MotorMotion (s).
     """
 def mrpCompose(sigma_FB: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], sigma_BN: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
     """
@@ -4814,7 +4821,7 @@ def prvToEp(gamma: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 
     ...
 def prvToMrp(gamma: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
     ...
-def requireSequential(motion1: MotorMotion, motion2: MotorMotion) -> None:
+def requireSequential(motion1: StepperMotion, motion2: StepperMotion) -> None:
     ...
 def sec2nano(seconds: typing.SupportsFloat | typing.SupportsIndex) -> int:
     """
@@ -4834,6 +4841,10 @@ def stepCountsForTipTilt(table: LookupTable, tipRef_rad: typing.SupportsFloat | 
     """
 def stepSegment(table: LookupTable, motor: typing.SupportsInt | typing.SupportsIndex, thetaStart: typing.SupportsFloat | typing.SupportsIndex, thetaEnd: typing.SupportsFloat | typing.SupportsIndex, otherTheta: typing.SupportsFloat | typing.SupportsIndex, t0: typing.SupportsFloat | typing.SupportsIndex, duration: typing.SupportsFloat | typing.SupportsIndex, clampToTable: bool = False) -> RotationSegment:
     ...
+def stepsMeeting(motion: StepperMotion, t0: typing.SupportsInt | typing.SupportsIndex, t1: typing.SupportsInt | typing.SupportsIndex) -> StepRange:
+    """
+    Described steps whose interval meets [t0, t1] [ns].
+    """
 def stopIfCommandedAt(motion: StepperMotion, t: typing.SupportsInt | typing.SupportsIndex) -> StopPoint:
     """
     Rest point if a zero-step command arrives at t [ns].

@@ -148,27 +148,34 @@ TEST(ModulePrescribedSource, AgreesWithTheProfileAndJumpsAtItsBreakpoints) {
   translation.r_PM_M[0] = 0.1;
   translation.rPrime_PM_M[1] = 0.2;
   translation.rPrimePrime_PM_M[2] = -0.4;
-  const ModulePrescribedSource src =
-      ModulePrescribedSource::fromProfile(profile, translation, nano2sec(from));
+  const ModulePrescribedSource src = ModulePrescribedSource::fromProfile(profile, translation, from);
+  // The source's time is local: seconds since the instant it was read at (from).
+  EXPECT_EQ(src.local(from), 0.0);
+  EXPECT_EQ(src.local(from + 1'500'000'000), 1.5);
+  EXPECT_EQ(src.local(from - 250'000'000), -0.25);
   for (double t = nano2sec(from); t <= nano2sec(until); t += 0.0123) {
-    const PrescribedState a = src.at(t, Limit::kRight);
+    const double tl = t - nano2sec(from);
+    const PrescribedState a = src.at(tl, Limit::kRight);
     const RotationState b = evaluatePrescribedProfile(profile, t, Limit::kRight);
     EXPECT_LT((a.dcm_PM - b.dcm_PM).cwiseAbs().maxCoeff(), kTolClosedForm) << t;
     EXPECT_LT((a.omega_PM_P - b.omega_PM_P).norm(), kTolClosedForm) << t;
     EXPECT_LT((a.omegaPrime_PM_P - b.omegaPrime_PM_P).norm(), kTolClosedForm) << t;
-    const double tau = t - nano2sec(from);
-    EXPECT_LT((a.r_PM_M - Vec3(0.1, 0.2 * tau, -0.2 * tau * tau)).norm(), kTolClosedForm);
+    EXPECT_LT((a.r_PM_M - Vec3(0.1, 0.2 * tl, -0.2 * tl * tl)).norm(), kTolClosedForm);
   }
   std::vector<double> b;
-  src.breakpoints(nano2sec(from), nano2sec(until), b);
-  EXPECT_EQ(b, profileBreakpoints(profile, nano2sec(from), nano2sec(until)));
+  src.breakpoints(0.0, src.local(until), b);
+  const std::vector<double> want = profileBreakpoints(profile, nano2sec(from), nano2sec(until));
+  ASSERT_EQ(b.size(), want.size());
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    EXPECT_LT(std::abs(b[k] - (want[k] - nano2sec(from))), kTolClosedForm);
+  }
   for (double t : b) {  // each breakpoint is a switch or a segment boundary: the limits differ
     EXPECT_GT(
         (src.at(t, Limit::kLeft).omegaPrime_PM_P - src.at(t, Limit::kRight).omegaPrime_PM_P).norm(),
         1.0)
         << t;
   }
-  EXPECT_THROW(src.at(nano2sec(until) + 1e-3, Limit::kLeft), std::runtime_error);
+  EXPECT_THROW(src.at(src.local(until) + 1e-3, Limit::kLeft), std::runtime_error);
 }
 
 TEST(SpacecraftHubDynamics, ExactModeMatchesTheCoreWithNoLag) {

@@ -39,17 +39,24 @@ std::shared_ptr<const LookupTable> defaultTablePtr() {
 
 Vec3 vec(const double (&a)[3]) { return Vec3(a[0], a[1], a[2]); }
 
-MotorMotion motion(double t0, double d, double theta0, double stepAngle, int steps) {
-  MotorMotion m;
-  m.stepStartTime = t0;
-  m.stepDuration = d;
+uint64_t ns(double t_s) { return static_cast<uint64_t>(std::llround(t_s * 1e9)); }
+
+StepperMotion motion(double t0, double d, double theta0, double stepAngle, int steps) {
+  StepperMotion m;
+  m.moving = steps > 0;
+  m.stepStartTime = ns(t0);
+  m.stepDuration = ns(d);
   m.thetaStepStart = theta0;
   m.stepAngle = stepAngle;
   m.stepsRemaining = steps;
   return m;
 }
 
-MotorMotion rest(double theta) { return motion(0.0, 0.0, theta, 0.0, 0); }
+StepperMotion rest(double theta) {
+  StepperMotion m;
+  m.thetaStepStart = theta;
+  return m;
+}
 
 // d[C]/dtheta_k of the table attitude by central differences, as w with dC = -[w~] C dtheta.
 Vec3 fdAxis(const LookupTable& t, int motor, double th1, double th2) {
@@ -66,9 +73,10 @@ Vec3 cellAxis(const LookupTable& t, int motor, double lo, double hi, double othe
   return dcmToPrv(Mat3(b * a.transpose())) / (hi - lo);
 }
 
-GimbalState fromPhases(const LookupTable& t, const MotorPhase& p1, const MotorPhase& p2) {
-  return gimbalFromMotorStates(t, p1.theta.x, p1.theta.xDot, p1.theta.xDDot, p2.theta.x,
-                               p2.theta.xDot, p2.theta.xDDot);
+GimbalState fromStates(const LookupTable& t, const StepperKinematics& p1,
+                       const StepperKinematics& p2) {
+  return gimbalFromMotorStates(t, p1.theta, p1.thetaDot, p1.thetaDDot, p2.theta, p2.thetaDot,
+                               p2.thetaDDot);
 }
 
 TEST(GimbalMotorState, EqualsTheAnalyticStepInsideACell) {
@@ -76,7 +84,7 @@ TEST(GimbalMotorState, EqualsTheAnalyticStepInsideACell) {
   const double step = 0.5 * kDeg;
   struct Case {
     const char* name;
-    MotorMotion m1, m2;
+    StepperMotion m1, m2;
   };
   // Steps of 0.5 deg on the 2 deg grid: each lies in one cell (ERRATA item 5). Motor 1 moves
   // with motor 2 on a node (its table curve is a geodesic only then); motor 2 also with motor 1
@@ -91,13 +99,14 @@ TEST(GimbalMotorState, EqualsTheAnalyticStepInsideACell) {
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
-    const MotorMotion& mv = c.m1.stepsRemaining ? c.m1 : c.m2;
+    const StepperMotion& mv = c.m1.stepsRemaining ? c.m1 : c.m2;
     int moving = 0;
-    for (int k = 0; k <= 240; ++k) {
-      const double time = mv.stepStartTime + k * (mv.endTime() - mv.stepStartTime) / 240.0;
+    const uint64_t start = mv.stepStartTime, end = motionEndTime(mv);
+    for (uint64_t k = 0; k <= 240; ++k) {
+      const uint64_t time = start + k * (end - start) / 240;
       const GimbalState want = evaluateGimbal(t, c.m1, c.m2, time, Limit::kRight);
       const GimbalState got =
-          fromPhases(t, motorPhaseAt(c.m1, time, Limit::kRight), motorPhaseAt(c.m2, time));
+          fromStates(t, evaluateMotion(c.m1, time), evaluateMotion(c.m2, time));
       EXPECT_LE((got.rotation.sigma_PM - want.rotation.sigma_PM).norm(), kTolStateVsProfile)
           << time;
       EXPECT_LE((got.rotation.omega_PM_P - want.rotation.omega_PM_P).norm(), kTolStateVsProfile)

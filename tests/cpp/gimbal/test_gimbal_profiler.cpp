@@ -58,9 +58,9 @@ struct Rig {
     motor2.UpdateState(t);
     profiler.UpdateState(t);
   }
-  MotorMotion motion(int k) const {
-    return motorMotionFromPayload(k == 1 ? motor1.stepperMotorProfileOutMsg.read()
-                                         : motor2.stepperMotorProfileOutMsg.read());
+  StepperMotion motion(int k) const {
+    return motionFromPayload(k == 1 ? motor1.stepperMotorProfileOutMsg.read()
+                                    : motor2.stepperMotorProfileOutMsg.read());
   }
 };
 
@@ -76,9 +76,9 @@ TEST(GimbalProfiler, PaperScenarioWithStepperMotors) {
   for (uint64_t t = 0; t <= 520 * kSec; t += dt) {
     if (t == 256 * kSec) rig.cmd2.write({256}, 0, t);
     rig.update(t);
-    const MotorMotion m1 = rig.motion(1), m2 = rig.motion(2);
+    const StepperMotion m1 = rig.motion(1), m2 = rig.motion(2);
     const double ts = nano2sec(t);
-    const GimbalState g = evaluateGimbal(table, m1, m2, ts);
+    const GimbalState g = evaluateGimbal(table, m1, m2, t);
     const PrescribedRotationMsgPayload& rot = rig.profiler.prescribedRotationOutMsg.read();
     EXPECT_EQ((vec(rot.sigma_PM) - g.rotation.sigma_PM).norm(), 0.0);
     EXPECT_EQ((vec(rot.omegaPrime_PM_P) - g.rotation.omegaPrime_PM_P).norm(), 0.0);
@@ -91,7 +91,7 @@ TEST(GimbalProfiler, PaperScenarioWithStepperMotors) {
       for (double frac : {0.0, 0.13, 0.5, 0.77, 1.0}) {
         const double tq = ts + frac;
         const RotationState p = evaluatePrescribedProfile(prof, tq);
-        const GimbalState c = evaluateGimbal(table, m1, m2, tq);
+        const GimbalState c = evaluateGimbal(table, m1, m2, sec2nano(tq));
         EXPECT_LE(maxAbs(p.dcm_PM - c.rotation.dcm_PM), kTolProfile) << tq;
         EXPECT_LE((p.omega_PM_P - c.rotation.omega_PM_P).norm(), kTolProfile) << tq;
         EXPECT_LE((p.omegaPrime_PM_P - c.rotation.omegaPrime_PM_P).norm(), kTolProfile) << tq;
