@@ -148,7 +148,8 @@ TEST(ModulePrescribedSource, AgreesWithTheProfileAndJumpsAtItsBreakpoints) {
   translation.r_PM_M[0] = 0.1;
   translation.rPrime_PM_M[1] = 0.2;
   translation.rPrimePrime_PM_M[2] = -0.4;
-  const ModulePrescribedSource src = ModulePrescribedSource::fromProfile(profile, translation, from);
+  const ModulePrescribedSource src =
+      ModulePrescribedSource::fromProfile(profile, translation, from);
   // The source's time is local: seconds since the instant it was read at (from).
   EXPECT_EQ(src.local(from), 0.0);
   EXPECT_EQ(src.local(from + 1'500'000'000), 1.5);
@@ -273,11 +274,23 @@ TEST(SpacecraftHubDynamics, ExactCouplingConservesMomentumThroughMessages) {
   EXPECT_GT(sampled, 1e5 * exact);
 }
 
-TEST(SpacecraftHubDynamics, WithoutAProfileExactModeFallsBackAndCountsIt) {
-  const SpacecraftHubDynamics::Config cfg = moduleConfig();
+TEST(SpacecraftHubDynamics, WithoutAProfileExactModeIntegratesAsSampledAndWarnsOnce) {
+  std::vector<std::string> warnings;
+  SysModel::setWarningHandler([&](const std::string& m) { warnings.push_back(m); });
+  SpacecraftHubDynamics::Config cfg = moduleConfig();
   Scenario s(cfg, /*linkProfile=*/false);
   s.runTo(100'000'000);
+  SysModel::setWarningHandler({});
   EXPECT_EQ(s.hub.state().sampledFallbackSteps, 10u);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("as kSampled"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find(s.hub.displayName()), std::string::npos) << warnings[0];
+  // The same steps as kSampled proper: the attitude is integrated, never frozen with a rate.
+  cfg.couplingMode = CouplingMode::kSampled;
+  Scenario sampled(cfg, /*linkProfile=*/false);
+  sampled.runTo(100'000'000);
+  EXPECT_EQ(stateError(s.hub.state().hub, sampled.hub.state().hub), 0.0);
+  EXPECT_EQ(sampled.hub.state().sampledFallbackSteps, 0u);
 }
 
 TEST(SpacecraftHubDynamics, ProfileWindowShorterThanTheStepThrows) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "modules/step_controller.h"
+#include "profiles/lookup_table.h"
 #include "modules/stepper_motor.h"
 
 namespace gimbalkit {
@@ -262,6 +263,60 @@ TEST(StepController, TipTiltReferenceThroughTheInverseLookup) {
     EXPECT_NE(std::string(e.what()).find("ctrl: tip/tilt reference"), std::string::npos)
         << e.what();
   }
+}
+
+std::shared_ptr<const LookupTable> shippedTable() {
+  static const auto table = std::make_shared<const LookupTable>(LookupTable::fromFile(
+      std::string(GK_SOURCE_DIR) + "/python/gimbalkit/data/default_gimbal_table.csv"));
+  return table;
+}
+
+TEST(StepController, WholePlanIsCheckedAgainstTheLimitsBeforeAnyMotion) {
+  // The paper's 256 + 256 steps: motor 1 alone tilts the gimbal to about 30 deg.
+  Chain c(0.5 * kDeg, 1.0);
+  c.ctrl.config.motor1Steps = 256;
+  c.ctrl.config.motor2Steps = 256;
+  c.ctrl.config.table = shippedTable();
+  c.ctrl.config.stepAngle = 0.5 * kDeg;
+  c.ctrl.config.limits.tiltMax = 20 * kDeg;
+  c.reset();
+  try {
+    c.tick(0);
+    FAIL() << "a plan leaving the limits was started";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("before it starts"), std::string::npos) << what;
+    EXPECT_NE(what.find("of motor 1"), std::string::npos) << what;
+    EXPECT_NE(what.find("tilt [-inf, 20] deg"), std::string::npos) << what;  // as written
+  }
+  EXPECT_EQ(c.ctrl.state().commandsWritten, 0);
+  EXPECT_FALSE(c.m1.stepperMotorProfileOutMsg.read().moving);
+  // The second motor's part of the plan is checked too, from where the first one ends.
+  Chain d(0.5 * kDeg, 1.0);
+  d.ctrl.config.motor1Steps = 256;
+  d.ctrl.config.motor2Steps = 256;
+  d.ctrl.config.table = shippedTable();
+  d.ctrl.config.stepAngle = 0.5 * kDeg;
+  d.ctrl.config.limits.tipMin = -20 * kDeg;  // motor 2's steps take tip below -20 deg
+  d.reset();
+  try {
+    d.tick(0);
+    FAIL() << "a plan leaving the limits was started";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("of motor 2"), std::string::npos) << e.what();
+  }
+  // Within the limits the plan runs; without a table or step angle, limits are refused.
+  Chain ok(0.5 * kDeg, 1.0);
+  ok.ctrl.config.motor1Steps = 4;
+  ok.ctrl.config.table = shippedTable();
+  ok.ctrl.config.stepAngle = 0.5 * kDeg;
+  ok.ctrl.config.limits.tiltMax = 20 * kDeg;
+  ok.reset();
+  EXPECT_NO_THROW(ok.run(5 * kSec, 100 * kMs));
+  EXPECT_EQ(ok.m1.stepperMotorOutMsg.read().stepCount, 4);
+  Chain bad(0.5 * kDeg, 1.0);
+  bad.ctrl.config.limits.tiltMax = 20 * kDeg;
+  EXPECT_THROW(bad.reset(), std::invalid_argument);
 }
 
 }  // namespace
