@@ -109,8 +109,8 @@ void bindProfileCore(py::module_& m) {
   m.def("describedSteps", &describedSteps, py::arg("motion"));
   m.def("describedStep", &describedStep, py::arg("motion"), py::arg("k"));
   m.def("motionPhaseAt", py::overload_cast<const StepperMotion&, uint64_t, Limit>(&motionPhaseAt),
-        py::arg("motion"), py::arg("t"),
-        py::arg("limit") = Limit::kRight, "Phase of the described motor at t [ns].");
+        py::arg("motion"), py::arg("t"), py::arg("limit") = Limit::kRight,
+        "Phase of the described motor at t [ns].");
   m.def("stepsMeeting", &stepsMeeting, py::arg("motion"), py::arg("t0"), py::arg("t1"),
         "Described steps whose interval meets [t0, t1] [ns].");
   m.def("evaluateMotion", &evaluateMotion, py::arg("motion"), py::arg("t"),

@@ -165,8 +165,8 @@ void GimbalProfiler::step(uint64_t t) {
       ends[k] = motionEndTime(*motions[k]);
       finals[k] = finalAngle(*motions[k]);
     } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(who + ": motor" + std::to_string(k + 1) + "ProfileInMsg: " +
-                                  e.what());
+      throw std::invalid_argument(who + ": motor" + std::to_string(k + 1) +
+                                  "ProfileInMsg: " + e.what());
     }
   }
   try {

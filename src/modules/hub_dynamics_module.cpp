@@ -85,11 +85,10 @@ ModulePrescribedSource ModulePrescribedSource::fromProfile(
 }
 
 PrescribedState ModulePrescribedSource::at(double t, Limit limit) const {
-  if (rotation_ &&
-      !(t >= validFromLocal_ - kWindowTol_s && t <= validUntilLocal_ + kWindowTol_s)) {
+  if (rotation_ && !(t >= validFromLocal_ - kWindowTol_s && t <= validUntilLocal_ + kWindowTol_s)) {
     throw std::runtime_error("prescribed rotation profile valid on [" + formatNanos(validFrom_) +
-                             ", " + formatNanos(validUntil_) + "] s evaluated " +
-                             formatDouble(t) + " s after " + formatNanos(origin_) +
+                             ", " + formatNanos(validUntil_) + "] s evaluated " + formatDouble(t) +
+                             " s after " + formatNanos(origin_) +
                              " s: the profile must cover every step (raise the profiler's "
                              "profileHorizon to at least the dynamics' period)");
   }
@@ -178,11 +177,10 @@ void SpacecraftHubDynamics::UpdateState(uint64_t CurrentSimNanos) {
   if (CurrentSimNanos > last) {
     const ModulePrescribedSource& src = state_.source;
     if (src.isProfile() && CurrentSimNanos > src.validUntil()) {
-      throw std::runtime_error(displayName() + ": the prescribed rotation profile read at " +
-                               formatNanos(last) + " s is valid until " +
-                               formatNanos(src.validUntil()) + " s, short of this update at " +
-                               formatNanos(CurrentSimNanos) +
-                               " s (raise the profiler's profileHorizon)");
+      throw std::runtime_error(
+          displayName() + ": the prescribed rotation profile read at " + formatNanos(last) +
+          " s is valid until " + formatNanos(src.validUntil()) + " s, short of this update at " +
+          formatNanos(CurrentSimNanos) + " s (raise the profiler's profileHorizon)");
     }
     IntegrationOptions options;
     options.mode = configUsed_.couplingMode;
@@ -269,8 +267,7 @@ bool SpacecraftHubDynamics::readInputs(uint64_t t) {
       state_.source = ModulePrescribedSource::held(rotation, translation, t, exact);
     }
   } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(displayName() + " input at " + formatNanos(t) +
-                                " s: " + e.what());
+    throw std::invalid_argument(displayName() + " input at " + formatNanos(t) + " s: " + e.what());
   }
   HubInputs in;
   if (extForceTorqueInMsg.isWritten()) {

@@ -235,8 +235,7 @@ StepperMotion plannedMotion(const StepperMotion& m, const StopPoint& from, int s
 }
 }  // namespace
 
-void StepController::checkPlan(const StepperMotion& mA, const StepperMotion& mB,
-                               uint64_t t) const {
+void StepController::checkPlan(const StepperMotion& mA, const StepperMotion& mB, uint64_t t) const {
   const int a = first(), b = second();
   const int stepsA = state_.steps[static_cast<size_t>(a - 1)];
   const int stepsB = state_.steps[static_cast<size_t>(b - 1)];
@@ -251,8 +250,8 @@ void StepController::checkPlan(const StepperMotion& mA, const StepperMotion& mB,
   if (const auto v = findLimitViolation(*configUsed_.table, p1, p2, configUsed_.limits)) {
     throw std::invalid_argument(displayName() + ": the planned motion of steps (" +
                                 std::to_string(state_.steps[0]) + ", " +
-                                std::to_string(state_.steps[1]) + "), motor " +
-                                std::to_string(a) + " first, is rejected before it starts: " + *v);
+                                std::to_string(state_.steps[1]) + "), motor " + std::to_string(a) +
+                                " first, is rejected before it starts: " + *v);
   }
 }
 

@@ -196,8 +196,7 @@ GimbalState evaluateGimbal(const LookupTable& table, const StepperMotion& m1,
         (cache != nullptr ? *cache : local)
             .get(table, motor, p.step.thetaStart, p.step.thetaEnd, otherTheta, 0.0,
                  static_cast<double>(p.step.duration) * 1e-9, clampToTable, &beta_P0M);
-    g.rotation =
-        rotateAlong(seg, beta_P0M, bangBangNs(seg.phiRef, p.step.duration, p.tau, limit));
+    g.rotation = rotateAlong(seg, beta_P0M, bangBangNs(seg.phiRef, p.step.duration, p.tau, limit));
     // The motor angle from the stepper's own evaluation of the same instant.
     const double theta = evaluateMotion(pick(motor, m1, m2), t, limit).theta;
     g.theta1 = motor == 1 ? theta : otherTheta;
@@ -241,9 +240,9 @@ std::vector<GimbalStep> gimbalStepsInWindow(const LookupTable& table, const Step
       GimbalStep s;
       s.motor = motor;
       s.step = describedStep(m, k);
-      s.segment = steps.get(table, motor, s.step.thetaStart, s.step.thetaEnd,
-                            otherAngle(other, s.step), 0.0,
-                            static_cast<double>(s.step.duration) * 1e-9, clampToTable);
+      s.segment =
+          steps.get(table, motor, s.step.thetaStart, s.step.thetaEnd, otherAngle(other, s.step),
+                    0.0, static_cast<double>(s.step.duration) * 1e-9, clampToTable);
       out.push_back(s);
     }
   }

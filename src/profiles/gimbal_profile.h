@@ -65,7 +65,7 @@ struct GimbalState {
 //! One gimbal step: step `step` of motor `motor`, with its geodesic in the step's local time
 //! (segment.t0 = 0, segment.tf = step.duration in s).
 struct GimbalStep {
-  int motor{0};      //!< 1 or 2
+  int motor{0};       //!< 1 or 2
   MotionStep step{};  //!< the motor's step (exact times in ns)
   RotationSegment segment{};
 };
@@ -113,7 +113,8 @@ GimbalState evaluateGimbal(const LookupTable& table, const StepperMotion& m1,
                            bool clampToTable = false, StepSegmentCache* cache = nullptr);
 //! Time is integer ns: a time in seconds must not convert silently.
 GimbalState evaluateGimbal(const LookupTable&, const StepperMotion&, const StepperMotion&, double,
-                           Limit = Limit::kRight, bool = false, StepSegmentCache* = nullptr) = delete;
+                           Limit = Limit::kRight, bool = false,
+                           StepSegmentCache* = nullptr) = delete;
 
 //! Every step of either motor whose interval meets [t0, t1] [ns] (closed), in time order.
 std::vector<GimbalStep> gimbalStepsInWindow(const LookupTable& table, const StepperMotion& m1,
@@ -159,7 +160,6 @@ std::optional<std::string> findAngleLimitViolation(const LookupTable& table, dou
 //! midpoint, and the initial rest attitude) leaves the tip/tilt limits or the table's motor
 //! range, as a message naming the motor, the step and its time; nullopt when it stays inside.
 std::optional<std::string> findLimitViolation(const LookupTable& table, const StepperMotion& m1,
-                                              const StepperMotion& m2,
-                                              const TipTiltLimits& limits);
+                                              const StepperMotion& m2, const TipTiltLimits& limits);
 
 }  // namespace gimbalkit

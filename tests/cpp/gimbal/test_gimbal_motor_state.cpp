@@ -105,8 +105,7 @@ TEST(GimbalMotorState, EqualsTheAnalyticStepInsideACell) {
     for (uint64_t k = 0; k <= 240; ++k) {
       const uint64_t time = start + k * (end - start) / 240;
       const GimbalState want = evaluateGimbal(t, c.m1, c.m2, time, Limit::kRight);
-      const GimbalState got =
-          fromStates(t, evaluateMotion(c.m1, time), evaluateMotion(c.m2, time));
+      const GimbalState got = fromStates(t, evaluateMotion(c.m1, time), evaluateMotion(c.m2, time));
       EXPECT_LE((got.rotation.sigma_PM - want.rotation.sigma_PM).norm(), kTolStateVsProfile)
           << time;
       EXPECT_LE((got.rotation.omega_PM_P - want.rotation.omega_PM_P).norm(), kTolStateVsProfile)
