@@ -11,6 +11,7 @@
 
 #include "gimbal_test_util.h"
 #include "modules/gimbal_profiler.h"
+#include "modules/hub_dynamics_module.h"
 #include "modules/step_controller.h"
 #include "modules/stepper_motor.h"
 #include "profiles/gimbal_profile.h"
@@ -23,6 +24,9 @@ using test::maxAbs;
 
 constexpr double kTolClosedForm = 1e-12;  // relative, accelerations against a = 4 Phi / D^2
 constexpr double kTolAttitude = 1e-14;    // attitude at a boundary against the table's
+// Sampled vs exact coupling with a fresh sample at every acceleration jump: only sigma_PM's RK4
+// integration differs (relative, hub rate and attitude after 22000 steps; measured 2.2e-13).
+constexpr double kTolSampledVsExact = 1e-11;
 constexpr uint64_t kMs = 1000000ULL;
 constexpr uint64_t kSec = 1000000000ULL;
 
@@ -271,6 +275,44 @@ TEST(GimbalTime, IssueTwelveConfigHandsOverAtExactly512_3s) {
   const StepperMotion m2 = motionFromPayload(c.motor2.stepperMotorProfileOutMsg.read());
   EXPECT_EQ(c.motor2.stepperMotorOutMsg.read().stepCount, 300);
   EXPECT_EQ(m2.stepStartTime, 542200 * kMs);  // the last of its 300 steps, from 512.3 s
+}
+
+TEST(GimbalTime, SampledAgreesWithExactWhenEveryJumpIsSampled) {
+  // 10 ms steps of 0.01 deg, every rate 5 ms: each step's start, switch and end is a tick, so
+  // the sampled coupling holds the right acceleration over every piece. Near t = 109.32 s the
+  // seconds copy published the previous step's deceleration there, which sampling held for a
+  // whole step.
+  constexpr uint64_t kPeriod = 5 * kMs;
+  Chain c(10 * kMs, 0.01 * kDeg, 11000, 0, 0.1);
+  SpacecraftHubDynamics exact, sampled;
+  for (SpacecraftHubDynamics* h : {&exact, &sampled}) {
+    h->config.dynamics.hub.mHub = 800.0;
+    h->config.dynamics.hub.IHubPntBc_B = Vec3(900.0, 800.0, 600.0).asDiagonal();
+    h->config.dynamics.prescribed.mass = 30.0;
+    h->config.dynamics.prescribed.IPntPc_P = Vec3(10.0, 10.0, 5.0).asDiagonal();
+    h->config.dynamics.prescribed.r_PcP_P = Vec3(0.01, -0.02, 0.3);
+    h->config.dynamics.prescribed.r_MB_B = Vec3(0.1, 0.2, -1.0);
+    h->config.dynamics.prescribed.sigma_MB = Vec3(0.1, -0.2, 0.05);
+    h->config.omega_BN_BInit = Vec3(0.001, -0.002, 0.0005);
+    h->prescribedRotationInMsg.subscribeTo(&c.profiler.prescribedRotationOutMsg);
+    h->prescribedTranslationInMsg.subscribeTo(&c.profiler.prescribedTranslationOutMsg);
+  }
+  exact.prescribedRotationProfileInMsg.subscribeTo(&c.profiler.prescribedRotationProfileOutMsg);
+  sampled.config.couplingMode = CouplingMode::kSampled;
+  c.reset();
+  exact.Reset(0);
+  sampled.Reset(0);
+  for (uint64_t t = kPeriod; t <= 110 * kSec + 100 * kMs; t += kPeriod) {
+    c.update(t);
+    exact.UpdateState(t);
+    sampled.UpdateState(t);
+  }
+  const HubState& a = exact.state().hub;
+  const HubState& b = sampled.state().hub;
+  EXPECT_LE((a.omega_BN_B - b.omega_BN_B).norm(), kTolSampledVsExact * a.omega_BN_B.norm());
+  EXPECT_LE((a.sigma_BN - b.sigma_BN).norm(), kTolSampledVsExact * a.sigma_BN.norm());
+  EXPECT_EQ(sampled.state().sampledFallbackSteps, 0u);
+  EXPECT_EQ(c.motor1.stepperMotorOutMsg.read().stepCount, 11000);
 }
 
 }  // namespace
