@@ -182,6 +182,18 @@ void SpacecraftHubDynamics::UpdateState(uint64_t CurrentSimNanos) {
           " s is valid until " + formatNanos(src.validUntil()) + " s, short of this update at " +
           formatNanos(CurrentSimNanos) + " s (raise the profiler's profileHorizon)");
     }
+    if (src.isProfile() && !state_.midStepProfileWarned &&
+        prescribedRotationProfileInMsg.isWritten() &&
+        prescribedRotationProfileInMsg.timeWritten() > last &&
+        prescribedRotationProfileInMsg.timeWritten() < CurrentSimNanos) {
+      state_.midStepProfileWarned = true;
+      warn("prescribedRotationProfileInMsg was rewritten at t = " +
+           formatNanos(prescribedRotationProfileInMsg.timeWritten()) +
+           " s, inside the dynamics step [" + formatNanos(last) + ", " +
+           formatNanos(CurrentSimNanos) +
+           "] s, which integrates the profile read at its start: a command arriving then is "
+           "seen one step late. Make the profiler's period a multiple of the dynamics step.");
+    }
     IntegrationOptions options;
     options.mode = configUsed_.couplingMode;
     if (options.mode == CouplingMode::kExact && !src.isProfile() &&

@@ -26,6 +26,8 @@
 //   each is counted in state().sampledFallbackSteps.
 // - An unconnected rotation or translation input means a fixed platform at config.sigma_PM /
 //   config.r_PM_M.
+// A profile rewritten strictly inside a step (the profiler's period not a multiple of this
+// module's) is taken at the next update only; the first time warns (SysModel::warn).
 // extForceTorqueInMsg (optional) is held over the step; its force acts at B. The gimbaled
 // thruster (config.dynamics.thruster) pushes with config.thrust along its P-fixed direction.
 //
@@ -117,6 +119,7 @@ class SpacecraftHubDynamics : public SysModel {
     HubState hub{};                    //!< integrated state at lastUpdateTime
     IntegrationStats stats{};          //!< MRP switches and RK4 (sub-)steps so far
     uint64_t sampledFallbackSteps{0};  //!< kExact updates integrated as kSampled (no profile)
+    bool midStepProfileWarned{false};  //!< a profile written inside a step was warned about
     ModulePrescribedSource source{};   //!< motion read at lastUpdateTime, for the next step
     bool sourceFromProfile{false};     //!< source was built from the two messages below
     uint64_t sourceProfileWrites{0};   //!< their header writeCount when source was built

@@ -315,5 +315,27 @@ TEST(GimbalTime, SampledAgreesWithExactWhenEveryJumpIsSampled) {
   EXPECT_EQ(c.motor1.stepperMotorOutMsg.read().stepCount, 11000);
 }
 
+TEST(GimbalTime, AProfileWrittenInsideADynamicsStepWarnsOnce) {
+  // Profiler every 0.1 s, dynamics every 0.03 s: the multi-rate case.
+  std::vector<std::string> warnings;
+  SysModel::setWarningHandler([&](const std::string& m) { warnings.push_back(m); });
+  Chain c(kSec, 0.5 * kDeg, 4, 4, 1.0);
+  SpacecraftHubDynamics hub;
+  hub.ModelTag = "hub";
+  hub.prescribedRotationInMsg.subscribeTo(&c.profiler.prescribedRotationOutMsg);
+  hub.prescribedRotationProfileInMsg.subscribeTo(&c.profiler.prescribedRotationProfileOutMsg);
+  c.reset();
+  hub.Reset(0);
+  for (uint64_t t = 0; t <= 2 * kSec; t += 10 * kMs) {
+    if (t % (100 * kMs) == 0) c.update(t);
+    if (t % (30 * kMs) == 0 && t > 0) hub.UpdateState(t);
+  }
+  SysModel::setWarningHandler({});
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("hub: prescribedRotationProfileInMsg was rewritten at t = 0.1 s"),
+            std::string::npos)
+      << warnings[0];
+}
+
 }  // namespace
 }  // namespace gimbalkit
