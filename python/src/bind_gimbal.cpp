@@ -319,10 +319,14 @@ void bindCore(py::module_& m) {
          uint64_t t1, bool clamp) { return gimbalStepsInWindow(table, m1, m2, t0, t1, clamp); },
       py::arg("table"), py::arg("motion1"), py::arg("motion2"), py::arg("t0"), py::arg("t1"),
       py::arg("clampToTable") = false);
-  m.def("findLimitViolation", &findLimitViolation, py::arg("table"), py::arg("motion1"),
-        py::arg("motion2"), py::arg("limits"),
+  m.def("findLimitViolation",
+        py::overload_cast<const LookupTable&, const StepperMotion&, const StepperMotion&,
+                          const TipTiltLimits&>(&findLimitViolation),
+        py::arg("table"), py::arg("motion1"), py::arg("motion2"), py::arg("limits"),
         "Message of the first place the motion leaves the limits or the table, else None.");
-  m.def("requireSequential", &requireSequential, py::arg("motion1"), py::arg("motion2"));
+  m.def("requireSequential",
+        py::overload_cast<const StepperMotion&, const StepperMotion&>(&requireSequential),
+        py::arg("motion1"), py::arg("motion2"));
   m.def("gimbalFromMotorStates", &gimbalFromMotorStates, py::arg("table"), py::arg("theta1"),
         py::arg("thetaDot1"), py::arg("thetaDDot1"), py::arg("theta2"), py::arg("thetaDot2"),
         py::arg("thetaDDot2"), py::arg("clampToTable") = false,

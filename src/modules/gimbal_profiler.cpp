@@ -45,9 +45,19 @@ uint64_t later(uint64_t start, uint64_t duration, const std::string& who) {
 }
 
 // [rad] angle after the described motion.
-double finalAngle(const StepperMotion& m) {
-  const int64_t n = describedSteps(m);
-  return n == 0 ? m.thetaStepStart : describedStep(m, n - 1).thetaEnd;
+double finalAngle(const DescribedMotion& m) {
+  const int64_t n = m.steps();
+  return n == 0 ? m.motion().thetaStepStart : m.step(n - 1).thetaEnd;
+}
+
+DescribedMotion describedInput(const StepperMotorProfileMsgPayload& p, int motor,
+                               const std::string& who) {
+  try {
+    return DescribedMotion(motionFromPayload(p));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(who + ": motor" + std::to_string(motor) +
+                                "ProfileInMsg: " + e.what());
+  }
 }
 
 }  // namespace
@@ -152,23 +162,12 @@ void GimbalProfiler::UpdateState(uint64_t CurrentSimNanos) {
 
 void GimbalProfiler::step(uint64_t t) {
   const std::string who = displayName();
-  const StepperMotorProfileMsgPayload* pays[2] = {&motor1ProfileInMsg(), &motor2ProfileInMsg()};
-  const StepperMotion m1 = motionFromPayload(*pays[0]);
-  const StepperMotion m2 = motionFromPayload(*pays[1]);
-  const StepperMotion* motions[2] = {&m1, &m2};
+  const DescribedMotion m1 = describedInput(motor1ProfileInMsg(), 1, who);
+  const DescribedMotion m2 = describedInput(motor2ProfileInMsg(), 2, who);
   const LookupTable& table = *configUsed_.table;
   const bool flag = configUsed_.limitAction == LimitAction::kFlag;
-  uint64_t ends[2] = {0, 0};
-  double finals[2] = {0.0, 0.0};
-  for (int k = 0; k < 2; ++k) {
-    try {
-      ends[k] = motionEndTime(*motions[k]);
-      finals[k] = finalAngle(*motions[k]);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(who + ": motor" + std::to_string(k + 1) +
-                                  "ProfileInMsg: " + e.what());
-    }
-  }
+  const uint64_t ends[2] = {m1.endTime(), m2.endTime()};
+  const double finals[2] = {finalAngle(m1), finalAngle(m2)};
   try {
     requireSequential(m1, m2);
   } catch (const std::invalid_argument& e) {
@@ -216,10 +215,10 @@ void GimbalProfiler::step(uint64_t t) {
 
   // Analytic profile over [t, t + horizon].
   const uint64_t until = later(t, horizonNanos_, who);
-  const int64_t count = stepsMeeting(m1, t, until).count() + stepsMeeting(m2, t, until).count();
+  const int64_t count = m1.meeting(t, until).count() + m2.meeting(t, until).count();
   if (count > kMaxProfileSegments) {
-    const uint64_t d = std::max(describedSteps(m1) ? m1.stepDuration : 0,
-                                describedSteps(m2) ? m2.stepDuration : 0);
+    const uint64_t d = std::max(m1.steps() ? m1.motion().stepDuration : 0,
+                                m2.steps() ? m2.motion().stepDuration : 0);
     throw std::invalid_argument(
         who + ": profileHorizon = " + formatDouble(configUsed_.profileHorizon) + " s spans " +
         std::to_string(count) + " motor steps (step time " + formatNanos(d) + " s) but " +

@@ -19,13 +19,13 @@ std::string degPair(double a, double b) {
   return "(" + formatConverted(a * kRadToDeg) + ", " + formatConverted(b * kRadToDeg) + ") deg";
 }
 
-const StepperMotion& pick(int motor, const StepperMotion& m1, const StepperMotion& m2) {
+const DescribedMotion& pick(int motor, const DescribedMotion& m1, const DescribedMotion& m2) {
   return motor == 1 ? m1 : m2;
 }
 
 // The other motor's angle during a step of the moving one (it rests then: sequential motion).
-double otherAngle(const StepperMotion& other, const MotionStep& step) {
-  return motionPhaseAt(other, step.t0 + step.duration / 2, Limit::kRight).theta;
+double otherAngle(const DescribedMotion& other, const MotionStep& step) {
+  return other.phaseAt(step.t0 + step.duration / 2, Limit::kRight).theta;
 }
 
 std::string seconds(uint64_t ns) { return formatNanos(ns) + " s"; }
@@ -81,17 +81,21 @@ bool motionCell(const std::vector<double>& nodes, double theta, int direction, s
 
 }  // namespace
 
-void requireSequential(const StepperMotion& m1, const StepperMotion& m2) {
-  const int64_t n1 = describedSteps(m1), n2 = describedSteps(m2);
-  if (n1 == 0 || n2 == 0) return;
-  const uint64_t end1 = motionEndTime(m1), end2 = motionEndTime(m2);
-  if (std::max(m1.stepStartTime, m2.stepStartTime) < std::min(end1, end2)) {
+void requireSequential(const DescribedMotion& m1, const DescribedMotion& m2) {
+  if (m1.steps() == 0 || m2.steps() == 0) return;
+  const uint64_t start1 = m1.motion().stepStartTime, start2 = m2.motion().stepStartTime;
+  const uint64_t end1 = m1.endTime(), end2 = m2.endTime();
+  if (std::max(start1, start2) < std::min(end1, end2)) {
     throw std::invalid_argument(
-        "motor 1 steps over [" + formatNanos(m1.stepStartTime) + ", " + formatNanos(end1) +
-        "] s and motor 2 over [" + formatNanos(m2.stepStartTime) + ", " + formatNanos(end2) +
+        "motor 1 steps over [" + formatNanos(start1) + ", " + formatNanos(end1) +
+        "] s and motor 2 over [" + formatNanos(start2) + ", " + formatNanos(end2) +
         "] s: the gimbal profiler supports sequential actuation only (one motor stepping at a "
         "time, as in the paper); finish one motor's command before commanding the other");
   }
+}
+
+void requireSequential(const StepperMotion& m1, const StepperMotion& m2) {
+  requireSequential(DescribedMotion(m1), DescribedMotion(m2));
 }
 
 void TipTiltLimits::validate() const {
@@ -180,9 +184,16 @@ void StepSegmentCache::clear() {
 GimbalState evaluateGimbal(const LookupTable& table, const StepperMotion& m1,
                            const StepperMotion& m2, uint64_t t, Limit limit, bool clampToTable,
                            StepSegmentCache* cache) {
+  return evaluateGimbal(table, DescribedMotion(m1), DescribedMotion(m2), t, limit, clampToTable,
+                        cache);
+}
+
+GimbalState evaluateGimbal(const LookupTable& table, const DescribedMotion& m1,
+                           const DescribedMotion& m2, uint64_t t, Limit limit, bool clampToTable,
+                           StepSegmentCache* cache) {
   requireSequential(m1, m2);
-  const MotionPhase p1 = motionPhaseAt(m1, t, limit);
-  const MotionPhase p2 = motionPhaseAt(m2, t, limit);
+  const MotionPhase p1 = m1.phaseAt(t, limit);
+  const MotionPhase p2 = m2.phaseAt(t, limit);
   GimbalState g;
   const int i = table.eulerI(), j = table.eulerJ();
   if (p1.moving || p2.moving) {
@@ -198,7 +209,7 @@ GimbalState evaluateGimbal(const LookupTable& table, const StepperMotion& m1,
                  static_cast<double>(p.step.duration) * 1e-9, clampToTable, &beta_P0M);
     g.rotation = rotateAlong(seg, beta_P0M, bangBangNs(seg.phiRef, p.step.duration, p.tau, limit));
     // The motor angle from the stepper's own evaluation of the same instant.
-    const double theta = evaluateMotion(pick(motor, m1, m2), t, limit).theta;
+    const double theta = pick(motor, m1, m2).at(t, limit).theta;
     g.theta1 = motor == 1 ? theta : otherTheta;
     g.theta2 = motor == 2 ? theta : otherTheta;
     g.movingMotor = motor;
@@ -223,6 +234,13 @@ GimbalState evaluateGimbal(const LookupTable& table, const StepperMotion& m1,
 std::vector<GimbalStep> gimbalStepsInWindow(const LookupTable& table, const StepperMotion& m1,
                                             const StepperMotion& m2, uint64_t t0, uint64_t t1,
                                             bool clampToTable, StepSegmentCache* cache) {
+  return gimbalStepsInWindow(table, DescribedMotion(m1), DescribedMotion(m2), t0, t1, clampToTable,
+                             cache);
+}
+
+std::vector<GimbalStep> gimbalStepsInWindow(const LookupTable& table, const DescribedMotion& m1,
+                                            const DescribedMotion& m2, uint64_t t0, uint64_t t1,
+                                            bool clampToTable, StepSegmentCache* cache) {
   if (t1 < t0) {
     throw std::invalid_argument("gimbalStepsInWindow: need t0 <= t1, got [" + formatNanos(t0) +
                                 ", " + formatNanos(t1) + "] s");
@@ -233,13 +251,13 @@ std::vector<GimbalStep> gimbalStepsInWindow(const LookupTable& table, const Step
   std::vector<GimbalStep> out;
   out.reserve(4);  // a window usually holds one or two steps
   for (int motor = 1; motor <= 2; ++motor) {
-    const StepperMotion& m = pick(motor, m1, m2);
-    const StepperMotion& other = pick(3 - motor, m1, m2);
-    const StepRange range = stepsMeeting(m, t0, t1);
+    const DescribedMotion& m = pick(motor, m1, m2);
+    const DescribedMotion& other = pick(3 - motor, m1, m2);
+    const StepRange range = m.meeting(t0, t1);
     for (int64_t k = range.first; k <= range.last; ++k) {
       GimbalStep s;
       s.motor = motor;
-      s.step = describedStep(m, k);
+      s.step = m.step(k);
       s.segment =
           steps.get(table, motor, s.step.thetaStart, s.step.thetaEnd, otherAngle(other, s.step),
                     0.0, static_cast<double>(s.step.duration) * 1e-9, clampToTable);
@@ -347,26 +365,32 @@ std::optional<std::string> findAngleLimitViolation(const LookupTable& table, dou
 std::optional<std::string> findLimitViolation(const LookupTable& table, const StepperMotion& m1,
                                               const StepperMotion& m2,
                                               const TipTiltLimits& limits) {
+  return findLimitViolation(table, DescribedMotion(m1), DescribedMotion(m2), limits);
+}
+
+std::optional<std::string> findLimitViolation(const LookupTable& table, const DescribedMotion& m1,
+                                              const DescribedMotion& m2,
+                                              const TipTiltLimits& limits) {
   requireSequential(m1, m2);
   limits.validate();
   const int i = table.eulerI(), j = table.eulerJ();
   // The configuration before the first step of either motor.
-  const int64_t n1 = describedSteps(m1), n2 = describedSteps(m2);
-  const uint64_t tFirst = std::min(n1 > 0 ? m1.stepStartTime : m2.stepStartTime,
-                                   n2 > 0 ? m2.stepStartTime : m1.stepStartTime);
+  const int64_t n1 = m1.steps(), n2 = m2.steps();
+  const uint64_t s1 = m1.motion().stepStartTime, s2 = m2.motion().stepStartTime;
+  const uint64_t tFirst = std::min(n1 > 0 ? s1 : s2, n2 > 0 ? s2 : s1);
   {
-    const double th1 = motionPhaseAt(m1, tFirst, Limit::kLeft).theta;
-    const double th2 = motionPhaseAt(m2, tFirst, Limit::kLeft).theta;
+    const double th1 = m1.phaseAt(tFirst, Limit::kLeft).theta;
+    const double th2 = m2.phaseAt(tFirst, Limit::kLeft).theta;
     const std::string where = "at the start (t = " + seconds(tFirst) + ")";
     if (auto v = tableRangeViolation(table, th1, th2, where)) return v;
     if (auto v = tipTiltViolation(limits, table.tipTilt(th1, th2, true), where)) return v;
   }
   for (int motor = 1; motor <= 2; ++motor) {
-    const StepperMotion& m = pick(motor, m1, m2);
-    const StepperMotion& other = pick(3 - motor, m1, m2);
+    const DescribedMotion& m = pick(motor, m1, m2);
+    const DescribedMotion& other = pick(3 - motor, m1, m2);
     const int64_t n = motor == 1 ? n1 : n2;
     for (int64_t k = 0; k < n; ++k) {
-      const MotionStep step = describedStep(m, k);
+      const MotionStep step = m.step(k);
       const double otherTheta = otherAngle(other, step);
       const double th1 = motor == 1 ? step.thetaEnd : otherTheta;
       const double th2 = motor == 1 ? otherTheta : step.thetaEnd;

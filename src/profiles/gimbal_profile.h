@@ -27,6 +27,7 @@ namespace gimbalkit {
 //! intervals [first step's start, last step's end] of m1 and m2 (integer ns) share more than an
 //! instant. A motor whose steps end exactly where the other's begin is sequential.
 void requireSequential(const StepperMotion& m1, const StepperMotion& m2);
+void requireSequential(const DescribedMotion& m1, const DescribedMotion& m2);
 
 //! Tip and tilt limits [rad]; +-infinity means no limit. A NaN or min > max is rejected.
 struct TipTiltLimits {
@@ -111,6 +112,10 @@ class StepSegmentCache {
 GimbalState evaluateGimbal(const LookupTable& table, const StepperMotion& m1,
                            const StepperMotion& m2, uint64_t t, Limit limit = Limit::kRight,
                            bool clampToTable = false, StepSegmentCache* cache = nullptr);
+//! The same on descriptions validated once (hot paths).
+GimbalState evaluateGimbal(const LookupTable& table, const DescribedMotion& m1,
+                           const DescribedMotion& m2, uint64_t t, Limit limit = Limit::kRight,
+                           bool clampToTable = false, StepSegmentCache* cache = nullptr);
 //! Time is integer ns: a time in seconds must not convert silently.
 GimbalState evaluateGimbal(const LookupTable&, const StepperMotion&, const StepperMotion&, double,
                            Limit = Limit::kRight, bool = false,
@@ -119,6 +124,10 @@ GimbalState evaluateGimbal(const LookupTable&, const StepperMotion&, const Stepp
 //! Every step of either motor whose interval meets [t0, t1] [ns] (closed), in time order.
 std::vector<GimbalStep> gimbalStepsInWindow(const LookupTable& table, const StepperMotion& m1,
                                             const StepperMotion& m2, uint64_t t0, uint64_t t1,
+                                            bool clampToTable = false,
+                                            StepSegmentCache* cache = nullptr);
+std::vector<GimbalStep> gimbalStepsInWindow(const LookupTable& table, const DescribedMotion& m1,
+                                            const DescribedMotion& m2, uint64_t t0, uint64_t t1,
                                             bool clampToTable = false,
                                             StepSegmentCache* cache = nullptr);
 
@@ -161,5 +170,8 @@ std::optional<std::string> findAngleLimitViolation(const LookupTable& table, dou
 //! range, as a message naming the motor, the step and its time; nullopt when it stays inside.
 std::optional<std::string> findLimitViolation(const LookupTable& table, const StepperMotion& m1,
                                               const StepperMotion& m2, const TipTiltLimits& limits);
+std::optional<std::string> findLimitViolation(const LookupTable& table, const DescribedMotion& m1,
+                                              const DescribedMotion& m2,
+                                              const TipTiltLimits& limits);
 
 }  // namespace gimbalkit

@@ -21,20 +21,7 @@ double seconds(uint64_t ns) { return static_cast<double>(ns) * 1e-9; }
 int64_t absSteps(int64_t n) { return n < 0 ? -n : n; }
 int signOf(int64_t n) { return n > 0 ? 1 : (n < 0 ? -1 : 0); }
 
-// A run of n back-to-back steps from `start`; the angle at boundary j is
-// base + (offset + sign j) * dtheta and the step position there positionStart + sign j.
-struct RunGeometry {
-  uint64_t start{0};
-  int64_t n{0};
-  int sign{0};
-  double base{0.0};
-  int64_t offset{0};
-  int64_t positionStart{0};
-
-  double boundaryAngle(int64_t j, double dtheta) const {
-    return base + static_cast<double>(offset + sign * j) * dtheta;
-  }
-};
+using detail::RunGeometry;
 
 // Where t falls in a run: inside step k (tau ns after its start) or after the run. For kLeft the
 // step containing t - 0 (requires t > start when n > 0).
@@ -179,11 +166,7 @@ StepperParams StepperParams::fromMaxAcceleration(double stepAngle, double thetaD
 
 namespace {
 
-struct MotionRuns {
-  RunGeometry a{};
-  RunGeometry b{};
-  uint64_t endA{0};
-};
+using detail::MotionRuns;
 
 MotionRuns motionRuns(const StepperMotion& m) {
   const std::string who = "stepper motion description";
@@ -233,13 +216,14 @@ uint64_t durationOf(const StepperMotion& m) { return m.stepDuration == 0 ? 1 : m
 
 }  // namespace
 
-uint64_t motionEndTime(const StepperMotion& m) {
-  const MotionRuns r = motionRuns(m);
-  return r.endA + static_cast<uint64_t>(r.b.n) * m.stepDuration;
+DescribedMotion::DescribedMotion(const StepperMotion& m) : m_(m), runs_(motionRuns(m)) {}
+
+uint64_t DescribedMotion::endTime() const {
+  return runs_.endA + static_cast<uint64_t>(runs_.b.n) * m_.stepDuration;
 }
 
-StepperKinematics evaluateMotion(const StepperMotion& m, uint64_t t, Limit limit) {
-  const MotionRuns r = motionRuns(m);
+StepperKinematics DescribedMotion::at(uint64_t t, Limit limit) const {
+  const StepperMotion& m = m_;
   if (t < m.stepStartTime) {
     throw std::invalid_argument("stepper motion description: t = " + std::to_string(t) +
                                 " ns precedes stepStartTime = " + std::to_string(m.stepStartTime) +
@@ -251,74 +235,54 @@ StepperKinematics evaluateMotion(const StepperMotion& m, uint64_t t, Limit limit
   }
   const double dtheta = std::abs(m.stepAngle);
   const uint64_t dt = durationOf(m);
+  const MotionRuns& r = runs_;
   const bool inB = r.b.n > 0 && (t > r.endA || (t == r.endA && limit == Limit::kRight));
   return runKinematics(inB ? r.b : r.a, dt, dtheta, t, limit);
 }
 
-int64_t describedSteps(const StepperMotion& m) {
-  const MotionRuns r = motionRuns(m);
-  return r.a.n + r.b.n;
-}
-
-namespace {
-MotionStep stepOf(const StepperMotion& m, const MotionRuns& r, int64_t k) {
-  const double dtheta = std::abs(m.stepAngle);
-  const bool inB = k >= r.a.n;
-  const RunGeometry& g = inB ? r.b : r.a;
-  const int64_t j = inB ? k - r.a.n : k;
+MotionStep DescribedMotion::step(int64_t k) const {
+  const double dtheta = std::abs(m_.stepAngle);
+  const bool inB = k >= runs_.a.n;
+  const RunGeometry& g = inB ? runs_.b : runs_.a;
+  const int64_t j = inB ? k - runs_.a.n : k;
   MotionStep s;
   s.index = k;
-  s.duration = m.stepDuration;
-  s.t0 = g.start + static_cast<uint64_t>(j) * m.stepDuration;
+  s.duration = m_.stepDuration;
+  s.t0 = g.start + static_cast<uint64_t>(j) * m_.stepDuration;
   s.thetaStart = g.boundaryAngle(j, dtheta);
   s.thetaEnd = g.boundaryAngle(j + 1, dtheta);
   return s;
 }
-}  // namespace
 
-MotionStep describedStep(const StepperMotion& m, int64_t k) {
-  const MotionRuns r = motionRuns(m);
-  if (k < 0 || k >= r.a.n + r.b.n) {
-    throw std::invalid_argument("stepper motion description: step " + std::to_string(k) +
-                                " is not described (it holds " + std::to_string(r.a.n + r.b.n) +
-                                " steps)");
-  }
-  return stepOf(m, r, k);
-}
-
-MotionPhase motionPhaseAt(const StepperMotion& m, uint64_t t, Limit limit) {
-  const MotionRuns r = motionRuns(m);
-  const int64_t n = r.a.n + r.b.n;
+MotionPhase DescribedMotion::phaseAt(uint64_t t, Limit limit) const {
+  const int64_t n = steps();
   MotionPhase p;
-  p.theta = m.thetaStepStart;
-  if (n == 0 || t < m.stepStartTime || (t == m.stepStartTime && limit == Limit::kLeft)) return p;
-  const uint64_t dt = m.stepDuration;
-  const uint64_t e = t - m.stepStartTime;
+  p.theta = m_.thetaStepStart;
+  if (n == 0 || t < m_.stepStartTime || (t == m_.stepStartTime && limit == Limit::kLeft)) {
+    return p;
+  }
+  const uint64_t dt = m_.stepDuration;
+  const uint64_t e = t - m_.stepStartTime;
   // Steps are back to back from stepStartTime: step k covers [k dt, (k + 1) dt] of e.
   const uint64_t k = limit == Limit::kLeft ? (e - 1) / dt : e / dt;
   if (k >= static_cast<uint64_t>(n)) {
-    p.theta = stepOf(m, r, n - 1).thetaEnd;
+    p.theta = step(n - 1).thetaEnd;
     return p;
   }
   p.moving = true;
-  p.step = stepOf(m, r, static_cast<int64_t>(k));
+  p.step = step(static_cast<int64_t>(k));
   p.tau = t - p.step.t0;
   p.theta = p.step.thetaStart;
   return p;
 }
 
-StepRange stepsMeeting(const StepperMotion& m, uint64_t t0, uint64_t t1) {
-  if (t1 < t0) {
-    throw std::invalid_argument("stepsMeeting: need t0 <= t1, got [" + std::to_string(t0) + ", " +
-                                std::to_string(t1) + "] ns");
-  }
-  const MotionRuns r = motionRuns(m);
-  const int64_t n = r.a.n + r.b.n;
+StepRange DescribedMotion::meeting(uint64_t t0, uint64_t t1) const {
+  const int64_t n = steps();
   StepRange out;
   if (n == 0) return out;
-  const uint64_t dt = m.stepDuration;
-  const uint64_t start = m.stepStartTime;
-  const uint64_t end = start + static_cast<uint64_t>(n) * dt;  // representable (motionRuns)
+  const uint64_t dt = m_.stepDuration;
+  const uint64_t start = m_.stepStartTime;
+  const uint64_t end = endTime();  // representable (validated)
   if (t1 < start || t0 > end) return out;
   // Step k meets [t0, t1] iff k dt <= t1 - start and (k + 1) dt >= t0 - start.
   const uint64_t e0 = t0 > start ? t0 - start : 0;
@@ -326,6 +290,36 @@ StepRange stepsMeeting(const StepperMotion& m, uint64_t t0, uint64_t t1) {
   out.first = lo == 0 ? 0 : static_cast<int64_t>(lo) - 1;
   out.last = std::min<int64_t>(n - 1, static_cast<int64_t>((t1 - start) / dt));
   return out;
+}
+
+uint64_t motionEndTime(const StepperMotion& m) { return DescribedMotion(m).endTime(); }
+
+StepperKinematics evaluateMotion(const StepperMotion& m, uint64_t t, Limit limit) {
+  return DescribedMotion(m).at(t, limit);
+}
+
+int64_t describedSteps(const StepperMotion& m) { return DescribedMotion(m).steps(); }
+
+MotionStep describedStep(const StepperMotion& m, int64_t k) {
+  const DescribedMotion d(m);
+  if (k < 0 || k >= d.steps()) {
+    throw std::invalid_argument("stepper motion description: step " + std::to_string(k) +
+                                " is not described (it holds " + std::to_string(d.steps()) +
+                                " steps)");
+  }
+  return d.step(k);
+}
+
+MotionPhase motionPhaseAt(const StepperMotion& m, uint64_t t, Limit limit) {
+  return DescribedMotion(m).phaseAt(t, limit);
+}
+
+StepRange stepsMeeting(const StepperMotion& m, uint64_t t0, uint64_t t1) {
+  if (t1 < t0) {
+    throw std::invalid_argument("stepsMeeting: need t0 <= t1, got [" + std::to_string(t0) + ", " +
+                                std::to_string(t1) + "] ns");
+  }
+  return DescribedMotion(m).meeting(t0, t1);
 }
 
 StopPoint stopIfCommandedAt(const StepperMotion& m, uint64_t t) {

@@ -105,6 +105,53 @@ struct StepperMotion {
   int64_t stepsPending{0};    //!< [steps] signed steps of the command that starts after them
 };
 
+namespace detail {
+// A run of n back-to-back steps from `start`; the angle at boundary j is
+// base + (offset + sign j) * dtheta and the step position there positionStart + sign j.
+struct RunGeometry {
+  uint64_t start{0};
+  int64_t n{0};
+  int sign{0};
+  double base{0.0};
+  int64_t offset{0};
+  int64_t positionStart{0};
+
+  double boundaryAngle(int64_t j, double dtheta) const {
+    return base + static_cast<double>(offset + sign * j) * dtheta;
+  }
+};
+// A description as its two runs: the command in progress, then the pending one.
+struct MotionRuns {
+  RunGeometry a{};
+  RunGeometry b{};
+  uint64_t endA{0};
+};
+}  // namespace detail
+
+struct MotionStep;
+struct MotionPhase;
+struct StepRange;
+
+//! A StepperMotion validated once, for repeated queries in a hot path (the free functions below
+//! validate their StepperMotion at every call; these methods do not, and take their arguments
+//! in range: 0 <= k < steps(), t0 <= t1).
+class DescribedMotion {
+ public:
+  //! Throws std::invalid_argument for an inconsistent description.
+  explicit DescribedMotion(const StepperMotion& m);
+  const StepperMotion& motion() const { return m_; }
+  int64_t steps() const { return runs_.a.n + runs_.b.n; }  //!< describedSteps
+  uint64_t endTime() const;                                //!< motionEndTime
+  MotionStep step(int64_t k) const;                        //!< describedStep
+  MotionPhase phaseAt(uint64_t t, Limit limit) const;      //!< motionPhaseAt
+  StepRange meeting(uint64_t t0, uint64_t t1) const;       //!< stepsMeeting
+  StepperKinematics at(uint64_t t, Limit limit) const;     //!< evaluateMotion (checks t)
+
+ private:
+  StepperMotion m_{};
+  detail::MotionRuns runs_{};
+};
+
 //! End of the described motion: stepStartTime + (stepsRemaining + |stepsPending|) stepDuration.
 uint64_t motionEndTime(const StepperMotion& m);
 
