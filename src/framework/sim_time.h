@@ -21,7 +21,11 @@ double nanosToUnits(uint64_t nanos, uint64_t nanosPerUnit);
 
 //! [s] -> [ns], correctly rounded (ties to even).
 inline uint64_t sec2nano(double seconds) { return unitsToNanos(seconds, kNanosPerSec, "seconds"); }
-//! [ns] -> [s], correctly rounded.
-inline double nano2sec(uint64_t nanos) { return nanosToUnits(nanos, kNanosPerSec); }
+//! [ns] -> [s], correctly rounded (below 2^53 ns, about 104 days, one IEEE division, inline).
+inline double nano2sec(uint64_t nanos) {
+  return nanos < (uint64_t{1} << 53)
+             ? static_cast<double>(nanos) / static_cast<double>(kNanosPerSec)
+             : nanosToUnits(nanos, kNanosPerSec);
+}
 
 }  // namespace gimbalkit
