@@ -27,6 +27,14 @@ is written before the start and the second motor's from Python at the end of the
 motion (Basilisk's stepper anchors it there). Basilisk's stepper needs a step time that is a
 multiple of the profiler period (docs/basilisk.md, difference 4), and at the samples completing a
 step the platform inherits its stale thetaDDot (difference 1).
+
+``exact_effector=True`` (``--exact-effector``) replaces Basilisk's effector by gimbalkit_bsk's
+``ExactPrescribedMotionStateEffector``, which reads the gimbal's analytic profile
+(``prescribedRotationProfileOutMsg``) and evaluates it at every RK4 stage: the platform is exact
+whatever the profiler's period, and the momenta are conserved to round-off.
+``split_integrator=True`` (``--split-integrator``) also sets ``svIntegratorSplitRK4``, which
+splits each step at the profile's acceleration jumps (here they all fall on the 0.01 s grid, so
+it takes the same steps as Basilisk's RK4).
 """
 from __future__ import annotations
 
@@ -48,7 +56,8 @@ from Basilisk.utilities import RigidBodyKinematics as rbk
 from Basilisk.utilities import SimulationBaseClass
 
 import gimbalkit_bsk
-from gimbalkit_bsk import gimbalProfiler, stepController, stepperMotor
+from gimbalkit_bsk import (exactPrescribedMotionStateEffector, gimbalProfiler, stepController,
+                           stepperMotor, svIntegratorSplitRK4)
 
 CONFIG = os.path.join(os.path.dirname(os.path.abspath(__file__)), "gimbalThrusterPointing.toml")
 
@@ -111,12 +120,18 @@ PARTS = ("motors", "gimbal", "dynamics", "output")
 
 def build(config: ScenarioConfig | str | None = None, *,
           profiler_step_s: Optional[float] = None, parts: tuple = PARTS,
-          basilisk_motors: bool = False) -> BasiliskGimbalSim:
+          basilisk_motors: bool = False, exact_effector: bool = False,
+          split_integrator: bool = False) -> BasiliskGimbalSim:
     """Build and initialise the simulation from ``config`` (a ScenarioConfig, a TOML path or None
     for the defaults). ``profiler_step_s`` overrides the config's profiler period. ``parts``
     leaves out the later stages of the chain (for benchmarks): "motors" (controller and motors),
     "gimbal", "dynamics", "output"; the tasks are created either way. ``basilisk_motors``: use
-    Basilisk's stepperMotor modules and the profiler's motor-state input (module docstring)."""
+    Basilisk's stepperMotor modules and the profiler's motor-state input (module docstring).
+    ``exact_effector``: gimbalkit_bsk's ExactPrescribedMotionStateEffector on the gimbal's analytic
+    profile; ``split_integrator``: svIntegratorSplitRK4 (module docstring)."""
+    if exact_effector and basilisk_motors:
+        raise ValueError("exact_effector needs the gimbal's analytic profile, which the "
+                         "motor-state input (basilisk_motors=True) does not produce")
     if tuple(parts) != PARTS[:len(parts)]:
         raise ValueError(f"parts = {parts!r}: allowed: a leading part of {PARTS!r}")
     cfg = config if isinstance(config, ScenarioConfig) else load_config(config)
@@ -220,7 +235,10 @@ def build(config: ScenarioConfig | str | None = None, *,
     sc.hub.r_BcB_B = np.array(hub_c["r_BcB_B_m"])
     sc.hub.sigma_BNInit = np.array(hub_c["sigma_BN"])
     sc.hub.omega_BN_BInit = np.array(hub_c["omega_BN_B_rad_s"])
-    eff = prescribedMotionStateEffector.PrescribedMotionStateEffector()
+    if exact_effector:
+        eff = exactPrescribedMotionStateEffector.ExactPrescribedMotionStateEffector()
+    else:
+        eff = prescribedMotionStateEffector.PrescribedMotionStateEffector()
     eff.ModelTag = "gimbalPlatform"
     eff.setMass(plat_c["mass_kg"])
     eff.setIPntPc_P(np.array(plat_c["inertia_kg_m2"]))
@@ -230,9 +248,14 @@ def build(config: ScenarioConfig | str | None = None, *,
     table = gimbalkit.LookupTable.fromFile(table_path, eulerI=eulerI, eulerJ=eulerJ)
     sigma_PM0 = np.asarray(table.mrp(theta0[0], theta0[1]))
     eff.setSigma_PM(sigma_PM0)  # the platform's initial attitude, before the first message
-    eff.prescribedRotationInMsg.subscribeTo(gimbal.prescribedRotationOutMsg)
+    if exact_effector:
+        eff.prescribedRotationProfileInMsg.subscribeTo(gimbal.prescribedRotationProfileOutMsg)
+    else:
+        eff.prescribedRotationInMsg.subscribeTo(gimbal.prescribedRotationOutMsg)
     eff.prescribedTranslationInMsg.subscribeTo(gimbal.prescribedTranslationOutMsg)
     sc.addStateEffector(eff)
+    if split_integrator:
+        sc.setIntegrator(svIntegratorSplitRK4.svIntegratorSplitRK4(sc))
     # Basilisk initialises the system centre of mass: place it where gimbalkit's B-based initial
     # state puts it (the platform at rest at sigma_PM0).
     r_CN, v_CN = _initial_cm_state(cfg, sigma_PM0)
@@ -247,7 +270,8 @@ def build(config: ScenarioConfig | str | None = None, *,
     if "gimbal" in parts:
         sim.AddModelToTask("profilerTask", gimbal, 20)
     if "dynamics" in parts:
-        # The effector after the spacecraft: the sample read at t drives the step [t, t + dt].
+        # The effector after the spacecraft: the sample read at t drives the step [t, t + dt]
+        # (the exact effector reads its profile at the spacecraft's step boundaries: either order).
         sim.AddModelToTask("dynamicsTask", sc, 20)
         sim.AddModelToTask("dynamicsTask", eff, 10)
 
@@ -302,15 +326,18 @@ def columns(run_: BasiliskGimbalSim) -> dict[str, np.ndarray]:
 
 
 def run(show_plots: bool = False, config: Optional[str] = CONFIG,
-        profiler_step_s: Optional[float] = None, basilisk_motors: bool = False):
+        profiler_step_s: Optional[float] = None, basilisk_motors: bool = False,
+        exact_effector: bool = False, split_integrator: bool = False):
     """Run the maneuver; returns ``(data, figures)``: the states.csv columns of gimbalkit's scenario
     as numpy arrays and the matplotlib figures by name. ``basilisk_motors``: Basilisk's
-    stepperMotor modules drive the gimbal (module docstring)."""
+    stepperMotor modules drive the gimbal; ``exact_effector``, ``split_integrator``: module
+    docstring."""
     if not show_plots:
         import matplotlib
 
         matplotlib.use("Agg")
-    built = build(config, profiler_step_s=profiler_step_s, basilisk_motors=basilisk_motors)
+    built = build(config, profiler_step_s=profiler_step_s, basilisk_motors=basilisk_motors,
+                  exact_effector=exact_effector, split_integrator=split_integrator)
     built.execute()
     data = columns(built)
     cfg = built.config
@@ -333,9 +360,16 @@ if __name__ == "__main__":
                         help="profiler period [s] (default: the configuration's)")
     parser.add_argument("--basilisk-motors", action="store_true",
                         help="drive the gimbal with Basilisk's stepperMotor modules")
+    parser.add_argument("--exact-effector", action="store_true",
+                        help="gimbalkit_bsk's ExactPrescribedMotionStateEffector on the analytic "
+                             "profile instead of Basilisk's prescribedMotionStateEffector")
+    parser.add_argument("--split-integrator", action="store_true",
+                        help="svIntegratorSplitRK4: RK4 split at the profile's acceleration jumps")
+    parser.add_argument("--no-plots", action="store_true", help="do not show the figures")
     args = parser.parse_args()
-    data, _ = run(show_plots=True, config=args.config, profiler_step_s=args.profiler_step,
-                  basilisk_motors=args.basilisk_motors)
+    data, _ = run(show_plots=not args.no_plots, config=args.config,
+                  profiler_step_s=args.profiler_step, basilisk_motors=args.basilisk_motors,
+                  exact_effector=args.exact_effector, split_integrator=args.split_integrator)
 
     def max_drift(stem):
         x = np.column_stack([data[f"{stem}_{i}"] for i in (1, 2, 3)])

@@ -52,6 +52,8 @@ set(GK_BSK_PAYLOADS
   "${CMAKE_CURRENT_SOURCE_DIR}/msgPayloadDefC/GimbalAnglesMsgPayload.h"
   "${CMAKE_CURRENT_SOURCE_DIR}/msgPayloadDefC/MotorStepCountsMsgPayload.h"
   "${CMAKE_CURRENT_SOURCE_DIR}/msgPayloadDefC/GimbalTipTiltRefMsgPayload.h"
+  "${CMAKE_CURRENT_SOURCE_DIR}/msgPayloadDefC/PrescribedRotationProfileMsgPayload.h"
+  "${CMAKE_CURRENT_SOURCE_DIR}/msgPayloadDefC/MountReactionMsgPayload.h"
 )
 bsk_generate_messages(
   OUTPUT_DIR "${GK_BSK_PACKAGE_DIR}/messaging"
@@ -59,23 +61,50 @@ bsk_generate_messages(
   OUT_VAR GK_BSK_MESSAGE_TARGETS
 )
 
-# One SWIG module per adapter, as Basilisk has one per module (gimbalkit_bsk.stepperMotor, ...).
+# The exact effector and the splitting integrator subclass Basilisk's StateEffector and
+# svIntegratorRK4 and drive Basilisk's DynParamManager and state vectors: they need those parts of
+# the SDK runtime too (Basilisk's own classes' layout, which the exact bsk == bsk-sdk pin and the
+# import-time ABI check keep equal to the installed Basilisk's; docs/basilisk.md).
+set(_gk_bsk_dynamics_runtime_sources
+  "${BSK_SDK_RUNTIME_MIN_DIR}/stateEffector.cpp"
+  "${BSK_SDK_RUNTIME_MIN_DIR}/dynamicEffector.cpp"
+  "${BSK_SDK_RUNTIME_MIN_DIR}/dynParamManager.cpp"
+  "${BSK_SDK_RUNTIME_MIN_DIR}/stateData.cpp"
+  "${BSK_SDK_RUNTIME_MIN_DIR}/extendedStateVector.cpp"
+  "${BSK_SDK_RUNTIME_MIN_DIR}/stateVecIntegrator.cpp"
+  "${BSK_SDK_RUNTIME_MIN_DIR}/svIntegratorRK4.cpp"
+)
+add_library(gk_bsk_dynamics_runtime STATIC ${_gk_bsk_dynamics_runtime_sources})
+target_link_libraries(gk_bsk_dynamics_runtime PUBLIC bsk::sdk_runtime bsk::sdk_headers Eigen3::Eigen)
+target_include_directories(gk_bsk_dynamics_runtime PUBLIC
+  "${BSK_SDK_COMPAT_INCLUDE_DIR}"
+  "${BSK_SDK_INCLUDE_DIR}/Basilisk/simulation/dynamics/_GeneralModuleFiles")
+
+# One SWIG module per adapter, as Basilisk has one per module (gimbalkit_bsk.stepperMotor, ...):
+# "<module>:<source>[:<extra link library>]".
 set(GK_BSK_MODULES
   "stepperMotor:stepper_motor_bsk.cpp"
   "stepController:step_controller_bsk.cpp"
   "gimbalProfiler:gimbal_profiler_bsk.cpp"
+  "exactPrescribedMotionStateEffector:exact_prescribed_effector_bsk.cpp:gk_bsk_dynamics_runtime"
+  "svIntegratorSplitRK4:split_rk4_bsk.cpp:gk_bsk_dynamics_runtime"
 )
 foreach(entry IN LISTS GK_BSK_MODULES)
   string(REPLACE ":" ";" parts "${entry}")
   list(GET parts 0 module)
   list(GET parts 1 source)
+  set(extra_libs "")
+  list(LENGTH parts nparts)
+  if(nparts GREATER 2)
+    list(GET parts 2 extra_libs)
+  endif()
   bsk_add_swig_module(
     TARGET ${module}
     INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/${module}.i"
     SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/src/${source}"
     INCLUDE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/src" "${CMAKE_CURRENT_SOURCE_DIR}"
     SWIG_INCLUDE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/src" "${CMAKE_CURRENT_SOURCE_DIR}"
-    LINK_LIBS gk_modules
+    LINK_LIBS gk_modules ${extra_libs}
     DEPENDS ${GK_BSK_MESSAGE_TARGETS}
     OUTPUT_DIR "${GK_BSK_PACKAGE_DIR}"
   )

@@ -34,6 +34,7 @@ struct PrescribedTranslationMsg_C;
 // The extension's payloads (message types of gimbalkit_bsk.messaging).
 %include "msgPayloadDefC/StepperMotorProfileMsgPayload.h"
 %include "msgPayloadDefC/GimbalAnglesMsgPayload.h"
+%include "msgPayloadDefC/PrescribedRotationProfileMsgPayload.h"
 
 %pythoncode %{
 import sys

@@ -2,4 +2,5 @@
 set(GK_DYNAMICS_SOURCES
   dynamics/prescribed_motion.cpp
   dynamics/hub_dynamics.cpp
+  dynamics/prescribed_effector_terms.cpp
 )

@@ -3,6 +3,7 @@ set(GK_MODULES_SOURCES
   modules/stepper_motor.cpp
   modules/step_controller.cpp
   modules/prescribed_profile.cpp
+  modules/profile_stage_motion.cpp
   modules/gimbal_profiler.cpp
   modules/hub_dynamics_module.cpp
 )

@@ -18,4 +18,4 @@ from . import messaging  # noqa: E402  registers the extension's message types f
 
 __version__ = "0.1.0"
 __all__ = ["EXPECTED_BSK_VERSION", "messaging", "stepperMotor", "stepController",
-           "gimbalProfiler"]
+           "gimbalProfiler", "exactPrescribedMotionStateEffector", "svIntegratorSplitRK4"]

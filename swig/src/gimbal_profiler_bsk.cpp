@@ -118,6 +118,8 @@ void GimbalProfiler::Reset(uint64_t CurrentSimNanos) {
   publishOutput(m.core.prescribedTranslationOutMsg, prescribedTranslationOutMsg, moduleID,
                 CurrentSimNanos);
   publishOutput(m.core.gimbalAnglesOutMsg, gimbalAnglesOutMsg, moduleID, CurrentSimNanos);
+  publishOutput(m.core.prescribedRotationProfileOutMsg, prescribedRotationProfileOutMsg, moduleID,
+                CurrentSimNanos);
 }
 
 void GimbalProfiler::UpdateState(uint64_t CurrentSimNanos) {
@@ -132,6 +134,8 @@ void GimbalProfiler::UpdateState(uint64_t CurrentSimNanos) {
   publishOutput(m.core.prescribedTranslationOutMsg, prescribedTranslationOutMsg, moduleID,
                 CurrentSimNanos);
   publishOutput(m.core.gimbalAnglesOutMsg, gimbalAnglesOutMsg, moduleID, CurrentSimNanos);
+  publishOutput(m.core.prescribedRotationProfileOutMsg, prescribedRotationProfileOutMsg, moduleID,
+                CurrentSimNanos);
 }
 
 }  // namespace gkbsk

@@ -9,7 +9,8 @@
 // motor2InMsg (Basilisk's StepperMotorMsg) are optional consistency checks, as in gimbalkit.
 // setMotorInput("state"): motor1InMsg / motor2InMsg alone drive the gimbal (theta, thetaDot,
 // thetaDDot at each update), so Basilisk's own stepperMotor can drive it (docs/basilisk.md).
-// gimbalkit's prescribedRotationProfileOutMsg has no Basilisk consumer and is not bridged.
+// prescribedRotationProfileOutMsg ("profile" only) carries the analytic rotation over
+// [t, t + profileHorizon] to gimbalkit_bsk's ExactPrescribedMotionStateEffector.
 #pragma once
 
 #include <cstdint>
@@ -22,6 +23,7 @@
 #include "architecture/msgPayloadDefC/PrescribedTranslationMsgPayload.h"
 #include "architecture/msgPayloadDefC/StepperMotorMsgPayload.h"
 #include "msgPayloadDefC/GimbalAnglesMsgPayload.h"
+#include "msgPayloadDefC/PrescribedRotationProfileMsgPayload.h"
 #include "msgPayloadDefC/StepperMotorProfileMsgPayload.h"
 
 namespace gkbsk {
@@ -64,6 +66,8 @@ class GimbalProfiler : public SysModel {
   Message<PrescribedRotationMsgPayload> prescribedRotationOutMsg;        //!< sigma_PM, rates
   Message<PrescribedTranslationMsgPayload> prescribedTranslationOutMsg;  //!< zeros (fixed mount)
   Message<GimbalAnglesMsgPayload> gimbalAnglesOutMsg;                    //!< tip, tilt and rates
+  //! "profile": the analytic rotation over [t, t + profileHorizon] (exact coupling)
+  Message<PrescribedRotationProfileMsgPayload> prescribedRotationProfileOutMsg;
 
  private:
   struct Impl;

@@ -15,6 +15,7 @@
 #include "msgPayloadDefC/GimbalAnglesMsgPayload.h"
 #include "msgPayloadDefC/GimbalTipTiltRefMsgPayload.h"
 #include "msgPayloadDefC/MotorStepCountsMsgPayload.h"
+#include "msgPayloadDefC/PrescribedRotationProfileMsgPayload.h"
 #include "msgPayloadDefC/StepperMotorProfileMsgPayload.h"
 
 #include "framework/message.h"
@@ -36,6 +37,11 @@ static_assert(sizeof(::GimbalAnglesMsgPayload) == sizeof(gimbalkit::GimbalAngles
 static_assert(sizeof(::MotorStepCountsMsgPayload) == sizeof(gimbalkit::MotorStepCountsMsgPayload));
 static_assert(sizeof(::GimbalTipTiltRefMsgPayload) ==
               sizeof(gimbalkit::GimbalTipTiltRefMsgPayload));
+static_assert(sizeof(::PrescribedRotationSegmentPayload) ==
+              sizeof(gimbalkit::PrescribedRotationSegmentPayload));
+static_assert(sizeof(::PrescribedRotationProfileMsgPayload) ==
+              sizeof(gimbalkit::PrescribedRotationProfileMsgPayload));
+static_assert(GK_MAX_PROFILE_SEGMENTS == gimbalkit::kMaxProfileSegments);
 
 inline void copy3(const double (&from)[3], double (&to)[3]) {
   to[0] = from[0];
@@ -88,6 +94,31 @@ inline gimbalkit::GimbalTipTiltRefMsgPayload toGk(const ::GimbalTipTiltRefMsgPay
   return g;
 }
 
+inline gimbalkit::PrescribedTranslationMsgPayload toGk(const ::PrescribedTranslationMsgPayload& b) {
+  gimbalkit::PrescribedTranslationMsgPayload g;
+  copy3(b.r_PM_M, g.r_PM_M);
+  copy3(b.rPrime_PM_M, g.rPrime_PM_M);
+  copy3(b.rPrimePrime_PM_M, g.rPrimePrime_PM_M);
+  return g;
+}
+
+inline gimbalkit::PrescribedRotationProfileMsgPayload toGk(
+    const ::PrescribedRotationProfileMsgPayload& b) {
+  gimbalkit::PrescribedRotationProfileMsgPayload g;
+  g.validFrom = b.validFrom;
+  g.validUntil = b.validUntil;
+  copy3(b.sigma_PM_start, g.sigma_PM_start);
+  g.numSegments = b.numSegments;
+  for (int k = 0; k < GK_MAX_PROFILE_SEGMENTS; ++k) {
+    g.segments[k].t0 = b.segments[k].t0;
+    g.segments[k].tf = b.segments[k].tf;
+    copy3(b.segments[k].sigma_P0M, g.segments[k].sigma_P0M);
+    copy3(b.segments[k].axis_P, g.segments[k].axis_P);
+    g.segments[k].phiRef = b.segments[k].phiRef;
+  }
+  return g;
+}
+
 // ---- gimbalkit -> Basilisk --------------------------------------------------------------------
 
 inline ::MotorStepCommandMsgPayload toBsk(const gimbalkit::MotorStepCommandMsgPayload& g) {
@@ -133,6 +164,23 @@ inline ::PrescribedTranslationMsgPayload toBsk(
   copy3(g.r_PM_M, b.r_PM_M);
   copy3(g.rPrime_PM_M, b.rPrime_PM_M);
   copy3(g.rPrimePrime_PM_M, b.rPrimePrime_PM_M);
+  return b;
+}
+
+inline ::PrescribedRotationProfileMsgPayload toBsk(
+    const gimbalkit::PrescribedRotationProfileMsgPayload& g) {
+  ::PrescribedRotationProfileMsgPayload b{};
+  b.validFrom = g.validFrom;
+  b.validUntil = g.validUntil;
+  copy3(g.sigma_PM_start, b.sigma_PM_start);
+  b.numSegments = g.numSegments;
+  for (int k = 0; k < GK_MAX_PROFILE_SEGMENTS; ++k) {
+    b.segments[k].t0 = g.segments[k].t0;
+    b.segments[k].tf = g.segments[k].tf;
+    copy3(g.segments[k].sigma_P0M, b.segments[k].sigma_P0M);
+    copy3(g.segments[k].axis_P, b.segments[k].axis_P);
+    b.segments[k].phiRef = g.segments[k].phiRef;
+  }
   return b;
 }
 
