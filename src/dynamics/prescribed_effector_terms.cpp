@@ -1,7 +1,5 @@
 #include "dynamics/prescribed_effector_terms.h"
 
-#include <Eigen/Geometry>
-
 namespace gimbalkit {
 
 namespace {

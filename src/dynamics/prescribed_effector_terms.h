@@ -15,6 +15,8 @@
 // Everything is in B components, ' is a B-frame derivative, w_BN = omega_BN_B.
 #pragma once
 
+#include <Eigen/Geometry>  // cross products of the terms
+
 #include "dynamics/hub_dynamics.h"
 #include "dynamics/prescribed_motion.h"
 #include "math/attitude.h"

@@ -1,6 +1,7 @@
 # GoogleTest files of the gimbal component (paths relative to tests/cpp/).
 gimbalkit_add_test_suite(gk_test_gimbal LIBS gk_modules SOURCES
   gimbal/test_prescribed_profile.cpp
+  gimbal/test_profile_stage_motion.cpp
   gimbal/test_lookup_table.cpp
   gimbal/test_gimbal_profile.cpp
   gimbal/test_gimbal_profiler.cpp

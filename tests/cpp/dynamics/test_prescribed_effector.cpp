@@ -1,0 +1,125 @@
+// The prescribed-effector terms (Basilisk's StateEffector split of Eqs. 27-28) against
+// HubDynamics, which solves the same equations its own way: every platform term, the
+// back-substitution vectors and the mount reaction, on fuzzed frames and states.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "dynamics/hub_dynamics.h"
+#include "dynamics/prescribed_effector_terms.h"
+#include "dynamics/prescribed_motion.h"
+
+namespace gimbalkit {
+namespace {
+
+constexpr double kTolClosedForm = 1e-12;
+
+void expectNear(const Vec3& a, const Vec3& b, double scale, const char* what) {
+  EXPECT_LE((a - b).norm(), kTolClosedForm * scale)
+      << what << ": " << a.transpose() << " vs " << b.transpose();
+}
+
+void expectNear(const Mat3& a, const Mat3& b, double scale, const char* what) {
+  EXPECT_LE((a - b).cwiseAbs().maxCoeff(), kTolClosedForm * scale) << what;
+}
+
+HubDynamicsConfig fuzzedConfig() {
+  HubDynamicsConfig c;
+  c.hub.mHub = 800.0;
+  c.hub.IHubPntBc_B << 900.0, 10.0, -5.0, 10.0, 800.0, 3.0, -5.0, 3.0, 600.0;
+  c.hub.r_BcB_B = Vec3::Zero();  // so the hub's inertia about B is IHubPntBc_B
+  c.prescribed.mass = 50.0;
+  c.prescribed.IPntPc_P << 10.0, 0.5, 0.2, 0.5, 9.0, -0.3, 0.2, -0.3, 5.0;
+  c.prescribed.r_PcP_P = Vec3(0.05, 0.1, 0.3);
+  c.prescribed.r_MB_B = Vec3(0.3, -0.4, -1.0);
+  c.prescribed.sigma_MB = Vec3(0.2, 0.1, -0.3);
+  return c;
+}
+
+std::vector<PrescribedState> fuzzedStates() {
+  SmoothMotionParams p;
+  p.dcm_P0M = euler3ToDcm(3, 2, 1, Vec3(0.3, -0.5, 1.1));
+  p.axis1 = Vec3(0.2, 1.0, -0.4).normalized();
+  p.amplitude1 = 0.7;
+  p.frequency1 = 1.3;
+  p.axis2 = Vec3(-0.6, 0.1, 0.8).normalized();
+  p.amplitude2 = 0.4;
+  p.frequency2 = 2.1;
+  p.phase2 = -0.9;
+  p.r0_PM_M = Vec3(0.1, -0.2, 0.3);
+  p.rAmplitude_PM_M = Vec3(0.05, 0.02, -0.03);
+  p.rFrequency = 1.7;
+  const SmoothPrescribedSource src(p);
+  std::vector<PrescribedState> out;
+  for (double t : {0.0, 0.37, 1.9, 4.2, 7.7}) out.push_back(src.at(t, Limit::kRight));
+  return out;
+}
+
+TEST(PrescribedEffectorTerms, EqualHubDynamicsPlatformTerms) {
+  const HubDynamicsConfig cfg = fuzzedConfig();
+  const HubDynamics model(cfg);
+  const Vec3 omega_BN_B(0.01, -0.02, 0.015);
+  for (const PrescribedState& p : fuzzedStates()) {
+    const PlatformKinematics k = model.platformKinematics(p);
+    const PrescribedEffectorTerms e = prescribedEffectorTerms(cfg.prescribed, model.dcm_BM(), p);
+    const double r = k.r_PcB_B.norm(), I = cfg.prescribed.IPntPc_P.norm();
+    expectNear(e.r_PcB_B, k.r_PcB_B, r, "r_PcB_B");
+    expectNear(e.rPrime_PcB_B, k.rPrime_PcB_B, k.rPrime_PcB_B.norm(), "rPrime_PcB_B");
+    expectNear(e.rPrimePrime_PcB_B, k.rPrimePrime_PcB_B, k.rPrimePrime_PcB_B.norm(),
+               "rPrimePrime_PcB_B");
+    expectNear(e.omega_PB_B, k.omega_PB_B, k.omega_PB_B.norm(), "omega_PB_B");
+    expectNear(e.IPntPc_B, k.IPntPc_B, I, "IPntPc_B");
+    // The effector's mass properties are the system's minus the hub's (about B).
+    const double mr2 = cfg.prescribed.mass * r * r;
+    expectNear(e.IEffPntB_B, Mat3(k.IScPntB_B - cfg.hub.IHubPntBc_B), I + mr2, "IEffPntB_B");
+    expectNear(e.IEffPrimePntB_B, k.IScPntBPrime_B, k.IScPntBPrime_B.norm(), "IEffPrimePntB_B");
+    expectNear(e.vecTrans, k.eq27Platform, k.eq27Platform.norm(), "vecTrans");
+    // HubDynamics: R28 = L + eq28Platform - I'_sc w - w x (I_sc w + hRel); the spacecraft adds
+    // -I'_sc w - w x I_sc w itself, so the effector's vector is eq28Platform - w x hRel.
+    const Vec3 expected = k.eq28Platform - omega_BN_B.cross(k.hRel_B);
+    expectNear(prescribedEffectorVecRot(e, omega_BN_B), expected,
+               k.eq28Platform.norm() + omega_BN_B.norm() * k.hRel_B.norm(), "vecRot");
+  }
+}
+
+TEST(PrescribedEffectorTerms, MountReactionEqualsHubDynamicsOutputs) {
+  const HubDynamicsConfig cfg = fuzzedConfig();
+  const HubDynamics model(cfg);
+  HubState x;
+  x.sigma_BN = Vec3(0.1, -0.2, 0.3);
+  x.omega_BN_B = Vec3(0.01, -0.02, 0.015);
+  x.r_BN_N = Vec3(100.0, -50.0, 20.0);
+  x.v_BN_N = Vec3(1.0, 2.0, -0.5);
+  HubInputs in;
+  in.torque_B = Vec3(0.3, -0.1, 0.2);  // the hub accelerates: omegaDot and rDDot matter
+  in.force_B = Vec3(-1.0, 0.5, 2.0);
+  for (const PrescribedState& p : fuzzedStates()) {
+    const HubOutputs out = model.outputs(x, p, in);
+    const PrescribedEffectorTerms e = prescribedEffectorTerms(cfg.prescribed, model.dcm_BM(), p);
+    const MountReaction r = prescribedEffectorMountReaction(
+        e, x.omega_BN_B, out.accel.omegaDot_BN_B, out.accel.rDDot_BN_B, Vec3::Zero());
+    expectNear(r.mountForce_B, out.mountForce_B, out.mountForce_B.norm() + 1.0, "mountForce_B");
+    expectNear(r.mountTorque_B, out.mountTorque_B, out.mountTorque_B.norm() + 1.0, "mountTorque_B");
+  }
+}
+
+TEST(PrescribedEffectorTerms, MomentumAboutBOfThePlatform) {
+  // rotAngMomPntB = I_Pc w_PN + m r_PcB x rDot_PcB, energy 1/2 w.I w + 1/2 m |rDot|^2, from the
+  // definitions with rDot_PcB = r'_PcB + w_BN x r_PcB and w_PN = w_BN + w_PB.
+  const HubDynamicsConfig cfg = fuzzedConfig();
+  const HubDynamics model(cfg);
+  const Vec3 w(0.01, -0.02, 0.015);
+  for (const PrescribedState& p : fuzzedStates()) {
+    const PrescribedEffectorTerms e = prescribedEffectorTerms(cfg.prescribed, model.dcm_BM(), p);
+    const PrescribedEffectorMomentum h = prescribedEffectorMomentum(e, w);
+    const Vec3 wPN = w + e.omega_PB_B;
+    const Vec3 rDot = e.rPrime_PcB_B + w.cross(e.r_PcB_B);
+    const Vec3 H = e.IPntPc_B * wPN + cfg.prescribed.mass * e.r_PcB_B.cross(rDot);
+    expectNear(h.rotAngMomPntB_B, H, H.norm(), "rotAngMomPntB_B");
+    const double T = 0.5 * wPN.dot(e.IPntPc_B * wPN) + 0.5 * cfg.prescribed.mass * rDot.dot(rDot);
+    EXPECT_NEAR(h.rotEnergy, T, kTolClosedForm * T);
+  }
+}
+
+}  // namespace
+}  // namespace gimbalkit
