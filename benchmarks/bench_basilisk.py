@@ -13,6 +13,10 @@ gimbal angles, the spacecraft state, the momenta).
   the same rates, and with the profiler at the dynamics step (the sample-aligned case in which
   Basilisk's effector is consistent); the time is one ExecuteSimulation.
 
+- Basilisk with gimbalkit_bsk's ExactPrescribedMotionStateEffector (the analytic profile evaluated
+  at every RK4 stage) in place of Basilisk's effector, with Basilisk's RK4 and with
+  svIntegratorSplitRK4, at the paper's rates.
+
 Per-update costs come from staged builds (each stage adds the next part of the chain to the same
 tasks; a part's cost is the time it adds, divided by its number of updates), and the cost of one
 stepper motor from two motors driven by commands written from Python. Figures are the best of
@@ -137,9 +141,9 @@ def stop_time(cfg):
     return (abs(s[0]) + abs(s[1])) * step_time + 8.0
 
 
-def bsk_staged(cfg, parts, profiler_step_s=None):
+def bsk_staged(cfg, parts, profiler_step_s=None, **kw):
     def run():
-        built = bsk_scenario.build(cfg, parts=parts, profiler_step_s=profiler_step_s)
+        built = bsk_scenario.build(cfg, parts=parts, profiler_step_s=profiler_step_s, **kw)
         return built.execute(), built
     return run
 
@@ -213,17 +217,21 @@ def main():
         res = run_scenario(cfg, None, plots=False)
         return res.wall_time_s, res.data
 
-    def bsk_full(profiler_step_s):
+    def bsk_full(profiler_step_s, **kw):
         def run():
-            built = bsk_scenario.build(cfg, profiler_step_s=profiler_step_s)
+            built = bsk_scenario.build(cfg, profiler_step_s=profiler_step_s, **kw)
             seconds = built.execute()
             return seconds, bsk_scenario.columns(built)
         return run
 
+    exact = {"exact_effector": True}
+    split = {"exact_effector": True, "split_integrator": True}
     runs = {}
     for _ in range(r):  # interleaved, so that a load change hits every case alike
         for name, fn in (("gimbalkit", gk_full), ("basilisk", bsk_full(None)),
-                         ("basilisk_aligned", bsk_full(0.01))):
+                         ("basilisk_aligned", bsk_full(0.01)),
+                         ("basilisk_exact", bsk_full(None, **exact)),
+                         ("basilisk_exact_split", bsk_full(None, **split))):
             seconds, data = fn()
             if name not in runs or seconds < runs[name][0]:
                 runs[name] = (seconds, data)
@@ -234,7 +242,10 @@ def main():
     print("|---|---|---|---|---|")
     rows = (("gimbalkit (exact coupling), profiler 0.1 s, dynamics 0.01 s", "gimbalkit"),
             ("Basilisk + gimbalkit_bsk, profiler 0.1 s, dynamics 0.01 s", "basilisk"),
-            ("Basilisk + gimbalkit_bsk, profiler 0.01 s (sample-aligned)", "basilisk_aligned"))
+            ("Basilisk + gimbalkit_bsk, profiler 0.01 s (sample-aligned)", "basilisk_aligned"),
+            ("Basilisk + gimbalkit_bsk exact effector, profiler 0.1 s", "basilisk_exact"),
+            ("Basilisk + gimbalkit_bsk exact effector + svIntegratorSplitRK4, profiler 0.1 s",
+             "basilisk_exact_split"))
     for label, key in rows:
         seconds, data = runs[key]
         print(f"| {label} | {seconds:.3f} | {seconds / t_gk:.1f} | {drift(data, 'H_N'):.2e} | "
@@ -275,6 +286,24 @@ def main():
         print(f"| {label} | {a:.3f} | {b:.3f} | {b / a:.1f} |")
     print(f"| whole staged run [ms] | {gk_t[-1] * 1e3:.1f} | {bsk_t[-1] * 1e3:.1f} | "
           f"{bsk_t[-1] / gk_t[-1]:.1f} |")
+
+    # ---- the exact effector's cost per dynamics step, against Basilisk's effector ----
+    to_gimbal, to_dynamics = stages[2], stages[3]
+    per_step = {}
+    for name, kw in (("basilisk", {}), ("exact", exact), ("exact_split", split)):
+        with_dyn = best(r, bsk_staged(cfg, to_dynamics, **kw))[0]
+        without = best(r, bsk_staged(cfg, to_gimbal, **kw))[0]
+        per_step[name] = (with_dyn - without) / dyn_updates * 1e6
+    base = per_step["basilisk"]
+    print()
+    print("| Spacecraft (RK4) + effector, per 10 ms step [us] | cost | ratio to Basilisk's "
+          "effector |")
+    print("|---|---|---|")
+    for label, key in (("Basilisk's PrescribedMotionStateEffector", "basilisk"),
+                       ("ExactPrescribedMotionStateEffector", "exact"),
+                       ("ExactPrescribedMotionStateEffector + svIntegratorSplitRK4",
+                        "exact_split")):
+        print(f"| {label} | {per_step[key]:.2f} | {per_step[key] / base:.2f} |")
 
 
 if __name__ == "__main__":
