@@ -28,8 +28,8 @@ namespace gimbalkit {
 //! [s] Absolute part of the stage snapping tolerance: below a quarter of the half-ns grid, so
 //! distinct grid instants are never merged.
 constexpr double kStageSnapTol_s = 1e-10;
-//! Relative part: Basilisk's t0 + c h carries about 1.5 ulps of rounding; beyond t = 1.6e5 s
-//! (where 4 ulps exceed kStageSnapTol_s) the tolerance grows as 4 ulps of t, the resolution of
+//! Relative part: Basilisk's t0 + c h carries about 1.5 ulps of rounding; beyond t = 2^17 s = 1.3e5
+//! s (where 4 ulps exceed kStageSnapTol_s) the tolerance grows as 4 ulps of t, the resolution of
 //! Basilisk's double time itself.
 constexpr double kStageSnapUlps = 4.0;
 
