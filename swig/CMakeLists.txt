@@ -45,6 +45,16 @@ set(GK_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/..")
 list(APPEND CMAKE_MODULE_PATH "${GK_ROOT}/cmake")
 include(GimbalkitWarnings)
 add_subdirectory("${GK_ROOT}/src" "${CMAKE_BINARY_DIR}/gimbalkit")
+# The prescribed-effector terms with Eigen as Basilisk computes: gimbalkit compiles Eigen scalar
+# (EIGEN_DONT_VECTORIZE, a PUBLIC definition of gk_math, faster for its 3-vectors), Basilisk
+# vectorised, and the two round some products differently in the last bit. Only
+# ExactPrescribedMotionStateEffector uses this file; vectorised, the effector holding a platform
+# at rest is bit for bit Basilisk's prescribedMotionStateEffector (scalar, its rotational
+# momentum differed in the last bit now and then). The other modules keep gimbalkit's scalar
+# build, bit for bit gimbalkit's standalone results. Vectorisation does not change Eigen's layout.
+set_source_files_properties("${GK_ROOT}/src/dynamics/prescribed_effector_terms.cpp"
+                            DIRECTORY "${GK_ROOT}/src"
+                            PROPERTIES COMPILE_OPTIONS "-UEIGEN_DONT_VECTORIZE")
 
 # The extension's own payloads as Basilisk message types (gimbalkit_bsk.messaging).
 set(GK_BSK_PAYLOADS

@@ -36,9 +36,7 @@ from test_basilisk_dynamics import (EPS, FUZZED, SHORT, config, drift,  # noqa: 
 kOrder4Ratio = 12.0
 kLostOrderMax = 2.0
 kLostOrderFactor = 100.0
-# A platform at rest: the rotational momentum Basilisk reports may differ in the last bit (Eigen
-# is vectorised in Basilisk's build, scalar in gimbalkit's), in units of eps times its size.
-kRestMomentumUlps = 2.0
+
 # RKF45 with tolerances 1e-10 (abs and rel): its final state within this of the reference.
 kRkf45StateTol = 1e-7
 
@@ -252,10 +250,9 @@ def fixed_platform_run(effector, **kw):
 def test_fixed_platform_is_bitwise_basilisks_effector():
     ours = fixed_platform_run(exact.ExactPrescribedMotionStateEffector())
     theirs = fixed_platform_run(prescribedMotionStateEffector.PrescribedMotionStateEffector())
-    np.testing.assert_array_equal(ours[0], theirs[0])  # every hub state, every step
-    np.testing.assert_array_equal(ours[1], theirs[1])  # orbital angular momentum
-    rot_ours, rot_theirs = ours[2], theirs[2]
-    assert np.abs(rot_ours - rot_theirs).max() <= kRestMomentumUlps * EPS * max_norm(rot_theirs)
+    # Every hub state at every step, the orbital and the rotational angular momentum.
+    for a, b in zip(ours, theirs):
+        np.testing.assert_array_equal(a, b)
 
 
 def test_effector_order_in_the_task_does_not_matter():
