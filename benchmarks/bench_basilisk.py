@@ -46,7 +46,12 @@ from Basilisk.architecture import messaging
 from Basilisk.simulation import stepperMotor as bskStepperMotor
 from Basilisk.utilities import SimulationBaseClass
 
+from Basilisk.simulation import prescribedMotionStateEffector, spacecraft
+
+from gimbalkit_bsk import exactPrescribedMotionStateEffector as gkbExact
+from gimbalkit_bsk import messaging as gkbMessaging
 from gimbalkit_bsk import stepperMotor as gkbStepperMotor
+from gimbalkit_bsk import svIntegratorSplitRK4 as gkbSplit
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -195,6 +200,71 @@ def motor_pair_seconds(kind, cfg, with_motors):
     return seconds, (sim, motors, cmd)
 
 
+# ---- Spacecraft + one effector alone, its input written once from Python ------------------------
+
+ALONE_STOP_S = 20.0  # [s] 2000 dynamics steps of 0.01 s
+ALONE_SEGMENTS = 16  # one-second rotations of 0.5 deg, back to back from t = 0 (jumps on the grid)
+
+
+def alone_profile():
+    """The gimbalkit_bsk profile payload of ALONE_SEGMENTS segments (made by gimbalkit's core)."""
+    segs, dcm = [], np.eye(3)
+    for k in range(ALONE_SEGMENTS):
+        axis = [1.0, 0.0, 0.0] if k % 2 == 0 else [0.0, 1.0, 0.0]
+        segs.append(gk.RotationSegment(float(k), float(k + 1), dcm, axis, math.radians(0.5)))
+        dcm = np.asarray(gk.principalRotationToDcm(axis, math.radians(0.5))) @ dcm
+    g = gk.makePrescribedProfile(segs, 0, int(round(ALONE_STOP_S * 1e9)), np.eye(3))
+    p = gkbMessaging.PrescribedRotationProfileMsgPayload()
+    p.validFrom, p.validUntil, p.numSegments = g.validFrom, g.validUntil, g.numSegments
+    p.sigma_PM_start = list(g.sigma_PM_start)
+    for k in range(g.numSegments):
+        seg, gs = gkbMessaging.PrescribedRotationSegmentPayload(), g.segments[k]
+        seg.t0, seg.tf, seg.phiRef = gs.t0, gs.tf, gs.phiRef
+        seg.sigma_P0M, seg.axis_P = list(gs.sigma_P0M), list(gs.axis_P)
+        gkbExact.setProfileSegment(p, k, seg)
+    return p
+
+
+def effector_alone_seconds(kind):
+    """Seconds of one ExecuteSimulation over ALONE_STOP_S of a Spacecraft (RK4, 0.01 s) carrying
+    one effector: "basilisk" (prescribedMotionStateEffector, a rotation sample written once),
+    "exact" (ExactPrescribedMotionStateEffector on alone_profile()), "split" (the same with
+    svIntegratorSplitRK4), or "none" (the hub alone, Basilisk's hub-only fast path)."""
+    sim = SimulationBaseClass.SimBaseClass()
+    sim.CreateNewProcess("p").addTask(sim.CreateNewTask("dyn", int(round(0.01 * 1e9))))
+    sc = spacecraft.Spacecraft()
+    sc.hub.mHub = 800.0
+    sc.hub.IHubPntBc_B = np.diag([900.0, 800.0, 600.0])
+    sc.hub.omega_BN_BInit = np.array([0.01, -0.02, 0.015])
+    keep = []
+    if kind != "none":
+        if kind == "basilisk":
+            eff = prescribedMotionStateEffector.PrescribedMotionStateEffector()
+            rot = messaging.PrescribedRotationMsgPayload()
+            rot.omega_PM_P = [0.001, 0.002, 0.0]
+            msg = messaging.PrescribedRotationMsg().write(rot)
+            eff.prescribedRotationInMsg.subscribeTo(msg)
+        else:
+            eff = gkbExact.ExactPrescribedMotionStateEffector()
+            msg = gkbMessaging.PrescribedRotationProfileMsg().write(alone_profile())
+            eff.prescribedRotationProfileInMsg.subscribeTo(msg)
+        eff.setMass(50.0)
+        eff.setIPntPc_P(np.diag([10.0, 9.0, 5.0]))
+        eff.setR_MB_B(np.array([0.3, -0.4, -1.0]))
+        sc.addStateEffector(eff)
+        keep += [eff, msg]
+        if kind == "basilisk":
+            sim.AddModelToTask("dyn", eff)  # it reads its input in UpdateState
+        if kind == "split":
+            sc.setIntegrator(gkbSplit.svIntegratorSplitRK4(sc))
+    sim.AddModelToTask("dyn", sc)
+    sim.InitializeSimulation()
+    sim.ConfigureStopTime(int(round(ALONE_STOP_S * 1e9)))
+    start = time.perf_counter()
+    sim.ExecuteSimulation()
+    return time.perf_counter() - start, keep
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=3)
@@ -288,6 +358,22 @@ def main():
           f"{bsk_t[-1] / gk_t[-1]:.1f} |")
 
     # ---- the exact effector's cost per dynamics step, against Basilisk's effector ----
+    alone = {k: float("inf") for k in ("none", "basilisk", "exact", "split")}
+    for _ in range(max(r, 5)):  # interleaved
+        for kind in alone:
+            alone[kind] = min(alone[kind], effector_alone_seconds(kind)[0])
+    n_alone = round(ALONE_STOP_S / 0.01)
+    print()
+    print(f"| Spacecraft (RK4, 0.01 s) + one effector alone, {n_alone} steps: per step [us] | "
+          "cost | ratio to Basilisk's effector |")
+    print("|---|---|---|")
+    for label, key in (("hub alone (no effector: Basilisk's hub-only path)", "none"),
+                       ("Basilisk's PrescribedMotionStateEffector", "basilisk"),
+                       ("ExactPrescribedMotionStateEffector", "exact"),
+                       ("ExactPrescribedMotionStateEffector + svIntegratorSplitRK4", "split")):
+        print(f"| {label} | {alone[key] / n_alone * 1e6:.2f} | "
+              f"{alone[key] / alone['basilisk']:.2f} |")
+
     to_gimbal, to_dynamics = stages[2], stages[3]
     per_step = {}
     for name, kw in (("basilisk", {}), ("exact", exact), ("exact_split", split)):
@@ -296,8 +382,8 @@ def main():
         per_step[name] = (with_dyn - without) / dyn_updates * 1e6
     base = per_step["basilisk"]
     print()
-    print("| Spacecraft (RK4) + effector, per 10 ms step [us] | cost | ratio to Basilisk's "
-          "effector |")
+    print("| in the scenario (staged): Spacecraft (RK4) + effector, per 10 ms step [us] | cost | "
+          "ratio to Basilisk's effector |")
     print("|---|---|---|")
     for label, key in (("Basilisk's PrescribedMotionStateEffector", "basilisk"),
                        ("ExactPrescribedMotionStateEffector", "exact"),

@@ -192,6 +192,8 @@ void ExactPrescribedMotionStateEffector::linkInStates(DynParamManager& states) {
   cacheStep(m.stepStart());
 }
 
+// Nothing of the effector's own to reset: the spacecraft's Reset registers and links it (before or
+// after this Reset, depending on the task order), which rebuilds its state.
 void ExactPrescribedMotionStateEffector::Reset(uint64_t /*CurrentSimNanos*/) {}
 
 void ExactPrescribedMotionStateEffector::UpdateState(uint64_t CurrentSimNanos) {
