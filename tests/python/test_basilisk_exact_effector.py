@@ -267,6 +267,26 @@ def test_effector_order_in_the_task_does_not_matter():
     np.testing.assert_array_equal(runs[0], runs[2])
 
 
+def test_a_profile_rewritten_at_the_same_time_is_taken():
+    # Basilisk runs a first update at t = 0 right after Reset: a profiler then rewrites the
+    # profile it wrote in Reset with the same write time (here: at rest, then the motion). The
+    # effector cached the first in registerStates; it must take the second at the first step
+    # boundary, whatever the write time says.
+    def run(rewrite):
+        moving = off_grid_profile()
+        rest = messaging.PrescribedRotationProfileMsgPayload()
+        rest.validUntil = moving.validUntil
+        rest.sigma_PM_start = list(moving.sigma_PM_start)
+        eff, msg = exact_effector(rest if rewrite else moving)
+        sim, sc, log, state, _ = spacecraft_with(eff, 0.05, 1.0)
+        if rewrite:
+            msg.write(moving, 0)
+        sim.ExecuteSimulation()
+        return final_state(state)
+
+    np.testing.assert_array_equal(run(rewrite=True), run(rewrite=False))
+
+
 def test_a_profile_that_does_not_cover_the_step_is_refused():
     eff, msg = exact_effector(off_grid_profile(valid_until_s=0.5))
     sim, *_ = spacecraft_with(eff, 0.1, 1.0)
