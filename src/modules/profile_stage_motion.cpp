@@ -15,6 +15,7 @@ namespace gimbalkit {
 namespace {
 
 constexpr double kHalfNanosPerSec = 2e9;
+constexpr double kMaxHalfNanos = 18446744073709549568.0;  // the largest double below 2^64
 
 Vec3 vec(const double (&a)[3]) { return Vec3(a[0], a[1], a[2]); }
 
@@ -29,6 +30,7 @@ double stageSnapTolerance(double t_s) {
 std::optional<uint64_t> snapToHalfNanos(double t_s) {
   if (!std::isfinite(t_s) || t_s < 0.0) return std::nullopt;
   const double h = t_s * kHalfNanosPerSec;
+  if (!(h < kMaxHalfNanos)) return std::nullopt;  // beyond uint64_t half-ns (2.9e9 years)
   const double nearest = std::nearbyint(h);
   if (std::abs(h - nearest) > stageSnapTolerance(t_s) * kHalfNanosPerSec) return std::nullopt;
   return static_cast<uint64_t>(nearest);

@@ -37,7 +37,7 @@ constexpr double kStageSnapUlps = 4.0;
 double stageSnapTolerance(double t_s);
 
 //! The half-ns count nearest to t_s when t_s lies within stageSnapTolerance of it; empty
-//! otherwise (or when t_s is negative or not finite).
+//! otherwise (or when t_s is negative, not finite, or beyond the uint64_t range).
 std::optional<uint64_t> snapToHalfNanos(double t_s);
 
 //! An instant where the profile's acceleration may jump: its integer time in half ns and the

@@ -2,6 +2,7 @@
 // half-ns grid of its jumps, with the one-sided limit chosen from the (sub)step start.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -88,6 +89,8 @@ TEST(SnapToHalfNanos, AtJustBelowAndJustAboveTheTolerance) {
   EXPECT_EQ(snapToHalfNanos(0.15 + 1.1 * kStageSnapTol_s), std::nullopt);
   EXPECT_EQ(snapToHalfNanos(0.15 + 0.5e-9), 300'000'001ULL);  // a half ns later
   EXPECT_EQ(snapToHalfNanos(-1.0), std::nullopt);
+  EXPECT_EQ(snapToHalfNanos(1e10), std::nullopt);  // 2e19 half ns: beyond uint64_t
+  EXPECT_EQ(snapToHalfNanos(std::nan("")), std::nullopt);
   // Far from 0 the tolerance is kStageSnapUlps ulps of t.
   EXPECT_EQ(stageSnapTolerance(0.15), kStageSnapTol_s);
   const double t = 1e6;
