@@ -267,6 +267,19 @@ def test_effector_order_in_the_task_does_not_matter():
     np.testing.assert_array_equal(runs[0], runs[2])
 
 
+def test_the_prescribed_state_is_evaluated_once_per_stage():
+    # RK4 asks for 4 stages per step, the spacecraft for the mass properties, contributions and
+    # derivatives at each and for the mass properties and momenta at the step end: the effector
+    # evaluates the profile once per distinct stage time (the two midpoints share one), so 3 per
+    # step, plus the step end when its double differs from the last stage's t0 + h.
+    eff, msg = exact_effector(off_grid_profile())
+    sim, *_ = spacecraft_with(eff, 0.05, 2.0)
+    before = eff.getStageCount()
+    sim.ExecuteSimulation()
+    n_steps = round(2.0 / 0.05)  # plus the zero-length step at t = 0: one evaluation
+    assert 3 * n_steps + 1 <= eff.getStageCount() - before <= 4 * n_steps + 1
+
+
 def test_a_profile_rewritten_at_the_same_time_is_taken():
     # Basilisk runs a first update at t = 0 right after Reset: a profiler then rewrites the
     # profile it wrote in Reset with the same write time (here: at rest, then the motion). The
