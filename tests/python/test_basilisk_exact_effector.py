@@ -79,6 +79,27 @@ def test_exact_effector_matches_gimbalkit_scenario_at_every_output_time():
         assert err <= bound, f"{stem}: {err:.3e} > {bound:.3e}"
 
 
+# The effector's reported prescribed state against the gimbal's own sample at each tick: the
+# profile crossed the bridge (gimbalkit -> Basilisk payload -> gimbalkit) intact.
+kTolBridgedState = 1e-12
+
+
+def test_effector_reports_the_gimbals_state_at_every_tick():
+    cfg = config(0.01, profiler_step_s=0.1, output_step_s=0.1, extra=FUZZED)
+    built = _scenario().build(cfg, exact_effector=True)
+    eff, gimbal = built.modules["effector"], built.modules["gimbal"]
+    ours = eff.prescribedRotationOutMsg.recorder()
+    theirs = gimbal.prescribedRotationOutMsg.recorder()
+    built.sim.AddModelToTask("outputTask", ours)
+    built.sim.AddModelToTask("outputTask", theirs)
+    built.execute()
+    for field in ("sigma_PM", "omega_PM_P", "omegaPrime_PM_P"):
+        a, b = np.asarray(getattr(ours, field)), np.asarray(getattr(theirs, field))
+        assert a.shape == b.shape and len(a) > 100
+        scale = max(np.abs(b).max(), EPS)
+        assert np.abs(a - b).max() <= kTolBridgedState * scale, field
+
+
 def test_split_integrator_takes_rk4_steps_when_the_jumps_lie_on_the_grid():
     cfg = config(0.01, profiler_step_s=0.1, output_step_s=0.1, extra=SHORT)
     built = _scenario().build(cfg, exact_effector=True, split_integrator=True)
