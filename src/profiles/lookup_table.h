@@ -15,16 +15,17 @@
 //   u1), u2)
 // (first along motor 1 on the two bracketing motor-2 rows, then along motor 2).
 //
-// CSV format (see docs/gimbal.md): UTF-8 (a byte-order mark is skipped), LF or CRLF line ends,
-// '#' starts a comment (whole line or the rest of a line), blank lines are ignored, the
-// delimiter is ',' if the first data or header line has one, else ';' if it has one, else runs
-// of spaces and tabs. An optional header row names the columns; names match the aliases of
-// tableColumnAliases() after normalisation (case-insensitive; spaces, '_', '-', '.' and a unit
-// suffix such as "deg", "(deg)" or "[deg]" dropped), or the roles are given by
-// LookupTableOptions. Without a header the columns are motor 1, motor 2, tip, tilt. Rows list
-// every node of a strictly increasing (possibly non-uniform) grid, sorted with either motor as
-// the outer loop. An exactly repeated row is skipped with a warning; every other defect throws
+// Files: the CSV reader (table_csv.h) gives numbered rows; this file turns them (or arrays) into
+// the table: rows list every node of a strictly increasing (possibly non-uniform) grid, sorted
+// with either motor as the outer loop. Tip and tilt must lie in [-180, 180] deg (a dropped
+// decimal point, 2467 for 24.67, is an error naming the line). An exactly repeated row is
+// skipped; neighbouring nodes whose tip or tilt jump by more than kJumpWarnFactor times the
+// table's median step (and at least kJumpWarnFloor_deg) are kept; each kind gives one warning
+// (the first case, how many, the largest). Every other defect throws
 // std::invalid_argument("<path>:<line>: ...").
+//
+// The inverse solve (motor angles and step counts of a tip/tilt reference) is table_inverse.h,
+// included at the end.
 #pragma once
 
 #include <Eigen/Core>
@@ -33,6 +34,7 @@
 #include <vector>
 
 #include "math/attitude.h"
+#include "profiles/table_csv.h"
 
 namespace gimbalkit {
 
@@ -40,13 +42,17 @@ namespace gimbalkit {
 //! theta0 + n * stepAngle); queries there are evaluated at the edge.
 constexpr double kTableEdgeTol = 1e-9;
 
-//! Which column of a file holds a role: by header name (case-insensitive, normalised like the
-//! aliases) or by 0-based index. Neither set: found through the aliases (or column order).
-struct TableColumn {
-  std::string name{};
-  int index{-1};
-  bool isSet() const { return !name.empty() || index >= 0; }
-};
+//! [deg] tip and tilt of a node must lie in [-kTableAngleLimit_deg, kTableAngleLimit_deg].
+constexpr double kTableAngleLimit_deg = 180.0;
+//! A tip or tilt difference between neighbouring nodes along one motor is warned about when it
+//! exceeds kJumpWarnFactor times the median absolute difference along that motor and
+//! kJumpWarnFloor_deg [deg] (differences taken on the circle).
+constexpr double kJumpWarnFactor = 10.0;
+constexpr double kJumpWarnFloor_deg = 10.0;
+
+//! Node values [deg] of a table being built and the names of its nodes in messages (private to
+//! lookup_table.cpp).
+struct TableGridDeg;
 
 struct LookupTableOptions {
   int eulerI{1};  //!< axis of the tip rotation (first), 1..3
@@ -60,15 +66,10 @@ struct LookupTableOptions {
   TableColumn tilt{};
 };
 
-//! Normalised aliases accepted in a header for the roles "motor1", "motor2", "tip", "tilt".
-const std::vector<std::pair<std::string, std::vector<std::string>>>& tableColumnAliases();
-//! The normalisation applied to header names and aliases (lower case; spaces, '_', '-', '.',
-//! quotes and a trailing unit "deg", "degree(s)", "(deg)", "[deg]", "(°)" removed).
-std::string normalizeColumnName(const std::string& name);
-
 class LookupTable {
  public:
-  //! Load a CSV file (format above). Warnings (exactly repeated rows) go to warnings().
+  //! Load a CSV file (format above; not a regular file or above kMaxTableFileBytes: throws).
+  //! Warnings (repeated rows, jumps) go to warnings(), one per kind.
   static LookupTable fromFile(const std::string& path, const LookupTableOptions& options = {});
   //! Parse CSV text; `sourceName` stands for the path in messages.
   static LookupTable fromCsvText(const std::string& text, const std::string& sourceName,
@@ -112,8 +113,11 @@ class LookupTable {
   const LookupTableOptions& options() const { return options_; }
   //! Path (or "rows", "grid", the text's name) the table came from.
   const std::string& source() const { return source_; }
-  //! Warnings collected while loading ("<path>:<line>: ...").
+  //! Warnings collected while loading ("<path>:<line>: ..."), at most one per kind.
   const std::vector<std::string>& warnings() const { return warnings_; }
+  //! Largest rotation between neighbouring nodes divided by their motor-angle distance
+  //! [rad/rad]: a bound on |omega_PM_P| / |thetaDot| of the interpolated table, from its nodes.
+  double maxRateGain() const { return maxRateGain_; }
 
   // ---- reachable set ---------------------------------------------------------------------------
   //! Boundary polygon of the table's image: (tip, tilt) [rad] of the outer nodes in order
@@ -124,8 +128,7 @@ class LookupTable {
 
  private:
   LookupTable() = default;
-  void build(std::vector<double> nodes1_deg, std::vector<double> nodes2_deg,
-             const Eigen::MatrixXd& tip_deg, const Eigen::MatrixXd& tilt_deg);
+  void build(const TableGridDeg& g);
   // Cell index a and coordinate u of theta on nodes (u exactly 0 on a node, except u = 1 at the
   // last node). Throws (naming `what`) outside the range unless clamp.
   void locate(const std::vector<double>& nodes, double theta, bool clamp, const char* what,
@@ -139,39 +142,9 @@ class LookupTable {
   Eigen::MatrixXd tip_{};         // [rad]
   Eigen::MatrixXd tilt_{};        // [rad]
   std::vector<Mat3> dcm_{};       // node DCMs, index a * n2 + b
+  double maxRateGain_{0.0};       // [rad/rad]
 };
-
-// ---- inverse lookup ---------------------------------------------------------------------------
-
-//! |tip/tilt error| [rad] below which the inverse solve has converged.
-constexpr double kInverseTol = 1e-11;
-
-//! Motor angles [rad] solving tipTilt(theta1, theta2) = (tipRef, tiltRef) on the interpolated
-//! table, by Newton's method inside each cell whose image may contain the reference. Of several
-//! solutions the one nearest (theta1_0, theta2_0) (least |dtheta1| + |dtheta2|) is returned.
-//! Throws std::invalid_argument when the reference lies outside the table's reachable set.
-Vec2 motorAnglesForTipTilt(const LookupTable& table, double tipRef_rad, double tiltRef_rad,
-                           double theta1_0_rad, double theta2_0_rad);
-
-struct StepCountSolution {
-  double theta1Ref{0.0};         //!< [rad] exact motor 1 angle of the reference
-  double theta2Ref{0.0};         //!< [rad] exact motor 2 angle
-  int steps1{0};                 //!< [steps] motor 1 whole steps (Eq. 1 rounded to nearest)
-  int steps2{0};                 //!< [steps] motor 2 whole steps
-  double theta1Final{0.0};       //!< [rad] theta1_0 + steps1 * stepAngle
-  double theta2Final{0.0};       //!< [rad] theta2_0 + steps2 * stepAngle
-  double tipReached{0.0};        //!< [rad] tip of the table at the final angles
-  double tiltReached{0.0};       //!< [rad] tilt of the table at the final angles
-  double tipResidual{0.0};       //!< [rad] tipReached - tipRef
-  double tiltResidual{0.0};      //!< [rad] tiltReached - tiltRef
-  double pointingResidual{0.0};  //!< [rad] principal angle between reached and reference [FM]
-};
-
-//! Whole step counts driving the gimbal from (theta1_0, theta2_0) to the reference (Eq. 1,
-//! rounded to the nearest whole step; a count that would leave the table is moved one step
-//! back inside) and the pointing residual the rounding leaves (ERRATA item 7).
-StepCountSolution stepCountsForTipTilt(const LookupTable& table, double tipRef_rad,
-                                       double tiltRef_rad, double theta1_0_rad, double theta2_0_rad,
-                                       double stepAngle_rad);
 
 }  // namespace gimbalkit
+
+#include "profiles/table_inverse.h"

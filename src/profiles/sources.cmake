@@ -1,6 +1,8 @@
 # Sources of src/profiles (paths relative to src/).
 set(GK_PROFILES_SOURCES
   profiles/stepper_profile.cpp
+  profiles/table_csv.cpp
   profiles/lookup_table.cpp
+  profiles/table_inverse.cpp
   profiles/gimbal_profile.cpp
 )

@@ -99,9 +99,9 @@ def test_repeated_rows_warn_and_bad_files_raise_with_file_and_line():
     with pytest.warns(UserWarning) as caught:
         t = gk.LookupTable.fromFile(path)
     messages = [str(w.message) for w in caught]
-    assert len(messages) == 2 and messages == list(t.warnings)
+    assert len(messages) == 1 and messages == list(t.warnings)  # one warning for both repeats
     assert "duplicate_rows.csv:7: row (2, 3) deg repeats" in messages[0]
-    assert "duplicate_rows.csv:12:" in messages[1]
+    assert "the last at " in messages[0] and messages[0].endswith("duplicate_rows.csv:12)")
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         with pytest.raises(UserWarning):

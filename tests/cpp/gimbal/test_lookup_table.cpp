@@ -72,11 +72,15 @@ TEST(LookupTableFiles, DuplicateRowsWarnWithFileAndLine) {
   const std::string path = test::tablePath("duplicate_rows.csv");
   const LookupTable t = LookupTable::fromFile(path);
   expectCorpusGrid(t);
-  ASSERT_EQ(t.warnings().size(), 2u);
+  // One warning for both repeats: the first, how many more, the last.
+  ASSERT_EQ(t.warnings().size(), 1u);
   EXPECT_NE(t.warnings()[0].find(path + ":7: row (2, 3) deg repeats " + path + ":6"),
             std::string::npos)
       << t.warnings()[0];
-  EXPECT_NE(t.warnings()[1].find(path + ":12:"), std::string::npos) << t.warnings()[1];
+  EXPECT_NE(
+      t.warnings()[0].find("1 more exactly repeated row, skipped too, the last at " + path + ":12"),
+      std::string::npos)
+      << t.warnings()[0];
 }
 
 TEST(LookupTableFiles, ColumnsByNameOrIndex) {
@@ -156,7 +160,8 @@ TEST(LookupTableText, MoreRejections) {
          "t.csv:4: column 3 (tip) is out of the double range");
   reject("M1,M2,tip,tip\n0,0,1,1\n", "t.csv:1: header columns 'tip' and 'tip' both name tip");
   reject(std::string("\xFF\xFE", 2) + "M1", "t.csv:1: the file is UTF-16 encoded");
-  reject("0,0,1,1\n0,1,1,1\n1,0,1,1\n1,1,200,1\n", "differ by a rotation of");
+  reject("0,0,1,1\n0,1,1,1\n1,0,1,1\n1,1,160,1\n",
+         "t.csv:2 and t.csv:4: nodes (0, 1) deg and (1, 1) deg differ by a rotation of");
   // Lone CR line ends and a '+' sign load.
   const LookupTable t = LookupTable::fromCsvText("0,0,+1,1\r0,1,1,1\r1,0,1,1\r1,1,1,2\r", "cr");
   EXPECT_EQ(t.tipGrid()(0, 0), 1.0 * kDeg);
