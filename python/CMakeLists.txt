@@ -4,6 +4,7 @@ find_package(pybind11 CONFIG REQUIRED)
 
 pybind11_add_module(_core MODULE
   src/module.cpp
+  src/bind_errors.cpp
   src/bind_math.cpp
   src/bind_framework.cpp
   src/bind_stepper.cpp

@@ -94,6 +94,14 @@ void bindInMsg(Cls& cls, const char* name, ReadFunctor<T> Owner::* member, const
 
 namespace detail {
 
+//! Python type name of `v`, for messages ("str", "NoneType", "numpy.ndarray").
+inline std::string typeName(py::handle v) {
+  const py::handle t = py::type::handle_of(v);
+  const std::string mod = py::str(t.attr("__module__"));
+  const std::string name = py::str(t.attr("__qualname__"));
+  return mod == "builtins" ? name : mod + "." + name;
+}
+
 //! What the bindings know about a bound struct: its fields, how to set one from Python, and a
 //! NaN check (throws std::invalid_argument naming the field) used when Python writes a message.
 template <class S>
@@ -221,8 +229,11 @@ class StructBinder {
         try {
           s.*member = v.cast<F>();
         } catch (const py::cast_error&) {
-          throw py::type_error(where + ": cannot take " +
-                               std::string(py::str(py::type::handle_of(v).attr("__name__"))));
+          throw py::type_error(where + ": expected " +
+                               (std::is_same_v<F, bool> ? "a bool"
+                                : std::is_integral_v<F> ? "an integer"
+                                                        : "a number") +
+                               ", got " + detail::typeName(v));
         }
       };
       if constexpr (std::is_floating_point_v<F>) {
@@ -274,15 +285,26 @@ class StructBinder {
         throw std::logic_error("bindings: bind the element struct of " + where +
                                " with bindStruct first");
       }
-      auto assign = [member, where](S& s, py::handle v) {
+      auto assign = [member, where, elemInfo](S& s, py::handle v) {
+        if (!py::isinstance<py::sequence>(v) || py::isinstance<py::str>(v) ||
+            py::isinstance<py::bytes>(v)) {
+          throw py::type_error(where + ": expected a list of at most " + std::to_string(kCount) +
+                               " " + elemInfo->className + ", got " + detail::typeName(v));
+        }
         py::sequence seq = py::reinterpret_borrow<py::sequence>(v);
-        if (!py::isinstance<py::sequence>(v) || static_cast<std::size_t>(py::len(seq)) > kCount) {
+        if (static_cast<std::size_t>(py::len(seq)) > kCount) {
           throw std::invalid_argument(where + ": expected a sequence of at most " +
-                                      std::to_string(kCount) + " elements");
+                                      std::to_string(kCount) + " elements, got " +
+                                      std::to_string(py::len(seq)));
         }
         F tmp{};
         for (std::size_t k = 0; k < static_cast<std::size_t>(py::len(seq)); ++k) {
-          tmp[k] = seq[k].template cast<const E&>();
+          const py::object item = seq[k];
+          if (!py::isinstance<E>(item)) {
+            throw py::type_error(where + "[" + std::to_string(k) + "]: expected a " +
+                                 elemInfo->className + ", got " + detail::typeName(item));
+          }
+          tmp[k] = item.template cast<const E&>();
         }
         for (std::size_t k = 0; k < kCount; ++k) (s.*member)[k] = tmp[k];
       };
@@ -320,7 +342,13 @@ class StructBinder {
           name, [member](S& s) -> F& { return s.*member; },
           [member](S& s, const F& v) { s.*member = v; },
           py::return_value_policy::reference_internal, doc);
-      info_->setters[key] = [member](S& s, py::handle v) { s.*member = v.cast<const F&>(); };
+      info_->setters[key] = [member, where, elemInfo](S& s, py::handle v) {
+        if (!py::isinstance<F>(v)) {
+          throw py::type_error(where + ": expected a " + elemInfo->className + ", got " +
+                               detail::typeName(v));
+        }
+        s.*member = v.cast<const F&>();
+      };
       info_->nanChecks.push_back([member, key, elemInfo](const S& s, const std::string& w) {
         elemInfo->checkNoNan(s.*member, w + "." + key);
       });
@@ -369,6 +397,25 @@ Recorder<T>* makeRecorder(Message<T>* msg, uint64_t timeDiff, bool onChange,
   return rec;
 }
 
+//! `owned` as a Python object owning it, keeping `patient` alive while it lives. This is
+//! py::keep_alive<0, N> done by hand: pybind11 3.1.0 runs a keep_alive<0, N> post-call hook
+//! even for an overload whose arguments failed to convert, and dereferences the "try the next
+//! overload" marker (a segfault on any wrong-type argument; upstream pull request 6154).
+// A Python object known to hold a T: signatures and stubs show T, not object.
+template <class T>
+struct TypedObject : py::object {
+  using py::object::object;
+  explicit TypedObject(py::object o) : py::object(std::move(o)) {}
+  static bool check_(py::handle h) { return py::isinstance<T>(h); }
+};
+
+template <class P>
+TypedObject<P> keepingAlive(P* owned, py::handle patient) {
+  py::object ret = py::cast(owned, py::return_value_policy::take_ownership);
+  py::detail::keep_alive_impl(ret, patient);
+  return TypedObject<P>(std::move(ret));
+}
+
 }  // namespace detail
 
 //! Binds payload T as <name>MsgPayload with the Message, reader and recorder classes.
@@ -407,21 +454,22 @@ class PayloadBinder {
         .def("timeWritten", &Msg::timeWritten, "[ns] time of the last write.")
         .def(
             "recorder",
-            [recName](Msg& msg, uint64_t timeDiff, bool onChange) {
-              return detail::makeRecorder(&msg, timeDiff, onChange, recName);
+            [recName](detail::TypedObject<Msg> self, uint64_t timeDiff, bool onChange) {
+              Msg& msg = self.template cast<Msg&>();
+              return detail::keepingAlive(detail::makeRecorder(&msg, timeDiff, onChange, recName),
+                                          self);
             },
-            py::arg("timeDiff") = 0, py::arg("onChange") = false, py::keep_alive<0, 1>(),
-            py::return_value_policy::take_ownership,
+            py::arg("timeDiff") = 0, py::arg("onChange") = false,
             "New recorder of this message: every tick at or after each multiple of timeDiff "
             "[ns] (0: every tick), or on each change of timeWritten when onChange.")
         .def(
             "addSubscriber",
-            [](Msg& msg) {
+            [](detail::TypedObject<Msg> self) {
               auto reader = std::make_unique<Reader>(nullptr, "reader");
-              reader->subscribeTo(&msg);
-              return reader;
+              reader->subscribeTo(&self.template cast<Msg&>());
+              return detail::keepingAlive(reader.release(), self);
             },
-            py::keep_alive<0, 1>(), "New stand-alone reader subscribed to this message.")
+            "New stand-alone reader subscribed to this message.")
         .def("__repr__", [msgName](const Msg& msg) {
           return "<" + msgName +
                  (msg.isWritten() ? " written at " + std::to_string(msg.timeWritten()) + " ns>"
@@ -455,12 +503,13 @@ class PayloadBinder {
             "__call__", [](const Reader& r) { return r(); }, "Copy of the linked payload.")
         .def(
             "recorder",
-            [recName](Reader& r, uint64_t timeDiff, bool onChange) {
+            [recName](detail::TypedObject<Reader> self, uint64_t timeDiff, bool onChange) {
+              Reader& r = self.template cast<Reader&>();
               r.requireLinked();
-              return detail::makeRecorder(r.linkedMessage(), timeDiff, onChange, recName);
+              return detail::keepingAlive(
+                  detail::makeRecorder(r.linkedMessage(), timeDiff, onChange, recName), self);
             },
-            py::arg("timeDiff") = 0, py::arg("onChange") = false, py::keep_alive<0, 1>(),
-            py::return_value_policy::take_ownership,
+            py::arg("timeDiff") = 0, py::arg("onChange") = false,
             "New recorder of the message this input is linked to now.");
 
     recorder_
@@ -566,3 +615,10 @@ PayloadBinder<T> bindPayload(py::module_& m, const std::string& name, const char
 }
 
 }  // namespace gimbalkit::python
+
+namespace pybind11::detail {
+template <class T>
+struct handle_type_name<gimbalkit::python::detail::TypedObject<T>> {
+  static constexpr auto name = make_caster<T>::name;
+};
+}  // namespace pybind11::detail

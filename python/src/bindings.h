@@ -5,6 +5,7 @@
 
 namespace gimbalkit::python {
 
+void bindErrors(pybind11::module_& m);  // C++ exceptions -> Python, messages escaped
 void bindMath(pybind11::module_& m);
 void bindFramework(pybind11::module_& m);  // scheduler, messages, recorders
 void bindStepper(pybind11::module_& m);    // stepper profile, StepperMotor, step controller

@@ -5,7 +5,7 @@
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "gimbalkit compiled core (private; import gimbalkit instead)";
-  // std::invalid_argument already maps to ValueError in pybind11.
+  gimbalkit::python::bindErrors(m);  // std::invalid_argument -> ValueError, messages escaped
   gimbalkit::python::bindMath(m);
   gimbalkit::python::bindFramework(m);
   gimbalkit::python::bindStepper(m);

@@ -531,8 +531,20 @@ void HubPropagator::propagate(double tEnd, double h, const PrescribedMotionSourc
                                 formatDouble(time_) + " s, got " + formatDouble(tEnd) + " s");
   }
   const double start = time_;
-  // Steps of h; a remainder below 1e-9 h is absorbed into the last step.
-  const auto n = static_cast<long long>(std::ceil((tEnd - start) / h - 1e-9));
+  // Steps of h; a remainder below 1e-9 h is absorbed into the last step. A count that a
+  // long long cannot hold (the cast would be undefined), or a step that does not advance the
+  // time at t, is refused.
+  const double steps = std::ceil((tEnd - start) / h - 1e-9);
+  constexpr double kMaxSteps = 9223372036854775807.0;  // 2^63 as a double
+  if (!(steps < kMaxSteps) || !(start + h > start)) {
+    throw std::invalid_argument(
+        "propagate: tEnd = " + formatDouble(tEnd) + " s from t = " + formatDouble(start) +
+        " s in steps of h = " + formatDouble(h) + " s " +
+        (start + h > start ? "would take " + formatDouble(steps) + " steps, at least 2^63"
+                           : "cannot advance: h is below the time resolution at t") +
+        "; choose a closer tEnd or a longer h");
+  }
+  const auto n = static_cast<long long>(steps);
   for (long long i = 1; i <= n; ++i) {
     const double t = i == n ? tEnd : start + static_cast<double>(i) * h;
     state_ = hubStep(model_, state_, time_, t, source, inputs, options, stats_);
