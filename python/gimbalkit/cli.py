@@ -1,12 +1,16 @@
 """Command line of gimbalkit: ``python -m gimbalkit`` or the ``gimbalkit`` console script.
 
-    gimbalkit run CONFIG.toml --out DIR [--no-plots] [--quiet]
+    gimbalkit run CONFIG.toml --out DIR [--no-plots] [--quiet] [--force]
     gimbalkit demo
 """
 from __future__ import annotations
 
 import argparse
+import contextlib
+import os
+import signal
 import sys
+import threading
 from pathlib import Path
 
 import numpy as np
@@ -29,23 +33,73 @@ def _demo(_args: argparse.Namespace) -> int:
     return 0
 
 
-def _drift(v: np.ndarray) -> float:
-    return float(np.max(np.linalg.norm(v - v[0], axis=1)))
+class Interrupted(Exception):
+    """SIGINT or SIGTERM arrived during a run."""
+
+    def __init__(self, signum: int) -> None:
+        super().__init__(signal.Signals(signum).name)
+        self.signum = signum
+
+
+@contextlib.contextmanager
+def _signals_interrupt():
+    """SIGINT and SIGTERM raise Interrupted in the main thread while the run lasts (the C++ loop
+    runs in chunks of a fraction of a second, so the run stops within one chunk); the previous
+    handlers are restored afterwards."""
+    def handler(signum, _frame):
+        raise Interrupted(signum)
+
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    old = {s: signal.signal(s, handler) for s in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        yield
+    finally:
+        for s, h in old.items():
+            signal.signal(s, h)
 
 
 def _run(args: argparse.Namespace) -> int:
+    from .output import OutputError, OutputFolder
     from .scenario import run_scenario
 
+    if args.out.strip() == "":
+        raise OutputError(f"--out {args.out!r} is empty: give the folder to write into, "
+                          "e.g. --out out")
     if not args.no_plots:
         import matplotlib
 
         matplotlib.use("Agg")  # files only, never a window
-    out = Path(args.out)
-    res = run_scenario(args.config, out, plots=not args.no_plots, quiet=args.quiet)
+
+    def warn(message: str) -> None:
+        if not args.quiet:
+            print(f"gimbalkit: warning: {message}", file=sys.stderr)
+
+    folder = OutputFolder(args.out)  # checked and its temporary folder made before anything
+    try:
+        with _signals_interrupt():
+            res = run_scenario(args.config, folder, plots=not args.no_plots, quiet=args.quiet,
+                               force=args.force, warn=warn)
+    except Interrupted as exc:
+        folder.abort()
+        if folder.committed:
+            print(f"gimbalkit: interrupted by {exc} after the output was complete: {args.out} "
+                  "holds this run's result", file=sys.stderr)
+        else:
+            print(f"gimbalkit: interrupted by {exc}: the run was stopped and its temporary "
+                  f"files removed; {folder.unchanged()}", file=sys.stderr)
+        return 128 + exc.signum
+    except (ValueError, RuntimeError, FloatingPointError, OSError, MemoryError) as exc:
+        folder.abort()
+        print(f"gimbalkit: error: {exc}; {folder.unchanged()}", file=sys.stderr)
+        return 2
+    except BaseException:
+        folder.abort()
+        raise
     d = res.data
     if not args.quiet:
-        n = len(d["time_s"])
-        print(f"gimbal thruster pointing: {n} rows, t = 0 .. {d['time_s'][-1]:g} s, "
+        print(f"gimbal thruster pointing: {res.rows} rows, t = 0 .. {d['time_s'][-1]:g} s, "
               f"steps {res.steps[0]} / {res.steps[1]}, motion ends at {res.motion_end_s:g} s "
               f"({res.wall_time_s:.2f} s of simulation loop)")
         print(f"  motors end at {d['motor1_theta_deg'][-1]:.6f} / "
@@ -53,11 +107,9 @@ def _run(args: argparse.Namespace) -> int:
               f"tilt {d['tilt_deg'][-1]:.6f} deg")
         if res.residual_deg is not None:
             print(f"  pointing residual of the whole-step command: {res.residual_deg:.6g} deg")
-        P = np.column_stack([d[f"P_N_{i}"] for i in (1, 2, 3)])
-        H = np.column_stack([d[f"H_N_{i}"] for i in (1, 2, 3)])
-        print(f"  momentum drift: max|P_N - P_N(0)| = {_drift(P):.3g} kg m/s, "
-              f"max|H_N - H_N(0)| = {_drift(H):.3g} kg m^2/s")
-        print(f"output written to {out}/: " + ", ".join(p.name for p in res.files))
+        print(f"  momentum drift: max|P_N - P_N(0)| = {res.max_drift['P_N']:.3g} kg m/s, "
+              f"max|H_N - H_N(0)| = {res.max_drift['H_N']:.3g} kg m^2/s")
+        print(f"output written to {args.out}/: " + ", ".join(p.name for p in res.files))
     return 0
 
 
@@ -69,16 +121,25 @@ def main(argv: list[str] | None = None) -> int:
     run.add_argument("config", help="scenario config (TOML); see scenarios/gimbalThrusterPointing.toml")
     run.add_argument("--out", required=True, help="output directory (created if missing)")
     run.add_argument("--no-plots", action="store_true", help="write no figures")
-    run.add_argument("--quiet", action="store_true", help="no progress bar, no summary")
+    run.add_argument("--quiet", action="store_true",
+                     help="no progress bar, no summary, no warnings")
+    run.add_argument("--force", action="store_true",
+                     help="run even above the size limits (1e9 RK4 steps, 2 GB of states.csv)")
     run.set_defaults(func=_run)
     demo = sub.add_parser("demo", help="print a slerp between two tip/tilt attitudes")
     demo.set_defaults(func=_demo)
     args = parser.parse_args(argv)
     try:
         return args.func(args)
-    except (ValueError, RuntimeError, FloatingPointError, OSError) as exc:
+    except (ValueError, RuntimeError, FloatingPointError, OSError, MemoryError) as exc:
         print(f"gimbalkit: error: {exc}", file=sys.stderr)
         return 2
+    except Exception as exc:  # never a traceback for a user; GIMBALKIT_DEBUG=1 shows it
+        if os.environ.get("GIMBALKIT_DEBUG"):
+            raise
+        print(f"gimbalkit: internal error: {type(exc).__name__}: {exc} (please report it; "
+              "GIMBALKIT_DEBUG=1 shows the traceback)", file=sys.stderr)
+        return 3
 
 
 if __name__ == "__main__":

@@ -13,20 +13,28 @@ time t uses the prescribed states of time t.
 """
 from __future__ import annotations
 
+import hashlib
 import math
+import os
 import sys
 import time
+import warnings
 from dataclasses import dataclass, field
+from datetime import datetime, timezone
 from pathlib import Path
-from typing import Any
+from typing import Any, Callable
 
 import numpy as np
 
 from . import _core as gk
 from .config import STOP_MARGIN_S, ConfigError, ScenarioConfig, dump_toml, load_config
+from .checks import ScenarioRunError, check_size, estimate_run, explain_runtime_error, rk4_warnings
+from .output import MANIFEST_NAME, OutputFolder
+from .stream import StatesStream
 from .tables import defaultTablePath
 
 __all__ = ["CSV_COLUMNS", "EXTRA_COLUMNS", "ScenarioResult", "run_scenario", "resolve_table_path",
+           "MAX_KEPT_ROWS",
            "recorder_columns", "add_vector_columns", "scenario_figures"]
 
 #: Contract of states.csv: these columns, in this order; further columns follow them.
@@ -60,6 +68,9 @@ class ScenarioResult:
     steps: tuple[int, int] = (0, 0)  #: step counts commanded to motors 1 and 2
     residual_deg: float | None = None  #: pointing residual of a tip/tilt command
     wall_time_s: float = 0.0  #: time spent in the simulation loop
+    rows: int = 0  #: rows of states.csv (every row, also when data holds fewer)
+    data_stride: int = 1  #: data holds every data_stride-th row and the last
+    max_drift: dict[str, float] = field(default_factory=dict)  #: max |P_N - P_N(0)|, |H_N - ...|
 
 
 def resolve_table_path(cfg: ScenarioConfig) -> str:
@@ -111,16 +122,64 @@ class _Progress:
             sys.stderr.flush()
 
 
-def run_scenario(config: ScenarioConfig | str | Path | None = None, out_dir: str | Path | None = None,
-                 *, plots: bool = True, quiet: bool = True) -> ScenarioResult:
+def run_scenario(config: ScenarioConfig | str | Path | None = None,
+                 out_dir: str | Path | OutputFolder | None = None,
+                 *, plots: bool = True, quiet: bool = True, force: bool = False,
+                 warn: Callable[[str], None] | None = None) -> ScenarioResult:
     """Build the chain from ``config`` (a ScenarioConfig, a TOML path or None for the defaults),
-    run it, and write ``states.csv``, ``config.resolved.toml`` and (with ``plots``) the PNG
-    figures to ``out_dir`` when given."""
+    run it, and write ``states.csv``, ``config.resolved.toml``, ``manifest.json`` and (with
+    ``plots``) the PNG figures to ``out_dir`` when given.
+
+    Outputs are all-or-nothing (gimbalkit.output): the folder is checked and a temporary folder
+    beside it created before anything is simulated, states.csv is streamed into it as the run
+    goes, and it is renamed into place when every file is complete; a failure or an interrupt
+    leaves the previous result (or nothing). A run above the size limits (gimbalkit.checks) is
+    refused unless ``force``. Warnings (table, RK4 step) go to ``warn``, each once (default:
+    warnings.warn). With ``out_dir``, ``result.data`` holds every ``result.data_stride``-th row
+    and the last (at most MAX_KEPT_ROWS + 1 rows, for the figures); without it, every row."""
+    folder = (out_dir if isinstance(out_dir, OutputFolder)
+              else OutputFolder(out_dir) if out_dir is not None else None)
+    try:
+        return _run(config, folder, plots=plots, quiet=quiet, force=force,
+                    warn=_Once(warn or _python_warning))
+    except BaseException:
+        if folder is not None:
+            folder.abort()
+        raise
+
+
+#: With an output folder, at most this many rows (plus the last) stay in memory for the figures.
+MAX_KEPT_ROWS = 20_000
+
+
+def _python_warning(message: str) -> None:
+    warnings.warn(message, UserWarning, stacklevel=3)
+
+
+class _Once:
+    """Passes each distinct warning on once."""
+
+    def __init__(self, sink: Callable[[str], None]) -> None:
+        self.sink = sink
+        self.seen: set[str] = set()
+
+    def __call__(self, message: str) -> None:
+        if message not in self.seen:
+            self.seen.add(message)
+            self.sink(message)
+
+
+def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force: bool,
+         warn: Callable[[str], None]) -> ScenarioResult:
     cfg = config if isinstance(config, ScenarioConfig) else load_config(config)
     sim_c, mot_c, cmd_c, gim_c = cfg["simulation"], cfg["motors"], cfg["command"], cfg["gimbal"]
     deg = math.radians
 
-    table = _load_table(cfg)
+    with warnings.catch_warnings(record=True) as caught:  # the table's, passed on once each
+        warnings.simplefilter("always")
+        table = _load_table(cfg)
+    for w in caught:
+        warn(str(w.message))
     step_angle = deg(mot_c["step_angle_deg"])
     theta0 = [deg(a) for a in mot_c["initial_angles_deg"]]
     residual_deg = None
@@ -225,50 +284,94 @@ def run_scenario(config: ScenarioConfig | str | Path | None = None, out_dir: str
     for rec in recs.values():
         sim.AddModelToTask("outputTask", rec)
 
-    sim.InitializeSimulation()
+    est = estimate_run(stop_ns, dyn_ns, prof_ns, out_ns)
+    check_size(est, cfg.source, streaming=folder is not None, force=force)
+    for message in rk4_warnings(cfg, table, cfg.where):
+        warn(message)
+
+    names = CSV_COLUMNS + EXTRA_COLUMNS
+    stride = -(-est.rows // MAX_KEPT_ROWS) if folder is not None else 1
+    stream = StatesStream(folder.path("states.csv") if folder is not None else None, names,
+                          stride=stride)
     progress = _Progress(not quiet, stop_s)
-    chunk_ns = max(out_ns, (stop_ns // 200) // out_ns * out_ns)
+    # Chunks end on output rows; at most _CHUNK_ROWS rows and about _CHUNK_STEPS RK4 steps each,
+    # so memory stays flat and an interrupt is seen within a fraction of a second.
+    chunk_ns = min(max(out_ns, (stop_ns // 200) // out_ns * out_ns), _CHUNK_ROWS * out_ns,
+                   max(out_ns, (_CHUNK_STEPS * dyn_ns) // out_ns * out_ns))
     t_ns = 0
     start = time.perf_counter()
     try:
+        try:
+            sim.InitializeSimulation()
+        except (ValueError, RuntimeError, OverflowError, FloatingPointError) as exc:
+            raise explain_runtime_error(exc, cfg, 0.0) from None
         while True:
-            t_ns = min(stop_ns, t_ns + chunk_ns)
-            sim.ConfigureStopTime(t_ns)
-            sim.ExecuteSimulation()
+            t_next = min(stop_ns, t_ns + chunk_ns)
+            sim.ConfigureStopTime(t_next)
+            try:
+                sim.ExecuteSimulation()
+            except (ValueError, RuntimeError, OverflowError, FloatingPointError) as exc:
+                raise explain_runtime_error(exc, cfg, t_ns * 1e-9) from None
+            stream.add(_columns(recs), on_bad=lambda name, t: _not_finite(cfg, name, t))
+            for rec in recs.values():
+                rec.clear()
+            t_ns = t_next
             progress.update(t_ns * 1e-9)
             if t_ns >= stop_ns:
                 break
+        stream.close()
     finally:
+        stream.abort()
         progress.close()
     wall = time.perf_counter() - start
+    if stream.rows != est.rows:
+        raise ScenarioRunError(f"{cfg.source}: the run recorded {stream.rows} rows, expected "
+                               f"{est.rows} (one per output_step_s from 0 to the stop time)")
 
-    data = _columns(recs)
-    for name, col in data.items():
-        if not np.all(np.isfinite(col)):
-            bad = int(np.argmax(~np.isfinite(col)))
-            raise FloatingPointError(
-                f"{name} is not finite at t = {data['time_s'][bad]} s; nothing was written")
-
+    data = stream.data()
     resolved = _resolved(cfg, stop_s)
     result = ScenarioResult(data=data, resolved=resolved, table=table, motion_end_s=motion_end,
                             steps=(int(steps[0]), int(steps[1])), residual_deg=residual_deg,
-                            wall_time_s=wall)
-    if out_dir is not None:
-        out = Path(out_dir)
-        out.mkdir(parents=True, exist_ok=True)
-        result.files.append(write_states_csv(out / "states.csv", data))
+                            wall_time_s=wall, rows=stream.rows, data_stride=stride,
+                            max_drift=dict(stream.max_drift))
+    if folder is not None:
         header = (f"Every value used by this run (gimbalkit {_version()}); run it again with\n"
-                  f"  gimbalkit run {out / 'config.resolved.toml'} --out DIR")
-        (out / "config.resolved.toml").write_text(dump_toml(resolved, header=header),
-                                                  encoding="utf-8")
-        result.files.append(out / "config.resolved.toml")
+                  f"  gimbalkit run {folder.target / 'config.resolved.toml'} --out DIR")
+        resolved_text = dump_toml(resolved, header=header)
+        with open(folder.path("config.resolved.toml"), "w", encoding="utf-8") as f:
+            f.write(resolved_text)
+            f.flush()
+            os.fsync(f.fileno())
     if plots:
         from . import plots as plotting
 
         result.figures = scenario_figures(data, cfg, table)
-        if out_dir is not None:
-            result.files += plotting.save_all(result.figures, out_dir)
+        if folder is not None:
+            plotting.save_all(result.figures, folder.tmp)
+            for stem in result.figures:
+                folder.path(f"{stem}.png")
+    if folder is not None:
+        manifest = {
+            "gimbalkit": _version(),
+            "config": cfg.source,
+            "written_utc": datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
+            "complete": True,
+            "states.csv": {"rows": stream.rows, "bytes": stream.bytes,
+                           "sha256": stream.sha256.hexdigest(), "columns": len(names)},
+            "config.resolved.toml": {
+                "sha256": hashlib.sha256(resolved_text.encode("utf-8")).hexdigest()},
+            "files": sorted(folder.written + [MANIFEST_NAME]),
+        }
+        result.files = folder.commit(manifest)
     return result
+
+
+_CHUNK_ROWS = 10_000
+_CHUNK_STEPS = 200_000
+
+
+def _not_finite(cfg: ScenarioConfig, name: str, t_s: float) -> Exception:
+    return explain_runtime_error(FloatingPointError(f"recorded {name} is not finite"), cfg, t_s)
 
 
 def _version() -> str:
@@ -365,14 +468,6 @@ def scenario_figures(data: dict[str, np.ndarray], cfg: ScenarioConfig, table) ->
         tip_limits_deg=cfg["gimbal"]["tip_limits_deg"],
         tilt_limits_deg=cfg["gimbal"]["tilt_limits_deg"],
         direction_P=cfg["thruster"]["direction_P"], sigma_MB=cfg["platform"]["sigma_MB"])
-
-
-def write_states_csv(path: Path, data: dict[str, np.ndarray]) -> Path:
-    """Write the columns with full double precision (%.17g round-trips every double)."""
-    names = CSV_COLUMNS + EXTRA_COLUMNS
-    table = np.column_stack([data[n] for n in names])
-    np.savetxt(path, table, delimiter=",", header=",".join(names), comments="", fmt="%.17g")
-    return path
 
 
 def _resolved(cfg: ScenarioConfig, stop_s: float) -> dict[str, dict[str, Any]]:

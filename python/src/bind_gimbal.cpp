@@ -206,6 +206,9 @@ void bindTable(py::module_& m) {
       .def_property_readonly("clamps", &LookupTable::clamps)
       .def_property_readonly("source", &LookupTable::source)
       .def_property_readonly("warnings", &LookupTable::warnings)
+      .def_property_readonly("maxRateGain", &LookupTable::maxRateGain,
+                             "[rad/rad] largest rotation between neighbouring nodes per motor "
+                             "angle between them: bounds |omega_PM_P| / |thetaDot|")
       .def("__repr__", [](const LookupTable& t) {
         return "LookupTable(source='" + t.source() +
                "', nodes=" + std::to_string(t.motor1Nodes().size()) + "x" +

@@ -3433,6 +3433,11 @@ class LookupTable:
     def eulerJ(self) -> int:
         ...
     @property
+    def maxRateGain(self) -> float:
+        """
+        [rad/rad] largest rotation between neighbouring nodes per motor angle between them: bounds |omega_PM_P| / |thetaDot|
+        """
+    @property
     def motor1Nodes(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         [rad]

@@ -1,0 +1,156 @@
+"""Checks of a scenario run before it starts and explanations of errors while it runs: the size
+estimate and its limits, the RK4 step warning, and runtime errors in terms of config keys.
+
+These read the validated config (gimbalkit.config); they never re-validate its values.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Callable
+
+__all__ = ["RunEstimate", "estimate_run", "check_size", "rk4_warnings", "explain_runtime_error",
+           "ScenarioRunError", "MAX_DYNAMICS_STEPS", "MAX_OUTPUT_BYTES", "CSV_BYTES_PER_ROW",
+           "MAX_ROTATION_PER_STEP_RAD"]
+
+#: A run above either limit is refused unless forced (``gimbalkit run --force``,
+#: ``run_scenario(force=True)``): 10^9 RK4 steps take about 25 minutes on the 2-core machine
+#: (1.3 us a step measured with the default config), 2 GB of states.csv is 2.5 M rows.
+MAX_DYNAMICS_STEPS = 10**9
+MAX_OUTPUT_BYTES = 2 * 10**9
+#: [bytes] average length of a states.csv row (49 values at %.17g; measured 780 on the default
+#: scenario's 200 001-row run, rounded up).
+CSV_BYTES_PER_ROW = 800
+#: [bytes] one kept row in memory (49 float64 columns) when run_scenario returns every row.
+MEMORY_BYTES_PER_ROW = 49 * 8
+#: [rad] rotation per RK4 step |omega| * dynamics_step_s above which a warning says the result
+#: is not to be trusted: RK4's local error grows as (|omega| dt)^5 and its oscillatory stability
+#: ends near 2.8 rad; at 0.2 rad a step the error per step is already about 3e-6 relative.
+MAX_ROTATION_PER_STEP_RAD = 0.2
+
+
+class ScenarioRunError(RuntimeError):
+    """The simulation stopped; the message names the config keys that drive the failing part."""
+
+
+@dataclass(frozen=True)
+class RunEstimate:
+    """What a run will produce, from its config alone."""
+
+    stop_ns: int
+    dynamics_steps: int
+    profiler_steps: int
+    rows: int
+    csv_bytes: int
+    memory_bytes: int  #: in-memory columns when every row is kept (run_scenario without out_dir)
+
+    def text(self) -> str:
+        return (f"{self.dynamics_steps:.3g} RK4 steps, {self.profiler_steps:.3g} profiler "
+                f"steps, {self.rows:,} rows of states.csv (about {_size(self.csv_bytes)})")
+
+
+def _size(n: float) -> str:
+    for unit, scale in (("TB", 1e12), ("GB", 1e9), ("MB", 1e6), ("kB", 1e3)):
+        if n >= scale:
+            return f"{n / scale:.3g} {unit}"
+    return f"{int(n)} B"
+
+
+def estimate_run(stop_ns: int, dyn_ns: int, prof_ns: int, out_ns: int) -> RunEstimate:
+    """Steps, rows and bytes of a run to stop_ns with the three periods (integer ns)."""
+    rows = stop_ns // out_ns + 1
+    return RunEstimate(stop_ns=stop_ns, dynamics_steps=-(-stop_ns // dyn_ns),
+                       profiler_steps=stop_ns // prof_ns + 1, rows=rows,
+                       csv_bytes=rows * CSV_BYTES_PER_ROW,
+                       memory_bytes=rows * MEMORY_BYTES_PER_ROW)
+
+
+def check_size(est: RunEstimate, where: str, *, streaming: bool, force: bool) -> None:
+    """Refuse a run above the limits unless forced; `where` names the config keys."""
+    problems = []
+    if est.dynamics_steps > MAX_DYNAMICS_STEPS:
+        problems.append(f"{est.dynamics_steps:.3g} RK4 steps (the limit is "
+                        f"{MAX_DYNAMICS_STEPS:.0e}, about 25 minutes)")
+    if est.csv_bytes > MAX_OUTPUT_BYTES:
+        problems.append(f"about {_size(est.csv_bytes)} of states.csv (the limit is "
+                        f"{_size(MAX_OUTPUT_BYTES)})")
+    if not streaming and est.memory_bytes > MAX_OUTPUT_BYTES:
+        problems.append(f"about {_size(est.memory_bytes)} of columns in memory (the limit is "
+                        f"{_size(MAX_OUTPUT_BYTES)}; give an output folder to stream them)")
+    if problems and not force:
+        raise ValueError(f"{where}: the run would take " + " and ".join(problems)
+                         + f" ({est.text()}); shorten [simulation] stop_time_s or lengthen "
+                         "dynamics_step_s / output_step_s, or pass --force "
+                         "(run_scenario(force=True)) to run it anyway")
+
+
+def rk4_warnings(cfg: Any, table: Any, where: Callable[[str, str], str]) -> list[str]:
+    """Warnings when |omega| * dynamics_step_s exceeds MAX_ROTATION_PER_STEP_RAD: the hub's
+    initial rate, and the platform's rate bound (peak motor rate of a bang-bang step,
+    sqrt(step angle * max acceleration), times the table's largest rotation per motor angle)."""
+    dt = cfg["simulation"]["dynamics_step_s"]
+    out = []
+    w_hub = math.sqrt(sum(x * x for x in cfg["hub"]["omega_BN_B_rad_s"]))
+    if w_hub * dt > MAX_ROTATION_PER_STEP_RAD:
+        out.append(f"{where('hub', 'omega_BN_B_rad_s')}: the hub turns {w_hub * dt:.3g} rad in "
+                   f"one RK4 step ([hub] omega_BN_B_rad_s = {cfg['hub']['omega_BN_B_rad_s']}, "
+                   f"|omega| = {w_hub:.6g} rad/s, [simulation] dynamics_step_s = {dt:g} s); "
+                   f"above {MAX_ROTATION_PER_STEP_RAD} rad a step RK4 is not accurate: shorten "
+                   "dynamics_step_s")
+    m = cfg["motors"]
+    peak = math.sqrt(math.radians(m["step_angle_deg"]) * math.radians(m["max_accel_deg_s2"]))
+    w_plat = peak * table.maxRateGain
+    if w_plat * dt > MAX_ROTATION_PER_STEP_RAD:
+        out.append(f"{where('motors', 'max_accel_deg_s2')}: the platform may turn "
+                   f"{w_plat * dt:.3g} rad in one RK4 step (peak motor rate {peak:.6g} rad/s "
+                   f"from [motors] step_angle_deg and max_accel_deg_s2, times the table's "
+                   f"{table.maxRateGain:.3g} rad of attitude per rad of motor angle; "
+                   f"[simulation] dynamics_step_s = {dt:g} s); above "
+                   f"{MAX_ROTATION_PER_STEP_RAD} rad a step RK4 is not accurate: shorten "
+                   "dynamics_step_s")
+    return out
+
+
+# Which config keys drive each module of the chain (by ModelTag), for runtime errors.
+_MODULE_KEYS = {
+    "hubDynamics": ("the hub dynamics", [
+        ("hub", "mass_kg"), ("hub", "inertia_kg_m2"), ("hub", "r_BcB_B_m"), ("hub", "r_BN_N_m"),
+        ("hub", "v_BN_N_m_s"), ("hub", "sigma_BN"), ("hub", "omega_BN_B_rad_s"),
+        ("platform", "mass_kg"), ("platform", "inertia_kg_m2"), ("platform", "r_PcP_P_m"),
+        ("platform", "r_MB_B_m"), ("platform", "sigma_MB"), ("thruster", "thrust_N"),
+        ("thruster", "location_P_m"), ("thruster", "direction_P"), ("gravity", "mu_m3_s2"),
+        ("simulation", "dynamics_step_s")]),
+    "gimbalProfiler": ("the gimbal profiler", [
+        ("gimbal", "table"), ("gimbal", "euler_sequence"), ("gimbal", "tip_limits_deg"),
+        ("gimbal", "tilt_limits_deg"), ("gimbal", "limit_action"),
+        ("motors", "initial_angles_deg"), ("command", "steps"), ("command", "tip_tilt_deg")]),
+    "stepperMotor": ("a stepper motor", [
+        ("motors", "step_angle_deg"), ("motors", "max_accel_deg_s2"),
+        ("motors", "initial_angles_deg"), ("command", "steps")]),
+    "stepController": ("the step controller", [
+        ("command", "steps"), ("command", "tip_tilt_deg"), ("motors", "order"),
+        ("motors", "step_angle_deg"), ("gimbal", "table")]),
+}
+
+
+def explain_runtime_error(exc: BaseException, cfg: Any, t_s: float) -> ScenarioRunError:
+    """A runtime error of the chain in terms of the config: which part failed, when, the keys
+    (and values) that drive it, and the original message last."""
+    msg = str(exc)
+    part, keys = "the simulation", []
+    for tag, (name, k) in _MODULE_KEYS.items():
+        if f"'{tag}" in msg or msg.startswith(tag) or f" {tag}" in msg:
+            part, keys = name, k
+            break
+    if not keys and ("hub dynamics" in msg or "mountForce" in msg or "RK4" in msg):
+        part, keys = _MODULE_KEYS["hubDynamics"]
+    values = []
+    for section, key in keys:
+        body = cfg[section]
+        if key in body and body[key] is not None:
+            values.append(f"[{section}] {key} = {body[key]!r}")
+    source = getattr(cfg, "source", "the config")
+    text = (f"{source}: {part} failed at t = {t_s:g} s"
+            + (": check " + ", ".join(values) if values else "")
+            + f" (detail: {msg})")
+    return ScenarioRunError(text)

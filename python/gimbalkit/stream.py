@@ -1,0 +1,94 @@
+"""states.csv written as the run goes: each chunk of rows is checked (every value finite) and
+appended with full precision (%.17g, the same text numpy.savetxt writes), so memory does not
+grow with the run's length.
+
+What stays in memory: every ``stride``-th row and the last one (``keep_all``: every row), the
+running momentum drift over every row, the row count and the file's SHA-256.
+"""
+from __future__ import annotations
+
+import hashlib
+import os
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+__all__ = ["StatesStream", "NonFiniteError"]
+
+
+class NonFiniteError(FloatingPointError):
+    """A recorded value is not finite (names the column and the time)."""
+
+
+class StatesStream:
+    def __init__(self, path: Path | None, names: list[str], *, stride: int = 1) -> None:
+        self.names = list(names)
+        self.stride = max(1, int(stride))
+        self.rows = 0
+        self.sha256 = hashlib.sha256()
+        self.bytes = 0
+        self._fmt = ",".join(["%.17g"] * len(self.names)) + "\n"
+        self._kept: list[np.ndarray] = []
+        self._last: np.ndarray | None = None
+        self._last_kept = -1
+        self._first: np.ndarray | None = None
+        self._cols = {n: i for i, n in enumerate(self.names)}
+        self.max_drift = {"P_N": 0.0, "H_N": 0.0}
+        self._file = open(path, "wb") if path is not None else None
+        self.path = path
+        self._write((",".join(self.names) + "\n").encode("ascii"))
+
+    def _write(self, data: bytes) -> None:
+        self.sha256.update(data)
+        self.bytes += len(data)
+        if self._file is not None:
+            self._file.write(data)
+
+    def add(self, columns: dict[str, np.ndarray],
+            on_bad: Callable[[str, float], Exception] | None = None) -> None:
+        """Append the rows of `columns` (every name, equal lengths); a non-finite value raises
+        on_bad(column, time_s) (default: NonFiniteError) before anything of the chunk is written."""
+        table = np.column_stack([np.asarray(columns[n], dtype=float) for n in self.names])
+        if table.shape[0] == 0:
+            return
+        finite = np.isfinite(table)
+        if not finite.all():
+            r, c = np.argwhere(~finite)[0]
+            name, t = self.names[int(c)], float(table[int(r), self._cols["time_s"]])
+            raise (on_bad(name, t) if on_bad else NonFiniteError(
+                f"{name} is not finite at t = {t:g} s"))
+        if self._first is None:
+            self._first = table[0].copy()
+        for stem in self.max_drift:
+            idx = [self._cols[f"{stem}_{i}"] for i in (1, 2, 3)]
+            d = np.linalg.norm(table[:, idx] - self._first[idx], axis=1).max()
+            self.max_drift[stem] = max(self.max_drift[stem], float(d))
+        fmt = self._fmt
+        self._write("".join(fmt % tuple(row) for row in table.tolist()).encode("ascii"))
+        index = np.arange(self.rows, self.rows + table.shape[0])
+        keep = index % self.stride == 0
+        if keep.any():
+            self._kept.append(table[keep])
+            self._last_kept = int(index[keep][-1])
+        self.rows += table.shape[0]
+        self._last = table[-1].copy()
+
+    def close(self) -> None:
+        """Flush and sync the file (durable before the output folder is renamed into place)."""
+        if self._file is not None and not self._file.closed:
+            self._file.flush()
+            os.fsync(self._file.fileno())
+            self._file.close()
+
+    def abort(self) -> None:
+        if self._file is not None and not self._file.closed:
+            self._file.close()
+
+    def data(self) -> dict[str, np.ndarray]:
+        """The kept rows (every stride-th and the last) by column name."""
+        parts = list(self._kept)
+        if self._last is not None and self._last_kept != self.rows - 1:
+            parts.append(self._last[None, :])
+        table = np.vstack(parts) if parts else np.empty((0, len(self.names)))
+        return {n: table[:, i].copy() for i, n in enumerate(self.names)}
