@@ -144,13 +144,22 @@ def explain_runtime_error(exc: BaseException, cfg: Any, t_s: float) -> ScenarioR
             break
     if not keys and ("hub dynamics" in msg or "mountForce" in msg or "RK4" in msg):
         part, keys = _MODULE_KEYS["hubDynamics"]
-    values = []
+    given, defaults = [], []
+    lines = getattr(cfg, "lines", {})
     for section, key in keys:
         body = cfg[section]
-        if key in body and body[key] is not None:
-            values.append(f"[{section}] {key} = {body[key]!r}")
+        if key not in body or body[key] is None:
+            continue
+        if (section, key) in lines:
+            given.append(f"[{section}] {key} = {body[key]!r} (line {lines[(section, key)]})")
+        else:
+            defaults.append(f"[{section}] {key}")
     source = getattr(cfg, "source", "the config")
-    text = (f"{source}: {part} failed at t = {t_s:g} s"
-            + (": check " + ", ".join(values) if values else "")
-            + f" (detail: {msg})")
-    return ScenarioRunError(text)
+    text = f"{source}: {part} failed at t = {t_s:g} s"
+    if given:
+        text += ": check " + ", ".join(given)
+        if defaults:
+            text += "; also driven by " + ", ".join(defaults) + " (defaults)"
+    elif defaults:
+        text += ": driven by " + ", ".join(defaults) + " (all at their defaults)"
+    return ScenarioRunError(text + f" (detail: {msg})")

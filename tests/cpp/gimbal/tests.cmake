@@ -2,6 +2,8 @@
 gimbalkit_add_test_suite(gk_test_gimbal LIBS gk_modules SOURCES
   gimbal/test_prescribed_profile.cpp
   gimbal/test_lookup_table.cpp
+  gimbal/test_table_checks.cpp
+  gimbal/test_table_corpus.cpp
   gimbal/test_gimbal_profile.cpp
   gimbal/test_gimbal_profiler.cpp
   gimbal/test_gimbal_motor_state.cpp
