@@ -97,6 +97,10 @@ def _run(args: argparse.Namespace) -> int:
     except BaseException:
         folder.abort()
         raise
+    if res.figures:  # written; the command line has no further use for them
+        import matplotlib.pyplot as plt
+
+        plt.close("all")
     d = res.data
     if not args.quiet:
         print(f"gimbal thruster pointing: {res.rows} rows, t = 0 .. {d['time_s'][-1]:g} s, "
