@@ -13,10 +13,10 @@ __all__ = ["RunEstimate", "estimate_run", "check_size", "rk4_warnings", "explain
            "ScenarioRunError", "MAX_DYNAMICS_STEPS", "MAX_OUTPUT_BYTES", "CSV_BYTES_PER_ROW",
            "MAX_ROTATION_PER_STEP_RAD"]
 
-#: A run above either limit is refused unless forced (``gimbalkit run --force``,
+#: A run above a limit is refused unless forced (``gimbalkit run --force``,
 #: ``run_scenario(force=True)``): 10^9 RK4 steps take about 25 minutes on the 2-core machine
 #: (1.3 us a step measured with the default config), 2 GB of states.csv is 2.5 M rows.
-MAX_DYNAMICS_STEPS = 10**9
+MAX_DYNAMICS_STEPS = 10**9  # also the limit of profiler steps
 MAX_OUTPUT_BYTES = 2 * 10**9
 #: [bytes] average length of a states.csv row (49 values at %.17g; measured 780 on the default
 #: scenario's 200 001-row run, rounded up).
@@ -71,6 +71,9 @@ def check_size(est: RunEstimate, where: str, *, streaming: bool, force: bool) ->
     if est.dynamics_steps > MAX_DYNAMICS_STEPS:
         problems.append(f"{est.dynamics_steps:.3g} RK4 steps (the limit is "
                         f"{MAX_DYNAMICS_STEPS:.0e}, about 25 minutes)")
+    if est.profiler_steps > MAX_DYNAMICS_STEPS:
+        problems.append(f"{est.profiler_steps:.3g} profiler steps (the limit is "
+                        f"{MAX_DYNAMICS_STEPS:.0e}; lengthen profiler_step_s)")
     if est.csv_bytes > MAX_OUTPUT_BYTES:
         problems.append(f"about {_size(est.csv_bytes)} of states.csv (the limit is "
                         f"{_size(MAX_OUTPUT_BYTES)})")

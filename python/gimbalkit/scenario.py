@@ -297,7 +297,7 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
     # Chunks end on output rows; at most _CHUNK_ROWS rows and about _CHUNK_STEPS RK4 steps each,
     # so memory stays flat and an interrupt is seen within a fraction of a second.
     chunk_ns = min(max(out_ns, (stop_ns // 200) // out_ns * out_ns), _CHUNK_ROWS * out_ns,
-                   max(out_ns, (_CHUNK_STEPS * dyn_ns) // out_ns * out_ns))
+                   max(out_ns, (_CHUNK_STEPS * min(dyn_ns, prof_ns)) // out_ns * out_ns))
     t_ns = 0
     start = time.perf_counter()
     try:
