@@ -21,6 +21,16 @@ class NonFiniteError(FloatingPointError):
     """A recorded value is not finite (names the column and the time)."""
 
 
+def _max_norm(d: np.ndarray) -> float:
+    """Largest row norm of d, scaled so that finite rows near the double range do not overflow
+    (a difference of two finite values may itself be inf: then inf is the honest answer)."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        scale = float(np.max(np.abs(d)))
+        if scale == 0.0 or not np.isfinite(scale):
+            return scale
+        return scale * float(np.max(np.sqrt(np.sum((d / scale) ** 2, axis=1))))
+
+
 class StatesStream:
     def __init__(self, path: Path | None, names: list[str], *, stride: int = 1) -> None:
         self.names = list(names)
@@ -62,8 +72,8 @@ class StatesStream:
             self._first = table[0].copy()
         for stem in self.max_drift:
             idx = [self._cols[f"{stem}_{i}"] for i in (1, 2, 3)]
-            d = np.linalg.norm(table[:, idx] - self._first[idx], axis=1).max()
-            self.max_drift[stem] = max(self.max_drift[stem], float(d))
+            self.max_drift[stem] = max(self.max_drift[stem],
+                                       _max_norm(table[:, idx] - self._first[idx]))
         fmt = self._fmt
         self._write("".join(fmt % tuple(row) for row in table.tolist()).encode("ascii"))
         index = np.arange(self.rows, self.rows + table.shape[0])
