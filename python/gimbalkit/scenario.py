@@ -324,6 +324,11 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
         stream.abort()
         progress.close()
     wall = time.perf_counter() - start
+    flagged = profiler.state.limitViolationCount
+    if flagged:
+        warn(f"{cfg.where('gimbal', 'limit_action')}: the gimbal left the tip/tilt limits "
+             f"{flagged} time{'s' if flagged > 1 else ''} ([gimbal] limit_action = \"flag\" let "
+             f"the run go on; last: {profiler.state.lastLimitViolation})")
     if stream.rows != est.rows:
         raise ScenarioRunError(f"{cfg.source}: the run recorded {stream.rows} rows, expected "
                                f"{est.rows} (one per output_step_s from 0 to the stop time)")

@@ -22,6 +22,7 @@ from gimbalkit.scenario import CSV_COLUMNS, EXTRA_COLUMNS, run_scenario
 from fuzz_harness import check_complete_output
 
 ROOT = Path(__file__).resolve().parents[2]
+kTolNorm = 1e-14  # relative: a norm computed scaled vs unscaled
 SHORT = "[simulation]\nstop_time_s = 3.0\n[command]\nsteps = [2, 1]\n"
 
 
@@ -56,7 +57,8 @@ def test_long_runs_keep_a_decimated_copy_for_the_figures(tmp_path, monkeypatch):
     np.testing.assert_array_equal(res.data["P_N_1"], full[list(range(0, 31, 4)) + [30],
                                                           CSV_COLUMNS.index("P_N_1")])
     drift = np.max(np.linalg.norm(full[:, 32:35] - full[0, 32:35], axis=1))
-    assert res.max_drift["P_N"] == drift  # over every row, not the kept ones
+    # Over every row, not the kept ones (scaled norm: equal to the last bits).
+    assert res.max_drift["P_N"] == pytest.approx(drift, rel=kTolNorm, abs=0.0)
 
 
 def test_failed_run_leaves_the_previous_result_and_says_so(tmp_path, capsys):
@@ -198,3 +200,11 @@ def test_manifest_describes_the_folder(tmp_path):
     assert m["states.csv"]["rows"] == res.rows == 31
     assert m["config"].endswith("c.toml")
     assert [p.name for p in res.files] == ["states.csv", "config.resolved.toml", "manifest.json"]
+
+
+def test_flagged_limit_violations_are_warned(tmp_path, capsys):
+    cfg = write(tmp_path, "[simulation]\nstop_time_s = 2.0\n[gimbal]\ntip_limits_deg = [-1.0, 1.0]"
+                "\nlimit_action = \"flag\"\n")
+    assert main(["run", str(cfg), "--out", str(tmp_path / "o"), "--no-plots"]) == 0
+    err = capsys.readouterr().err
+    assert "c.toml:5: the gimbal left the tip/tilt limits" in err and "limit_action" in err
