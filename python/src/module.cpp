@@ -11,4 +11,5 @@ PYBIND11_MODULE(_core, m) {
   gimbalkit::python::bindStepper(m);
   gimbalkit::python::bindGimbal(m);
   gimbalkit::python::bindDynamics(m);
+  gimbalkit::python::nameSetterErrors(m);
 }

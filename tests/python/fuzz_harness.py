@@ -36,8 +36,10 @@ TIME_LIMIT_S = 20.0  # one CLI run of a fuzz case (they simulate a few seconds)
 #: How the output folder is prepared before a run.
 OUT_KINDS = ("new", "previous", "nested_new", "foreign", "file", "symlink", "empty_arg",
              "unicode")
-BAD_PYBIND = ("Unable to cast", "C++ type", "incompatible function arguments. The following"
-              " argument types are supported:\n    1. (self: object")
+#: pybind11's own messages that name no argument: a failed cast, and a property setter's
+#: "(): incompatible function arguments ... arg0".
+BAD_PYBIND = (re.compile("Unable to cast"), re.compile(r"C\+\+ type"),
+              re.compile(r"^\(\): incompatible function arguments"))
 
 
 class Hang(Exception):
@@ -177,4 +179,4 @@ def check_api_call(fn, args) -> None:
             fn(*args)
     except (TypeError, ValueError, IndexError, OverflowError) as exc:
         msg = str(exc)
-        assert not any(b in msg for b in BAD_PYBIND), msg
+        assert not any(b.search(msg) for b in BAD_PYBIND), msg

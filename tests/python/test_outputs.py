@@ -185,6 +185,15 @@ def test_api_errors_name_the_argument(tmp_path):
         gk.MotorStepCommandMsgPayload(stepsCommanded="3")
     with pytest.raises(TypeError, match="incompatible function arguments"):
         gk.MotorStepCommandMsg().recorder("x")  # was a segfault (pybind11 3.1.0 keep_alive)
+    motor = gk.StepperMotor()
+    with pytest.raises(TypeError, match="^StepperMotor.Config.stepAngle: expected a number, "
+                                        "got str$"):
+        motor.config.stepAngle = "0.5"
+    with pytest.raises(TypeError, match="^GimbalProfiler.Config.limits: expected a "
+                                        "gimbalkit._core.TipTiltLimits, got NoneType$"):
+        gk.GimbalProfiler().config.limits = None
+    motor.config.stepAngle = 0.25  # a right value still goes through
+    assert motor.config.stepAngle == 0.25
 
 
 def test_default_table_has_no_warnings_and_a_plausible_rate_gain():
