@@ -106,7 +106,9 @@ TEST(TableCorpus, EveryCaseGivesWhatCasesTsvSays) {
       ++loaded;
       EXPECT_NE(c.expect, "error") << "loaded";
       expectSaneTable(t);
-      if (c.expect == "load") EXPECT_TRUE(t.warnings().empty()) << t.warnings().front();
+      if (c.expect == "load") {
+        EXPECT_TRUE(t.warnings().empty()) << t.warnings().size() << " warnings";
+      }
       if (c.expect == "warn") {
         ASSERT_EQ(t.warnings().size(), 1u);
         EXPECT_TRUE(mentionsLine(t.warnings()[0], path, c.line)) << t.warnings()[0];
@@ -118,7 +120,9 @@ TEST(TableCorpus, EveryCaseGivesWhatCasesTsvSays) {
       EXPECT_EQ(firstInvalidUtf8(msg), std::string::npos) << "message is not UTF-8";
       const long line = leadingLine(msg, path);
       EXPECT_GE(line, 1) << "message does not start with the file and line: " << msg;
-      if (c.line > 0) EXPECT_EQ(line, c.line) << msg;
+      if (c.line > 0) {
+        EXPECT_EQ(line, c.line) << msg;
+      }
     }
   }
   EXPECT_GT(loaded, 0);
