@@ -217,3 +217,18 @@ def test_flagged_limit_violations_are_warned(tmp_path, capsys):
     assert main(["run", str(cfg), "--out", str(tmp_path / "o"), "--no-plots"]) == 0
     err = capsys.readouterr().err
     assert "c.toml:5: the gimbal left the tip/tilt limits" in err and "limit_action" in err
+
+
+def test_replacing_without_renameat2_falls_back_to_two_renames(tmp_path, monkeypatch):
+    from gimbalkit import output
+
+    cfg = write(tmp_path, SHORT)
+    out = tmp_path / "out"
+    run_scenario(cfg, out, plots=False)
+    first = (out / "manifest.json").read_text()
+    monkeypatch.setattr(output, "_exchange", lambda a, b: False)
+    run_scenario(write(tmp_path, SHORT.replace("3.0", "2.0"), "d.toml"), out, plots=False)
+    assert json.loads((out / "manifest.json").read_text())["states.csv"]["rows"] == 21
+    assert (out / "manifest.json").read_text() != first
+    check_complete_output(out)
+    assert not [p for p in tmp_path.iterdir() if ".gimbalkit-" in p.name]
