@@ -87,8 +87,11 @@ def _load_table(cfg: ScenarioConfig):
     path = resolve_table_path(cfg)
     i, j = cfg["gimbal"]["euler_sequence"]
     if not Path(path).is_file():
+        what = ("no such file" if not Path(path).exists()
+                else "a folder, not a file" if Path(path).is_dir()
+                else "not a regular file (a FIFO, socket or device)")
         raise ConfigError(f"{cfg.where('gimbal', 'table')}: [gimbal] table = "
-                          f"{cfg['gimbal']['table']!r}: no such file {path!r}: expected "
+                          f"{cfg['gimbal']['table']!r}: {what}: {path!r}: expected "
                           "\"default\" or a CSV path relative to the config file")
     return gk.LookupTable.fromFile(path, eulerI=i, eulerJ=j)
 
@@ -185,7 +188,14 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
     residual_deg = None
     if "tip_tilt_deg" in cmd_c:
         tip_ref, tilt_ref = (deg(a) for a in cmd_c["tip_tilt_deg"])
-        sol = gk.stepCountsForTipTilt(table, tip_ref, tilt_ref, theta0[0], theta0[1], step_angle)
+        try:
+            sol = gk.stepCountsForTipTilt(table, tip_ref, tilt_ref, theta0[0], theta0[1],
+                                          step_angle)
+        except ValueError as exc:
+            raise ConfigError(f"{cfg.where('command', 'tip_tilt_deg')}: [command] tip_tilt_deg "
+                              f"= {cmd_c['tip_tilt_deg']!r} cannot be reached from [motors] "
+                              f"initial_angles_deg = {mot_c['initial_angles_deg']!r} with "
+                              f"[gimbal] table = {gim_c['table']!r}: {exc}") from None
         steps = (sol.steps1, sol.steps2)
         residual_deg = math.degrees(sol.pointingResidual)
     else:
