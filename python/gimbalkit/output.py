@@ -130,6 +130,9 @@ class OutputFolder:
         except OSError as exc:
             raise OutputError(f"cannot write beside the output folder {text!r} (in "
                               f"{str(parent)!r}): {exc.strerror or exc}") from None
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(self.tmp, 0o777 & ~umask)  # as mkdir would make it (mkdtemp makes it 0700)
         self.written: list[str] = []
         self.committed = False
 
