@@ -118,6 +118,8 @@ class OutputFolder:
             self._check_replaceable()
             self.previous = True
         parent = self.target.parent
+        # Folders this run creates above the output folder: removed again when it fails.
+        self._made = [p for p in [parent, *parent.parents] if not p.exists()][::-1]
         try:
             parent.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
@@ -225,6 +227,11 @@ class OutputFolder:
         """Remove the temporary folder (the output folder is left as it was)."""
         if not self.committed:
             shutil.rmtree(self.tmp, ignore_errors=True)
+            for p in reversed(self._made):
+                try:
+                    p.rmdir()  # only if still empty
+                except OSError:
+                    break
 
     def unchanged(self) -> str:
         """What a failed run left: for messages."""

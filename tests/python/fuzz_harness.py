@@ -142,6 +142,8 @@ def check_cli_run(tmp: Path, config_text: str | bytes, table_bytes: bytes | None
         errors = [line for line in stderr.splitlines() if line.startswith("gimbalkit: error: ")]
         assert len(errors) == 1, stderr
         assert snapshot(out) == before, "a failed run changed the output folder"
+        if out_kind == "nested_new":
+            assert not (tmp / "a").exists(), "a failed run left the folders it made"
         for name in must_name:
             assert name in errors[0], (name, errors[0])
     return rc, stderr
