@@ -8,7 +8,7 @@
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "gimbalkit compiled core (private; import gimbalkit instead)";
-  // std::invalid_argument already maps to ValueError in pybind11.
+  gimbalkit::python::bindErrors(m);  // std::invalid_argument -> ValueError, messages escaped
   gimbalkit::python::bindMath(m);
   gimbalkit::python::bindFramework(m);
   gimbalkit::python::bindStepper(m);
@@ -22,4 +22,5 @@ PYBIND11_MODULE(_core, m) {
         .attr("warn")(py::str("gimbalkit: " + message),
                       py::module_::import("builtins").attr("RuntimeWarning"), 2);
   });
+  gimbalkit::python::nameSetterErrors(m);
 }
