@@ -79,20 +79,20 @@ def drift(data, stem):
 def gk_staged(cfg, parts):
     """gimbalkit's chain with the leading `parts` of ("motors", "gimbal", "dynamics", "output");
     returns (seconds of one ExecuteSimulation to the end, sim)."""
-    sim_c, mot_c = cfg["simulation"], cfg["motors"]
+    sim_c, mot_c = cfg.simulation, cfg.motors
     table = gk.LookupTable.fromFile(gk.defaultTablePath())
     sim = gk.SimBaseClass()
     proc = sim.CreateNewProcess("proc", 10)
-    proc.addTask(sim.CreateNewTask("profilerTask", gk.sec2nano(sim_c["profiler_step_s"])), 30)
-    proc.addTask(sim.CreateNewTask("dynamicsTask", gk.sec2nano(sim_c["dynamics_step_s"])), 20)
-    proc.addTask(sim.CreateNewTask("outputTask", gk.sec2nano(sim_c["output_step_s"])), 10)
+    proc.addTask(sim.CreateNewTask("profilerTask", gk.sec2nano(sim_c.profiler_step_s)), 30)
+    proc.addTask(sim.CreateNewTask("dynamicsTask", gk.sec2nano(sim_c.dynamics_step_s)), 20)
+    proc.addTask(sim.CreateNewTask("outputTask", gk.sec2nano(sim_c.output_step_s)), 10)
     controller = gk.StepController()
-    controller.config.motor1Steps, controller.config.motor2Steps = cfg["command"]["steps"]
+    controller.config.motor1Steps, controller.config.motor2Steps = cfg.command.steps
     motors = []
     for k in (0, 1):
         m = gk.StepperMotor()
-        m.config.stepAngle = math.radians(mot_c["step_angle_deg"])
-        m.config.thetaDDotMax = math.radians(mot_c["max_accel_deg_s2"])
+        m.config.stepAngle = math.radians(mot_c.step_angle_deg)
+        m.config.thetaDDotMax = math.radians(mot_c.max_accel_deg_s2)
         motors.append(m)
     controller.motor1ProfileInMsg.subscribeTo(motors[0].stepperMotorProfileOutMsg)
     controller.motor2ProfileInMsg.subscribeTo(motors[1].stepperMotorProfileOutMsg)
@@ -100,7 +100,7 @@ def gk_staged(cfg, parts):
     motors[1].motorStepCommandInMsg.subscribeTo(controller.motor2StepCommandOutMsg)
     gimbal = gk.GimbalProfiler()
     gimbal.config.table = table
-    gimbal.config.profileHorizon = sim_c["profiler_step_s"]
+    gimbal.config.profileHorizon = sim_c.profiler_step_s
     for k, m in enumerate(motors):
         getattr(gimbal, f"motor{k + 1}InMsg").subscribeTo(m.stepperMotorOutMsg)
         getattr(gimbal, f"motor{k + 1}ProfileInMsg").subscribeTo(m.stepperMotorProfileOutMsg)
@@ -132,8 +132,8 @@ def gk_staged(cfg, parts):
 
 
 def stop_time(cfg):
-    s = cfg["command"]["steps"]
-    step_time = cfg["motors"]["step_time_s"]
+    s = cfg.command.steps
+    step_time = cfg.motors.step_time_used_s
     return (abs(s[0]) + abs(s[1])) * step_time + 8.0
 
 
@@ -149,11 +149,11 @@ def bsk_staged(cfg, parts, profiler_step_s=None):
 def motor_pair_seconds(kind, cfg, with_motors):
     """Two motors of `kind` ("gimbalkit", "gimbalkit_bsk", "basilisk"), each commanded 256 steps
     at t = 0, in one 0.1 s task for the whole run (with_motors False: the empty task)."""
-    mot_c = cfg["motors"]
-    angle = math.radians(mot_c["step_angle_deg"])
-    step_time = mot_c["step_time_s"]
-    n = cfg["command"]["steps"][0]
-    period = cfg["simulation"]["profiler_step_s"]
+    mot_c = cfg.motors
+    angle = math.radians(mot_c.step_angle_deg)
+    step_time = mot_c.step_time_used_s
+    n = cfg.command.steps[0]
+    period = cfg.simulation.profiler_step_s
     stop = stop_time(cfg)
     if kind == "gimbalkit":
         sim = gk.SimBaseClass()
@@ -199,9 +199,9 @@ def main():
     steps = [16, 16] if args.quick else [256, 256]
     cfg = parse_config({"command": {"steps": steps}})
     stop = stop_time(cfg)
-    prof_updates = round(stop / cfg["simulation"]["profiler_step_s"]) + 1
-    dyn_updates = round(stop / cfg["simulation"]["dynamics_step_s"]) + 1
-    out_samples = round(stop / cfg["simulation"]["output_step_s"]) + 1
+    prof_updates = round(stop / cfg.simulation.profiler_step_s) + 1
+    dyn_updates = round(stop / cfg.simulation.dynamics_step_s) + 1
+    out_samples = round(stop / cfg.simulation.output_step_s) + 1
     r = args.repeats
 
     print(f"# {platform.machine()}, Python {platform.python_version()}, load average "

@@ -86,23 +86,23 @@ def _ns(seconds: float) -> int:
 
 
 def _check_supported(cfg: ScenarioConfig) -> None:
-    if cfg["thruster"]["thrust_N"] != 0.0:
-        raise ConfigError(f"{cfg.source}: [thruster] thrust_N = {cfg['thruster']['thrust_N']}: the "
+    if cfg.thruster.thrust_N != 0.0:
+        raise ConfigError(f"{cfg.source}: [thruster] thrust_N = {cfg.thruster.thrust_N}: the "
                           "Basilisk scenario models no thruster; allowed: 0")
-    if cfg["gravity"]["mu_m3_s2"] != 0.0:
-        raise ConfigError(f"{cfg.source}: [gravity] mu_m3_s2 = {cfg['gravity']['mu_m3_s2']}: the "
+    if cfg.gravity.mu_m3_s2 != 0.0:
+        raise ConfigError(f"{cfg.source}: [gravity] mu_m3_s2 = {cfg.gravity.mu_m3_s2}: the "
                           "Basilisk scenario runs in free space; allowed: 0")
 
 
 def _step_counts(cfg: ScenarioConfig, table_path: str) -> tuple[int, int]:
-    cmd, mot = cfg["command"], cfg["motors"]
-    if "tip_tilt_deg" not in cmd:
-        return int(cmd["steps"][0]), int(cmd["steps"][1])
-    i, j = cfg["gimbal"]["euler_sequence"]
+    cmd, mot = cfg.command, cfg.motors
+    if cmd.tip_tilt_deg is None:
+        return int(cmd.steps[0]), int(cmd.steps[1])
+    i, j = cfg.gimbal.euler_sequence
     table = gimbalkit.LookupTable.fromFile(table_path, eulerI=i, eulerJ=j)
     sol = gimbalkit.stepCountsForTipTilt(
-        table, *(math.radians(a) for a in cmd["tip_tilt_deg"]),
-        *(math.radians(a) for a in mot["initial_angles_deg"]), math.radians(mot["step_angle_deg"]))
+        table, *(math.radians(a) for a in cmd.tip_tilt_deg),
+        *(math.radians(a) for a in mot.initial_angles_deg), math.radians(mot.step_angle_deg))
     return sol.steps1, sol.steps2
 
 
@@ -121,38 +121,38 @@ def build(config: ScenarioConfig | str | None = None, *,
         raise ValueError(f"parts = {parts!r}: allowed: a leading part of {PARTS!r}")
     cfg = config if isinstance(config, ScenarioConfig) else load_config(config)
     _check_supported(cfg)
-    sim_c, mot_c, gim_c = cfg["simulation"], cfg["motors"], cfg["gimbal"]
-    hub_c, plat_c = cfg["hub"], cfg["platform"]
+    sim_c, mot_c, gim_c = cfg.simulation, cfg.motors, cfg.gimbal
+    hub_c, plat_c = cfg.hub, cfg.platform
     deg = math.radians
-    prof_s = sim_c["profiler_step_s"] if profiler_step_s is None else profiler_step_s
+    prof_s = sim_c.profiler_step_s if profiler_step_s is None else profiler_step_s
     table_path = resolve_table_path(cfg)
-    eulerI, eulerJ = gim_c["euler_sequence"]
+    eulerI, eulerJ = gim_c.euler_sequence
     steps = _step_counts(cfg, table_path)
-    theta0 = [deg(a) for a in mot_c["initial_angles_deg"]]
+    theta0 = [deg(a) for a in mot_c.initial_angles_deg]
 
-    first, second = mot_c["order"][0] - 1, mot_c["order"][1] - 1
-    first_end = abs(steps[first]) * mot_c["step_time_s"]
+    first, second = mot_c.order[0] - 1, mot_c.order[1] - 1
+    first_end = abs(steps[first]) * mot_c.step_time_used_s
     second_start = (math.ceil(round(first_end / prof_s, 9)) * prof_s if steps[second]
                     else first_end)
-    motion_end = (second_start + abs(steps[second]) * mot_c["step_time_s"]
+    motion_end = (second_start + abs(steps[second]) * mot_c.step_time_used_s
                   if abs(steps[0]) + abs(steps[1]) else 0.0)
-    stop_s = sim_c["stop_time_s"] if sim_c["stop_time_s"] is not None else motion_end + 8.0
+    stop_s = sim_c.stop_time_s if sim_c.stop_time_s is not None else motion_end + 8.0
 
     sim = SimulationBaseClass.SimBaseClass()
     proc = sim.CreateNewProcess("gimbalProcess", 10)
     proc.addTask(sim.CreateNewTask("profilerTask", _ns(prof_s)), 30)
-    proc.addTask(sim.CreateNewTask("dynamicsTask", _ns(sim_c["dynamics_step_s"])), 20)
-    proc.addTask(sim.CreateNewTask("outputTask", _ns(sim_c["output_step_s"])), 10)
+    proc.addTask(sim.CreateNewTask("dynamicsTask", _ns(sim_c.dynamics_step_s)), 20)
+    proc.addTask(sim.CreateNewTask("outputTask", _ns(sim_c.output_step_s)), 10)
     keep: list = []
 
     controller = stepController.StepController()
     controller.ModelTag = "stepController"
-    controller.setFirstMotor(mot_c["order"][0])
-    if "tip_tilt_deg" in cfg["command"]:  # the controller solves the inverse lookup itself
+    controller.setFirstMotor(mot_c.order[0])
+    if cfg.command.tip_tilt_deg is not None:  # the controller solves the inverse lookup itself
         controller.setTableFile(table_path, eulerI, eulerJ)
-        controller.setStepAngle(deg(mot_c["step_angle_deg"]))
+        controller.setStepAngle(deg(mot_c.step_angle_deg))
         ref = gimbalkit_bsk.messaging.GimbalTipTiltRefMsgPayload()
-        ref.tipRef, ref.tiltRef = (deg(a) for a in cfg["command"]["tip_tilt_deg"])
+        ref.tipRef, ref.tiltRef = (deg(a) for a in cfg.command.tip_tilt_deg)
         ref_msg = gimbalkit_bsk.messaging.GimbalTipTiltRefMsg().write(ref)
         controller.tipTiltRefInMsg.subscribeTo(ref_msg)
         keep.append(ref_msg)
@@ -178,8 +178,8 @@ def build(config: ScenarioConfig | str | None = None, *,
             motor = bskStepperMotor.StepperMotor()
             motor.ModelTag = f"stepperMotor{k + 1}"
             motor.setThetaInit(theta0[k])
-            motor.setStepAngle(deg(mot_c["step_angle_deg"]))
-            motor.setStepTime(mot_c["step_time_s"])
+            motor.setStepAngle(deg(mot_c.step_angle_deg))
+            motor.setStepTime(mot_c.step_time_used_s)
             motor.motorStepCommandInMsg.subscribeTo(cmd_msgs[k])
             motors.append(motor)
     else:
@@ -187,8 +187,11 @@ def build(config: ScenarioConfig | str | None = None, *,
             motor = stepperMotor.StepperMotor()
             motor.ModelTag = f"stepperMotor{k + 1}"
             motor.setThetaInit(theta0[k])
-            motor.setStepAngle(deg(mot_c["step_angle_deg"]))
-            motor.setThetaDDotMax(deg(mot_c["max_accel_deg_s2"]))
+            motor.setStepAngle(deg(mot_c.step_angle_deg))
+            if mot_c.step_time_s is not None:  # the one the user gave
+                motor.setStepTime(mot_c.step_time_s)
+            else:
+                motor.setThetaDDotMax(deg(mot_c.max_accel_deg_s2))
             motors.append(motor)
         controller.motor1ProfileInMsg.subscribeTo(motors[0].stepperMotorProfileOutMsg)
         controller.motor2ProfileInMsg.subscribeTo(motors[1].stepperMotorProfileOutMsg)
@@ -199,11 +202,11 @@ def build(config: ScenarioConfig | str | None = None, *,
     gimbal.ModelTag = "gimbalProfiler"
     gimbal.setTableFile(table_path, eulerI, eulerJ)
     gimbal.setProfileHorizon(prof_s)
-    if gim_c["tip_limits_deg"] is not None:
-        gimbal.setTipLimits(*(deg(a) for a in gim_c["tip_limits_deg"]))
-    if gim_c["tilt_limits_deg"] is not None:
-        gimbal.setTiltLimits(*(deg(a) for a in gim_c["tilt_limits_deg"]))
-    gimbal.setLimitAction(gim_c["limit_action"])
+    if gim_c.tip_limits_deg is not None:
+        gimbal.setTipLimits(*(deg(a) for a in gim_c.tip_limits_deg))
+    if gim_c.tilt_limits_deg is not None:
+        gimbal.setTiltLimits(*(deg(a) for a in gim_c.tilt_limits_deg))
+    gimbal.setLimitAction(gim_c.limit_action)
     gimbal.motor1InMsg.subscribeTo(motors[0].stepperMotorOutMsg)
     gimbal.motor2InMsg.subscribeTo(motors[1].stepperMotorOutMsg)
     if basilisk_motors:
@@ -215,18 +218,18 @@ def build(config: ScenarioConfig | str | None = None, *,
     # Basilisk's spacecraft: hub plus the gimbaled platform as a prescribed-motion effector.
     sc = spacecraft.Spacecraft()
     sc.ModelTag = "spacecraft"
-    sc.hub.mHub = hub_c["mass_kg"]
-    sc.hub.IHubPntBc_B = np.array(hub_c["inertia_kg_m2"])
-    sc.hub.r_BcB_B = np.array(hub_c["r_BcB_B_m"])
-    sc.hub.sigma_BNInit = np.array(hub_c["sigma_BN"])
-    sc.hub.omega_BN_BInit = np.array(hub_c["omega_BN_B_rad_s"])
+    sc.hub.mHub = hub_c.mass_kg
+    sc.hub.IHubPntBc_B = np.array(hub_c.inertia_kg_m2)
+    sc.hub.r_BcB_B = np.array(hub_c.r_BcB_B_m)
+    sc.hub.sigma_BNInit = np.array(hub_c.sigma_BN)
+    sc.hub.omega_BN_BInit = np.array(hub_c.omega_BN_B_rad_s)
     eff = prescribedMotionStateEffector.PrescribedMotionStateEffector()
     eff.ModelTag = "gimbalPlatform"
-    eff.setMass(plat_c["mass_kg"])
-    eff.setIPntPc_P(np.array(plat_c["inertia_kg_m2"]))
-    eff.setR_PcP_P(np.array(plat_c["r_PcP_P_m"]))
-    eff.setR_MB_B(np.array(plat_c["r_MB_B_m"]))
-    eff.setSigma_MB(np.array(plat_c["sigma_MB"]))
+    eff.setMass(plat_c.mass_kg)
+    eff.setIPntPc_P(np.array(plat_c.inertia_kg_m2))
+    eff.setR_PcP_P(np.array(plat_c.r_PcP_P_m))
+    eff.setR_MB_B(np.array(plat_c.r_MB_B_m))
+    eff.setSigma_MB(np.array(plat_c.sigma_MB))
     table = gimbalkit.LookupTable.fromFile(table_path, eulerI=eulerI, eulerJ=eulerJ)
     sigma_PM0 = np.asarray(table.mrp(theta0[0], theta0[1]))
     eff.setSigma_PM(sigma_PM0)  # the platform's initial attitude, before the first message
@@ -275,16 +278,16 @@ def build(config: ScenarioConfig | str | None = None, *,
 
 def _initial_cm_state(cfg: ScenarioConfig, sigma_PM0: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Position and velocity of the system centre of mass for gimbalkit's initial r_BN, v_BN."""
-    hub_c, plat_c = cfg["hub"], cfg["platform"]
-    dcm_BM = rbk.MRP2C(np.array(plat_c["sigma_MB"])).T  # MRP2C gives [MB]
+    hub_c, plat_c = cfg.hub, cfg.platform
+    dcm_BM = rbk.MRP2C(np.array(plat_c.sigma_MB)).T  # MRP2C gives [MB]
     dcm_MP = rbk.MRP2C(sigma_PM0).T
-    r_PcB = np.array(plat_c["r_MB_B_m"]) + dcm_BM @ dcm_MP @ np.array(plat_c["r_PcP_P_m"])
-    m_hub, m_p = hub_c["mass_kg"], plat_c["mass_kg"]
-    c_B = (m_hub * np.array(hub_c["r_BcB_B_m"]) + m_p * r_PcB) / (m_hub + m_p)
-    dcm_NB = rbk.MRP2C(np.array(hub_c["sigma_BN"])).T
-    omega = np.array(hub_c["omega_BN_B_rad_s"])
-    r_CN = np.array(hub_c["r_BN_N_m"]) + dcm_NB @ c_B
-    v_CN = np.array(hub_c["v_BN_N_m_s"]) + dcm_NB @ np.cross(omega, c_B)
+    r_PcB = np.array(plat_c.r_MB_B_m) + dcm_BM @ dcm_MP @ np.array(plat_c.r_PcP_P_m)
+    m_hub, m_p = hub_c.mass_kg, plat_c.mass_kg
+    c_B = (m_hub * np.array(hub_c.r_BcB_B_m) + m_p * r_PcB) / (m_hub + m_p)
+    dcm_NB = rbk.MRP2C(np.array(hub_c.sigma_BN)).T
+    omega = np.array(hub_c.omega_BN_B_rad_s)
+    r_CN = np.array(hub_c.r_BN_N_m) + dcm_NB @ c_B
+    v_CN = np.array(hub_c.v_BN_N_m_s) + dcm_NB @ np.cross(omega, c_B)
     return r_CN, v_CN
 
 
@@ -293,7 +296,7 @@ def columns(run_: BasiliskGimbalSim) -> dict[str, np.ndarray]:
     rec = run_.recorders
     d = recorder_columns(rec)
     cfg = run_.config
-    m_sc = cfg["hub"]["mass_kg"] + cfg["platform"]["mass_kg"]
+    m_sc = cfg.hub.mass_kg + cfg.platform.mass_kg
     add_vector_columns(d, "P_N", m_sc * np.asarray(rec["sc"].v_CN_N))
     # About N's origin: the orbital part (m r_CN x v_CN) plus the part about the centre of mass.
     add_vector_columns(d, "H_N", np.asarray(rec["momentum"].totOrbAngMomPntN_N)
@@ -314,7 +317,7 @@ def run(show_plots: bool = False, config: Optional[str] = CONFIG,
     built.execute()
     data = columns(built)
     cfg = built.config
-    i, j = cfg["gimbal"]["euler_sequence"]
+    i, j = cfg.gimbal.euler_sequence
     table = gimbalkit.LookupTable.fromFile(resolve_table_path(cfg), eulerI=i, eulerJ=j)
     figures = scenario_figures(data, cfg, table)
     if show_plots:

@@ -1,97 +1,380 @@
-"""The scenario configuration: TOML in, validated values out, every error naming file, line and key.
+"""The scenario configuration: one typed schema from which parsing, defaults, the resolved file,
+error messages and the dispersible keys all follow.
 
-Every key is optional. Unknown keys, wrong types and out-of-range values raise
-:class:`ConfigError` naming the file and line, the key, the value and what is allowed.
+Each ``[section]`` of a scenario TOML is a frozen dataclass below; each of its keys is a field
+whose metadata (a :class:`Spec`) says what the key accepts. :func:`parse_config` walks the schema:
+unknown sections and keys, wrong types and values out of range raise :class:`ConfigError` naming
+the file and line, the key, the value *as written in the file* and what is allowed. Checks that
+the C++ core also makes (inertias, step parameters, tip/tilt limits, directions, time rounding)
+are the C++ validators, called here once. Times of the scheduler are integer nanoseconds: the
+three rates are stored as the nanoseconds they round to and compared as integers.
 """
 from __future__ import annotations
 
+import copy
 import math
 import re
 import tomllib
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any, Iterator
 
-__all__ = ["ConfigError", "ScenarioConfig", "load_config", "parse_config", "DEFAULTS", "dump_toml",
-           "STOP_MARGIN_S"]
+import numpy as np
+
+from . import _core as gk
+
+__all__ = ["ConfigError", "Spec", "ScenarioConfig", "SimulationConfig", "MotorsConfig",
+           "CommandConfig", "GimbalConfig", "HubConfig", "PlatformConfig", "ThrusterConfig",
+           "GravityConfig", "SECTIONS", "load_config", "parse_config", "dump_toml", "resolved_toml",
+           "split_key", "STOP_MARGIN_S", "DEFAULT_STEPS", "kMaxStopTime_s", "kMaxOutputRows"]
 
 
 class ConfigError(ValueError):
     """A configuration value is missing, unknown, of the wrong type or out of range."""
 
 
-_IDENTITY3 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+STOP_MARGIN_S = 8.0  # default stop time: end of the commanded motion + this
+DEFAULT_STEPS = (256, 256)  # the command when neither steps nor tip_tilt_deg is given
+kMaxSteps = 10_000_000  # [steps] per motor and command
+kMaxStopTime_s = 1.0e9  # [s] about 31.7 years; 1e18 ns, well inside uint64
+kMaxOutputRows = 10_000_000  # rows of states.csv (held in memory while the run lasts)
+# Magnitude bounds keep every product the dynamics forms (m r v, I omega^2, ...) finite.
+kMaxMass_kg = 1.0e12
+kMaxInertia_kg_m2 = 1.0e15
+kMaxLength_m = 1.0e12
+kMaxOffset_m = 1.0e6
+kMaxSpeed_m_s = 1.0e9
+kMaxRate_rad_s = 1.0e3
+kMaxMrp = 1.0e6
+kMaxAngle_deg = 1.0e6
+kMaxThrust_N = 1.0e9
+kMaxMu_m3_s2 = 1.0e22  # the Sun is 1.3e20
+kMinStep_s = 1.0e-9
+kMaxStep_s = 1.0e6
+kMaxAccel_deg_s2 = 1.0e12
 
-# Section -> key -> default (None: optional, no default; computed ones are filled in later).
-DEFAULTS: dict[str, dict[str, Any]] = {
-    "simulation": {
-        "stop_time_s": None,  # default: end of the commanded motion + 8 s
-        "dynamics_step_s": 0.01,
-        "profiler_step_s": 0.1,
-        "output_step_s": 0.1,
-        "coupling": "exact",
-    },
-    "motors": {
-        "step_angle_deg": 0.5,
-        "max_accel_deg_s2": 2.0,
-        "step_time_s": None,  # alternative to max_accel_deg_s2
-        "initial_angles_deg": [0.0, 0.0],
-        "order": [1, 2],
-    },
-    "command": {
-        "steps": None,  # exactly one of steps and tip_tilt_deg; [256, 256] when neither is given
-        "tip_tilt_deg": None,
-    },
-    "gimbal": {
-        "table": "default",
-        "euler_sequence": [1, 2],
-        "tip_limits_deg": [-25.0, 25.0],
-        "tilt_limits_deg": [-30.0, 30.0],
-        "limit_action": "reject",
-    },
-    "hub": {
-        "mass_kg": 800.0,
-        "inertia_kg_m2": [[900.0, 0.0, 0.0], [0.0, 800.0, 0.0], [0.0, 0.0, 600.0]],
-        "r_BcB_B_m": [0.0, 0.0, 0.0],
-        "r_BN_N_m": [0.0, 0.0, 0.0],
-        "v_BN_N_m_s": [0.0, 0.0, 0.0],
-        "sigma_BN": [0.0, 0.0, 0.0],
-        "omega_BN_B_rad_s": [0.0, 0.0, 0.0],
-    },
-    "platform": {
-        "mass_kg": 50.0,
-        "inertia_kg_m2": [[10.0, 0.0, 0.0], [0.0, 10.0, 0.0], [0.0, 0.0, 5.0]],
-        "r_PcP_P_m": [0.0, 0.0, 0.3],
-        "r_MB_B_m": [0.0, 0.0, -1.0],
-        "sigma_MB": [0.0, 0.0, 0.0],
-    },
-    "thruster": {
-        "thrust_N": 0.0,
-        "location_P_m": [0.0, 0.0, 0.5],
-        "direction_P": [0.0, 0.0, 1.0],
-    },
-    "gravity": {
-        "mu_m3_s2": 0.0,
-    },
+
+@dataclass(frozen=True)
+class Spec:
+    """What one key accepts.
+
+    kind: "float" (a number), "vector" (n numbers), "matrix" (3x3 numbers), "int_pair",
+    "str", "choice" (one of options), "interval" ([lower, upper] or [] for none).
+    Numbers must be finite and within [lo, hi] (lo excluded when lo_open); ints within options or
+    [lo, hi]. optional: the key may be left unset (None).
+    """
+
+    kind: str
+    n: int = 0
+    lo: float | None = None
+    hi: float | None = None
+    lo_open: bool = False
+    options: tuple = ()
+    optional: bool = False
+    doc: str = ""
+    expect: str = ""  # what the key accepts in words, when the kind's wording does not fit
+
+    @property
+    def numeric(self) -> bool:
+        """Whether the key holds real numbers (the keys a Monte Carlo campaign may disperse)."""
+        return self.kind in ("float", "vector", "matrix", "interval")
+
+    def allowed(self) -> str:
+        """What the key accepts, in words."""
+        if self.expect:
+            return self.expect
+        rng = self._range()
+        if self.kind == "float":
+            if self.lo == 0.0:
+                return ("a number > 0" if self.lo_open else "a number >= 0") + \
+                    f" and <= {_num(self.hi)}"
+            return "a number" + rng
+        if self.kind == "vector":
+            return f"a list of {self.n} numbers" + (", each" + rng if rng else "")
+        if self.kind == "matrix":
+            return "a 3x3 list of lists of numbers" + (", each" + rng if rng else "")
+        if self.kind == "interval":
+            return "[lower, upper] in degrees" + (", each" + rng if rng else "") + \
+                ", or [] for no limit"
+        if self.kind == "int_pair":
+            if self.options:
+                return "two whole numbers from {" + ", ".join(map(str, self.options)) + "}"
+            return f"two whole numbers within +-{_num(self.hi)}"
+        if self.kind == "choice":
+            return " or ".join(repr(o) for o in self.options)
+        return "a non-empty string"
+
+    def _range(self) -> str:
+        if self.lo is None and self.hi is None:
+            return ""
+        if self.lo is not None and self.hi is not None and self.lo == -self.hi:
+            return f" within +-{_num(self.hi)}"
+        left = "(" if self.lo_open else "["
+        return f" in {left}{_num(self.lo)}, {_num(self.hi)}]"
+
+
+def _num(x: float | None) -> str:
+    return "inf" if x is None else (str(int(x)) if float(x).is_integer() and abs(x) < 1e6
+                                    else f"{x:g}")
+
+
+def key(default: Any, kind: str, *, doc: str, **kw: Any) -> Any:
+    """A schema field: a TOML key with its default and what it accepts."""
+    return field(default=default, metadata={"spec": Spec(kind, doc=doc, **kw)})
+
+
+def derived(default: Any, doc: str) -> Any:
+    """A field computed from the keys (not a key; never read from or written to a file)."""
+    return field(default=default, metadata={"derived": doc})
+
+
+# ---- the schema ------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class SimulationConfig:
+    stop_time_s: float | None = key(None, "float", lo=0.0, lo_open=True, hi=kMaxStopTime_s,
+                                    optional=True,
+                                    doc="[s] default: end of the commanded motion + 8 s")
+    dynamics_step_s: float = key(0.01, "float", lo=kMinStep_s, hi=kMaxStep_s,
+                                 doc="[s] RK4 step, whole nanoseconds")
+    profiler_step_s: float = key(0.1, "float", lo=kMinStep_s, hi=kMaxStep_s,
+                                 doc="[s] controller, motors and profiler period, a multiple "
+                                     "of dynamics_step_s")
+    output_step_s: float = key(0.1, "float", lo=kMinStep_s, hi=kMaxStep_s,
+                               doc="[s] spacing of the rows of states.csv, a multiple of both "
+                                   "steps")
+    coupling: str = key("exact", "choice", options=("exact", "sampled"),
+                        doc="exact (analytic prescribed motion at every RK4 stage) or sampled")
+    dynamics_step_ns: int = derived(10_000_000, "[ns] dynamics_step_s rounded")
+    profiler_step_ns: int = derived(100_000_000, "[ns] profiler_step_s rounded")
+    output_step_ns: int = derived(100_000_000, "[ns] output_step_s rounded")
+
+
+@dataclass(frozen=True)
+class MotorsConfig:
+    step_angle_deg: float = key(0.5, "float", lo=0.0, lo_open=True, hi=360.0, doc="[deg]")
+    max_accel_deg_s2: float | None = key(2.0, "float", lo=0.0, lo_open=True,
+                                         hi=kMaxAccel_deg_s2, optional=True,
+                                         doc="[deg/s^2] or step_time_s (not both)")
+    step_time_s: float | None = key(None, "float", lo=kMinStep_s, hi=kMaxStep_s, optional=True,
+                                    doc="[s] alternative to max_accel_deg_s2")
+    initial_angles_deg: tuple[float, float] = key((0.0, 0.0), "vector", n=2, lo=-kMaxAngle_deg,
+                                                  hi=kMaxAngle_deg, doc="[deg]")
+    order: tuple[int, int] = key((1, 2), "int_pair", options=(1, 2), expect="[1, 2] or [2, 1]",
+                                 doc="[1, 2]: motor 1 moves first; or [2, 1]")
+    step_nanos: int = derived(1_000_000_000, "[ns] the step time, rounded by the C++ core")
+
+    @property
+    def step_time_used_s(self) -> float:
+        """[s] the step time the motors use (step_nanos), whichever key gave it."""
+        return gk.nano2sec(self.step_nanos)
+
+
+@dataclass(frozen=True)
+class CommandConfig:
+    steps: tuple[int, int] | None = key(None, "int_pair", hi=kMaxSteps, optional=True,
+                                        expect=f"two whole step counts within +-{kMaxSteps}",
+                                        doc="[steps] motor 1, motor 2; [256, 256] by default")
+    tip_tilt_deg: tuple[float, float] | None = key(None, "vector", n=2, lo=-kMaxAngle_deg,
+                                                   hi=kMaxAngle_deg, optional=True,
+                                                   doc="[deg] reference; exactly one of the two")
+
+
+@dataclass(frozen=True)
+class GimbalConfig:
+    table: str = key("default", "str", expect='"default" or a CSV path', doc='"default" or a CSV path relative to the config')
+    euler_sequence: tuple[int, int] = key((1, 2), "int_pair", options=(1, 2, 3),
+                                          expect="two different axes from {1, 2, 3}",
+                                          doc="(i-j) sequence of tip and tilt")
+    tip_limits_deg: tuple[float, float] | None = key(None, "interval", lo=-kMaxAngle_deg,
+                                                     hi=kMaxAngle_deg, optional=True,
+                                                     doc="[deg] [] for no limit (the default)")
+    tilt_limits_deg: tuple[float, float] | None = key(None, "interval", lo=-kMaxAngle_deg,
+                                                      hi=kMaxAngle_deg, optional=True,
+                                                      doc="[deg] [] for no limit (the default)")
+    limit_action: str = key("reject", "choice", options=("reject", "flag"), doc="")
+
+
+_I_HUB = ((900.0, 0.0, 0.0), (0.0, 800.0, 0.0), (0.0, 0.0, 600.0))
+_I_PLATFORM = ((10.0, 0.0, 0.0), (0.0, 10.0, 0.0), (0.0, 0.0, 5.0))
+_ZERO3 = (0.0, 0.0, 0.0)
+
+
+def _mass(default: float) -> Any:
+    return key(default, "float", lo=0.0, lo_open=True, hi=kMaxMass_kg, doc="[kg]")
+
+
+def _inertia(default: Any, doc: str) -> Any:
+    return key(default, "matrix", lo=-kMaxInertia_kg_m2, hi=kMaxInertia_kg_m2, doc=doc)
+
+
+def _vec3(default: Any, bound: float, doc: str) -> Any:
+    return key(default, "vector", n=3, lo=-bound, hi=bound, doc=doc)
+
+
+@dataclass(frozen=True)
+class HubConfig:
+    mass_kg: float = _mass(800.0)
+    inertia_kg_m2: tuple = _inertia(_I_HUB, "[kg m^2] about the hub CM, B frame")
+    r_BcB_B_m: tuple = _vec3(_ZERO3, kMaxOffset_m, "[m]")
+    r_BN_N_m: tuple = _vec3(_ZERO3, kMaxLength_m, "[m]")
+    v_BN_N_m_s: tuple = _vec3(_ZERO3, kMaxSpeed_m_s, "[m/s]")
+    sigma_BN: tuple = _vec3(_ZERO3, kMaxMrp, "[-] MRP")
+    omega_BN_B_rad_s: tuple = _vec3(_ZERO3, kMaxRate_rad_s, "[rad/s]")
+
+
+@dataclass(frozen=True)
+class PlatformConfig:
+    mass_kg: float = _mass(50.0)
+    inertia_kg_m2: tuple = _inertia(_I_PLATFORM, "[kg m^2] about its CM, P frame")
+    r_PcP_P_m: tuple = _vec3((0.0, 0.0, 0.3), kMaxOffset_m, "[m]")
+    r_MB_B_m: tuple = _vec3((0.0, 0.0, -1.0), kMaxOffset_m, "[m]")
+    sigma_MB: tuple = _vec3(_ZERO3, kMaxMrp, "[-] MRP")
+
+
+@dataclass(frozen=True)
+class ThrusterConfig:
+    thrust_N: float = key(0.0, "float", lo=0.0, hi=kMaxThrust_N, doc="[N] 0: no thruster")
+    location_P_m: tuple = _vec3((0.0, 0.0, 0.5), kMaxOffset_m, "[m]")
+    direction_P: tuple = _vec3((0.0, 0.0, 1.0), kMaxLength_m,
+                               "[-] direction of the force on the spacecraft (normalised)")
+
+
+@dataclass(frozen=True)
+class GravityConfig:
+    mu_m3_s2: float = key(0.0, "float", lo=0.0, hi=kMaxMu_m3_s2, doc="[m^3/s^2] 0: free space")
+
+
+SECTIONS: dict[str, type] = {
+    "simulation": SimulationConfig, "motors": MotorsConfig, "command": CommandConfig,
+    "gimbal": GimbalConfig, "hub": HubConfig, "platform": PlatformConfig,
+    "thruster": ThrusterConfig, "gravity": GravityConfig,
 }
 
-_DEFAULT_STEPS = [256, 256]
-STOP_MARGIN_S = 8.0  # default stop time: end of the commanded motion + this
-_MAX_STEPS = 10_000_000
 
+def keys_of(section_type: type) -> dict[str, Spec]:
+    """The keys of a section and their specs, in schema order."""
+    return {f.name: f.metadata["spec"] for f in fields(section_type) if "spec" in f.metadata}
+
+
+@dataclass(frozen=True)
+class ScenarioConfig:
+    """A validated scenario: one typed section per TOML table, plus where it came from."""
+
+    simulation: SimulationConfig = SimulationConfig()
+    motors: MotorsConfig = MotorsConfig()
+    command: CommandConfig = CommandConfig(steps=DEFAULT_STEPS)
+    gimbal: GimbalConfig = GimbalConfig()
+    hub: HubConfig = HubConfig()
+    platform: PlatformConfig = PlatformConfig()
+    thruster: ThrusterConfig = ThrusterConfig()
+    gravity: GravityConfig = GravityConfig()
+    base_dir: Path = field(default=Path("."), compare=False)  # relative table paths
+    source: str = field(default="<defaults>", compare=False)  # file name or "<defaults>"
+    text: str = field(default="", compare=False, repr=False)  # the file's text
+    data: dict = field(default_factory=dict, compare=False, repr=False)  # the parsed TOML
+
+    def where(self, section: str, key_name: str | None = None) -> str:
+        """'file:line' of a key (or section) given in the file, else the file name."""
+        return _Locator(self.source, self.text).where(section, key_name)
+
+    def value(self, dotted: str) -> Any:
+        """The value of 'section.key' or an element 'section.key[i]' / 'section.key[i][j]'."""
+        s, k, idx = split_key(dotted)
+        v = getattr(getattr(self, s), k)
+        for i in idx:
+            v = v[i]
+        return v
+
+    def dispersible(self) -> dict[str, float]:
+        """Every real-valued key this config has a value for, element by element, dotted
+        ('hub.mass_kg', 'platform.r_PcP_P_m[2]', 'hub.inertia_kg_m2[0][1]'), with its value."""
+        out: dict[str, float] = {}
+        for s, cls in SECTIONS.items():
+            for k, spec in keys_of(cls).items():
+                v = getattr(getattr(self, s), k)
+                if not spec.numeric or v is None:
+                    continue
+                for suffix, x in _elements(v):
+                    out[f"{s}.{k}{suffix}"] = float(x)
+        return out
+
+    def with_values(self, values: dict[str, float]) -> "ScenarioConfig":
+        """This config with some dispersible values replaced, validated again like a file.
+        Errors name the key and say the value was dispersed."""
+        data = copy.deepcopy(self.data)
+        changed: set[tuple[str, str]] = set()
+        for dotted, x in values.items():
+            s, k, idx = split_key(dotted)
+            spec = keys_of(SECTIONS[s]).get(k)
+            if spec is None or not spec.numeric:
+                raise ConfigError(f"{dotted}: not a real-valued scenario key")
+            current = _to_lists(getattr(getattr(self, s), k))
+            if idx:
+                target = current
+                for i in idx[:-1]:
+                    target = target[i]
+                target[idx[-1]] = x
+            else:
+                current = x
+            data.setdefault(s, {})[k] = current
+            changed.add((s, k))
+        return _parse(data, source=self.source, text=self.text, base_dir=self.base_dir,
+                      dispersed=changed)
+
+
+def split_key(dotted: str) -> tuple[str, str, tuple[int, ...]]:
+    """'hub.inertia_kg_m2[0][1]' -> ('hub', 'inertia_kg_m2', (0, 1)); ConfigError if the key is
+    not a scenario key or the indices do not fit its shape."""
+    m = re.fullmatch(r"([A-Za-z_]\w*)\.([A-Za-z_]\w*)((?:\[\d+\])*)", dotted)
+    if not m:
+        raise ConfigError(f"{dotted!r} is not a dotted key: expected 'section.key', "
+                          "'section.key[i]' or 'section.key[i][j]'")
+    s, k = m.group(1), m.group(2)
+    idx = tuple(int(i) for i in re.findall(r"\[(\d+)\]", m.group(3)))
+    if s not in SECTIONS:
+        raise ConfigError(f"{dotted!r}: no section [{s}]: expected one of "
+                          + ", ".join(SECTIONS))
+    specs = keys_of(SECTIONS[s])
+    if k not in specs:
+        raise ConfigError(f"{dotted!r}: [{s}] has no key {k}: expected one of "
+                          + ", ".join(specs))
+    spec = specs[k]
+    shape = {"float": (), "vector": (spec.n,), "matrix": (3, 3), "interval": (2,)}.get(spec.kind)
+    if shape is None:
+        raise ConfigError(f"{dotted!r}: [{s}] {k} is not a real-valued key ({spec.allowed()})")
+    if idx and (len(idx) != len(shape) or any(i >= n for i, n in zip(idx, shape))):
+        dims = "".join(f"[0..{n - 1}]" for n in shape) or "no index"
+        raise ConfigError(f"{dotted!r}: [{s}] {k} takes {dims}")
+    return s, k, idx
+
+
+def _elements(v: Any, suffix: str = "") -> Iterator[tuple[str, float]]:
+    if isinstance(v, (tuple, list)):
+        for i, x in enumerate(v):
+            yield from _elements(x, f"{suffix}[{i}]")
+    else:
+        yield suffix, v
+
+
+def _to_lists(v: Any) -> Any:
+    return [_to_lists(x) for x in v] if isinstance(v, (tuple, list)) else v
+
+
+# ---- locating keys and their text in the file -----------------------------------------------
 
 class _Locator:
-    """Finds the line of `[section]` / `key = ...` in the TOML text, for error messages."""
+    """Finds the line of `[section]` / `key = ...` in the TOML text, and the value's text."""
 
     def __init__(self, path: str, text: str) -> None:
         self.path = path
         self.lines = text.splitlines()
 
-    def line(self, section: str, key: str | None = None) -> int | None:
+    def line(self, section: str, key_name: str | None = None) -> int | None:
         in_section = False
         header = re.compile(r"^\s*\[\s*" + re.escape(section) + r"\s*\]\s*(#.*)?$")
         any_header = re.compile(r"^\s*\[")
-        key_re = re.compile(r"^\s*" + re.escape(key) + r"\s*=") if key else None
+        key_re = re.compile(r"^\s*" + re.escape(key_name) + r"\s*=") if key_name else None
         for number, text in enumerate(self.lines, start=1):
             if header.match(text):
                 if key_re is None:
@@ -104,250 +387,282 @@ class _Locator:
                 return number
         return None
 
-    def where(self, section: str, key: str | None = None) -> str:
-        line = self.line(section, key)
+    def where(self, section: str, key_name: str | None = None) -> str:
+        line = self.line(section, key_name)
         return f"{self.path}:{line}" if line else self.path
 
+    def text_of(self, section: str, key_name: str) -> str | None:
+        """The value of `key = value` as written (comments dropped, lines joined)."""
+        line = self.line(section, key_name)
+        if line is None:
+            return None
+        rest = self.lines[line - 1].split("=", 1)[1]
+        out: list[str] = []
+        depth, quote = 0, ""
+        k = line
+        while True:
+            for ch in rest:
+                if quote:
+                    out.append(ch)
+                    if ch == quote:
+                        quote = ""
+                    continue
+                if ch == "#":
+                    break
+                if ch in "\"'":
+                    quote = ch
+                elif ch in "[{":
+                    depth += 1
+                elif ch in "]}":
+                    depth -= 1
+                out.append(ch)
+            if depth <= 0 or k >= len(self.lines):
+                break
+            rest = self.lines[k]
+            out.append(" ")
+            k += 1
+        return re.sub(r"\s+", " ", "".join(out)).strip() or None
 
-@dataclass(frozen=True)
-class ScenarioConfig:
-    """Validated scenario values (SI units and radians are converted by the scenario)."""
 
-    values: dict[str, dict[str, Any]]  # every section and key, defaults filled in
-    base_dir: Path  # relative table paths resolve against this
-    source: str  # file name, or "<defaults>"
-    lines: dict[tuple[str, str], int] = field(default_factory=dict)  # (section, key) -> line
+# ---- parsing -----------------------------------------------------------------------------------
 
-    def __getitem__(self, section: str) -> dict[str, Any]:
-        return self.values[section]
+class _Context:
+    """Error messages of one parse: file, line, key, the value as written and what is allowed."""
 
-    def where(self, section: str, key: str) -> str:
-        """'file:line' of a key given in the file, else the file name."""
-        line = self.lines.get((section, key))
-        return f"{self.source}:{line}" if line else self.source
-
-
-def _fmt(value: Any) -> str:
-    return repr(value)
-
-
-class _Checker:
-    def __init__(self, loc: _Locator) -> None:
+    def __init__(self, loc: _Locator, data: dict, dispersed: set[tuple[str, str]]) -> None:
         self.loc = loc
+        self.data = data
+        self.dispersed = dispersed
 
-    def fail(self, section: str, key: str, value: Any, allowed: str) -> ConfigError:
+    def written(self, section: str, key_name: str, value: Any) -> str:
+        if (section, key_name) not in self.dispersed:
+            text = self.loc.text_of(section, key_name)
+            if text is not None:
+                return text
+        return _toml_value(value) if _writable(value) else repr(value)
+
+    def fail(self, section: str, key_name: str, value: Any, allowed: str) -> ConfigError:
+        note = " (as dispersed)" if (section, key_name) in self.dispersed else ""
         return ConfigError(
-            f"{self.loc.where(section, key)}: [{section}] {key} = {_fmt(value)} is invalid: "
-            f"expected {allowed}"
-        )
+            f"{self.loc.where(section, key_name)}: [{section}] {key_name} = "
+            f"{self.written(section, key_name, value)}{note} is invalid: expected {allowed}")
 
-    def number(self, s: str, k: str, v: Any, *, positive: bool = False,
-               nonnegative: bool = False) -> float:
-        if isinstance(v, bool) or not isinstance(v, (int, float)):
-            raise self.fail(s, k, v, "a number")
-        x = float(v)
-        if not math.isfinite(x):
-            raise self.fail(s, k, v, "a finite number")
-        if positive and not x > 0.0:
-            raise self.fail(s, k, v, "a number > 0")
-        if nonnegative and not x >= 0.0:
-            raise self.fail(s, k, v, "a number >= 0")
-        return x
+    def given(self, section: str, key_name: str) -> bool:
+        return key_name in self.data.get(section, {})
 
-    def vector(self, s: str, k: str, v: Any, n: int) -> list[float]:
-        if not isinstance(v, list) or len(v) != n:
-            raise self.fail(s, k, v, f"a list of {n} numbers")
-        out = []
-        for x in v:
-            if isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x):
-                raise self.fail(s, k, v, f"a list of {n} finite numbers")
-            out.append(float(x))
-        return out
 
-    def matrix3(self, s: str, k: str, v: Any) -> list[list[float]]:
-        if not isinstance(v, list) or len(v) != 3:
-            raise self.fail(s, k, v, "a 3x3 list of lists of numbers")
-        return [self.vector(s, k, row, 3) for row in v]
+def _is_number(x: Any) -> bool:
+    return isinstance(x, (int, float)) and not isinstance(x, bool)
 
-    def int_pair(self, s: str, k: str, v: Any, allowed: str,
-                 ok: Callable[[int], bool]) -> list[int]:
-        if (not isinstance(v, list) or len(v) != 2
-                or any(isinstance(x, bool) or not isinstance(x, int) or not ok(x) for x in v)):
-            raise self.fail(s, k, v, allowed)
-        return [int(x) for x in v]
 
-    def interval(self, s: str, k: str, v: Any) -> list[float]:
-        lo, hi = self.vector(s, k, v, 2)
-        if not lo < hi:
-            raise self.fail(s, k, v, "[lower, upper] with lower < upper")
-        return [lo, hi]
+def _convert(ctx: _Context, s: str, k: str, spec: Spec, v: Any) -> Any:
+    """A TOML value checked against its spec and converted to the schema's type."""
+    if v is None:
+        return None
+    seq = (list, tuple)
 
-    def choice(self, s: str, k: str, v: Any, options: tuple[str, ...]) -> str:
-        if not isinstance(v, str) or v not in options:
-            raise self.fail(s, k, v, " or ".join(repr(o) for o in options))
+    def bad() -> ConfigError:
+        return ctx.fail(s, k, v, spec.allowed())
+
+    def real(x: Any) -> float:
+        if not _is_number(x):
+            raise bad()
+        try:
+            f = float(x)
+        except OverflowError:  # a TOML integer beyond double range
+            raise bad() from None
+        if not math.isfinite(f):
+            raise bad()
+        if spec.lo is not None and (f < spec.lo or (spec.lo_open and f == spec.lo)):
+            raise bad()
+        if spec.hi is not None and f > spec.hi:
+            raise bad()
+        return f
+
+    if spec.kind == "float":
+        return real(v)
+    if spec.kind in ("vector", "interval"):
+        if spec.kind == "interval" and isinstance(v, seq) and len(v) == 0:
+            return None
+        n = 2 if spec.kind == "interval" else spec.n
+        if not isinstance(v, seq) or len(v) != n:
+            raise bad()
+        return tuple(real(x) for x in v)
+    if spec.kind == "matrix":
+        if not isinstance(v, seq) or len(v) != 3 or any(
+                not isinstance(r, seq) or len(r) != 3 for r in v):
+            raise bad()
+        return tuple(tuple(real(x) for x in row) for row in v)
+    if spec.kind == "int_pair":
+        if (not isinstance(v, seq) or len(v) != 2
+                or any(isinstance(x, bool) or not isinstance(x, int) for x in v)):
+            raise bad()
+        if spec.options and any(x not in spec.options for x in v):
+            raise bad()
+        if spec.hi is not None and any(abs(x) > spec.hi for x in v):
+            raise bad()
+        return (int(v[0]), int(v[1]))
+    if spec.kind == "choice":
+        if not isinstance(v, str) or v not in spec.options:
+            raise bad()
         return v
+    if not isinstance(v, str) or not v:
+        raise bad()
+    return v
 
 
-def _is_multiple(big: float, small: float) -> bool:
-    ratio = big / small
-    return abs(ratio - round(ratio)) <= 1e-9 * max(1.0, ratio) and round(ratio) >= 1
+def _section(ctx: _Context, s: str, cls: type) -> Any:
+    body = ctx.data.get(s, {})
+    values = {}
+    for f in fields(cls):
+        spec = f.metadata.get("spec")
+        if spec is None:
+            continue
+        values[f.name] = _convert(ctx, s, f.name, spec, body.get(f.name, f.default))
+    return cls(**values)
+
+
+def _cxx(ctx: _Context, s: str, k: str, value: Any, allowed: str, check: Any, *,
+         detail: bool = True) -> Any:
+    """Run a C++ validator; its ValueError becomes a ConfigError naming the key (with the C++
+    reason when ``detail``: only where that reason speaks of the config's own quantities)."""
+    try:
+        return check()
+    except ValueError as exc:
+        raise ctx.fail(s, k, value, f"{allowed}: {exc}" if detail else allowed) from None
+
+
+def _step_ns(ctx: _Context, k: str, value: float) -> int:
+    return _cxx(ctx, "simulation", k, value, "a step of at least 1 ns",
+                lambda: gk.sec2nano(value), detail=False)
+
+
+def _check_simulation(ctx: _Context, c: SimulationConfig) -> SimulationConfig:
+    dyn = _step_ns(ctx, "dynamics_step_s", c.dynamics_step_s)
+    prof = _step_ns(ctx, "profiler_step_s", c.profiler_step_s)
+    out = _step_ns(ctx, "output_step_s", c.output_step_s)
+    w = ctx.written
+    if prof % dyn:
+        raise ctx.fail("simulation", "profiler_step_s", c.profiler_step_s,
+                       f"a whole multiple of dynamics_step_s = "
+                       f"{w('simulation', 'dynamics_step_s', c.dynamics_step_s)} ({dyn} ns); "
+                       f"it is {prof} ns")
+    if out % dyn or out % prof:
+        raise ctx.fail("simulation", "output_step_s", c.output_step_s,
+                       f"a multiple of both dynamics_step_s = "
+                       f"{w('simulation', 'dynamics_step_s', c.dynamics_step_s)} ({dyn} ns) and "
+                       f"profiler_step_s = {w('simulation', 'profiler_step_s', c.profiler_step_s)}"
+                       f" ({prof} ns); it is {out} ns")
+    stop_ns = None if c.stop_time_s is None else gk.sec2nano(c.stop_time_s)
+    if stop_ns is not None and stop_ns // out + 1 > kMaxOutputRows:
+        raise ctx.fail("simulation", "stop_time_s", c.stop_time_s,
+                       f"at most {kMaxOutputRows} rows of output: stop_time_s / output_step_s "
+                       f"= {stop_ns // out} with output_step_s = "
+                       f"{w('simulation', 'output_step_s', c.output_step_s)}")
+    # Stored as the nanoseconds they round to.
+    return replace(c, dynamics_step_s=gk.nano2sec(dyn), profiler_step_s=gk.nano2sec(prof),
+                   output_step_s=gk.nano2sec(out), dynamics_step_ns=dyn, profiler_step_ns=prof,
+                   output_step_ns=out)
+
+
+def _check_motors(ctx: _Context, c: MotorsConfig) -> MotorsConfig:
+    if ctx.given("motors", "step_time_s") and ctx.given("motors", "max_accel_deg_s2"):
+        raise ctx.fail("motors", "step_time_s", c.step_time_s,
+                       "either step_time_s or max_accel_deg_s2, not both")
+    if sorted(c.order) != [1, 2]:
+        raise ctx.fail("motors", "order", c.order, "[1, 2] or [2, 1]")
+    angle = math.radians(c.step_angle_deg)
+    if c.step_time_s is not None:
+        p = _cxx(ctx, "motors", "step_time_s", c.step_time_s, "a step time of at least 1 ns",
+                 lambda: gk.StepperParams.fromStepTime(angle, c.step_time_s), detail=False)
+        return replace(c, max_accel_deg_s2=None, step_nanos=p.stepNanos)
+    p = _cxx(ctx, "motors", "max_accel_deg_s2", c.max_accel_deg_s2,
+             "an acceleration whose step time 2 sqrt(step_angle_deg / max_accel_deg_s2) is "
+             f"between 1 ns and 9.2e9 s (step_angle_deg = "
+             f"{ctx.written('motors', 'step_angle_deg', c.step_angle_deg)})",
+             lambda: gk.StepperParams.fromMaxAcceleration(angle, math.radians(c.max_accel_deg_s2)),
+             detail=False)
+    return replace(c, step_nanos=p.stepNanos)
+
+
+def _check_command(ctx: _Context, c: CommandConfig) -> CommandConfig:
+    if c.steps is not None and c.tip_tilt_deg is not None:
+        raise ctx.fail("command", "tip_tilt_deg", c.tip_tilt_deg,
+                       "exactly one of steps and tip_tilt_deg")
+    if c.steps is None and c.tip_tilt_deg is None:
+        return replace(c, steps=DEFAULT_STEPS)
+    return c
+
+
+def _check_gimbal(ctx: _Context, c: GimbalConfig) -> GimbalConfig:
+    if c.euler_sequence[0] == c.euler_sequence[1]:
+        raise ctx.fail("gimbal", "euler_sequence", c.euler_sequence,
+                       "two different axes from {1, 2, 3}")
+    for k in ("tip_limits_deg", "tilt_limits_deg"):
+        lim = getattr(c, k)
+        if lim is None:
+            continue
+        t = gk.TipTiltLimits()
+        if k == "tip_limits_deg":
+            t.tipMin, t.tipMax = (math.radians(a) for a in lim)
+        else:
+            t.tiltMin, t.tiltMax = (math.radians(a) for a in lim)
+        try:
+            t.validate()
+        except ValueError:
+            raise ctx.fail("gimbal", k, lim, "[lower, upper] with lower <= upper, "
+                                             "or [] for no limit") from None
+    return c
+
+
+def _check_body(ctx: _Context, s: str, c: Any) -> Any:
+    _cxx(ctx, s, "inertia_kg_m2", c.inertia_kg_m2, "a physical inertia",
+         lambda: gk.requireInertia("the inertia", np.array(c.inertia_kg_m2)))
+    return c
+
+
+def _check_thruster(ctx: _Context, c: ThrusterConfig) -> ThrusterConfig:
+    d = _cxx(ctx, "thruster", "direction_P", c.direction_P, "a nonzero direction",
+             lambda: gk.normalizedAxis("direction_P", np.array(c.direction_P)))
+    return replace(c, direction_P=tuple(float(x) for x in d))
 
 
 def parse_config(data: dict[str, Any], *, source: str = "<defaults>", text: str = "",
                  base_dir: Path | None = None) -> ScenarioConfig:
-    """Validate a parsed TOML document; fill in defaults."""
+    """Validate a parsed TOML document against the schema; fill in defaults."""
+    return _parse(data, source=source, text=text, base_dir=base_dir, dispersed=set())
+
+
+def _parse(data: dict[str, Any], *, source: str, text: str, base_dir: Path | None,
+           dispersed: set[tuple[str, str]]) -> ScenarioConfig:
     loc = _Locator(source, text)
-    chk = _Checker(loc)
-    for section, body in data.items():
-        if section not in DEFAULTS:
-            raise ConfigError(
-                f"{loc.where(section)}: unknown section [{section}]: expected one of "
-                + ", ".join(f"[{s}]" for s in DEFAULTS))
+    for s, body in data.items():
+        if s not in SECTIONS:
+            raise ConfigError(f"{loc.where(s)}: unknown section [{s}]: expected one of "
+                              + ", ".join(f"[{x}]" for x in SECTIONS))
         if not isinstance(body, dict):
-            raise ConfigError(f"{loc.where(section)}: [{section}] must be a table, got {body!r}")
-        for key in body:
-            if key not in DEFAULTS[section]:
-                raise ConfigError(
-                    f"{loc.where(section, key)}: unknown key [{section}] {key}: expected one of "
-                    + ", ".join(DEFAULTS[section]))
-
-    raw = {s: {**d, **data.get(s, {})} for s, d in DEFAULTS.items()}
-    given = {s: set(data.get(s, {})) for s in DEFAULTS}
-    v: dict[str, dict[str, Any]] = {s: {} for s in DEFAULTS}
-
-    # [motors]
-    m, mv = raw["motors"], v["motors"]
-    mv["step_angle_deg"] = chk.number("motors", "step_angle_deg", m["step_angle_deg"],
-                                      positive=True)
-    if "step_time_s" in given["motors"] and "max_accel_deg_s2" in given["motors"]:
-        raise chk.fail("motors", "step_time_s", m["step_time_s"],
-                       "either step_time_s or max_accel_deg_s2, not both")
-    if m["step_time_s"] is not None:
-        mv["step_time_s"] = chk.number("motors", "step_time_s", m["step_time_s"], positive=True)
-        mv["max_accel_deg_s2"] = 4.0 * mv["step_angle_deg"] / mv["step_time_s"] ** 2
-    else:
-        mv["max_accel_deg_s2"] = chk.number("motors", "max_accel_deg_s2", m["max_accel_deg_s2"],
-                                            positive=True)
-        mv["step_time_s"] = 2.0 * math.sqrt(mv["step_angle_deg"] / mv["max_accel_deg_s2"])
-    mv["initial_angles_deg"] = chk.vector("motors", "initial_angles_deg",
-                                          m["initial_angles_deg"], 2)
-    mv["order"] = chk.int_pair("motors", "order", m["order"], "[1, 2] or [2, 1]",
-                               lambda x: x in (1, 2))
-    if sorted(mv["order"]) != [1, 2]:
-        raise chk.fail("motors", "order", m["order"], "[1, 2] or [2, 1]")
-
-    # [command]
-    c, cv = raw["command"], v["command"]
-    if c["steps"] is not None and c["tip_tilt_deg"] is not None:
-        raise chk.fail("command", "tip_tilt_deg", c["tip_tilt_deg"],
-                       "exactly one of steps and tip_tilt_deg")
-    if c["tip_tilt_deg"] is not None:
-        cv["tip_tilt_deg"] = chk.vector("command", "tip_tilt_deg", c["tip_tilt_deg"], 2)
-    else:
-        steps = _DEFAULT_STEPS if c["steps"] is None else c["steps"]
-        cv["steps"] = chk.int_pair("command", "steps", steps,
-                                   f"two whole step counts within +-{_MAX_STEPS}",
-                                   lambda x: abs(x) <= _MAX_STEPS)
-
-    # [gimbal]
-    g, gv = raw["gimbal"], v["gimbal"]
-    if not isinstance(g["table"], str) or not g["table"]:
-        raise chk.fail("gimbal", "table", g["table"], '"default" or a CSV path')
-    gv["table"] = g["table"]
-    seq = chk.int_pair("gimbal", "euler_sequence", g["euler_sequence"],
-                       "two different axes from {1, 2, 3}", lambda x: x in (1, 2, 3))
-    if seq[0] == seq[1]:
-        raise chk.fail("gimbal", "euler_sequence", g["euler_sequence"],
-                       "two different axes from {1, 2, 3}")
-    gv["euler_sequence"] = seq
-    for key in ("tip_limits_deg", "tilt_limits_deg"):  # [] means no limit
-        gv[key] = None if g[key] == [] else chk.interval("gimbal", key, g[key])
-    gv["limit_action"] = chk.choice("gimbal", "limit_action", g["limit_action"],
-                                    ("reject", "flag"))
-
-    # [hub], [platform]
+            raise ConfigError(f"{loc.where(s)}: [{s}] must be a table, got {body!r}")
+        specs = keys_of(SECTIONS[s])
+        for k in body:
+            if k not in specs:
+                raise ConfigError(f"{loc.where(s, k)}: unknown key [{s}] {k}: expected one of "
+                                  + ", ".join(specs))
+    ctx = _Context(loc, data, dispersed)
+    sec = {s: _section(ctx, s, cls) for s, cls in SECTIONS.items()}
+    if ctx.given("motors", "step_time_s") and not ctx.given("motors", "max_accel_deg_s2"):
+        sec["motors"] = replace(sec["motors"], max_accel_deg_s2=None)
+    sec["motors"] = _check_motors(ctx, sec["motors"])
+    sec["command"] = _check_command(ctx, sec["command"])
+    sec["gimbal"] = _check_gimbal(ctx, sec["gimbal"])
     for body in ("hub", "platform"):
-        b, bv = raw[body], v[body]
-        bv["mass_kg"] = chk.number(body, "mass_kg", b["mass_kg"], positive=True)
-        bv["inertia_kg_m2"] = chk.matrix3(body, "inertia_kg_m2", b["inertia_kg_m2"])
-        for key, val in b.items():
-            if key not in ("mass_kg", "inertia_kg_m2"):
-                bv[key] = chk.vector(body, key, val, 3)
-        _check_inertia(chk, body, bv["inertia_kg_m2"])
-
-    # [thruster]
-    t, tv = raw["thruster"], v["thruster"]
-    tv["thrust_N"] = chk.number("thruster", "thrust_N", t["thrust_N"], nonnegative=True)
-    tv["location_P_m"] = chk.vector("thruster", "location_P_m", t["location_P_m"], 3)
-    tv["direction_P"] = chk.vector("thruster", "direction_P", t["direction_P"], 3)
-    norm = math.sqrt(sum(x * x for x in tv["direction_P"]))
-    if norm < 1e-9:
-        raise chk.fail("thruster", "direction_P", t["direction_P"], "a nonzero direction")
-    tv["direction_P"] = [x / norm for x in tv["direction_P"]]
-
-    # [gravity]
-    v["gravity"]["mu_m3_s2"] = chk.number("gravity", "mu_m3_s2", raw["gravity"]["mu_m3_s2"],
-                                          nonnegative=True)
-    if v["gravity"]["mu_m3_s2"] > 0.0 and sum(x * x for x in v["hub"]["r_BN_N_m"]) == 0.0:
-        raise chk.fail("hub", "r_BN_N_m", v["hub"]["r_BN_N_m"],
+        sec[body] = _check_body(ctx, body, sec[body])
+    sec["thruster"] = _check_thruster(ctx, sec["thruster"])
+    if sec["gravity"].mu_m3_s2 > 0.0 and not any(sec["hub"].r_BN_N_m):
+        raise ctx.fail("hub", "r_BN_N_m", sec["hub"].r_BN_N_m,
                        "a position away from the central body when [gravity] mu_m3_s2 > 0")
-
-    # [simulation]
-    s, sv = raw["simulation"], v["simulation"]
-    for key in ("dynamics_step_s", "profiler_step_s", "output_step_s"):
-        sv[key] = chk.number("simulation", key, s[key], positive=True)
-        if sv[key] < 1e-9:
-            raise chk.fail("simulation", key, s[key], "a step of at least 1e-9 s")
-    if not _is_multiple(sv["output_step_s"], sv["dynamics_step_s"]) or not _is_multiple(
-            sv["output_step_s"], sv["profiler_step_s"]):
-        raise chk.fail("simulation", "output_step_s", s["output_step_s"],
-                       f"a multiple of both dynamics_step_s = {sv['dynamics_step_s']} and "
-                       f"profiler_step_s = {sv['profiler_step_s']}")
-    sv["coupling"] = chk.choice("simulation", "coupling", s["coupling"], ("exact", "sampled"))
-    if s["stop_time_s"] is None:
-        sv["stop_time_s"] = None  # filled in by the scenario once the step counts are known
-    else:
-        sv["stop_time_s"] = chk.number("simulation", "stop_time_s", s["stop_time_s"],
-                                       positive=True)
-
-    lines = {(sec, key): loc.line(sec, key) for sec, body in data.items() for key in body}
-    return ScenarioConfig(values=v, base_dir=base_dir or Path.cwd(), source=source,
-                          lines={k: n for k, n in lines.items() if n})
-
-
-def _sym3_eigenvalues(a: list[list[float]]) -> list[float]:
-    """Ascending eigenvalues of a symmetric 3x3 matrix (closed form; avoids waking BLAS threads,
-    which would then compete with the simulation for the cores)."""
-    p1 = a[0][1] ** 2 + a[0][2] ** 2 + a[1][2] ** 2
-    q = (a[0][0] + a[1][1] + a[2][2]) / 3.0
-    if p1 == 0.0:
-        return sorted([a[0][0], a[1][1], a[2][2]])
-    p2 = sum((a[i][i] - q) ** 2 for i in range(3)) + 2.0 * p1
-    p = math.sqrt(p2 / 6.0)
-    b = [[(a[i][j] - (q if i == j else 0.0)) / p for j in range(3)] for i in range(3)]
-    det_b = (b[0][0] * (b[1][1] * b[2][2] - b[1][2] * b[2][1])
-             - b[0][1] * (b[1][0] * b[2][2] - b[1][2] * b[2][0])
-             + b[0][2] * (b[1][0] * b[2][1] - b[1][1] * b[2][0]))
-    r = max(-1.0, min(1.0, det_b / 2.0))
-    phi = math.acos(r) / 3.0
-    e1 = q + 2.0 * p * math.cos(phi)
-    e3 = q + 2.0 * p * math.cos(phi + 2.0 * math.pi / 3.0)
-    return sorted([e1, 3.0 * q - e1 - e3, e3])
-
-
-def _check_inertia(chk: _Checker, body: str, inertia: list[list[float]]) -> None:
-    scale = max(1.0, max(abs(x) for row in inertia for x in row))
-    if any(abs(inertia[i][j] - inertia[j][i]) > 1e-12 * scale for i in range(3) for j in range(3)):
-        raise chk.fail(body, "inertia_kg_m2", inertia, "a symmetric matrix")
-    w = _sym3_eigenvalues([[0.5 * (inertia[i][j] + inertia[j][i]) for j in range(3)]
-                           for i in range(3)])
-    if not all(x > 0.0 for x in w):
-        raise chk.fail(body, "inertia_kg_m2", inertia,
-                       f"a positive definite matrix (principal moments {w})")
-    if w[2] > w[0] + w[1] + 1e-12 * w[2]:
-        raise chk.fail(body, "inertia_kg_m2", inertia,
-                       "physically possible principal moments (each at most the sum of the "
-                       f"other two), got {w}")
+    sec["simulation"] = _check_simulation(ctx, sec["simulation"])
+    return ScenarioConfig(**sec, base_dir=base_dir or Path.cwd(), source=source, text=text,
+                          data=data)
 
 
 def load_config(path: str | Path | None) -> ScenarioConfig:
@@ -356,14 +671,33 @@ def load_config(path: str | Path | None) -> ScenarioConfig:
         return parse_config({})
     p = Path(path)
     try:
-        text = p.read_text(encoding="utf-8-sig")
+        raw = p.read_bytes()
     except OSError as exc:
         raise ConfigError(f"{p}: cannot read the config file: {exc.strerror}") from None
     try:
+        text = raw.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        line = raw[:exc.start].count(b"\n") + 1
+        col = exc.start - (raw.rfind(b"\n", 0, exc.start) + 1) + 1
+        raise ConfigError(f"{p}:{line}: not UTF-8 text: byte 0x{raw[exc.start]:02x} at column "
+                          f"{col}: expected a UTF-8 encoded TOML file") from None
+    try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
-        raise ConfigError(f"{p}: not valid TOML: {exc}") from None
+        m = re.search(r"at line (\d+)", str(exc))
+        where = f"{p}:{m.group(1)}" if m else str(p)
+        raise ConfigError(f"{where}: not valid TOML: {exc}") from None
     return parse_config(data, source=str(p), text=text, base_dir=p.resolve().parent)
+
+
+# ---- writing ---------------------------------------------------------------------------------
+
+def _writable(x: Any) -> bool:
+    try:
+        _toml_value(x)
+        return True
+    except TypeError:
+        return False
 
 
 def _toml_value(x: Any) -> str:
@@ -380,16 +714,74 @@ def _toml_value(x: Any) -> str:
     raise TypeError(f"cannot write {x!r} as TOML")
 
 
-def dump_toml(values: dict[str, dict[str, Any]], header: str = "") -> str:
+def _ns_text(ns: int) -> str:
+    """The exact decimal of ns nanoseconds in seconds, as a TOML float ('0.01', '2.0')."""
+    whole, frac = divmod(ns, 1_000_000_000)
+    return f"{whole}.{frac:09d}".rstrip("0").rstrip(".") + ("" if frac else ".0")
+
+
+def dump_toml(values: dict[str, dict[str, Any]], header: str = "",
+              comments: dict[tuple[str, str], str] | None = None) -> str:
     """TOML text of a two-level table (None values are written as comments)."""
+    comments = comments or {}
     out = [f"# {line}" for line in header.splitlines()] if header else []
     for section, body in values.items():
         if out:
             out.append("")
         out.append(f"[{section}]")
-        for key, val in body.items():
+        for k, val in body.items():
+            note = comments.get((section, k))
             if val is None:
-                out.append(f"# {key} is not set")
+                out.append(f"# {k} is not set" + (f" ({note})" if note else ""))
             else:
-                out.append(f"{key} = {_toml_value(val)}")
+                text = val if isinstance(val, _Verbatim) else _toml_value(val)
+                out.append(f"{k} = {text}" + (f"  # {note}" if note else ""))
     return "\n".join(out) + "\n"
+
+
+class _Verbatim(str):
+    """TOML text written as is."""
+
+
+def resolved_values(cfg: ScenarioConfig, stop_s: float, table_path: str
+                    ) -> tuple[dict[str, dict[str, Any]], dict[tuple[str, str], str]]:
+    """Every key with the value a run used (the defaults filled in), and comments."""
+    values: dict[str, dict[str, Any]] = {}
+    notes: dict[tuple[str, str], str] = {}
+    for s, cls in SECTIONS.items():
+        body = getattr(cfg, s)
+        values[s] = {}
+        for k, spec in keys_of(cls).items():
+            v = getattr(body, k)
+            values[s][k] = _to_lists(v) if v is not None else ([] if spec.kind == "interval"
+                                                               else None)
+    sim = cfg.simulation
+    values["simulation"]["stop_time_s"] = stop_s
+    for k in ("dynamics_step", "profiler_step", "output_step"):
+        ns = getattr(sim, f"{k}_ns")
+        values["simulation"][f"{k}_s"] = _Verbatim(_ns_text(ns))
+        notes[("simulation", f"{k}_s")] = f"exactly {ns} ns"
+    step_s = _ns_text(cfg.motors.step_nanos)
+    if cfg.motors.step_time_s is not None:
+        values["motors"]["step_time_s"] = _Verbatim(step_s)
+        values["motors"].pop("max_accel_deg_s2")
+        notes[("motors", "step_time_s")] = f"exactly {cfg.motors.step_nanos} ns"
+    else:
+        values["motors"].pop("step_time_s")
+        notes[("motors", "max_accel_deg_s2")] = f"step time {step_s} s"
+    if cfg.command.tip_tilt_deg is not None:
+        values["command"].pop("steps")
+    else:
+        values["command"].pop("tip_tilt_deg")
+    if cfg.gimbal.table != "default":  # absolute, so the file runs from any directory
+        values["gimbal"]["table"] = table_path
+    for k in ("tip_limits_deg", "tilt_limits_deg"):
+        if getattr(cfg.gimbal, k) is None:
+            notes[("gimbal", k)] = "no limit"
+    return values, notes
+
+
+def resolved_toml(cfg: ScenarioConfig, stop_s: float, table_path: str, header: str = "") -> str:
+    """The resolved config as TOML text; it runs again as a config and gives the same run."""
+    values, notes = resolved_values(cfg, stop_s, table_path)
+    return dump_toml(values, header=header, comments=notes)

@@ -23,7 +23,8 @@ from typing import Any
 import numpy as np
 
 from . import _core as gk
-from .config import STOP_MARGIN_S, ConfigError, ScenarioConfig, dump_toml, load_config
+from .config import (STOP_MARGIN_S, ConfigError, ScenarioConfig, kMaxOutputRows,
+                     kMaxStopTime_s, load_config, resolved_toml, resolved_values)
 from .tables import defaultTablePath
 
 __all__ = ["CSV_COLUMNS", "EXTRA_COLUMNS", "ScenarioResult", "run_scenario", "resolve_table_path",
@@ -63,7 +64,7 @@ class ScenarioResult:
 
 
 def resolve_table_path(cfg: ScenarioConfig) -> str:
-    name = cfg["gimbal"]["table"]
+    name = cfg.gimbal.table
     if name == "default":
         return defaultTablePath()
     p = Path(name)
@@ -74,10 +75,10 @@ def resolve_table_path(cfg: ScenarioConfig) -> str:
 
 def _load_table(cfg: ScenarioConfig):
     path = resolve_table_path(cfg)
-    i, j = cfg["gimbal"]["euler_sequence"]
+    i, j = cfg.gimbal.euler_sequence
     if not Path(path).is_file():
         raise ConfigError(f"{cfg.where('gimbal', 'table')}: [gimbal] table = "
-                          f"{cfg['gimbal']['table']!r}: no such file {path!r}: expected "
+                          f"{cfg.gimbal.table!r}: no such file {path!r}: expected "
                           "\"default\" or a CSV path relative to the config file")
     return gk.LookupTable.fromFile(path, eulerI=i, eulerJ=j)
 
@@ -112,41 +113,49 @@ class _Progress:
 
 
 def run_scenario(config: ScenarioConfig | str | Path | None = None, out_dir: str | Path | None = None,
-                 *, plots: bool = True, quiet: bool = True) -> ScenarioResult:
+                 *, plots: bool = True, quiet: bool = True, table: Any = None) -> ScenarioResult:
     """Build the chain from ``config`` (a ScenarioConfig, a TOML path or None for the defaults),
     run it, and write ``states.csv``, ``config.resolved.toml`` and (with ``plots``) the PNG
-    figures to ``out_dir`` when given."""
+    figures to ``out_dir`` when given. ``table``: a LookupTable to use instead of loading
+    ``[gimbal] table`` (the Monte Carlo passes its per-worker copy)."""
     cfg = config if isinstance(config, ScenarioConfig) else load_config(config)
-    sim_c, mot_c, cmd_c, gim_c = cfg["simulation"], cfg["motors"], cfg["command"], cfg["gimbal"]
+    sim_c, mot_c, cmd_c, gim_c = cfg.simulation, cfg.motors, cfg.command, cfg.gimbal
     deg = math.radians
 
-    table = _load_table(cfg)
-    step_angle = deg(mot_c["step_angle_deg"])
-    theta0 = [deg(a) for a in mot_c["initial_angles_deg"]]
+    if table is None:
+        table = _load_table(cfg)
+    step_angle = deg(mot_c.step_angle_deg)
+    theta0 = [deg(a) for a in mot_c.initial_angles_deg]
     residual_deg = None
-    if "tip_tilt_deg" in cmd_c:
-        tip_ref, tilt_ref = (deg(a) for a in cmd_c["tip_tilt_deg"])
+    if cmd_c.tip_tilt_deg is not None:
+        tip_ref, tilt_ref = (deg(a) for a in cmd_c.tip_tilt_deg)
         sol = gk.stepCountsForTipTilt(table, tip_ref, tilt_ref, theta0[0], theta0[1], step_angle)
         steps = (sol.steps1, sol.steps2)
         residual_deg = math.degrees(sol.pointingResidual)
     else:
-        steps = tuple(cmd_c["steps"])
+        steps = tuple(cmd_c.steps)
 
-    # Timing: every period in integer nanoseconds.
-    dyn_ns = gk.sec2nano(sim_c["dynamics_step_s"])
-    prof_ns = gk.sec2nano(sim_c["profiler_step_s"])
-    out_ns = gk.sec2nano(sim_c["output_step_s"])
-    step_time_s = mot_c["step_time_s"]
-    motion_steps = abs(steps[0]) + abs(steps[1])
+    # Timing: every period and instant in integer nanoseconds.
+    dyn_ns, prof_ns, out_ns = sim_c.dynamics_step_ns, sim_c.profiler_step_ns, sim_c.output_step_ns
+    step_ns = mot_c.step_nanos
+    first, second = (abs(steps[k - 1]) for k in mot_c.order)
     # The second motor starts at the first profiler tick at or after the first one's end.
-    first_end = abs(steps[mot_c["order"][0] - 1]) * step_time_s
-    second_start = math.ceil(round(first_end / sim_c["profiler_step_s"], 9)) * sim_c[
-        "profiler_step_s"] if steps[mot_c["order"][1] - 1] else first_end
-    motion_end = second_start + abs(steps[mot_c["order"][1] - 1]) * step_time_s \
-        if motion_steps else 0.0
-    stop_s = (sim_c["stop_time_s"] if sim_c["stop_time_s"] is not None
-              else motion_end + STOP_MARGIN_S)
-    stop_ns = gk.sec2nano(stop_s)
+    first_end_ns = first * step_ns
+    second_start_ns = -(-first_end_ns // prof_ns) * prof_ns if second else first_end_ns
+    motion_end_ns = second_start_ns + second * step_ns if first + second else 0
+    motion_end = gk.nano2sec(motion_end_ns)
+    if sim_c.stop_time_s is not None:
+        stop_ns = gk.sec2nano(sim_c.stop_time_s)
+    else:
+        stop_ns = motion_end_ns + gk.sec2nano(STOP_MARGIN_S)
+        if stop_ns > gk.sec2nano(kMaxStopTime_s) or stop_ns // out_ns + 1 > kMaxOutputRows:
+            raise ConfigError(
+                f"{cfg.where('command', 'steps')}: the commanded motion ends at "
+                f"{motion_end:g} s ({first + second} steps of {gk.nano2sec(step_ns):g} s), so "
+                f"the default stop time would be {gk.nano2sec(stop_ns):g} s: expected at most "
+                f"{kMaxStopTime_s:g} s and {kMaxOutputRows} rows of output_step_s; set "
+                "[simulation] stop_time_s or command fewer steps")
+    stop_s = gk.nano2sec(stop_ns)
 
     sim = gk.SimBaseClass()
     proc = sim.CreateNewProcess("gimbalThrusterProcess", 10)
@@ -156,9 +165,9 @@ def run_scenario(config: ScenarioConfig | str | Path | None = None, out_dir: str
 
     controller = gk.StepController()
     controller.ModelTag = "stepController"
-    controller.config.firstMotor = mot_c["order"][0]
+    controller.config.firstMotor = mot_c.order[0]
     ref_msg = None
-    if "tip_tilt_deg" in cmd_c:  # the controller solves the inverse lookup itself
+    if cmd_c.tip_tilt_deg is not None:  # the controller solves the inverse lookup itself
         controller.config.table = table
         controller.config.stepAngle = step_angle
         ref_msg = gk.GimbalTipTiltRefMsg().write(
@@ -174,7 +183,10 @@ def run_scenario(config: ScenarioConfig | str | Path | None = None, out_dir: str
         motor.ModelTag = f"stepperMotor{k + 1}"
         motor.config.thetaInit = theta0[k]
         motor.config.stepAngle = step_angle
-        motor.config.thetaDDotMax = deg(mot_c["max_accel_deg_s2"])
+        if mot_c.step_time_s is not None:  # the one the user gave; the other stays 0
+            motor.config.stepTime = mot_c.step_time_s
+        else:
+            motor.config.thetaDDotMax = deg(mot_c.max_accel_deg_s2)
         motors.append(motor)
     controller.motor1ProfileInMsg.subscribeTo(motors[0].stepperMotorProfileOutMsg)
     controller.motor2ProfileInMsg.subscribeTo(motors[1].stepperMotorProfileOutMsg)
@@ -186,15 +198,15 @@ def run_scenario(config: ScenarioConfig | str | Path | None = None, out_dir: str
     profiler.config.table = table
     # The profile written at a profiler tick must cover the dynamics steps that start before
     # the next one: one profiler period plus one dynamics step.
-    profiler.config.profileHorizon = sim_c["profiler_step_s"] + sim_c["dynamics_step_s"]
+    profiler.config.profileHorizon = gk.nano2sec(prof_ns + dyn_ns)
     limits = gk.TipTiltLimits()
-    if gim_c["tip_limits_deg"] is not None:  # [] in the config: no limit
-        limits.tipMin, limits.tipMax = (deg(a) for a in gim_c["tip_limits_deg"])
-    if gim_c["tilt_limits_deg"] is not None:
-        limits.tiltMin, limits.tiltMax = (deg(a) for a in gim_c["tilt_limits_deg"])
+    if gim_c.tip_limits_deg is not None:  # None: no limit
+        limits.tipMin, limits.tipMax = (deg(a) for a in gim_c.tip_limits_deg)
+    if gim_c.tilt_limits_deg is not None:
+        limits.tiltMin, limits.tiltMax = (deg(a) for a in gim_c.tilt_limits_deg)
     profiler.config.limits = limits
     profiler.config.limitAction = (gk.GimbalProfiler.LimitAction.kReject
-                                   if gim_c["limit_action"] == "reject"
+                                   if gim_c.limit_action == "reject"
                                    else gk.GimbalProfiler.LimitAction.kFlag)
     profiler.motor1InMsg.subscribeTo(motors[0].stepperMotorOutMsg)
     profiler.motor2InMsg.subscribeTo(motors[1].stepperMotorOutMsg)
@@ -249,7 +261,7 @@ def run_scenario(config: ScenarioConfig | str | Path | None = None, out_dir: str
             raise FloatingPointError(
                 f"{name} is not finite at t = {data['time_s'][bad]} s; nothing was written")
 
-    resolved = _resolved(cfg, stop_s)
+    resolved = resolved_values(cfg, stop_s, resolve_table_path(cfg))[0]
     result = ScenarioResult(data=data, resolved=resolved, table=table, motion_end_s=motion_end,
                             steps=(int(steps[0]), int(steps[1])), residual_deg=residual_deg,
                             wall_time_s=wall)
@@ -259,8 +271,8 @@ def run_scenario(config: ScenarioConfig | str | Path | None = None, out_dir: str
         result.files.append(write_states_csv(out / "states.csv", data))
         header = (f"Every value used by this run (gimbalkit {_version()}); run it again with\n"
                   f"  gimbalkit run {out / 'config.resolved.toml'} --out DIR")
-        (out / "config.resolved.toml").write_text(dump_toml(resolved, header=header),
-                                                  encoding="utf-8")
+        (out / "config.resolved.toml").write_text(
+            resolved_toml(cfg, stop_s, resolve_table_path(cfg), header=header), encoding="utf-8")
         result.files.append(out / "config.resolved.toml")
     if plots:
         from . import plots as plotting
@@ -280,33 +292,33 @@ def _version() -> str:
 def dynamics_config(cfg: ScenarioConfig) -> gk.HubDynamicsConfig:
     """The hub, platform, thruster geometry and gravity of a configuration, as the core's
     HubDynamicsConfig (gimbalkit.HubDynamics(dynamics_config(cfg)) for single-instant use)."""
-    hub, plat, thr = cfg["hub"], cfg["platform"], cfg["thruster"]
+    hub, plat, thr = cfg.hub, cfg.platform, cfg.thruster
     d = gk.HubDynamicsConfig()
-    d.hub.mHub = hub["mass_kg"]
-    d.hub.IHubPntBc_B = np.array(hub["inertia_kg_m2"])
-    d.hub.r_BcB_B = np.array(hub["r_BcB_B_m"])
-    d.prescribed.mass = plat["mass_kg"]
-    d.prescribed.IPntPc_P = np.array(plat["inertia_kg_m2"])
-    d.prescribed.r_PcP_P = np.array(plat["r_PcP_P_m"])
-    d.prescribed.r_MB_B = np.array(plat["r_MB_B_m"])
-    d.prescribed.sigma_MB = np.array(plat["sigma_MB"])
-    d.thruster.thrLoc_P = np.array(thr["location_P_m"])
-    d.thruster.thrDir_P = np.array(thr["direction_P"])
-    d.mu = cfg["gravity"]["mu_m3_s2"]
+    d.hub.mHub = hub.mass_kg
+    d.hub.IHubPntBc_B = np.array(hub.inertia_kg_m2)
+    d.hub.r_BcB_B = np.array(hub.r_BcB_B_m)
+    d.prescribed.mass = plat.mass_kg
+    d.prescribed.IPntPc_P = np.array(plat.inertia_kg_m2)
+    d.prescribed.r_PcP_P = np.array(plat.r_PcP_P_m)
+    d.prescribed.r_MB_B = np.array(plat.r_MB_B_m)
+    d.prescribed.sigma_MB = np.array(plat.sigma_MB)
+    d.thruster.thrLoc_P = np.array(thr.location_P_m)
+    d.thruster.thrDir_P = np.array(thr.direction_P)
+    d.mu = cfg.gravity.mu_m3_s2
     return d
 
 
 def _configure_dynamics(dyn, cfg: ScenarioConfig) -> None:
-    hub = cfg["hub"]
+    hub = cfg.hub
     c = dyn.config
     c.dynamics = dynamics_config(cfg)
-    c.thrust = cfg["thruster"]["thrust_N"]
-    c.couplingMode = (gk.CouplingMode.kExact if cfg["simulation"]["coupling"] == "exact"
+    c.thrust = cfg.thruster.thrust_N
+    c.couplingMode = (gk.CouplingMode.kExact if cfg.simulation.coupling == "exact"
                       else gk.CouplingMode.kSampled)
-    c.r_BN_NInit = np.array(hub["r_BN_N_m"])
-    c.v_BN_NInit = np.array(hub["v_BN_N_m_s"])
-    c.sigma_BNInit = np.array(hub["sigma_BN"])
-    c.omega_BN_BInit = np.array(hub["omega_BN_B_rad_s"])
+    c.r_BN_NInit = np.array(hub.r_BN_N_m)
+    c.v_BN_NInit = np.array(hub.v_BN_N_m_s)
+    c.sigma_BNInit = np.array(hub.sigma_BN)
+    c.omega_BN_BInit = np.array(hub.omega_BN_B_rad_s)
     dyn.config = c
 
 
@@ -362,9 +374,8 @@ def scenario_figures(data: dict[str, np.ndarray], cfg: ScenarioConfig, table) ->
 
     return plotting.make_figures(
         data, boundary_deg=np.degrees(table.reachableBoundary()),
-        tip_limits_deg=cfg["gimbal"]["tip_limits_deg"],
-        tilt_limits_deg=cfg["gimbal"]["tilt_limits_deg"],
-        direction_P=cfg["thruster"]["direction_P"], sigma_MB=cfg["platform"]["sigma_MB"])
+        tip_limits_deg=cfg.gimbal.tip_limits_deg, tilt_limits_deg=cfg.gimbal.tilt_limits_deg,
+        direction_P=cfg.thruster.direction_P, sigma_MB=cfg.platform.sigma_MB)
 
 
 def write_states_csv(path: Path, data: dict[str, np.ndarray]) -> Path:
@@ -373,20 +384,3 @@ def write_states_csv(path: Path, data: dict[str, np.ndarray]) -> Path:
     table = np.column_stack([data[n] for n in names])
     np.savetxt(path, table, delimiter=",", header=",".join(names), comments="", fmt="%.17g")
     return path
-
-
-def _resolved(cfg: ScenarioConfig, stop_s: float) -> dict[str, dict[str, Any]]:
-    values = {s: dict(body) for s, body in cfg.values.items()}
-    values["simulation"]["stop_time_s"] = stop_s
-    # step_time_s is derived from max_accel_deg_s2 (giving both would be an error on reload).
-    values["motors"].pop("step_time_s", None)
-    if "tip_tilt_deg" in values["command"]:
-        values["command"].pop("steps", None)
-    for key in ("tip_limits_deg", "tilt_limits_deg"):  # no limit is written as []
-        if values["gimbal"][key] is None:
-            values["gimbal"][key] = []
-    # A table path is written absolute so the resolved file works from any directory.
-    if values["gimbal"]["table"] != "default":
-        values["gimbal"]["table"] = resolve_table_path(cfg)
-    return values
-

@@ -83,6 +83,9 @@ void bindCore(py::module_& m) {
                      "[m^3/s^2] gravitational parameter (0: no gravity), on each body's CM");
   m.def("validateConfig", &validateConfig, py::arg("config"),
         "Raise ValueError naming the first bad field.");
+  m.def("requireInertia", &requireInertia, py::arg("name"), py::arg("inertia"),
+        "Raise ValueError naming `name` unless the 3x3 inertia is finite, symmetric, positive "
+        "definite and physically possible (the check HubDynamicsConfig uses).");
 
   py::class_<HubInputs>(m, "HubInputs", "Forces held over a step.")
       .def(py::init<>())

@@ -30,6 +30,11 @@ void bindMath(py::module_& m) {
         "[C_k(angles[2])][C_j(angles[1])][C_i(angles[0])].");
   m.def("principalRotationToDcm", &principalRotationToDcm, py::arg("axis"), py::arg("phi"),
         "DCM of a rotation by phi [rad] about axis.");
+  m.def(
+      "normalizedAxis",
+      [](const std::string& name, const Vec3& v) { return normalizedAxis(name.c_str(), v); },
+      py::arg("name"), py::arg("v"),
+      "v / |v|; raises ValueError naming `name` unless v is finite and of nonzero norm.");
   m.def("prvToDcm", &prvToDcm, py::arg("gamma"));
   m.def("dcmToPrv", &dcmToPrv, py::arg("dcm"), "PRV with Phi in [0, pi].");
   m.def("epToDcm", &epToDcm, py::arg("beta"));

@@ -34,6 +34,8 @@ void requirePositiveFinite(const std::string& name, double v, const char* unit) 
   }
 }
 
+}  // namespace
+
 void requireInertia(const std::string& name, const Mat3& I) {
   requireFinite(name.c_str(), I);
   const double scale = I.cwiseAbs().maxCoeff();
@@ -57,6 +59,8 @@ void requireInertia(const std::string& name, const Mat3& I) {
                                 moments);
   }
 }
+
+namespace {
 
 void requireFiniteVec(const std::string& name, const Vec3& v) { requireFinite(name.c_str(), v); }
 

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "dynamics/prescribed_motion.h"
@@ -53,6 +54,11 @@ struct HubDynamicsConfig {
 //! finite, symmetric, positive definite and physically possible (each principal moment at most
 //! the sum of the other two); vectors finite; thrDir_P of nonzero norm; mu finite and >= 0.
 void validateConfig(const HubDynamicsConfig& config);
+
+//! Throw std::invalid_argument (naming `name`) unless the inertia I is finite, symmetric
+//! (max|I - I^T| <= 1e-12 max|I|), positive definite and physically possible (the largest
+//! principal moment at most the sum of the other two, with 1e-12 of the trace as slack).
+void requireInertia(const std::string& name, const Mat3& I);
 
 //! Inputs held over an integration step.
 struct HubInputs {

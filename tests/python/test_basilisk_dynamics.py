@@ -86,8 +86,8 @@ def test_exact_coupling_equals_basilisk_with_sample_aligned_messages():
     cfg = config(h, output_step_s=0.1, extra=FUZZED)
     ref = gimbalkit_run(config(h, profiler_step_s=0.1, output_step_s=0.1, extra=FUZZED))
     bsk = basilisk(cfg)  # profiler at the dynamics step: messages exact at every step start
-    n_steps = round(cfg["simulation"]["stop_time_s"] / h)
-    mass = cfg["hub"]["mass_kg"] + cfg["platform"]["mass_kg"]
+    n_steps = round(cfg.simulation.stop_time_s / h)
+    mass = cfg.hub.mass_kg + cfg.platform.mass_kg
     for stem in ("r_BN_N", "v_BN_N", "sigma_BN", "omega_BN_B", "P_N", "H_N"):
         scale = max_norm(vec(ref, stem))
         if stem == "H_N":  # about N's origin: made of m r_CN x v_CN terms
@@ -102,10 +102,10 @@ def sampled_and_basilisk(cfg_extra, **kw):
 
 
 def round_off_bound(ref, cfg, stem, h=0.01):
-    n_steps = round(cfg["simulation"]["stop_time_s"] / h)
+    n_steps = round(cfg.simulation.stop_time_s / h)
     scale = max_norm(vec(ref, stem))
     if stem == "H_N":  # about N's origin: made of m r_CN x v_CN terms
-        mass = cfg["hub"]["mass_kg"] + cfg["platform"]["mass_kg"]
+        mass = cfg.hub.mass_kg + cfg.platform.mass_kg
         scale += mass * max_norm(vec(ref, "r_BN_N")) * max_norm(vec(ref, "v_BN_N"))
     return n_steps * EPS * scale
 
@@ -127,9 +127,9 @@ def drift(data, stem):
 def exchanged_momentum_scale(data, cfg):
     """The hub's own momenta (what the platform's motion exchanges with it, the total being 0
     here): the round-off scale of the total momenta."""
-    inertia = np.linalg.eigvalsh(np.array(cfg["hub"]["inertia_kg_m2"])).max()
+    inertia = np.linalg.eigvalsh(np.array(cfg.hub.inertia_kg_m2)).max()
     return (inertia * max_norm(vec(data, "omega_BN_B")),
-            cfg["hub"]["mass_kg"] * max_norm(vec(data, "v_BN_N")))
+            cfg.hub.mass_kg * max_norm(vec(data, "v_BN_N")))
 
 
 def test_with_a_fresh_sample_every_step_every_coupling_conserves_momentum():

@@ -514,7 +514,7 @@ def test_basilisk_scenario_matches_gimbalkit_scenario():
     ours = scenario.columns(built)
     ref = run_scenario(cfg, None, plots=False).data
     n_steps = int(round(7.0 / 0.01))
-    mass = cfg["hub"]["mass_kg"] + cfg["platform"]["mass_kg"]
+    mass = cfg.hub.mass_kg + cfg.platform.mass_kg
     for name in CSV_COLUMNS:
         stem = name.rsplit("_", 1)[0]
         if name.startswith(("motor", "tip", "tilt", "sigma_PM", "omega_PM", "omegaPrime")):

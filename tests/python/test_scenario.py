@@ -175,7 +175,7 @@ def test_limits_can_be_switched_off_and_the_resolved_config_keeps_that(tmp_path)
     assert main(["run", str(cfg), "--out", str(out), "--no-plots", "--quiet"]) == 0
     resolved = tomllib.loads((out / "config.resolved.toml").read_text())
     assert resolved["gimbal"]["tip_limits_deg"] == []
-    assert resolved["gimbal"]["tilt_limits_deg"] == [-30.0, 30.0]
+    assert resolved["gimbal"]["tilt_limits_deg"] == []  # the default: no limit
 
 
 def test_missing_table_error_names_the_line(tmp_path, capsys):
@@ -185,12 +185,23 @@ def test_missing_table_error_names_the_line(tmp_path, capsys):
     assert f"{cfg}:4:" in capsys.readouterr().err
 
 
-def test_dynamics_step_longer_than_the_profiler_step_runs_exactly(tmp_path):
-    cfg = parse_config({"simulation": {"dynamics_step_s": 0.03, "profiler_step_s": 0.02,
-                                       "output_step_s": 0.06, "stop_time_s": 3.0},
+def test_profiler_step_a_multiple_of_the_dynamics_step_runs_exactly(tmp_path):
+    cfg = parse_config({"simulation": {"dynamics_step_s": 0.03, "profiler_step_s": 0.06,
+                                       "output_step_s": 0.06, "stop_time_s": 3.6},
                         "command": {"steps": [2, 1]}})
     res = run_scenario(cfg, None, plots=False)
     assert res.data["motor2_theta_deg"][-1] == pytest.approx(0.5, abs=kTolClosedForm)
+
+
+def test_limits_off_by_default_so_a_wide_table_runs(tmp_path):
+    """A table reaching tip 35 deg: the old +-25 deg default limit rejected this motion."""
+    lines = ["M1,M2,G1,G2"] + [f"{a},{b},{35.0 - 0.8 * a},{0.9 * b}"
+                               for a in range(0, 12, 2) for b in range(0, 12, 2)]
+    (tmp_path / "wide.csv").write_text("\n".join(lines) + "\n")
+    cfg = tmp_path / "wide.toml"
+    cfg.write_text('[gimbal]\ntable = "wide.csv"\n[command]\nsteps = [2, 2]\n')
+    res = run_scenario(cfg, None, plots=False)
+    assert res.data["tip_deg"][0] == pytest.approx(35.0, abs=kTolClosedForm)
 
 
 def test_scenario_script_run_returns_data_and_figures(tmp_path):
