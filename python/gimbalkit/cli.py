@@ -1,6 +1,7 @@
 """Command line of gimbalkit: ``python -m gimbalkit`` or the ``gimbalkit`` console script.
 
     gimbalkit run CONFIG.toml --out DIR [--no-plots] [--quiet]
+    gimbalkit mc CAMPAIGN.toml --out DIR [--workers N] [--scheduler ADDRESS] [--resume] [--quiet]
     gimbalkit demo
 """
 from __future__ import annotations
@@ -61,6 +62,39 @@ def _run(args: argparse.Namespace) -> int:
     return 0
 
 
+def _mc(args: argparse.Namespace) -> int:
+    """A Monte Carlo campaign; exit status 0 when every run succeeded, 1 when some failed."""
+    try:
+        from . import mc
+    except ImportError as exc:  # dask, distributed or pyarrow missing
+        print(f"gimbalkit: error: the Monte Carlo needs the 'mc' extra "
+              f"(pip install 'gimbalkit[mc]'): {exc}", file=sys.stderr)
+        return 2
+    import matplotlib
+
+    matplotlib.use("Agg")
+    out = Path(args.out)
+    try:
+        table = mc.run_campaign(args.campaign, out, workers=args.workers,
+                                scheduler=args.scheduler, resume=args.resume,
+                                progress=not args.quiet)
+    except KeyboardInterrupt:
+        print(f"gimbalkit: interrupted; every finished run is in {out / mc.MANIFEST}; "
+              "continue with --resume", file=sys.stderr)
+        return 130
+    failed = sum(1 for s in table.column("status").to_pylist() if s != "ok")
+    from .plots import save_all
+
+    files = save_all(mc.summary_figures(table), out)
+    text = mc.summary_text(table)
+    (out / "summary.txt").write_text(text + "\n", encoding="utf-8")
+    if not args.quiet:
+        print(text)
+        print(f"output written to {out}/: {mc.RESULTS}, {mc.MANIFEST}, {mc.RESOLVED}, "
+              "summary.txt, " + ", ".join(p.name for p in files))
+    return 1 if failed else 0
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="gimbalkit", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -71,6 +105,17 @@ def main(argv: list[str] | None = None) -> int:
     run.add_argument("--no-plots", action="store_true", help="write no figures")
     run.add_argument("--quiet", action="store_true", help="no progress bar, no summary")
     run.set_defaults(func=_run)
+    mcp = sub.add_parser("mc", help="run a Monte Carlo campaign on Dask (docs/montecarlo.md)")
+    mcp.add_argument("campaign", help="campaign file (TOML); see scenarios/gimbalCampaign.toml")
+    mcp.add_argument("--out", required=True, help="output directory (created if missing)")
+    mcp.add_argument("--workers", type=int, default=None,
+                     help="worker processes of the local cluster (default: the cores)")
+    mcp.add_argument("--scheduler", default=None,
+                     help="address of an existing Dask scheduler (tcp://host:port) instead")
+    mcp.add_argument("--resume", action="store_true",
+                     help="run only what DIR/manifest.jsonl lacks")
+    mcp.add_argument("--quiet", action="store_true", help="no progress bar, no summary")
+    mcp.set_defaults(func=_mc)
     demo = sub.add_parser("demo", help="print a slerp between two tip/tilt attitudes")
     demo.set_defaults(func=_demo)
     args = parser.parse_args(argv)

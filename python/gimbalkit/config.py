@@ -309,7 +309,8 @@ class ScenarioConfig:
             spec = keys_of(SECTIONS[s]).get(k)
             if spec is None or not spec.numeric:
                 raise ConfigError(f"{dotted}: not a real-valued scenario key")
-            current = _to_lists(getattr(getattr(self, s), k))
+            current = data[s][k] if (s, k) in changed else _to_lists(
+                getattr(getattr(self, s), k))
             if idx:
                 target = current
                 for i in idx[:-1]:
