@@ -77,7 +77,14 @@ def overhead(tmp: Path, n: int) -> None:
               f"{statistics.median(ratios) * 100:5.1f} % (min {min(ratios) * 100:.1f} %)")
 
 
+def _cpu_seconds() -> float:
+    return time.process_time()
+
+
 def rate(tmp: Path, runs: int, workers: int) -> float:
+    """Runs per second of a campaign on a warmed-up LocalCluster; also prints the CPU the
+    workers obtained (on a shared machine, fewer cores than workers is the limit, not the
+    campaign machinery)."""
     from distributed import Client, LocalCluster
 
     cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
@@ -87,13 +94,21 @@ def rate(tmp: Path, runs: int, workers: int) -> float:
         warm = campaign(tmp, workers, True)
         mc.run_campaign(warm, tmp / f"warm{workers}", client=client)
         camp = campaign(tmp, runs, True)
+        cpu0 = client.run(_cpu_seconds)
+        client_cpu0 = time.process_time()
         t0 = time.perf_counter()
         table = mc.run_campaign(camp, tmp / f"rate{workers}", client=client)
         dt = time.perf_counter() - t0
+        client_cpu = time.process_time() - client_cpu0
+        cpu1 = client.run(_cpu_seconds)
         assert set(table.column("status").to_pylist()) == {"ok"}
     finally:
         client.close()
         cluster.close()
+    worker_cpu = sum(cpu1[w] - cpu0[w] for w in cpu1)
+    print(f"   {workers} worker(s): {runs / dt:6.2f} runs/s ({dt:.2f} s), worker CPU "
+          f"{worker_cpu / runs * 1e3:.1f} ms/run, cores obtained {worker_cpu / dt:.2f}, "
+          f"client CPU {client_cpu / runs * 1e3:.1f} ms/run")
     return runs / dt
 
 
@@ -164,7 +179,7 @@ def main() -> int:
         print(f"2. scaling ({args.runs} runs of the paper's scenario, table noise on)")
         r1 = rate(tmp, args.runs, 1)
         r2 = rate(tmp, args.runs, 2)
-        print(f"   1 worker {r1:.2f} runs/s, 2 workers {r2:.2f} runs/s: {r2 / r1:.2f}x")
+        print(f"   2 workers / 1 worker: {r2 / r1:.2f}x the runs per second")
         print(f"3. Basilisk's Controller, {args.runs} runs, 2 processes")
         try:
             import Basilisk.utilities.MonteCarlo.Controller  # noqa: F401

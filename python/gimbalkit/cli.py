@@ -70,9 +70,13 @@ def _mc(args: argparse.Namespace) -> int:
         print(f"gimbalkit: error: the Monte Carlo needs the 'mc' extra "
               f"(pip install 'gimbalkit[mc]'): {exc}", file=sys.stderr)
         return 2
+    import logging
+
     import matplotlib
 
     matplotlib.use("Agg")
+    # Dask logs a warning per cancelled task when Ctrl-C stops a campaign; the errors stay.
+    logging.getLogger("distributed").setLevel(logging.ERROR)
     out = Path(args.out)
     try:
         table = mc.run_campaign(args.campaign, out, workers=args.workers,

@@ -50,6 +50,8 @@ _PARAMS = {  # distribution -> (required, optional) parameters
 kMaxRuns = 10_000_000
 kMinTruncMass = 1e-6  # a truncnormal interval must hold at least this probability
 kTruncTries = 100_000  # rejection draws per element before giving up
+kMaxChunk = 16  # runs per Dask task at most
+kChunksPerWorker = 4  # tasks per worker at least (load balance, progress)
 MANIFEST = "manifest.jsonl"
 RESULTS = "runs.parquet"
 RESOLVED = "campaign.resolved.toml"
@@ -513,6 +515,18 @@ def run_one(spec: RunSpec, base: ScenarioConfig) -> dict:
     return out
 
 
+def run_chunk(specs: list[RunSpec], base: ScenarioConfig, runner: Callable) -> list[dict]:
+    """One Dask task: consecutive runs on one worker; a run that raises is recorded alone."""
+    out = []
+    for spec in specs:
+        try:
+            out.append(runner(spec, base))
+        except Exception as exc:  # noqa: BLE001 - recorded; the other runs go on
+            out.append({"index": spec.index, "status": "error",
+                        "error": f"{type(exc).__name__}: {exc}", "outputs": {}})
+    return out
+
+
 def _pointing_error_deg(cfg: ScenarioConfig, nominal, res) -> float:
     """[deg] angle between the thrust axis (in M) at the end of the run and the commanded one:
     the tip/tilt reference, or the nominal (undispersed) table at the commanded motor angles."""
@@ -577,7 +591,11 @@ class _Manifest:
             self.append({"campaign": fingerprint, "runs": runs})
 
     def append(self, record: dict) -> None:
-        self.f.write((json.dumps(record, allow_nan=False) + "\n").encode())
+        self.append_many([record])
+
+    def append_many(self, records: list[dict]) -> None:
+        """Append whole lines, then fsync: a crash leaves at most a torn last line."""
+        self.f.write("".join(json.dumps(r, allow_nan=False) + "\n" for r in records).encode())
         self.f.flush()
         os.fsync(self.f.fileno())
 
@@ -640,13 +658,16 @@ def _write_states(path: Path, states: dict) -> None:
 
 def run_campaign(campaign: Campaign | str | Path, out_dir: str | Path, client: Any = None, *,
                  workers: int | None = None, scheduler: str | None = None, resume: bool = False,
-                 progress: bool = False, runner: Callable | None = None):
+                 progress: bool = False, runner: Callable | None = None,
+                 chunk: int | None = None):
     """Run a campaign and return its results table (pyarrow.Table, one row per run by index).
 
     client: a distributed.Client to submit to; else ``scheduler`` (an address) is connected to,
     else a LocalCluster of ``workers`` processes (default: the cores), one thread each, is
     started and closed afterwards. resume: run only what ``DIR/manifest.jsonl`` lacks.
     runner: the function run on a worker (default :func:`run_one`; tests wrap it).
+    chunk: runs per Dask task (default: up to 16, at least 4 tasks per worker), so the
+    scheduler's per-task cost is shared by short runs; results are recorded per task.
     A KeyboardInterrupt cancels what is running and propagates; every finished run stays in
     the manifest and runs.parquet is not written.
     """
@@ -691,24 +712,32 @@ def run_campaign(campaign: Campaign | str | Path, out_dir: str | Path, client: A
             specs = {i: RunSpec(i, camp.values(i), camp.keep, camp.seed, camp.table_noise_deg)
                      for i in todo}
             token = uuid.uuid4().hex[:8]  # keys unique to this submission (not reused on resume)
-            futures = [client.submit(fn, specs[i], base, key=f"gimbalkit-run-{fp}-{token}-{i}",
-                                     pure=False) for i in todo]
+            if chunk is None:
+                n_workers = max(1, len(client.scheduler_info().get("workers", {})))
+                chunk = max(1, min(kMaxChunk, len(todo) // (kChunksPerWorker * n_workers)))
+            groups = {f"gimbalkit-runs-{fp}-{token}-{k}": todo[k:k + chunk]
+                      for k in range(0, len(todo), chunk)}
+            futures = [client.submit(run_chunk, [specs[i] for i in idx], base, fn, key=key,
+                                     pure=False) for key, idx in groups.items()]
             cancelled = 0
             for fut in as_completed(futures):
-                i = int(fut.key.rsplit("-", 1)[1])
+                idx = groups[fut.key]
                 try:
-                    result = fut.result()
+                    got = fut.result()
                 except CancelledError:  # not run: stays missing from the manifest
-                    cancelled += 1
+                    cancelled += len(idx)
                     continue
                 except Exception as exc:  # noqa: BLE001 - e.g. KilledWorker: recorded
-                    result = {"status": "error", "error": f"{type(exc).__name__}: {exc}",
-                              "outputs": {}}
+                    got = [{"status": "error", "error": f"{type(exc).__name__}: {exc}",
+                            "outputs": {}}] * len(idx)
                 fut.release()
-                if result.get("states") is not None:
-                    _write_states(out / "runs" / f"{i}.parquet", result["states"])
-                manifest.append(_record(i, specs[i].values, result))
-                bar.update(result["status"] == "ok")
+                for i, result in zip(idx, got):
+                    if result.get("states") is not None:
+                        _write_states(out / "runs" / f"{i}.parquet", result["states"])
+                manifest.append_many([_record(i, specs[i].values, r)
+                                      for i, r in zip(idx, got)])
+                for result in got:
+                    bar.update(result["status"] == "ok")
             if cancelled:
                 raise CampaignError(f"{cancelled} runs were cancelled by the scheduler; every "
                                     f"finished run is in {manifest_path}: --resume runs the rest")

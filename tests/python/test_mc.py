@@ -1,4 +1,5 @@
 """Monte Carlo campaigns on Dask: determinism, resume, failures, a dying worker, file errors."""
+import functools
 import json
 import os
 import sys
@@ -112,11 +113,14 @@ def test_outputs_are_the_runs_and_the_dispersed_values(reference):
 
 def test_same_table_on_one_worker_and_in_any_completion_order(reference, tmp_path, client):
     camp, table, _ = reference
-    shuffled = mc.run_campaign(camp, tmp_path / "rev", client=client, runner=reversed_runner)
+    shuffled = mc.run_campaign(camp, tmp_path / "rev", client=client, runner=reversed_runner,
+                               chunk=1)
     assert manifest_order(tmp_path / "rev") != sorted(manifest_order(tmp_path / "rev"))
     assert shuffled.equals(table)
     single = mc.run_campaign(camp, tmp_path / "one", workers=1)  # its own 1-worker cluster
     assert single.equals(table)
+    chunked = mc.run_campaign(camp, tmp_path / "chunks", client=client, chunk=4)
+    assert chunked.equals(table)
 
 
 def test_values_depend_on_seed_and_index_alone(reference, tmp_path):
@@ -146,41 +150,39 @@ def test_interrupted_campaign_leaves_no_results_and_resumes(reference, tmp_path,
                                                             monkeypatch):
     camp, table, _ = reference
     out = tmp_path / "out"
-    real_append = mc._Manifest.append
+    real_append = mc._Manifest.append_many
     calls = []
 
-    def interrupt_after_two(self, record):
-        calls.append(record)
+    def interrupt_after_two(self, records):
+        calls.append(records)
         if len(calls) == 4:  # the header, then three runs
             raise KeyboardInterrupt
-        real_append(self, record)
+        real_append(self, records)
 
-    monkeypatch.setattr(mc._Manifest, "append", interrupt_after_two)
+    monkeypatch.setattr(mc._Manifest, "append_many", interrupt_after_two)
     with pytest.raises(KeyboardInterrupt):
-        mc.run_campaign(camp, out, client=client)
-    monkeypatch.setattr(mc._Manifest, "append", real_append)
+        mc.run_campaign(camp, out, client=client, chunk=1)
+    monkeypatch.setattr(mc._Manifest, "append_many", real_append)
     assert not (out / "runs.parquet").exists()
     assert len(manifest_order(out)) == 2
     assert mc.run_campaign(camp, out, client=client, resume=True).equals(table)
 
 
-def exit_once_runner(spec, base):
+def exit_once_runner(spec, base, marker):
     """Kills its worker process the first time it runs run 2."""
-    marker = Path(os.environ["GK_TEST_MARKER_DIR"]) / "killed"
-    if spec.index == 2 and not marker.exists():
-        marker.touch()
+    if spec.index == 2 and not Path(marker).exists():
+        Path(marker).touch()
         os._exit(1)
     return mc.run_one(spec, base)
 
 
-def test_a_dying_worker_loses_and_duplicates_no_run(reference, tmp_path, client, monkeypatch):
+def test_a_dying_worker_loses_and_duplicates_no_run(reference, tmp_path, client):
     camp, table, _ = reference
-    client.run(lambda d: os.environ.__setitem__("GK_TEST_MARKER_DIR", d), str(tmp_path))
-    monkeypatch.setenv("GK_TEST_MARKER_DIR", str(tmp_path))  # for restarted workers
     out = tmp_path / "out"
-    result = mc.run_campaign(camp, out, client=client, runner=exit_once_runner)
-    assert (tmp_path / "killed").exists()
-    assert sorted(manifest_order(out)) == list(range(RUNS))
+    runner = functools.partial(exit_once_runner, marker=str(tmp_path / "killed"))
+    result = mc.run_campaign(camp, out, client=client, runner=runner, chunk=1)
+    assert (tmp_path / "killed").exists()  # a worker did die
+    assert sorted(manifest_order(out)) == list(range(RUNS))  # each run once
     assert result.equals(table)
     client.wait_for_workers(2, timeout=60)
 
@@ -193,7 +195,8 @@ def raising_runner(spec, base):
 
 def test_a_run_that_raises_is_recorded_and_the_campaign_goes_on(reference, tmp_path, client):
     camp, table, _ = reference
-    result = mc.run_campaign(camp, tmp_path / "out", client=client, runner=raising_runner)
+    result = mc.run_campaign(camp, tmp_path / "out", client=client, runner=raising_runner,
+                             chunk=3)  # the other runs of its task go on
     status = result.column("status").to_pylist()
     assert status == ["ok", "error"] + ["ok"] * (RUNS - 2)
     assert "a run that raises" in result.column("error")[1].as_py()
