@@ -39,7 +39,9 @@ kMaxSteps = 10_000_000  # [steps] per motor and command
 kMaxStopTime_s = 1.0e9  # [s] about 31.7 years; 1e18 ns, well inside uint64
 kMaxOutputRows = 10_000_000  # rows of states.csv (held in memory while the run lasts)
 # Magnitude bounds keep every product the dynamics forms (m r v, I omega^2, ...) finite.
+kMinMass_kg = 1.0e-6  # below this, thrust / mass and the mount force overflow
 kMaxMass_kg = 1.0e12
+kMinInertia_kg_m2 = 1.0e-9  # smallest diagonal entry (moment about a body axis)
 kMaxInertia_kg_m2 = 1.0e15
 kMaxLength_m = 1.0e12
 kMaxOffset_m = 1.0e6
@@ -201,7 +203,7 @@ _ZERO3 = (0.0, 0.0, 0.0)
 
 
 def _mass(default: float) -> Any:
-    return key(default, "float", lo=0.0, lo_open=True, hi=kMaxMass_kg, doc="[kg]")
+    return key(default, "float", lo=kMinMass_kg, hi=kMaxMass_kg, doc="[kg]")
 
 
 def _inertia(default: Any, doc: str) -> Any:
@@ -619,6 +621,9 @@ def _check_gimbal(ctx: _Context, c: GimbalConfig) -> GimbalConfig:
 def _check_body(ctx: _Context, s: str, c: Any) -> Any:
     _cxx(ctx, s, "inertia_kg_m2", c.inertia_kg_m2, "a physical inertia",
          lambda: gk.requireInertia("the inertia", np.array(c.inertia_kg_m2)))
+    if any(c.inertia_kg_m2[i][i] < kMinInertia_kg_m2 for i in range(3)):
+        raise ctx.fail(s, "inertia_kg_m2", c.inertia_kg_m2,
+                       f"diagonal entries (moments about the body axes) >= {kMinInertia_kg_m2:g}")
     return c
 
 

@@ -465,7 +465,13 @@ def _worker_table(cfg: ScenarioConfig):
     global TABLE_LOADS
     from .scenario import _load_table, resolve_table_path
 
-    k = (resolve_table_path(cfg), tuple(cfg.gimbal.euler_sequence))
+    path = resolve_table_path(cfg)
+    try:  # a file changed since it was cached (a long-lived cluster) is loaded again
+        st = os.stat(path)
+        stamp = (st.st_mtime_ns, st.st_size)
+    except OSError:
+        stamp = None  # _load_table names the missing file
+    k = (path, tuple(cfg.gimbal.euler_sequence), stamp)
     t = _TABLES.get(k)
     if t is None:
         t = _TABLES[k] = _load_table(cfg)

@@ -149,7 +149,7 @@ def test_cli_errors_exit_2_with_the_message(tmp_path, capsys):
     bad.write_text("[hub]\nmass_kg = -1.0\n")
     assert main(["run", str(bad), "--out", str(tmp_path / "o"), "--quiet"]) == 2
     err = capsys.readouterr().err
-    assert f"{bad}:2:" in err and "mass_kg" in err and "> 0" in err
+    assert f"{bad}:2:" in err and "mass_kg = -1.0 is invalid" in err and "1e-06" in err
     assert not (tmp_path / "o" / "states.csv").exists()
     missing = tmp_path / "nt.toml"
     missing.write_text('[gimbal]\ntable = "nope.csv"\n')
