@@ -26,6 +26,7 @@ from . import _core as gk
 __all__ = ["ConfigError", "Spec", "ScenarioConfig", "SimulationConfig", "MotorsConfig",
            "CommandConfig", "GimbalConfig", "HubConfig", "PlatformConfig", "ThrusterConfig",
            "GravityConfig", "SECTIONS", "load_config", "parse_config", "dump_toml", "resolved_toml",
+           "resolved_values", "keys_of",
            "split_key", "STOP_MARGIN_S", "DEFAULT_STEPS", "kMaxStopTime_s", "kMaxOutputRows"]
 
 
@@ -765,11 +766,11 @@ def resolved_values(cfg: ScenarioConfig, stop_s: float, table_path: str
     values["simulation"]["stop_time_s"] = stop_s
     for k in ("dynamics_step", "profiler_step", "output_step"):
         ns = getattr(sim, f"{k}_ns")
-        values["simulation"][f"{k}_s"] = _Verbatim(_ns_text(ns))
+        values["simulation"][f"{k}_s"] = gk.nano2sec(ns)
         notes[("simulation", f"{k}_s")] = f"exactly {ns} ns"
     step_s = _ns_text(cfg.motors.step_nanos)
     if cfg.motors.step_time_s is not None:
-        values["motors"]["step_time_s"] = _Verbatim(step_s)
+        values["motors"]["step_time_s"] = gk.nano2sec(cfg.motors.step_nanos)
         values["motors"].pop("max_accel_deg_s2")
         notes[("motors", "step_time_s")] = f"exactly {cfg.motors.step_nanos} ns"
     else:
@@ -790,4 +791,9 @@ def resolved_values(cfg: ScenarioConfig, stop_s: float, table_path: str
 def resolved_toml(cfg: ScenarioConfig, stop_s: float, table_path: str, header: str = "") -> str:
     """The resolved config as TOML text; it runs again as a config and gives the same run."""
     values, notes = resolved_values(cfg, stop_s, table_path)
+    # The rates and the step time as the exact decimal of their nanoseconds.
+    for k in ("dynamics_step", "profiler_step", "output_step"):
+        values["simulation"][f"{k}_s"] = _Verbatim(_ns_text(getattr(cfg.simulation, f"{k}_ns")))
+    if "step_time_s" in values["motors"]:
+        values["motors"]["step_time_s"] = _Verbatim(_ns_text(cfg.motors.step_nanos))
     return dump_toml(values, header=header, comments=notes)
