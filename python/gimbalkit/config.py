@@ -1,8 +1,8 @@
 """The scenario configuration: one typed schema from which parsing, defaults, the resolved file,
 error messages and the dispersible keys all follow.
 
-Each ``[section]`` of a scenario TOML is a frozen dataclass below; each of its keys is a field
-whose metadata (a :class:`Spec`) says what the key accepts. :func:`parse_config` walks the schema:
+Each ``[section]`` of a scenario TOML is a frozen dataclass of gimbalkit.config_schema; each of
+its keys is a field whose metadata (a :class:`Spec`) says what the key accepts. :func:`parse_config` walks the schema:
 unknown sections and keys, wrong types and values out of range raise :class:`ConfigError` naming
 the file and line, the key, the value *as written in the file* and what is allowed. Checks that
 the C++ core also makes (inertias, step parameters, tip/tilt limits, directions, time rounding)
@@ -22,242 +22,16 @@ from typing import Any, Iterator
 import numpy as np
 
 from . import _core as gk
+from .config_schema import (DEFAULT_STEPS, SECTIONS, STOP_MARGIN_S, CommandConfig, ConfigError,
+                            GimbalConfig, GravityConfig, HubConfig, MotorsConfig, PlatformConfig,
+                            SimulationConfig, Spec, ThrusterConfig, kMaxOutputRows,
+                            kMaxStopTime_s, kMinInertia_kg_m2, keys_of)
 
 __all__ = ["ConfigError", "Spec", "ScenarioConfig", "SimulationConfig", "MotorsConfig",
            "CommandConfig", "GimbalConfig", "HubConfig", "PlatformConfig", "ThrusterConfig",
            "GravityConfig", "SECTIONS", "load_config", "parse_config", "dump_toml", "resolved_toml",
-           "resolved_values", "keys_of",
-           "split_key", "STOP_MARGIN_S", "DEFAULT_STEPS", "kMaxStopTime_s", "kMaxOutputRows"]
-
-
-class ConfigError(ValueError):
-    """A configuration value is missing, unknown, of the wrong type or out of range."""
-
-
-STOP_MARGIN_S = 8.0  # default stop time: end of the commanded motion + this
-DEFAULT_STEPS = (256, 256)  # the command when neither steps nor tip_tilt_deg is given
-kMaxSteps = 10_000_000  # [steps] per motor and command
-kMaxStopTime_s = 1.0e9  # [s] about 31.7 years; 1e18 ns, well inside uint64
-kMaxOutputRows = 10_000_000  # rows of states.csv (held in memory while the run lasts)
-# Magnitude bounds keep every product the dynamics forms (m r v, I omega^2, ...) finite.
-kMinMass_kg = 1.0e-6  # below this, thrust / mass and the mount force overflow
-kMaxMass_kg = 1.0e12
-kMinInertia_kg_m2 = 1.0e-9  # smallest diagonal entry (moment about a body axis)
-kMaxInertia_kg_m2 = 1.0e15
-kMaxLength_m = 1.0e12
-kMaxOffset_m = 1.0e6
-kMaxSpeed_m_s = 1.0e9
-kMaxRate_rad_s = 1.0e3
-kMaxMrp = 1.0e6
-kMaxAngle_deg = 1.0e6
-kMaxThrust_N = 1.0e9
-kMaxMu_m3_s2 = 1.0e22  # the Sun is 1.3e20
-kMinStep_s = 1.0e-9
-kMaxStep_s = 1.0e6
-kMaxAccel_deg_s2 = 1.0e12
-
-
-@dataclass(frozen=True)
-class Spec:
-    """What one key accepts.
-
-    kind: "float" (a number), "vector" (n numbers), "matrix" (3x3 numbers), "int_pair",
-    "str", "choice" (one of options), "interval" ([lower, upper] or [] for none).
-    Numbers must be finite and within [lo, hi] (lo excluded when lo_open); ints within options or
-    [lo, hi]. optional: the key may be left unset (None).
-    """
-
-    kind: str
-    n: int = 0
-    lo: float | None = None
-    hi: float | None = None
-    lo_open: bool = False
-    options: tuple = ()
-    optional: bool = False
-    doc: str = ""
-    expect: str = ""  # what the key accepts in words, when the kind's wording does not fit
-
-    @property
-    def numeric(self) -> bool:
-        """Whether the key holds real numbers (the keys a Monte Carlo campaign may disperse)."""
-        return self.kind in ("float", "vector", "matrix", "interval")
-
-    def allowed(self) -> str:
-        """What the key accepts, in words."""
-        if self.expect:
-            return self.expect
-        rng = self._range()
-        if self.kind == "float":
-            if self.lo == 0.0:
-                return ("a number > 0" if self.lo_open else "a number >= 0") + \
-                    f" and <= {_num(self.hi)}"
-            return "a number" + rng
-        if self.kind == "vector":
-            return f"a list of {self.n} numbers" + (", each" + rng if rng else "")
-        if self.kind == "matrix":
-            return "a 3x3 list of lists of numbers" + (", each" + rng if rng else "")
-        if self.kind == "interval":
-            return "[lower, upper] in degrees" + (", each" + rng if rng else "") + \
-                ", or [] for no limit"
-        if self.kind == "int_pair":
-            if self.options:
-                return "two whole numbers from {" + ", ".join(map(str, self.options)) + "}"
-            return f"two whole numbers within +-{_num(self.hi)}"
-        if self.kind == "choice":
-            return " or ".join(repr(o) for o in self.options)
-        return "a non-empty string"
-
-    def _range(self) -> str:
-        if self.lo is None and self.hi is None:
-            return ""
-        if self.lo is not None and self.hi is not None and self.lo == -self.hi:
-            return f" within +-{_num(self.hi)}"
-        left = "(" if self.lo_open else "["
-        return f" in {left}{_num(self.lo)}, {_num(self.hi)}]"
-
-
-def _num(x: float | None) -> str:
-    return "inf" if x is None else (str(int(x)) if float(x).is_integer() and abs(x) < 1e6
-                                    else f"{x:g}")
-
-
-def key(default: Any, kind: str, *, doc: str, **kw: Any) -> Any:
-    """A schema field: a TOML key with its default and what it accepts."""
-    return field(default=default, metadata={"spec": Spec(kind, doc=doc, **kw)})
-
-
-def derived(default: Any, doc: str) -> Any:
-    """A field computed from the keys (not a key; never read from or written to a file)."""
-    return field(default=default, metadata={"derived": doc})
-
-
-# ---- the schema ------------------------------------------------------------------------------
-
-@dataclass(frozen=True)
-class SimulationConfig:
-    stop_time_s: float | None = key(None, "float", lo=0.0, lo_open=True, hi=kMaxStopTime_s,
-                                    optional=True,
-                                    doc="[s] default: end of the commanded motion + 8 s")
-    dynamics_step_s: float = key(0.01, "float", lo=kMinStep_s, hi=kMaxStep_s,
-                                 doc="[s] RK4 step, whole nanoseconds")
-    profiler_step_s: float = key(0.1, "float", lo=kMinStep_s, hi=kMaxStep_s,
-                                 doc="[s] controller, motors and profiler period, a multiple "
-                                     "of dynamics_step_s")
-    output_step_s: float = key(0.1, "float", lo=kMinStep_s, hi=kMaxStep_s,
-                               doc="[s] spacing of the rows of states.csv, a multiple of both "
-                                   "steps")
-    coupling: str = key("exact", "choice", options=("exact", "sampled"),
-                        doc="exact (analytic prescribed motion at every RK4 stage) or sampled")
-    dynamics_step_ns: int = derived(10_000_000, "[ns] dynamics_step_s rounded")
-    profiler_step_ns: int = derived(100_000_000, "[ns] profiler_step_s rounded")
-    output_step_ns: int = derived(100_000_000, "[ns] output_step_s rounded")
-
-
-@dataclass(frozen=True)
-class MotorsConfig:
-    step_angle_deg: float = key(0.5, "float", lo=0.0, lo_open=True, hi=360.0, doc="[deg]")
-    max_accel_deg_s2: float | None = key(2.0, "float", lo=0.0, lo_open=True,
-                                         hi=kMaxAccel_deg_s2, optional=True,
-                                         doc="[deg/s^2] or step_time_s (not both)")
-    step_time_s: float | None = key(None, "float", lo=kMinStep_s, hi=kMaxStep_s, optional=True,
-                                    doc="[s] alternative to max_accel_deg_s2")
-    initial_angles_deg: tuple[float, float] = key((0.0, 0.0), "vector", n=2, lo=-kMaxAngle_deg,
-                                                  hi=kMaxAngle_deg, doc="[deg]")
-    order: tuple[int, int] = key((1, 2), "int_pair", options=(1, 2), expect="[1, 2] or [2, 1]",
-                                 doc="[1, 2]: motor 1 moves first; or [2, 1]")
-    step_nanos: int = derived(1_000_000_000, "[ns] the step time, rounded by the C++ core")
-
-    @property
-    def step_time_used_s(self) -> float:
-        """[s] the step time the motors use (step_nanos), whichever key gave it."""
-        return gk.nano2sec(self.step_nanos)
-
-
-@dataclass(frozen=True)
-class CommandConfig:
-    steps: tuple[int, int] | None = key(None, "int_pair", hi=kMaxSteps, optional=True,
-                                        expect=f"two whole step counts within +-{kMaxSteps}",
-                                        doc="[steps] motor 1, motor 2; [256, 256] by default")
-    tip_tilt_deg: tuple[float, float] | None = key(None, "vector", n=2, lo=-kMaxAngle_deg,
-                                                   hi=kMaxAngle_deg, optional=True,
-                                                   doc="[deg] reference; exactly one of the two")
-
-
-@dataclass(frozen=True)
-class GimbalConfig:
-    table: str = key("default", "str", expect='"default" or a CSV path', doc='"default" or a CSV path relative to the config')
-    euler_sequence: tuple[int, int] = key((1, 2), "int_pair", options=(1, 2, 3),
-                                          expect="two different axes from {1, 2, 3}",
-                                          doc="(i-j) sequence of tip and tilt")
-    tip_limits_deg: tuple[float, float] | None = key(None, "interval", lo=-kMaxAngle_deg,
-                                                     hi=kMaxAngle_deg, optional=True,
-                                                     doc="[deg] [] for no limit (the default)")
-    tilt_limits_deg: tuple[float, float] | None = key(None, "interval", lo=-kMaxAngle_deg,
-                                                      hi=kMaxAngle_deg, optional=True,
-                                                      doc="[deg] [] for no limit (the default)")
-    limit_action: str = key("reject", "choice", options=("reject", "flag"), doc="")
-
-
-_I_HUB = ((900.0, 0.0, 0.0), (0.0, 800.0, 0.0), (0.0, 0.0, 600.0))
-_I_PLATFORM = ((10.0, 0.0, 0.0), (0.0, 10.0, 0.0), (0.0, 0.0, 5.0))
-_ZERO3 = (0.0, 0.0, 0.0)
-
-
-def _mass(default: float) -> Any:
-    return key(default, "float", lo=kMinMass_kg, hi=kMaxMass_kg, doc="[kg]")
-
-
-def _inertia(default: Any, doc: str) -> Any:
-    return key(default, "matrix", lo=-kMaxInertia_kg_m2, hi=kMaxInertia_kg_m2, doc=doc)
-
-
-def _vec3(default: Any, bound: float, doc: str) -> Any:
-    return key(default, "vector", n=3, lo=-bound, hi=bound, doc=doc)
-
-
-@dataclass(frozen=True)
-class HubConfig:
-    mass_kg: float = _mass(800.0)
-    inertia_kg_m2: tuple = _inertia(_I_HUB, "[kg m^2] about the hub CM, B frame")
-    r_BcB_B_m: tuple = _vec3(_ZERO3, kMaxOffset_m, "[m]")
-    r_BN_N_m: tuple = _vec3(_ZERO3, kMaxLength_m, "[m]")
-    v_BN_N_m_s: tuple = _vec3(_ZERO3, kMaxSpeed_m_s, "[m/s]")
-    sigma_BN: tuple = _vec3(_ZERO3, kMaxMrp, "[-] MRP")
-    omega_BN_B_rad_s: tuple = _vec3(_ZERO3, kMaxRate_rad_s, "[rad/s]")
-
-
-@dataclass(frozen=True)
-class PlatformConfig:
-    mass_kg: float = _mass(50.0)
-    inertia_kg_m2: tuple = _inertia(_I_PLATFORM, "[kg m^2] about its CM, P frame")
-    r_PcP_P_m: tuple = _vec3((0.0, 0.0, 0.3), kMaxOffset_m, "[m]")
-    r_MB_B_m: tuple = _vec3((0.0, 0.0, -1.0), kMaxOffset_m, "[m]")
-    sigma_MB: tuple = _vec3(_ZERO3, kMaxMrp, "[-] MRP")
-
-
-@dataclass(frozen=True)
-class ThrusterConfig:
-    thrust_N: float = key(0.0, "float", lo=0.0, hi=kMaxThrust_N, doc="[N] 0: no thruster")
-    location_P_m: tuple = _vec3((0.0, 0.0, 0.5), kMaxOffset_m, "[m]")
-    direction_P: tuple = _vec3((0.0, 0.0, 1.0), kMaxLength_m,
-                               "[-] direction of the force on the spacecraft (normalised)")
-
-
-@dataclass(frozen=True)
-class GravityConfig:
-    mu_m3_s2: float = key(0.0, "float", lo=0.0, hi=kMaxMu_m3_s2, doc="[m^3/s^2] 0: free space")
-
-
-SECTIONS: dict[str, type] = {
-    "simulation": SimulationConfig, "motors": MotorsConfig, "command": CommandConfig,
-    "gimbal": GimbalConfig, "hub": HubConfig, "platform": PlatformConfig,
-    "thruster": ThrusterConfig, "gravity": GravityConfig,
-}
-
-
-def keys_of(section_type: type) -> dict[str, Spec]:
-    """The keys of a section and their specs, in schema order."""
-    return {f.name: f.metadata["spec"] for f in fields(section_type) if "spec" in f.metadata}
+           "resolved_values", "keys_of", "split_key", "STOP_MARGIN_S", "DEFAULT_STEPS",
+           "kMaxStopTime_s", "kMaxOutputRows"]
 
 
 @dataclass(frozen=True)

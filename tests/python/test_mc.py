@@ -236,9 +236,9 @@ std = 10.0
 
 def test_the_table_is_loaded_once_per_worker(reference, client):
     def loads():
-        from gimbalkit import mc as m
+        from gimbalkit import mc_run
 
-        return m.TABLE_LOADS
+        return mc_run.TABLE_LOADS
 
     counts = client.run(loads)
     assert all(n <= 1 for n in counts.values()) and sum(counts.values()) >= 1
