@@ -2,6 +2,7 @@
 import functools
 import json
 import os
+import re
 import sys
 import time
 from pathlib import Path
@@ -301,3 +302,29 @@ def test_campaign_file_errors_name_file_line_and_key(tmp_path, text, line, fragm
     msg = str(info.value)
     assert msg.startswith(f"{p}:{line}:"), msg
     assert fragment in msg, msg
+
+
+def test_an_existing_cluster_by_its_scheduler_address(reference, tmp_path, client):
+    camp, table, _ = reference
+    address = client.scheduler.address
+    assert mc.run_campaign(camp, tmp_path / "out", scheduler=address).equals(table)
+
+
+def test_a_manifest_of_another_campaign_or_damaged_inside_is_refused(reference, tmp_path):
+    camp, _, out = reference
+    other = mc.load_campaign(campaign_file(tmp_path, runs=RUNS + 1))
+    with pytest.raises(mc.CampaignError, match="written by a different campaign"):
+        mc.run_campaign(other, out, resume=True)
+    damaged = tmp_path / "damaged"
+    damaged.mkdir()
+    lines = (out / "manifest.jsonl").read_text().splitlines(keepends=True)
+    (damaged / "manifest.jsonl").write_text("".join(lines[:2]) + "{not json\n" + "".join(lines[2:]))
+    with pytest.raises(mc.CampaignError, match=r"manifest.jsonl:3: not a manifest record"):
+        mc.run_campaign(camp, damaged, resume=True)
+
+
+def test_a_campaign_file_that_is_not_utf8_names_the_line(tmp_path):
+    p = tmp_path / "c.toml"
+    p.write_bytes(b"[campaign]\nbase = 'base.toml'\n# caf\xe9\nruns = 2\n")
+    with pytest.raises(mc.CampaignError, match=rf"^{re.escape(str(p))}:3: not UTF-8"):
+        mc.load_campaign(p)
