@@ -170,16 +170,24 @@ def main() -> int:
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--runs", type=int, default=40, help="runs of each timed campaign")
     ap.add_argument("--overhead-runs", type=int, default=10)
+    ap.add_argument("--parts", default="overhead,scaling,basilisk",
+                    help="comma-separated parts to run (default: all three)")
     args = ap.parse_args()
+    parts = set(args.parts.split(","))
     print(f"machine: {os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f} "
           "(shared: other jobs run beside this one)")
     tmp = Path(tempfile.mkdtemp(prefix="bench_mc_"))
     try:
-        overhead(tmp, args.overhead_runs)
+        if "overhead" in parts:
+            overhead(tmp, args.overhead_runs)
+        if not parts & {"scaling", "basilisk"}:
+            return 0
         print(f"2. scaling ({args.runs} runs of the paper's scenario, table noise on)")
         r1 = rate(tmp, args.runs, 1)
         r2 = rate(tmp, args.runs, 2)
         print(f"   2 workers / 1 worker: {r2 / r1:.2f}x the runs per second")
+        if "basilisk" not in parts:
+            return 0
         print(f"3. Basilisk's Controller, {args.runs} runs, 2 processes")
         try:
             import Basilisk.utilities.MonteCarlo.Controller  # noqa: F401

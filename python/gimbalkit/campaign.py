@@ -389,15 +389,11 @@ def _check_up_front(camp: Campaign) -> None:
             return tuple(0.5 * (a + b) for a, b in zip(d.params["low"], d.params["high"]))
         return d.params["values"][0]
 
-    centres = {name: x for d in camp.dispersions for name, x in zip(d.elements, centre(d))}
-    try:
-        run_values(camp.base, centres)
-    except ConfigError as exc:
-        raise CampaignError(f"{camp.source}: the dispersions at their means give an invalid "
-                            f"config: {exc}") from None
     for d in camp.dispersions:
-        cases = ([("low", d.params["low"]), ("high", d.params["high"])] if "low" in d.params
-                 else [("values", o) for o in d.params.get("values", ())])
+        cases = [("mean" if "mean" in d.params else "the midpoint of low and high"
+                  if "low" in d.params else "values[0]", centre(d))]
+        cases += ([("low", d.params["low"]), ("high", d.params["high"])] if "low" in d.params
+                  else [("values", o) for o in d.params.get("values", ())[1:]])
         for name, vals in cases:
             try:
                 run_values(camp.base, dict(zip(d.elements, vals)))
@@ -406,6 +402,12 @@ def _check_up_front(camp: Campaign) -> None:
                 raise CampaignError(f"{where}: [[disperse]] key = {d.key!r}: {name} = "
                                     f"{_written(list(vals))} gives an invalid config: "
                                     f"{exc}") from None
+    centres = {name: x for d in camp.dispersions for name, x in zip(d.elements, centre(d))}
+    try:
+        run_values(camp.base, centres)
+    except ConfigError as exc:
+        raise CampaignError(f"{camp.source}: the dispersions together, each at its mean, give "
+                            f"an invalid config: {exc}") from None
 
 
 def run_values(base: ScenarioConfig, values: dict[str, float]) -> ScenarioConfig:

@@ -290,6 +290,8 @@ ERRORS = [
      "dist = 'choice'\nvalues = [0.0, 5000.0]\n", 4, "positive definite"),
     ("[campaign]\nbase = 'base.toml'\nruns = 2\n[[disperse]]\nkey = 'hub.mass_kg'\n"
      "dist = 'choice'\nvalues = []\n", 7, "a non-empty list"),
+    ("[campaign]\nbase = 'base.toml'\nruns = 2\n[[disperse]]\nkey = 'hub.mass_kg'\n"
+     "dist = 'normal'\nmean = -5.0\nstd = 1.0\n", 4, "mean = [-5.0] gives an invalid config"),
 ]
 
 
