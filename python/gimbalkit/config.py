@@ -30,7 +30,7 @@ from .config_schema import (DEFAULT_STEPS, SECTIONS, STOP_MARGIN_S, CommandConfi
 __all__ = ["ConfigError", "Spec", "ScenarioConfig", "SimulationConfig", "MotorsConfig",
            "CommandConfig", "GimbalConfig", "HubConfig", "PlatformConfig", "ThrusterConfig",
            "GravityConfig", "SECTIONS", "load_config", "parse_config", "dump_toml", "resolved_toml",
-           "resolved_values", "keys_of", "split_key", "STOP_MARGIN_S", "DEFAULT_STEPS",
+           "resolved_values", "keys_of", "split_key", "explain_run_error", "STOP_MARGIN_S", "DEFAULT_STEPS",
            "kMaxStopTime_s", "kMaxOutputRows"]
 
 
@@ -444,6 +444,41 @@ def _parse(data: dict[str, Any], *, source: str, text: str, base_dir: Path | Non
     sec["simulation"] = _check_simulation(ctx, sec["simulation"])
     return ScenarioConfig(**sec, base_dir=base_dir or Path.cwd(), source=source, text=text,
                           data=data)
+
+
+_LIMITS_RE = re.compile(r"leaves the limits tip \[[^\]]*\] deg, tilt \[[^\]]*\] deg "
+                        r"\(config\.limitAction = kReject\)")
+_DIVERGED_RE = re.compile(r"hub dynamics(?: output)?:? (?:non-finite \S+|\S+ is not finite)"
+                          r"(?: at t = (\S+) s)?")
+
+
+def explain_run_error(cfg: ScenarioConfig, exc: Exception) -> Exception:
+    """A simulation error in the config's terms: limits as the user wrote them and config keys
+    in place of the C++ fields; other errors unchanged."""
+    msg = str(exc)
+    loc = _Locator(cfg.source, cfg.text)
+
+    def written(k: str) -> str:
+        v = getattr(cfg.gimbal, k)
+        text = loc.text_of("gimbal", k)
+        return text if text is not None else ("[]" if v is None else _toml_value(v))
+
+    if _LIMITS_RE.search(msg):
+        limits = (f"leaves the limits [gimbal] tip_limits_deg = {written('tip_limits_deg')}, "
+                  f"tilt_limits_deg = {written('tilt_limits_deg')} ([gimbal] limit_action = "
+                  '"reject")')
+        return ConfigError(f"{loc.where('gimbal')}: " + _LIMITS_RE.sub(lambda _: limits, msg))
+    m = _DIVERGED_RE.search(msg)
+    if m:
+        at = f" at t = {m.group(1)} s" if m.group(1) else " at the start"
+        dyn = loc.text_of("simulation", "dynamics_step_s") or _toml_value(
+            cfg.simulation.dynamics_step_s)
+        return ConfigError(
+            f"{cfg.source}: the hub dynamics diverged{at} (a state or acceleration overflowed): "
+            "the [hub], [platform] and [thruster] values give accelerations too large for "
+            f"[simulation] dynamics_step_s = {dyn}; expected physically consistent masses, "
+            "inertias and thrust, or a shorter dynamics step")
+    return exc
 
 
 def load_config(path: str | Path | None) -> ScenarioConfig:

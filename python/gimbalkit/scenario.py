@@ -23,8 +23,8 @@ from typing import Any
 import numpy as np
 
 from . import _core as gk
-from .config import (STOP_MARGIN_S, ConfigError, ScenarioConfig, kMaxOutputRows,
-                     kMaxStopTime_s, load_config, resolved_toml, resolved_values)
+from .config import (STOP_MARGIN_S, ConfigError, ScenarioConfig, explain_run_error,
+                     kMaxOutputRows, kMaxStopTime_s, load_config, resolved_toml, resolved_values)
 from .tables import defaultTablePath
 
 __all__ = ["CSV_COLUMNS", "EXTRA_COLUMNS", "ScenarioResult", "run_scenario", "resolve_table_path",
@@ -237,7 +237,10 @@ def run_scenario(config: ScenarioConfig | str | Path | None = None, out_dir: str
     for rec in recs.values():
         sim.AddModelToTask("outputTask", rec)
 
-    sim.InitializeSimulation()
+    try:
+        sim.InitializeSimulation()
+    except (ValueError, RuntimeError) as exc:
+        raise explain_run_error(cfg, exc) from None
     progress = _Progress(not quiet, stop_s)
     chunk_ns = max(out_ns, (stop_ns // 200) // out_ns * out_ns)
     t_ns = 0
@@ -250,6 +253,8 @@ def run_scenario(config: ScenarioConfig | str | Path | None = None, out_dir: str
             progress.update(t_ns * 1e-9)
             if t_ns >= stop_ns:
                 break
+    except (ValueError, RuntimeError) as exc:
+        raise explain_run_error(cfg, exc) from None
     finally:
         progress.close()
     wall = time.perf_counter() - start

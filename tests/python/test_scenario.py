@@ -238,3 +238,27 @@ def test_progress_bar_only_on_a_terminal_and_not_quiet(monkeypatch, tty, quiet, 
     monkeypatch.setattr(scenario, "_PROGRESS_AFTER_S", 0.0)  # as if the run were long
     run_scenario(parse_config({"command": {"steps": [2, 1]}}), None, plots=False, quiet=quiet)
     assert ("100.0%" in err.getvalue()) is shown
+
+
+def test_a_rejected_motion_names_the_limits_as_written(tmp_path):
+    cfg = tmp_path / "lim.toml"
+    cfg.write_text("[gimbal]\ntilt_limits_deg = [-30, 20]\n[command]\nsteps = [256, 0]\n")
+    with pytest.raises(ValueError) as info:
+        run_scenario(cfg, None, plots=False)
+    msg = str(info.value)
+    assert msg.startswith(f"{cfg}:1:")
+    assert "tilt_limits_deg = [-30, 20]" in msg and 'limit_action = "reject"' in msg
+    assert "29.99" not in msg and "limitAction" not in msg and "kReject" not in msg
+
+
+def test_a_diverging_run_names_config_keys_not_cpp_fields(tmp_path):
+    cfg = tmp_path / "wild.toml"
+    tiny = "[[1e-9, 0, 0], [0, 1e-9, 0], [0, 0, 1e-9]]"
+    cfg.write_text(f"[thruster]\nthrust_N = 1e9\n[hub]\nmass_kg = 1e-6\ninertia_kg_m2 = {tiny}\n"
+                   f"[platform]\nmass_kg = 1e-6\ninertia_kg_m2 = {tiny}\n[command]\n"
+                   "steps = [3, 2]\n")
+    with pytest.raises(ValueError) as info:
+        run_scenario(cfg, None, plots=False)
+    msg = str(info.value)
+    assert "diverged" in msg and "dynamics_step_s = 0.01" in msg
+    assert "rDDot_BN_B" not in msg and "mountForce_B" not in msg
