@@ -211,16 +211,27 @@ def run_campaign(campaign: Campaign | str | Path, out_dir: str | Path, client: A
             futures = [client.submit(run_chunk, [specs[i] for i in idx], base, fn, key=key,
                                      pure=False) for key, idx in groups.items()]
             cancelled = 0
-            for fut in as_completed(futures):
-                idx = groups[fut.key]
+            pending = as_completed(futures)
+            for fut in pending:
+                idx = groups.pop(fut.key)
                 try:
                     got = fut.result()
                 except CancelledError:  # not run: stays missing from the manifest
                     cancelled += len(idx)
                     continue
                 except Exception as exc:  # noqa: BLE001 - e.g. KilledWorker: recorded
+                    fut.release()
+                    if len(idx) > 1:  # find the culprit: its task-mates run again alone
+                        for i in idx:
+                            key = f"gimbalkit-runs-{fp}-{token}-alone-{i}"
+                            groups[key] = [i]
+                            f = client.submit(run_chunk, [specs[i]], base, fn, key=key,
+                                              pure=False)
+                            futures.append(f)
+                            pending.add(f)
+                        continue
                     got = [{"status": "error", "error": f"{type(exc).__name__}: {exc}",
-                            "outputs": {}}] * len(idx)
+                            "outputs": {}}]
                 fut.release()
                 for i, result in zip(idx, got):
                     if result.get("states") is not None:

@@ -188,6 +188,35 @@ def test_a_dying_worker_loses_and_duplicates_no_run(reference, tmp_path, client)
     client.wait_for_workers(2, timeout=60)
 
 
+def always_exit_runner(spec, base):
+    """Kills its worker every time it runs run 4."""
+    if spec.index == 4:
+        os._exit(1)
+    return mc.run_one(spec, base)
+
+
+def test_a_run_that_kills_every_worker_fails_alone(reference, tmp_path, client):
+    camp, table, _ = reference
+
+    def allowed_failures(dask_scheduler, n):
+        old, dask_scheduler.allowed_failures = dask_scheduler.allowed_failures, n
+        return old
+
+    # One retry (not 3): a faster test; a task queued behind the killer on its worker dies with
+    # it once, then runs on the other worker while that one restarts.
+    old = client.run_on_scheduler(allowed_failures, n=1)
+    try:
+        result = mc.run_campaign(camp, tmp_path / "out", client=client,
+                                 runner=always_exit_runner, chunk=3)
+    finally:
+        client.run_on_scheduler(allowed_failures, n=old)
+    status = result.column("status").to_pylist()
+    assert status == ["ok"] * 4 + ["error", "ok"]  # its task-mate 3 ran again alone
+    assert "KilledWorker" in result.column("error")[4].as_py()
+    assert result.column("tip_deg")[5].as_py() == table.column("tip_deg")[5].as_py()
+    client.wait_for_workers(2, timeout=60)
+
+
 def raising_runner(spec, base):
     if spec.index == 1:
         raise RuntimeError("a run that raises")
