@@ -49,7 +49,7 @@ class Spec:
     kind: "float" (a number), "vector" (n numbers), "matrix" (3x3 numbers), "int_pair",
     "str", "choice" (one of options), "interval" ([lower, upper] or [] for none).
     Numbers must be finite and within [lo, hi] (lo excluded when lo_open); ints within options or
-    [lo, hi]. optional: the key may be left unset (None).
+    [lo, hi]. A key whose type admits None may be left unset.
     """
 
     kind: str
@@ -58,7 +58,6 @@ class Spec:
     hi: float | None = None
     lo_open: bool = False
     options: tuple = ()
-    optional: bool = False
     doc: str = ""
     expect: str = ""  # what the key accepts in words, when the kind's wording does not fit
 
@@ -119,7 +118,6 @@ def derived(default: Any, doc: str) -> Any:
 @dataclass(frozen=True)
 class SimulationConfig:
     stop_time_s: float | None = key(None, "float", lo=0.0, lo_open=True, hi=kMaxStopTime_s,
-                                    optional=True,
                                     doc="[s] default: end of the commanded motion + 8 s")
     dynamics_step_s: float = key(0.01, "float", lo=kMinStep_s, hi=kMaxStep_s,
                                  doc="[s] RK4 step, whole nanoseconds")
@@ -140,9 +138,9 @@ class SimulationConfig:
 class MotorsConfig:
     step_angle_deg: float = key(0.5, "float", lo=0.0, lo_open=True, hi=360.0, doc="[deg]")
     max_accel_deg_s2: float | None = key(2.0, "float", lo=0.0, lo_open=True,
-                                         hi=kMaxAccel_deg_s2, optional=True,
+                                         hi=kMaxAccel_deg_s2,
                                          doc="[deg/s^2] or step_time_s (not both)")
-    step_time_s: float | None = key(None, "float", lo=kMinStep_s, hi=kMaxStep_s, optional=True,
+    step_time_s: float | None = key(None, "float", lo=kMinStep_s, hi=kMaxStep_s,
                                     doc="[s] alternative to max_accel_deg_s2")
     initial_angles_deg: tuple[float, float] = key((0.0, 0.0), "vector", n=2, lo=-kMaxAngle_deg,
                                                   hi=kMaxAngle_deg, doc="[deg]")
@@ -158,11 +156,11 @@ class MotorsConfig:
 
 @dataclass(frozen=True)
 class CommandConfig:
-    steps: tuple[int, int] | None = key(None, "int_pair", hi=kMaxSteps, optional=True,
+    steps: tuple[int, int] | None = key(None, "int_pair", hi=kMaxSteps,
                                         expect=f"two whole step counts within +-{kMaxSteps}",
                                         doc="[steps] motor 1, motor 2; [256, 256] by default")
     tip_tilt_deg: tuple[float, float] | None = key(None, "vector", n=2, lo=-kMaxAngle_deg,
-                                                   hi=kMaxAngle_deg, optional=True,
+                                                   hi=kMaxAngle_deg,
                                                    doc="[deg] reference; exactly one of the two")
 
 
@@ -174,10 +172,10 @@ class GimbalConfig:
                                           expect="two different axes from {1, 2, 3}",
                                           doc="(i-j) sequence of tip and tilt")
     tip_limits_deg: tuple[float, float] | None = key(None, "interval", lo=-kMaxAngle_deg,
-                                                     hi=kMaxAngle_deg, optional=True,
+                                                     hi=kMaxAngle_deg,
                                                      doc="[deg] [] for no limit (the default)")
     tilt_limits_deg: tuple[float, float] | None = key(None, "interval", lo=-kMaxAngle_deg,
-                                                      hi=kMaxAngle_deg, optional=True,
+                                                      hi=kMaxAngle_deg,
                                                       doc="[deg] [] for no limit (the default)")
     limit_action: str = key("reject", "choice", options=("reject", "flag"), doc="")
 
