@@ -212,8 +212,20 @@ def run_campaign(campaign: Campaign | str | Path, out_dir: str | Path, client: A
                                      pure=False) for key, idx in groups.items()]
             cancelled = 0
             pending = as_completed(futures)
+            alone: list[int] = []  # runs of a task that killed its worker: again, one at a time
+
+            def submit_alone() -> None:
+                i = alone.pop(0)
+                key = f"gimbalkit-runs-{fp}-{token}-alone-{i}"
+                groups[key] = [i]
+                f = client.submit(run_chunk, [specs[i]], base, fn, key=key, pure=False)
+                futures.append(f)
+                pending.add(f)
+
             for fut in pending:
                 idx = groups.pop(fut.key)
+                if "-alone-" in fut.key and alone:
+                    submit_alone()
                 try:
                     got = fut.result()
                 except CancelledError:  # not run: stays missing from the manifest
@@ -221,14 +233,11 @@ def run_campaign(campaign: Campaign | str | Path, out_dir: str | Path, client: A
                     continue
                 except Exception as exc:  # noqa: BLE001 - e.g. KilledWorker: recorded
                     fut.release()
-                    if len(idx) > 1:  # find the culprit: its task-mates run again alone
-                        for i in idx:
-                            key = f"gimbalkit-runs-{fp}-{token}-alone-{i}"
-                            groups[key] = [i]
-                            f = client.submit(run_chunk, [specs[i]], base, fn, key=key,
-                                              pure=False)
-                            futures.append(f)
-                            pending.add(f)
+                    if len(idx) > 1:  # find the culprit among the task's runs
+                        start = not alone
+                        alone.extend(idx)
+                        if start:
+                            submit_alone()
                         continue
                     got = [{"status": "error", "error": f"{type(exc).__name__}: {exc}",
                             "outputs": {}}]

@@ -197,21 +197,10 @@ def always_exit_runner(spec, base):
 
 def test_a_run_that_kills_every_worker_fails_alone(reference, tmp_path, client):
     camp, table, _ = reference
-
-    def allowed_failures(dask_scheduler, n):
-        old, dask_scheduler.allowed_failures = dask_scheduler.allowed_failures, n
-        return old
-
-    # One retry (not 3): a faster test; a task queued behind the killer on its worker dies with
-    # it once, then runs on the other worker while that one restarts.
-    old = client.run_on_scheduler(allowed_failures, n=1)
-    try:
-        result = mc.run_campaign(camp, tmp_path / "out", client=client,
-                                 runner=always_exit_runner, chunk=3)
-    finally:
-        client.run_on_scheduler(allowed_failures, n=old)
+    result = mc.run_campaign(camp, tmp_path / "out", client=client, runner=always_exit_runner,
+                             chunk=3)
     status = result.column("status").to_pylist()
-    assert status == ["ok"] * 4 + ["error", "ok"]  # its task-mate 3 ran again alone
+    assert status == ["ok"] * 4 + ["error", "ok"]  # its task-mates 3 and 5 ran again alone
     assert "KilledWorker" in result.column("error")[4].as_py()
     assert result.column("tip_deg")[5].as_py() == table.column("tip_deg")[5].as_py()
     client.wait_for_workers(2, timeout=60)
