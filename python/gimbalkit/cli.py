@@ -62,6 +62,16 @@ def _run(args: argparse.Namespace) -> int:
     return 0
 
 
+def _positive_int(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        n = 0
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"{text!r}: expected a whole number of workers >= 1")
+    return n
+
+
 def _mc(args: argparse.Namespace) -> int:
     """A Monte Carlo campaign; exit status 0 when every run succeeded, 1 when some failed."""
     try:
@@ -112,7 +122,7 @@ def main(argv: list[str] | None = None) -> int:
     mcp = sub.add_parser("mc", help="run a Monte Carlo campaign on Dask (docs/montecarlo.md)")
     mcp.add_argument("campaign", help="campaign file (TOML); see scenarios/gimbalCampaign.toml")
     mcp.add_argument("--out", required=True, help="output directory (created if missing)")
-    mcp.add_argument("--workers", type=int, default=None,
+    mcp.add_argument("--workers", type=_positive_int, default=None,
                      help="worker processes of the local cluster (default: the cores)")
     mcp.add_argument("--scheduler", default=None,
                      help="address of an existing Dask scheduler (tcp://host:port) instead")
