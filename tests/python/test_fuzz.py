@@ -130,7 +130,8 @@ def test_hypothesis_tables_load_sane_or_name_a_line(tmp_path, data):
 # ---- output folders -----------------------------------------------------------------------------
 
 GOOD = "[simulation]\nstop_time_s = 1.0\n[command]\nsteps = [1, 1]\n"
-FAILING = "[simulation]\nstop_time_s = 1.0\n[hub]\nmass_kg = 1e308\n"  # fails in Reset
+# Valid values, but the plan leaves the tilt limits: refused at t = 0, inside the simulation.
+FAILING = "[simulation]\nstop_time_s = 1.0\n[gimbal]\ntilt_limits_deg = [-30, 0.5]\n"
 
 
 @pytest.mark.parametrize("kind", OUT_KINDS)
@@ -142,7 +143,7 @@ def test_output_folder_kinds(tmp_path, kind, config):
     if not usable:
         assert "output folder" in stderr or "--out" in stderr, stderr
     if usable and config == "failing":
-        assert "[hub] mass_kg = 1e+308" in stderr
+        assert "tilt_limits_deg = [-30, 0.5]" in stderr, stderr
         assert ("previous result" if kind == "previous" else "nothing was written") in stderr
 
 

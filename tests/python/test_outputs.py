@@ -66,11 +66,12 @@ def test_failed_run_leaves_the_previous_result_and_says_so(tmp_path, capsys):
     assert main(["run", str(write(tmp_path, SHORT)), "--out", str(out), "--quiet"]) == 0
     before = {p.name: p.read_bytes() for p in out.iterdir()}
     assert "fig7_motor_angles.png" in before
-    bad = write(tmp_path, SHORT + "[hub]\nmass_kg = 1e308\n", "bad.toml")
+    # Valid values whose plan leaves the tilt limits: refused at t = 0, inside the simulation.
+    bad = write(tmp_path, SHORT + "[gimbal]\ntilt_limits_deg = [-30, 0.1]\n", "bad.toml")
     assert main(["run", str(bad), "--out", str(out), "--no-plots"]) == 2
     err = capsys.readouterr().err
-    assert "bad.toml: the hub dynamics failed at t = 0 s: check [hub] mass_kg = 1e+308 " \
-           "(line 6)" in err
+    assert "bad.toml:5: " in err and "rejected before it starts" in err, err
+    assert "tilt_limits_deg = [-30, 0.1]" in err, err
     assert f"the previous result in {out} is unchanged" in err
     assert {p.name: p.read_bytes() for p in out.iterdir()} == before
     # A successful --no-plots run replaces the whole folder: no figures of the old run remain.

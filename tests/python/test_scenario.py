@@ -149,7 +149,7 @@ def test_cli_errors_exit_2_with_the_message(tmp_path, capsys):
     bad.write_text("[hub]\nmass_kg = -1.0\n")
     assert main(["run", str(bad), "--out", str(tmp_path / "o"), "--quiet"]) == 2
     err = capsys.readouterr().err
-    assert f"{bad}:2:" in err and "mass_kg" in err and "> 0" in err
+    assert f"{bad}:2:" in err and "mass_kg = -1.0 is invalid" in err and "1e-06" in err
     assert not (tmp_path / "o" / "states.csv").exists()
     missing = tmp_path / "nt.toml"
     missing.write_text('[gimbal]\ntable = "nope.csv"\n')
@@ -175,7 +175,7 @@ def test_limits_can_be_switched_off_and_the_resolved_config_keeps_that(tmp_path)
     assert main(["run", str(cfg), "--out", str(out), "--no-plots", "--quiet"]) == 0
     resolved = tomllib.loads((out / "config.resolved.toml").read_text())
     assert resolved["gimbal"]["tip_limits_deg"] == []
-    assert resolved["gimbal"]["tilt_limits_deg"] == [-30.0, 30.0]
+    assert resolved["gimbal"]["tilt_limits_deg"] == []  # the default: no limit
 
 
 def test_missing_table_error_names_the_line(tmp_path, capsys):
@@ -185,12 +185,23 @@ def test_missing_table_error_names_the_line(tmp_path, capsys):
     assert f"{cfg}:4:" in capsys.readouterr().err
 
 
-def test_dynamics_step_longer_than_the_profiler_step_runs_exactly(tmp_path):
-    cfg = parse_config({"simulation": {"dynamics_step_s": 0.03, "profiler_step_s": 0.02,
-                                       "output_step_s": 0.06, "stop_time_s": 3.0},
+def test_profiler_step_a_multiple_of_the_dynamics_step_runs_exactly(tmp_path):
+    cfg = parse_config({"simulation": {"dynamics_step_s": 0.03, "profiler_step_s": 0.06,
+                                       "output_step_s": 0.06, "stop_time_s": 3.6},
                         "command": {"steps": [2, 1]}})
     res = run_scenario(cfg, None, plots=False)
     assert res.data["motor2_theta_deg"][-1] == pytest.approx(0.5, abs=kTolClosedForm)
+
+
+def test_limits_off_by_default_so_a_wide_table_runs(tmp_path):
+    """A table reaching tip 35 deg: the old +-25 deg default limit rejected this motion."""
+    lines = ["M1,M2,G1,G2"] + [f"{a},{b},{35.0 - 0.8 * a},{0.9 * b}"
+                               for a in range(0, 12, 2) for b in range(0, 12, 2)]
+    (tmp_path / "wide.csv").write_text("\n".join(lines) + "\n")
+    cfg = tmp_path / "wide.toml"
+    cfg.write_text('[gimbal]\ntable = "wide.csv"\n[command]\nsteps = [2, 2]\n')
+    res = run_scenario(cfg, None, plots=False)
+    assert res.data["tip_deg"][0] == pytest.approx(35.0, abs=kTolClosedForm)
 
 
 def test_scenario_script_run_returns_data_and_figures(tmp_path):
@@ -227,3 +238,27 @@ def test_progress_bar_only_on_a_terminal_and_not_quiet(monkeypatch, tty, quiet, 
     monkeypatch.setattr(scenario, "_PROGRESS_AFTER_S", 0.0)  # as if the run were long
     run_scenario(parse_config({"command": {"steps": [2, 1]}}), None, plots=False, quiet=quiet)
     assert ("100.0%" in err.getvalue()) is shown
+
+
+def test_a_rejected_motion_names_the_limits_as_written(tmp_path):
+    cfg = tmp_path / "lim.toml"
+    cfg.write_text("[gimbal]\ntilt_limits_deg = [-30, 20]\n[command]\nsteps = [256, 0]\n")
+    with pytest.raises(ValueError) as info:
+        run_scenario(cfg, None, plots=False)
+    msg = str(info.value)
+    assert msg.startswith(f"{cfg}:1:")
+    assert "tilt_limits_deg = [-30, 20]" in msg and 'limit_action = "reject"' in msg
+    assert "29.99" not in msg and "limitAction" not in msg and "kReject" not in msg
+
+
+def test_a_diverging_run_names_config_keys_not_cpp_fields(tmp_path):
+    cfg = tmp_path / "wild.toml"
+    tiny = "[[1e-9, 0, 0], [0, 1e-9, 0], [0, 0, 1e-9]]"
+    cfg.write_text(f"[thruster]\nthrust_N = 1e9\n[hub]\nmass_kg = 1e-6\ninertia_kg_m2 = {tiny}\n"
+                   f"[platform]\nmass_kg = 1e-6\ninertia_kg_m2 = {tiny}\n[command]\n"
+                   "steps = [3, 2]\n")
+    with pytest.raises(ValueError) as info:
+        run_scenario(cfg, None, plots=False)
+    msg = str(info.value)
+    assert "diverged" in msg and "dynamics_step_s = 0.01" in msg
+    assert "rDDot_BN_B" not in msg and "mountForce_B" not in msg
