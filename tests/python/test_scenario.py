@@ -262,3 +262,24 @@ def test_a_diverging_run_names_config_keys_not_cpp_fields(tmp_path):
     msg = str(info.value)
     assert "diverged" in msg and "dynamics_step_s = 0.01" in msg
     assert "rDDot_BN_B" not in msg and "mountForce_B" not in msg
+
+
+def test_a_motor_handing_over_at_512_3_s_is_sequential_and_conserves_momentum(tmp_path):
+    # Issue 12: 0.01 deg steps of 0.1 s, every rate 10 ms, steps (5123, 300). Motor 2 starts at
+    # exactly 512.3 s, where motor 1 ends; a seconds copy of the motion called that
+    # simultaneous. Now it runs to the end, exactly coupled.
+    cfg = tmp_path / "fast.toml"
+    cfg.write_text("[simulation]\ndynamics_step_s = 0.01\nprofiler_step_s = 0.01\n"
+                   "output_step_s = 0.01\n[motors]\nstep_angle_deg = 0.01\nstep_time_s = 0.1\n"
+                   "[command]\nsteps = [5123, 300]\n[gimbal]\ntip_limits_deg = []\n"
+                   "tilt_limits_deg = []\n")
+    res = run_scenario(cfg, None, plots=False)
+    d = res.data
+    assert res.motion_end_s == 542.3
+    assert d["motor1_stepCount"][-1] == 5123 and d["motor2_stepCount"][-1] == 300
+    t = d["time_s"]
+    started = t[np.argmax(d["motor2_thetaDot_deg_s"] > 0.0)]
+    assert 512.3 < started < 512.3 + 0.1  # the first row after motor 2's start at 512.3 s
+    for stem in ("P_N", "H_N"):
+        v = np.column_stack([d[f"{stem}_{i}"] for i in (1, 2, 3)])
+        assert np.max(np.linalg.norm(v - v[0], axis=1)) < kTolMomentum
