@@ -28,6 +28,13 @@ constexpr double kTolAttitude = 1e-14;    // attitude at a boundary against the 
 // integration differs (relative, hub rate and attitude after 22000 steps; measured 2.2e-13).
 constexpr double kTolSampledVsExact = 1e-11;
 constexpr uint64_t kMs = 1000000ULL;
+// The scheduler runs below are sized for an optimized build; the Debug + sanitizer build (Eigen
+// at -O0 is some hundred times slower) runs the same checks on shorter runs.
+#ifdef NDEBUG
+constexpr bool kFullSize = true;
+#else
+constexpr bool kFullSize = false;
+#endif
 constexpr uint64_t kSec = 1000000000ULL;
 
 StepperMotion run(uint64_t start, uint64_t duration, double theta0, double stepAngle,
@@ -144,7 +151,7 @@ TEST(GimbalTime, RandomStepTimesAndHandoversUpTo1e7Seconds) {
   std::uniform_real_distribution<double> logStep(std::log(1e6), std::log(1e10));  // 1 ms .. 10 s
   std::uniform_int_distribution<uint64_t> handover(0, 10000000ULL * kSec);        // .. 1e7 s
   std::uniform_int_distribution<int> count(1, 40);
-  for (int trial = 0; trial < 60; ++trial) {
+  for (int trial = 0; trial < (kFullSize ? 60 : 15); ++trial) {
     const uint64_t d1 = static_cast<uint64_t>(std::exp(logStep(rng))) | 1;  // odd: half-ns switch
     const uint64_t d2 = static_cast<uint64_t>(std::exp(logStep(rng)));
     const int s1 = count(rng), s2 = count(rng);
@@ -237,7 +244,7 @@ TEST(GimbalTime, SchedulerRunOfAMillionMotorSteps) {
   // 10^6 steps of 1.000037 ms (not a multiple of the 20 ms period) on motor 1, then 300 on
   // motor 2: the handover is exact and the angles land on whole steps.
   constexpr uint64_t kStep = 1000037ULL, kPeriod = 20 * kMs;
-  constexpr int kSteps1 = 1000000, kSteps2 = 300;
+  constexpr int kSteps1 = kFullSize ? 1000000 : 5000, kSteps2 = 300;
   const double stepAngle = 1e-4 * kDeg;
   Chain c(kStep, stepAngle, kSteps1, kSteps2, 0.02);
   c.reset();
@@ -246,7 +253,7 @@ TEST(GimbalTime, SchedulerRunOfAMillionMotorSteps) {
   int64_t checked = 0;
   for (uint64_t t = 0; t <= start2 + kSteps2 * kStep + kPeriod; t += kPeriod) {
     c.update(t);
-    if (t % (5000 * kPeriod) == 0) {  // the published state is the core's at t
+    if (t % ((kFullSize ? 5000 : 25) * kPeriod) == 0) {  // the published state is the core's
       const StepperMotion m1 = motionFromPayload(c.motor1.stepperMotorProfileOutMsg.read());
       const StepperMotion m2 = motionFromPayload(c.motor2.stepperMotorProfileOutMsg.read());
       const GimbalState g = evaluateGimbal(*c.profiler.config.table, m1, m2, t);
@@ -269,12 +276,17 @@ TEST(GimbalTime, SchedulerRunOfAMillionMotorSteps) {
 TEST(GimbalTime, IssueTwelveConfigHandsOverAtExactly512_3s) {
   // step_angle 0.01 deg, step time 0.1 s, steps (5123, 300), every rate 10 ms: motor 2 starts
   // at exactly 512.3 s, where motor 1 ends; the old seconds check called it simultaneous.
-  Chain c(100 * kMs, 0.01 * kDeg, 5123, 300, 1.0);
+  // (Debug build: steps (523, 30), the handover at 52.3 s.)
+  const int steps1 = kFullSize ? 5123 : 523, steps2 = kFullSize ? 300 : 30;
+  const uint64_t handover = static_cast<uint64_t>(steps1) * 100 * kMs;
+  Chain c(100 * kMs, 0.01 * kDeg, steps1, steps2, 0.02);
   c.reset();
-  for (uint64_t t = 0; t <= 542400 * kMs; t += 10 * kMs) ASSERT_NO_THROW(c.update(t)) << t;
+  for (uint64_t t = 0; t <= handover + (steps2 + 1) * 100 * kMs; t += 10 * kMs) {
+    ASSERT_NO_THROW(c.update(t)) << t;
+  }
   const StepperMotion m2 = motionFromPayload(c.motor2.stepperMotorProfileOutMsg.read());
-  EXPECT_EQ(c.motor2.stepperMotorOutMsg.read().stepCount, 300);
-  EXPECT_EQ(m2.stepStartTime, 542200 * kMs);  // the last of its 300 steps, from 512.3 s
+  EXPECT_EQ(c.motor2.stepperMotorOutMsg.read().stepCount, steps2);
+  EXPECT_EQ(m2.stepStartTime, handover + (steps2 - 1) * 100 * kMs);  // its last step
 }
 
 TEST(GimbalTime, SampledAgreesWithExactWhenEveryJumpIsSampled) {
@@ -283,7 +295,8 @@ TEST(GimbalTime, SampledAgreesWithExactWhenEveryJumpIsSampled) {
   // seconds copy published the previous step's deceleration there, which sampling held for a
   // whole step.
   constexpr uint64_t kPeriod = 5 * kMs;
-  Chain c(10 * kMs, 0.01 * kDeg, 11000, 0, 0.1);
+  const int steps = kFullSize ? 11000 : 400;  // through t = 110 s (Debug: 4 s)
+  Chain c(10 * kMs, 0.01 * kDeg, steps, 0, 0.1);
   SpacecraftHubDynamics exact, sampled;
   for (SpacecraftHubDynamics* h : {&exact, &sampled}) {
     h->config.dynamics.hub.mHub = 800.0;
@@ -302,7 +315,8 @@ TEST(GimbalTime, SampledAgreesWithExactWhenEveryJumpIsSampled) {
   c.reset();
   exact.Reset(0);
   sampled.Reset(0);
-  for (uint64_t t = kPeriod; t <= 110 * kSec + 100 * kMs; t += kPeriod) {
+  for (uint64_t t = kPeriod; t <= static_cast<uint64_t>(steps) * 10 * kMs + 100 * kMs;
+       t += kPeriod) {
     c.update(t);
     exact.UpdateState(t);
     sampled.UpdateState(t);
@@ -312,7 +326,7 @@ TEST(GimbalTime, SampledAgreesWithExactWhenEveryJumpIsSampled) {
   EXPECT_LE((a.omega_BN_B - b.omega_BN_B).norm(), kTolSampledVsExact * a.omega_BN_B.norm());
   EXPECT_LE((a.sigma_BN - b.sigma_BN).norm(), kTolSampledVsExact * a.sigma_BN.norm());
   EXPECT_EQ(sampled.state().sampledFallbackSteps, 0u);
-  EXPECT_EQ(c.motor1.stepperMotorOutMsg.read().stepCount, 11000);
+  EXPECT_EQ(c.motor1.stepperMotorOutMsg.read().stepCount, steps);
 }
 
 TEST(GimbalTime, AProfileWrittenInsideADynamicsStepWarnsOnce) {
