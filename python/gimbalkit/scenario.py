@@ -13,6 +13,7 @@ time t uses the prescribed states of time t.
 """
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import math
 import os
@@ -331,14 +332,16 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
     start = time.perf_counter()
     try:
         try:
-            sim.InitializeSimulation()
+            with _module_warnings(warn):
+                sim.InitializeSimulation()
         except (ValueError, RuntimeError, OverflowError, FloatingPointError) as exc:
             raise _explain(cfg, exc, 0.0) from None
         while True:
             t_next = min(stop_ns, t_ns + chunk_ns)
             sim.ConfigureStopTime(t_next)
             try:
-                sim.ExecuteSimulation()
+                with _module_warnings(warn):
+                    sim.ExecuteSimulation()
             except (ValueError, RuntimeError, OverflowError, FloatingPointError) as exc:
                 raise _explain(cfg, exc, t_ns * 1e-9) from None
             stream.add(_columns(recs), on_bad=lambda name, t: _not_finite(cfg, name, t))
@@ -402,6 +405,20 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
 
 _CHUNK_ROWS = 10_000
 _CHUNK_STEPS = 200_000
+
+
+@contextlib.contextmanager
+def _module_warnings(warn: Callable[[str], None]):
+    """The modules' warnings (C++ SysModel::warn, RuntimeWarning "gimbalkit: ...") go to the
+    run's warning sink like the others: once each, silenced by --quiet."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", RuntimeWarning)
+        yield
+    for w in caught:
+        if issubclass(w.category, RuntimeWarning) and str(w.message).startswith("gimbalkit: "):
+            warn(str(w.message)[len("gimbalkit: "):])
+        else:
+            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
 
 
 def _explain(cfg: ScenarioConfig, exc: BaseException, t_s: float) -> BaseException:

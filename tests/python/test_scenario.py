@@ -283,3 +283,18 @@ def test_a_motor_handing_over_at_512_3_s_is_sequential_and_conserves_momentum(tm
     for stem in ("P_N", "H_N"):
         v = np.column_stack([d[f"{stem}_{i}"] for i in (1, 2, 3)])
         assert np.max(np.linalg.norm(v - v[0], axis=1)) < kTolMomentum
+
+
+def test_module_warnings_reach_the_run_warning_sink_once_formatted():
+    import warnings
+
+    from gimbalkit import scenario
+
+    got = []
+    with warnings.catch_warnings(record=True) as other:
+        warnings.simplefilter("always")
+        with scenario._module_warnings(got.append):
+            warnings.warn("gimbalkit: hubDynamics: couplingMode kExact, ...", RuntimeWarning)
+            warnings.warn("something else", UserWarning)
+    assert got == ["hubDynamics: couplingMode kExact, ..."]
+    assert [str(w.message) for w in other] == ["something else"]  # passed on unchanged
