@@ -52,9 +52,10 @@ class ChunkedStore {
   bool empty() const { return size_ == 0; }
   const E& operator[](std::size_t i) const { return blocks_[i / kBlockSize][i % kBlockSize]; }
   const E& back() const { return (*this)[size_ - 1]; }
-  //! Frees every block.
+  //! Empties the store and frees every block but the first, which is kept for the next samples
+  //! (a recorder cleared after every chunk of a streamed run allocates nothing per chunk).
   void clear() {
-    blocks_.clear();
+    if (blocks_.size() > 1) blocks_.resize(1);
     size_ = 0;
   }
   //! Calls f(const E&) for each element in order.

@@ -154,6 +154,10 @@ TEST(ChunkedStore, GrowsWithoutMovingElementsAndClears) {
   EXPECT_TRUE(store.empty());
   store.push_back(s);
   EXPECT_EQ(store.size(), 1u);
+  EXPECT_EQ(&store[0], first);  // the first block is kept for reuse
+  std::size_t visited = 0;
+  store.forEach([&](const RecordedSample<StepperMotorMsgPayload>&) { ++visited; });
+  EXPECT_EQ(visited, 1u);
 }
 
 // Runs a writer (every tick) and `rec` in one task of `period` until `stop`.
