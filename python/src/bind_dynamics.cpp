@@ -209,6 +209,9 @@ void bindCore(py::module_& m) {
       .def_readonly("omega_PN_P", &HubOutputs::omega_PN_P, "[rad/s]")
       .def_readonly("mountForce_B", &HubOutputs::mountForce_B, "[N] on the hub")
       .def_readonly("mountTorque_B", &HubOutputs::mountTorque_B, "[N m] on the hub, about B")
+      .def_readonly("mountTorquePntP_P", &HubOutputs::mountTorquePntP_P,
+                    "[N m] on the platform, about P, P components")
+      .def_readonly("jointPower", &HubOutputs::jointPower, "[W] mountTorquePntP_P . omega_PM_P")
       .def_readonly("thrustForce_B", &HubOutputs::thrustForce_B, "[N]")
       .def_readonly("thrustTorque_B", &HubOutputs::thrustTorque_B, "[N m] about B");
 
@@ -285,7 +288,12 @@ void bindHubModule(py::module_& m) {
       .def_readwrite("sigma_BNInit", &Mod::Config::sigma_BNInit, "[-]")
       .def_readwrite("omega_BN_BInit", &Mod::Config::omega_BN_BInit, "[rad/s]")
       .def_readwrite("sigma_PM", &Mod::Config::sigma_PM, "[-] platform without rotation input")
-      .def_readwrite("r_PM_M", &Mod::Config::r_PM_M, "[m] platform without translation input");
+      .def_readwrite("r_PM_M", &Mod::Config::r_PM_M, "[m] platform without translation input")
+      .def_property(
+          "gimbalTable",
+          [](const Mod::Config& c) { return std::const_pointer_cast<LookupTable>(c.gimbalTable); },
+          [](Mod::Config& c, const std::shared_ptr<LookupTable>& t) { c.gimbalTable = t; },
+          "LookupTable of gimbalMotionProfileInMsg (shared with the profiler, not copied)");
   py::class_<Mod::State>(cls, "State", "Read-only copy of the module's state.")
       .def_readonly("isReset", &Mod::State::isReset)
       .def_readonly("lastUpdateTime", &Mod::State::lastUpdateTime, "[ns]")
@@ -299,6 +307,7 @@ void bindHubModule(py::module_& m) {
   bindInMsg(cls, "prescribedRotationInMsg", &Mod::prescribedRotationInMsg);
   bindInMsg(cls, "prescribedTranslationInMsg", &Mod::prescribedTranslationInMsg);
   bindInMsg(cls, "prescribedRotationProfileInMsg", &Mod::prescribedRotationProfileInMsg);
+  bindInMsg(cls, "gimbalMotionProfileInMsg", &Mod::gimbalMotionProfileInMsg);
   bindInMsg(cls, "extForceTorqueInMsg", &Mod::extForceTorqueInMsg);
   bindOutMsg(cls, "scStateOutMsg", &Mod::scStateOutMsg);
   bindOutMsg(cls, "hubDynamicsOutMsg", &Mod::hubDynamicsOutMsg);

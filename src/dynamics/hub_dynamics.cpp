@@ -350,6 +350,10 @@ HubOutputs HubDynamics::outputs(const HubState& x, const PrescribedState& p,
       k.IPntPc_B * omegaDot_PN_B + omega_PN_B.cross(IPW) - (rThr - r).cross(o.thrustForce_B);
   o.mountForce_B = -forceMountOnP;
   o.mountTorque_B = -(torqueMountOnPAboutPc + r.cross(forceMountOnP));
+  // About P (the pivot), on the platform, in P components: what the joint's actuators supply.
+  o.mountTorquePntP_P =
+      k.dcm_BP.transpose() * (torqueMountOnPAboutPc + (r - k.r_PB_B).cross(forceMountOnP));
+  o.jointPower = o.mountTorquePntP_P.dot(p.omega_PM_P);
 
   o.nonConservativeAccelpntB_B = o.accel.rDDot_BN_B - o.accel.forceGravity_B / mSc_;
   // No NaN leaves: e.g. gravity evaluated at a centre of mass sitting at the central body. One
@@ -363,8 +367,9 @@ HubOutputs HubDynamics::outputs(const HubState& x, const PrescribedState& p,
                                                          {"omega_PN_P", &o.omega_PN_P},
                                                          {"mountForce_B", &o.mountForce_B},
                                                          {"mountTorque_B", &o.mountTorque_B},
+                                                         {"mountTorquePntP_P", &o.mountTorquePntP_P},
                                                          {"omegaDot_BN_B", &o.accel.omegaDot_BN_B}};
-  Vec3 sum = Vec3::Constant(o.rotKineticEnergy + o.orbKineticEnergy);
+  Vec3 sum = Vec3::Constant(o.rotKineticEnergy + o.orbKineticEnergy + o.jointPower);
   for (const auto& entry : vectors) sum += *entry.second;
   if (!sum.allFinite()) {
     for (const auto& [name, v] : vectors) {

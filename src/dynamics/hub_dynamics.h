@@ -126,6 +126,9 @@ struct HubOutputs {
   Vec3 omega_PN_P{Vec3::Zero()};      //!< [rad/s] platform angular velocity, P components
   Vec3 mountForce_B{Vec3::Zero()};    //!< [N] force of the mount on the hub
   Vec3 mountTorque_B{Vec3::Zero()};   //!< [N m] torque of the mount on the hub about B
+  //! [N m] torque of the mount on the platform about P (the pivot), P components
+  Vec3 mountTorquePntP_P{Vec3::Zero()};
+  double jointPower{0.0};  //!< [W] mountTorquePntP_P . omega_PM_P, the power the joint delivers
   Vec3 thrustForce_B{Vec3::Zero()};   //!< [N] thruster force
   Vec3 thrustTorque_B{Vec3::Zero()};  //!< [N m] thruster torque about B
 };

@@ -3,4 +3,6 @@ set(GK_PROFILES_SOURCES
   profiles/stepper_profile.cpp
   profiles/lookup_table.cpp
   profiles/gimbal_profile.cpp
+  profiles/table_kinematics.cpp
+  profiles/gimbal_motion_plan.cpp
 )
