@@ -240,7 +240,9 @@ void bindCore(py::module_& m) {
   py::class_<IntegrationStats>(m, "IntegrationStats")
       .def(py::init<>())
       .def_readonly("mrpSwitchCount", &IntegrationStats::mrpSwitchCount)
-      .def_readonly("rkSteps", &IntegrationStats::rkSteps, "RK4 steps, sub-steps included");
+      .def_readonly("rkSteps", &IntegrationStats::rkSteps, "RK4 steps, sub-steps included")
+      .def_readonly("velocityJumps", &IntegrationStats::velocityJumps,
+                    "breakpoints where the prescribed velocity jumped (impulse applied)");
 
   m.def(
       "hubStep",

@@ -282,6 +282,18 @@ HubAccelerations HubDynamics::accelerations(const Vec3& r_BN_N, const Vec3& w,
   return a;
 }
 
+void HubDynamics::velocityJump(const PlatformKinematics& before, const PlatformKinematics& after,
+                               Vec3& dv_BN_B, Vec3& dOmega_BN_B) const {
+  const double mP = config_.prescribed.mass;
+  const Vec3 dRPrime = after.rPrime_PcB_B - before.rPrime_PcB_B;
+  const Vec3 dOmegaPB = after.omega_PB_B - before.omega_PB_B;
+  // The attitude and positions are continuous: the mass properties of either side serve.
+  const Vec3 R27 = -mP * dRPrime;
+  const Vec3 R28 = -mP * after.r_PcB_B.cross(dRPrime) - after.IPntPc_B * dOmegaPB;
+  dOmega_BN_B = after.IScPntCInv_B * (R28 - after.r_CB_B.cross(R27));
+  dv_BN_B = R27 * invMSc_ + after.r_CB_B.cross(dOmega_BN_B);
+}
+
 HubOutputs HubDynamics::outputs(const HubState& x, const PrescribedState& p,
                                 const HubInputs& in) const {
   requireValidState(p, "prescribed state", 0.0);
@@ -500,6 +512,25 @@ HubState hubStep(const HubDynamics& model, const HubState& x0, double t0, double
     v = explicitRkStep(kRk4Tableau, f, v, h);
     ++stats.rkSteps;
     if (!v.allFinite()) requireFiniteRun(unpack(v), tb);
+    if (exact && s + 2 < knots.size()) {
+      // An interior breakpoint: the next sub-interval's first stage is (tb, kRight). Evaluate it
+      // now (the stage reuses it) and apply the impulse if the velocity jumps there.
+      inner.p = source.at(tb, Limit::kRight);
+      requireFiniteState(inner.p, "prescribed state", tb);
+      model.platformKinematics(inner.p, inner.k);
+      inner.t = tb;
+      inner.side = Limit::kRight;
+      if (end.t == tb && (inner.k.omega_PB_B != end.k.omega_PB_B ||
+                          inner.k.rPrime_PcB_B != end.k.rPrime_PcB_B)) {
+        Vec3 dv_B, dw_B;
+        model.velocityJump(end.k, inner.k, dv_B, dw_B);
+        const Mat3 dcm_NB = kernels::mrpToDcm(Vec3(v.segment<3>(6))).transpose();
+        v.segment<3>(3) += dcm_NB * dv_B;
+        v.segment<3>(9) += dw_B;
+        v.segment<3>(18) += dv_B;  // the B point's non-conservative Delta-V
+        ++stats.velocityJumps;
+      }
+    }
     const Vec3 sigma = v.segment<3>(6);
     if (sigma.norm() > 1.0) {  // mrpSwitch's test
       ++stats.mrpSwitchCount;

@@ -155,6 +155,14 @@ class HubDynamics {
   HubAccelerations accelerations(const Vec3& r_BN_N, const Vec3& omega_BN_B,
                                  const PlatformKinematics& k, const HubInputs& in,
                                  const Mat3& dcm_NB) const;
+  //! The hub's velocity jump (Delta v_BN in B components, Delta omega_BN_B) when the prescribed
+  //! motion's velocity jumps at an instant, from `before` to `after` (table kinematics: a motor
+  //! crossing a table node while turning, where the cell's rate axis changes): Eqs. 27-28
+  //! integrated across the impulse, m_sc Dv - m_sc [c~] Dw = -m_P Dr'_PcB and m_sc [c~] Dv +
+  //! [I_sc,B] Dw = -m_P r_PcB x Dr'_PcB - [I_P,Pc] Domega_PB, so that the total linear and
+  //! angular momentum are the same on both sides. Zero when the velocities agree.
+  void velocityJump(const PlatformKinematics& before, const PlatformKinematics& after,
+                    Vec3& dv_BN_B, Vec3& dOmega_BN_B) const;
   HubOutputs outputs(const HubState& x, const PrescribedState& p, const HubInputs& in) const;
   //! The same with k = platformKinematics(p) already computed.
   HubOutputs outputs(const HubState& x, const PrescribedState& p, const PlatformKinematics& k,
@@ -184,11 +192,14 @@ struct IntegrationOptions {
 struct IntegrationStats {
   uint64_t mrpSwitchCount{0};  //!< [-] shadow-set switches of sigma_BN
   uint64_t rkSteps{0};         //!< [-] RK4 steps taken (sub-steps included)
+  uint64_t velocityJumps{0};   //!< [-] breakpoints where the prescribed velocity jumped
 };
 
 //! Advance x from t0 to t1 > t0 [s] with RK4 (kRk4Tableau). kExact: [t0, t1] is split at the
 //! source's breakpoints, each sub-interval one RK4 step whose first stage uses the right limit
-//! at its start and last stage the left limit at its end. kSampled: source.at(t0) seeds the step
+//! at its start and last stage the left limit at its end; where the prescribed velocity
+//! (omega_PM_P, rPrime_PM_M) jumps at a breakpoint strictly inside (t0, t1), the hub's velocity
+//! jumps by HubDynamics::velocityJump there (momentum conserved through the impulse). kSampled: source.at(t0) seeds the step
 //! and only its accelerations are held (see CouplingMode). sigma_BN is switched to
 //! the short set after each RK4 step, never inside one. Throws std::runtime_error naming the
 //! quantity and the time when the prescribed state, an input or the new state is not finite.
