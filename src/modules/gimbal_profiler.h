@@ -123,7 +123,7 @@ class GimbalProfiler : public SysModel {
   Config configUsed_{};
   uint64_t horizonNanos_{0};
   State state_{};
-  void stepTable(uint64_t t, const StepperMotion& m1, const StepperMotion& m2);
+  void stepTable(uint64_t t, const DescribedMotion& m1, const DescribedMotion& m2);
   void writeMotionProfile(uint64_t t, uint64_t until);
   StepSegmentCache segmentCache_{};  // geodesics of the steps in progress (cleared by Reset)
   uint64_t tableFingerprint_{0};     // of configUsed_.table
