@@ -41,7 +41,8 @@ CSV_COLUMNS = (
 #: Columns after the contract ones.
 EXTRA_COLUMNS = (
     "H_C_N_1,H_C_N_2,H_C_N_3,rotKineticEnergy_J,orbKineticEnergy_J,mountForce_B_1,"
-    "mountForce_B_2,mountForce_B_3,mountTorque_B_1,mountTorque_B_2,mountTorque_B_3"
+    "mountForce_B_2,mountForce_B_3,mountTorque_B_1,mountTorque_B_2,mountTorque_B_3,"
+    "motor1_torque_Nm,motor2_torque_Nm,motor_power_W,joint_power_W"
 ).split(",")
 
 _PROGRESS_AFTER_S = 2.0  # show the bar once a run has taken this long
@@ -138,12 +139,16 @@ def run_scenario(config: ScenarioConfig | str | Path | None = None, out_dir: str
     out_ns = gk.sec2nano(sim_c["output_step_s"])
     step_time_s = mot_c["step_time_s"]
     motion_steps = abs(steps[0]) + abs(steps[1])
-    # The second motor starts at the first profiler tick at or after the first one's end.
-    first_end = abs(steps[mot_c["order"][0] - 1]) * step_time_s
-    second_start = math.ceil(round(first_end / sim_c["profiler_step_s"], 9)) * sim_c[
-        "profiler_step_s"] if steps[mot_c["order"][1] - 1] else first_end
-    motion_end = second_start + abs(steps[mot_c["order"][1] - 1]) * step_time_s \
-        if motion_steps else 0.0
+    simultaneous = mot_c["order"] == "simultaneous"
+    if simultaneous:  # both start at t = 0
+        motion_end = max(abs(steps[0]), abs(steps[1])) * step_time_s
+    else:
+        # The second motor starts at the first profiler tick at or after the first one's end.
+        first_end = abs(steps[mot_c["order"][0] - 1]) * step_time_s
+        second_start = math.ceil(round(first_end / sim_c["profiler_step_s"], 9)) * sim_c[
+            "profiler_step_s"] if steps[mot_c["order"][1] - 1] else first_end
+        motion_end = second_start + abs(steps[mot_c["order"][1] - 1]) * step_time_s \
+            if motion_steps else 0.0
     stop_s = (sim_c["stop_time_s"] if sim_c["stop_time_s"] is not None
               else motion_end + STOP_MARGIN_S)
     stop_ns = gk.sec2nano(stop_s)
@@ -156,7 +161,10 @@ def run_scenario(config: ScenarioConfig | str | Path | None = None, out_dir: str
 
     controller = gk.StepController()
     controller.ModelTag = "stepController"
-    controller.config.firstMotor = mot_c["order"][0]
+    if simultaneous:
+        controller.config.order = gk.StepController.MotorOrder.kSimultaneous
+    else:
+        controller.config.firstMotor = mot_c["order"][0]
     ref_msg = None
     if "tip_tilt_deg" in cmd_c:  # the controller solves the inverse lookup itself
         controller.config.table = table
@@ -184,6 +192,8 @@ def run_scenario(config: ScenarioConfig | str | Path | None = None, out_dir: str
     profiler = gk.GimbalProfiler()
     profiler.ModelTag = "gimbalProfiler"
     profiler.config.table = table
+    profiler.config.kinematics = (gk.GimbalKinematics.kTable if gim_c["kinematics"] == "table"
+                                  else gk.GimbalKinematics.kStepGeodesic)
     # The profile written at a profiler tick must cover the dynamics steps that start before
     # the next one: one profiler period plus one dynamics step.
     profiler.config.profileHorizon = sim_c["profiler_step_s"] + sim_c["dynamics_step_s"]
@@ -207,6 +217,12 @@ def run_scenario(config: ScenarioConfig | str | Path | None = None, out_dir: str
     dyn.prescribedRotationInMsg.subscribeTo(profiler.prescribedRotationOutMsg)
     dyn.prescribedTranslationInMsg.subscribeTo(profiler.prescribedTranslationOutMsg)
     dyn.prescribedRotationProfileInMsg.subscribeTo(profiler.prescribedRotationProfileOutMsg)
+    # Both motors and the kinematic model (it takes precedence over the segment profile): exact
+    # in either model, and the motor torques need its Jacobian. The table is shared, not copied.
+    dyn.gimbalMotionProfileInMsg.subscribeTo(profiler.gimbalMotionProfileOutMsg)
+    c = dyn.config
+    c.gimbalTable = table
+    dyn.config = c
 
     sim.AddModelToTask("profilerTask", controller, 40)
     sim.AddModelToTask("profilerTask", motors[0], 30)
@@ -352,6 +368,10 @@ def _columns(recs: dict) -> dict[str, np.ndarray]:
         add_vector_columns(d, stem, getattr(hub, stem))
     d["rotKineticEnergy_J"] = np.asarray(hub.rotKineticEnergy)
     d["orbKineticEnergy_J"] = np.asarray(hub.orbKineticEnergy)
+    d["motor1_torque_Nm"] = np.asarray(hub.motor1Torque)
+    d["motor2_torque_Nm"] = np.asarray(hub.motor2Torque)
+    d["motor_power_W"] = np.asarray(hub.motorPower)
+    d["joint_power_W"] = np.asarray(hub.jointPower)
     return {name: d[name] for name in CSV_COLUMNS + EXTRA_COLUMNS}
 
 
