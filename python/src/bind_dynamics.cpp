@@ -122,7 +122,12 @@ void bindCore(py::module_& m) {
       .def_readwrite("omegaPrime_PM_P", &PrescribedState::omegaPrime_PM_P, "[rad/s^2]")
       .def_readwrite("r_PM_M", &PrescribedState::r_PM_M, "[m]")
       .def_readwrite("rPrime_PM_M", &PrescribedState::rPrime_PM_M, "[m/s]")
-      .def_readwrite("rPrimePrime_PM_M", &PrescribedState::rPrimePrime_PM_M, "[m/s^2]");
+      .def_readwrite("rPrimePrime_PM_M", &PrescribedState::rPrimePrime_PM_M, "[m/s^2]")
+      .def_readwrite("jointAxis1_P", &PrescribedState::jointAxis1_P,
+                     "[rad/rad] Jacobian column of joint 1 (omega_PM_P = sum axis_i rate_i)")
+      .def_readwrite("jointAxis2_P", &PrescribedState::jointAxis2_P, "[rad/rad]")
+      .def_readwrite("jointRate1", &PrescribedState::jointRate1, "[rad/s]")
+      .def_readwrite("jointRate2", &PrescribedState::jointRate2, "[rad/s]");
 
   py::class_<PrescribedMotionSource, PyPrescribedMotionSource>(
       m, "PrescribedMotionSource",
@@ -212,6 +217,10 @@ void bindCore(py::module_& m) {
       .def_readonly("mountTorquePntP_P", &HubOutputs::mountTorquePntP_P,
                     "[N m] on the platform, about P, P components")
       .def_readonly("jointPower", &HubOutputs::jointPower, "[W] mountTorquePntP_P . omega_PM_P")
+      .def_readonly("jointTorque1", &HubOutputs::jointTorque1, "[N m] jointAxis1_P . L")
+      .def_readonly("jointTorque2", &HubOutputs::jointTorque2, "[N m] jointAxis2_P . L")
+      .def_readonly("jointTorquePower", &HubOutputs::jointTorquePower,
+                    "[W] jointTorque1 jointRate1 + jointTorque2 jointRate2")
       .def_readonly("thrustForce_B", &HubOutputs::thrustForce_B, "[N]")
       .def_readonly("thrustTorque_B", &HubOutputs::thrustTorque_B, "[N m] about B");
 

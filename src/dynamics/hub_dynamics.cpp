@@ -366,6 +366,9 @@ HubOutputs HubDynamics::outputs(const HubState& x, const PrescribedState& p,
   o.mountTorquePntP_P =
       k.dcm_BP.transpose() * (torqueMountOnPAboutPc + (r - k.r_PB_B).cross(forceMountOnP));
   o.jointPower = o.mountTorquePntP_P.dot(p.omega_PM_P);
+  o.jointTorque1 = p.jointAxis1_P.dot(o.mountTorquePntP_P);
+  o.jointTorque2 = p.jointAxis2_P.dot(o.mountTorquePntP_P);
+  o.jointTorquePower = o.jointTorque1 * p.jointRate1 + o.jointTorque2 * p.jointRate2;
 
   o.nonConservativeAccelpntB_B = o.accel.rDDot_BN_B - o.accel.forceGravity_B / mSc_;
   // No NaN leaves: e.g. gravity evaluated at a centre of mass sitting at the central body. One
@@ -381,7 +384,8 @@ HubOutputs HubDynamics::outputs(const HubState& x, const PrescribedState& p,
                                                          {"mountTorque_B", &o.mountTorque_B},
                                                          {"mountTorquePntP_P", &o.mountTorquePntP_P},
                                                          {"omegaDot_BN_B", &o.accel.omegaDot_BN_B}};
-  Vec3 sum = Vec3::Constant(o.rotKineticEnergy + o.orbKineticEnergy + o.jointPower);
+  Vec3 sum = Vec3::Constant(o.rotKineticEnergy + o.orbKineticEnergy + o.jointPower +
+                                  o.jointTorquePower);
   for (const auto& entry : vectors) sum += *entry.second;
   if (!sum.allFinite()) {
     for (const auto& [name, v] : vectors) {

@@ -129,6 +129,11 @@ struct HubOutputs {
   //! [N m] torque of the mount on the platform about P (the pivot), P components
   Vec3 mountTorquePntP_P{Vec3::Zero()};
   double jointPower{0.0};  //!< [W] mountTorquePntP_P . omega_PM_P, the power the joint delivers
+  double jointTorque1{0.0};  //!< [N m] jointAxis1_P . mountTorquePntP_P (0 without joints)
+  double jointTorque2{0.0};  //!< [N m] jointAxis2_P . mountTorquePntP_P
+  //! [W] jointTorque1 jointRate1 + jointTorque2 jointRate2 (= jointPower when the joints drive
+  //! the whole rotation)
+  double jointTorquePower{0.0};
   Vec3 thrustForce_B{Vec3::Zero()};   //!< [N] thruster force
   Vec3 thrustTorque_B{Vec3::Zero()};  //!< [N m] thruster torque about B
 };

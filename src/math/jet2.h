@@ -90,6 +90,16 @@ inline Jet2 cos(const Jet2& f) {
   const double s = std::sin(f.v), c = std::cos(f.v);
   return chain(f, c, -s, -c);
 }
+//! sin(f) and cos(f) together (one std::sin and one std::cos).
+inline void sinCos(const Jet2& f, Jet2& sOut, Jet2& cOut) {
+  const double s = std::sin(f.v), c = std::cos(f.v);
+  sOut = chain(f, s, c, -s);
+  cOut = chain(f, c, -s, -c);
+}
+inline void sinCos(double f, double& sOut, double& cOut) {
+  sOut = std::sin(f);
+  cOut = std::cos(f);
+}
 //! atan2(y, x): d = (x dy - y dx) / r2, r2 = x^2 + y^2, differentiated once more as a quotient.
 inline Jet2 atan2(const Jet2& y, const Jet2& x) {
   const Jet2 r2 = x * x + y * y;

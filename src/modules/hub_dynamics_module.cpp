@@ -88,7 +88,7 @@ ModulePrescribedSource ModulePrescribedSource::fromProfile(
 ModulePrescribedSource ModulePrescribedSource::fromGimbalProfile(
     const GimbalMotionProfileMsgPayload& profile,
     const PrescribedTranslationMsgPayload& translation, uint64_t tRef,
-    std::shared_ptr<const LookupTable> table) {
+    std::shared_ptr<const LookupTable> table, uint64_t fingerprint) {
   PrescribedRotationMsgPayload rest;  // rotation fields unused: the plan gives them
   ModulePrescribedSource s = held(rest, translation, tRef, true);
   if (!table) {
@@ -105,7 +105,7 @@ ModulePrescribedSource ModulePrescribedSource::fromGimbalProfile(
                                 "(table), got " +
                                 std::to_string(profile.kinematics));
   }
-  const uint64_t mine = tableFingerprint(*table);
+  const uint64_t mine = fingerprint;
   if (profile.tableFingerprint != mine) {
     throw std::invalid_argument(
         "gimbal motion profile: the profiler's table (fingerprint " +
@@ -131,11 +131,15 @@ PrescribedState ModulePrescribedSource::at(double t, Limit limit) const {
   // The rotation from the profile or plan (translation fields zero) or the held one.
   PrescribedState s = held_;
   if (plan_) {
-    const RotationState r = plan_->at(t, limit).rotation;
-    s.dcm_PM = r.dcm_PM;
-    s.sigma_PM = r.sigma_PM;
-    s.omega_PM_P = r.omega_PM_P;
-    s.omegaPrime_PM_P = r.omegaPrime_PM_P;
+    const GimbalMotionState g = plan_->at(t, limit);
+    s.dcm_PM = g.rotation.dcm_PM;
+    s.sigma_PM = g.rotation.sigma_PM;
+    s.omega_PM_P = g.rotation.omega_PM_P;
+    s.omegaPrime_PM_P = g.rotation.omegaPrime_PM_P;
+    s.jointAxis1_P = g.J1_P;
+    s.jointAxis2_P = g.J2_P;
+    s.jointRate1 = g.motors.thetaDot[0];
+    s.jointRate2 = g.motors.thetaDot[1];
   } else if (rotation_) {
     s = rotation_->at(t, limit);
   }
@@ -294,7 +298,7 @@ bool SpacecraftHubDynamics::readInputs(uint64_t t) {
       if (!state_.sourceFromProfile || gimbalWrites != state_.sourceGimbalWrites ||
           translationWrites != state_.sourceTranslationWrites) {
         state_.source = ModulePrescribedSource::fromGimbalProfile(
-            gimbalMotionProfileInMsg(), translation, t, c.gimbalTable);
+            gimbalMotionProfileInMsg(), translation, t, c.gimbalTable, gimbalTableFingerprint_);
       } else {
         rebuilt = false;
       }
@@ -379,9 +383,6 @@ void SpacecraftHubDynamics::writeOutputs(uint64_t t, bool reuseLastStage) {
     reuse = jumps.empty();
   }
   HubOutputs o;
-  const GimbalMotionPlan* plan = state_.source.plan();
-  GimbalMotionState motion;
-  if (plan != nullptr) motion = plan->at(t_s, Limit::kRight);
   if (reuse) {
     o = model_->outputs(state_.hub, lastStage_.p, lastStage_.k, state_.inputs);
   } else {
@@ -420,12 +421,10 @@ void SpacecraftHubDynamics::writeOutputs(uint64_t t, bool reuseLastStage) {
   store(o.mountTorque_B, hd.mountTorque_B);
   store(o.mountTorquePntP_P, hd.mountTorquePntP_P);
   hd.jointPower = o.jointPower;
-  if (plan != nullptr) {
-    hd.motor1Torque = motion.J1_P.dot(o.mountTorquePntP_P);
-    hd.motor2Torque = motion.J2_P.dot(o.mountTorquePntP_P);
-    hd.motorPower =
-        hd.motor1Torque * motion.motors.thetaDot[0] + hd.motor2Torque * motion.motors.thetaDot[1];
-  }
+  // The gimbal plan's prescribed states carry the motors' Jacobian columns and rates.
+  hd.motor1Torque = o.jointTorque1;
+  hd.motor2Torque = o.jointTorque2;
+  hd.motorPower = o.jointTorquePower;
 
   // HubDynamics::outputs has checked every output and hubStep the state: no NaN leaves.
   scStateOutMsg.write(sc, moduleID, t);

@@ -75,11 +75,13 @@ class ModulePrescribedSource final : public PrescribedMotionSource {
                                             uint64_t tRef);
 
   //! Rotation from a gimbal motion profile (both motors and the kinematic model) and the shared
-  //! table it was made with (its fingerprint must match; throws std::invalid_argument).
+  //! table it was made with: the payload's fingerprint must be `fingerprint`, the table's
+  //! tableFingerprint computed once by the caller (throws std::invalid_argument).
   static ModulePrescribedSource fromGimbalProfile(const GimbalMotionProfileMsgPayload& profile,
                                                   const PrescribedTranslationMsgPayload& translation,
                                                   uint64_t tRef,
-                                                  std::shared_ptr<const LookupTable> table);
+                                                  std::shared_ptr<const LookupTable> table,
+                                                  uint64_t fingerprint);
 
   // Instants are integer ns: a time in seconds must not convert silently.
   static ModulePrescribedSource held(const PrescribedRotationMsgPayload&,

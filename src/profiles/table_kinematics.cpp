@@ -32,6 +32,13 @@ TableCell tableCell(const LookupTable& table, int a, int b) {
   c.q01 = dcmToEp(c01);
   c.rel0 = dcmToEp(Mat3(c10 * c00.transpose()));  // beta0 >= 0: the short geodesic
   c.rel1 = dcmToEp(Mat3(c11 * c01.transpose()));
+  for (int k = 0; k < 2; ++k) {
+    const Vec4& r = k == 0 ? c.rel0 : c.rel1;
+    const Vec3 v = r.tail<3>();
+    const double s = v.norm();
+    (k == 0 ? c.h0 : c.h1) = std::atan2(s, r(0));
+    (k == 0 ? c.e0 : c.e1) = s > 0.0 ? Vec3(v / s) : Vec3(Vec3::Zero());
+  }
   return c;
 }
 

@@ -60,12 +60,18 @@ struct TableCell {
   Vec4 q01{1.0, 0.0, 0.0, 0.0};   //!< EP of C[a][b + 1]
   Vec4 rel0{1.0, 0.0, 0.0, 0.0};  //!< EP of C[a + 1][b] C[a][b]^T, beta0 >= 0
   Vec4 rel1{1.0, 0.0, 0.0, 0.0};  //!< EP of C[a + 1][b + 1] C[a][b + 1]^T, beta0 >= 0
+  //! rel_k = (cos h_k, sin h_k e_k): half angles and unit axes (e_k = 0 when h_k = 0), so that
+  //! rel_k^u = (cos(u h_k), sin(u h_k) e_k) needs no inverse trigonometry per evaluation.
+  double h0{0.0};
+  double h1{0.0};
+  Vec3 e0{Vec3::Zero()};
+  Vec3 e1{Vec3::Zero()};
 };
 
 //! Cell (a, b) of the table, 0 <= a < n1 - 1, 0 <= b < n2 - 1 (throws otherwise).
 TableCell tableCell(const LookupTable& table, int a, int b);
 
-//! [s] below this relative half angle h (rad) r^u uses its series in |r_vec|^2 (smooth at 0).
+//! [rad] below this relative half angle h, r^u uses its series in |r_vec|^2 (smooth at 0).
 constexpr double kJetSlerpSmallHalfAngle = 1e-6;
 
 template <typename T>
@@ -92,7 +98,7 @@ Quat<T> quatPower(const Quat<T>& r, const T& u) {
   using std::sqrt;
   const T s2 = r[1] * r[1] + r[2] * r[2] + r[3] * r[3];
   T c, k;  // cos(u h), sin(u h) / sin(h)
-  if (valueOf(s2) < kJetSlerpSmallHalfAngle * kJetSlerpSmallHalfAngle) {
+  if (valueOf(s2) < kJetSlerpSmallHalfAngle * kJetSlerpSmallHalfAngle) {  // s2 ~ h^2
     // h^2 = s2 / r0^2 (1 + O(s2)); sin(uh)/sin(h) = u (1 + (1 - u^2) h^2 / 6 + O(h^4)),
     // cos(uh) = 1 - u^2 h^2 / 2 + O(h^4): errors below 1e-24 at h < 1e-6.
     const T h2 = s2 / (r[0] * r[0]);
@@ -101,18 +107,37 @@ Quat<T> quatPower(const Quat<T>& r, const T& u) {
   } else {
     const T s = sqrt(s2);
     const T h = atan2(s, r[0]);
-    c = cos(u * h);
-    k = sin(u * h) / s;
+    T sn;
+    sinCos(u * h, sn, c);
+    k = sn / s;
   }
   return Quat<T>{c, k * r[1], k * r[2], k * r[3]};
+}
+
+//! a (x) c with a constant c (the same products as quatCompose, fewer of them on jets).
+template <typename T>
+Quat<T> quatComposeConst(const Quat<T>& a, const Vec4& c) {
+  Quat<T> r;
+  r[0] = a[0] * c(0) - (a[1] * c(1) + a[2] * c(2) + a[3] * c(3));
+  r[1] = a[0] * c(1) + a[1] * c(0) + (a[3] * c(2) - a[2] * c(3));
+  r[2] = a[0] * c(2) + a[2] * c(0) + (a[1] * c(3) - a[3] * c(1));
+  r[3] = a[0] * c(3) + a[3] * c(0) + (a[2] * c(1) - a[1] * c(2));
+  return r;
+}
+
+//! (cos(u h), sin(u h) e): the power u of the constant rotation (cos h, sin h e).
+template <typename T>
+Quat<T> quatPowerConst(const T& u, double h, const Vec3& e) {
+  T s, c;
+  sinCos(u * h, s, c);
+  return Quat<T>{c, s * e(0), s * e(1), s * e(2)};
 }
 
 //! Euler parameters of the cell interpolation at (u1, u2) (file comment).
 template <typename T>
 Quat<T> cellEp(const TableCell& cell, const T& u1, const T& u2) {
-  auto lift = [](const Vec4& v) { return Quat<T>{T(v(0)), T(v(1)), T(v(2)), T(v(3))}; };
-  const Quat<T> qA = quatCompose(quatPower(lift(cell.rel0), u1), lift(cell.q00));
-  const Quat<T> qB = quatCompose(quatPower(lift(cell.rel1), u1), lift(cell.q01));
+  const Quat<T> qA = quatComposeConst(quatPowerConst(u1, cell.h0, cell.e0), cell.q00);
+  const Quat<T> qB = quatComposeConst(quatPowerConst(u1, cell.h1, cell.e1), cell.q01);
   const Quat<T> qAinv{qA[0], -qA[1], -qA[2], -qA[3]};
   Quat<T> qD = quatCompose(qB, qAinv);
   if (valueOf(qD[0]) < 0.0) qD = Quat<T>{-qD[0], -qD[1], -qD[2], -qD[3]};
@@ -123,11 +148,12 @@ Quat<T> cellEp(const TableCell& cell, const T& u1, const T& u2) {
 template <typename T>
 std::array<T, 9> quatToDcmEntries(const Quat<T>& q) {
   const T &b0 = q[0], &b1 = q[1], &b2 = q[2], &b3 = q[3];
-  return {b0 * b0 + b1 * b1 - b2 * b2 - b3 * b3, 2.0 * (b1 * b2 + b0 * b3),
-          2.0 * (b1 * b3 - b0 * b2),             2.0 * (b1 * b2 - b0 * b3),
-          b0 * b0 - b1 * b1 + b2 * b2 - b3 * b3, 2.0 * (b2 * b3 + b0 * b1),
-          2.0 * (b1 * b3 + b0 * b2),             2.0 * (b2 * b3 - b0 * b1),
-          b0 * b0 - b1 * b1 - b2 * b2 + b3 * b3};
+  const T p00 = b0 * b0, p11 = b1 * b1, p22 = b2 * b2, p33 = b3 * b3;
+  const T p01 = b0 * b1, p02 = b0 * b2, p03 = b0 * b3, p12 = b1 * b2, p13 = b1 * b3,
+          p23 = b2 * b3;
+  return {p00 + p11 - p22 - p33, 2.0 * (p12 + p03),     2.0 * (p13 - p02),
+          2.0 * (p12 - p03),     p00 - p11 + p22 - p33, 2.0 * (p23 + p01),
+          2.0 * (p13 + p02),     2.0 * (p23 - p01),     p00 - p11 - p22 + p33};
 }
 
 //! [PM] of the cell at the motor angles (theta1, theta2) [rad] (the double instantiation).
