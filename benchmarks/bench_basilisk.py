@@ -13,6 +13,10 @@ gimbal angles, the spacecraft state, the momenta).
   the same rates, and with the profiler at the dynamics step (the sample-aligned case in which
   Basilisk's effector is consistent); the time is one ExecuteSimulation.
 
+- Basilisk with gimbalkit_bsk's ExactPrescribedMotionStateEffector (the analytic profile evaluated
+  at every RK4 stage) in place of Basilisk's effector, with Basilisk's RK4 and with
+  svIntegratorSplitRK4, at the paper's rates.
+
 Per-update costs come from staged builds (each stage adds the next part of the chain to the same
 tasks; a part's cost is the time it adds, divided by its number of updates), and the cost of one
 stepper motor from two motors driven by commands written from Python. Figures are the best of
@@ -42,7 +46,12 @@ from Basilisk.architecture import messaging
 from Basilisk.simulation import stepperMotor as bskStepperMotor
 from Basilisk.utilities import SimulationBaseClass
 
+from Basilisk.simulation import prescribedMotionStateEffector, spacecraft
+
+from gimbalkit_bsk import exactPrescribedMotionStateEffector as gkbExact
+from gimbalkit_bsk import messaging as gkbMessaging
 from gimbalkit_bsk import stepperMotor as gkbStepperMotor
+from gimbalkit_bsk import svIntegratorSplitRK4 as gkbSplit
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -137,9 +146,9 @@ def stop_time(cfg):
     return (abs(s[0]) + abs(s[1])) * step_time + 8.0
 
 
-def bsk_staged(cfg, parts, profiler_step_s=None):
+def bsk_staged(cfg, parts, profiler_step_s=None, **kw):
     def run():
-        built = bsk_scenario.build(cfg, parts=parts, profiler_step_s=profiler_step_s)
+        built = bsk_scenario.build(cfg, parts=parts, profiler_step_s=profiler_step_s, **kw)
         return built.execute(), built
     return run
 
@@ -191,6 +200,71 @@ def motor_pair_seconds(kind, cfg, with_motors):
     return seconds, (sim, motors, cmd)
 
 
+# ---- Spacecraft + one effector alone, its input written once from Python ------------------------
+
+ALONE_STOP_S = 20.0  # [s] 2000 dynamics steps of 0.01 s
+ALONE_SEGMENTS = 16  # one-second rotations of 0.5 deg, back to back from t = 0 (jumps on the grid)
+
+
+def alone_profile():
+    """The gimbalkit_bsk profile payload of ALONE_SEGMENTS segments (made by gimbalkit's core)."""
+    segs, dcm = [], np.eye(3)
+    for k in range(ALONE_SEGMENTS):
+        axis = [1.0, 0.0, 0.0] if k % 2 == 0 else [0.0, 1.0, 0.0]
+        segs.append(gk.RotationSegment(float(k), float(k + 1), dcm, axis, math.radians(0.5)))
+        dcm = np.asarray(gk.principalRotationToDcm(axis, math.radians(0.5))) @ dcm
+    g = gk.makePrescribedProfile(segs, 0, int(round(ALONE_STOP_S * 1e9)), np.eye(3))
+    p = gkbMessaging.PrescribedRotationProfileMsgPayload()
+    p.validFrom, p.validUntil, p.numSegments = g.validFrom, g.validUntil, g.numSegments
+    p.sigma_PM_start = list(g.sigma_PM_start)
+    for k in range(g.numSegments):
+        seg, gs = gkbMessaging.PrescribedRotationSegmentPayload(), g.segments[k]
+        seg.t0, seg.tf, seg.phiRef = gs.t0, gs.tf, gs.phiRef
+        seg.sigma_P0M, seg.axis_P = list(gs.sigma_P0M), list(gs.axis_P)
+        gkbExact.setProfileSegment(p, k, seg)
+    return p
+
+
+def effector_alone_seconds(kind):
+    """Seconds of one ExecuteSimulation over ALONE_STOP_S of a Spacecraft (RK4, 0.01 s) carrying
+    one effector: "basilisk" (prescribedMotionStateEffector, a rotation sample written once),
+    "exact" (ExactPrescribedMotionStateEffector on alone_profile()), "split" (the same with
+    svIntegratorSplitRK4), or "none" (the hub alone, Basilisk's hub-only fast path)."""
+    sim = SimulationBaseClass.SimBaseClass()
+    sim.CreateNewProcess("p").addTask(sim.CreateNewTask("dyn", int(round(0.01 * 1e9))))
+    sc = spacecraft.Spacecraft()
+    sc.hub.mHub = 800.0
+    sc.hub.IHubPntBc_B = np.diag([900.0, 800.0, 600.0])
+    sc.hub.omega_BN_BInit = np.array([0.01, -0.02, 0.015])
+    keep = []
+    if kind != "none":
+        if kind == "basilisk":
+            eff = prescribedMotionStateEffector.PrescribedMotionStateEffector()
+            rot = messaging.PrescribedRotationMsgPayload()
+            rot.omega_PM_P = [0.001, 0.002, 0.0]
+            msg = messaging.PrescribedRotationMsg().write(rot)
+            eff.prescribedRotationInMsg.subscribeTo(msg)
+        else:
+            eff = gkbExact.ExactPrescribedMotionStateEffector()
+            msg = gkbMessaging.PrescribedRotationProfileMsg().write(alone_profile())
+            eff.prescribedRotationProfileInMsg.subscribeTo(msg)
+        eff.setMass(50.0)
+        eff.setIPntPc_P(np.diag([10.0, 9.0, 5.0]))
+        eff.setR_MB_B(np.array([0.3, -0.4, -1.0]))
+        sc.addStateEffector(eff)
+        keep += [eff, msg]
+        if kind == "basilisk":
+            sim.AddModelToTask("dyn", eff)  # it reads its input in UpdateState
+        if kind == "split":
+            sc.setIntegrator(gkbSplit.svIntegratorSplitRK4(sc))
+    sim.AddModelToTask("dyn", sc)
+    sim.InitializeSimulation()
+    sim.ConfigureStopTime(int(round(ALONE_STOP_S * 1e9)))
+    start = time.perf_counter()
+    sim.ExecuteSimulation()
+    return time.perf_counter() - start, keep
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=3)
@@ -213,17 +287,21 @@ def main():
         res = run_scenario(cfg, None, plots=False)
         return res.wall_time_s, res.data
 
-    def bsk_full(profiler_step_s):
+    def bsk_full(profiler_step_s, **kw):
         def run():
-            built = bsk_scenario.build(cfg, profiler_step_s=profiler_step_s)
+            built = bsk_scenario.build(cfg, profiler_step_s=profiler_step_s, **kw)
             seconds = built.execute()
             return seconds, bsk_scenario.columns(built)
         return run
 
+    exact = {"exact_effector": True}
+    split = {"exact_effector": True, "split_integrator": True}
     runs = {}
     for _ in range(r):  # interleaved, so that a load change hits every case alike
         for name, fn in (("gimbalkit", gk_full), ("basilisk", bsk_full(None)),
-                         ("basilisk_aligned", bsk_full(0.01))):
+                         ("basilisk_aligned", bsk_full(0.01)),
+                         ("basilisk_exact", bsk_full(None, **exact)),
+                         ("basilisk_exact_split", bsk_full(None, **split))):
             seconds, data = fn()
             if name not in runs or seconds < runs[name][0]:
                 runs[name] = (seconds, data)
@@ -234,7 +312,10 @@ def main():
     print("|---|---|---|---|---|")
     rows = (("gimbalkit (exact coupling), profiler 0.1 s, dynamics 0.01 s", "gimbalkit"),
             ("Basilisk + gimbalkit_bsk, profiler 0.1 s, dynamics 0.01 s", "basilisk"),
-            ("Basilisk + gimbalkit_bsk, profiler 0.01 s (sample-aligned)", "basilisk_aligned"))
+            ("Basilisk + gimbalkit_bsk, profiler 0.01 s (sample-aligned)", "basilisk_aligned"),
+            ("Basilisk + gimbalkit_bsk exact effector, profiler 0.1 s", "basilisk_exact"),
+            ("Basilisk + gimbalkit_bsk exact effector + svIntegratorSplitRK4, profiler 0.1 s",
+             "basilisk_exact_split"))
     for label, key in rows:
         seconds, data = runs[key]
         print(f"| {label} | {seconds:.3f} | {seconds / t_gk:.1f} | {drift(data, 'H_N'):.2e} | "
@@ -275,6 +356,40 @@ def main():
         print(f"| {label} | {a:.3f} | {b:.3f} | {b / a:.1f} |")
     print(f"| whole staged run [ms] | {gk_t[-1] * 1e3:.1f} | {bsk_t[-1] * 1e3:.1f} | "
           f"{bsk_t[-1] / gk_t[-1]:.1f} |")
+
+    # ---- the exact effector's cost per dynamics step, against Basilisk's effector ----
+    alone = {k: float("inf") for k in ("none", "basilisk", "exact", "split")}
+    for _ in range(max(r, 5)):  # interleaved
+        for kind in alone:
+            alone[kind] = min(alone[kind], effector_alone_seconds(kind)[0])
+    n_alone = round(ALONE_STOP_S / 0.01)
+    print()
+    print(f"| Spacecraft (RK4, 0.01 s) + one effector alone, {n_alone} steps: per step [us] | "
+          "cost | ratio to Basilisk's effector |")
+    print("|---|---|---|")
+    for label, key in (("hub alone (no effector: Basilisk's hub-only path)", "none"),
+                       ("Basilisk's PrescribedMotionStateEffector", "basilisk"),
+                       ("ExactPrescribedMotionStateEffector", "exact"),
+                       ("ExactPrescribedMotionStateEffector + svIntegratorSplitRK4", "split")):
+        print(f"| {label} | {alone[key] / n_alone * 1e6:.2f} | "
+              f"{alone[key] / alone['basilisk']:.2f} |")
+
+    to_gimbal, to_dynamics = stages[2], stages[3]
+    per_step = {}
+    for name, kw in (("basilisk", {}), ("exact", exact), ("exact_split", split)):
+        with_dyn = best(r, bsk_staged(cfg, to_dynamics, **kw))[0]
+        without = best(r, bsk_staged(cfg, to_gimbal, **kw))[0]
+        per_step[name] = (with_dyn - without) / dyn_updates * 1e6
+    base = per_step["basilisk"]
+    print()
+    print("| in the scenario (staged): Spacecraft (RK4) + effector, per 10 ms step [us] | cost | "
+          "ratio to Basilisk's effector |")
+    print("|---|---|---|")
+    for label, key in (("Basilisk's PrescribedMotionStateEffector", "basilisk"),
+                       ("ExactPrescribedMotionStateEffector", "exact"),
+                       ("ExactPrescribedMotionStateEffector + svIntegratorSplitRK4",
+                        "exact_split")):
+        print(f"| {label} | {per_step[key]:.2f} | {per_step[key] / base:.2f} |")
 
 
 if __name__ == "__main__":
