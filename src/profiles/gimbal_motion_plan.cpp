@@ -204,7 +204,7 @@ GimbalMotionState GimbalMotionPlan::at(double t, Limit limit) const {
     motorAt(k, t, limit, m.theta[k], m.thetaDot[k], m.thetaDDot[k], cells[k], steps[k]);
   }
   if (kinematics_ == GimbalKinematics::kTable) {
-    return tableMotion(cellPartials(cell(cells[0], cells[1]), m.theta[0], m.theta[1]), m);
+    return tableMotion(cellEpPartials(cell(cells[0], cells[1]), m.theta[0], m.theta[1]), m);
   }
   GimbalMotionState s;
   s.motors = m;

@@ -1,5 +1,7 @@
 #include "profiles/table_kinematics.h"
 
+#include "math/attitude_kernels.h"
+
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -32,6 +34,8 @@ TableCell tableCell(const LookupTable& table, int a, int b) {
   c.q01 = dcmToEp(c01);
   c.rel0 = dcmToEp(Mat3(c10 * c00.transpose()));  // beta0 >= 0: the short geodesic
   c.rel1 = dcmToEp(Mat3(c11 * c01.transpose()));
+  const Vec4 q00inv(c.q00(0), -c.q00(1), -c.q00(2), -c.q00(3));
+  c.k01 = kernels::epCompose(c.q01, q00inv);
   for (int k = 0; k < 2; ++k) {
     const Vec4& r = k == 0 ? c.rel0 : c.rel1;
     const Vec3 v = r.tail<3>();
@@ -72,33 +76,46 @@ TableAttitudePartials cellPartials(const TableCell& cell, double theta1, double 
   return p;
 }
 
+TableEpPartials cellEpPartials(const TableCell& cell, double theta1, double theta2) {
+  const Jet2 u1 = (Jet2::variable(0, theta1) - Jet2(cell.n1lo)) / cell.w1;
+  const Jet2 u2 = (Jet2::variable(1, theta2) - Jet2(cell.n2lo)) / cell.w2;
+  const Quat<Jet2> q = cellEp<Jet2>(cell, u1, u2);
+  TableEpPartials p;
+  for (int k = 0; k < 4; ++k) {
+    const Jet2& j = q[static_cast<std::size_t>(k)];
+    p.beta(k) = j.v;
+    p.b1(k) = j.d[0];
+    p.b2(k) = j.d[1];
+    p.b11(k) = j.h[0];
+    p.b12(k) = j.h[1];
+    p.b22(k) = j.h[2];
+  }
+  return p;
+}
+
 namespace {
-// Axial vector of the skew part of m: m = [v~] + symmetric round-off.
-Vec3 skewVee(const Mat3& m) {
-  return 0.5 * Vec3(m(2, 1) - m(1, 2), m(0, 2) - m(2, 0), m(1, 0) - m(0, 1));
+// 2 [B(beta)]^T x (S&J Eq. 3.104's matrix, transposed).
+Vec3 twoBt(const Vec4& b, const Vec4& x) {
+  return 2.0 * Vec3(-b(1) * x(0) + b(0) * x(1) + b(3) * x(2) - b(2) * x(3),
+                    -b(2) * x(0) - b(3) * x(1) + b(0) * x(2) + b(1) * x(3),
+                    -b(3) * x(0) + b(2) * x(1) - b(1) * x(2) + b(0) * x(3));
 }
 }  // namespace
 
-GimbalMotionState tableMotion(const TableAttitudePartials& p, const MotorPairKinematics& m) {
+GimbalMotionState tableMotion(const TableEpPartials& p, const MotorPairKinematics& m) {
   GimbalMotionState s;
   s.motors = m;
-  const Mat3& c = p.dcm_PM;
-  const Mat3 cT = c.transpose();
-  s.J1_P = skewVee(-p.d1 * cT);
-  s.J2_P = skewVee(-p.d2 * cT);
   const double w1 = m.thetaDot[0], w2 = m.thetaDot[1];
-  const Mat3 cDot = p.d1 * w1 + p.d2 * w2;
-  const Mat3 cDDot = p.d11 * (w1 * w1) + p.d12 * (2.0 * w1 * w2) + p.d22 * (w2 * w2) +
-                     p.d1 * m.thetaDDot[0] + p.d2 * m.thetaDDot[1];
-  const Vec3 omega = skewVee(-cDot * cT);
-  // [omegaDot~] = -(C'' + [omega~] C') C^T
-  const Vec3 omegaDot = skewVee(-(cDDot + tilde(omega) * cDot) * cT);
-  s.rotation.dcm_PM = c;
-  Vec4 b = p.beta_PM;
+  s.J1_P = twoBt(p.beta, p.b1);
+  s.J2_P = twoBt(p.beta, p.b2);
+  const Vec4 bDDot = p.b11 * (w1 * w1) + p.b12 * (2.0 * w1 * w2) + p.b22 * (w2 * w2) +
+                     p.b1 * m.thetaDDot[0] + p.b2 * m.thetaDDot[1];
+  s.rotation.dcm_PM = kernels::unitEpToDcm(p.beta);
+  Vec4 b = p.beta;
   if (b(0) < 0.0) b = -b;  // short-set MRP
   s.rotation.sigma_PM = b.tail<3>() / (1.0 + b(0));
-  s.rotation.omega_PM_P = omega;
-  s.rotation.omegaPrime_PM_P = omegaDot;
+  s.rotation.omega_PM_P = s.J1_P * w1 + s.J2_P * w2;
+  s.rotation.omegaPrime_PM_P = twoBt(p.beta, bDDot);
   return s;
 }
 

@@ -66,6 +66,7 @@ struct TableCell {
   double h1{0.0};
   Vec3 e0{Vec3::Zero()};
   Vec3 e1{Vec3::Zero()};
+  Vec4 k01{1.0, 0.0, 0.0, 0.0};  //!< q01 (x) q00^-1
 };
 
 //! Cell (a, b) of the table, 0 <= a < n1 - 1, 0 <= b < n2 - 1 (throws otherwise).
@@ -133,13 +134,20 @@ Quat<T> quatPowerConst(const T& u, double h, const Vec3& e) {
   return Quat<T>{c, s * e(0), s * e(1), s * e(2)};
 }
 
-//! Euler parameters of the cell interpolation at (u1, u2) (file comment).
+//! Euler parameters of the cell interpolation at (u1, u2) (file comment). With P_k = rel_k^u1,
+//! qD = qB (x) qA^-1 = P1 (x) K (x) P0^-1, K = q01 (x) q00^-1 (cell.k01) constant, and
+//! X (x) (c, -s e) = c X - s X (x) (0, e): fewer jet products than the general composition.
 template <typename T>
 Quat<T> cellEp(const TableCell& cell, const T& u1, const T& u2) {
-  const Quat<T> qA = quatComposeConst(quatPowerConst(u1, cell.h0, cell.e0), cell.q00);
-  const Quat<T> qB = quatComposeConst(quatPowerConst(u1, cell.h1, cell.e1), cell.q01);
-  const Quat<T> qAinv{qA[0], -qA[1], -qA[2], -qA[3]};
-  Quat<T> qD = quatCompose(qB, qAinv);
+  T s0, c0;
+  sinCos(u1 * cell.h0, s0, c0);
+  const Quat<T> p0{c0, s0 * cell.e0(0), s0 * cell.e0(1), s0 * cell.e0(2)};
+  const Quat<T> qA = quatComposeConst(p0, cell.q00);
+  const Quat<T> x = quatComposeConst(quatPowerConst(u1, cell.h1, cell.e1), cell.k01);
+  const Vec4 e0(0.0, cell.e0(0), cell.e0(1), cell.e0(2));
+  const Quat<T> xe = quatComposeConst(x, e0);
+  Quat<T> qD{c0 * x[0] - s0 * xe[0], c0 * x[1] - s0 * xe[1], c0 * x[2] - s0 * xe[2],
+             c0 * x[3] - s0 * xe[3]};
   if (valueOf(qD[0]) < 0.0) qD = Quat<T>{-qD[0], -qD[1], -qD[2], -qD[3]};
   return quatCompose(quatPower(qD, u2), qA);
 }
@@ -188,9 +196,25 @@ struct GimbalMotionState {
   MotorPairKinematics motors{};
 };
 
-//! Rotation from the partials and the motor rates (file comment). J_i of a motor at a hard stop
-//! (clamped) should be passed with zero rates.
-GimbalMotionState tableMotion(const TableAttitudePartials& p, const MotorPairKinematics& m);
+//! The Euler parameters beta_PM of the interpolation and their partials in the motor angles.
+struct TableEpPartials {
+  Vec4 beta{1.0, 0.0, 0.0, 0.0};
+  Vec4 b1{Vec4::Zero()};  //!< d beta / d theta1 [1/rad]
+  Vec4 b2{Vec4::Zero()};
+  Vec4 b11{Vec4::Zero()};
+  Vec4 b12{Vec4::Zero()};
+  Vec4 b22{Vec4::Zero()};
+};
+TableEpPartials cellEpPartials(const TableCell& cell, double theta1, double theta2);
+
+//! Rotation from the EP partials and the motor rates. With betaDot = 1/2 [B(beta)] omega (S&J
+//! Eq. 3.104, omega in P components) and [B(beta)]^T beta = 0 for a unit beta:
+//! omega = 2 [B(beta)]^T betaDot, omegaDot = 2 [B(beta)]^T betaDDot ([B(betaDot)]^T betaDot = 0),
+//! J_i = 2 [B(beta)]^T d beta / d theta_i; betaDot = b1 thetaDot1 + b2 thetaDot2, betaDDot =
+//! b11 thetaDot1^2 + 2 b12 thetaDot1 thetaDot2 + b22 thetaDot2^2 + b1 thetaDDot1 + b2 thetaDDot2.
+//! Equal to the DCM form above (vee(-C' C^T), ...) to round-off. A motor at a hard stop
+//! (clamped) is passed with zero rates.
+GimbalMotionState tableMotion(const TableEpPartials& p, const MotorPairKinematics& m);
 
 //! A node crossed strictly inside a step.
 struct NodeCrossing {
