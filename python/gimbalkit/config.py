@@ -48,6 +48,7 @@ DEFAULTS: dict[str, dict[str, Any]] = {
         "tip_limits_deg": [-25.0, 25.0],
         "tilt_limits_deg": [-30.0, 30.0],
         "limit_action": "reject",
+        "kinematics": "step_geodesic",
     },
     "hub": {
         "mass_kg": 800.0,
@@ -231,10 +232,14 @@ def parse_config(data: dict[str, Any], *, source: str = "<defaults>", text: str 
         mv["step_time_s"] = 2.0 * math.sqrt(mv["step_angle_deg"] / mv["max_accel_deg_s2"])
     mv["initial_angles_deg"] = chk.vector("motors", "initial_angles_deg",
                                           m["initial_angles_deg"], 2)
-    mv["order"] = chk.int_pair("motors", "order", m["order"], "[1, 2] or [2, 1]",
-                               lambda x: x in (1, 2))
-    if sorted(mv["order"]) != [1, 2]:
-        raise chk.fail("motors", "order", m["order"], "[1, 2] or [2, 1]")
+    order_allowed = '[1, 2], [2, 1] or "simultaneous"'
+    if m["order"] == "simultaneous":
+        mv["order"] = "simultaneous"
+    else:
+        mv["order"] = chk.int_pair("motors", "order", m["order"], order_allowed,
+                                   lambda x: x in (1, 2))
+        if sorted(mv["order"]) != [1, 2]:
+            raise chk.fail("motors", "order", m["order"], order_allowed)
 
     # [command]
     c, cv = raw["command"], v["command"]
@@ -264,6 +269,13 @@ def parse_config(data: dict[str, Any], *, source: str = "<defaults>", text: str 
         gv[key] = None if g[key] == [] else chk.interval("gimbal", key, g[key])
     gv["limit_action"] = chk.choice("gimbal", "limit_action", g["limit_action"],
                                     ("reject", "flag"))
+    gv["kinematics"] = chk.choice("gimbal", "kinematics", g["kinematics"],
+                                  ("step_geodesic", "table"))
+    if mv["order"] == "simultaneous" and gv["kinematics"] != "table":
+        raise ConfigError(
+            f"{chk.loc.where('motors', 'order')}: [motors] order = \"simultaneous\" needs "
+            f"[gimbal] kinematics = \"table\" (got {_fmt(gv['kinematics'])}): the paper's step "
+            "geodesic moves one motor at a time")
 
     # [hub], [platform]
     for body in ("hub", "platform"):

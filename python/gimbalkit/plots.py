@@ -15,7 +15,7 @@ __all__ = ["make_figures", "save_all", "FIGURE_STEMS"]
 #: File stems of the figures make_figures returns (the PNG files of an output folder).
 FIGURE_STEMS = ("fig7_motor_angles", "fig8_prescribed_states", "fig9a_tip_tilt",
                 "fig9b_thrust_direction", "fig10_orientations", "hub_attitude_rate",
-                "momentum_drift")
+                "momentum_drift", "motor_torques")
 
 
 def _plt():

@@ -418,15 +418,24 @@ void bindTableKinematics(py::module_& m) {
       .value("kStepGeodesic", GimbalKinematics::kStepGeodesic)
       .value("kTable", GimbalKinematics::kTable);
   py::class_<MotorPairKinematics>(m, "MotorPairKinematics", "Both motors at one instant.")
-      .def_property_readonly("theta", [](const MotorPairKinematics& k) {
-        return std::array<double, 2>{k.theta[0], k.theta[1]};
-      }, "[rad] (motor 1, motor 2)")
-      .def_property_readonly("thetaDot", [](const MotorPairKinematics& k) {
-        return std::array<double, 2>{k.thetaDot[0], k.thetaDot[1]};
-      }, "[rad/s]")
-      .def_property_readonly("thetaDDot", [](const MotorPairKinematics& k) {
-        return std::array<double, 2>{k.thetaDDot[0], k.thetaDDot[1]};
-      }, "[rad/s^2]");
+      .def_property_readonly(
+          "theta",
+          [](const MotorPairKinematics& k) {
+            return std::array<double, 2>{k.theta[0], k.theta[1]};
+          },
+          "[rad] (motor 1, motor 2)")
+      .def_property_readonly(
+          "thetaDot",
+          [](const MotorPairKinematics& k) {
+            return std::array<double, 2>{k.thetaDot[0], k.thetaDot[1]};
+          },
+          "[rad/s]")
+      .def_property_readonly(
+          "thetaDDot",
+          [](const MotorPairKinematics& k) {
+            return std::array<double, 2>{k.thetaDDot[0], k.thetaDDot[1]};
+          },
+          "[rad/s^2]");
   py::class_<GimbalMotionState>(m, "GimbalMotionState",
                                 "Rotation, Jacobian columns and motors at one instant.")
       .def_readonly("rotation", &GimbalMotionState::rotation)

@@ -373,19 +373,20 @@ HubOutputs HubDynamics::outputs(const HubState& x, const PrescribedState& p,
   o.nonConservativeAccelpntB_B = o.accel.rDDot_BN_B - o.accel.forceGravity_B / mSc_;
   // No NaN leaves: e.g. gravity evaluated at a centre of mass sitting at the central body. One
   // sum tests them all; a non-finite (or overflowing) sum names the field.
-  const std::pair<const char*, const Vec3*> vectors[] = {{"r_CN_N", &o.r_CN_N},
-                                                         {"v_CN_N", &o.v_CN_N},
-                                                         {"P_N", &o.P_N},
-                                                         {"H_N", &o.H_N},
-                                                         {"H_C_N", &o.H_C_N},
-                                                         {"sigma_PN", &o.sigma_PN},
-                                                         {"omega_PN_P", &o.omega_PN_P},
-                                                         {"mountForce_B", &o.mountForce_B},
-                                                         {"mountTorque_B", &o.mountTorque_B},
-                                                         {"mountTorquePntP_P", &o.mountTorquePntP_P},
-                                                         {"omegaDot_BN_B", &o.accel.omegaDot_BN_B}};
-  Vec3 sum = Vec3::Constant(o.rotKineticEnergy + o.orbKineticEnergy + o.jointPower +
-                                  o.jointTorquePower);
+  const std::pair<const char*, const Vec3*> vectors[] = {
+      {"r_CN_N", &o.r_CN_N},
+      {"v_CN_N", &o.v_CN_N},
+      {"P_N", &o.P_N},
+      {"H_N", &o.H_N},
+      {"H_C_N", &o.H_C_N},
+      {"sigma_PN", &o.sigma_PN},
+      {"omega_PN_P", &o.omega_PN_P},
+      {"mountForce_B", &o.mountForce_B},
+      {"mountTorque_B", &o.mountTorque_B},
+      {"mountTorquePntP_P", &o.mountTorquePntP_P},
+      {"omegaDot_BN_B", &o.accel.omegaDot_BN_B}};
+  Vec3 sum =
+      Vec3::Constant(o.rotKineticEnergy + o.orbKineticEnergy + o.jointPower + o.jointTorquePower);
   for (const auto& entry : vectors) sum += *entry.second;
   if (!sum.allFinite()) {
     for (const auto& [name, v] : vectors) {
@@ -524,8 +525,8 @@ HubState hubStep(const HubDynamics& model, const HubState& x0, double t0, double
       model.platformKinematics(inner.p, inner.k);
       inner.t = tb;
       inner.side = Limit::kRight;
-      if (end.t == tb && (inner.k.omega_PB_B != end.k.omega_PB_B ||
-                          inner.k.rPrime_PcB_B != end.k.rPrime_PcB_B)) {
+      if (end.t == tb &&
+          (inner.k.omega_PB_B != end.k.omega_PB_B || inner.k.rPrime_PcB_B != end.k.rPrime_PcB_B)) {
         Vec3 dv_B, dw_B;
         model.velocityJump(end.k, inner.k, dv_B, dw_B);
         const Mat3 dcm_NB = kernels::mrpToDcm(Vec3(v.segment<3>(6))).transpose();

@@ -1,9 +1,9 @@
 // A second-order jet in two variables: a value f(x1, x2) with its first partials f_1, f_2 and its
 // second partials f_11, f_12, f_22 at one point, carried exactly through arithmetic and the
 // elementary functions (forward-mode automatic differentiation to second order). Used to
-// differentiate the lookup table's two-stage slerp in the motor angles (profiles/table_kinematics.h):
-// the interpolation is written once, templated on the scalar, and evaluated with double (the
-// value) or Jet2 (value and partials).
+// differentiate the lookup table's two-stage slerp in the motor angles
+// (profiles/table_kinematics.h): the interpolation is written once, templated on the scalar, and
+// evaluated with double (the value) or Jet2 (value and partials).
 //
 // Rules (f, g jets; phi a scalar function): (f g)_i = f_i g + f g_i,
 // (f g)_ij = f_ij g + f_i g_j + f_j g_i + f g_ij; phi(f)_i = phi'(f) f_i,
@@ -15,9 +15,9 @@
 namespace gimbalkit {
 
 struct Jet2 {
-  double v{0.0};                 //!< value
-  double d[2]{0.0, 0.0};         //!< first partials f_1, f_2
-  double h[3]{0.0, 0.0, 0.0};    //!< second partials f_11, f_12, f_22
+  double v{0.0};               //!< value
+  double d[2]{0.0, 0.0};       //!< first partials f_1, f_2
+  double h[3]{0.0, 0.0, 0.0};  //!< second partials f_11, f_12, f_22
 
   Jet2() = default;
   //! A constant (all partials zero).

@@ -306,8 +306,8 @@ void GimbalProfiler::stepTable(uint64_t t, const DescribedMotion& m1, const Desc
     }
   }
   const GimbalMotionState s =
-      evaluateGimbalMotion(configUsed_.table, GimbalKinematics::kTable, m1.motion(), m2.motion(),
-                           t, Limit::kRight, flag);
+      evaluateGimbalMotion(configUsed_.table, GimbalKinematics::kTable, m1.motion(), m2.motion(), t,
+                           Limit::kRight, flag);
   GimbalState g;
   g.rotation = s.rotation;
   g.theta1 = s.motors.theta[0];

@@ -95,23 +95,23 @@ ModulePrescribedSource ModulePrescribedSource::fromGimbalProfile(
     throw std::invalid_argument("gimbal motion profile: config.gimbalTable must be set");
   }
   if (profile.validFrom > profile.validUntil) {
-    throw std::invalid_argument("gimbal motion profile: validFrom (" +
-                                std::to_string(profile.validFrom) +
-                                " ns) must not exceed validUntil (" +
-                                std::to_string(profile.validUntil) + " ns)");
+    throw std::invalid_argument(
+        "gimbal motion profile: validFrom (" + std::to_string(profile.validFrom) +
+        " ns) must not exceed validUntil (" + std::to_string(profile.validUntil) + " ns)");
   }
   if (profile.kinematics != 0 && profile.kinematics != 1) {
-    throw std::invalid_argument("gimbal motion profile: kinematics must be 0 (step geodesic) or 1 "
-                                "(table), got " +
-                                std::to_string(profile.kinematics));
+    throw std::invalid_argument(
+        "gimbal motion profile: kinematics must be 0 (step geodesic) or 1 "
+        "(table), got " +
+        std::to_string(profile.kinematics));
   }
   const uint64_t mine = fingerprint;
   if (profile.tableFingerprint != mine) {
-    throw std::invalid_argument(
-        "gimbal motion profile: the profiler's table (fingerprint " +
-        std::to_string(profile.tableFingerprint) + ") is not config.gimbalTable (" +
-        table->source() + ", fingerprint " + std::to_string(mine) +
-        "): give the dynamics the profiler's table");
+    throw std::invalid_argument("gimbal motion profile: the profiler's table (fingerprint " +
+                                std::to_string(profile.tableFingerprint) +
+                                ") is not config.gimbalTable (" + table->source() +
+                                ", fingerprint " + std::to_string(mine) +
+                                "): give the dynamics the profiler's table");
   }
   s.setWindow(profile.validFrom, profile.validUntil);
   s.plan_.emplace(std::move(table), static_cast<GimbalKinematics>(profile.kinematics),
@@ -121,7 +121,8 @@ ModulePrescribedSource ModulePrescribedSource::fromGimbalProfile(
 }
 
 PrescribedState ModulePrescribedSource::at(double t, Limit limit) const {
-  if (isProfile() && !(t >= validFromLocal_ - kWindowTol_s && t <= validUntilLocal_ + kWindowTol_s)) {
+  if (isProfile() &&
+      !(t >= validFromLocal_ - kWindowTol_s && t <= validUntilLocal_ + kWindowTol_s)) {
     throw std::runtime_error("prescribed rotation profile valid on [" + formatNanos(validFrom_) +
                              ", " + formatNanos(validUntil_) + "] s evaluated " + formatDouble(t) +
                              " s after " + formatNanos(origin_) +
@@ -238,15 +239,20 @@ void SpacecraftHubDynamics::UpdateState(uint64_t CurrentSimNanos) {
           " s is valid until " + formatNanos(src.validUntil()) + " s, short of this update at " +
           formatNanos(CurrentSimNanos) + " s (raise the profiler's profileHorizon)");
     }
-    if (src.isProfile() && !state_.midStepProfileWarned &&
-        prescribedRotationProfileInMsg.isWritten() &&
-        prescribedRotationProfileInMsg.timeWritten() > last &&
-        prescribedRotationProfileInMsg.timeWritten() < CurrentSimNanos) {
+    // The profile in use: the gimbal motion profile (it takes precedence) or the segments.
+    const bool gimbalProfile = src.plan() != nullptr;
+    const bool profileWritten = gimbalProfile ? gimbalMotionProfileInMsg.isWritten()
+                                              : prescribedRotationProfileInMsg.isWritten();
+    const uint64_t profileTime = !profileWritten ? 0
+                                 : gimbalProfile ? gimbalMotionProfileInMsg.timeWritten()
+                                                 : prescribedRotationProfileInMsg.timeWritten();
+    if (src.isProfile() && !state_.midStepProfileWarned && profileWritten && profileTime > last &&
+        profileTime < CurrentSimNanos) {
       state_.midStepProfileWarned = true;
-      warn("prescribedRotationProfileInMsg was rewritten at t = " +
-           formatNanos(prescribedRotationProfileInMsg.timeWritten()) +
-           " s, inside the dynamics step [" + formatNanos(last) + ", " +
-           formatNanos(CurrentSimNanos) +
+      warn(std::string(gimbalProfile ? "gimbalMotionProfileInMsg"
+                                     : "prescribedRotationProfileInMsg") +
+           " was rewritten at t = " + formatNanos(profileTime) + " s, inside the dynamics step [" +
+           formatNanos(last) + ", " + formatNanos(CurrentSimNanos) +
            "] s, which integrates the profile read at its start: a command arriving then is "
            "seen one step late. Make the profiler's period a multiple of the dynamics step.");
     }

@@ -77,11 +77,10 @@ class ModulePrescribedSource final : public PrescribedMotionSource {
   //! Rotation from a gimbal motion profile (both motors and the kinematic model) and the shared
   //! table it was made with: the payload's fingerprint must be `fingerprint`, the table's
   //! tableFingerprint computed once by the caller (throws std::invalid_argument).
-  static ModulePrescribedSource fromGimbalProfile(const GimbalMotionProfileMsgPayload& profile,
-                                                  const PrescribedTranslationMsgPayload& translation,
-                                                  uint64_t tRef,
-                                                  std::shared_ptr<const LookupTable> table,
-                                                  uint64_t fingerprint);
+  static ModulePrescribedSource fromGimbalProfile(
+      const GimbalMotionProfileMsgPayload& profile,
+      const PrescribedTranslationMsgPayload& translation, uint64_t tRef,
+      std::shared_ptr<const LookupTable> table, uint64_t fingerprint);
 
   // Instants are integer ns: a time in seconds must not convert silently.
   static ModulePrescribedSource held(const PrescribedRotationMsgPayload&,
@@ -146,9 +145,9 @@ class SpacecraftHubDynamics : public SysModel {
     bool sourceFromProfile{false};     //!< source was built from the two messages below
     uint64_t sourceProfileWrites{0};   //!< their header writeCount when source was built
     uint64_t sourceTranslationWrites{0};
-    uint64_t sourceGimbalWrites{0};    //!< gimbalMotionProfileInMsg writeCount of the source
-    HubInputs inputs{};    //!< forces read at lastUpdateTime, for the next step
-    HubOutputs outputs{};  //!< outputs written at lastUpdateTime
+    uint64_t sourceGimbalWrites{0};  //!< gimbalMotionProfileInMsg writeCount of the source
+    HubInputs inputs{};              //!< forces read at lastUpdateTime, for the next step
+    HubOutputs outputs{};            //!< outputs written at lastUpdateTime
   };
 
   SpacecraftHubDynamics() = default;
@@ -168,7 +167,7 @@ class SpacecraftHubDynamics : public SysModel {
   ReadFunctor<PrescribedRotationProfileMsgPayload> prescribedRotationProfileInMsg{
       this, "prescribedRotationProfileInMsg"};
   ReadFunctor<GimbalMotionProfileMsgPayload> gimbalMotionProfileInMsg{this,
-                                                                     "gimbalMotionProfileInMsg"};
+                                                                      "gimbalMotionProfileInMsg"};
   ReadFunctor<ExtForceTorqueMsgPayload> extForceTorqueInMsg{this, "extForceTorqueInMsg"};
   Message<SCStatesMsgPayload> scStateOutMsg;
   Message<HubDynamicsMsgPayload> hubDynamicsOutMsg;

@@ -119,7 +119,7 @@ class StepController : public SysModel {
   void startRequest(uint64_t t);  // from state_ (counts or reference)
   void startFirst(uint64_t t);    // both motors at rest or the first moving
   void startSecond(uint64_t t);
-  void startBoth(uint64_t t);     // kSimultaneous
+  void startBoth(uint64_t t);  // kSimultaneous
   void checkPlan(const StepperMotion& mA, const StepperMotion& mB, uint64_t t) const;
   void advance(uint64_t t);  // phase transitions due at t
   int first() const { return configUsed_.firstMotor; }

@@ -51,7 +51,6 @@ void fnv(uint64_t& h, const void* data, std::size_t n) {
   }
 }
 
-
 }  // namespace
 
 GimbalMotionPlan::GimbalMotionPlan(std::shared_ptr<const LookupTable> table,
@@ -61,9 +60,10 @@ GimbalMotionPlan::GimbalMotionPlan(std::shared_ptr<const LookupTable> table,
     : table_(std::move(table)), kinematics_(kinematics), origin_(origin), clamp_(clampToTable) {
   if (!table_) throw std::invalid_argument("GimbalMotionPlan: table must be set (a LookupTable)");
   if (kinematics != GimbalKinematics::kStepGeodesic && kinematics != GimbalKinematics::kTable) {
-    throw std::invalid_argument("GimbalMotionPlan: kinematics must be kStepGeodesic (0) or kTable "
-                                "(1), got " +
-                                std::to_string(static_cast<int>(kinematics)));
+    throw std::invalid_argument(
+        "GimbalMotionPlan: kinematics must be kStepGeodesic (0) or kTable "
+        "(1), got " +
+        std::to_string(static_cast<int>(kinematics)));
   }
   if (from > until) {
     throw std::invalid_argument("GimbalMotionPlan: need from <= until, got [" + formatNanos(from) +
@@ -102,8 +102,8 @@ GimbalMotionPlan::GimbalMotionPlan(std::shared_ptr<const LookupTable> table,
       if (geodesic) {
         const StepperMotion& other = *ms[1 - k];
         const double otherTheta = motionPhaseAt(other, s.t0 + s.duration / 2, Limit::kRight).theta;
-        p.segment = stepSegment(tab, k + 1, s.thetaStart, s.thetaEnd, otherTheta, p.t0,
-                                p.tf - p.t0, clamp_);
+        p.segment = stepSegment(tab, k + 1, s.thetaStart, s.thetaEnd, otherTheta, p.t0, p.tf - p.t0,
+                                clamp_);
         p.segment.tf = p.tf;  // the local end exactly
         p.beta_P0M = dcmToEp(p.segment.dcm_P0M);
       } else {
@@ -112,9 +112,9 @@ GimbalMotionPlan::GimbalMotionPlan(std::shared_ptr<const LookupTable> table,
              stepNodeCrossings(nodes, s.thetaStart, s.thetaEnd, s.duration)) {
           p.crossings.push_back(p.t0 + c.tau);
         }
-        const int last = std::clamp(
-            p.cellStart + p.direction * static_cast<int>(p.crossings.size()), 0,
-            static_cast<int>(nodes.size()) - 2);
+        const int last =
+            std::clamp(p.cellStart + p.direction * static_cast<int>(p.crossings.size()), 0,
+                       static_cast<int>(nodes.size()) - 2);
         lo[k] = std::min({lo[k], p.cellStart, last});
         hi[k] = std::max({hi[k], p.cellStart, last});
       }
@@ -215,8 +215,8 @@ GimbalMotionState GimbalMotionPlan::at(double t, Limit limit) const {
     return s;
   }
   const PlannedStep& st = *steps[k];
-  s.rotation = rotateAlong(st.segment, st.beta_P0M,
-                           bangBangAt(st.segment.phiRef, st.t0, st.tf, t, limit));
+  s.rotation =
+      rotateAlong(st.segment, st.beta_P0M, bangBangAt(st.segment.phiRef, st.t0, st.tf, t, limit));
   const Vec3 J = (st.segment.phiRef / (st.thetaEnd - st.thetaStart)) * st.segment.axis_P;
   (k == 0 ? s.J1_P : s.J2_P) = J;
   return s;
@@ -248,8 +248,7 @@ GimbalMotionState evaluateGimbalMotion(std::shared_ptr<const LookupTable> table,
 }
 
 std::optional<std::string> findTableLimitViolation(const LookupTable& table,
-                                                   const StepperMotion& m1,
-                                                   const StepperMotion& m2,
+                                                   const StepperMotion& m1, const StepperMotion& m2,
                                                    const TipTiltLimits& limits) {
   limits.validate();
   std::vector<uint64_t> events;

@@ -49,8 +49,8 @@ class GimbalMotionPlan {
   //! its edge (a hard stop) instead of throwing. Throws std::invalid_argument for a null table,
   //! from > until, or an invalid description.
   GimbalMotionPlan(std::shared_ptr<const LookupTable> table, GimbalKinematics kinematics,
-                   const StepperMotion& m1, const StepperMotion& m2, uint64_t origin,
-                   uint64_t from, uint64_t until, bool clampToTable);
+                   const StepperMotion& m1, const StepperMotion& m2, uint64_t origin, uint64_t from,
+                   uint64_t until, bool clampToTable);
 
   //! [s] the instant t [ns] in local time (signed).
   double local(uint64_t t) const;
@@ -61,7 +61,9 @@ class GimbalMotionPlan {
 
   GimbalKinematics kinematics() const { return kinematics_; }
   const LookupTable& table() const { return *table_; }
-  const std::vector<PlannedStep>& steps(int motor) const { return motors_[motor == 1 ? 0 : 1].steps; }
+  const std::vector<PlannedStep>& steps(int motor) const {
+    return motors_[motor == 1 ? 0 : 1].steps;
+  }
 
  private:
   struct MotorPlan {
@@ -95,8 +97,7 @@ GimbalMotionState evaluateGimbalMotion(std::shared_ptr<const LookupTable> table,
 //! of either motor (the actual path, not the sequential one), as a message naming the instant
 //! and the angles; nullopt when it stays inside.
 std::optional<std::string> findTableLimitViolation(const LookupTable& table,
-                                                   const StepperMotion& m1,
-                                                   const StepperMotion& m2,
+                                                   const StepperMotion& m1, const StepperMotion& m2,
                                                    const TipTiltLimits& limits);
 
 //! 64-bit FNV-1a fingerprint of a table's nodes, tip/tilt values, sequence and clamping: the

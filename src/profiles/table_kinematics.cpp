@@ -15,9 +15,9 @@ TableCell tableCell(const LookupTable& table, int a, int b) {
   const auto& n2 = table.motor2Nodes();
   const int last1 = static_cast<int>(n1.size()) - 2, last2 = static_cast<int>(n2.size()) - 2;
   if (a < 0 || a > last1 || b < 0 || b > last2) {
-    throw std::invalid_argument("tableCell: cell (" + std::to_string(a) + ", " +
-                                std::to_string(b) + ") outside [0, " + std::to_string(last1) +
-                                "] x [0, " + std::to_string(last2) + "] of " + table.source());
+    throw std::invalid_argument("tableCell: cell (" + std::to_string(a) + ", " + std::to_string(b) +
+                                ") outside [0, " + std::to_string(last1) + "] x [0, " +
+                                std::to_string(last2) + "] of " + table.source());
   }
   TableCell c;
   c.a = a;

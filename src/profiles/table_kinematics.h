@@ -50,12 +50,12 @@ enum class GimbalKinematics {
 
 //! The constant data of one table cell for the interpolation above.
 struct TableCell {
-  int a{0};          //!< motor-1 cell index: nodes n1[a], n1[a + 1]
-  int b{0};          //!< motor-2 cell index
-  double n1lo{0.0};  //!< [rad] n1[a]
-  double w1{1.0};    //!< [rad] n1[a + 1] - n1[a]
-  double n2lo{0.0};  //!< [rad] n2[b]
-  double w2{1.0};    //!< [rad] n2[b + 1] - n2[b]
+  int a{0};                       //!< motor-1 cell index: nodes n1[a], n1[a + 1]
+  int b{0};                       //!< motor-2 cell index
+  double n1lo{0.0};               //!< [rad] n1[a]
+  double w1{1.0};                 //!< [rad] n1[a + 1] - n1[a]
+  double n2lo{0.0};               //!< [rad] n2[b]
+  double w2{1.0};                 //!< [rad] n2[b + 1] - n2[b]
   Vec4 q00{1.0, 0.0, 0.0, 0.0};   //!< EP of C[a][b]
   Vec4 q01{1.0, 0.0, 0.0, 0.0};   //!< EP of C[a][b + 1]
   Vec4 rel0{1.0, 0.0, 0.0, 0.0};  //!< EP of C[a + 1][b] C[a][b]^T, beta0 >= 0
@@ -157,8 +157,7 @@ template <typename T>
 std::array<T, 9> quatToDcmEntries(const Quat<T>& q) {
   const T &b0 = q[0], &b1 = q[1], &b2 = q[2], &b3 = q[3];
   const T p00 = b0 * b0, p11 = b1 * b1, p22 = b2 * b2, p33 = b3 * b3;
-  const T p01 = b0 * b1, p02 = b0 * b2, p03 = b0 * b3, p12 = b1 * b2, p13 = b1 * b3,
-          p23 = b2 * b3;
+  const T p01 = b0 * b1, p02 = b0 * b2, p03 = b0 * b3, p12 = b1 * b2, p13 = b1 * b3, p23 = b2 * b3;
   return {p00 + p11 - p22 - p33, 2.0 * (p12 + p03),     2.0 * (p13 - p02),
           2.0 * (p12 - p03),     p00 - p11 + p22 - p33, 2.0 * (p23 + p01),
           2.0 * (p13 + p02),     2.0 * (p23 - p01),     p00 - p11 - p22 + p33};
@@ -218,8 +217,8 @@ GimbalMotionState tableMotion(const TableEpPartials& p, const MotorPairKinematic
 
 //! A node crossed strictly inside a step.
 struct NodeCrossing {
-  int node{0};       //!< index in the motor's node list
-  double tau{0.0};   //!< [s] time since the step's start (closed form above)
+  int node{0};      //!< index in the motor's node list
+  double tau{0.0};  //!< [s] time since the step's start (closed form above)
 };
 //! [rad] a node within this of a step's start or end angle counts as that end (no crossing).
 constexpr double kCrossingNodeSnap = 1e-9;

@@ -4547,6 +4547,38 @@ class PrescribedState:
     def dcm_PM(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 3]"]) -> None:
         ...
     @property
+    def jointAxis1_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [rad/rad] Jacobian column of joint 1 (omega_PM_P = sum axis_i rate_i)
+        """
+    @jointAxis1_P.setter
+    def jointAxis1_P(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+        ...
+    @property
+    def jointAxis2_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [rad/rad]
+        """
+    @jointAxis2_P.setter
+    def jointAxis2_P(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+        ...
+    @property
+    def jointRate1(self) -> float:
+        """
+        [rad/s]
+        """
+    @jointRate1.setter
+    def jointRate1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def jointRate2(self) -> float:
+        """
+        [rad/s]
+        """
+    @jointRate2.setter
+    def jointRate2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def omegaPrime_PM_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
         [rad/s^2]
@@ -4847,6 +4879,21 @@ class HubOutputs:
     def jointPower(self) -> float:
         """
         [W] mountTorquePntP_P . omega_PM_P
+        """
+    @property
+    def jointTorque1(self) -> float:
+        """
+        [N m] jointAxis1_P . L
+        """
+    @property
+    def jointTorque2(self) -> float:
+        """
+        [N m] jointAxis2_P . L
+        """
+    @property
+    def jointTorquePower(self) -> float:
+        """
+        [W] jointTorque1 jointRate1 + jointTorque2 jointRate2
         """
     @property
     def mountForce_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:

@@ -66,8 +66,8 @@ struct Chain {
     controller.motor2ProfileInMsg.subscribeTo(&motor2.stepperMotorProfileOutMsg);
     profiler.config.table = o.table;
     profiler.config.kinematics = o.kinematics;
-    profiler.config.profileHorizon = 1e-9 * static_cast<double>(o.profilerPeriod +
-                                                                 o.dynamicsPeriod);
+    profiler.config.profileHorizon =
+        1e-9 * static_cast<double>(o.profilerPeriod + o.dynamicsPeriod);
     profiler.motor1ProfileInMsg.subscribeTo(&motor1.stepperMotorProfileOutMsg);
     profiler.motor2ProfileInMsg.subscribeTo(&motor2.stepperMotorProfileOutMsg);
     hub.config.dynamics = o.dynamics;
@@ -109,12 +109,10 @@ RunStats run(Chain& c, uint64_t tEnd, uint64_t every) {
     s.pDrift = std::max(s.pDrift, (o.P_N - o0.P_N).norm());
     s.pPeak = std::max(s.pPeak, c.hub.model().config().hub.mHub * c.hub.state().hub.v_BN_N.norm());
     s.hRelPeak = std::max(
-        s.hRelPeak,
-        (c.hub.model().config().hub.IHubPntBc_B * c.hub.state().hub.omega_BN_B).norm());
+        s.hRelPeak, (c.hub.model().config().hub.IHubPntBc_B * c.hub.state().hub.omega_BN_B).norm());
     s.powerGap = std::max(s.powerGap, std::abs(hd.motorPower - hd.jointPower));
     s.powerPeak = std::max(s.powerPeak, std::abs(hd.jointPower));
-    s.torquePeak =
-        std::max({s.torquePeak, std::abs(hd.motor1Torque), std::abs(hd.motor2Torque)});
+    s.torquePeak = std::max({s.torquePeak, std::abs(hd.motor1Torque), std::abs(hd.motor2Torque)});
   }
   return s;
 }
@@ -152,9 +150,10 @@ TEST(GimbalCoupling, PaperManeuverSimultaneouslyEndsAt256sAndConservesMomentum) 
   EXPECT_LE(s.pDrift, kTolMomentum * s.pPeak);
   EXPECT_GT(s.powerPeak, 0.0);
   EXPECT_LE(s.powerGap, kTolPower * s.powerPeak + 1e-300);
-  std::printf("simultaneous paper maneuver (%d steps): |dH| = %.2e (peak exchange %.2e), "
-              "|dP| = %.2e, peak |tau| = %.3e N m, power gap %.2e of %.2e W\n",
-              steps, s.hDrift, s.hRelPeak, s.pDrift, s.torquePeak, s.powerGap, s.powerPeak);
+  std::printf(
+      "simultaneous paper maneuver (%d steps): |dH| = %.2e (peak exchange %.2e), "
+      "|dP| = %.2e, peak |tau| = %.3e N m, power gap %.2e of %.2e W\n",
+      steps, s.hDrift, s.hRelPeak, s.pDrift, s.torquePeak, s.powerGap, s.powerPeak);
 }
 
 TEST(GimbalCoupling, StepsStraddlingNodesJumpTheHubVelocityAndConserveMomentum) {

@@ -22,13 +22,13 @@ using test::kDeg;
 using test::maxAbs;
 
 constexpr double kTolClosedForm = 1e-12;
-constexpr double kTolRoundOff = 1e-13;           // cellDcmAt vs LookupTable::dcm
-constexpr double kTolPartialFd = 1e-8;           // partials vs 4th-order differences
-constexpr double kTolRateFd = 1e-8;              // omega, omegaPrime vs differences, relative
-constexpr double kTolCrossingAngle = 1e-14;      // [rad] angle at a crossing vs the node
-constexpr double kTolOneSided = 1e-7;            // one-sided limit vs 1e-9 s beside it
-constexpr double kMinJump = 1e-5;                // [rad/s^2] a crossing's jump is this at least
-constexpr double kTolEquivalence = 1e-12;        // table vs step geodesic (ERRATA item 5)
+constexpr double kTolRoundOff = 1e-13;       // cellDcmAt vs LookupTable::dcm
+constexpr double kTolPartialFd = 1e-8;       // partials vs 4th-order differences
+constexpr double kTolRateFd = 1e-8;          // omega, omegaPrime vs differences, relative
+constexpr double kTolCrossingAngle = 1e-14;  // [rad] angle at a crossing vs the node
+constexpr double kTolOneSided = 1e-7;        // one-sided limit vs 1e-9 s beside it
+constexpr double kMinJump = 1e-5;            // [rad/s^2] a crossing's jump is this at least
+constexpr double kTolEquivalence = 1e-12;    // table vs step geodesic (ERRATA item 5)
 
 std::shared_ptr<const LookupTable> share(const LookupTable& t) {
   return std::make_shared<const LookupTable>(t);
@@ -60,15 +60,14 @@ TEST(Jet2, ClosedFormPartials) {
     double v, d1, d2, h11, h12, h22;
   };
   const Case cases[] = {
-      {X * X * Y * Y * Y, x * x * y * y * y, 2 * x * y * y * y, 3 * x * x * y * y,
-       2 * y * y * y, 6 * x * y * y, 6 * x * x * y},
+      {X * X * Y * Y * Y, x * x * y * y * y, 2 * x * y * y * y, 3 * x * x * y * y, 2 * y * y * y,
+       6 * x * y * y, 6 * x * x * y},
       {sin(X) * cos(Y), std::sin(x) * std::cos(y), std::cos(x) * std::cos(y),
        -std::sin(x) * std::sin(y), -std::sin(x) * std::cos(y), -std::cos(x) * std::sin(y),
        -std::sin(x) * std::cos(y)},
       {atan2(Y, X), std::atan2(y, x), -y / r2, x / r2, 2 * x * y / (r2 * r2),
        (y * y - x * x) / (r2 * r2), -2 * x * y / (r2 * r2)},
-      {sqrt(X * X + Y * Y), r, x / r, y / r, y * y / (r2 * r), -x * y / (r2 * r),
-       x * x / (r2 * r)},
+      {sqrt(X * X + Y * Y), r, x / r, y / r, y * y / (r2 * r), -x * y / (r2 * r), x * x / (r2 * r)},
       {Jet2(1.0) / (X + 2.0 * Y + 5.0), 1 / (x + 2 * y + 5), -1 / std::pow(x + 2 * y + 5, 2),
        -2 / std::pow(x + 2 * y + 5, 2), 2 / std::pow(x + 2 * y + 5, 3),
        4 / std::pow(x + 2 * y + 5, 3), 8 / std::pow(x + 2 * y + 5, 3)},
@@ -179,8 +178,7 @@ TEST(TableKinematics, RatesAreTheExactTimeDerivativesAlongSimultaneousMotions) {
   double worstW = 0.0, worstWDot = 0.0;
   for (unsigned seed = 0; seed < 12; ++seed) {
     const RandomCase r = randomCase(seed);
-    const GimbalMotionPlan plan(r.table, GimbalKinematics::kTable, r.m1, r.m2, 0, 0, r.end,
-                                false);
+    const GimbalMotionPlan plan(r.table, GimbalKinematics::kTable, r.m1, r.m2, 0, 0, r.end, false);
     for (int motor = 1; motor <= 2; ++motor) {
       for (const PlannedStep& s : plan.steps(motor)) {
         crossingsSeen += static_cast<int>(s.crossings.size());
@@ -206,10 +204,10 @@ TEST(TableKinematics, RatesAreTheExactTimeDerivativesAlongSimultaneousMotions) {
       worstW = std::max(worstW, (w - g.rotation.omega_PM_P).norm() / scaleW);
       worstWDot = std::max(worstWDot, (wDot - g.rotation.omegaPrime_PM_P).norm() / scaleWDot);
       // The Jacobian columns give omega.
-      EXPECT_LE((g.J1_P * g.motors.thetaDot[0] + g.J2_P * g.motors.thetaDot[1] -
-                 g.rotation.omega_PM_P)
-                    .norm(),
-                kTolClosedForm * scaleW);
+      EXPECT_LE(
+          (g.J1_P * g.motors.thetaDot[0] + g.J2_P * g.motors.thetaDot[1] - g.rotation.omega_PM_P)
+              .norm(),
+          kTolClosedForm * scaleW);
       ++checked;
     }
   }
@@ -222,8 +220,7 @@ TEST(TableKinematics, NodeCrossingsAreExactAndOmegaPrimeJumpsThere) {
   int jumps = 0;
   for (unsigned seed = 0; seed < 12; ++seed) {
     const RandomCase r = randomCase(seed);
-    const GimbalMotionPlan plan(r.table, GimbalKinematics::kTable, r.m1, r.m2, 0, 0, r.end,
-                                false);
+    const GimbalMotionPlan plan(r.table, GimbalKinematics::kTable, r.m1, r.m2, 0, 0, r.end, false);
     for (int motor = 1; motor <= 2; ++motor) {
       const std::vector<double>& nodes =
           motor == 1 ? r.table->motor1Nodes() : r.table->motor2Nodes();
@@ -232,9 +229,9 @@ TEST(TableKinematics, NodeCrossingsAreExactAndOmegaPrimeJumpsThere) {
           const GimbalMotionState left = plan.at(tc, Limit::kLeft);
           const GimbalMotionState right = plan.at(tc, Limit::kRight);
           const double theta = left.motors.theta[motor - 1];
-          const double node = *std::min_element(nodes.begin(), nodes.end(), [&](double a, double b) {
-            return std::abs(a - theta) < std::abs(b - theta);
-          });
+          const double node = *std::min_element(
+              nodes.begin(), nodes.end(),
+              [&](double a, double b) { return std::abs(a - theta) < std::abs(b - theta); });
           EXPECT_NEAR(theta, node, kTolCrossingAngle);
           EXPECT_EQ(theta, right.motors.theta[motor - 1]);
           // The sides are the limits of the pieces that meet there.
