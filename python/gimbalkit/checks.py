@@ -91,17 +91,19 @@ def rk4_warnings(cfg: Any, table: Any, where: Callable[[str, str], str]) -> list
     """Warnings when |omega| * dynamics_step_s exceeds MAX_ROTATION_PER_STEP_RAD: the hub's
     initial rate, and the platform's rate bound (peak motor rate of a bang-bang step,
     sqrt(step angle * max acceleration), times the table's largest rotation per motor angle)."""
-    dt = cfg["simulation"]["dynamics_step_s"]
+    dt = cfg.simulation.dynamics_step_s
     out = []
-    w_hub = math.sqrt(sum(x * x for x in cfg["hub"]["omega_BN_B_rad_s"]))
+    w_hub = math.sqrt(sum(x * x for x in cfg.hub.omega_BN_B_rad_s))
     if w_hub * dt > MAX_ROTATION_PER_STEP_RAD:
         out.append(f"{where('hub', 'omega_BN_B_rad_s')}: the hub turns {w_hub * dt:.3g} rad in "
-                   f"one RK4 step ([hub] omega_BN_B_rad_s = {cfg['hub']['omega_BN_B_rad_s']}, "
+                   f"one RK4 step ([hub] omega_BN_B_rad_s = {list(cfg.hub.omega_BN_B_rad_s)}, "
                    f"|omega| = {w_hub:.6g} rad/s, [simulation] dynamics_step_s = {dt:g} s); "
                    f"above {MAX_ROTATION_PER_STEP_RAD} rad a step RK4 is not accurate: shorten "
                    "dynamics_step_s")
-    m = cfg["motors"]
-    peak = math.sqrt(math.radians(m["step_angle_deg"]) * math.radians(m["max_accel_deg_s2"]))
+    m = cfg.motors
+    # The peak rate of a bang-bang step, from the step time actually used (integer ns).
+    step_s = m.step_nanos * 1e-9
+    peak = 2.0 * math.radians(m.step_angle_deg) / step_s
     w_plat = peak * table.maxRateGain
     if w_plat * dt > MAX_ROTATION_PER_STEP_RAD:
         out.append(f"{where('motors', 'max_accel_deg_s2')}: the platform may turn "
@@ -148,16 +150,17 @@ def explain_runtime_error(exc: BaseException, cfg: Any, t_s: float) -> ScenarioR
     if not keys and ("hub dynamics" in msg or "mountForce" in msg or "RK4" in msg):
         part, keys = _MODULE_KEYS["hubDynamics"]
     given, defaults = [], []
-    lines = getattr(cfg, "lines", {})
+    source = getattr(cfg, "source", "the config")
     for section, key in keys:
-        body = cfg[section]
-        if key not in body or body[key] is None:
+        value = getattr(getattr(cfg, section), key, None)
+        if value is None:
             continue
-        if (section, key) in lines:
-            given.append(f"[{section}] {key} = {body[key]!r} (line {lines[(section, key)]})")
+        where = cfg.where(section, key)
+        if where != source:  # given in the file: 'file:line'
+            line = where.rsplit(":", 1)[-1]
+            given.append(f"[{section}] {key} = {value!r} (line {line})")
         else:
             defaults.append(f"[{section}] {key}")
-    source = getattr(cfg, "source", "the config")
     text = f"{source}: {part} failed at t = {t_s:g} s"
     if given:
         text += ": check " + ", ".join(given)

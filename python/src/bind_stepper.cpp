@@ -230,7 +230,11 @@ void bindStepController(py::module_& m) {
           [](Mod::Config& c, const std::shared_ptr<LookupTable>& t) { c.table = t; },
           "LookupTable of the tip/tilt mode and the plan check (shared, not copied; None to "
           "clear)")
-      .def_readwrite("stepAngle", &Mod::Config::stepAngle, "[rad] step angle of the tip/tilt mode");
+      .def_readwrite("stepAngle", &Mod::Config::stepAngle,
+                     "[rad] step angle of the tip/tilt mode and the plan check")
+      .def_readwrite("limits", &Mod::Config::limits,
+                     "TipTiltLimits [rad] each request's whole plan is checked against before it "
+                     "starts (default: none; needs table and stepAngle)");
   py::enum_<Mod::Phase>(cls, "Phase")
       .value("kIdle", Mod::Phase::kIdle)
       .value("kStopping", Mod::Phase::kStopping)
