@@ -107,7 +107,8 @@ def test_simultaneous_needs_the_table_kinematics_and_says_so(tmp_path):
     with pytest.raises(ConfigError, match=r"\[gimbal\] kinematics"):
         parse_config({"gimbal": {"kinematics": "slerp"}})
     ok = parse_config({"motors": {"order": "simultaneous"}, "gimbal": {"kinematics": "table"}})
-    assert ok["motors"]["order"] == "simultaneous"
+    assert ok.motors.order == "simultaneous" and ok.motors.simultaneous
+    assert ok.gimbal.kinematics == "table"
 
 
 def test_tip_tilt_command_simultaneously():
