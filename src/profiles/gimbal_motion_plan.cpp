@@ -115,8 +115,10 @@ GimbalMotionPlan::GimbalMotionPlan(std::shared_ptr<const LookupTable> table,
         const int last =
             std::clamp(p.cellStart + p.direction * static_cast<int>(p.crossings.size()), 0,
                        static_cast<int>(nodes.size()) - 2);
-        lo[k] = std::min({lo[k], p.cellStart, last});
-        hi[k] = std::max({hi[k], p.cellStart, last});
+        // At rest after the step, the cell containing its end angle (motorAt's choice).
+        const int rest = containingCell(nodes, s.thetaEnd);
+        lo[k] = std::min({lo[k], p.cellStart, last, rest});
+        hi[k] = std::max({hi[k], p.cellStart, last, rest});
       }
       mp.steps.push_back(std::move(p));
     }

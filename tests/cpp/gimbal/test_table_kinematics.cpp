@@ -338,6 +338,23 @@ TEST(TableKinematics, OffTheGridTheModelsDifferByTheDocumentedAmount) {
               dAtt, dW);
 }
 
+TEST(TableKinematics, RestAfterTheLastStepOnAnInteriorNode) {
+  // 16 steps of 0.5 deg end at 8 deg, a node of the default table: at rest there the motor sits
+  // in the cell to the right of the one its last step crossed.
+  const auto table = share(test::defaultTable());
+  const uint64_t D = 1000000000ull;
+  const StepperMotion m1 = motion(0.0, 0.5 * kDeg, 16, 0, D);
+  const StepperMotion m2 = motion(0.0, 0.5 * kDeg, 16, 0, D);
+  const GimbalMotionPlan plan(table, GimbalKinematics::kTable, m1, m2, 15 * D, 15 * D, 17 * D,
+                              false);
+  for (double t : {0.5, 1.0, 1.5}) {
+    const GimbalMotionState g = plan.at(t, Limit::kRight);
+    EXPECT_LE(maxAbs(g.rotation.dcm_PM - table->dcm(g.motors.theta[0], g.motors.theta[1])),
+              kTolRoundOff);
+  }
+  EXPECT_EQ(plan.at(1.5, Limit::kRight).motors.theta[0], 16 * 0.5 * kDeg);
+}
+
 TEST(TableKinematics, TheStepGeodesicRejectsOverlapAndNamesTheTableModel) {
   const auto table = share(test::defaultTable());
   const StepperMotion m1 = motion(0.0, 0.5 * kDeg, 4, 0, 1000000000ull);
