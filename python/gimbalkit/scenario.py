@@ -69,7 +69,7 @@ class ScenarioResult:
     motion_end_s: float = 0.0  #: end of the commanded motion
     steps: tuple[int, int] = (0, 0)  #: step counts commanded to motors 1 and 2
     residual_deg: float | None = None  #: pointing residual of a tip/tilt command
-    wall_time_s: float = 0.0  #: time spent in the simulation loop
+    wall_time_s: float = 0.0  #: time spent in the simulation loop (ExecuteSimulation), not in writing
     rows: int = 0  #: rows of states.csv (every row, also when data holds fewer)
     data_stride: int = 1  #: data holds every data_stride-th row and the last
     max_drift: dict[str, float] = field(default_factory=dict)  #: max |P_N - P_N(0)|, |H_N - ...|
@@ -325,11 +325,15 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
                           stride=stride)
     progress = _Progress(not quiet, stop_s)
     # Chunks end on output rows; at most _CHUNK_ROWS rows and about _CHUNK_STEPS RK4 steps each,
-    # so memory stays flat and an interrupt is seen within a fraction of a second.
-    chunk_ns = min(max(out_ns, (stop_ns // 200) // out_ns * out_ns), _CHUNK_ROWS * out_ns,
+    # so memory stays flat and an interrupt is seen within a fraction of a second; with the
+    # progress bar, at least _PROGRESS_CHUNKS of them (each chunk costs Python time: a quiet
+    # run of the paper's scenario is one chunk).
+    chunk_ns = min(_CHUNK_ROWS * out_ns,
                    max(out_ns, (_CHUNK_STEPS * min(dyn_ns, prof_ns)) // out_ns * out_ns))
+    if not quiet:
+        chunk_ns = min(chunk_ns, max(out_ns, (stop_ns // _PROGRESS_CHUNKS) // out_ns * out_ns))
     t_ns = 0
-    start = time.perf_counter()
+    sim_seconds = 0.0  # time inside the simulation loop proper (not the CSV streaming)
     try:
         try:
             with _module_warnings(warn):
@@ -341,7 +345,9 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
             sim.ConfigureStopTime(t_next)
             try:
                 with _module_warnings(warn):
+                    t_sim = time.perf_counter()
                     sim.ExecuteSimulation()
+                    sim_seconds += time.perf_counter() - t_sim
             except (ValueError, RuntimeError, OverflowError, FloatingPointError) as exc:
                 raise _explain(cfg, exc, t_ns * 1e-9) from None
             stream.add(_columns(recs), on_bad=lambda name, t: _not_finite(cfg, name, t))
@@ -355,7 +361,7 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
     finally:
         stream.abort()
         progress.close()
-    wall = time.perf_counter() - start
+    wall = sim_seconds
     flagged = profiler.state.limitViolationCount
     if flagged:
         warn(f"{cfg.where('gimbal', 'limit_action')}: the gimbal left the tip/tilt limits "
@@ -405,6 +411,7 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
 
 _CHUNK_ROWS = 10_000
 _CHUNK_STEPS = 200_000
+_PROGRESS_CHUNKS = 50
 
 
 @contextlib.contextmanager

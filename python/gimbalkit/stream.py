@@ -3,7 +3,8 @@ appended with full precision (%.17g, the same text numpy.savetxt writes), so mem
 grow with the run's length.
 
 What stays in memory: every ``stride``-th row and the last one (``keep_all``: every row), the
-running momentum drift over every row, the row count and the file's SHA-256.
+running momentum drift over every row, the row count and the file's SHA-256 (without a file
+no text is formatted: bytes and sha256 then cover the header only).
 """
 from __future__ import annotations
 
@@ -74,8 +75,9 @@ class StatesStream:
             idx = [self._cols[f"{stem}_{i}"] for i in (1, 2, 3)]
             self.max_drift[stem] = max(self.max_drift[stem],
                                        _max_norm(table[:, idx] - self._first[idx]))
-        fmt = self._fmt
-        self._write("".join(fmt % tuple(row) for row in table.tolist()).encode("ascii"))
+        if self._file is not None:  # without a file only the kept rows matter: no text
+            fmt = self._fmt
+            self._write("".join(fmt % tuple(row) for row in table.tolist()).encode("ascii"))
         index = np.arange(self.rows, self.rows + table.shape[0])
         keep = index % self.stride == 0
         if keep.any():
