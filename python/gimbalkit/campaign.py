@@ -6,7 +6,6 @@ from __future__ import annotations
 import hashlib
 import math
 import re
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
@@ -14,7 +13,7 @@ from typing import Any, Callable
 import numpy as np
 
 from .config import (SECTIONS, ConfigError, ScenarioConfig, _toml_value, keys_of, load_config,
-                     split_key)
+                     read_toml, split_key)
 
 __all__ = ["CampaignError", "Campaign", "Dispersion", "load_campaign", "run_values",
            "TABLE_NOISE_KEY", "DISTRIBUTIONS"]
@@ -167,20 +166,7 @@ def load_campaign(path: str | Path) -> Campaign:
     """Read and validate a campaign file: every error names the file, line and key, before any
     run starts."""
     p = Path(path)
-    try:
-        raw = p.read_bytes()
-    except OSError as exc:
-        raise CampaignError(f"{p}: cannot read the campaign file: {exc.strerror}") from None
-    try:
-        text = raw.decode("utf-8-sig")
-    except UnicodeDecodeError as exc:
-        line = raw[:exc.start].count(b"\n") + 1
-        raise CampaignError(f"{p}:{line}: not UTF-8 text: expected a UTF-8 TOML file") from None
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        m = re.search(r"at line (\d+)", str(exc))
-        raise CampaignError(f"{p}{':' + m.group(1) if m else ''}: not valid TOML: {exc}") from None
+    text, data = read_toml(p, "campaign", CampaignError)
     return _parse_campaign(data, p, text)
 
 

@@ -30,7 +30,7 @@ from .config_schema import (DEFAULT_STEPS, SECTIONS, STOP_MARGIN_S, CommandConfi
 __all__ = ["ConfigError", "Spec", "ScenarioConfig", "SimulationConfig", "MotorsConfig",
            "CommandConfig", "GimbalConfig", "HubConfig", "PlatformConfig", "ThrusterConfig",
            "GravityConfig", "SECTIONS", "load_config", "parse_config", "dump_toml", "resolved_toml",
-           "resolved_values", "keys_of", "split_key", "explain_run_error", "STOP_MARGIN_S", "DEFAULT_STEPS",
+           "resolved_values", "read_toml", "keys_of", "split_key", "explain_run_error", "STOP_MARGIN_S", "DEFAULT_STEPS",
            "kMaxStopTime_s", "kMaxOutputRows"]
 
 
@@ -482,28 +482,40 @@ def explain_run_error(cfg: ScenarioConfig, exc: Exception) -> Exception:
     return exc
 
 
-def load_config(path: str | Path | None) -> ScenarioConfig:
-    """Read and validate a TOML file (None: all defaults)."""
-    if path is None:
-        return parse_config({})
+def read_toml(path: str | Path, what: str, error: type[Exception]) -> tuple[str, dict]:
+    """(text, parsed TOML) of a file, every failure an `error` naming the file (and line and
+    column where there is one): not a regular file (a FIFO would block), unreadable, not
+    UTF-8, not valid TOML. `what` names the file in messages ("config", "campaign")."""
     p = Path(path)
     try:
+        if p.exists() and not p.is_file():
+            kind = "a folder" if p.is_dir() else "not a regular file (a FIFO, socket or device)"
+            raise error(f"{p}: the {what} file is {kind}: expected a TOML file")
         raw = p.read_bytes()
     except OSError as exc:
-        raise ConfigError(f"{p}: cannot read the config file: {exc.strerror}") from None
+        raise error(f"{p}: cannot read the {what} file: {exc.strerror}") from None
     try:
         text = raw.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
         line = raw[:exc.start].count(b"\n") + 1
         col = exc.start - (raw.rfind(b"\n", 0, exc.start) + 1) + 1
-        raise ConfigError(f"{p}:{line}: not UTF-8 text: byte 0x{raw[exc.start]:02x} at column "
-                          f"{col}: expected a UTF-8 encoded TOML file") from None
+        raise error(f"{p}:{line}: not UTF-8 text: byte 0x{raw[exc.start]:02x} at column "
+                    f"{col}: expected a UTF-8 encoded TOML file") from None
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         m = re.search(r"at line (\d+)", str(exc))
         where = f"{p}:{m.group(1)}" if m else str(p)
-        raise ConfigError(f"{where}: not valid TOML: {exc}") from None
+        raise error(f"{where}: not valid TOML: {exc}") from None
+    return text, data
+
+
+def load_config(path: str | Path | None) -> ScenarioConfig:
+    """Read and validate a TOML file (None: all defaults)."""
+    if path is None:
+        return parse_config({})
+    p = Path(path)
+    text, data = read_toml(p, "config", ConfigError)
     return parse_config(data, source=str(p), text=text, base_dir=p.resolve().parent)
 
 

@@ -237,3 +237,16 @@ def test_with_values_revalidates_and_names_the_dispersed_key():
         c.with_values({"hub.inertia_kg_m2[0][0]": -1.0})
     with pytest.raises(ConfigError, match="has no key nosuch"):
         c.with_values({"hub.nosuch": 1.0})
+
+
+def test_a_config_path_that_is_a_fifo_or_a_folder_is_refused_without_blocking(tmp_path):
+    import os
+
+    from gimbalkit.config import load_config
+
+    fifo = tmp_path / "pipe.toml"
+    os.mkfifo(fifo)  # reading it would block until a writer came
+    with pytest.raises(ConfigError, match="pipe.toml: the config file is not a regular file"):
+        load_config(fifo)
+    with pytest.raises(ConfigError, match="the config file is a folder"):
+        load_config(tmp_path)
