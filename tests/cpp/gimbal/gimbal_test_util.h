@@ -6,7 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "framework/sim_time.h"
 #include "profiles/lookup_table.h"
+#include "profiles/stepper_profile.h"
 
 namespace gimbalkit::test {
 
@@ -67,6 +69,30 @@ inline Mat3 referenceSlerp(const Mat3& c0, const Mat3& c1, double u) {
     v = (std::sin((1.0 - u) * w) * q0 + std::sin(u * w) * q1) / std::sin(w);
   }
   return epToDcm(v.normalized());
+}
+
+//! [ns] a test time in seconds (correctly rounded; test inputs are whole microseconds).
+inline uint64_t ns(double t_s) { return sec2nano(t_s); }
+
+//! `steps` back-to-back steps of stepAngle from t0 [s], each d [s], from theta0, then `pending`.
+inline StepperMotion motion(double t0, double d, double theta0, double stepAngle, int steps,
+                            int pending = 0) {
+  StepperMotion m;
+  m.moving = steps > 0;
+  m.stepStartTime = ns(t0);
+  m.stepDuration = ns(d);
+  m.thetaStepStart = theta0;
+  m.stepAngle = stepAngle;
+  m.stepsRemaining = steps;
+  m.stepsPending = pending;
+  return m;
+}
+
+//! A motor at rest at theta, no step described.
+inline StepperMotion rest(double theta) {
+  StepperMotion m;
+  m.thetaStepStart = theta;
+  return m;
 }
 
 }  // namespace gimbalkit::test

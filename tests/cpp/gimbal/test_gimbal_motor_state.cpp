@@ -22,6 +22,9 @@ namespace {
 
 using test::kDeg;
 using test::maxAbs;
+using test::motion;
+using test::ns;
+using test::rest;
 
 constexpr double kTolStateVsProfile = 1e-12;  // kState vs kProfile inside one cell (ERRATA 5)
 constexpr double kTolClosedForm = 1e-15;      // the same formula evaluated two ways
@@ -38,25 +41,6 @@ std::shared_ptr<const LookupTable> defaultTablePtr() {
 }
 
 Vec3 vec(const double (&a)[3]) { return Vec3(a[0], a[1], a[2]); }
-
-uint64_t ns(double t_s) { return static_cast<uint64_t>(std::llround(t_s * 1e9)); }
-
-StepperMotion motion(double t0, double d, double theta0, double stepAngle, int steps) {
-  StepperMotion m;
-  m.moving = steps > 0;
-  m.stepStartTime = ns(t0);
-  m.stepDuration = ns(d);
-  m.thetaStepStart = theta0;
-  m.stepAngle = stepAngle;
-  m.stepsRemaining = steps;
-  return m;
-}
-
-StepperMotion rest(double theta) {
-  StepperMotion m;
-  m.thetaStepStart = theta;
-  return m;
-}
 
 // d[C]/dtheta_k of the table attitude by central differences, as w with dC = -[w~] C dtheta.
 Vec3 fdAxis(const LookupTable& t, int motor, double th1, double th2) {

@@ -13,6 +13,9 @@ namespace {
 
 using test::kDeg;
 using test::maxAbs;
+using test::motion;
+using test::ns;
+using test::rest;
 
 constexpr double kTolClosedForm = 1e-15;
 constexpr double kTolEquivalence = 1e-14;  // ERRATA item 5: step profile vs table slerp at theta(t)
@@ -21,29 +24,6 @@ constexpr double kFdStep = 1e-6;           // [s] central-difference step
 constexpr double kTolFdOmega = 1e-9;       // [rad/s] omega vs central differences of the DCM
 constexpr double kTolFdOmegaPrime = 1e-8;  // [rad/s^2] omegaPrime vs central differences of omega
 constexpr double kTolFdAngleRates = 1e-9;  // [rad/s] tipDot/tiltDot vs central differences
-
-// [ns] a test time in seconds (test inputs are whole microseconds or coarser: exact).
-uint64_t ns(double t_s) { return static_cast<uint64_t>(std::llround(t_s * 1e9)); }
-
-// `steps` back-to-back steps of stepAngle from t0 [s], each d [s], from theta0, then `pending`.
-StepperMotion motion(double t0, double d, double theta0, double stepAngle, int steps,
-                     int pending = 0) {
-  StepperMotion m;
-  m.moving = steps > 0;
-  m.stepStartTime = ns(t0);
-  m.stepDuration = ns(d);
-  m.thetaStepStart = theta0;
-  m.stepAngle = stepAngle;
-  m.stepsRemaining = steps;
-  m.stepsPending = pending;
-  return m;
-}
-
-StepperMotion rest(double theta) {
-  StepperMotion m;
-  m.thetaStepStart = theta;
-  return m;
-}
 
 // evaluateGimbal at a test time in seconds.
 GimbalState gimbalAt(const LookupTable& t, const StepperMotion& m1, const StepperMotion& m2,

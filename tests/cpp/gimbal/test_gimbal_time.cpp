@@ -49,12 +49,6 @@ StepperMotion run(uint64_t start, uint64_t duration, double theta0, double stepA
   return m;
 }
 
-StepperMotion restAt(double theta) {
-  StepperMotion m;
-  m.thetaStepStart = theta;
-  return m;
-}
-
 // Closed form of the geodesic of one step: +a e over the first half, -a e over the second,
 // a = 4 Phi_ref / D^2 (Eqs. 20-22, ERRATA item 3), e and Phi_ref from the table attitudes.
 struct StepClosedForm {
@@ -175,7 +169,7 @@ TEST(GimbalTime, TenMillisecondStepsNearT109s) {
   // The case the seconds copy got wrong: 10 ms steps, boundary at t = 109.32 s.
   const LookupTable& table = test::defaultTable();
   const StepperMotion m1 = run(0, 10 * kMs, 0.0, 0.01 * kDeg, 12000);
-  const StepperMotion m2 = restAt(0.0);
+  const StepperMotion m2 = test::rest(0.0);
   const uint64_t tb = 109320 * kMs;
   const MotionPhase right = motionPhaseAt(m1, tb, Limit::kRight);
   EXPECT_EQ(right.step.index, 10932);
