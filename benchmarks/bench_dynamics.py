@@ -6,7 +6,12 @@ Reports, as the best of several repeats of one C++ call:
     HubPropagator.propagate, in exact and in sampled coupling: whole run, cost per 10-ms step
     and per RK4 (sub-)step, and the relative momentum drifts of the run;
   * the SpacecraftHubDynamics module in the scheduler, per 10-ms tick: sampled mode with a
-    constant PrescribedRotationMsg, and exact mode with a two-segment profile message.
+    constant PrescribedRotationMsg, and exact mode with a two-segment profile message;
+  * the whole chain (StepController -> StepperMotor x2 -> GimbalProfiler, 0.1 s, ->
+    SpacecraftHubDynamics, 10 ms) on the paper's maneuver, per 10-ms dynamics tick, side by side
+    in one run (repeats interleaved): sequential step geodesic through the segment profile (the
+    default before issue 14), sequential step geodesic through the gimbal motion profile, and
+    both motors at once in table kinematics; the ratio simultaneous / sequential.
 
 Usage: GIMBALKIT_BUILD_DIR=build/<dir> PYTHONPATH=python python benchmarks/bench_dynamics.py
        [--quick]
@@ -117,6 +122,68 @@ def bench_module(exact, seconds, repeats):
     return best / round(seconds / 0.01)
 
 
+def chain_sim(kind, seconds):
+    """kind: "sequential" (segment profile), "sequential-plan" (step geodesic through the gimbal
+    motion profile) or "simultaneous" (table kinematics)."""
+    table = gk.defaultTable()
+    sim = gk.SimBaseClass()
+    proc = sim.CreateNewProcess("p", 10)
+    proc.addTask(sim.CreateNewTask("profiler", 100_000_000), 30)
+    proc.addTask(sim.CreateNewTask("dynamics", 10_000_000), 20)
+    ctrl = gk.StepController()
+    ctrl.config.motor1Steps = ctrl.config.motor2Steps = 256
+    if kind == "simultaneous":
+        ctrl.config.order = gk.StepController.MotorOrder.kSimultaneous
+    motors = []
+    for k in range(2):
+        m = gk.StepperMotor()
+        m.config.stepAngle = math.radians(0.5)
+        m.config.thetaDDotMax = math.radians(2.0)
+        motors.append(m)
+    motors[0].motorStepCommandInMsg.subscribeTo(ctrl.motor1StepCommandOutMsg)
+    motors[1].motorStepCommandInMsg.subscribeTo(ctrl.motor2StepCommandOutMsg)
+    ctrl.motor1ProfileInMsg.subscribeTo(motors[0].stepperMotorProfileOutMsg)
+    ctrl.motor2ProfileInMsg.subscribeTo(motors[1].stepperMotorProfileOutMsg)
+    prof = gk.GimbalProfiler()
+    prof.config.table = table
+    prof.config.profileHorizon = 0.11
+    if kind == "simultaneous":
+        prof.config.kinematics = gk.GimbalKinematics.kTable
+    prof.motor1ProfileInMsg.subscribeTo(motors[0].stepperMotorProfileOutMsg)
+    prof.motor2ProfileInMsg.subscribeTo(motors[1].stepperMotorProfileOutMsg)
+    hub = gk.SpacecraftHubDynamics()
+    c = hub.config
+    c.dynamics = spacecraft_config()
+    c.gimbalTable = table
+    hub.config = c
+    hub.prescribedTranslationInMsg.subscribeTo(prof.prescribedTranslationOutMsg)
+    if kind == "sequential":
+        hub.prescribedRotationProfileInMsg.subscribeTo(prof.prescribedRotationProfileOutMsg)
+    else:
+        hub.gimbalMotionProfileInMsg.subscribeTo(prof.gimbalMotionProfileOutMsg)
+    sim.AddModelToTask("profiler", ctrl, 40)
+    sim.AddModelToTask("profiler", motors[0], 30)
+    sim.AddModelToTask("profiler", motors[1], 29)
+    sim.AddModelToTask("profiler", prof, 20)
+    sim.AddModelToTask("dynamics", hub, 10)
+    return sim, [ctrl, motors, prof, hub]
+
+
+def bench_chains(seconds, repeats):
+    kinds = ("sequential", "sequential-plan", "simultaneous")
+    best = {k: math.inf for k in kinds}
+    for _ in range(repeats):
+        for kind in kinds:  # interleaved: the same load for each
+            sim, _keep = chain_sim(kind, seconds)
+            sim.InitializeSimulation()
+            sim.ConfigureStopTime(gk.sec2nano(seconds))
+            start = time.perf_counter()
+            sim.ExecuteSimulation()
+            best[kind] = min(best[kind], time.perf_counter() - start)
+    ticks = round(seconds / 0.01)
+    return {k: v / ticks for k, v in best.items()}
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="fewer repeats")
@@ -138,6 +205,16 @@ def main():
           f"{bench_module(False, 100.0, repeats) * 1e6:.2f} |")
     print(f"| exact, two-segment profile message (100 s) | "
           f"{bench_module(True, 100.0, repeats) * 1e6:.2f} |")
+    print()
+    chain_s = 100.0
+    per = bench_chains(chain_s, repeats)
+    print(f"| whole chain, paper's maneuver, first {chain_s:.0f} s | per 10-ms tick [us] |")
+    print("|---|---|")
+    for kind, label in (("sequential", "sequential, step geodesic, segment profile"),
+                        ("sequential-plan", "sequential, step geodesic, gimbal motion profile"),
+                        ("simultaneous", "simultaneous, table kinematics")):
+        print(f"| {label} | {per[kind] * 1e6:.2f} |")
+    print(f"| ratio simultaneous / sequential | {per['simultaneous'] / per['sequential']:.2f} |")
 
 
 if __name__ == "__main__":

@@ -271,7 +271,9 @@ def _convert(ctx: _Context, s: str, k: str, spec: Spec, v: Any) -> Any:
                 not isinstance(r, seq) or len(r) != 3 for r in v):
             raise bad()
         return tuple(tuple(real(x) for x in row) for row in v)
-    if spec.kind == "int_pair":
+    if spec.kind == "order" and v == "simultaneous":
+        return v
+    if spec.kind in ("int_pair", "order"):
         if (not isinstance(v, seq) or len(v) != 2
                 or any(isinstance(x, bool) or not isinstance(x, int) for x in v)):
             raise bad()
@@ -347,8 +349,8 @@ def _check_motors(ctx: _Context, c: MotorsConfig) -> MotorsConfig:
     if ctx.given("motors", "step_time_s") and ctx.given("motors", "max_accel_deg_s2"):
         raise ctx.fail("motors", "step_time_s", c.step_time_s,
                        "either step_time_s or max_accel_deg_s2, not both")
-    if sorted(c.order) != [1, 2]:
-        raise ctx.fail("motors", "order", c.order, "[1, 2] or [2, 1]")
+    if not c.simultaneous and sorted(c.order) != [1, 2]:
+        raise ctx.fail("motors", "order", c.order, '[1, 2], [2, 1] or "simultaneous"')
     angle = math.radians(c.step_angle_deg)
     if c.step_time_s is not None:
         p = _cxx(ctx, "motors", "step_time_s", c.step_time_s, "a step time of at least 1 ns",
@@ -435,6 +437,12 @@ def _parse(data: dict[str, Any], *, source: str, text: str, base_dir: Path | Non
     sec["motors"] = _check_motors(ctx, sec["motors"])
     sec["command"] = _check_command(ctx, sec["command"])
     sec["gimbal"] = _check_gimbal(ctx, sec["gimbal"])
+    if sec["motors"].simultaneous and sec["gimbal"].kinematics != "table":
+        raise ctx.fail("motors", "order", "simultaneous",
+                       '[1, 2] or [2, 1] with [gimbal] kinematics = '
+                       f'{ctx.written("gimbal", "kinematics", sec["gimbal"].kinematics)}: '
+                       '"simultaneous" needs [gimbal] kinematics = "table" (the paper\'s step '
+                       'geodesic moves one motor at a time)')
     for body in ("hub", "platform"):
         sec[body] = _check_body(ctx, body, sec[body])
     sec["thruster"] = _check_thruster(ctx, sec["thruster"])

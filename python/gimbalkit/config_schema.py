@@ -47,7 +47,8 @@ class Spec:
     """What one key accepts.
 
     kind: "float" (a number), "vector" (n numbers), "matrix" (3x3 numbers), "int_pair",
-    "str", "choice" (one of options), "interval" ([lower, upper] or [] for none).
+    "str", "choice" (one of options), "interval" ([lower, upper] or [] for none), "order" (an
+    int_pair from options or the string "simultaneous").
     Numbers must be finite and within [lo, hi] (lo excluded when lo_open); ints within options or
     [lo, hi]. A key whose type admits None may be left unset.
     """
@@ -144,8 +145,16 @@ class MotorsConfig:
                                     doc="[s] alternative to max_accel_deg_s2")
     initial_angles_deg: tuple[float, float] = key((0.0, 0.0), "vector", n=2, lo=-kMaxAngle_deg,
                                                   hi=kMaxAngle_deg, doc="[deg]")
-    order: tuple[int, int] = key((1, 2), "int_pair", options=(1, 2), expect="[1, 2] or [2, 1]",
-                                 doc="[1, 2]: motor 1 moves first; or [2, 1]")
+    order: tuple[int, int] | str = key((1, 2), "order", options=(1, 2),
+                                       expect='[1, 2], [2, 1] or "simultaneous"',
+                                       doc='[1, 2]: motor 1 moves first; [2, 1]; or '
+                                           '"simultaneous" (both at t = 0; needs [gimbal] '
+                                           'kinematics = "table")')
+
+    @property
+    def simultaneous(self) -> bool:
+        """Both motors start their commands at once."""
+        return self.order == "simultaneous"
     step_nanos: int = derived(1_000_000_000, "[ns] the step time, rounded by the C++ core")
 
     @property
@@ -178,6 +187,10 @@ class GimbalConfig:
                                                       hi=kMaxAngle_deg,
                                                       doc="[deg] [] for no limit (the default)")
     limit_action: str = key("reject", "choice", options=("reject", "flag"), doc="")
+    kinematics: str = key("step_geodesic", "choice", options=("step_geodesic", "table"),
+                          doc="step_geodesic: the paper's per-step geodesic, one motor at a "
+                              "time; table: the table's slerp at the instantaneous motor "
+                              "angles, exact rates, both motors at once")
 
 
 _I_HUB = ((900.0, 0.0, 0.0), (0.0, 800.0, 0.0), (0.0, 0.0, 600.0))

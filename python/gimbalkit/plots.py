@@ -15,7 +15,7 @@ __all__ = ["make_figures", "save_all", "FIGURE_STEMS"]
 #: File stems of the figures make_figures returns (the PNG files of an output folder).
 FIGURE_STEMS = ("fig7_motor_angles", "fig8_prescribed_states", "fig9a_tip_tilt",
                 "fig9b_thrust_direction", "fig10_orientations", "hub_attitude_rate",
-                "momentum_drift")
+                "momentum_drift", "motor_torques")
 
 
 def _plt():
@@ -168,6 +168,27 @@ def fig_momentum(plt, data):
     return fig
 
 
+def fig_motor_torques(plt, data):
+    """The torque each motor supplies (tau_i = J_i . L, L the mount's torque on the platform about
+    the pivot) and the power: the numbers a motor is sized by."""
+    t = data["time_s"]
+    fig, axes = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True)
+    for k, style in ((1, "-"), (2, "--")):
+        tau = data[f"motor{k}_torque_Nm"]
+        peak = float(np.max(np.abs(tau))) if len(tau) else 0.0
+        axes[0].plot(t, tau, linestyle=style,
+                     label=rf"motor {k} $\tau_{k}$ (peak {peak:.3g} N m)")
+    axes[0].set(ylabel="motor torque [N m]", title="Motor torques")
+    axes[1].plot(t, data["motor_power_W"], label=r"$\tau_1\dot\theta_1 + \tau_2\dot\theta_2$")
+    axes[1].set(ylabel="power [W]", xlabel="time [s]", title="Motor power (= the joint power)")
+    for ax in axes:
+        ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 3))
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="best", fontsize="small")
+    fig.tight_layout()
+    return fig
+
+
 def make_figures(data: dict[str, np.ndarray], *, boundary_deg: Any = None,
                  tip_limits_deg: Any = None, tilt_limits_deg: Any = None,
                  direction_P: Any = (0.0, 0.0, 1.0), sigma_MB: Any = (0.0, 0.0, 0.0)) -> dict:
@@ -181,6 +202,7 @@ def make_figures(data: dict[str, np.ndarray], *, boundary_deg: Any = None,
         "fig10_orientations": fig_orientations(plt, data, sigma_MB),
         "hub_attitude_rate": fig_hub(plt, data),
         "momentum_drift": fig_momentum(plt, data),
+        "motor_torques": fig_motor_torques(plt, data),
     }
 
 

@@ -51,7 +51,8 @@ CSV_COLUMNS = (
 #: Columns after the contract ones.
 EXTRA_COLUMNS = (
     "H_C_N_1,H_C_N_2,H_C_N_3,rotKineticEnergy_J,orbKineticEnergy_J,mountForce_B_1,"
-    "mountForce_B_2,mountForce_B_3,mountTorque_B_1,mountTorque_B_2,mountTorque_B_3"
+    "mountForce_B_2,mountForce_B_3,mountTorque_B_1,mountTorque_B_2,mountTorque_B_3,"
+    "motor1_torque_Nm,motor2_torque_Nm,motor_power_W,joint_power_W"
 ).split(",")
 
 _PROGRESS_AFTER_S = 2.0  # show the bar once a run has taken this long
@@ -209,11 +210,15 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
     # Timing: every period and instant in integer nanoseconds.
     dyn_ns, prof_ns, out_ns = sim_c.dynamics_step_ns, sim_c.profiler_step_ns, sim_c.output_step_ns
     step_ns = mot_c.step_nanos
-    first, second = (abs(steps[k - 1]) for k in mot_c.order)
-    # The second motor starts at the first profiler tick at or after the first one's end.
-    first_end_ns = first * step_ns
-    second_start_ns = -(-first_end_ns // prof_ns) * prof_ns if second else first_end_ns
-    motion_end_ns = second_start_ns + second * step_ns if first + second else 0
+    if mot_c.simultaneous:  # both start at t = 0
+        first, second = abs(steps[0]), abs(steps[1])
+        motion_end_ns = max(first, second) * step_ns
+    else:
+        first, second = (abs(steps[k - 1]) for k in mot_c.order)
+        # The second motor starts at the first profiler tick at or after the first one's end.
+        first_end_ns = first * step_ns
+        second_start_ns = -(-first_end_ns // prof_ns) * prof_ns if second else first_end_ns
+        motion_end_ns = second_start_ns + second * step_ns if first + second else 0
     motion_end = gk.nano2sec(motion_end_ns)
     if sim_c.stop_time_s is not None:
         stop_ns = gk.sec2nano(sim_c.stop_time_s)
@@ -236,7 +241,10 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
 
     controller = gk.StepController()
     controller.ModelTag = "stepController"
-    controller.config.firstMotor = mot_c.order[0]
+    if mot_c.simultaneous:
+        controller.config.order = gk.StepController.MotorOrder.kSimultaneous
+    else:
+        controller.config.firstMotor = mot_c.order[0]
     ref_msg = None
     if cmd_c.tip_tilt_deg is not None:  # the controller solves the inverse lookup itself
         controller.config.table = table
@@ -267,6 +275,8 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
     profiler = gk.GimbalProfiler()
     profiler.ModelTag = "gimbalProfiler"
     profiler.config.table = table
+    profiler.config.kinematics = (gk.GimbalKinematics.kTable if gim_c.kinematics == "table"
+                                  else gk.GimbalKinematics.kStepGeodesic)
     # The profile written at a profiler tick must cover the dynamics steps that start before
     # the next one: one profiler period plus one dynamics step.
     profiler.config.profileHorizon = gk.nano2sec(prof_ns + dyn_ns)
@@ -296,6 +306,12 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
     dyn.prescribedRotationInMsg.subscribeTo(profiler.prescribedRotationOutMsg)
     dyn.prescribedTranslationInMsg.subscribeTo(profiler.prescribedTranslationOutMsg)
     dyn.prescribedRotationProfileInMsg.subscribeTo(profiler.prescribedRotationProfileOutMsg)
+    # Both motors and the kinematic model (it takes precedence over the segment profile): exact
+    # in either model, and the motor torques need its Jacobian. The table is shared, not copied.
+    dyn.gimbalMotionProfileInMsg.subscribeTo(profiler.gimbalMotionProfileOutMsg)
+    c = dyn.config
+    c.gimbalTable = table
+    dyn.config = c
 
     sim.AddModelToTask("profilerTask", controller, 40)
     sim.AddModelToTask("profilerTask", motors[0], 30)
@@ -520,6 +536,10 @@ def _columns(recs: dict) -> dict[str, np.ndarray]:
         add_vector_columns(d, stem, getattr(hub, stem))
     d["rotKineticEnergy_J"] = np.asarray(hub.rotKineticEnergy)
     d["orbKineticEnergy_J"] = np.asarray(hub.orbKineticEnergy)
+    d["motor1_torque_Nm"] = np.asarray(hub.motor1Torque)
+    d["motor2_torque_Nm"] = np.asarray(hub.motor2Torque)
+    d["motor_power_W"] = np.asarray(hub.motorPower)
+    d["joint_power_W"] = np.asarray(hub.jointPower)
     return {name: d[name] for name in CSV_COLUMNS + EXTRA_COLUMNS}
 
 

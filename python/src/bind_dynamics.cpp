@@ -125,7 +125,12 @@ void bindCore(py::module_& m) {
       .def_readwrite("omegaPrime_PM_P", &PrescribedState::omegaPrime_PM_P, "[rad/s^2]")
       .def_readwrite("r_PM_M", &PrescribedState::r_PM_M, "[m]")
       .def_readwrite("rPrime_PM_M", &PrescribedState::rPrime_PM_M, "[m/s]")
-      .def_readwrite("rPrimePrime_PM_M", &PrescribedState::rPrimePrime_PM_M, "[m/s^2]");
+      .def_readwrite("rPrimePrime_PM_M", &PrescribedState::rPrimePrime_PM_M, "[m/s^2]")
+      .def_readwrite("jointAxis1_P", &PrescribedState::jointAxis1_P,
+                     "[rad/rad] Jacobian column of joint 1 (omega_PM_P = sum axis_i rate_i)")
+      .def_readwrite("jointAxis2_P", &PrescribedState::jointAxis2_P, "[rad/rad]")
+      .def_readwrite("jointRate1", &PrescribedState::jointRate1, "[rad/s]")
+      .def_readwrite("jointRate2", &PrescribedState::jointRate2, "[rad/s]");
 
   py::class_<PrescribedMotionSource, PyPrescribedMotionSource>(
       m, "PrescribedMotionSource",
@@ -212,6 +217,13 @@ void bindCore(py::module_& m) {
       .def_readonly("omega_PN_P", &HubOutputs::omega_PN_P, "[rad/s]")
       .def_readonly("mountForce_B", &HubOutputs::mountForce_B, "[N] on the hub")
       .def_readonly("mountTorque_B", &HubOutputs::mountTorque_B, "[N m] on the hub, about B")
+      .def_readonly("mountTorquePntP_P", &HubOutputs::mountTorquePntP_P,
+                    "[N m] on the platform, about P, P components")
+      .def_readonly("jointPower", &HubOutputs::jointPower, "[W] mountTorquePntP_P . omega_PM_P")
+      .def_readonly("jointTorque1", &HubOutputs::jointTorque1, "[N m] jointAxis1_P . L")
+      .def_readonly("jointTorque2", &HubOutputs::jointTorque2, "[N m] jointAxis2_P . L")
+      .def_readonly("jointTorquePower", &HubOutputs::jointTorquePower,
+                    "[W] jointTorque1 jointRate1 + jointTorque2 jointRate2")
       .def_readonly("thrustForce_B", &HubOutputs::thrustForce_B, "[N]")
       .def_readonly("thrustTorque_B", &HubOutputs::thrustTorque_B, "[N m] about B");
 
@@ -240,7 +252,9 @@ void bindCore(py::module_& m) {
   py::class_<IntegrationStats>(m, "IntegrationStats")
       .def(py::init<>())
       .def_readonly("mrpSwitchCount", &IntegrationStats::mrpSwitchCount)
-      .def_readonly("rkSteps", &IntegrationStats::rkSteps, "RK4 steps, sub-steps included");
+      .def_readonly("rkSteps", &IntegrationStats::rkSteps, "RK4 steps, sub-steps included")
+      .def_readonly("velocityJumps", &IntegrationStats::velocityJumps,
+                    "breakpoints where the prescribed velocity jumped (impulse applied)");
 
   m.def(
       "hubStep",
@@ -288,7 +302,12 @@ void bindHubModule(py::module_& m) {
       .def_readwrite("sigma_BNInit", &Mod::Config::sigma_BNInit, "[-]")
       .def_readwrite("omega_BN_BInit", &Mod::Config::omega_BN_BInit, "[rad/s]")
       .def_readwrite("sigma_PM", &Mod::Config::sigma_PM, "[-] platform without rotation input")
-      .def_readwrite("r_PM_M", &Mod::Config::r_PM_M, "[m] platform without translation input");
+      .def_readwrite("r_PM_M", &Mod::Config::r_PM_M, "[m] platform without translation input")
+      .def_property(
+          "gimbalTable",
+          [](const Mod::Config& c) { return std::const_pointer_cast<LookupTable>(c.gimbalTable); },
+          [](Mod::Config& c, const std::shared_ptr<LookupTable>& t) { c.gimbalTable = t; },
+          "LookupTable of gimbalMotionProfileInMsg (shared with the profiler, not copied)");
   py::class_<Mod::State>(cls, "State", "Read-only copy of the module's state.")
       .def_readonly("isReset", &Mod::State::isReset)
       .def_readonly("lastUpdateTime", &Mod::State::lastUpdateTime, "[ns]")
@@ -302,6 +321,7 @@ void bindHubModule(py::module_& m) {
   bindInMsg(cls, "prescribedRotationInMsg", &Mod::prescribedRotationInMsg);
   bindInMsg(cls, "prescribedTranslationInMsg", &Mod::prescribedTranslationInMsg);
   bindInMsg(cls, "prescribedRotationProfileInMsg", &Mod::prescribedRotationProfileInMsg);
+  bindInMsg(cls, "gimbalMotionProfileInMsg", &Mod::gimbalMotionProfileInMsg);
   bindInMsg(cls, "extForceTorqueInMsg", &Mod::extForceTorqueInMsg);
   bindOutMsg(cls, "scStateOutMsg", &Mod::scStateOutMsg);
   bindOutMsg(cls, "hubDynamicsOutMsg", &Mod::hubDynamicsOutMsg);

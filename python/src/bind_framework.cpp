@@ -141,6 +141,18 @@ void bindPayloads(py::module_& m) {
       .field("numSegments", &PRP::numSegments, "[-] number of valid entries in segments")
       .field("segments", &PRP::segments, "the segments");
 
+  using GMP = GimbalMotionProfileMsgPayload;
+  bindPayload<GMP>(m, "GimbalMotionProfile",
+                   "Both motors' descriptions and the gimbal's kinematic model over [validFrom, "
+                   "validUntil] (the table is shared with the consumer).")
+      .field("validFrom", &GMP::validFrom, "[ns] start of the window")
+      .field("validUntil", &GMP::validUntil, "[ns] end of the window")
+      .field("kinematics", &GMP::kinematics, "[-] 0 step geodesic, 1 table")
+      .field("clampToTable", &GMP::clampToTable, "[-] 1: angles beyond the table hold its edge")
+      .field("tableFingerprint", &GMP::tableFingerprint, "[-] fingerprint of the table used")
+      .field("motor1", &GMP::motor1, "motor 1's StepperMotorProfileMsgPayload")
+      .field("motor2", &GMP::motor2, "motor 2's StepperMotorProfileMsgPayload");
+
   using HD = HubDynamicsMsgPayload;
   bindPayload<HD>(m, "HubDynamics", "Hub + prescribed-body dynamics outputs.")
       .field("P_N", &HD::P_N, "[kg m/s] total linear momentum, N components")
@@ -151,7 +163,13 @@ void bindPayloads(py::module_& m) {
       .field("sigma_PN", &HD::sigma_PN, "[-] MRP of the platform relative to N")
       .field("omega_PN_P", &HD::omega_PN_P, "[rad/s] platform angular velocity, P components")
       .field("mountForce_B", &HD::mountForce_B, "[N] force of the mount on the hub, B")
-      .field("mountTorque_B", &HD::mountTorque_B, "[N m] torque of the mount on the hub about B");
+      .field("mountTorque_B", &HD::mountTorque_B, "[N m] torque of the mount on the hub about B")
+      .field("mountTorquePntP_P", &HD::mountTorquePntP_P,
+             "[N m] torque of the mount on the platform about P, P components")
+      .field("motor1Torque", &HD::motor1Torque, "[N m] torque motor 1 supplies, J1 . L")
+      .field("motor2Torque", &HD::motor2Torque, "[N m] torque motor 2 supplies, J2 . L")
+      .field("motorPower", &HD::motorPower, "[W] tau1 thetaDot1 + tau2 thetaDot2")
+      .field("jointPower", &HD::jointPower, "[W] L . omega_PM_P");
 
   using EFT = ExtForceTorqueMsgPayload;
   bindPayload<EFT>(m, "ExtForceTorque", "External force and torque on the hub.")

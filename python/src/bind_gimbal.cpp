@@ -5,6 +5,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,7 +14,9 @@
 #include "bindings.h"
 #include "modules/gimbal_profiler.h"
 #include "modules/prescribed_profile.h"
+#include "profiles/gimbal_motion_plan.h"
 #include "profiles/gimbal_profile.h"
+#include "profiles/table_kinematics.h"
 #include "profiles/lookup_table.h"
 
 namespace py = pybind11;
@@ -383,7 +386,10 @@ void bindProfiler(py::module_& m) {
       .def_readwrite("limits", &Mod::Config::limits, "TipTiltLimits [rad]")
       .def_readwrite("limitAction", &Mod::Config::limitAction, "kReject (raise) or kFlag (count)")
       .def_readwrite("motorInput", &Mod::Config::motorInput,
-                     "kProfile (motor1/2ProfileInMsg, exact) or kState (motor1/2InMsg alone)");
+                     "kProfile (motor1/2ProfileInMsg, exact) or kState (motor1/2InMsg alone)")
+      .def_readwrite("kinematics", &Mod::Config::kinematics,
+                     "GimbalKinematics.kStepGeodesic (the paper's, sequential) or kTable (the "
+                     "table at the instantaneous angles, exact rates, both motors at once)");
   py::class_<Mod::State>(cls, "State", "Read-only copy of the module's state.")
       .def_readonly("isReset", &Mod::State::isReset)
       .def_readonly("lastUpdateTime", &Mod::State::lastUpdateTime, "[ns]")
@@ -404,6 +410,59 @@ void bindProfiler(py::module_& m) {
   bindOutMsg(cls, "prescribedTranslationOutMsg", &Mod::prescribedTranslationOutMsg);
   bindOutMsg(cls, "gimbalAnglesOutMsg", &Mod::gimbalAnglesOutMsg);
   bindOutMsg(cls, "prescribedRotationProfileOutMsg", &Mod::prescribedRotationProfileOutMsg);
+  bindOutMsg(cls, "gimbalMotionProfileOutMsg", &Mod::gimbalMotionProfileOutMsg);
+}
+
+void bindTableKinematics(py::module_& m) {
+  py::enum_<GimbalKinematics>(m, "GimbalKinematics", "Kinematic model of the gimbal.")
+      .value("kStepGeodesic", GimbalKinematics::kStepGeodesic)
+      .value("kTable", GimbalKinematics::kTable);
+  py::class_<MotorPairKinematics>(m, "MotorPairKinematics", "Both motors at one instant.")
+      .def_property_readonly(
+          "theta",
+          [](const MotorPairKinematics& k) {
+            return std::array<double, 2>{k.theta[0], k.theta[1]};
+          },
+          "[rad] (motor 1, motor 2)")
+      .def_property_readonly(
+          "thetaDot",
+          [](const MotorPairKinematics& k) {
+            return std::array<double, 2>{k.thetaDot[0], k.thetaDot[1]};
+          },
+          "[rad/s]")
+      .def_property_readonly(
+          "thetaDDot",
+          [](const MotorPairKinematics& k) {
+            return std::array<double, 2>{k.thetaDDot[0], k.thetaDDot[1]};
+          },
+          "[rad/s^2]");
+  py::class_<GimbalMotionState>(m, "GimbalMotionState",
+                                "Rotation, Jacobian columns and motors at one instant.")
+      .def_readonly("rotation", &GimbalMotionState::rotation)
+      .def_readonly("J1_P", &GimbalMotionState::J1_P, "[rad/rad] d omega_PM_P / d thetaDot1")
+      .def_readonly("J2_P", &GimbalMotionState::J2_P, "[rad/rad] d omega_PM_P / d thetaDot2")
+      .def_readonly("motors", &GimbalMotionState::motors);
+  m.def(
+      "evaluateGimbalMotion",
+      [](const TablePtr& table, GimbalKinematics kinematics, const StepperMotion& m1,
+         const StepperMotion& m2, uint64_t t, Limit limit, bool clampToTable) {
+        return evaluateGimbalMotion(table, kinematics, m1, m2, t, limit, clampToTable);
+      },
+      py::arg("table"), py::arg("kinematics"), py::arg("m1"), py::arg("m2"), py::arg("t"),
+      py::arg("limit") = Limit::kRight, py::arg("clampToTable") = false,
+      "Gimbal at t [ns] (integer) in either kinematic model, with the Jacobian columns.");
+  py::class_<NodeCrossing>(m, "NodeCrossing", "A table node crossed inside a step.")
+      .def_readonly("node", &NodeCrossing::node, "index in the motor's node list")
+      .def_readonly("tau", &NodeCrossing::tau, "[s] time since the step's start");
+  m.def("stepNodeCrossings", &stepNodeCrossings, py::arg("nodes"), py::arg("thetaStart"),
+        py::arg("thetaEnd"), py::arg("duration"),
+        "Nodes [rad] crossed strictly inside a step of duration [ns], with their instants.");
+  m.def("findTableLimitViolation", &findTableLimitViolation, py::arg("table"), py::arg("m1"),
+        py::arg("m2"), py::arg("limits"),
+        "Message if the (simultaneous) motion in table kinematics leaves the table or the "
+        "limits, else None.");
+  m.def("tableFingerprint", &tableFingerprint, py::arg("table"),
+        "64-bit fingerprint of a table's nodes and values.");
 }
 
 }  // namespace
@@ -411,6 +470,7 @@ void bindProfiler(py::module_& m) {
 void bindGimbal(py::module_& m) {
   bindTable(m);
   bindCore(m);
+  bindTableKinematics(m);
   bindProfiler(m);
 }
 

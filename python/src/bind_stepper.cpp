@@ -210,20 +210,26 @@ void bindStepController(py::module_& m) {
 
   using Mod = StepController;
   auto cls = bindModule<Mod>(m, "StepController",
-                             "Sequential actuation of two stepper motors (see docs/stepper.md).");
+                             "Sequential or simultaneous actuation of two stepper motors (see "
+                             "docs/stepper.md).");
+  py::enum_<Mod::MotorOrder>(cls, "MotorOrder")
+      .value("kSequential", Mod::MotorOrder::kSequential)
+      .value("kSimultaneous", Mod::MotorOrder::kSimultaneous);
   py::class_<Mod::Config>(cls, "Config", "Set before Reset; read-only afterwards.")
       .def(py::init<>())
       .def_readwrite("motor1Steps", &Mod::Config::motor1Steps,
                      "[steps] request when no request message is connected")
       .def_readwrite("motor2Steps", &Mod::Config::motor2Steps, "[steps]")
-      .def_readwrite("firstMotor", &Mod::Config::firstMotor, "motor that moves first: 1 or 2")
+      .def_readwrite("firstMotor", &Mod::Config::firstMotor,
+                     "motor that moves first: 1 or 2 (kSequential)")
+      .def_readwrite("order", &Mod::Config::order,
+                     "kSequential (firstMotor, then the other) or kSimultaneous (both at once)")
       .def_property(
-          "table", [](const Mod::Config& c) { return c.table.get(); },
-          [](Mod::Config& c, const LookupTable* t) {
-            c.table = t == nullptr ? nullptr : std::make_shared<const LookupTable>(*t);
-          },
-          py::return_value_policy::reference_internal,
-          "LookupTable of the tip/tilt mode (a copy is kept; None to clear)")
+          "table",
+          [](const Mod::Config& c) { return std::const_pointer_cast<LookupTable>(c.table); },
+          [](Mod::Config& c, const std::shared_ptr<LookupTable>& t) { c.table = t; },
+          "LookupTable of the tip/tilt mode and the plan check (shared, not copied; None to "
+          "clear)")
       .def_readwrite("stepAngle", &Mod::Config::stepAngle,
                      "[rad] step angle of the tip/tilt mode and the plan check")
       .def_readwrite("limits", &Mod::Config::limits,
@@ -233,7 +239,8 @@ void bindStepController(py::module_& m) {
       .value("kIdle", Mod::Phase::kIdle)
       .value("kStopping", Mod::Phase::kStopping)
       .value("kFirst", Mod::Phase::kFirst)
-      .value("kSecond", Mod::Phase::kSecond);
+      .value("kSecond", Mod::Phase::kSecond)
+      .value("kBoth", Mod::Phase::kBoth);
   py::class_<Mod::State>(cls, "State", "Read-only copy of the module's state.")
       .def_readonly("phase", &Mod::State::phase)
       .def_readonly("steps", &Mod::State::steps, "[steps] counts of the request, motors 1 and 2")

@@ -286,6 +286,18 @@ HubAccelerations HubDynamics::accelerations(const Vec3& r_BN_N, const Vec3& w,
   return a;
 }
 
+void HubDynamics::velocityJump(const PlatformKinematics& before, const PlatformKinematics& after,
+                               Vec3& dv_BN_B, Vec3& dOmega_BN_B) const {
+  const double mP = config_.prescribed.mass;
+  const Vec3 dRPrime = after.rPrime_PcB_B - before.rPrime_PcB_B;
+  const Vec3 dOmegaPB = after.omega_PB_B - before.omega_PB_B;
+  // The attitude and positions are continuous: the mass properties of either side serve.
+  const Vec3 R27 = -mP * dRPrime;
+  const Vec3 R28 = -mP * after.r_PcB_B.cross(dRPrime) - after.IPntPc_B * dOmegaPB;
+  dOmega_BN_B = after.IScPntCInv_B * (R28 - after.r_CB_B.cross(R27));
+  dv_BN_B = R27 * invMSc_ + after.r_CB_B.cross(dOmega_BN_B);
+}
+
 HubOutputs HubDynamics::outputs(const HubState& x, const PrescribedState& p,
                                 const HubInputs& in) const {
   requireValidState(p, "prescribed state", 0.0);
@@ -354,21 +366,31 @@ HubOutputs HubDynamics::outputs(const HubState& x, const PrescribedState& p,
       k.IPntPc_B * omegaDot_PN_B + omega_PN_B.cross(IPW) - (rThr - r).cross(o.thrustForce_B);
   o.mountForce_B = -forceMountOnP;
   o.mountTorque_B = -(torqueMountOnPAboutPc + r.cross(forceMountOnP));
+  // About P (the pivot), on the platform, in P components: what the joint's actuators supply.
+  o.mountTorquePntP_P =
+      k.dcm_BP.transpose() * (torqueMountOnPAboutPc + (r - k.r_PB_B).cross(forceMountOnP));
+  o.jointPower = o.mountTorquePntP_P.dot(p.omega_PM_P);
+  o.jointTorque1 = p.jointAxis1_P.dot(o.mountTorquePntP_P);
+  o.jointTorque2 = p.jointAxis2_P.dot(o.mountTorquePntP_P);
+  o.jointTorquePower = o.jointTorque1 * p.jointRate1 + o.jointTorque2 * p.jointRate2;
 
   o.nonConservativeAccelpntB_B = o.accel.rDDot_BN_B - o.accel.forceGravity_B / mSc_;
   // No NaN leaves: e.g. gravity evaluated at a centre of mass sitting at the central body. One
   // sum tests them all; a non-finite (or overflowing) sum names the field.
-  const std::pair<const char*, const Vec3*> vectors[] = {{"r_CN_N", &o.r_CN_N},
-                                                         {"v_CN_N", &o.v_CN_N},
-                                                         {"P_N", &o.P_N},
-                                                         {"H_N", &o.H_N},
-                                                         {"H_C_N", &o.H_C_N},
-                                                         {"sigma_PN", &o.sigma_PN},
-                                                         {"omega_PN_P", &o.omega_PN_P},
-                                                         {"mountForce_B", &o.mountForce_B},
-                                                         {"mountTorque_B", &o.mountTorque_B},
-                                                         {"omegaDot_BN_B", &o.accel.omegaDot_BN_B}};
-  Vec3 sum = Vec3::Constant(o.rotKineticEnergy + o.orbKineticEnergy);
+  const std::pair<const char*, const Vec3*> vectors[] = {
+      {"r_CN_N", &o.r_CN_N},
+      {"v_CN_N", &o.v_CN_N},
+      {"P_N", &o.P_N},
+      {"H_N", &o.H_N},
+      {"H_C_N", &o.H_C_N},
+      {"sigma_PN", &o.sigma_PN},
+      {"omega_PN_P", &o.omega_PN_P},
+      {"mountForce_B", &o.mountForce_B},
+      {"mountTorque_B", &o.mountTorque_B},
+      {"mountTorquePntP_P", &o.mountTorquePntP_P},
+      {"omegaDot_BN_B", &o.accel.omegaDot_BN_B}};
+  Vec3 sum =
+      Vec3::Constant(o.rotKineticEnergy + o.orbKineticEnergy + o.jointPower + o.jointTorquePower);
   for (const auto& entry : vectors) sum += *entry.second;
   if (!sum.allFinite()) {
     for (const auto& [name, v] : vectors) {
@@ -499,6 +521,25 @@ HubState hubStep(const HubDynamics& model, const HubState& x0, double t0, double
     v = explicitRkStep(kRk4Tableau, f, v, h);
     ++stats.rkSteps;
     if (!v.allFinite()) requireFiniteRun(unpack(v), tb);
+    if (exact && s + 2 < knots.size()) {
+      // An interior breakpoint: the next sub-interval's first stage is (tb, kRight). Evaluate it
+      // now (the stage reuses it) and apply the impulse if the velocity jumps there.
+      inner.p = source.at(tb, Limit::kRight);
+      requireFiniteState(inner.p, "prescribed state", tb);
+      model.platformKinematics(inner.p, inner.k);
+      inner.t = tb;
+      inner.side = Limit::kRight;
+      if (end.t == tb &&
+          (inner.k.omega_PB_B != end.k.omega_PB_B || inner.k.rPrime_PcB_B != end.k.rPrime_PcB_B)) {
+        Vec3 dv_B, dw_B;
+        model.velocityJump(end.k, inner.k, dv_B, dw_B);
+        const Mat3 dcm_NB = kernels::mrpToDcm(Vec3(v.segment<3>(6))).transpose();
+        v.segment<3>(3) += dcm_NB * dv_B;
+        v.segment<3>(9) += dw_B;
+        v.segment<3>(18) += dv_B;  // the B point's non-conservative Delta-V
+        ++stats.velocityJumps;
+      }
+    }
     const Vec3 sigma = v.segment<3>(6);
     if (sigma.norm() > 1.0) {  // mrpSwitch's test
       ++stats.mrpSwitchCount;

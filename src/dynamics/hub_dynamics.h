@@ -124,14 +124,22 @@ struct HubOutputs {
   HubAccelerations accel{};
   Vec3 nonConservativeAccelpntB_B{Vec3::Zero()};  //!< [m/s^2] rDDot_BN - F_gravity / m_sc
   Vec3 P_N{Vec3::Zero()};                         //!< [kg m/s] total linear momentum
-  Vec3 H_N{Vec3::Zero()};             //!< [kg m^2/s] total angular momentum about N's origin
-  Vec3 H_C_N{Vec3::Zero()};           //!< [kg m^2/s] about the system centre of mass
-  double rotKineticEnergy{0.0};       //!< [J] kinetic energy of the motion relative to C
-  double orbKineticEnergy{0.0};       //!< [J] 1/2 m_sc |v_CN|^2
-  Vec3 sigma_PN{Vec3::Zero()};        //!< [-] platform attitude, short-set MRP
-  Vec3 omega_PN_P{Vec3::Zero()};      //!< [rad/s] platform angular velocity, P components
-  Vec3 mountForce_B{Vec3::Zero()};    //!< [N] force of the mount on the hub
-  Vec3 mountTorque_B{Vec3::Zero()};   //!< [N m] torque of the mount on the hub about B
+  Vec3 H_N{Vec3::Zero()};            //!< [kg m^2/s] total angular momentum about N's origin
+  Vec3 H_C_N{Vec3::Zero()};          //!< [kg m^2/s] about the system centre of mass
+  double rotKineticEnergy{0.0};      //!< [J] kinetic energy of the motion relative to C
+  double orbKineticEnergy{0.0};      //!< [J] 1/2 m_sc |v_CN|^2
+  Vec3 sigma_PN{Vec3::Zero()};       //!< [-] platform attitude, short-set MRP
+  Vec3 omega_PN_P{Vec3::Zero()};     //!< [rad/s] platform angular velocity, P components
+  Vec3 mountForce_B{Vec3::Zero()};   //!< [N] force of the mount on the hub
+  Vec3 mountTorque_B{Vec3::Zero()};  //!< [N m] torque of the mount on the hub about B
+  //! [N m] torque of the mount on the platform about P (the pivot), P components
+  Vec3 mountTorquePntP_P{Vec3::Zero()};
+  double jointPower{0.0};    //!< [W] mountTorquePntP_P . omega_PM_P, the power the joint delivers
+  double jointTorque1{0.0};  //!< [N m] jointAxis1_P . mountTorquePntP_P (0 without joints)
+  double jointTorque2{0.0};  //!< [N m] jointAxis2_P . mountTorquePntP_P
+  //! [W] jointTorque1 jointRate1 + jointTorque2 jointRate2 (= jointPower when the joints drive
+  //! the whole rotation)
+  double jointTorquePower{0.0};
   Vec3 thrustForce_B{Vec3::Zero()};   //!< [N] thruster force
   Vec3 thrustTorque_B{Vec3::Zero()};  //!< [N m] thruster torque about B
 };
@@ -158,6 +166,14 @@ class HubDynamics {
   HubAccelerations accelerations(const Vec3& r_BN_N, const Vec3& omega_BN_B,
                                  const PlatformKinematics& k, const HubInputs& in,
                                  const Mat3& dcm_NB) const;
+  //! The hub's velocity jump (Delta v_BN in B components, Delta omega_BN_B) when the prescribed
+  //! motion's velocity jumps at an instant, from `before` to `after` (table kinematics: a motor
+  //! crossing a table node while turning, where the cell's rate axis changes): Eqs. 27-28
+  //! integrated across the impulse, m_sc Dv - m_sc [c~] Dw = -m_P Dr'_PcB and m_sc [c~] Dv +
+  //! [I_sc,B] Dw = -m_P r_PcB x Dr'_PcB - [I_P,Pc] Domega_PB, so that the total linear and
+  //! angular momentum are the same on both sides. Zero when the velocities agree.
+  void velocityJump(const PlatformKinematics& before, const PlatformKinematics& after,
+                    Vec3& dv_BN_B, Vec3& dOmega_BN_B) const;
   HubOutputs outputs(const HubState& x, const PrescribedState& p, const HubInputs& in) const;
   //! The same with k = platformKinematics(p) already computed.
   HubOutputs outputs(const HubState& x, const PrescribedState& p, const PlatformKinematics& k,
@@ -187,16 +203,19 @@ struct IntegrationOptions {
 struct IntegrationStats {
   uint64_t mrpSwitchCount{0};  //!< [-] shadow-set switches of sigma_BN
   uint64_t rkSteps{0};         //!< [-] RK4 steps taken (sub-steps included)
+  uint64_t velocityJumps{0};   //!< [-] breakpoints where the prescribed velocity jumped
 };
 
 //! Advance x from t0 to t1 > t0 [s] with RK4 (kRk4Tableau). kExact: [t0, t1] is split at the
 //! source's breakpoints, each sub-interval one RK4 step whose first stage uses the right limit
-//! at its start and last stage the left limit at its end. kSampled: source.at(t0) seeds the step
-//! and only its accelerations are held (see CouplingMode). sigma_BN is switched to
-//! the short set after each RK4 step, never inside one. Throws std::runtime_error naming the
-//! quantity and the time when the prescribed state, an input or the new state is not finite.
-//! firstStage, when given, must be model.accelerations at (x, source.at(t0, kRight), inputs)
-//! (what HubDynamics::outputs computed at t0): the first RK4 stage reuses it instead of
+//! at its start and last stage the left limit at its end; where the prescribed velocity
+//! (omega_PM_P, rPrime_PM_M) jumps at a breakpoint strictly inside (t0, t1), the hub's velocity
+//! jumps by HubDynamics::velocityJump there (momentum conserved through the impulse). kSampled:
+//! source.at(t0) seeds the step and only its accelerations are held (see CouplingMode). sigma_BN is
+//! switched to the short set after each RK4 step, never inside one. Throws std::runtime_error
+//! naming the quantity and the time when the prescribed state, an input or the new state is not
+//! finite. firstStage, when given, must be model.accelerations at (x, source.at(t0, kRight),
+//! inputs) (what HubDynamics::outputs computed at t0): the first RK4 stage reuses it instead of
 //! evaluating it again (first same as last). lastStage, when given, receives the motion of the
 //! last stage (t1, kLeft) in kExact, for outputs at t1 where the motion is continuous; in
 //! kSampled it is left unchanged.

@@ -47,7 +47,8 @@ bool isFinite(const PrescribedState& s) {
   // caller to the field-by-field check.
   return std::isfinite(s.dcm_PM.sum() + s.sigma_PM.sum() + s.omega_PM_P.sum() +
                        s.omegaPrime_PM_P.sum() + s.r_PM_M.sum() + s.rPrime_PM_M.sum() +
-                       s.rPrimePrime_PM_M.sum());
+                       s.rPrimePrime_PM_M.sum() + s.jointAxis1_P.sum() + s.jointAxis2_P.sum() +
+                       s.jointRate1 + s.jointRate2);
 }
 
 void requireFiniteState(const PrescribedState& s, const char* what, double t) {
@@ -59,6 +60,9 @@ void requireFiniteState(const PrescribedState& s, const char* what, double t) {
   checkFiniteField("r_PM_M", s.r_PM_M, what, t);
   checkFiniteField("rPrime_PM_M", s.rPrime_PM_M, what, t);
   checkFiniteField("rPrimePrime_PM_M", s.rPrimePrime_PM_M, what, t);
+  checkFiniteField("jointAxis1_P", s.jointAxis1_P, what, t);
+  checkFiniteField("jointAxis2_P", s.jointAxis2_P, what, t);
+  checkFiniteField("jointRates", Vec2(s.jointRate1, s.jointRate2), what, t);
 }
 
 namespace {

@@ -20,6 +20,13 @@ struct PrescribedState {
   Vec3 r_PM_M{Vec3::Zero()};            //!< [m] P's origin relative to M's, M components
   Vec3 rPrime_PM_M{Vec3::Zero()};       //!< [m/s] M-frame derivative
   Vec3 rPrimePrime_PM_M{Vec3::Zero()};  //!< [m/s^2] M-frame derivative of rPrime_PM_M
+  //! A two-joint mechanism (the gimbal's motors) drives the rotation: omega_PM_P = jointAxis1_P
+  //! jointRate1 + jointAxis2_P jointRate2, so the joint torques are jointAxis_i . L (L the mount's
+  //! torque on P about P). Zero when the source describes no joints.
+  Vec3 jointAxis1_P{Vec3::Zero()};  //!< [rad/rad] Jacobian column of joint 1, P components
+  Vec3 jointAxis2_P{Vec3::Zero()};  //!< [rad/rad] Jacobian column of joint 2
+  double jointRate1{0.0};           //!< [rad/s] joint 1 rate
+  double jointRate2{0.0};           //!< [rad/s] joint 2 rate
 };
 
 //! The state from an MRP and the rates (fills dcm_PM). Throws std::invalid_argument when a

@@ -111,6 +111,20 @@ struct PrescribedRotationProfileMsgPayload {
   PrescribedRotationSegmentPayload segments[kMaxProfileSegments]{};  //!< the segments
 };
 
+//! Analytic motion of the two-motor gimbal over [validFrom, validUntil]: both motors'
+//! descriptions and the kinematic model; the lookup table itself is shared with the consumer
+//! once (SpacecraftHubDynamics::Config::gimbalTable), identified here by its fingerprint. The
+//! exactly coupled dynamics evaluates it at every RK4 stage (GimbalMotionPlan).
+struct GimbalMotionProfileMsgPayload {
+  uint64_t validFrom{0};                   //!< [ns] start of the window this description covers
+  uint64_t validUntil{0};                  //!< [ns] end of that window
+  int kinematics{0};                       //!< [-] 0 step geodesic, 1 table (GimbalKinematics)
+  int clampToTable{0};                     //!< [-] 1: angles beyond the table hold its edge
+  uint64_t tableFingerprint{0};            //!< [-] tableFingerprint of the profiler's table
+  StepperMotorProfileMsgPayload motor1{};  //!< motor 1's description
+  StepperMotorProfileMsgPayload motor2{};  //!< motor 2's description
+};
+
 //! Hub + prescribed-body dynamics outputs beyond SCStatesMsgPayload.
 struct HubDynamicsMsgPayload {
   double P_N[3]{};               //!< [kg m/s] total linear momentum, N components
@@ -122,6 +136,12 @@ struct HubDynamicsMsgPayload {
   double omega_PN_P[3]{};        //!< [rad/s] platform angular velocity, P components
   double mountForce_B[3]{};      //!< [N] force the mount exerts on the hub, B components
   double mountTorque_B[3]{};     //!< [N m] torque of the mount on the hub about B, B components
+  //! [N m] torque of the mount on the platform about P (the pivot), P components
+  double mountTorquePntP_P[3]{};
+  double motor1Torque{0.0};  //!< [N m] torque motor 1 supplies, J1 . mountTorquePntP_P
+  double motor2Torque{0.0};  //!< [N m] torque motor 2 supplies
+  double motorPower{0.0};    //!< [W] motor1Torque thetaDot1 + motor2Torque thetaDot2
+  double jointPower{0.0};    //!< [W] mountTorquePntP_P . omega_PM_P
 };
 
 //! External force and torque on the hub.

@@ -26,7 +26,7 @@ bool sameConfig(const GimbalProfiler::Config& a, const GimbalProfiler::Config& b
          sameValue(a.limits.tipMax, b.limits.tipMax) &&
          sameValue(a.limits.tiltMin, b.limits.tiltMin) &&
          sameValue(a.limits.tiltMax, b.limits.tiltMax) && a.limitAction == b.limitAction &&
-         a.motorInput == b.motorInput;
+         a.motorInput == b.motorInput && a.kinematics == b.kinematics;
 }
 
 void store(const Vec3& v, double (&a)[3]) {
@@ -88,7 +88,16 @@ void GimbalProfiler::Reset(uint64_t CurrentSimNanos) {
     throw std::invalid_argument(who + "motorInput must be kProfile or kState, got " +
                                 std::to_string(static_cast<int>(c.motorInput)));
   }
+  if (c.kinematics != GimbalKinematics::kStepGeodesic && c.kinematics != GimbalKinematics::kTable) {
+    throw std::invalid_argument(who + "kinematics must be kStepGeodesic or kTable, got " +
+                                std::to_string(static_cast<int>(c.kinematics)));
+  }
   const bool fromState = c.motorInput == MotorInput::kState;
+  if (fromState && c.kinematics == GimbalKinematics::kTable) {
+    throw std::invalid_argument(who +
+                                "kinematics = kTable needs the motors' analytic descriptions "
+                                "(motorInput = kProfile); kState samples one motor at a time");
+  }
   try {
     if (fromState) {
       motor1InMsg.requireLinked();
@@ -106,6 +115,7 @@ void GimbalProfiler::Reset(uint64_t CurrentSimNanos) {
                      "motor2InMsg alone)"));
   }
   configUsed_ = c;
+  tableFingerprint_ = tableFingerprint(*c.table);
   segmentCache_.clear();
   state_ = State{};
   state_.isReset = true;
@@ -168,10 +178,15 @@ void GimbalProfiler::step(uint64_t t) {
   const bool flag = configUsed_.limitAction == LimitAction::kFlag;
   const uint64_t ends[2] = {m1.endTime(), m2.endTime()};
   const double finals[2] = {finalAngle(m1), finalAngle(m2)};
+  if (configUsed_.kinematics == GimbalKinematics::kTable) {
+    stepTable(t, m1, m2);
+    return;
+  }
   try {
     requireSequential(m1, m2);
   } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(who + ": " + e.what());
+    throw std::invalid_argument(who + ": " + e.what() +
+                                " (or set config.kinematics = kTable to move both at once)");
   }
 
   // A changed description (new command): check its whole path once.
@@ -245,6 +260,70 @@ void GimbalProfiler::step(uint64_t t) {
   validatePrescribedProfile(prof, "GimbalProfiler.prescribedRotationProfileOutMsg");
 
   prescribedRotationProfileOutMsg.write(prof, moduleID, t);
+  writeMotionProfile(t, until);
+  publish(g, t);
+}
+
+void GimbalProfiler::writeMotionProfile(uint64_t t, uint64_t until) {
+  GimbalMotionProfileMsgPayload p;
+  p.validFrom = t;
+  p.validUntil = until;
+  p.kinematics = static_cast<int>(configUsed_.kinematics);
+  p.clampToTable = configUsed_.limitAction == LimitAction::kFlag ? 1 : 0;
+  p.tableFingerprint = tableFingerprint_;
+  p.motor1 = motor1ProfileInMsg();
+  p.motor2 = motor2ProfileInMsg();
+  gimbalMotionProfileOutMsg.write(p, moduleID, t);
+}
+
+void GimbalProfiler::stepTable(uint64_t t, const DescribedMotion& m1, const DescribedMotion& m2) {
+  const std::string who = displayName();
+  const LookupTable& table = *configUsed_.table;
+  const bool flag = configUsed_.limitAction == LimitAction::kFlag;
+  // A changed description (new command): check the whole simultaneous path once.
+  bool changed = false;
+  const DescribedMotion* motions[2] = {&m1, &m2};
+  for (int k = 0; k < 2; ++k) {
+    const uint64_t end = motions[k]->endTime();
+    const double fin = finalAngle(*motions[k]);
+    if (!state_.planSeen[k] || end != state_.planEndTime[k] ||
+        !(std::abs(fin - state_.planFinalAngle[k]) <= kPlanAngleTol)) {
+      changed = true;
+    }
+    state_.planSeen[k] = true;
+    state_.planEndTime[k] = end;
+    state_.planFinalAngle[k] = fin;
+  }
+  if (changed) {
+    if (const auto v =
+            findTableLimitViolation(table, m1.motion(), m2.motion(), configUsed_.limits)) {
+      if (!flag) {
+        throw std::invalid_argument(who + ": the commanded motion is rejected: " + *v +
+                                    " (config.limitAction = kReject)");
+      }
+      ++state_.limitViolationCount;
+      state_.lastLimitViolation = *v;
+    }
+  }
+  const GimbalMotionState s =
+      evaluateGimbalMotion(configUsed_.table, GimbalKinematics::kTable, m1.motion(), m2.motion(), t,
+                           Limit::kRight, flag);
+  GimbalState g;
+  g.rotation = s.rotation;
+  g.theta1 = s.motors.theta[0];
+  g.theta2 = s.motors.theta[1];
+  const bool mv1 = s.motors.thetaDot[0] != 0.0 || s.motors.thetaDDot[0] != 0.0;
+  const bool mv2 = s.motors.thetaDot[1] != 0.0 || s.motors.thetaDDot[1] != 0.0;
+  g.movingMotor = mv1 && mv2 ? 3 : (mv1 ? 1 : (mv2 ? 2 : 0));
+  const int i = table.eulerI(), j = table.eulerJ();
+  const Vec2 tt = dcmToEuler2(i, j, g.rotation.dcm_PM);
+  g.tip = tt(0);
+  g.tilt = tt(1);
+  const Vec2 rates = euler2Rates(i, j, g.rotation.dcm_PM, g.rotation.omega_PM_P);
+  g.tipDot = rates(0);
+  g.tiltDot = rates(1);
+  const uint64_t until = later(t, horizonNanos_, who);
+  writeMotionProfile(t, until);
   publish(g, t);
 }
 

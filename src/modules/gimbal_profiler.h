@@ -16,15 +16,21 @@
 //   (gimbalFromMotorStates): the table's attitude at the angles and rates along the table cell
 //   of the moving motor. No analytic motion is known, so prescribedRotationProfileOutMsg is not
 //   written and profileHorizon is unused.
-// The motors must move one at a time (sequential actuation): overlapping steps (kProfile) or
-// both thetaDot nonzero (kState) throw.
+// config.kinematics = kStepGeodesic (default, the paper's): the motors must move one at a time
+// (sequential actuation): overlapping steps (kProfile) or both thetaDot nonzero (kState) throw.
+// kTable: the attitude is the table's at the instantaneous angles, any overlap of the motors'
+// motions is allowed (profiles/table_kinematics.h), and the limits are checked along the actual
+// path (findTableLimitViolation). GimbalState::movingMotor is 3 while both step.
 //
 // Outputs at update time t (right-hand limits at acceleration jumps):
 // - prescribedRotationOutMsg: sigma_PM (short-set MRP of the whole [PM]), omega_PM_P = PhiDot e,
 //   omegaPrime_PM_P = PhiDDot e (P = the gimbal frame F of the paper);
 // - prescribedTranslationOutMsg: zeros (fixed mount);
 // - gimbalAnglesOutMsg: tip, tilt (dcmToEuler2 of [PM]) and their rates (euler2Rates);
-// - prescribedRotationProfileOutMsg (kProfile only): every step segment meeting
+// - gimbalMotionProfileOutMsg (kProfile only, both kinematics): both motors' descriptions, the
+//   kinematic model and the table's fingerprint, valid on [t, t + profileHorizon]: what the
+//   exactly coupled dynamics evaluates (with the same table in its config) in either model.
+// - prescribedRotationProfileOutMsg (kProfile, kStepGeodesic only): every step segment meeting
 //   [t, t + profileHorizon], valid on that window, for consumers that evaluate the rotation at
 //   any time (evaluatePrescribedProfile). Segment times are the motors' exact step times in ns.
 //   The profile window must reach the next update: an update more than profileHorizon after the
@@ -51,6 +57,7 @@
 #include "framework/message.h"
 #include "framework/messages.h"
 #include "framework/sys_model.h"
+#include "profiles/gimbal_motion_plan.h"
 #include "profiles/gimbal_profile.h"
 #include "profiles/lookup_table.h"
 
@@ -71,6 +78,9 @@ class GimbalProfiler : public SysModel {
     TipTiltLimits limits{};      //!< [rad] tip/tilt limits (default: none)
     LimitAction limitAction{LimitAction::kReject};  //!< what a path leaving the limits does
     MotorInput motorInput{MotorInput::kProfile};    //!< profile inputs or motor-state inputs
+    //! The kinematic model: the paper's per-step geodesic (sequential motors only) or the
+    //! table's slerp at the instantaneous angles with exact rates (any overlap). kProfile only.
+    GimbalKinematics kinematics{GimbalKinematics::kStepGeodesic};
   };
 
   struct State {
@@ -103,6 +113,7 @@ class GimbalProfiler : public SysModel {
   Message<PrescribedTranslationMsgPayload> prescribedTranslationOutMsg;
   Message<GimbalAnglesMsgPayload> gimbalAnglesOutMsg;
   Message<PrescribedRotationProfileMsgPayload> prescribedRotationProfileOutMsg;
+  Message<GimbalMotionProfileMsgPayload> gimbalMotionProfileOutMsg;
 
  private:
   void step(uint64_t t);       // read inputs, compute, write outputs at t
@@ -112,7 +123,10 @@ class GimbalProfiler : public SysModel {
   Config configUsed_{};
   uint64_t horizonNanos_{0};
   State state_{};
+  void stepTable(uint64_t t, const DescribedMotion& m1, const DescribedMotion& m2);
+  void writeMotionProfile(uint64_t t, uint64_t until);
   StepSegmentCache segmentCache_{};  // geodesics of the steps in progress (cleared by Reset)
+  uint64_t tableFingerprint_{0};     // of configUsed_.table
 };
 
 }  // namespace gimbalkit

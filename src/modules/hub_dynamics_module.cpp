@@ -10,6 +10,7 @@
 
 #include "framework/sim_time.h"
 #include "modules/prescribed_profile.h"
+#include "modules/stepper_motor.h"
 
 namespace gimbalkit {
 namespace {
@@ -34,7 +35,7 @@ bool sameConfig(const SpacecraftHubDynamics::Config& a, const SpacecraftHubDynam
          x.mu == y.mu && a.couplingMode == b.couplingMode && a.thrust == b.thrust &&
          a.r_BN_NInit == b.r_BN_NInit && a.v_BN_NInit == b.v_BN_NInit &&
          a.sigma_BNInit == b.sigma_BNInit && a.omega_BN_BInit == b.omega_BN_BInit &&
-         a.sigma_PM == b.sigma_PM && a.r_PM_M == b.r_PM_M;
+         a.sigma_PM == b.sigma_PM && a.r_PM_M == b.r_PM_M && a.gimbalTable == b.gimbalTable;
 }
 
 }  // namespace
@@ -84,22 +85,71 @@ ModulePrescribedSource ModulePrescribedSource::fromProfile(
   return s;
 }
 
+ModulePrescribedSource ModulePrescribedSource::fromGimbalProfile(
+    const GimbalMotionProfileMsgPayload& profile,
+    const PrescribedTranslationMsgPayload& translation, uint64_t tRef,
+    std::shared_ptr<const LookupTable> table, uint64_t fingerprint) {
+  PrescribedRotationMsgPayload rest;  // rotation fields unused: the plan gives them
+  ModulePrescribedSource s = held(rest, translation, tRef, true);
+  if (!table) {
+    throw std::invalid_argument("gimbal motion profile: config.gimbalTable must be set");
+  }
+  if (profile.validFrom > profile.validUntil) {
+    throw std::invalid_argument(
+        "gimbal motion profile: validFrom (" + std::to_string(profile.validFrom) +
+        " ns) must not exceed validUntil (" + std::to_string(profile.validUntil) + " ns)");
+  }
+  if (profile.kinematics != 0 && profile.kinematics != 1) {
+    throw std::invalid_argument(
+        "gimbal motion profile: kinematics must be 0 (step geodesic) or 1 "
+        "(table), got " +
+        std::to_string(profile.kinematics));
+  }
+  const uint64_t mine = fingerprint;
+  if (profile.tableFingerprint != mine) {
+    throw std::invalid_argument("gimbal motion profile: the profiler's table (fingerprint " +
+                                std::to_string(profile.tableFingerprint) +
+                                ") is not config.gimbalTable (" + table->source() +
+                                ", fingerprint " + std::to_string(mine) +
+                                "): give the dynamics the profiler's table");
+  }
+  s.setWindow(profile.validFrom, profile.validUntil);
+  s.plan_.emplace(std::move(table), static_cast<GimbalKinematics>(profile.kinematics),
+                  motionFromPayload(profile.motor1), motionFromPayload(profile.motor2), tRef,
+                  profile.validFrom, profile.validUntil, profile.clampToTable != 0);
+  return s;
+}
+
 PrescribedState ModulePrescribedSource::at(double t, Limit limit) const {
-  if (rotation_ && !(t >= validFromLocal_ - kWindowTol_s && t <= validUntilLocal_ + kWindowTol_s)) {
+  if (isProfile() &&
+      !(t >= validFromLocal_ - kWindowTol_s && t <= validUntilLocal_ + kWindowTol_s)) {
     throw std::runtime_error("prescribed rotation profile valid on [" + formatNanos(validFrom_) +
                              ", " + formatNanos(validUntil_) + "] s evaluated " + formatDouble(t) +
                              " s after " + formatNanos(origin_) +
                              " s: the profile must cover every step (raise the profiler's "
                              "profileHorizon to at least the dynamics' period)");
   }
-  // The rotation from the profile (its translation fields are zero) or the held one.
-  PrescribedState s = rotation_ ? rotation_->at(t, limit) : held_;
+  // The rotation from the profile or plan (translation fields zero) or the held one.
+  PrescribedState s = held_;
+  if (plan_) {
+    const GimbalMotionState g = plan_->at(t, limit);
+    s.dcm_PM = g.rotation.dcm_PM;
+    s.sigma_PM = g.rotation.sigma_PM;
+    s.omega_PM_P = g.rotation.omega_PM_P;
+    s.omegaPrime_PM_P = g.rotation.omegaPrime_PM_P;
+    s.jointAxis1_P = g.J1_P;
+    s.jointAxis2_P = g.J2_P;
+    s.jointRate1 = g.motors.thetaDot[0];
+    s.jointRate2 = g.motors.thetaDot[1];
+  } else if (rotation_) {
+    s = rotation_->at(t, limit);
+  }
   if (extrapolate_) {
     const double tau = t;  // local time: seconds since tRef
     s.r_PM_M = held_.r_PM_M + tau * held_.rPrime_PM_M + (0.5 * tau * tau) * held_.rPrimePrime_PM_M;
     s.rPrime_PM_M = held_.rPrime_PM_M + tau * held_.rPrimePrime_PM_M;
     s.rPrimePrime_PM_M = held_.rPrimePrime_PM_M;
-  } else if (rotation_) {
+  } else if (rotation_ || plan_) {
     s.r_PM_M = held_.r_PM_M;
     s.rPrime_PM_M = held_.rPrime_PM_M;
     s.rPrimePrime_PM_M = held_.rPrimePrime_PM_M;
@@ -116,6 +166,7 @@ void ModulePrescribedSource::setWindow(uint64_t validFrom, uint64_t validUntil) 
 
 void ModulePrescribedSource::breakpoints(double t0, double t1, std::vector<double>& out) const {
   if (rotation_) rotation_->breakpoints(t0, t1, out);
+  if (plan_) plan_->breakpoints(t0, t1, out);
 }
 
 // ---- SpacecraftHubDynamics -------------------------------------------------------------------
@@ -146,6 +197,12 @@ void SpacecraftHubDynamics::Reset(uint64_t CurrentSimNanos) {
       throw std::invalid_argument("couplingMode must be kExact or kSampled, got " +
                                   std::to_string(static_cast<int>(c.couplingMode)));
     }
+    if (gimbalMotionProfileInMsg.isLinked() && !c.gimbalTable) {
+      throw std::invalid_argument(
+          "gimbalTable must be set (the profiler's LookupTable) when gimbalMotionProfileInMsg is "
+          "connected");
+    }
+    gimbalTableFingerprint_ = c.gimbalTable ? tableFingerprint(*c.gimbalTable) : 0;
     state_ = State{};
     state_.hub = x;
   } catch (const std::invalid_argument& e) {
@@ -182,15 +239,20 @@ void SpacecraftHubDynamics::UpdateState(uint64_t CurrentSimNanos) {
           " s is valid until " + formatNanos(src.validUntil()) + " s, short of this update at " +
           formatNanos(CurrentSimNanos) + " s (raise the profiler's profileHorizon)");
     }
-    if (src.isProfile() && !state_.midStepProfileWarned &&
-        prescribedRotationProfileInMsg.isWritten() &&
-        prescribedRotationProfileInMsg.timeWritten() > last &&
-        prescribedRotationProfileInMsg.timeWritten() < CurrentSimNanos) {
+    // The profile in use: the gimbal motion profile (it takes precedence) or the segments.
+    const bool gimbalProfile = src.plan() != nullptr;
+    const bool profileWritten = gimbalProfile ? gimbalMotionProfileInMsg.isWritten()
+                                              : prescribedRotationProfileInMsg.isWritten();
+    const uint64_t profileTime = !profileWritten ? 0
+                                 : gimbalProfile ? gimbalMotionProfileInMsg.timeWritten()
+                                                 : prescribedRotationProfileInMsg.timeWritten();
+    if (src.isProfile() && !state_.midStepProfileWarned && profileWritten && profileTime > last &&
+        profileTime < CurrentSimNanos) {
       state_.midStepProfileWarned = true;
-      warn("prescribedRotationProfileInMsg was rewritten at t = " +
-           formatNanos(prescribedRotationProfileInMsg.timeWritten()) +
-           " s, inside the dynamics step [" + formatNanos(last) + ", " +
-           formatNanos(CurrentSimNanos) +
+      warn(std::string(gimbalProfile ? "gimbalMotionProfileInMsg"
+                                     : "prescribedRotationProfileInMsg") +
+           " was rewritten at t = " + formatNanos(profileTime) + " s, inside the dynamics step [" +
+           formatNanos(last) + ", " + formatNanos(CurrentSimNanos) +
            "] s, which integrates the profile read at its start: a command arriving then is "
            "seen one step late. Make the profiler's period a multiple of the dynamics step.");
     }
@@ -233,13 +295,31 @@ bool SpacecraftHubDynamics::readInputs(uint64_t t) {
   }
   const bool exact = c.couplingMode == CouplingMode::kExact;
   try {
-    if (exact && prescribedRotationProfileInMsg.isWritten()) {
+    if (exact && gimbalMotionProfileInMsg.isWritten()) {
+      // Both motors' descriptions: rebuilt at every write (the plan covers its window only).
+      const uint64_t gimbalWrites = gimbalMotionProfileInMsg.header().writeCount;
+      const uint64_t translationWrites = prescribedTranslationInMsg.isWritten()
+                                             ? prescribedTranslationInMsg.header().writeCount
+                                             : 0;
+      if (!state_.sourceFromProfile || gimbalWrites != state_.sourceGimbalWrites ||
+          translationWrites != state_.sourceTranslationWrites) {
+        state_.source = ModulePrescribedSource::fromGimbalProfile(
+            gimbalMotionProfileInMsg(), translation, t, c.gimbalTable, gimbalTableFingerprint_);
+      } else {
+        rebuilt = false;
+      }
+      state_.sourceFromProfile = true;
+      state_.sourceGimbalWrites = gimbalWrites;
+      state_.sourceProfileWrites = 0;
+      state_.sourceTranslationWrites = translationWrites;
+    } else if (exact && prescribedRotationProfileInMsg.isWritten()) {
       // The profile changes only when the profiler writes it: rebuild the source then.
       const uint64_t profileWrites = prescribedRotationProfileInMsg.header().writeCount;
       const uint64_t translationWrites = prescribedTranslationInMsg.isWritten()
                                              ? prescribedTranslationInMsg.header().writeCount
                                              : 0;
-      if (!state_.sourceFromProfile || profileWrites != state_.sourceProfileWrites ||
+      if (!state_.sourceFromProfile || state_.source.plan() != nullptr ||
+          profileWrites != state_.sourceProfileWrites ||
           translationWrites != state_.sourceTranslationWrites) {
         const PrescribedRotationProfileMsgPayload& profile = prescribedRotationProfileInMsg();
         // A rewrite with the same segments (a step spans many profiler updates) and the same
@@ -345,6 +425,12 @@ void SpacecraftHubDynamics::writeOutputs(uint64_t t, bool reuseLastStage) {
   store(o.omega_PN_P, hd.omega_PN_P);
   store(o.mountForce_B, hd.mountForce_B);
   store(o.mountTorque_B, hd.mountTorque_B);
+  store(o.mountTorquePntP_P, hd.mountTorquePntP_P);
+  hd.jointPower = o.jointPower;
+  // The gimbal plan's prescribed states carry the motors' Jacobian columns and rates.
+  hd.motor1Torque = o.jointTorque1;
+  hd.motor2Torque = o.jointTorque2;
+  hd.motorPower = o.jointTorquePower;
 
   // HubDynamics::outputs has checked every output and hubStep the state: no NaN leaves.
   scStateOutMsg.write(sc, moduleID, t);

@@ -12,6 +12,12 @@
 // at t0. An update at t == t_prev integrates nothing; an update before t_prev throws.
 //
 // Prescribed motion over [t_prev, t]:
+// - kExact with gimbalMotionProfileInMsg connected and written (it takes precedence): both
+//   motors' descriptions and the kinematic model (step geodesic or table, with config.gimbalTable
+//   the profiler's table) are evaluated at every RK4 stage (GimbalMotionPlan) and the step is
+//   split at both motors' acceleration jumps and, in table kinematics, at every node crossing.
+//   The motor torques tau_i = J_i . L (L: the mount's torque on the platform about P) are then
+//   written with the outputs (hubDynamicsOutMsg.motor1Torque, motor2Torque, motorPower).
 // - kExact with prescribedRotationProfileInMsg connected and written: the analytic segments are
 //   evaluated at every RK4 stage time and the step is split at each segment start, switch and
 //   end (exact coupling). The window [validFrom, validUntil] must cover [t_prev, t], else the
@@ -44,6 +50,7 @@
 #include "framework/message.h"
 #include "framework/messages.h"
 #include "framework/sys_model.h"
+#include "profiles/gimbal_motion_plan.h"
 
 namespace gimbalkit {
 
@@ -67,6 +74,14 @@ class ModulePrescribedSource final : public PrescribedMotionSource {
                                             const PrescribedTranslationMsgPayload& translation,
                                             uint64_t tRef);
 
+  //! Rotation from a gimbal motion profile (both motors and the kinematic model) and the shared
+  //! table it was made with: the payload's fingerprint must be `fingerprint`, the table's
+  //! tableFingerprint computed once by the caller (throws std::invalid_argument).
+  static ModulePrescribedSource fromGimbalProfile(
+      const GimbalMotionProfileMsgPayload& profile,
+      const PrescribedTranslationMsgPayload& translation, uint64_t tRef,
+      std::shared_ptr<const LookupTable> table, uint64_t fingerprint);
+
   // Instants are integer ns: a time in seconds must not convert silently.
   static ModulePrescribedSource held(const PrescribedRotationMsgPayload&,
                                      const PrescribedTranslationMsgPayload&, double, bool) = delete;
@@ -84,12 +99,15 @@ class ModulePrescribedSource final : public PrescribedMotionSource {
   //! A later profile with the same segments (and translation) moves only the window [ns].
   void setWindow(uint64_t validFrom, uint64_t validUntil);
 
-  bool isProfile() const { return rotation_.has_value(); }
+  bool isProfile() const { return rotation_.has_value() || plan_.has_value(); }
+  //! The gimbal plan, when built from a gimbal motion profile (motor torques need its Jacobian).
+  const GimbalMotionPlan* plan() const { return plan_ ? &*plan_ : nullptr; }
   uint64_t validFrom() const { return validFrom_; }    //!< [ns]
   uint64_t validUntil() const { return validUntil_; }  //!< [ns]
 
  private:
   std::optional<SegmentRotationSource> rotation_{};
+  std::optional<GimbalMotionPlan> plan_{};
   PrescribedState held_{};  // rotation when there is no profile; translation at tRef
   uint64_t origin_{0};      // [ns] tRef, local time 0
   bool extrapolate_{false};
@@ -111,6 +129,9 @@ class SpacecraftHubDynamics : public SysModel {
     Vec3 omega_BN_BInit{Vec3::Zero()};  //!< [rad/s] initial hub rate
     Vec3 sigma_PM{Vec3::Zero()};        //!< [-] platform attitude when no rotation input
     Vec3 r_PM_M{Vec3::Zero()};          //!< [m] platform position when no translation input
+    //! The gimbal's lookup table, shared with the profiler (never copied): needed when
+    //! gimbalMotionProfileInMsg is connected.
+    std::shared_ptr<const LookupTable> gimbalTable{};
   };
 
   struct State {
@@ -124,8 +145,9 @@ class SpacecraftHubDynamics : public SysModel {
     bool sourceFromProfile{false};     //!< source was built from the two messages below
     uint64_t sourceProfileWrites{0};   //!< their header writeCount when source was built
     uint64_t sourceTranslationWrites{0};
-    HubInputs inputs{};    //!< forces read at lastUpdateTime, for the next step
-    HubOutputs outputs{};  //!< outputs written at lastUpdateTime
+    uint64_t sourceGimbalWrites{0};  //!< gimbalMotionProfileInMsg writeCount of the source
+    HubInputs inputs{};              //!< forces read at lastUpdateTime, for the next step
+    HubOutputs outputs{};            //!< outputs written at lastUpdateTime
   };
 
   SpacecraftHubDynamics() = default;
@@ -144,6 +166,8 @@ class SpacecraftHubDynamics : public SysModel {
       this, "prescribedTranslationInMsg"};
   ReadFunctor<PrescribedRotationProfileMsgPayload> prescribedRotationProfileInMsg{
       this, "prescribedRotationProfileInMsg"};
+  ReadFunctor<GimbalMotionProfileMsgPayload> gimbalMotionProfileInMsg{this,
+                                                                      "gimbalMotionProfileInMsg"};
   ReadFunctor<ExtForceTorqueMsgPayload> extForceTorqueInMsg{this, "extForceTorqueInMsg"};
   Message<SCStatesMsgPayload> scStateOutMsg;
   Message<HubDynamicsMsgPayload> hubDynamicsOutMsg;
@@ -162,6 +186,7 @@ class SpacecraftHubDynamics : public SysModel {
   // The profile and translation state_.source was built from (for same-segment rewrites).
   PrescribedRotationProfileMsgPayload sourceProfile_{};
   PrescribedTranslationMsgPayload sourceTranslation_{};
+  uint64_t gimbalTableFingerprint_{0};
 };
 
 }  // namespace gimbalkit

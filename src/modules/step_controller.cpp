@@ -1,5 +1,6 @@
 #include "modules/step_controller.h"
 #include "math/format.h"
+#include "profiles/gimbal_motion_plan.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,7 +16,7 @@ bool sameValue(double a, double b) { return a == b || (std::isnan(a) && std::isn
 
 bool sameConfig(const StepController::Config& a, const StepController::Config& b) {
   return a.motor1Steps == b.motor1Steps && a.motor2Steps == b.motor2Steps &&
-         a.firstMotor == b.firstMotor && a.table == b.table &&
+         a.firstMotor == b.firstMotor && a.order == b.order && a.table == b.table &&
          sameValue(a.stepAngle, b.stepAngle) && sameValue(a.limits.tipMin, b.limits.tipMin) &&
          sameValue(a.limits.tipMax, b.limits.tipMax) &&
          sameValue(a.limits.tiltMin, b.limits.tiltMin) &&
@@ -37,6 +38,10 @@ void StepController::Reset(uint64_t /*CurrentSimNanos*/) {
   if (c.firstMotor != 1 && c.firstMotor != 2) {
     throw std::invalid_argument(who + "firstMotor must be 1 or 2, got " +
                                 std::to_string(c.firstMotor));
+  }
+  if (c.order != MotorOrder::kSequential && c.order != MotorOrder::kSimultaneous) {
+    throw std::invalid_argument(who + "order must be kSequential or kSimultaneous, got " +
+                                std::to_string(static_cast<int>(c.order)));
   }
   motor1ProfileInMsg.requireLinked();
   motor2ProfileInMsg.requireLinked();
@@ -166,6 +171,10 @@ uint64_t commandEnd(const StepperMotion& m, int steps, uint64_t t, const std::st
 }  // namespace
 
 void StepController::startRequest(uint64_t t) {
+  if (configUsed_.order == MotorOrder::kSimultaneous) {
+    startBoth(t);
+    return;
+  }
   const StepperMotion mA = motion(first());
   const StepperMotion mB = motion(second());
   if (motionEndTime(mB) <= t) {  // the second motor is at rest: the first one can go now
@@ -255,6 +264,49 @@ void StepController::checkPlan(const StepperMotion& mA, const StepperMotion& mB,
   }
 }
 
+void StepController::startBoth(uint64_t t) {
+  const StepperMotion m[2] = {motion(1), motion(2)};
+  if (state_.tipTiltRequest) {
+    const double theta1 = stopIfCommandedAt(m[0], t).theta;
+    const double theta2 = stopIfCommandedAt(m[1], t).theta;
+    try {
+      state_.solution = stepCountsForTipTilt(*configUsed_.table, state_.tipRef, state_.tiltRef,
+                                             theta1, theta2, configUsed_.stepAngle);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(
+          displayName() + ": tip/tilt reference (" + formatDouble(state_.tipRef) + ", " +
+          formatDouble(state_.tiltRef) + ") rad from motor angles (" + formatDouble(theta1) + ", " +
+          formatDouble(theta2) + ") rad: " + e.what());
+    }
+    state_.hasSolution = true;
+    state_.steps = {state_.solution.steps1, state_.solution.steps2};
+  }
+  uint64_t ends[2] = {0, 0};
+  StepperMotion planned[2];
+  for (int k = 0; k < 2; ++k) {
+    const StopPoint from = stopIfCommandedAt(m[k], t);
+    ends[k] = commandEnd(m[k], state_.steps[static_cast<size_t>(k)], t, displayName());
+    planned[k] = plannedMotion(m[k], from, state_.steps[static_cast<size_t>(k)], from.time,
+                               configUsed_.stepAngle);
+  }
+  if (anyLimit(configUsed_.limits)) {
+    if (const auto v = findTableLimitViolation(*configUsed_.table, planned[0], planned[1],
+                                               configUsed_.limits)) {
+      throw std::invalid_argument(displayName() + ": the planned motion of steps (" +
+                                  std::to_string(state_.steps[0]) + ", " +
+                                  std::to_string(state_.steps[1]) +
+                                  "), both motors at once, is rejected before it starts: " + *v);
+    }
+  }
+  command(1, state_.steps[0], t);
+  command(2, state_.steps[1], t);
+  state_.phase = Phase::kBoth;
+  state_.awaitedMotor = 0;
+  state_.commandTime = t;
+  state_.waitUntil = std::max(ends[0], ends[1]);
+  if (state_.waitUntil <= t) state_.phase = Phase::kIdle;
+}
+
 void StepController::startSecond(uint64_t t) {
   const int b = second();
   const StepperMotion mB = motion(b);
@@ -278,6 +330,18 @@ void StepController::advance(uint64_t t) {
     case Phase::kStopping:
       if (t >= state_.waitUntil) startFirst(t);
       return;
+    case Phase::kBoth: {
+      // Later descriptions (pending steps included) refine the predicted ends.
+      for (int motor : {1, 2}) {
+        const ReadFunctor<StepperMotorProfileMsgPayload>& in =
+            motor == 1 ? motor1ProfileInMsg : motor2ProfileInMsg;
+        if (in.isWritten() && in.timeWritten() >= state_.commandTime) {
+          state_.waitUntil = std::max(state_.waitUntil, motionEndTime(motion(motor)));
+        }
+      }
+      if (t >= state_.waitUntil) state_.phase = Phase::kIdle;
+      return;
+    }
     case Phase::kFirst:
     case Phase::kSecond: {
       // A description written after the command includes it (pending steps too): take the

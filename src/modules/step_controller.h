@@ -26,6 +26,11 @@
 //
 // Limits (config.limits, with config.table and config.stepAngle): the plan of each request is
 // known when its first motor is commanded (both counts), so it is checked then, whole.
+//
+// config.order = kSimultaneous: both motors are commanded at the request (each finishes the step
+// in progress first, without stopping the other); the request is done when both have ended. The
+// counts of a tip/tilt reference come from the motors' stop points then; the limits are checked
+// along the simultaneous path. The gimbal profiler must use the table kinematics.
 #pragma once
 
 #include <array>
@@ -44,10 +49,17 @@ namespace gimbalkit {
 
 class StepController : public SysModel {
  public:
+  //! Whether the motors take turns (the paper's) or both start their commands at once.
+  enum class MotorOrder { kSequential, kSimultaneous };
+
   struct Config {
     int motor1Steps{0};  //!< [steps] request without input message (0 when one is connected)
     int motor2Steps{0};  //!< [steps]
-    int firstMotor{1};   //!< motor that moves first: 1 or 2
+    int firstMotor{1};   //!< motor that moves first: 1 or 2 (kSequential)
+    //! kSimultaneous: both motors are commanded when a request starts (a moving motor finishes
+    //! its step in progress first); the plan check then follows the actual simultaneous path
+    //! through the table (findTableLimitViolation). The gimbal needs table kinematics then.
+    MotorOrder order{MotorOrder::kSequential};
     //! Table of the inverse lookup (tip/tilt mode) and of the plan check (limits set).
     std::shared_ptr<const LookupTable> table{};
     //! [rad] motor step angle (> 0), needed by the tip/tilt mode and the plan check.
@@ -64,6 +76,7 @@ class StepController : public SysModel {
     kStopping,  //!< waiting for a moving motor to stop before the request starts
     kFirst,     //!< the first motor is executing its count
     kSecond,    //!< the second motor is executing its count
+    kBoth,      //!< both motors are executing their counts (kSimultaneous)
   };
 
   struct State {
@@ -106,6 +119,7 @@ class StepController : public SysModel {
   void startRequest(uint64_t t);  // from state_ (counts or reference)
   void startFirst(uint64_t t);    // both motors at rest or the first moving
   void startSecond(uint64_t t);
+  void startBoth(uint64_t t);  // kSimultaneous
   void checkPlan(const StepperMotion& mA, const StepperMotion& mB, uint64_t t) const;
   void advance(uint64_t t);  // phase transitions due at t
   int first() const { return configUsed_.firstMotor; }

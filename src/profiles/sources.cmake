@@ -5,4 +5,6 @@ set(GK_PROFILES_SOURCES
   profiles/lookup_table.cpp
   profiles/table_inverse.cpp
   profiles/gimbal_profile.cpp
+  profiles/table_kinematics.cpp
+  profiles/gimbal_motion_plan.cpp
 )

@@ -20,7 +20,8 @@ kTolClosedForm = 1e-12
 kTolTime = 1e-9  # [s] a row time read back from text
 kTolMomentum = 1e-11  # [kg m/s], [kg m^2/s] drift of momenta that start at 0
 FIGURES = {"fig7_motor_angles", "fig8_prescribed_states", "fig9a_tip_tilt",
-           "fig9b_thrust_direction", "fig10_orientations", "hub_attitude_rate", "momentum_drift"}
+           "fig9b_thrust_direction", "fig10_orientations", "hub_attitude_rate", "momentum_drift",
+           "motor_torques"}
 
 
 @pytest.fixture(scope="module")

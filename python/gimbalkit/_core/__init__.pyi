@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import typing
 from . import _testing
-__all__: list[str] = ['ConstantPrescribedSource', 'CouplingMode', 'ExecutionEntry', 'ExtForceTorqueMsg', 'ExtForceTorqueMsgPayload', 'ExtForceTorqueMsgReader', 'ExtForceTorqueMsgRecorder', 'FunctionPrescribedSource', 'GimbalAnglesMsg', 'GimbalAnglesMsgPayload', 'GimbalAnglesMsgReader', 'GimbalAnglesMsgRecorder', 'GimbalProfiler', 'GimbalState', 'GimbalStep', 'GimbalTipTiltRefMsg', 'GimbalTipTiltRefMsgPayload', 'GimbalTipTiltRefMsgReader', 'GimbalTipTiltRefMsgRecorder', 'GimbaledThrusterConfig', 'HingedRigidBodyMsg', 'HingedRigidBodyMsgPayload', 'HingedRigidBodyMsgReader', 'HingedRigidBodyMsgRecorder', 'HubAccelerations', 'HubConfig', 'HubDynamics', 'HubDynamicsConfig', 'HubDynamicsMsg', 'HubDynamicsMsgPayload', 'HubDynamicsMsgReader', 'HubDynamicsMsgRecorder', 'HubInputs', 'HubOutputs', 'HubPropagator', 'HubState', 'IntegrationOptions', 'IntegrationStats', 'Limit', 'LookupTable', 'MotionPhase', 'MotionStep', 'MotorStepCommandMsg', 'MotorStepCommandMsgPayload', 'MotorStepCommandMsgReader', 'MotorStepCommandMsgRecorder', 'MotorStepCountsMsg', 'MotorStepCountsMsgPayload', 'MotorStepCountsMsgReader', 'MotorStepCountsMsgRecorder', 'MsgHeader', 'PlatformKinematics', 'PrescribedBodyConfig', 'PrescribedMotionSource', 'PrescribedRotationMsg', 'PrescribedRotationMsgPayload', 'PrescribedRotationMsgReader', 'PrescribedRotationMsgRecorder', 'PrescribedRotationProfileMsg', 'PrescribedRotationProfileMsgPayload', 'PrescribedRotationProfileMsgReader', 'PrescribedRotationProfileMsgRecorder', 'PrescribedRotationSegmentPayload', 'PrescribedState', 'PrescribedTranslationMsg', 'PrescribedTranslationMsgPayload', 'PrescribedTranslationMsgReader', 'PrescribedTranslationMsgRecorder', 'PrincipalRotation', 'RotationSegment', 'RotationState', 'SCStatesMsg', 'SCStatesMsgPayload', 'SCStatesMsgReader', 'SCStatesMsgRecorder', 'SegmentRotationSource', 'SimBaseClass', 'SmoothMotionParams', 'SmoothPrescribedSource', 'SpacecraftHubDynamics', 'StepController', 'StepCountSolution', 'StepDescription', 'StepRange', 'StepperKinematics', 'StepperMotion', 'StepperMotor', 'StepperMotorMsg', 'StepperMotorMsgPayload', 'StepperMotorMsgReader', 'StepperMotorMsgRecorder', 'StepperMotorProfileMsg', 'StepperMotorProfileMsgPayload', 'StepperMotorProfileMsgReader', 'StepperMotorProfileMsgRecorder', 'StepperParams', 'StepperProfile', 'StepperRun', 'StepperState', 'StopPoint', 'SysModel', 'SysModelTask', 'SysProcess', 'TipTiltLimits', 'bmatMrp', 'c1', 'c2', 'c3', 'day2nano', 'dcmToEp', 'dcmToEuler2', 'dcmToMrp', 'dcmToPrv', 'describedStep', 'describedSteps', 'epCompose', 'epRelative', 'epToDcm', 'epToMrp', 'epToPrv', 'euler2Rates', 'euler2ToDcm', 'euler3ToDcm', 'evaluateGimbal', 'evaluateGimbalMany', 'evaluateMotion', 'evaluatePrescribedProfile', 'findAngleLimitViolation', 'findLimitViolation', 'gimbalFromMotorStates', 'gimbalStepsInWindow', 'hour2nano', 'hubStep', 'kDcmOrthoTol', 'kEuler2Singular', 'kMaxProfileSegments', 'kPrvSmallAngle', 'kSlerpSmallAngle', 'makePrescribedProfile', 'min2nano', 'motionEndTime', 'motionFromPayload', 'motionPhaseAt', 'motorAnglesForTipTilt', 'mrpCompose', 'mrpRate', 'mrpRelative', 'mrpShadow', 'mrpSwitch', 'mrpToDcm', 'mrpToEp', 'mrpToPrv', 'nano2day', 'nano2hour', 'nano2min', 'nano2sec', 'normalizeColumnName', 'normalizedAxis', 'principalRotationToDcm', 'profileBreakpoints', 'profileSegments', 'prvAdd', 'prvSubtract', 'prvToDcm', 'prvToEp', 'prvToMrp', 'requireInertia', 'requireSequential', 'sec2nano', 'singleAxisDcm', 'slerp', 'stepCountsForTipTilt', 'stepSegment', 'stepsMeeting', 'stopIfCommandedAt', 'tableColumnAliases', 'tableRateAxis', 'tilde', 'toProfilePayload', 'validateConfig', 'validatePrescribedProfile']
+__all__: list[str] = ['ConstantPrescribedSource', 'CouplingMode', 'ExecutionEntry', 'ExtForceTorqueMsg', 'ExtForceTorqueMsgPayload', 'ExtForceTorqueMsgReader', 'ExtForceTorqueMsgRecorder', 'FunctionPrescribedSource', 'GimbalAnglesMsg', 'GimbalAnglesMsgPayload', 'GimbalAnglesMsgReader', 'GimbalAnglesMsgRecorder', 'GimbalKinematics', 'GimbalMotionProfileMsg', 'GimbalMotionProfileMsgPayload', 'GimbalMotionProfileMsgReader', 'GimbalMotionProfileMsgRecorder', 'GimbalMotionState', 'GimbalProfiler', 'GimbalState', 'GimbalStep', 'GimbalTipTiltRefMsg', 'GimbalTipTiltRefMsgPayload', 'GimbalTipTiltRefMsgReader', 'GimbalTipTiltRefMsgRecorder', 'GimbaledThrusterConfig', 'HingedRigidBodyMsg', 'HingedRigidBodyMsgPayload', 'HingedRigidBodyMsgReader', 'HingedRigidBodyMsgRecorder', 'HubAccelerations', 'HubConfig', 'HubDynamics', 'HubDynamicsConfig', 'HubDynamicsMsg', 'HubDynamicsMsgPayload', 'HubDynamicsMsgReader', 'HubDynamicsMsgRecorder', 'HubInputs', 'HubOutputs', 'HubPropagator', 'HubState', 'IntegrationOptions', 'IntegrationStats', 'Limit', 'LookupTable', 'MotionPhase', 'MotionStep', 'MotorPairKinematics', 'MotorStepCommandMsg', 'MotorStepCommandMsgPayload', 'MotorStepCommandMsgReader', 'MotorStepCommandMsgRecorder', 'MotorStepCountsMsg', 'MotorStepCountsMsgPayload', 'MotorStepCountsMsgReader', 'MotorStepCountsMsgRecorder', 'MsgHeader', 'NodeCrossing', 'PlatformKinematics', 'PrescribedBodyConfig', 'PrescribedMotionSource', 'PrescribedRotationMsg', 'PrescribedRotationMsgPayload', 'PrescribedRotationMsgReader', 'PrescribedRotationMsgRecorder', 'PrescribedRotationProfileMsg', 'PrescribedRotationProfileMsgPayload', 'PrescribedRotationProfileMsgReader', 'PrescribedRotationProfileMsgRecorder', 'PrescribedRotationSegmentPayload', 'PrescribedState', 'PrescribedTranslationMsg', 'PrescribedTranslationMsgPayload', 'PrescribedTranslationMsgReader', 'PrescribedTranslationMsgRecorder', 'PrincipalRotation', 'RotationSegment', 'RotationState', 'SCStatesMsg', 'SCStatesMsgPayload', 'SCStatesMsgReader', 'SCStatesMsgRecorder', 'SegmentRotationSource', 'SimBaseClass', 'SmoothMotionParams', 'SmoothPrescribedSource', 'SpacecraftHubDynamics', 'StepController', 'StepCountSolution', 'StepDescription', 'StepRange', 'StepperKinematics', 'StepperMotion', 'StepperMotor', 'StepperMotorMsg', 'StepperMotorMsgPayload', 'StepperMotorMsgReader', 'StepperMotorMsgRecorder', 'StepperMotorProfileMsg', 'StepperMotorProfileMsgPayload', 'StepperMotorProfileMsgReader', 'StepperMotorProfileMsgRecorder', 'StepperParams', 'StepperProfile', 'StepperRun', 'StepperState', 'StopPoint', 'SysModel', 'SysModelTask', 'SysProcess', 'TipTiltLimits', 'bmatMrp', 'c1', 'c2', 'c3', 'day2nano', 'dcmToEp', 'dcmToEuler2', 'dcmToMrp', 'dcmToPrv', 'describedStep', 'describedSteps', 'epCompose', 'epRelative', 'epToDcm', 'epToMrp', 'epToPrv', 'euler2Rates', 'euler2ToDcm', 'euler3ToDcm', 'evaluateGimbal', 'evaluateGimbalMany', 'evaluateGimbalMotion', 'evaluateMotion', 'evaluatePrescribedProfile', 'findAngleLimitViolation', 'findLimitViolation', 'findTableLimitViolation', 'gimbalFromMotorStates', 'gimbalStepsInWindow', 'hour2nano', 'hubStep', 'kDcmOrthoTol', 'kEuler2Singular', 'kMaxProfileSegments', 'kPrvSmallAngle', 'kSlerpSmallAngle', 'makePrescribedProfile', 'min2nano', 'motionEndTime', 'motionFromPayload', 'motionPhaseAt', 'motorAnglesForTipTilt', 'mrpCompose', 'mrpRate', 'mrpRelative', 'mrpShadow', 'mrpSwitch', 'mrpToDcm', 'mrpToEp', 'mrpToPrv', 'nano2day', 'nano2hour', 'nano2min', 'nano2sec', 'normalizeColumnName', 'normalizedAxis', 'principalRotationToDcm', 'profileBreakpoints', 'profileSegments', 'prvAdd', 'prvSubtract', 'prvToDcm', 'prvToEp', 'prvToMrp', 'requireInertia', 'requireSequential', 'sec2nano', 'singleAxisDcm', 'slerp', 'stepCountsForTipTilt', 'stepNodeCrossings', 'stepSegment', 'stepsMeeting', 'stopIfCommandedAt', 'tableColumnAliases', 'tableFingerprint', 'tableRateAxis', 'tilde', 'toProfilePayload', 'validateConfig', 'validatePrescribedProfile']
 class PrincipalRotation:
     def __init__(self, axis: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], angle: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
@@ -2225,6 +2225,216 @@ class PrescribedRotationProfileMsgRecorder(SysModel):
         """
         [ns] end of the window (one row per sample)
         """
+class GimbalMotionProfileMsgPayload:
+    """
+    Both motors' descriptions and the gimbal's kinematic model over [validFrom, validUntil] (the table is shared with the consumer).
+    """
+    @typing.overload
+    def __init__(self, **kwargs) -> None:
+        """
+        Default payload, then any field=value keywords.
+        """
+    @typing.overload
+    def __init__(self, other: GimbalMotionProfileMsgPayload) -> None:
+        """
+        Copy.
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def clampToTable(self) -> int:
+        """
+        [-] 1: angles beyond the table hold its edge
+        """
+    @clampToTable.setter
+    def clampToTable(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def kinematics(self) -> int:
+        """
+        [-] 0 step geodesic, 1 table
+        """
+    @kinematics.setter
+    def kinematics(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def motor1(self) -> StepperMotorProfileMsgPayload:
+        """
+        motor 1's StepperMotorProfileMsgPayload
+        """
+    @motor1.setter
+    def motor1(self, arg1: StepperMotorProfileMsgPayload) -> None:
+        ...
+    @property
+    def motor2(self) -> StepperMotorProfileMsgPayload:
+        """
+        motor 2's StepperMotorProfileMsgPayload
+        """
+    @motor2.setter
+    def motor2(self, arg1: StepperMotorProfileMsgPayload) -> None:
+        ...
+    @property
+    def tableFingerprint(self) -> int:
+        """
+        [-] fingerprint of the table used
+        """
+    @tableFingerprint.setter
+    def tableFingerprint(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def validFrom(self) -> int:
+        """
+        [ns] start of the window
+        """
+    @validFrom.setter
+    def validFrom(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def validUntil(self) -> int:
+        """
+        [ns] end of the window
+        """
+    @validUntil.setter
+    def validUntil(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class GimbalMotionProfileMsg:
+    """
+    Message carrying a GimbalMotionProfileMsgPayload.
+    """
+    def __init__(self) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def addSubscriber(self) -> GimbalMotionProfileMsgReader:
+        """
+        New stand-alone reader subscribed to this message.
+        """
+    def header(self) -> MsgHeader:
+        ...
+    def isLinked(self) -> bool:
+        ...
+    def isWritten(self) -> bool:
+        ...
+    def read(self) -> GimbalMotionProfileMsgPayload:
+        """
+        Copy of the payload.
+        """
+    def recorder(self, timeDiff: typing.SupportsInt | typing.SupportsIndex = 0, onChange: bool = False) -> GimbalMotionProfileMsgRecorder:
+        """
+        New recorder of this message: every tick at or after each multiple of timeDiff [ns] (0: every tick), or on each change of timeWritten when onChange.
+        """
+    def timeWritten(self) -> int:
+        """
+        [ns] time of the last write.
+        """
+    def write(self, payload: GimbalMotionProfileMsgPayload, time: typing.SupportsInt | typing.SupportsIndex = 0, moduleID: typing.SupportsInt | typing.SupportsIndex = 0) -> GimbalMotionProfileMsg:
+        """
+        Store a copy of payload as written at `time` [ns]; returns this message.
+        """
+class GimbalMotionProfileMsgReader:
+    """
+    Input port reading a GimbalMotionProfileMsg.
+    """
+    def __call__(self) -> GimbalMotionProfileMsgPayload:
+        """
+        Copy of the linked payload.
+        """
+    def __init__(self, owner: SysModel = None, portName: str = 'reader') -> None:
+        """
+        Stand-alone input port; owner and portName name it in errors.
+        """
+    def header(self) -> MsgHeader:
+        ...
+    def isLinked(self) -> bool:
+        ...
+    def isWritten(self) -> bool:
+        ...
+    def recorder(self, timeDiff: typing.SupportsInt | typing.SupportsIndex = 0, onChange: bool = False) -> GimbalMotionProfileMsgRecorder:
+        """
+        New recorder of the message this input is linked to now.
+        """
+    def requireLinked(self) -> None:
+        ...
+    def subscribeTo(self, msg: GimbalMotionProfileMsg) -> None:
+        """
+        Read `msg` from now on (keeps it alive while the reader's module lives).
+        """
+    def timeWritten(self) -> int:
+        """
+        [ns] timeWritten of the linked message.
+        """
+    def unsubscribe(self) -> None:
+        ...
+    @property
+    def portName(self) -> str:
+        ...
+class GimbalMotionProfileMsgRecorder(SysModel):
+    """
+    Recorder of a GimbalMotionProfileMsg (a SysModel: add it to a task).
+    """
+    _fields: typing.ClassVar[tuple] = ('validFrom', 'validUntil', 'kinematics', 'clampToTable', 'tableFingerprint')
+    def __init__(self, msg: GimbalMotionProfileMsg, timeDiff: typing.SupportsInt | typing.SupportsIndex = 0, onChange: bool = False) -> None:
+        """
+        Same as msg.recorder(timeDiff, onChange).
+        """
+    def __len__(self) -> int:
+        ...
+    def clear(self) -> None:
+        """
+        Drop every sample.
+        """
+    def sample(self, i: typing.SupportsInt | typing.SupportsIndex) -> GimbalMotionProfileMsgPayload:
+        """
+        Copy of the payload of sample i (negative counts from the end).
+        """
+    def size(self) -> int:
+        ...
+    def times(self) -> numpy.typing.NDArray[numpy.uint64]:
+        """
+        [ns] tick time of each sample (uint64 array).
+        """
+    def timesWritten(self) -> numpy.typing.NDArray[numpy.uint64]:
+        """
+        [ns] the message's timeWritten at each sample (uint64 array).
+        """
+    def updateTimeInterval(self, timeDiff: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def clampToTable(self) -> numpy.typing.NDArray[numpy.int32]:
+        """
+        [-] 1: angles beyond the table hold its edge (one row per sample)
+        """
+    @property
+    def inMsg(self) -> GimbalMotionProfileMsgReader:
+        ...
+    @property
+    def kinematics(self) -> numpy.typing.NDArray[numpy.int32]:
+        """
+        [-] 0 step geodesic, 1 table (one row per sample)
+        """
+    @property
+    def onChange(self) -> bool:
+        ...
+    @property
+    def tableFingerprint(self) -> numpy.typing.NDArray[numpy.uint64]:
+        """
+        [-] fingerprint of the table used (one row per sample)
+        """
+    @property
+    def timeInterval(self) -> int:
+        """
+        [ns] recording interval.
+        """
+    @property
+    def validFrom(self) -> numpy.typing.NDArray[numpy.uint64]:
+        """
+        [ns] start of the window (one row per sample)
+        """
+    @property
+    def validUntil(self) -> numpy.typing.NDArray[numpy.uint64]:
+        """
+        [ns] end of the window (one row per sample)
+        """
 class HubDynamicsMsgPayload:
     """
     Hub + prescribed-body dynamics outputs.
@@ -2266,12 +2476,52 @@ class HubDynamicsMsgPayload:
     def P_N(self, arg1: typing.Any) -> None:
         ...
     @property
+    def jointPower(self) -> float:
+        """
+        [W] L . omega_PM_P
+        """
+    @jointPower.setter
+    def jointPower(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def motor1Torque(self) -> float:
+        """
+        [N m] torque motor 1 supplies, J1 . L
+        """
+    @motor1Torque.setter
+    def motor1Torque(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def motor2Torque(self) -> float:
+        """
+        [N m] torque motor 2 supplies, J2 . L
+        """
+    @motor2Torque.setter
+    def motor2Torque(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def motorPower(self) -> float:
+        """
+        [W] tau1 thetaDot1 + tau2 thetaDot2
+        """
+    @motorPower.setter
+    def motorPower(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def mountForce_B(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         [N] force of the mount on the hub, B
         """
     @mountForce_B.setter
     def mountForce_B(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def mountTorquePntP_P(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [N m] torque of the mount on the platform about P, P components
+        """
+    @mountTorquePntP_P.setter
+    def mountTorquePntP_P(self, arg1: typing.Any) -> None:
         ...
     @property
     def mountTorque_B(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -2388,7 +2638,7 @@ class HubDynamicsMsgRecorder(SysModel):
     """
     Recorder of a HubDynamicsMsg (a SysModel: add it to a task).
     """
-    _fields: typing.ClassVar[tuple] = ('P_N', 'H_N', 'H_C_N', 'rotKineticEnergy', 'orbKineticEnergy', 'sigma_PN', 'omega_PN_P', 'mountForce_B', 'mountTorque_B')
+    _fields: typing.ClassVar[tuple] = ('P_N', 'H_N', 'H_C_N', 'rotKineticEnergy', 'orbKineticEnergy', 'sigma_PN', 'omega_PN_P', 'mountForce_B', 'mountTorque_B', 'mountTorquePntP_P', 'motor1Torque', 'motor2Torque', 'motorPower', 'jointPower')
     def __init__(self, msg: HubDynamicsMsg, timeDiff: typing.SupportsInt | typing.SupportsIndex = 0, onChange: bool = False) -> None:
         """
         Same as msg.recorder(timeDiff, onChange).
@@ -2434,9 +2684,34 @@ class HubDynamicsMsgRecorder(SysModel):
     def inMsg(self) -> HubDynamicsMsgReader:
         ...
     @property
+    def jointPower(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [W] L . omega_PM_P (one row per sample)
+        """
+    @property
+    def motor1Torque(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [N m] torque motor 1 supplies, J1 . L (one row per sample)
+        """
+    @property
+    def motor2Torque(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [N m] torque motor 2 supplies, J2 . L (one row per sample)
+        """
+    @property
+    def motorPower(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [W] tau1 thetaDot1 + tau2 thetaDot2 (one row per sample)
+        """
+    @property
     def mountForce_B(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         [N] force of the mount on the hub, B (one row per sample)
+        """
+    @property
+    def mountTorquePntP_P(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [N m] torque of the mount on the platform about P, P components (one row per sample)
         """
     @property
     def mountTorque_B(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -3219,8 +3494,53 @@ class MotorStepCountsMsgRecorder(SysModel):
         """
 class StepController(SysModel):
     """
-    Sequential actuation of two stepper motors (see docs/stepper.md).
+    Sequential or simultaneous actuation of two stepper motors (see docs/stepper.md).
     """
+    class MotorOrder:
+        """
+        Members:
+        
+          kSequential
+        
+          kSimultaneous
+        """
+        __members__: typing.ClassVar[dict[str, StepController.MotorOrder]]
+        kSequential: typing.ClassVar[StepController.MotorOrder]
+        kSimultaneous: typing.ClassVar[StepController.MotorOrder]
+        @typing.overload
+        def __eq__(self, other: StepController.MotorOrder) -> bool:
+            ...
+        @typing.overload
+        def __eq__(self, other: typing.Any) -> bool:
+            ...
+        def __getstate__(self) -> int:
+            ...
+        def __hash__(self) -> int:
+            ...
+        def __index__(self) -> int:
+            ...
+        def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+            ...
+        def __int__(self) -> int:
+            ...
+        @typing.overload
+        def __ne__(self, other: StepController.MotorOrder) -> bool:
+            ...
+        @typing.overload
+        def __ne__(self, other: typing.Any) -> bool:
+            ...
+        def __repr__(self) -> str:
+            ...
+        def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+            ...
+        def __str__(self) -> str:
+            ...
+        @property
+        def name(self) -> str:
+            ...
+        @property
+        def value(self) -> int:
+            ...
     class Config:
         """
         Set before Reset; read-only afterwards.
@@ -3230,7 +3550,7 @@ class StepController(SysModel):
         @property
         def firstMotor(self) -> int:
             """
-            motor that moves first: 1 or 2
+            motor that moves first: 1 or 2 (kSequential)
             """
         @firstMotor.setter
         def firstMotor(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -3260,6 +3580,14 @@ class StepController(SysModel):
         def motor2Steps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
             ...
         @property
+        def order(self) -> StepController.MotorOrder:
+            """
+            kSequential (firstMotor, then the other) or kSimultaneous (both at once)
+            """
+        @order.setter
+        def order(self, arg0: StepController.MotorOrder) -> None:
+            ...
+        @property
         def stepAngle(self) -> float:
             """
             [rad] step angle of the tip/tilt mode and the plan check
@@ -3270,7 +3598,7 @@ class StepController(SysModel):
         @property
         def table(self) -> ...:
             """
-            LookupTable of the tip/tilt mode (a copy is kept; None to clear)
+            LookupTable of the tip/tilt mode and the plan check (shared, not copied; None to clear)
             """
         @table.setter
         def table(self, arg1: ...) -> None:
@@ -3286,8 +3614,11 @@ class StepController(SysModel):
           kFirst
         
           kSecond
+        
+          kBoth
         """
         __members__: typing.ClassVar[dict[str, StepController.Phase]]
+        kBoth: typing.ClassVar[StepController.Phase]
         kFirst: typing.ClassVar[StepController.Phase]
         kIdle: typing.ClassVar[StepController.Phase]
         kSecond: typing.ClassVar[StepController.Phase]
@@ -3633,6 +3964,106 @@ class GimbalStep:
     @property
     def step(self) -> MotionStep:
         ...
+class GimbalKinematics:
+    """
+    Kinematic model of the gimbal.
+    
+    Members:
+    
+      kStepGeodesic
+    
+      kTable
+    """
+    __members__: typing.ClassVar[dict[str, GimbalKinematics]]
+    kStepGeodesic: typing.ClassVar[GimbalKinematics]
+    kTable: typing.ClassVar[GimbalKinematics]
+    @typing.overload
+    def __eq__(self, other: GimbalKinematics) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: GimbalKinematics) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class MotorPairKinematics:
+    """
+    Both motors at one instant.
+    """
+    @property
+    def theta(self) -> typing.Annotated[list[float], "FixedSize(2)"]:
+        """
+        [rad] (motor 1, motor 2)
+        """
+    @property
+    def thetaDDot(self) -> typing.Annotated[list[float], "FixedSize(2)"]:
+        """
+        [rad/s^2]
+        """
+    @property
+    def thetaDot(self) -> typing.Annotated[list[float], "FixedSize(2)"]:
+        """
+        [rad/s]
+        """
+class GimbalMotionState:
+    """
+    Rotation, Jacobian columns and motors at one instant.
+    """
+    @property
+    def J1_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [rad/rad] d omega_PM_P / d thetaDot1
+        """
+    @property
+    def J2_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [rad/rad] d omega_PM_P / d thetaDot2
+        """
+    @property
+    def motors(self) -> MotorPairKinematics:
+        ...
+    @property
+    def rotation(self) -> RotationState:
+        ...
+class NodeCrossing:
+    """
+    A table node crossed inside a step.
+    """
+    @property
+    def node(self) -> int:
+        """
+        index in the motor's node list
+        """
+    @property
+    def tau(self) -> float:
+        """
+        [s] time since the step's start
+        """
 class GimbalProfiler(SysModel):
     """
     Two-axis lookup-table gimbal driven by two stepper motors, from their profiles (kProfile) or their states (kState); see docs/gimbal.md.
@@ -3734,6 +4165,14 @@ class GimbalProfiler(SysModel):
         def __init__(self) -> None:
             ...
         @property
+        def kinematics(self) -> GimbalKinematics:
+            """
+            GimbalKinematics.kStepGeodesic (the paper's, sequential) or kTable (the table at the instantaneous angles, exact rates, both motors at once)
+            """
+        @kinematics.setter
+        def kinematics(self, arg0: GimbalKinematics) -> None:
+            ...
+        @property
         def limitAction(self) -> GimbalProfiler.LimitAction:
             """
             kReject (raise) or kFlag (count)
@@ -3811,6 +4250,9 @@ class GimbalProfiler(SysModel):
         ...
     @property
     def gimbalAnglesOutMsg(self) -> GimbalAnglesMsg:
+        ...
+    @property
+    def gimbalMotionProfileOutMsg(self) -> GimbalMotionProfileMsg:
         ...
     @property
     def motor1InMsg(self) -> StepperMotorMsgReader:
@@ -4113,6 +4555,38 @@ class PrescribedState:
     def dcm_PM(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 3]"]) -> None:
         ...
     @property
+    def jointAxis1_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [rad/rad] Jacobian column of joint 1 (omega_PM_P = sum axis_i rate_i)
+        """
+    @jointAxis1_P.setter
+    def jointAxis1_P(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+        ...
+    @property
+    def jointAxis2_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [rad/rad]
+        """
+    @jointAxis2_P.setter
+    def jointAxis2_P(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+        ...
+    @property
+    def jointRate1(self) -> float:
+        """
+        [rad/s]
+        """
+    @jointRate1.setter
+    def jointRate1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def jointRate2(self) -> float:
+        """
+        [rad/s]
+        """
+    @jointRate2.setter
+    def jointRate2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def omegaPrime_PM_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
         [rad/s^2]
@@ -4410,9 +4884,34 @@ class HubOutputs:
     def accel(self) -> HubAccelerations:
         ...
     @property
+    def jointPower(self) -> float:
+        """
+        [W] mountTorquePntP_P . omega_PM_P
+        """
+    @property
+    def jointTorque1(self) -> float:
+        """
+        [N m] jointAxis1_P . L
+        """
+    @property
+    def jointTorque2(self) -> float:
+        """
+        [N m] jointAxis2_P . L
+        """
+    @property
+    def jointTorquePower(self) -> float:
+        """
+        [W] jointTorque1 jointRate1 + jointTorque2 jointRate2
+        """
+    @property
     def mountForce_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
         [N] on the hub
+        """
+    @property
+    def mountTorquePntP_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [N m] on the platform, about P, P components
         """
     @property
     def mountTorque_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
@@ -4499,6 +4998,11 @@ class IntegrationStats:
         """
         RK4 steps, sub-steps included
         """
+    @property
+    def velocityJumps(self) -> int:
+        """
+        breakpoints where the prescribed velocity jumped (impulse applied)
+        """
 class HubPropagator:
     """
     Model, state and time advanced by fixed RK4 steps (no scheduler).
@@ -4542,6 +5046,14 @@ class SpacecraftHubDynamics(SysModel):
         couplingMode: CouplingMode
         dynamics: HubDynamicsConfig
         def __init__(self) -> None:
+            ...
+        @property
+        def gimbalTable(self) -> LookupTable:
+            """
+            LookupTable of gimbalMotionProfileInMsg (shared with the profiler, not copied)
+            """
+        @gimbalTable.setter
+        def gimbalTable(self, arg1: LookupTable) -> None:
             ...
         @property
         def omega_BN_BInit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
@@ -4628,6 +5140,9 @@ class SpacecraftHubDynamics(SysModel):
         ...
     @property
     def extForceTorqueInMsg(self) -> ExtForceTorqueMsgReader:
+        ...
+    @property
+    def gimbalMotionProfileInMsg(self) -> GimbalMotionProfileMsgReader:
         ...
     @property
     def hubDynamicsOutMsg(self) -> HubDynamicsMsg:
@@ -4724,6 +5239,10 @@ def evaluateGimbalMany(table: LookupTable, motion1: StepperMotion, motion2: Step
     """
     evaluateGimbal at an array of times [ns]: dict of numpy arrays sigma_PM (N, 3), omega_PM_P, omegaPrime_PM_P, tipTilt (N, 4: tip, tilt, tipDot, tiltDot) and theta (N, 2).
     """
+def evaluateGimbalMotion(table: LookupTable, kinematics: GimbalKinematics, m1: StepperMotion, m2: StepperMotion, t: typing.SupportsInt | typing.SupportsIndex, limit: Limit = ..., clampToTable: bool = False) -> GimbalMotionState:
+    """
+    Gimbal at t [ns] (integer) in either kinematic model, with the Jacobian columns.
+    """
 def evaluateMotion(motion: StepperMotion, t: typing.SupportsInt | typing.SupportsIndex, limit: Limit = ...) -> StepperKinematics:
     """
     Kinematics of the described motion at t [ns].
@@ -4739,6 +5258,10 @@ def findAngleLimitViolation(table: LookupTable, theta1: typing.SupportsFloat | t
 def findLimitViolation(table: LookupTable, motion1: StepperMotion, motion2: StepperMotion, limits: TipTiltLimits) -> str | None:
     """
     Message of the first place the motion leaves the limits or the table, else None.
+    """
+def findTableLimitViolation(table: LookupTable, m1: StepperMotion, m2: StepperMotion, limits: TipTiltLimits) -> str | None:
+    """
+    Message if the (simultaneous) motion in table kinematics leaves the table or the limits, else None.
     """
 def gimbalFromMotorStates(table: LookupTable, theta1: typing.SupportsFloat | typing.SupportsIndex, thetaDot1: typing.SupportsFloat | typing.SupportsIndex, thetaDDot1: typing.SupportsFloat | typing.SupportsIndex, theta2: typing.SupportsFloat | typing.SupportsIndex, thetaDot2: typing.SupportsFloat | typing.SupportsIndex, thetaDDot2: typing.SupportsFloat | typing.SupportsIndex, clampToTable: bool = False) -> GimbalState:
     """
@@ -4860,6 +5383,10 @@ def stepCountsForTipTilt(table: LookupTable, tipRef_rad: typing.SupportsFloat | 
     """
     Whole step counts (Eq. 1 rounded) and the pointing residual.
     """
+def stepNodeCrossings(nodes: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], thetaStart: typing.SupportsFloat | typing.SupportsIndex, thetaEnd: typing.SupportsFloat | typing.SupportsIndex, duration: typing.SupportsInt | typing.SupportsIndex) -> list[NodeCrossing]:
+    """
+    Nodes [rad] crossed strictly inside a step of duration [ns], with their instants.
+    """
 def stepSegment(table: LookupTable, motor: typing.SupportsInt | typing.SupportsIndex, thetaStart: typing.SupportsFloat | typing.SupportsIndex, thetaEnd: typing.SupportsFloat | typing.SupportsIndex, otherTheta: typing.SupportsFloat | typing.SupportsIndex, t0: typing.SupportsFloat | typing.SupportsIndex, duration: typing.SupportsFloat | typing.SupportsIndex, clampToTable: bool = False) -> RotationSegment:
     ...
 def stepsMeeting(motion: StepperMotion, t0: typing.SupportsInt | typing.SupportsIndex, t1: typing.SupportsInt | typing.SupportsIndex) -> StepRange:
@@ -4873,6 +5400,10 @@ def stopIfCommandedAt(motion: StepperMotion, t: typing.SupportsInt | typing.Supp
 def tableColumnAliases() -> dict:
     """
     dict role -> accepted (normalised) header names.
+    """
+def tableFingerprint(table: LookupTable) -> int:
+    """
+    64-bit fingerprint of a table's nodes and values.
     """
 def tableRateAxis(table: LookupTable, motor: typing.SupportsInt | typing.SupportsIndex, theta1: typing.SupportsFloat | typing.SupportsIndex, theta2: typing.SupportsFloat | typing.SupportsIndex, direction: typing.SupportsInt | typing.SupportsIndex, clampToTable: bool = False) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
     """

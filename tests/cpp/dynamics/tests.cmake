@@ -9,4 +9,5 @@ gimbalkit_add_test_suite(gk_test_dynamics LIBS gk_dynamics SOURCES
 )
 gimbalkit_add_test_suite(gk_test_hub_dynamics_module LIBS gk_modules SOURCES
   dynamics/test_hub_dynamics_module.cpp
+  dynamics/test_gimbal_coupling.cpp
 )

@@ -9,4 +9,5 @@ gimbalkit_add_test_suite(gk_test_gimbal LIBS gk_modules SOURCES
   gimbal/test_gimbal_profiler.cpp
   gimbal/test_gimbal_motor_state.cpp
   gimbal/test_gimbal_time.cpp
+  gimbal/test_table_kinematics.cpp
 )

@@ -319,5 +319,91 @@ TEST(StepController, WholePlanIsCheckedAgainstTheLimitsBeforeAnyMotion) {
   EXPECT_THROW(bad.reset(), std::invalid_argument);
 }
 
+TEST(StepController, SimultaneousCommandsBothAtOnceWithUnequalCountsAndTimes) {
+  Chain c(0.5 * kDeg, 1.0);
+  c.m2.config.stepTime = 0.7;  // the motors' steps need not have equal times
+  c.ctrl.config.order = StepController::MotorOrder::kSimultaneous;
+  c.ctrl.config.motor1Steps = 10;
+  c.ctrl.config.motor2Steps = -6;
+  c.reset();
+  c.run(3 * kSec, 100 * kMs);
+  EXPECT_EQ(c.ctrl.state().phase, StepController::Phase::kBoth);
+  for (uint64_t t = 3 * kSec + 100 * kMs; t <= 15 * kSec; t += 100 * kMs) c.tick(t);
+  EXPECT_EQ(firstStart(c.m1), 0u);
+  EXPECT_EQ(firstStart(c.m2), 0u);
+  EXPECT_EQ(lastEnd(c.m1), 10 * kSec);
+  EXPECT_EQ(lastEnd(c.m2), 6 * 700 * kMs);
+  EXPECT_NEAR(c.m1.stepperMotorOutMsg.read().theta, 5.0 * kDeg, kTolClosedForm);
+  EXPECT_NEAR(c.m2.stepperMotorOutMsg.read().theta, -3.0 * kDeg, kTolClosedForm);
+  EXPECT_EQ(c.ctrl.state().phase, StepController::Phase::kIdle);
+  EXPECT_EQ(c.ctrl.state().commandsWritten, 2);
+}
+
+TEST(StepController, SimultaneousPlanIsCheckedAlongTheActualPath) {
+  // Sequentially, motor 1 alone tilts the gimbal to about 30 deg; together the motors keep the
+  // tilt near 0 on the default table: a 10 deg tilt limit passes simultaneously only.
+  TipTiltLimits limits;
+  limits.tiltMin = -10 * kDeg;
+  limits.tiltMax = 10 * kDeg;
+  for (const auto order :
+       {StepController::MotorOrder::kSimultaneous, StepController::MotorOrder::kSequential}) {
+    Chain c(0.5 * kDeg, 1.0);
+    c.ctrl.config.order = order;
+    c.ctrl.config.motor1Steps = 256;
+    c.ctrl.config.motor2Steps = 256;
+    c.ctrl.config.table = shippedTable();
+    c.ctrl.config.stepAngle = 0.5 * kDeg;
+    c.ctrl.config.limits = limits;
+    c.reset();
+    if (order == StepController::MotorOrder::kSimultaneous) {
+      EXPECT_NO_THROW(c.tick(0));
+      EXPECT_EQ(c.ctrl.state().commandsWritten, 2);
+    } else {
+      EXPECT_THROW(c.tick(0), std::invalid_argument);
+      EXPECT_EQ(c.ctrl.state().commandsWritten, 0);
+    }
+  }
+  // A limit the simultaneous path crosses is named there.
+  Chain c(0.5 * kDeg, 1.0);
+  c.ctrl.config.order = StepController::MotorOrder::kSimultaneous;
+  c.ctrl.config.motor1Steps = 256;
+  c.ctrl.config.motor2Steps = 256;
+  c.ctrl.config.table = shippedTable();
+  c.ctrl.config.stepAngle = 0.5 * kDeg;
+  limits.tipMin = 0.0;
+  c.ctrl.config.limits = limits;
+  c.reset();
+  try {
+    c.tick(0);
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("both motors at once"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("leaves the limits"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(c.ctrl.state().commandsWritten, 0);
+}
+
+TEST(StepController, SimultaneousTipTiltReference) {
+  Chain c(0.5 * kDeg, 1.0);
+  Message<GimbalTipTiltRefMsgPayload> ref;
+  GimbalTipTiltRefMsgPayload r;
+  r.tipRef = -20.0 * kDeg;
+  r.tiltRef = 3.0 * kDeg;
+  ref.write(r, 0, 0);
+  c.ctrl.tipTiltRefInMsg.subscribeTo(&ref);
+  c.ctrl.config.order = StepController::MotorOrder::kSimultaneous;
+  c.ctrl.config.table = shippedTable();
+  c.ctrl.config.stepAngle = 0.5 * kDeg;
+  c.reset();
+  c.run(260 * kSec, kSec);
+  const StepCountSolution& sol = c.ctrl.state().solution;
+  ASSERT_TRUE(c.ctrl.state().hasSolution);
+  EXPECT_GT(sol.steps1, 0);
+  EXPECT_GT(sol.steps2, 0);
+  EXPECT_EQ(firstStart(c.m2), 0u);
+  EXPECT_NEAR(c.m1.stepperMotorOutMsg.read().theta, sol.theta1Final, kTolClosedForm);
+  EXPECT_NEAR(c.m2.stepperMotorOutMsg.read().theta, sol.theta2Final, kTolClosedForm);
+}
+
 }  // namespace
 }  // namespace gimbalkit

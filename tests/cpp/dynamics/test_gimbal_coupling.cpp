@@ -1,0 +1,230 @@
+// The whole chain in the scheduler with the gimbal motion profile (issue 14): StepController
+// (simultaneous or sequential) -> StepperMotor x2 -> GimbalProfiler (table or step-geodesic
+// kinematics) -> SpacecraftHubDynamics, exactly coupled through GimbalMotionProfileMsgPayload.
+// Momentum conservation (free hub, fuzzed frames), the paper's maneuver done simultaneously, node
+// crossings while turning (velocity jumps), and the motor torques' power.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+#include <string>
+
+#include "../gimbal/gimbal_test_util.h"
+#include "dynamics_test_util.h"
+#include "framework/scheduler.h"
+#include "modules/gimbal_profiler.h"
+#include "modules/hub_dynamics_module.h"
+#include "modules/step_controller.h"
+#include "modules/stepper_motor.h"
+
+namespace gimbalkit {
+namespace {
+
+using test::kDeg;
+
+constexpr double kTolMomentum = 1e-11;  // relative to the platform's peak relative momentum
+constexpr double kTolPower = 1e-12;     // motor power vs joint power, relative to the peak
+constexpr double kTolEndAttitude = 1e-14;
+
+struct ChainOptions {
+  GimbalKinematics kinematics{GimbalKinematics::kTable};
+  StepController::MotorOrder order{StepController::MotorOrder::kSimultaneous};
+  std::shared_ptr<const LookupTable> table{};
+  std::shared_ptr<const LookupTable> hubTable{};  // the dynamics' table (default: table)
+  double stepAngle{0.5 * kDeg};
+  double stepTime{1.0};  // [s]
+  double theta0[2]{0.0, 0.0};
+  int steps[2]{256, 256};
+  uint64_t profilerPeriod{100'000'000};
+  uint64_t dynamicsPeriod{50'000'000};
+  HubDynamicsConfig dynamics{};
+  Vec3 sigma_BN{Vec3::Zero()};
+};
+
+struct Chain {
+  Simulation sim;
+  StepController controller;
+  StepperMotor motor1, motor2;
+  GimbalProfiler profiler;
+  SpacecraftHubDynamics hub;
+
+  explicit Chain(const ChainOptions& o) {
+    controller.ModelTag = "ctrl";
+    controller.config.order = o.order;
+    controller.config.motor1Steps = o.steps[0];
+    controller.config.motor2Steps = o.steps[1];
+    StepperMotor* ms[2] = {&motor1, &motor2};
+    for (int k = 0; k < 2; ++k) {
+      ms[k]->config.thetaInit = o.theta0[k];
+      ms[k]->config.stepAngle = o.stepAngle;
+      ms[k]->config.stepTime = o.stepTime;
+      ms[k]->motorStepCommandInMsg.subscribeTo(k == 0 ? &controller.motor1StepCommandOutMsg
+                                                      : &controller.motor2StepCommandOutMsg);
+    }
+    controller.motor1ProfileInMsg.subscribeTo(&motor1.stepperMotorProfileOutMsg);
+    controller.motor2ProfileInMsg.subscribeTo(&motor2.stepperMotorProfileOutMsg);
+    profiler.config.table = o.table;
+    profiler.config.kinematics = o.kinematics;
+    profiler.config.profileHorizon =
+        1e-9 * static_cast<double>(o.profilerPeriod + o.dynamicsPeriod);
+    profiler.motor1ProfileInMsg.subscribeTo(&motor1.stepperMotorProfileOutMsg);
+    profiler.motor2ProfileInMsg.subscribeTo(&motor2.stepperMotorProfileOutMsg);
+    hub.config.dynamics = o.dynamics;
+    hub.config.sigma_BNInit = o.sigma_BN;
+    hub.config.gimbalTable = o.hubTable ? o.hubTable : o.table;
+    hub.gimbalMotionProfileInMsg.subscribeTo(&profiler.gimbalMotionProfileOutMsg);
+    hub.prescribedTranslationInMsg.subscribeTo(&profiler.prescribedTranslationOutMsg);
+    sim.CreateNewProcess("fsw", 10).addTask(sim.CreateNewTask("profiler", o.profilerPeriod));
+    sim.CreateNewProcess("dyn", 0).addTask(sim.CreateNewTask("dynamics", o.dynamicsPeriod));
+    sim.AddModelToTask("profiler", &controller, 40);
+    sim.AddModelToTask("profiler", &motor1, 30);
+    sim.AddModelToTask("profiler", &motor2, 29);
+    sim.AddModelToTask("profiler", &profiler, 20);
+    sim.AddModelToTask("dynamics", &hub);
+    sim.InitializeSimulation();
+  }
+};
+
+struct RunStats {
+  double hDrift{0.0};     // max |H_N(t) - H_N(0)| [kg m^2/s]
+  double pDrift{0.0};     // max |P_N(t) - P_N(0)| [kg m/s]
+  double pPeak{0.0};      // peak |m_hub v_BN_N| (the hub starts at rest) [kg m/s]
+  double hRelPeak{0.0};   // peak |I_hub omega_BN| (the hub starts at rest): momentum exchanged
+  double powerGap{0.0};   // max |motorPower - jointPower| [W]
+  double powerPeak{0.0};  // max |jointPower| [W]
+  double torquePeak{0.0};
+};
+
+// Runs the chain to tEnd [ns] in ticks of `every`, comparing the outputs with those at 0.
+RunStats run(Chain& c, uint64_t tEnd, uint64_t every) {
+  RunStats s;
+  const HubOutputs o0 = c.hub.state().outputs;
+  for (uint64_t t = every; t <= tEnd; t += every) {
+    c.sim.ConfigureStopTime(t);
+    c.sim.ExecuteSimulation();
+    const HubOutputs& o = c.hub.state().outputs;
+    const HubDynamicsMsgPayload& hd = c.hub.hubDynamicsOutMsg.read();
+    s.hDrift = std::max(s.hDrift, (o.H_N - o0.H_N).norm());
+    s.pDrift = std::max(s.pDrift, (o.P_N - o0.P_N).norm());
+    s.pPeak = std::max(s.pPeak, c.hub.model().config().hub.mHub * c.hub.state().hub.v_BN_N.norm());
+    s.hRelPeak = std::max(
+        s.hRelPeak, (c.hub.model().config().hub.IHubPntBc_B * c.hub.state().hub.omega_BN_B).norm());
+    s.powerGap = std::max(s.powerGap, std::abs(hd.motorPower - hd.jointPower));
+    s.powerPeak = std::max(s.powerPeak, std::abs(hd.jointPower));
+    s.torquePeak = std::max({s.torquePeak, std::abs(hd.motor1Torque), std::abs(hd.motor2Torque)});
+  }
+  return s;
+}
+
+HubDynamicsConfig fuzzedFree(unsigned seed) {
+  std::mt19937 rng(seed);
+  HubDynamicsConfig c = testing::randomConfig(rng);
+  c.mu = 0.0;
+  return c;
+}
+
+TEST(GimbalCoupling, PaperManeuverSimultaneouslyEndsAt256sAndConservesMomentum) {
+  ChainOptions o;
+  o.table = std::make_shared<const LookupTable>(test::defaultTable());
+  o.dynamics = fuzzedFree(3);
+  o.sigma_BN = Vec3(0.1, -0.2, 0.3);
+  o.dynamicsPeriod = 25'000'000;  // RK4's truncation: 1.9e-12 of the exchange at 50 ms
+  // Debug builds (sanitizers) run Eigen unoptimised: the first 16 steps there.
+  const int steps = testing::kSlowBuild ? 16 : 256;
+  o.steps[0] = o.steps[1] = steps;
+  Chain c(o);
+  const uint64_t end = static_cast<uint64_t>(steps) * 1'000'000'000ull;
+  const RunStats s = run(c, end + 1'000'000'000ull, 500'000'000ull);
+  // Both motors end together, at 256 s, at the table's value at (128, 128) deg.
+  EXPECT_EQ(motionEndTime(motionFromPayload(c.motor1.stepperMotorProfileOutMsg.read())), end);
+  EXPECT_EQ(motionEndTime(motionFromPayload(c.motor2.stepperMotorProfileOutMsg.read())), end);
+  const double thEnd = steps * 0.5 * kDeg;
+  const GimbalState& g = c.profiler.state().output;
+  EXPECT_EQ(g.theta1, thEnd);
+  EXPECT_EQ(g.theta2, thEnd);
+  EXPECT_LE(test::maxAbs(g.rotation.dcm_PM - o.table->dcm(thEnd, thEnd)), kTolEndAttitude);
+  EXPECT_GT(s.hRelPeak, 1e-4);
+  EXPECT_LE(s.hDrift, kTolMomentum * s.hRelPeak);
+  EXPECT_GT(s.pPeak, 1e-5);
+  EXPECT_LE(s.pDrift, kTolMomentum * s.pPeak);
+  EXPECT_GT(s.powerPeak, 0.0);
+  EXPECT_LE(s.powerGap, kTolPower * s.powerPeak + 1e-300);
+  std::printf(
+      "simultaneous paper maneuver (%d steps): |dH| = %.2e (peak exchange %.2e), "
+      "|dP| = %.2e, peak |tau| = %.3e N m, power gap %.2e of %.2e W\n",
+      steps, s.hDrift, s.hRelPeak, s.pDrift, s.torquePeak, s.powerGap, s.powerPeak);
+}
+
+TEST(GimbalCoupling, StepsStraddlingNodesJumpTheHubVelocityAndConserveMomentum) {
+  ChainOptions o;
+  o.table = std::make_shared<const LookupTable>(test::randomSmoothTable(41));
+  o.dynamics = fuzzedFree(7);
+  o.sigma_BN = Vec3(-0.3, 0.2, 0.1);
+  o.stepAngle = 1.3 * kDeg;  // does not divide the 2-8 deg cells: crossings while turning
+  o.stepTime = 0.37;
+  const auto& n1 = o.table->motor1Nodes();
+  const auto& n2 = o.table->motor2Nodes();
+  o.theta0[0] = n1.front() + 0.3 * kDeg;
+  o.theta0[1] = n2.back() - 0.2 * kDeg;
+  o.steps[0] = 12;
+  o.steps[1] = -9;
+  o.profilerPeriod = 30'000'000;
+  o.dynamicsPeriod = 2'500'000;  // the motion is fast: RK4's truncation ~h^4
+  Chain c(o);
+  const RunStats s = run(c, 5'000'000'000ull, 100'000'000ull);
+  EXPECT_GT(c.hub.state().stats.velocityJumps, 5u);
+  EXPECT_GT(s.hRelPeak, 1e-4);
+  EXPECT_LE(s.hDrift, kTolMomentum * s.hRelPeak);
+  EXPECT_LE(s.powerGap, kTolPower * s.powerPeak);
+  std::printf("straddling nodes: %llu velocity jumps, |dH| = %.2e of %.2e\n",
+              static_cast<unsigned long long>(c.hub.state().stats.velocityJumps), s.hDrift,
+              s.hRelPeak);
+}
+
+TEST(GimbalCoupling, SequentialStepGeodesicThroughTheMotionProfile) {
+  ChainOptions o;
+  o.table = std::make_shared<const LookupTable>(test::defaultTable());
+  o.kinematics = GimbalKinematics::kStepGeodesic;
+  o.order = StepController::MotorOrder::kSequential;
+  o.dynamics = fuzzedFree(9);
+  o.steps[0] = 6;
+  o.steps[1] = 5;
+  Chain c(o);
+  const RunStats s = run(c, 12'000'000'000ull, 100'000'000ull);
+  EXPECT_LE(s.hDrift, kTolMomentum * s.hRelPeak);
+  EXPECT_GT(s.powerPeak, 0.0);
+  EXPECT_LE(s.powerGap, kTolPower * s.powerPeak);
+  EXPECT_EQ(c.hub.state().stats.velocityJumps, 0u);  // rest-to-rest geodesics: no jump
+}
+
+TEST(GimbalCoupling, ATableOtherThanTheProfilersIsRejected) {
+  ChainOptions o;
+  o.table = std::make_shared<const LookupTable>(test::defaultTable());
+  o.steps[0] = o.steps[1] = 2;
+  o.hubTable = std::make_shared<const LookupTable>(test::randomSmoothTable(2));
+  try {
+    Chain c(o);
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("fingerprint"), std::string::npos) << e.what();
+  }
+}
+
+TEST(GimbalCoupling, SimultaneousOrderWithTheStepGeodesicSaysToUseTheTable) {
+  ChainOptions o;
+  o.table = std::make_shared<const LookupTable>(test::defaultTable());
+  o.kinematics = GimbalKinematics::kStepGeodesic;
+  o.steps[0] = o.steps[1] = 2;
+  Chain c(o);
+  c.sim.ConfigureStopTime(100'000'000);
+  try {
+    c.sim.ExecuteSimulation();
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("kTable"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace gimbalkit
