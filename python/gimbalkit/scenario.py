@@ -306,12 +306,15 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
     dyn.prescribedRotationInMsg.subscribeTo(profiler.prescribedRotationOutMsg)
     dyn.prescribedTranslationInMsg.subscribeTo(profiler.prescribedTranslationOutMsg)
     dyn.prescribedRotationProfileInMsg.subscribeTo(profiler.prescribedRotationProfileOutMsg)
-    # Both motors and the kinematic model (it takes precedence over the segment profile): exact
-    # in either model, and the motor torques need its Jacobian. The table is shared, not copied.
-    dyn.gimbalMotionProfileInMsg.subscribeTo(profiler.gimbalMotionProfileOutMsg)
-    c = dyn.config
-    c.gimbalTable = table
-    dyn.config = c
+    # Table kinematics: both motors and the table (it takes precedence over the segment profile,
+    # which that model does not write). The table is shared, not copied. The step geodesic keeps
+    # the segment profile, whose segments carry the moving motor and its angle, so the motor
+    # torques come out the same on either path at the segment path's speed.
+    if gim_c.kinematics == "table":
+        dyn.gimbalMotionProfileInMsg.subscribeTo(profiler.gimbalMotionProfileOutMsg)
+        c = dyn.config
+        c.gimbalTable = table
+        dyn.config = c
 
     sim.AddModelToTask("profilerTask", controller, 40)
     sim.AddModelToTask("profilerTask", motors[0], 30)

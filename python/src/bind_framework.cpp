@@ -130,7 +130,9 @@ void bindPayloads(py::module_& m) {
       .field("tf", &PRS::tf, "[ns] segment end")
       .field("sigma_P0M", &PRS::sigma_P0M, "[-] MRP of the attitude at t0 relative to M")
       .field("axis_P", &PRS::axis_P, "[-] unit rotation axis")
-      .field("phiRef", &PRS::phiRef, "[rad] principal angle covered over the segment");
+      .field("phiRef", &PRS::phiRef, "[rad] principal angle covered over the segment")
+      .field("joint", &PRS::joint, "[-] joint (motor) driving the segment: 1 or 2; 0 none")
+      .field("jointAngle", &PRS::jointAngle, "[rad] joint angle covered (nonzero for a joint)");
 
   using PRP = PrescribedRotationProfileMsgPayload;
   bindPayload<PRP>(m, "PrescribedRotationProfile",

@@ -83,13 +83,20 @@ void bindMath(py::module_& m) {
   py::class_<RotationSegment>(m, "RotationSegment",
                               "Rest-to-rest bang-bang rotation [P(t)M] = R(Phi(t), axis) [P0M].")
       .def(py::init([](double t0, double tf, const Mat3& dcm_P0M, const Vec3& axis_P,
-                       double phiRef) { return RotationSegment{t0, tf, dcm_P0M, axis_P, phiRef}; }),
-           py::arg("t0"), py::arg("tf"), py::arg("dcm_P0M"), py::arg("axis_P"), py::arg("phiRef"))
+                       double phiRef, int joint, double jointAngle) {
+             return RotationSegment{t0, tf, dcm_P0M, axis_P, phiRef, joint, jointAngle};
+           }),
+           py::arg("t0"), py::arg("tf"), py::arg("dcm_P0M"), py::arg("axis_P"), py::arg("phiRef"),
+           py::arg("joint") = 0, py::arg("jointAngle") = 0.0)
       .def_readwrite("t0", &RotationSegment::t0, "[s] start")
       .def_readwrite("tf", &RotationSegment::tf, "[s] end")
       .def_readwrite("dcm_P0M", &RotationSegment::dcm_P0M, "attitude at t0")
       .def_readwrite("axis_P", &RotationSegment::axis_P, "unit rotation axis")
       .def_readwrite("phiRef", &RotationSegment::phiRef, "[rad] angle covered")
+      .def_readwrite("joint", &RotationSegment::joint,
+                     "[-] joint driving the segment (gimbal motor 1 or 2; 0 none)")
+      .def_readwrite("jointAngle", &RotationSegment::jointAngle,
+                     "[rad] joint angle covered (nonzero when joint != 0)")
       .def("ts", &RotationSegment::ts, "[s] switch time");
   py::class_<RotationState>(m, "RotationState", "Prescribed rotation of P relative to M.")
       .def(py::init<>())

@@ -139,6 +139,13 @@ SegmentRotationSource::SegmentRotationSource(const Mat3& dcm_PM_initial,
     if (!std::isfinite(s.phiRef)) {
       throw std::invalid_argument(where + ".phiRef must be finite, got " + formatDouble(s.phiRef));
     }
+    if (s.joint < 0 || s.joint > 2 ||
+        (s.joint != 0 && !(std::isfinite(s.jointAngle) && s.jointAngle != 0.0))) {
+      throw std::invalid_argument(where + ": joint must be 0, 1 or 2 (got " +
+                                  std::to_string(s.joint) +
+                                  ") with a finite nonzero jointAngle when nonzero (got " +
+                                  formatDouble(s.jointAngle) + ")");
+    }
     requireDcm((where + ".dcm_P0M").c_str(), s.dcm_P0M);
     s.axis_P = normalizedAxis((where + ".axis_P").c_str(), s.axis_P);
     const double jump = (s.dcm_P0M - previousEnd).cwiseAbs().maxCoeff();
@@ -177,6 +184,18 @@ PrescribedState SegmentRotationSource::at(double t, Limit limit) const {
   out.sigma_PM = rot.sigma_PM;
   out.omega_PM_P = rot.omega_PM_P;
   out.omegaPrime_PM_P = rot.omegaPrime_PM_P;
+  const RotationSegment& seg = segments_[k];
+  if (seg.joint != 0) {  // the driving joint's Jacobian column and rate
+    const Vec3 J = (seg.phiRef / seg.jointAngle) * seg.axis_P;
+    const double rate = bangBangAt(seg.jointAngle, seg.t0, seg.tf, t, limit).xDot;
+    if (seg.joint == 1) {
+      out.jointAxis1_P = J;
+      out.jointRate1 = rate;
+    } else {
+      out.jointAxis2_P = J;
+      out.jointRate2 = rate;
+    }
+  }
   return out;
 }
 

@@ -98,6 +98,8 @@ struct PrescribedRotationSegmentPayload {
   double sigma_P0M[3]{};            //!< [-] MRP of the attitude at t0 relative to M
   double axis_P[3]{1.0, 0.0, 0.0};  //!< [-] unit rotation axis (same components in P0 and P)
   double phiRef{0.0};               //!< [rad] principal angle covered over the segment
+  int joint{0};            //!< [-] joint (motor) driving the segment: 1 or 2; 0 none
+  double jointAngle{0.0};  //!< [rad] joint angle covered (nonzero when joint != 0)
 };
 
 //! Analytic prescribed rotation over [validFrom, validUntil]: the attitude is sigma_PM_rest,

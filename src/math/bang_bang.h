@@ -51,6 +51,11 @@ struct RotationSegment {
   Mat3 dcm_P0M{Mat3::Identity()};  //!< attitude at t0
   Vec3 axis_P{Vec3::UnitX()};      //!< unit axis
   double phiRef{0.0};              //!< [rad] angle covered
+  //! The joint whose motion drives the segment (a gimbal motor: 1 or 2; 0: none), and the
+  //! joint angle it covers [rad] (nonzero when joint != 0): the joint's Jacobian column is
+  //! (phiRef / jointAngle) axis_P and its rate thetaDot = PhiDot jointAngle / phiRef.
+  int joint{0};
+  double jointAngle{0.0};
 
   //! Switch time (midpoint).
   double ts() const { return 0.5 * (t0 + tf); }

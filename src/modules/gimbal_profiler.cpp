@@ -256,6 +256,8 @@ void GimbalProfiler::step(uint64_t t) {
     store(dcmToMrpUnchecked(s.segment.dcm_P0M), out.sigma_P0M);  // a table attitude
     store(s.segment.axis_P, out.axis_P);
     out.phiRef = s.segment.phiRef;
+    out.joint = s.motor;
+    out.jointAngle = s.step.thetaEnd - s.step.thetaStart;
   }
   validatePrescribedProfile(prof, "GimbalProfiler.prescribedRotationProfileOutMsg");
 

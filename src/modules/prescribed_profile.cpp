@@ -7,6 +7,7 @@
 #include <string>
 
 #include "framework/sim_time.h"
+#include "math/format.h"
 
 namespace gimbalkit {
 namespace {
@@ -32,6 +33,8 @@ RotationSegment toSegment(const PrescribedRotationSegmentPayload& p) {
   s.dcm_P0M = mrpToDcm(vec(p.sigma_P0M));
   s.axis_P = vec(p.axis_P);
   s.phiRef = p.phiRef;
+  s.joint = p.joint;
+  s.jointAngle = p.jointAngle;
   return s;
 }
 
@@ -80,6 +83,14 @@ void validatePrescribedProfile(const PrescribedRotationProfileMsgPayload& profil
     if (!vec(s.sigma_P0M).allFinite() || !vec(s.axis_P).allFinite() || !std::isfinite(s.phiRef)) {
       throw std::invalid_argument(where() + " has a non-finite sigma_P0M, axis_P or phiRef");
     }
+    if (s.joint < 0 || s.joint > 2) {
+      throw std::invalid_argument(where() + ": joint must be 0 (none), 1 or 2, got " +
+                                  std::to_string(s.joint));
+    }
+    if (s.joint != 0 && !(std::isfinite(s.jointAngle) && s.jointAngle != 0.0)) {
+      throw std::invalid_argument(where() + ": jointAngle must be finite and nonzero for joint " +
+                                  std::to_string(s.joint) + ", got " + formatDouble(s.jointAngle));
+    }
     const double norm = vec(s.axis_P).norm();
     if (std::abs(norm - 1.0) > kProfileAxisNormTol) {
       std::ostringstream os;
@@ -122,6 +133,8 @@ PrescribedRotationProfileMsgPayload makePrescribedProfile(const std::vector<Rota
     store(dcmToMrp(segs[k].dcm_P0M), s.sigma_P0M);
     store(segs[k].axis_P, s.axis_P);
     s.phiRef = segs[k].phiRef;
+    s.joint = segs[k].joint;
+    s.jointAngle = segs[k].jointAngle;
   }
   validatePrescribedProfile(p, "makePrescribedProfile result");
   return p;

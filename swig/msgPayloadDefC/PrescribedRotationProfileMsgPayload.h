@@ -17,6 +17,8 @@ typedef struct {
     double sigma_P0M[3];  //!< [-] MRP of the attitude at t0 relative to M
     double axis_P[3];     //!< [-] unit rotation axis (same components in P0 and P)
     double phiRef;        //!< [rad] principal angle covered over the segment
+    int joint;            //!< [-] joint (gimbal motor) driving the segment: 1 or 2; 0 none
+    double jointAngle;    //!< [rad] joint angle covered (nonzero when joint != 0)
 } PrescribedRotationSegmentPayload;
 
 /*! @brief Analytic prescribed rotation over [validFrom, validUntil] (at rest outside segments) */

@@ -115,6 +115,8 @@ inline gimbalkit::PrescribedRotationProfileMsgPayload toGk(
     copy3(b.segments[k].sigma_P0M, g.segments[k].sigma_P0M);
     copy3(b.segments[k].axis_P, g.segments[k].axis_P);
     g.segments[k].phiRef = b.segments[k].phiRef;
+    g.segments[k].joint = b.segments[k].joint;
+    g.segments[k].jointAngle = b.segments[k].jointAngle;
   }
   return g;
 }
@@ -180,6 +182,8 @@ inline ::PrescribedRotationProfileMsgPayload toBsk(
     copy3(g.segments[k].sigma_P0M, b.segments[k].sigma_P0M);
     copy3(g.segments[k].axis_P, b.segments[k].axis_P);
     b.segments[k].phiRef = g.segments[k].phiRef;
+    b.segments[k].joint = g.segments[k].joint;
+    b.segments[k].jointAngle = g.segments[k].jointAngle;
   }
   return b;
 }

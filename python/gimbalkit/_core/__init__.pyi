@@ -70,7 +70,7 @@ class RotationSegment:
     """
     Rest-to-rest bang-bang rotation [P(t)M] = R(Phi(t), axis) [P0M].
     """
-    def __init__(self, t0: typing.SupportsFloat | typing.SupportsIndex, tf: typing.SupportsFloat | typing.SupportsIndex, dcm_P0M: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 3]"], axis_P: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], phiRef: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def __init__(self, t0: typing.SupportsFloat | typing.SupportsIndex, tf: typing.SupportsFloat | typing.SupportsIndex, dcm_P0M: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 3]"], axis_P: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], phiRef: typing.SupportsFloat | typing.SupportsIndex, joint: typing.SupportsInt | typing.SupportsIndex = 0, jointAngle: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
         ...
     def ts(self) -> float:
         """
@@ -91,6 +91,22 @@ class RotationSegment:
         """
     @dcm_P0M.setter
     def dcm_P0M(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 3]"]) -> None:
+        ...
+    @property
+    def joint(self) -> int:
+        """
+        [-] joint driving the segment (gimbal motor 1 or 2; 0 none)
+        """
+    @joint.setter
+    def joint(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def jointAngle(self) -> float:
+        """
+        [rad] joint angle covered (nonzero when joint != 0)
+        """
+    @jointAngle.setter
+    def jointAngle(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def phiRef(self) -> float:
@@ -2003,6 +2019,22 @@ class PrescribedRotationSegmentPayload:
         """
     @axis_P.setter
     def axis_P(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def joint(self) -> int:
+        """
+        [-] joint (motor) driving the segment: 1 or 2; 0 none
+        """
+    @joint.setter
+    def joint(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def jointAngle(self) -> float:
+        """
+        [rad] joint angle covered (nonzero for a joint)
+        """
+    @jointAngle.setter
+    def jointAngle(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def phiRef(self) -> float:

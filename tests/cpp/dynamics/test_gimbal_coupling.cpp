@@ -40,6 +40,7 @@ struct ChainOptions {
   uint64_t dynamicsPeriod{50'000'000};
   HubDynamicsConfig dynamics{};
   Vec3 sigma_BN{Vec3::Zero()};
+  bool viaSegments{false};  // the dynamics reads the segment profile (step geodesic only)
 };
 
 struct Chain {
@@ -73,7 +74,11 @@ struct Chain {
     hub.config.dynamics = o.dynamics;
     hub.config.sigma_BNInit = o.sigma_BN;
     hub.config.gimbalTable = o.hubTable ? o.hubTable : o.table;
-    hub.gimbalMotionProfileInMsg.subscribeTo(&profiler.gimbalMotionProfileOutMsg);
+    if (o.viaSegments) {
+      hub.prescribedRotationProfileInMsg.subscribeTo(&profiler.prescribedRotationProfileOutMsg);
+    } else {
+      hub.gimbalMotionProfileInMsg.subscribeTo(&profiler.gimbalMotionProfileOutMsg);
+    }
     hub.prescribedTranslationInMsg.subscribeTo(&profiler.prescribedTranslationOutMsg);
     sim.CreateNewProcess("fsw", 10).addTask(sim.CreateNewTask("profiler", o.profilerPeriod));
     sim.CreateNewProcess("dyn", 0).addTask(sim.CreateNewTask("dynamics", o.dynamicsPeriod));
@@ -196,6 +201,52 @@ TEST(GimbalCoupling, SequentialStepGeodesicThroughTheMotionProfile) {
   EXPECT_GT(s.powerPeak, 0.0);
   EXPECT_LE(s.powerGap, kTolPower * s.powerPeak);
   EXPECT_EQ(c.hub.state().stats.velocityJumps, 0u);  // rest-to-rest geodesics: no jump
+}
+
+// The default sequential chain reads the segment profile (the paper's speed); its segments carry
+// the moving motor and its angle, so the motor torques equal those of the motion-profile path.
+TEST(GimbalCoupling, SegmentProfileGivesTheMotionProfilesMotorTorques) {
+  constexpr double kTolPaths = 1e-12;  // relative to each quantity's peak over the run
+  ChainOptions o;
+  o.table = std::make_shared<const LookupTable>(test::defaultTable());
+  o.kinematics = GimbalKinematics::kStepGeodesic;
+  o.order = StepController::MotorOrder::kSequential;
+  o.dynamics = fuzzedFree(11);
+  o.sigma_BN = Vec3(0.1, -0.2, 0.3);
+  o.steps[0] = 4;
+  o.theta0[0] = 1.0 * kDeg;
+  o.theta0[1] = 5.0 * kDeg;
+  o.steps[1] = -3;
+  o.stepTime = 0.7;
+  Chain plan(o);
+  o.viaSegments = true;
+  Chain segs(o);
+  double torquePeak = 0.0, torqueGap = 0.0, powerPeak = 0.0, powerGap = 0.0, hGap = 0.0;
+  int moving[2] = {0, 0};
+  for (uint64_t t = 50'000'000ull; t <= 8'000'000'000ull; t += 50'000'000ull) {
+    for (Chain* c : {&plan, &segs}) {
+      c->sim.ConfigureStopTime(t);
+      c->sim.ExecuteSimulation();
+    }
+    const HubDynamicsMsgPayload& a = plan.hub.hubDynamicsOutMsg.read();
+    const HubDynamicsMsgPayload& b = segs.hub.hubDynamicsOutMsg.read();
+    for (int k = 0; k < 2; ++k) {
+      const double ta = k == 0 ? a.motor1Torque : a.motor2Torque;
+      const double tb = k == 0 ? b.motor1Torque : b.motor2Torque;
+      torquePeak = std::max(torquePeak, std::abs(ta));
+      torqueGap = std::max(torqueGap, std::abs(ta - tb));
+      if (tb != 0.0) ++moving[k];
+    }
+    powerPeak = std::max(powerPeak, std::abs(a.motorPower));
+    powerGap = std::max(powerGap, std::abs(a.motorPower - b.motorPower));
+    hGap = std::max(hGap, (plan.hub.state().outputs.H_N - segs.hub.state().outputs.H_N).norm());
+  }
+  EXPECT_GT(moving[0], 10);  // both motors' torques are reported on the segment path
+  EXPECT_GT(moving[1], 10);
+  EXPECT_GT(torquePeak, 0.0);
+  EXPECT_LE(torqueGap, kTolPaths * torquePeak);
+  EXPECT_LE(powerGap, kTolPaths * powerPeak);
+  EXPECT_LE(hGap, kTolPaths * plan.hub.state().outputs.H_N.norm() + 1e-15);
 }
 
 TEST(GimbalCoupling, ATableOtherThanTheProfilersIsRejected) {
