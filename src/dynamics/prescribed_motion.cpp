@@ -186,8 +186,12 @@ PrescribedState SegmentRotationSource::at(double t, Limit limit) const {
   out.omegaPrime_PM_P = rot.omegaPrime_PM_P;
   const RotationSegment& seg = segments_[k];
   if (seg.joint != 0) {  // the driving joint's Jacobian column and rate
+    // thetaDot = PhiDot jointAngle / phiRef (both bang-bang on the same times); a step that
+    // does not turn the platform (phiRef = 0) takes the joint's own profile.
     const Vec3 J = (seg.phiRef / seg.jointAngle) * seg.axis_P;
-    const double rate = bangBangAt(seg.jointAngle, seg.t0, seg.tf, t, limit).xDot;
+    const double rate = seg.phiRef != 0.0
+                            ? rot.omega_PM_P.dot(seg.axis_P) * (seg.jointAngle / seg.phiRef)
+                            : bangBangAt(seg.jointAngle, seg.t0, seg.tf, t, limit).xDot;
     if (seg.joint == 1) {
       out.jointAxis1_P = J;
       out.jointRate1 = rate;

@@ -130,7 +130,7 @@ PrescribedState ModulePrescribedSource::at(double t, Limit limit) const {
                              "profileHorizon to at least the dynamics' period)");
   }
   // The rotation from the profile or plan (translation fields zero) or the held one.
-  PrescribedState s = held_;
+  PrescribedState s = rotation_ ? rotation_->at(t, limit) : held_;
   if (plan_) {
     const GimbalMotionState g = plan_->at(t, limit);
     s.dcm_PM = g.rotation.dcm_PM;
@@ -141,8 +141,6 @@ PrescribedState ModulePrescribedSource::at(double t, Limit limit) const {
     s.jointAxis2_P = g.J2_P;
     s.jointRate1 = g.motors.thetaDot[0];
     s.jointRate2 = g.motors.thetaDot[1];
-  } else if (rotation_) {
-    s = rotation_->at(t, limit);
   }
   if (extrapolate_) {
     const double tau = t;  // local time: seconds since tRef
