@@ -2,19 +2,24 @@
 error messages and the dispersible keys all follow.
 
 Each ``[section]`` of a scenario TOML is a frozen dataclass of gimbalkit.config_schema; each of
-its keys is a field whose metadata (a :class:`Spec`) says what the key accepts. :func:`parse_config` walks the schema:
-unknown sections and keys, wrong types and values out of range raise :class:`ConfigError` naming
-the file and line, the key, the value *as written in the file* and what is allowed. Checks that
-the C++ core also makes (inertias, step parameters, tip/tilt limits, directions, time rounding)
-are the C++ validators, called here once. Times of the scheduler are integer nanoseconds: the
-three rates are stored as the nanoseconds they round to and compared as integers.
+its keys is a field whose metadata (a :class:`Spec`) says what the key accepts.
+:func:`parse_config` walks the schema: unknown sections and keys, wrong types and values out of
+range raise :class:`ConfigError` naming the file and line, the key, the value *as written in the
+file* and what is allowed. Checks that the C++ core also makes (inertias, step parameters,
+tip/tilt limits, directions, axes, time rounding) are the C++ validators, called here once. Times
+of the scheduler are integer nanoseconds: the three rates are stored as the nanoseconds they
+round to and compared as integers.
+
+The tree of bodies (``[[body]]`` entries, the shorthand tables as body 0 "platform") and the
+thrusters (``[[thruster]]`` entries or the ``[thruster]`` table) parse into
+``ScenarioConfig.bodies`` and ``.thrusters``; docs/config.md describes the rules. Where a key is
+in the text, and writing TOML, are gimbalkit.toml_text.
 """
 from __future__ import annotations
 
 import copy
 import math
 import re
-import tomllib
 from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any, Iterator
@@ -22,37 +27,92 @@ from typing import Any, Iterator
 import numpy as np
 
 from . import _core as gk
-from .config_schema import (DEFAULT_STEPS, SECTIONS, STOP_MARGIN_S, CommandConfig, ConfigError,
-                            GimbalConfig, GravityConfig, HubConfig, MotorsConfig, PlatformConfig,
-                            SimulationConfig, Spec, ThrusterConfig, kMaxOutputRows,
-                            kMaxStopTime_s, kMinInertia_kg_m2, keys_of)
+from .config_schema import (DEFAULT_STEPS, DRIVE_KEYS, GIMBAL_TABLES, HUB, PLATFORM, SECTIONS,
+                            STOP_MARGIN_S, BodyConfig, CommandConfig, ConfigError, GimbalConfig,
+                            GravityConfig, HubConfig, MotorsConfig, PlatformConfig,
+                            SimulationConfig, SingleAxisConfig, Spec, ThrusterConfig,
+                            kMaxOutputRows, kMaxStopTime_s, kMinInertia_kg_m2, keys_of)
+from .toml_text import (_ADDRESS_RE, _Locator, _Verbatim, _ns_text, _toml_value, _writable,
+                        dump_toml, read_toml)
 
 __all__ = ["ConfigError", "Spec", "ScenarioConfig", "SimulationConfig", "MotorsConfig",
            "CommandConfig", "GimbalConfig", "HubConfig", "PlatformConfig", "ThrusterConfig",
-           "GravityConfig", "SECTIONS", "load_config", "parse_config", "dump_toml", "resolved_toml",
-           "resolved_values", "read_toml", "keys_of", "split_key", "explain_run_error", "STOP_MARGIN_S", "DEFAULT_STEPS",
-           "kMaxStopTime_s", "kMaxOutputRows"]
+           "GravityConfig", "SingleAxisConfig", "BodyConfig", "SECTIONS", "load_config",
+           "parse_config", "dump_toml", "resolved_toml", "resolved_values", "read_toml", "keys_of",
+           "split_key", "explain_run_error", "STOP_MARGIN_S", "DEFAULT_STEPS", "kMaxStopTime_s",
+           "kMaxOutputRows"]
+
+#: The top-level tables that are the shorthand for one gimbal body "platform" on the hub.
+SHORTHAND_SECTIONS = ("platform", "motors", "command", "gimbal")
+
+
+def shorthand_body(platform: PlatformConfig, motors: MotorsConfig, command: CommandConfig,
+                   gimbal: GimbalConfig) -> BodyConfig:
+    """The body the shorthand tables stand for: "platform", a gimbal drive on the hub."""
+    return BodyConfig(name=PLATFORM, parent=HUB, mass_kg=platform.mass_kg,
+                      inertia_kg_m2=platform.inertia_kg_m2, r_PcP_P_m=platform.r_PcP_P_m,
+                      mount_position_m=platform.r_MB_B_m, mount_sigma=platform.sigma_MB,
+                      drive="gimbal", motors=motors, command=command, gimbal=gimbal,
+                      parent_index=-1)
+
+
+_DEFAULT_COMMAND = CommandConfig(steps=DEFAULT_STEPS)
+_DEFAULT_BODIES = (shorthand_body(PlatformConfig(), MotorsConfig(), _DEFAULT_COMMAND,
+                                  GimbalConfig()),)
+_DEFAULT_THRUSTERS = (ThrusterConfig(),)
 
 
 @dataclass(frozen=True)
 class ScenarioConfig:
-    """A validated scenario: one typed section per TOML table, plus where it came from."""
+    """A validated scenario: one typed section per TOML table, the tree of bodies and the
+    thrusters, plus where it came from.
+
+    ``bodies`` and ``thrusters`` are the one form every consumer reads: the shorthand tables
+    ([platform], [motors], [command], [gimbal]) are body 0, "platform", a gimbal drive on the
+    hub, followed by the [[body]] entries; the [thruster] table is one thruster on "platform",
+    [[thruster]] entries are the list. The sections ``platform``, ``motors``, ``command`` and
+    ``gimbal`` are the shorthand's (None when the file has [[body]] entries and none of those
+    tables), ``thruster`` the [thruster] table's (None with [[thruster]] entries, or with
+    neither a table nor the shorthand)."""
 
     simulation: SimulationConfig = SimulationConfig()
-    motors: MotorsConfig = MotorsConfig()
-    command: CommandConfig = CommandConfig(steps=DEFAULT_STEPS)
-    gimbal: GimbalConfig = GimbalConfig()
+    motors: MotorsConfig | None = MotorsConfig()
+    command: CommandConfig | None = _DEFAULT_COMMAND
+    gimbal: GimbalConfig | None = GimbalConfig()
     hub: HubConfig = HubConfig()
-    platform: PlatformConfig = PlatformConfig()
-    thruster: ThrusterConfig = ThrusterConfig()
+    platform: PlatformConfig | None = PlatformConfig()
+    thruster: ThrusterConfig | None = ThrusterConfig()
     gravity: GravityConfig = GravityConfig()
+    bodies: tuple[BodyConfig, ...] = _DEFAULT_BODIES  # declaration order, parents first
+    thrusters: tuple[ThrusterConfig, ...] = _DEFAULT_THRUSTERS
     base_dir: Path = field(default=Path("."), compare=False)  # relative table paths
     source: str = field(default="<defaults>", compare=False)  # file name or "<defaults>"
     text: str = field(default="", compare=False, repr=False)  # the file's text
     data: dict = field(default_factory=dict, compare=False, repr=False)  # the parsed TOML
 
+    @property
+    def shorthand(self) -> bool:
+        """Whether bodies[0] is the shorthand's "platform" (the top-level tables)."""
+        return self.platform is not None
+
+    def body_address(self, index: int) -> str:
+        """The table of bodies[index] in the file, for :meth:`where`: "platform" (the
+        shorthand) or "body[k]" (the k-th [[body]] entry)."""
+        if index < 0 or index >= len(self.bodies):
+            raise IndexError(f"body index {index} out of range [0, {len(self.bodies)})")
+        k = index - (1 if self.shorthand else 0)
+        return "platform" if k < 0 else f"body[{k}]"
+
+    def thruster_address(self, index: int) -> str:
+        """The table of thrusters[index]: "thruster" (the table) or "thruster[k]" (an entry)."""
+        if index < 0 or index >= len(self.thrusters):
+            raise IndexError(f"thruster index {index} out of range [0, {len(self.thrusters)})")
+        return "thruster" if self.thruster is not None else f"thruster[{index}]"
+
     def where(self, section: str, key_name: str | None = None) -> str:
-        """'file:line' of a key (or section) given in the file, else the file name."""
+        """'file:line' of a key (or table) given in the file, else the file name. ``section``
+        is a table's address: "motors", "body[2]" (the third [[body]] entry),
+        "body[2].motors" (its sub-table) or "thruster[0]"."""
         return _Locator(self.source, self.text).where(section, key_name)
 
     def value(self, dotted: str) -> Any:
@@ -68,6 +128,8 @@ class ScenarioConfig:
         ('hub.mass_kg', 'platform.r_PcP_P_m[2]', 'hub.inertia_kg_m2[0][1]'), with its value."""
         out: dict[str, float] = {}
         for s, cls in SECTIONS.items():
+            if getattr(self, s) is None:
+                continue
             for k, spec in keys_of(cls).items():
                 v = getattr(getattr(self, s), k)
                 if not spec.numeric or v is None:
@@ -86,6 +148,9 @@ class ScenarioConfig:
             spec = keys_of(SECTIONS[s]).get(k)
             if spec is None or not spec.numeric:
                 raise ConfigError(f"{dotted}: not a real-valued scenario key")
+            if getattr(self, s) is None:
+                raise ConfigError(f"{dotted}: this config has no [{s}] table (it has "
+                                  "[[body]] or [[thruster]] entries in its place)")
             current = data[s][k] if (s, k) in changed else _to_lists(
                 getattr(getattr(self, s), k))
             if idx:
@@ -139,78 +204,42 @@ def _to_lists(v: Any) -> Any:
     return [_to_lists(x) for x in v] if isinstance(v, (tuple, list)) else v
 
 
-# ---- locating keys and their text in the file -----------------------------------------------
-
-class _Locator:
-    """Finds the line of `[section]` / `key = ...` in the TOML text, and the value's text."""
-
-    def __init__(self, path: str, text: str) -> None:
-        self.path = path
-        self.lines = text.splitlines()
-
-    def line(self, section: str, key_name: str | None = None) -> int | None:
-        in_section = False
-        header = re.compile(r"^\s*\[\s*" + re.escape(section) + r"\s*\]\s*(#.*)?$")
-        any_header = re.compile(r"^\s*\[")
-        key_re = re.compile(r"^\s*" + re.escape(key_name) + r"\s*=") if key_name else None
-        for number, text in enumerate(self.lines, start=1):
-            if header.match(text):
-                if key_re is None:
-                    return number
-                in_section = True
-                continue
-            if any_header.match(text):
-                in_section = False
-            elif in_section and key_re is not None and key_re.match(text):
-                return number
-        return None
-
-    def where(self, section: str, key_name: str | None = None) -> str:
-        line = self.line(section, key_name)
-        return f"{self.path}:{line}" if line else self.path
-
-    def text_of(self, section: str, key_name: str) -> str | None:
-        """The value of `key = value` as written (comments dropped, lines joined)."""
-        line = self.line(section, key_name)
-        if line is None:
-            return None
-        rest = self.lines[line - 1].split("=", 1)[1]
-        out: list[str] = []
-        depth, quote = 0, ""
-        k = line
-        while True:
-            for ch in rest:
-                if quote:
-                    out.append(ch)
-                    if ch == quote:
-                        quote = ""
-                    continue
-                if ch == "#":
-                    break
-                if ch in "\"'":
-                    quote = ch
-                elif ch in "[{":
-                    depth += 1
-                elif ch in "]}":
-                    depth -= 1
-                out.append(ch)
-            if depth <= 0 or k >= len(self.lines):
-                break
-            rest = self.lines[k]
-            out.append(" ")
-            k += 1
-        return re.sub(r"\s+", " ", "".join(out)).strip() or None
-
-
 # ---- parsing -----------------------------------------------------------------------------------
 
+_NAME_RE = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+
+
 class _Context:
-    """Error messages of one parse: file, line, key, the value as written and what is allowed."""
+    """Error messages of one parse: file, line, key, the value as written and what is allowed.
+    Tables are addressed as in _Locator: "motors", "body[2]", "body[2].motors", "thruster[0]"."""
 
     def __init__(self, loc: _Locator, data: dict, dispersed: set[tuple[str, str]]) -> None:
         self.loc = loc
         self.data = data
         self.dispersed = dispersed
+
+    def table(self, section: str) -> dict:
+        """The parsed TOML table at an address ({} when it is not in the file)."""
+        m = _ADDRESS_RE.fullmatch(section)
+        top, k, sub = m.group(1), m.group(2), m.group(3)
+        t: Any = self.data.get(top, {})
+        if k is not None:
+            t = t[int(k)] if isinstance(t, list) and int(k) < len(t) else {}
+        if sub is not None:
+            t = t.get(sub, {}) if isinstance(t, dict) else {}
+        return t if isinstance(t, dict) else {}
+
+    def label(self, section: str) -> str:
+        """How a message names a table: '[motors]', '[[body]] "boom"' (or '[[body]] #3' when
+        the entry has no valid name), '[[body]] "boom" [body.motors]', '[[thruster]] #1'."""
+        m = _ADDRESS_RE.fullmatch(section)
+        top, k, sub = m.group(1), m.group(2), m.group(3)
+        if k is None:
+            return f"[{top}]"
+        name = self.table(f"{top}[{k}]").get("name")
+        ident = f'"{name}"' if isinstance(name, str) and _NAME_RE.fullmatch(name) else \
+            f"#{int(k) + 1}"
+        return f"[[{top}]] {ident}" + (f" [{top}.{sub}]" if sub else "")
 
     def written(self, section: str, key_name: str, value: Any) -> str:
         if (section, key_name) not in self.dispersed:
@@ -222,11 +251,16 @@ class _Context:
     def fail(self, section: str, key_name: str, value: Any, allowed: str) -> ConfigError:
         note = " (as dispersed)" if (section, key_name) in self.dispersed else ""
         return ConfigError(
-            f"{self.loc.where(section, key_name)}: [{section}] {key_name} = "
+            f"{self.loc.where(section, key_name)}: {self.label(section)} {key_name} = "
             f"{self.written(section, key_name, value)}{note} is invalid: expected {allowed}")
 
+    def error(self, section: str, key_name: str | None, message: str) -> ConfigError:
+        """A message about a table (or one of its keys) that is not about a value."""
+        return ConfigError(f"{self.loc.where(section, key_name)}: {self.label(section)} "
+                           f"{message}")
+
     def given(self, section: str, key_name: str) -> bool:
-        return key_name in self.data.get(section, {})
+        return key_name in self.table(section)
 
 
 def _is_number(x: Any) -> bool:
@@ -282,8 +316,17 @@ def _convert(ctx: _Context, s: str, k: str, spec: Spec, v: Any) -> Any:
         if spec.hi is not None and any(abs(x) > spec.hi for x in v):
             raise bad()
         return (int(v[0]), int(v[1]))
+    if spec.kind == "int":
+        if isinstance(v, bool) or not isinstance(v, int) or (spec.hi is not None
+                                                             and abs(v) > spec.hi):
+            raise bad()
+        return int(v)
     if spec.kind == "choice":
         if not isinstance(v, str) or v not in spec.options:
+            raise bad()
+        return v
+    if spec.kind == "name":
+        if not isinstance(v, str) or not _NAME_RE.fullmatch(v):
             raise bad()
         return v
     if not isinstance(v, str) or not v:
@@ -291,15 +334,31 @@ def _convert(ctx: _Context, s: str, k: str, spec: Spec, v: Any) -> Any:
     return v
 
 
-def _section(ctx: _Context, s: str, cls: type) -> Any:
-    body = ctx.data.get(s, {})
+def _section(ctx: _Context, s: str, cls: type, *, required: bool = False) -> Any:
+    """The keys of ``cls`` in the table ``s``, converted; defaults for the others (every key
+    required when ``required``, else those whose spec says so)."""
+    body = ctx.table(s)
     values = {}
     for f in fields(cls):
         spec = f.metadata.get("spec")
         if spec is None:
             continue
-        values[f.name] = _convert(ctx, s, f.name, spec, body.get(f.name, f.default))
+        if f.name in body:
+            v = body[f.name]
+        elif required or spec.required:
+            raise ctx.error(s, None, f"has no {f.name}: expected {f.name} = {spec.allowed()}")
+        else:
+            v = f.default
+        values[f.name] = _convert(ctx, s, f.name, spec, v)
     return cls(**values)
+
+
+def _check_keys(ctx: _Context, s: str, allowed: Any) -> None:
+    """Every key of the table ``s`` is one of ``allowed``."""
+    for k in ctx.table(s):
+        if k not in allowed:
+            raise ConfigError(f"{ctx.loc.where(s, k)}: unknown key {ctx.label(s)} {k}: "
+                              "expected one of " + ", ".join(allowed))
 
 
 def _cxx(ctx: _Context, s: str, k: str, value: Any, allowed: str, check: Any, *,
@@ -345,38 +404,44 @@ def _check_simulation(ctx: _Context, c: SimulationConfig) -> SimulationConfig:
                    output_step_ns=out)
 
 
-def _check_motors(ctx: _Context, c: MotorsConfig) -> MotorsConfig:
-    if ctx.given("motors", "step_time_s") and ctx.given("motors", "max_accel_deg_s2"):
-        raise ctx.fail("motors", "step_time_s", c.step_time_s,
+def _check_stepper(ctx: _Context, s: str, c: Any) -> Any:
+    """The step time of a stepper's keys (MotorsConfig, SingleAxisConfig) in the table ``s``:
+    step_time_s or max_accel_deg_s2, through the C++ StepperParams."""
+    if ctx.given(s, "step_time_s") and ctx.given(s, "max_accel_deg_s2"):
+        raise ctx.fail(s, "step_time_s", c.step_time_s,
                        "either step_time_s or max_accel_deg_s2, not both")
-    if not c.simultaneous and sorted(c.order) != [1, 2]:
-        raise ctx.fail("motors", "order", c.order, '[1, 2], [2, 1] or "simultaneous"')
     angle = math.radians(c.step_angle_deg)
     if c.step_time_s is not None:
-        p = _cxx(ctx, "motors", "step_time_s", c.step_time_s, "a step time of at least 1 ns",
+        p = _cxx(ctx, s, "step_time_s", c.step_time_s, "a step time of at least 1 ns",
                  lambda: gk.StepperParams.fromStepTime(angle, c.step_time_s), detail=False)
         return replace(c, max_accel_deg_s2=None, step_nanos=p.stepNanos)
-    p = _cxx(ctx, "motors", "max_accel_deg_s2", c.max_accel_deg_s2,
+    p = _cxx(ctx, s, "max_accel_deg_s2", c.max_accel_deg_s2,
              "an acceleration whose step time 2 sqrt(step_angle_deg / max_accel_deg_s2) is "
              f"between 1 ns and 9.2e9 s (step_angle_deg = "
-             f"{ctx.written('motors', 'step_angle_deg', c.step_angle_deg)})",
+             f"{ctx.written(s, 'step_angle_deg', c.step_angle_deg)})",
              lambda: gk.StepperParams.fromMaxAcceleration(angle, math.radians(c.max_accel_deg_s2)),
              detail=False)
     return replace(c, step_nanos=p.stepNanos)
 
 
-def _check_command(ctx: _Context, c: CommandConfig) -> CommandConfig:
+def _check_motors(ctx: _Context, c: MotorsConfig, s: str = "motors") -> MotorsConfig:
+    if not c.simultaneous and sorted(c.order) != [1, 2]:
+        raise ctx.fail(s, "order", c.order, '[1, 2], [2, 1] or "simultaneous"')
+    return _check_stepper(ctx, s, c)
+
+
+def _check_command(ctx: _Context, c: CommandConfig, s: str = "command") -> CommandConfig:
     if c.steps is not None and c.tip_tilt_deg is not None:
-        raise ctx.fail("command", "tip_tilt_deg", c.tip_tilt_deg,
+        raise ctx.fail(s, "tip_tilt_deg", c.tip_tilt_deg,
                        "exactly one of steps and tip_tilt_deg")
     if c.steps is None and c.tip_tilt_deg is None:
         return replace(c, steps=DEFAULT_STEPS)
     return c
 
 
-def _check_gimbal(ctx: _Context, c: GimbalConfig) -> GimbalConfig:
+def _check_gimbal(ctx: _Context, c: GimbalConfig, s: str = "gimbal") -> GimbalConfig:
     if c.euler_sequence[0] == c.euler_sequence[1]:
-        raise ctx.fail("gimbal", "euler_sequence", c.euler_sequence,
+        raise ctx.fail(s, "euler_sequence", c.euler_sequence,
                        "two different axes from {1, 2, 3}")
     for k in ("tip_limits_deg", "tilt_limits_deg"):
         lim = getattr(c, k)
@@ -390,9 +455,27 @@ def _check_gimbal(ctx: _Context, c: GimbalConfig) -> GimbalConfig:
         try:
             t.validate()
         except ValueError:
-            raise ctx.fail("gimbal", k, lim, "[lower, upper] with lower <= upper, "
-                                             "or [] for no limit") from None
+            raise ctx.fail(s, k, lim, "[lower, upper] with lower <= upper, "
+                                      "or [] for no limit") from None
     return c
+
+
+def _gimbal_chain(ctx: _Context, prefix: str = ""
+                  ) -> tuple[MotorsConfig, CommandConfig, GimbalConfig]:
+    """The motors, command and gimbal of a gimbal drive: the top-level tables (prefix "") or
+    the sub-tables of a [[body]] entry (prefix "body[k]."), with the same checks."""
+    m, c, g = (f"{prefix}{t}" for t in GIMBAL_TABLES)
+    motors = _check_motors(ctx, _section(ctx, m, MotorsConfig), m)
+    command = _check_command(ctx, _section(ctx, c, CommandConfig), c)
+    gimbal = _check_gimbal(ctx, _section(ctx, g, GimbalConfig), g)
+    table = "[body.gimbal]" if prefix else "[gimbal]"
+    if motors.simultaneous and gimbal.kinematics != "table":
+        raise ctx.fail(m, "order", "simultaneous",
+                       f'[1, 2] or [2, 1] with {table} kinematics = '
+                       f'{ctx.written(g, "kinematics", gimbal.kinematics)}: '
+                       f'"simultaneous" needs {table} kinematics = "table" (the paper\'s step '
+                       'geodesic moves one motor at a time)')
+    return motors, command, gimbal
 
 
 def _check_body(ctx: _Context, s: str, c: Any) -> Any:
@@ -404,10 +487,133 @@ def _check_body(ctx: _Context, s: str, c: Any) -> Any:
     return c
 
 
-def _check_thruster(ctx: _Context, c: ThrusterConfig) -> ThrusterConfig:
-    d = _cxx(ctx, "thruster", "direction_P", c.direction_P, "a nonzero direction",
+def _check_thruster(ctx: _Context, c: ThrusterConfig, s: str = "thruster") -> ThrusterConfig:
+    d = _cxx(ctx, s, "direction_P", c.direction_P, "a nonzero direction",
              lambda: gk.normalizedAxis("direction_P", np.array(c.direction_P)))
     return replace(c, direction_P=tuple(float(x) for x in d))
+
+
+# ---- the tree: [[body]] and [[thruster]] entries ----------------------------------------------
+
+_BODY_KEYS = keys_of(BodyConfig)
+_ANY_BODY_KEY = tuple(_BODY_KEYS) + tuple(k for d in DRIVE_KEYS.values() for k in d)
+
+
+def _parse_body(ctx: _Context, k: int) -> BodyConfig:
+    """The k-th [[body]] entry, its drive's keys included; its parent is resolved later."""
+    s = f"body[{k}]"
+    entry = ctx.table(s)
+    _check_keys(ctx, s, _ANY_BODY_KEY)
+    b = _check_body(ctx, s, _section(ctx, s, BodyConfig))
+    own = DRIVE_KEYS[b.drive]
+    for key_name in entry:
+        if key_name in _BODY_KEYS or key_name in own:
+            continue
+        other = next(d for d, keys in DRIVE_KEYS.items() if key_name in keys)
+        what = f"[body.{key_name}]" if key_name in GIMBAL_TABLES else key_name
+        takes = (", ".join(own) if b.drive != "gimbal" else
+                 ", ".join(f"[body.{t}]" for t in own)) or "none"
+        at = ctx.loc.where(f"{s}.{key_name}" if key_name in GIMBAL_TABLES else s,
+                           None if key_name in GIMBAL_TABLES else key_name)
+        raise ConfigError(f"{at}: {ctx.label(s)} {what} is for drive = {_toml_value(other)}, "
+                          f"and this body has drive = {ctx.written(s, 'drive', b.drive)}: "
+                          f"expected its drive's keys besides {', '.join(_BODY_KEYS)} "
+                          f"({takes})")
+    if b.drive == "single_axis":
+        a = _check_stepper(ctx, s, _section(ctx, s, SingleAxisConfig))
+        axis = _cxx(ctx, s, "axis_M", a.axis_M, "a nonzero axis",
+                    lambda: gk.normalizedAxis("axis_M", np.array(a.axis_M)))
+        start_ns = gk.sec2nano(a.start_time_s)  # in range: the spec bounds it by 1e9 s
+        return replace(b, single_axis=replace(a, axis_M=tuple(float(x) for x in axis),
+                                              start_time_s=gk.nano2sec(start_ns),
+                                              start_time_ns=start_ns))
+    if b.drive == "gimbal":
+        missing = [f"[body.{t}]" for t in GIMBAL_TABLES if t not in entry]
+        if missing:
+            raise ctx.error(s, "drive", 'drive = "gimbal" needs its sub-tables [body.motors], '
+                            "[body.command] and [body.gimbal] after the entry (their keys as "
+                            "in the top-level [motors], [command] and [gimbal], each optional); "
+                            "missing: " + ", ".join(missing))
+        for t, cls in GIMBAL_TABLES.items():
+            if not isinstance(entry[t], dict):
+                raise ctx.error(s, t, f"{t} = {ctx.written(s, t, entry[t])} is invalid: "
+                                f"expected a sub-table [body.{t}]")
+            _check_keys(ctx, f"{s}.{t}", keys_of(cls))
+        motors, command, gimbal = _gimbal_chain(ctx, f"{s}.")
+        return replace(b, motors=motors, command=command, gimbal=gimbal)
+    return b
+
+
+def _resolve_tree(ctx: _Context, bodies: list[BodyConfig], shorthand: bool
+                  ) -> tuple[BodyConfig, ...]:
+    """Names unique, every parent "hub" or an earlier body; parent_index filled in.
+    bodies[0] is the shorthand's platform when ``shorthand``, the rest the [[body]] entries."""
+    first = 1 if shorthand else 0
+
+    def at(i: int) -> str:
+        return "platform" if i < first else f"body[{i - first}]"
+
+    def named(i: int) -> str:
+        if i < first:
+            return 'the shorthand\'s "platform" (the [platform], [motors], [command] and ' \
+                   '[gimbal] tables)'
+        return f"the body at {ctx.loc.where(at(i), 'name')}"
+
+    index: dict[str, int] = {}
+    for i, b in enumerate(bodies):
+        if b.name == HUB:
+            raise ctx.fail(at(i), "name", b.name,
+                           'a name other than "hub" (the root of every tree)')
+        if b.name in index:
+            raise ctx.fail(at(i), "name", b.name,
+                           f"a name no other body has: {named(index[b.name])} has it")
+        index[b.name] = i
+    out = list(bodies[:first])
+    for i in range(first, len(bodies)):
+        b, s = bodies[i], at(i)
+        p = b.parent
+        earlier = ", ".join(_toml_value(x.name) for x in bodies[:i])
+        expected = '"hub" or the name of an earlier body' + (f" ({earlier})" if earlier else
+                                                            " (there is none)")
+        if p == HUB:
+            out.append(replace(b, parent_index=-1))
+            continue
+        if p == b.name:
+            raise ctx.fail(s, "parent", p, expected + ": a body is not its own parent")
+        if p not in index:
+            raise ctx.fail(s, "parent", p, expected + f": there is no body {_toml_value(p)}")
+        if index[p] > i:
+            chain = [b.name, p]
+            while chain[-1] in index:
+                nxt = bodies[index[chain[-1]]].parent
+                if nxt == b.name:
+                    cycle = " -> ".join(_toml_value(x) for x in chain + [b.name])
+                    raise ctx.fail(s, "parent", p, expected + f": the parents {cycle} are a "
+                                   "cycle (each name followed by its parent)")
+                if nxt == HUB or nxt in chain:
+                    break
+                chain.append(nxt)
+            raise ctx.fail(s, "parent", p, expected + f": {_toml_value(p)} is declared later, "
+                           f"at {ctx.loc.where(at(index[p]), 'name')} (declare every parent "
+                           "before its children)")
+        out.append(replace(b, parent_index=index[p]))
+    return tuple(out)
+
+
+def _parse_thrusters(ctx: _Context, bodies: tuple[BodyConfig, ...]
+                     ) -> tuple[ThrusterConfig, ...]:
+    """The [[thruster]] entries: every key required, body "hub" or a body's name."""
+    names = [b.name for b in bodies]
+    out = []
+    for k in range(len(ctx.data["thruster"])):
+        s = f"thruster[{k}]"
+        _check_keys(ctx, s, keys_of(ThrusterConfig, entry=True))
+        t = _check_thruster(ctx, _section(ctx, s, ThrusterConfig, required=True), s)
+        if t.body != HUB and t.body not in names:
+            raise ctx.fail(s, "body", t.body, '"hub" or the name of a body ('
+                           + ", ".join(_toml_value(x) for x in [HUB] + names) + ")")
+        out.append(t)
+    return tuple(out)
 
 
 def parse_config(data: dict[str, Any], *, source: str = "<defaults>", text: str = "",
@@ -416,42 +622,72 @@ def parse_config(data: dict[str, Any], *, source: str = "<defaults>", text: str 
     return _parse(data, source=source, text=text, base_dir=base_dir, dispersed=set())
 
 
+_ARRAYS = ("body", "thruster")  # the tables that may be arrays of tables ([[body]], [[thruster]])
+
+
+def _check_tables(ctx: _Context) -> None:
+    """Known tables, arrays of tables where allowed, known keys in the top-level tables."""
+    loc, data = ctx.loc, ctx.data
+    for s, body in data.items():
+        if s in _ARRAYS and isinstance(body, list):
+            if not all(isinstance(e, dict) for e in body):
+                raise ConfigError(f"{loc.where(s)}: {s} must be [[{s}]] entries (tables), got "
+                                  f"{body!r}")
+            continue
+        if s == "body":
+            raise ConfigError(f"{loc.where(s)}: [body] must be [[body]] entries (an array of "
+                              "tables, one per body)")
+        if s not in SECTIONS:
+            raise ConfigError(f"{loc.where(s)}: unknown section [{s}]: expected one of "
+                              + ", ".join(f"[{x}]" for x in SECTIONS)
+                              + ", [[body]], [[thruster]]")
+        if not isinstance(body, dict):
+            raise ConfigError(f"{loc.where(s)}: [{s}] must be a table, got {body!r}")
+        if s == "thruster" and "body" in body:
+            raise ctx.error(s, "body", "body: the [thruster] table is the thruster of the "
+                            'shorthand\'s "platform": expected no body key here, or [[thruster]] '
+                            "entries (each with body = ...) for thrusters on other bodies")
+        _check_keys(ctx, s, keys_of(SECTIONS[s]))
+
+
 def _parse(data: dict[str, Any], *, source: str, text: str, base_dir: Path | None,
            dispersed: set[tuple[str, str]]) -> ScenarioConfig:
     loc = _Locator(source, text)
-    for s, body in data.items():
-        if s not in SECTIONS:
-            raise ConfigError(f"{loc.where(s)}: unknown section [{s}]: expected one of "
-                              + ", ".join(f"[{x}]" for x in SECTIONS))
-        if not isinstance(body, dict):
-            raise ConfigError(f"{loc.where(s)}: [{s}] must be a table, got {body!r}")
-        specs = keys_of(SECTIONS[s])
-        for k in body:
-            if k not in specs:
-                raise ConfigError(f"{loc.where(s, k)}: unknown key [{s}] {k}: expected one of "
-                                  + ", ".join(specs))
     ctx = _Context(loc, data, dispersed)
-    sec = {s: _section(ctx, s, cls) for s, cls in SECTIONS.items()}
-    if ctx.given("motors", "step_time_s") and not ctx.given("motors", "max_accel_deg_s2"):
-        sec["motors"] = replace(sec["motors"], max_accel_deg_s2=None)
-    sec["motors"] = _check_motors(ctx, sec["motors"])
-    sec["command"] = _check_command(ctx, sec["command"])
-    sec["gimbal"] = _check_gimbal(ctx, sec["gimbal"])
-    if sec["motors"].simultaneous and sec["gimbal"].kinematics != "table":
-        raise ctx.fail("motors", "order", "simultaneous",
-                       '[1, 2] or [2, 1] with [gimbal] kinematics = '
-                       f'{ctx.written("gimbal", "kinematics", sec["gimbal"].kinematics)}: '
-                       '"simultaneous" needs [gimbal] kinematics = "table" (the paper\'s step '
-                       'geodesic moves one motor at a time)')
-    for body in ("hub", "platform"):
-        sec[body] = _check_body(ctx, body, sec[body])
-    sec["thruster"] = _check_thruster(ctx, sec["thruster"])
+    _check_tables(ctx)
+    entries = data.get("body", [])
+    # The shorthand: the paper's config (no [[body]]) or any of its tables beside [[body]].
+    shorthand = not entries or any(s in data for s in SHORTHAND_SECTIONS)
+    sec: dict[str, Any] = {s: None for s in SECTIONS}
+    for s in ("simulation", "hub", "gravity"):
+        sec[s] = _section(ctx, s, SECTIONS[s])
+    bodies: list[BodyConfig] = []
+    if shorthand:
+        sec["motors"], sec["command"], sec["gimbal"] = _gimbal_chain(ctx)
+        sec["platform"] = _check_body(ctx, "platform", _section(ctx, "platform", PlatformConfig))
+        bodies.append(shorthand_body(sec["platform"], sec["motors"], sec["command"],
+                                     sec["gimbal"]))
+    sec["hub"] = _check_body(ctx, "hub", sec["hub"])
+    bodies += [_parse_body(ctx, k) for k in range(len(entries))]
+    tree = _resolve_tree(ctx, bodies, shorthand)
+    if isinstance(data.get("thruster"), list):
+        thrusters = _parse_thrusters(ctx, tree)
+    elif "thruster" in data or shorthand:
+        sec["thruster"] = _check_thruster(ctx, _section(ctx, "thruster", ThrusterConfig))
+        if not any(b.name == PLATFORM for b in tree):
+            raise ctx.error("thruster", None, 'is the thruster of the body "platform", and '
+                            "this config has none: expected [[thruster]] entries, each with "
+                            "body = \"hub\" or one of "
+                            + ", ".join(_toml_value(b.name) for b in tree))
+        thrusters = (sec["thruster"],)
+    else:
+        thrusters = ()
     if sec["gravity"].mu_m3_s2 > 0.0 and not any(sec["hub"].r_BN_N_m):
         raise ctx.fail("hub", "r_BN_N_m", sec["hub"].r_BN_N_m,
                        "a position away from the central body when [gravity] mu_m3_s2 > 0")
     sec["simulation"] = _check_simulation(ctx, sec["simulation"])
-    return ScenarioConfig(**sec, base_dir=base_dir or Path.cwd(), source=source, text=text,
-                          data=data)
+    return ScenarioConfig(**sec, bodies=tree, thrusters=thrusters,
+                          base_dir=base_dir or Path.cwd(), source=source, text=text, data=data)
 
 
 # The profiler's rejection ends with its limitAction; the step controller's plan check has none.
@@ -490,34 +726,6 @@ def explain_run_error(cfg: ScenarioConfig, exc: Exception) -> Exception:
     return exc
 
 
-def read_toml(path: str | Path, what: str, error: type[Exception]) -> tuple[str, dict]:
-    """(text, parsed TOML) of a file, every failure an `error` naming the file (and line and
-    column where there is one): not a regular file (a FIFO would block), unreadable, not
-    UTF-8, not valid TOML. `what` names the file in messages ("config", "campaign")."""
-    p = Path(path)
-    try:
-        if p.exists() and not p.is_file():
-            kind = "a folder" if p.is_dir() else "not a regular file (a FIFO, socket or device)"
-            raise error(f"{p}: the {what} file is {kind}: expected a TOML file")
-        raw = p.read_bytes()
-    except OSError as exc:
-        raise error(f"{p}: cannot read the {what} file: {exc.strerror}") from None
-    try:
-        text = raw.decode("utf-8-sig")
-    except UnicodeDecodeError as exc:
-        line = raw[:exc.start].count(b"\n") + 1
-        col = exc.start - (raw.rfind(b"\n", 0, exc.start) + 1) + 1
-        raise error(f"{p}:{line}: not UTF-8 text: byte 0x{raw[exc.start]:02x} at column "
-                    f"{col}: expected a UTF-8 encoded TOML file") from None
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        m = re.search(r"at line (\d+)", str(exc))
-        where = f"{p}:{m.group(1)}" if m else str(p)
-        raise error(f"{where}: not valid TOML: {exc}") from None
-    return text, data
-
-
 def load_config(path: str | Path | None) -> ScenarioConfig:
     """Read and validate a TOML file (None: all defaults)."""
     if path is None:
@@ -529,101 +737,95 @@ def load_config(path: str | Path | None) -> ScenarioConfig:
 
 # ---- writing ---------------------------------------------------------------------------------
 
-def _writable(x: Any) -> bool:
-    try:
-        _toml_value(x)
-        return True
-    except TypeError:
-        return False
+def _table_values(cls: type, obj: Any, path: str, notes: dict[tuple[str, str], str], *,
+                  exact: bool, table_path: str | None = None, entry: bool = False
+                  ) -> dict[str, Any]:
+    """Every key of one section (of a [[section]] entry when ``entry``) with the value a run
+    uses; ``exact``: a step time as the exact decimal of its nanoseconds (TOML text).
+    ``table_path``: a gimbal's table, absolute."""
+    values: dict[str, Any] = {}
+    for k, spec in keys_of(cls, entry=entry).items():
+        v = getattr(obj, k)
+        values[k] = _to_lists(v) if v is not None else ([] if spec.kind == "interval" else None)
+    if cls in (MotorsConfig, SingleAxisConfig):
+        if obj.step_time_s is not None:
+            values["step_time_s"] = (_Verbatim(_ns_text(obj.step_nanos)) if exact
+                                     else gk.nano2sec(obj.step_nanos))
+            values.pop("max_accel_deg_s2")
+            notes[(path, "step_time_s")] = f"exactly {obj.step_nanos} ns"
+        else:
+            values.pop("step_time_s")
+            notes[(path, "max_accel_deg_s2")] = f"step time {_ns_text(obj.step_nanos)} s"
+    if cls is SingleAxisConfig:
+        values["start_time_s"] = (_Verbatim(_ns_text(obj.start_time_ns)) if exact
+                                  else gk.nano2sec(obj.start_time_ns))
+        notes[(path, "start_time_s")] = f"exactly {obj.start_time_ns} ns"
+    elif cls is CommandConfig:
+        values.pop("steps" if obj.tip_tilt_deg is not None else "tip_tilt_deg")
+    elif cls is GimbalConfig:
+        if obj.table != "default" and table_path is not None:
+            values["table"] = table_path  # absolute, so the file runs from any directory
+        for k in ("tip_limits_deg", "tilt_limits_deg"):
+            if getattr(obj, k) is None:
+                notes[(path, k)] = "no limit"
+    return values
 
 
-def _toml_value(x: Any) -> str:
-    if isinstance(x, bool):
-        return "true" if x else "false"
-    if isinstance(x, int):
-        return str(x)
-    if isinstance(x, float):
-        return repr(x) if math.isfinite(x) else ("nan" if x != x else ("inf" if x > 0 else "-inf"))
-    if isinstance(x, str):
-        return '"' + x.replace("\\", "\\\\").replace('"', '\\"') + '"'
-    if isinstance(x, (list, tuple)):
-        return "[" + ", ".join(_toml_value(e) for e in x) + "]"
-    raise TypeError(f"cannot write {x!r} as TOML")
+def _body_values(cfg: ScenarioConfig, b: BodyConfig, path: str,
+                 notes: dict[tuple[str, str], str], exact: bool) -> dict[str, Any]:
+    values = _table_values(BodyConfig, b, path, notes, exact=exact)
+    if b.single_axis is not None:
+        values.update(_table_values(SingleAxisConfig, b.single_axis, path, notes, exact=exact))
+    if b.drive == "gimbal":
+        for t, cls in GIMBAL_TABLES.items():
+            sub = getattr(b, t)
+            table = None
+            if cls is GimbalConfig and sub.table != "default":
+                table = str(Path(sub.table) if Path(sub.table).is_absolute()
+                            else cfg.base_dir / sub.table)
+            values[t] = _table_values(cls, sub, f"{path}.{t}", notes, exact=exact,
+                                      table_path=table)
+    return values
 
 
-def _ns_text(ns: int) -> str:
-    """The exact decimal of ns nanoseconds in seconds, as a TOML float ('0.01', '2.0')."""
-    whole, frac = divmod(ns, 1_000_000_000)
-    return f"{whole}.{frac:09d}".rstrip("0").rstrip(".") + ("" if frac else ".0")
-
-
-def dump_toml(values: dict[str, dict[str, Any]], header: str = "",
-              comments: dict[tuple[str, str], str] | None = None) -> str:
-    """TOML text of a two-level table (None values are written as comments)."""
-    comments = comments or {}
-    out = [f"# {line}" for line in header.splitlines()] if header else []
-    for section, body in values.items():
-        if out:
-            out.append("")
-        out.append(f"[{section}]")
-        for k, val in body.items():
-            note = comments.get((section, k))
-            if val is None:
-                out.append(f"# {k} is not set" + (f" ({note})" if note else ""))
-            else:
-                text = val if isinstance(val, _Verbatim) else _toml_value(val)
-                out.append(f"{k} = {text}" + (f"  # {note}" if note else ""))
-    return "\n".join(out) + "\n"
-
-
-class _Verbatim(str):
-    """TOML text written as is."""
-
-
-def resolved_values(cfg: ScenarioConfig, stop_s: float, table_path: str
-                    ) -> tuple[dict[str, dict[str, Any]], dict[tuple[str, str], str]]:
-    """Every key with the value a run used (the defaults filled in), and comments."""
-    values: dict[str, dict[str, Any]] = {}
+def _resolved(cfg: ScenarioConfig, stop_s: float, table_path: str, exact: bool
+              ) -> tuple[dict[str, Any], dict[tuple[str, str], str]]:
+    values: dict[str, Any] = {}
     notes: dict[tuple[str, str], str] = {}
     for s, cls in SECTIONS.items():
         body = getattr(cfg, s)
-        values[s] = {}
-        for k, spec in keys_of(cls).items():
-            v = getattr(body, k)
-            values[s][k] = _to_lists(v) if v is not None else ([] if spec.kind == "interval"
-                                                               else None)
+        if body is not None:
+            values[s] = _table_values(cls, body, s, notes, exact=exact,
+                                      table_path=table_path)
     sim = cfg.simulation
     values["simulation"]["stop_time_s"] = stop_s
     for k in ("dynamics_step", "profiler_step", "output_step"):
         ns = getattr(sim, f"{k}_ns")
-        values["simulation"][f"{k}_s"] = gk.nano2sec(ns)
+        values["simulation"][f"{k}_s"] = _Verbatim(_ns_text(ns)) if exact else gk.nano2sec(ns)
         notes[("simulation", f"{k}_s")] = f"exactly {ns} ns"
-    step_s = _ns_text(cfg.motors.step_nanos)
-    if cfg.motors.step_time_s is not None:
-        values["motors"]["step_time_s"] = gk.nano2sec(cfg.motors.step_nanos)
-        values["motors"].pop("max_accel_deg_s2")
-        notes[("motors", "step_time_s")] = f"exactly {cfg.motors.step_nanos} ns"
-    else:
-        values["motors"].pop("step_time_s")
-        notes[("motors", "max_accel_deg_s2")] = f"step time {step_s} s"
-    if cfg.command.tip_tilt_deg is not None:
-        values["command"].pop("steps")
-    else:
-        values["command"].pop("tip_tilt_deg")
-    if cfg.gimbal.table != "default":  # absolute, so the file runs from any directory
-        values["gimbal"]["table"] = table_path
-    for k in ("tip_limits_deg", "tilt_limits_deg"):
-        if getattr(cfg.gimbal, k) is None:
-            notes[("gimbal", k)] = "no limit"
+    entries = cfg.bodies[1:] if cfg.shorthand else cfg.bodies
+    if entries:
+        values["body"] = [_body_values(cfg, b, f"body[{i}]", notes, exact)
+                          for i, b in enumerate(entries)]
+    if cfg.thruster is None and cfg.thrusters:
+        values["thruster"] = [_table_values(ThrusterConfig, t, f"thruster[{i}]", notes,
+                                            exact=exact, entry=True)
+                              for i, t in enumerate(cfg.thrusters)]
     return values, notes
 
 
+def resolved_values(cfg: ScenarioConfig, stop_s: float, table_path: str
+                    ) -> tuple[dict[str, Any], dict[tuple[str, str], str]]:
+    """Every key with the value a run used (the defaults filled in), and comments: a dict per
+    table, and under "body" (and "thruster", for [[thruster]] entries) a list of dicts per
+    entry, a gimbal body's sub-tables as dicts inside its entry. ``table_path``: the
+    shorthand's gimbal table, absolute."""
+    return _resolved(cfg, stop_s, table_path, exact=False)
+
+
 def resolved_toml(cfg: ScenarioConfig, stop_s: float, table_path: str, header: str = "") -> str:
-    """The resolved config as TOML text; it runs again as a config and gives the same run."""
-    values, notes = resolved_values(cfg, stop_s, table_path)
-    # The rates and the step time as the exact decimal of their nanoseconds.
-    for k in ("dynamics_step", "profiler_step", "output_step"):
-        values["simulation"][f"{k}_s"] = _Verbatim(_ns_text(getattr(cfg.simulation, f"{k}_ns")))
-    if "step_time_s" in values["motors"]:
-        values["motors"]["step_time_s"] = _Verbatim(_ns_text(cfg.motors.step_nanos))
+    """The resolved config as TOML text; it runs again as a config and gives the same run.
+    The rates and step times are the exact decimals of their nanoseconds; the shorthand stays
+    the shorthand, [[body]] and [[thruster]] entries stay entries."""
+    values, notes = _resolved(cfg, stop_s, table_path, exact=True)
     return dump_toml(values, header=header, comments=notes)

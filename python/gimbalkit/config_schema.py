@@ -11,8 +11,9 @@ from . import _core as gk
 
 __all__ = ["ConfigError", "Spec", "key", "derived", "SimulationConfig", "MotorsConfig",
            "CommandConfig", "GimbalConfig", "HubConfig", "PlatformConfig", "ThrusterConfig",
-           "GravityConfig", "SECTIONS", "keys_of", "STOP_MARGIN_S", "DEFAULT_STEPS", "kMaxSteps",
-           "kMaxStopTime_s", "kMaxOutputRows", "kMinInertia_kg_m2"]
+           "GravityConfig", "SingleAxisConfig", "BodyConfig", "SECTIONS", "DRIVE_KEYS",
+           "GIMBAL_TABLES", "HUB", "PLATFORM", "keys_of", "STOP_MARGIN_S", "DEFAULT_STEPS",
+           "kMaxSteps", "kMaxStopTime_s", "kMaxOutputRows", "kMinInertia_kg_m2", "kMaxGearRatio"]
 
 
 class ConfigError(ValueError):
@@ -40,17 +41,20 @@ kMaxMu_m3_s2 = 1.0e22  # the Sun is 1.3e20
 kMinStep_s = 1.0e-9
 kMaxStep_s = 1.0e6
 kMaxAccel_deg_s2 = 1.0e12
+kMaxGearRatio = 1.0e6  # motor angle / joint angle
 
 
 @dataclass(frozen=True)
 class Spec:
     """What one key accepts.
 
-    kind: "float" (a number), "vector" (n numbers), "matrix" (3x3 numbers), "int_pair",
-    "str", "choice" (one of options), "interval" ([lower, upper] or [] for none), "order" (an
-    int_pair from options or the string "simultaneous").
+    kind: "float" (a number), "vector" (n numbers), "matrix" (3x3 numbers), "int" (a whole
+    number within +-hi), "int_pair", "str", "name" (letters, digits and _, not starting with a
+    digit: a body name, also a states.csv column prefix), "choice" (one of options), "interval"
+    ([lower, upper] or [] for none), "order" (an int_pair from options or the string
+    "simultaneous").
     Numbers must be finite and within [lo, hi] (lo excluded when lo_open); ints within options or
-    [lo, hi]. A key whose type admits None may be left unset.
+    [lo, hi]. A key whose type admits None may be left unset; a required key may not.
     """
 
     kind: str
@@ -61,6 +65,8 @@ class Spec:
     options: tuple = ()
     doc: str = ""
     expect: str = ""  # what the key accepts in words, when the kind's wording does not fit
+    required: bool = False  # no default: the key must be given
+    entry_only: bool = False  # a key of the [[section]] entries only, not of the [section] table
 
     @property
     def numeric(self) -> bool:
@@ -88,8 +94,12 @@ class Spec:
             if self.options:
                 return "two whole numbers from {" + ", ".join(map(str, self.options)) + "}"
             return f"two whole numbers within +-{_num(self.hi)}"
+        if self.kind == "int":
+            return f"a whole number within +-{int(self.hi)}"
         if self.kind == "choice":
             return " or ".join(repr(o) for o in self.options)
+        if self.kind == "name":
+            return "a name of letters, digits and _ (not starting with a digit)"
         return "a non-empty string"
 
     def _range(self) -> str:
@@ -135,14 +145,30 @@ class SimulationConfig:
     output_step_ns: int = derived(100_000_000, "[ns] output_step_s rounded")
 
 
+# The keys of one stepper motor's steps, shared by [motors] and a single-axis drive.
+def _step_angle() -> Any:
+    return key(0.5, "float", lo=0.0, lo_open=True, hi=360.0, doc="[deg]")
+
+
+def _max_accel() -> Any:
+    return key(2.0, "float", lo=0.0, lo_open=True, hi=kMaxAccel_deg_s2,
+               doc="[deg/s^2] or step_time_s (not both)")
+
+
+def _step_time() -> Any:
+    return key(None, "float", lo=kMinStep_s, hi=kMaxStep_s,
+               doc="[s] alternative to max_accel_deg_s2")
+
+
+def _step_nanos() -> Any:
+    return derived(1_000_000_000, "[ns] the step time, rounded by the C++ core")
+
+
 @dataclass(frozen=True)
 class MotorsConfig:
-    step_angle_deg: float = key(0.5, "float", lo=0.0, lo_open=True, hi=360.0, doc="[deg]")
-    max_accel_deg_s2: float | None = key(2.0, "float", lo=0.0, lo_open=True,
-                                         hi=kMaxAccel_deg_s2,
-                                         doc="[deg/s^2] or step_time_s (not both)")
-    step_time_s: float | None = key(None, "float", lo=kMinStep_s, hi=kMaxStep_s,
-                                    doc="[s] alternative to max_accel_deg_s2")
+    step_angle_deg: float = _step_angle()
+    max_accel_deg_s2: float | None = _max_accel()
+    step_time_s: float | None = _step_time()
     initial_angles_deg: tuple[float, float] = key((0.0, 0.0), "vector", n=2, lo=-kMaxAngle_deg,
                                                   hi=kMaxAngle_deg, doc="[deg]")
     order: tuple[int, int] | str = key((1, 2), "order", options=(1, 2),
@@ -155,7 +181,7 @@ class MotorsConfig:
     def simultaneous(self) -> bool:
         """Both motors start their commands at once."""
         return self.order == "simultaneous"
-    step_nanos: int = derived(1_000_000_000, "[ns] the step time, rounded by the C++ core")
+    step_nanos: int = _step_nanos()
 
     @property
     def step_time_used_s(self) -> float:
@@ -232,10 +258,81 @@ class PlatformConfig:
 
 @dataclass(frozen=True)
 class ThrusterConfig:
+    """A thruster fixed in a body. The [thruster] table is the shorthand's one thruster on
+    "platform", with the defaults below (thrust_N = 0: none); in a [[thruster]] entry every key
+    is required (no default geometry fits an arbitrary body)."""
+
     thrust_N: float = key(0.0, "float", lo=0.0, hi=kMaxThrust_N, doc="[N] 0: no thruster")
-    location_P_m: tuple = _vec3((0.0, 0.0, 0.5), kMaxOffset_m, "[m]")
+    location_P_m: tuple = _vec3((0.0, 0.0, 0.5), kMaxOffset_m,
+                                "[m] in the body's frame P, relative to its origin")
     direction_P: tuple = _vec3((0.0, 0.0, 1.0), kMaxLength_m,
                                "[-] direction of the force on the spacecraft (normalised)")
+    body: str = key("platform", "name", expect='"hub" or a body\'s name', entry_only=True,
+                    doc='[[thruster]] entries only: "hub" or the name of the body carrying it')
+
+
+HUB = "hub"  # the root of every tree: a parent and a thruster body, never a body's name
+PLATFORM = "platform"  # the shorthand's gimbal body
+
+
+@dataclass(frozen=True)
+class SingleAxisConfig:
+    """A single-axis stepper drive (drive = "single_axis"): one stepper motor turning the body
+    about the fixed hinge axis axis_M of its mount frame through gear_ratio (joint angle = motor
+    angle / gear_ratio). Its keys are written in the [[body]] entry itself."""
+
+    axis_M: tuple = key(None, "vector", n=3, lo=-kMaxLength_m, hi=kMaxLength_m, required=True,
+                        doc="[-] hinge axis, mount-frame components (normalised)")
+    gear_ratio: float = key(1.0, "float", lo=0.0, lo_open=True, hi=kMaxGearRatio,
+                            doc="[-] motor angle / joint angle")
+    step_angle_deg: float = _step_angle()
+    max_accel_deg_s2: float | None = _max_accel()
+    step_time_s: float | None = _step_time()
+    steps: int = key(0, "int", hi=kMaxSteps, doc="[steps] of the motor, signed; 0: no motion")
+    start_time_s: float = key(0.0, "float", lo=0.0, hi=kMaxStopTime_s,
+                              doc="[s] when the motor starts its steps, whole nanoseconds")
+    step_nanos: int = _step_nanos()
+    start_time_ns: int = derived(0, "[ns] start_time_s rounded")
+
+    @property
+    def step_time_used_s(self) -> float:
+        """[s] the step time the motor uses (step_nanos), whichever key gave it."""
+        return gk.nano2sec(self.step_nanos)
+
+
+def _sub(doc: str) -> Any:
+    """A field of a body holding a sub-table's section (None when its drive has none)."""
+    return field(default=None, metadata={"sub": doc})
+
+
+@dataclass(frozen=True)
+class BodyConfig:
+    """One body of the tree (a [[body]] entry, or the shorthand's "platform"): its mass
+    properties, its mount frame M fixed in the parent's frame, and its drive (the motion of its
+    frame P relative to M). bodies are in declaration order, every parent before its children."""
+
+    name: str = key(None, "name", required=True, doc="unique; not \"hub\"")
+    parent: str = key(HUB, "name", expect='"hub" or the name of an earlier body',
+                      doc='"hub" or the name of an earlier body')
+    mass_kg: float = key(None, "float", lo=kMinMass_kg, hi=kMaxMass_kg, required=True,
+                         doc="[kg]")
+    inertia_kg_m2: tuple = key(None, "matrix", lo=-kMaxInertia_kg_m2, hi=kMaxInertia_kg_m2,
+                               required=True, doc="[kg m^2] about its CM, P frame")
+    r_PcP_P_m: tuple = _vec3(_ZERO3, kMaxOffset_m, "[m] its CM relative to its origin")
+    mount_position_m: tuple = _vec3(_ZERO3, kMaxOffset_m,
+                                    "[m] mount origin relative to the parent's origin, parent "
+                                    "components")
+    mount_sigma: tuple = _vec3(_ZERO3, kMaxMrp, "[-] MRP of the mount frame relative to the "
+                                                "parent's frame")
+    drive: str = key(None, "choice", options=("single_axis", "fixed", "gimbal"), required=True,
+                     doc='single_axis (keys of SingleAxisConfig in the entry), fixed (P = M), '
+                         'or gimbal (the sub-tables [body.motors], [body.command], '
+                         '[body.gimbal])')
+    single_axis: SingleAxisConfig | None = _sub('drive = "single_axis"')
+    motors: MotorsConfig | None = _sub('drive = "gimbal": [body.motors]')
+    command: CommandConfig | None = _sub('drive = "gimbal": [body.command]')
+    gimbal: GimbalConfig | None = _sub('drive = "gimbal": [body.gimbal]')
+    parent_index: int = derived(-1, "index of the parent in the bodies; -1: the hub")
 
 
 @dataclass(frozen=True)
@@ -250,6 +347,19 @@ SECTIONS: dict[str, type] = {
 }
 
 
-def keys_of(section_type: type) -> dict[str, Spec]:
-    """The keys of a section and their specs, in schema order."""
-    return {f.name: f.metadata["spec"] for f in fields(section_type) if "spec" in f.metadata}
+# The sub-tables of a gimbal drive: the sections of the same names, the same checks.
+GIMBAL_TABLES: dict[str, type] = {"motors": MotorsConfig, "command": CommandConfig,
+                                  "gimbal": GimbalConfig}
+# Per drive, the keys (flat) or sub-tables its [[body]] entry takes besides BodyConfig's.
+DRIVE_KEYS: dict[str, tuple[str, ...]] = {
+    "single_axis": tuple(f.name for f in fields(SingleAxisConfig) if "spec" in f.metadata),
+    "fixed": (),
+    "gimbal": tuple(GIMBAL_TABLES),
+}
+
+
+def keys_of(section_type: type, *, entry: bool = False) -> dict[str, Spec]:
+    """The keys of a section and their specs, in schema order; ``entry``: of a [[section]]
+    entry (with the keys only entries have, such as a thruster's body)."""
+    return {f.name: f.metadata["spec"] for f in fields(section_type)
+            if "spec" in f.metadata and (entry or not f.metadata["spec"].entry_only)}

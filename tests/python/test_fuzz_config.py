@@ -76,3 +76,83 @@ def test_mutated_config_bytes_give_a_clean_error_or_a_valid_run(tmp_path_factory
     rc, stderr = check_cli_run(tmp, text)
     if rc != 0:
         assert "case.toml" in stderr, stderr
+
+
+# ---- the tree (issue 13): hostile values for the [[body]] / [[thruster]] keys of the schema -----
+# Parsed only (the scenario runs the shorthand today): a ConfigError naming the file and line, or
+# a valid tree whose resolved file reads back to the same config.
+from gimbalkit.config_schema import (DRIVE_KEYS, GIMBAL_TABLES, BodyConfig,  # noqa: E402
+                                     ThrusterConfig)
+
+TREE_BASE = {
+    "body[0]": {"name": '"arm"', "parent": '"hub"', "mass_kg": "5.0",
+                "inertia_kg_m2": "[[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]",
+                "drive": '"single_axis"', "axis_M": "[0.0, 1.0, 0.0]", "steps": "10"},
+    "body[1]": {"name": '"p"', "parent": '"arm"', "mass_kg": "50.0",
+                "inertia_kg_m2": "[[10.0, 0.0, 0.0], [0.0, 10.0, 0.0], [0.0, 0.0, 5.0]]",
+                "drive": '"gimbal"'},
+    "body[1].motors": {}, "body[1].command": {"steps": "[1, 1]"}, "body[1].gimbal": {},
+    "thruster[0]": {"body": '"p"', "thrust_N": "0.5", "location_P_m": "[0.0, 0.0, 0.5]",
+                    "direction_P": "[0.0, 0.0, 1.0]"},
+}
+TREE_KEYS = ([("body[0]", k) for k in list(keys_of(BodyConfig)) + list(DRIVE_KEYS["single_axis"])]
+             + [("body[1]", k) for k in keys_of(BodyConfig)]
+             + [(f"body[1].{t}", k) for t, cls in GIMBAL_TABLES.items() for k in keys_of(cls)]
+             + [("thruster[0]", k) for k in keys_of(ThrusterConfig, entry=True)])
+NAMES = ['"hub"', '"arm"', '"p"', '"platform"', '"nosuch"', '"a-b"', '""', '"fixed"',
+         '"gimbal"', '"single_axis"']
+
+
+def tree_text(tables: dict[str, dict[str, str]]) -> str:
+    out = []
+    for address, body in tables.items():
+        if address.startswith("body[") and "." not in address:
+            out.append("[[body]]")
+        elif address.startswith("body["):
+            out.append(f"[body.{address.split('.')[1]}]")
+        else:
+            out.append("[[thruster]]")
+        out += [f"{k} = {v}" for k, v in body.items()]
+    return "\n".join(out) + "\n"
+
+
+@st.composite
+def hostile_trees(draw):
+    tables = {a: dict(body) for a, body in TREE_BASE.items()}
+    for address, key in draw(st.lists(st.sampled_from(TREE_KEYS), min_size=1, max_size=3,
+                                      unique=True)):
+        action = draw(st.sampled_from(["value", "value", "name", "drop"]))
+        if action == "drop":
+            tables[address].pop(key, None)
+            continue
+        value = draw(st.sampled_from(NAMES)) if action == "name" else draw(st.one_of(
+            st.sampled_from(SCALARS), vector_of(3),
+            st.lists(vector_of(3), min_size=0, max_size=4).map(
+                lambda rows: "[" + ", ".join(rows) + "]")))
+        tables[address][key] = value
+    if draw(st.booleans()):  # a key of another drive, or an unknown one, now and then
+        tables[draw(st.sampled_from(["body[0]", "body[1]"]))][draw(st.sampled_from(
+            ["bogus", "axis_M", "gear_ratio"]))] = "1.0"
+    return tree_text(tables)
+
+
+@settings(max_examples=300, **SETTINGS)
+@given(text=hostile_trees())
+def test_hostile_tree_values_give_a_clean_error_or_a_tree_that_reads_back(tmp_path_factory,
+                                                                         text):
+    import re
+    from dataclasses import replace
+
+    from gimbalkit.config import ConfigError, load_config, resolved_toml
+
+    p = tmp_path_factory.mktemp("tree") / "case.toml"
+    p.write_text(text, encoding="utf-8")
+    try:
+        cfg = load_config(p)
+    except ConfigError as exc:
+        assert re.match(rf"{re.escape(str(p))}:\d+: ", str(exc)), str(exc)
+        return
+    again_path = p.with_name("again.toml")
+    again_path.write_text(resolved_toml(cfg, 1.0, "unused"), encoding="utf-8")
+    again = load_config(again_path)
+    assert again == replace(cfg, simulation=replace(cfg.simulation, stop_time_s=1.0))
