@@ -13,7 +13,7 @@ from typing import Any, Callable
 import numpy as np
 
 from .config import (SECTIONS, ConfigError, ScenarioConfig, _toml_value, keys_of, load_config,
-                     read_toml, split_key)
+                     read_toml, require_runnable, split_key)
 
 __all__ = ["CampaignError", "Campaign", "Dispersion", "load_campaign", "run_values",
            "TABLE_NOISE_KEY", "DISTRIBUTIONS"]
@@ -209,6 +209,7 @@ def _parse_campaign(data: dict, p: Path, text: str) -> Campaign:
         raise bad("base", f"an existing scenario config (no file {str(base_path)!r})")
     try:
         base = load_config(base_path)
+        require_runnable(base)
     except ConfigError as exc:
         raise CampaignError(f"{at('[campaign]', 0, 'base')}: [campaign] base: {exc}") from None
 

@@ -829,3 +829,21 @@ def resolved_toml(cfg: ScenarioConfig, stop_s: float, table_path: str, header: s
     the shorthand, [[body]] and [[thruster]] entries stay entries."""
     values, notes = _resolved(cfg, stop_s, table_path, exact=True)
     return dump_toml(values, header=header, comments=notes)
+
+
+def require_runnable(cfg: ScenarioConfig) -> None:
+    """The run simulates the paper's spacecraft: the shorthand's gimbal body "platform" on the
+    hub with the [thruster] table's thruster. A config with further [[body]] or [[thruster]]
+    entries parses and is checked, but is refused here rather than run with bodies left out."""
+    if cfg.shorthand and len(cfg.bodies) == 1 and cfg.thruster is not None:
+        return
+    if not cfg.shorthand:
+        where, what = cfg.where(cfg.body_address(0)), "a config without the [platform] shorthand"
+    elif len(cfg.bodies) > 1:
+        where = cfg.where(cfg.body_address(1))
+        what = f"[[body]] entry {cfg.bodies[1].name!r} (a body beyond \"platform\")"
+    else:
+        where, what = cfg.where(cfg.thruster_address(0)), "[[thruster]] entries"
+    raise ConfigError(f"{where}: {what}: `gimbalkit run` simulates the shorthand's single gimbal "
+                      "body and [thruster] table only; trees of bodies are parsed and checked "
+                      "(docs/config.md) but not run yet")

@@ -29,6 +29,7 @@ import numpy as np
 
 from . import _core as gk
 from .config import (STOP_MARGIN_S, ConfigError, ScenarioConfig, explain_run_error,
+                     require_runnable,
                      kMaxOutputRows, kMaxStopTime_s, load_config, resolved_toml, resolved_values)
 from .checks import ScenarioRunError, check_size, estimate_run, explain_runtime_error, rk4_warnings
 from .output import MANIFEST_NAME, OutputFolder
@@ -180,6 +181,7 @@ class _Once:
 def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force: bool,
          warn: Callable[[str], None], table: Any) -> ScenarioResult:
     cfg = config if isinstance(config, ScenarioConfig) else load_config(config)
+    require_runnable(cfg)
     sim_c, mot_c, cmd_c, gim_c = cfg.simulation, cfg.motors, cfg.command, cfg.gimbal
     deg = math.radians
 
