@@ -9,6 +9,7 @@ pybind11_add_module(_core MODULE
   src/bind_framework.cpp
   src/bind_stepper.cpp
   src/bind_gimbal.cpp
+  src/bind_single_axis.cpp
   src/bind_dynamics.cpp)
 target_link_libraries(_core PRIVATE gimbalkit)
 gimbalkit_set_warnings(_core)

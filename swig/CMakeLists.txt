@@ -96,6 +96,7 @@ set(GK_BSK_MODULES
   "stepperMotor:stepper_motor_bsk.cpp"
   "stepController:step_controller_bsk.cpp"
   "gimbalProfiler:gimbal_profiler_bsk.cpp"
+  "singleAxisProfiler:single_axis_profiler_bsk.cpp"
   "exactPrescribedMotionStateEffector:exact_prescribed_effector_bsk.cpp:gk_bsk_dynamics_runtime"
   "svIntegratorSplitRK4:split_rk4_bsk.cpp:gk_bsk_dynamics_runtime"
 )

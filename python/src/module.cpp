@@ -13,6 +13,7 @@ PYBIND11_MODULE(_core, m) {
   gimbalkit::python::bindFramework(m);
   gimbalkit::python::bindStepper(m);
   gimbalkit::python::bindGimbal(m);
+  gimbalkit::python::bindSingleAxis(m);
   gimbalkit::python::bindDynamics(m);
   // Module warnings (SysModel::warn) become Python RuntimeWarnings, filterable as usual.
   gimbalkit::SysModel::setWarningHandler([](const std::string& message) {

@@ -5,5 +5,6 @@ set(GK_MODULES_SOURCES
   modules/prescribed_profile.cpp
   modules/profile_stage_motion.cpp
   modules/gimbal_profiler.cpp
+  modules/single_axis_profiler.cpp
   modules/hub_dynamics_module.cpp
 )

@@ -7,4 +7,5 @@ set(GK_PROFILES_SOURCES
   profiles/gimbal_profile.cpp
   profiles/table_kinematics.cpp
   profiles/gimbal_motion_plan.cpp
+  profiles/single_axis_profile.cpp
 )

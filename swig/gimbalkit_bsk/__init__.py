@@ -1,14 +1,15 @@
-"""gimbalkit inside Basilisk: gimbalkit's stepper motor, step controller and gimbal profiler as
-Basilisk modules (a bsk-sdk extension, see docs/basilisk.md).
+"""gimbalkit inside Basilisk: gimbalkit's stepper motor, step controller, gimbal profiler and
+single-axis drive as Basilisk modules (a bsk-sdk extension, see docs/basilisk.md).
 
     from gimbalkit_bsk import stepperMotor, stepController, gimbalProfiler
     motor = stepperMotor.StepperMotor()          # same setters as Basilisk's stepperMotor
 
 The modules are Basilisk ``SysModel`` objects: add them to a Basilisk task, connect them with
 ``subscribeTo``. ``gimbalProfiler.GimbalProfiler.prescribedRotationOutMsg`` feeds Basilisk's
-``prescribedMotionStateEffector``. The extension's own message types (``StepperMotorProfileMsg``,
-``GimbalAnglesMsg``, ``MotorStepCountsMsg``, ``GimbalTipTiltRefMsg``) are in
-``gimbalkit_bsk.messaging``.
+``prescribedMotionStateEffector``, as does
+``singleAxisProfiler.SingleAxisProfiler.prescribedRotationOutMsg`` (docs/single_axis.md). The
+extension's own message types (``StepperMotorProfileMsg``, ``GimbalAnglesMsg``,
+``MotorStepCountsMsg``, ``GimbalTipTiltRefMsg``) are in ``gimbalkit_bsk.messaging``.
 """
 from ._bsk_compatibility import EXPECTED_BSK_VERSION, check_basilisk_compatibility
 
@@ -18,4 +19,5 @@ from . import messaging  # noqa: E402  registers the extension's message types f
 
 __version__ = "0.1.0"
 __all__ = ["EXPECTED_BSK_VERSION", "messaging", "stepperMotor", "stepController",
-           "gimbalProfiler", "exactPrescribedMotionStateEffector", "svIntegratorSplitRK4"]
+           "gimbalProfiler", "singleAxisProfiler", "exactPrescribedMotionStateEffector",
+           "svIntegratorSplitRK4"]

@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import typing
 from . import _testing
-__all__: list[str] = ['ConstantPrescribedSource', 'CouplingMode', 'ExecutionEntry', 'ExtForceTorqueMsg', 'ExtForceTorqueMsgPayload', 'ExtForceTorqueMsgReader', 'ExtForceTorqueMsgRecorder', 'FunctionPrescribedSource', 'GimbalAnglesMsg', 'GimbalAnglesMsgPayload', 'GimbalAnglesMsgReader', 'GimbalAnglesMsgRecorder', 'GimbalKinematics', 'GimbalMotionProfileMsg', 'GimbalMotionProfileMsgPayload', 'GimbalMotionProfileMsgReader', 'GimbalMotionProfileMsgRecorder', 'GimbalMotionState', 'GimbalProfiler', 'GimbalState', 'GimbalStep', 'GimbalTipTiltRefMsg', 'GimbalTipTiltRefMsgPayload', 'GimbalTipTiltRefMsgReader', 'GimbalTipTiltRefMsgRecorder', 'GimbaledThrusterConfig', 'HingedRigidBodyMsg', 'HingedRigidBodyMsgPayload', 'HingedRigidBodyMsgReader', 'HingedRigidBodyMsgRecorder', 'HubAccelerations', 'HubConfig', 'HubDynamics', 'HubDynamicsConfig', 'HubDynamicsMsg', 'HubDynamicsMsgPayload', 'HubDynamicsMsgReader', 'HubDynamicsMsgRecorder', 'HubInputs', 'HubOutputs', 'HubPropagator', 'HubState', 'IntegrationOptions', 'IntegrationStats', 'Limit', 'LookupTable', 'MotionPhase', 'MotionStep', 'MotorPairKinematics', 'MotorStepCommandMsg', 'MotorStepCommandMsgPayload', 'MotorStepCommandMsgReader', 'MotorStepCommandMsgRecorder', 'MotorStepCountsMsg', 'MotorStepCountsMsgPayload', 'MotorStepCountsMsgReader', 'MotorStepCountsMsgRecorder', 'MsgHeader', 'NodeCrossing', 'PlatformKinematics', 'PrescribedBodyConfig', 'PrescribedMotionSource', 'PrescribedRotationMsg', 'PrescribedRotationMsgPayload', 'PrescribedRotationMsgReader', 'PrescribedRotationMsgRecorder', 'PrescribedRotationProfileMsg', 'PrescribedRotationProfileMsgPayload', 'PrescribedRotationProfileMsgReader', 'PrescribedRotationProfileMsgRecorder', 'PrescribedRotationSegmentPayload', 'PrescribedState', 'PrescribedTranslationMsg', 'PrescribedTranslationMsgPayload', 'PrescribedTranslationMsgReader', 'PrescribedTranslationMsgRecorder', 'PrincipalRotation', 'RotationSegment', 'RotationState', 'SCStatesMsg', 'SCStatesMsgPayload', 'SCStatesMsgReader', 'SCStatesMsgRecorder', 'SegmentRotationSource', 'SimBaseClass', 'SmoothMotionParams', 'SmoothPrescribedSource', 'SpacecraftHubDynamics', 'StepController', 'StepCountSolution', 'StepDescription', 'StepRange', 'StepperKinematics', 'StepperMotion', 'StepperMotor', 'StepperMotorMsg', 'StepperMotorMsgPayload', 'StepperMotorMsgReader', 'StepperMotorMsgRecorder', 'StepperMotorProfileMsg', 'StepperMotorProfileMsgPayload', 'StepperMotorProfileMsgReader', 'StepperMotorProfileMsgRecorder', 'StepperParams', 'StepperProfile', 'StepperRun', 'StepperState', 'StopPoint', 'SysModel', 'SysModelTask', 'SysProcess', 'TipTiltLimits', 'bmatMrp', 'c1', 'c2', 'c3', 'day2nano', 'dcmToEp', 'dcmToEuler2', 'dcmToMrp', 'dcmToPrv', 'describedStep', 'describedSteps', 'epCompose', 'epRelative', 'epToDcm', 'epToMrp', 'epToPrv', 'euler2Rates', 'euler2ToDcm', 'euler3ToDcm', 'evaluateGimbal', 'evaluateGimbalMany', 'evaluateGimbalMotion', 'evaluateMotion', 'evaluatePrescribedProfile', 'findAngleLimitViolation', 'findLimitViolation', 'findTableLimitViolation', 'gimbalFromMotorStates', 'gimbalStepsInWindow', 'hour2nano', 'hubStep', 'kDcmOrthoTol', 'kEuler2Singular', 'kMaxProfileSegments', 'kPrvSmallAngle', 'kSlerpSmallAngle', 'makePrescribedProfile', 'min2nano', 'motionEndTime', 'motionFromPayload', 'motionPhaseAt', 'motorAnglesForTipTilt', 'mrpCompose', 'mrpRate', 'mrpRelative', 'mrpShadow', 'mrpSwitch', 'mrpToDcm', 'mrpToEp', 'mrpToPrv', 'nano2day', 'nano2hour', 'nano2min', 'nano2sec', 'normalizeColumnName', 'normalizedAxis', 'principalRotationToDcm', 'profileBreakpoints', 'profileSegments', 'prvAdd', 'prvSubtract', 'prvToDcm', 'prvToEp', 'prvToMrp', 'requireInertia', 'requireSequential', 'sec2nano', 'singleAxisDcm', 'slerp', 'stepCountsForTipTilt', 'stepNodeCrossings', 'stepSegment', 'stepsMeeting', 'stopIfCommandedAt', 'tableColumnAliases', 'tableFingerprint', 'tableRateAxis', 'tilde', 'toProfilePayload', 'validateConfig', 'validatePrescribedProfile']
+__all__: list[str] = ['ConstantPrescribedSource', 'CouplingMode', 'ExecutionEntry', 'ExtForceTorqueMsg', 'ExtForceTorqueMsgPayload', 'ExtForceTorqueMsgReader', 'ExtForceTorqueMsgRecorder', 'FunctionPrescribedSource', 'GimbalAnglesMsg', 'GimbalAnglesMsgPayload', 'GimbalAnglesMsgReader', 'GimbalAnglesMsgRecorder', 'GimbalKinematics', 'GimbalMotionProfileMsg', 'GimbalMotionProfileMsgPayload', 'GimbalMotionProfileMsgReader', 'GimbalMotionProfileMsgRecorder', 'GimbalMotionState', 'GimbalProfiler', 'GimbalState', 'GimbalStep', 'GimbalTipTiltRefMsg', 'GimbalTipTiltRefMsgPayload', 'GimbalTipTiltRefMsgReader', 'GimbalTipTiltRefMsgRecorder', 'GimbaledThrusterConfig', 'HingedRigidBodyMsg', 'HingedRigidBodyMsgPayload', 'HingedRigidBodyMsgReader', 'HingedRigidBodyMsgRecorder', 'HubAccelerations', 'HubConfig', 'HubDynamics', 'HubDynamicsConfig', 'HubDynamicsMsg', 'HubDynamicsMsgPayload', 'HubDynamicsMsgReader', 'HubDynamicsMsgRecorder', 'HubInputs', 'HubOutputs', 'HubPropagator', 'HubState', 'IntegrationOptions', 'IntegrationStats', 'JointAngleLimits', 'Limit', 'LookupTable', 'MotionPhase', 'MotionStep', 'MotorPairKinematics', 'MotorStepCommandMsg', 'MotorStepCommandMsgPayload', 'MotorStepCommandMsgReader', 'MotorStepCommandMsgRecorder', 'MotorStepCountsMsg', 'MotorStepCountsMsgPayload', 'MotorStepCountsMsgReader', 'MotorStepCountsMsgRecorder', 'MsgHeader', 'NodeCrossing', 'PlatformKinematics', 'PrescribedBodyConfig', 'PrescribedMotionSource', 'PrescribedRotationMsg', 'PrescribedRotationMsgPayload', 'PrescribedRotationMsgReader', 'PrescribedRotationMsgRecorder', 'PrescribedRotationProfileMsg', 'PrescribedRotationProfileMsgPayload', 'PrescribedRotationProfileMsgReader', 'PrescribedRotationProfileMsgRecorder', 'PrescribedRotationSegmentPayload', 'PrescribedState', 'PrescribedTranslationMsg', 'PrescribedTranslationMsgPayload', 'PrescribedTranslationMsgReader', 'PrescribedTranslationMsgRecorder', 'PrincipalRotation', 'RotationSegment', 'RotationState', 'SCStatesMsg', 'SCStatesMsgPayload', 'SCStatesMsgReader', 'SCStatesMsgRecorder', 'SegmentRotationSource', 'SimBaseClass', 'SingleAxisDrive', 'SingleAxisProfiler', 'SingleAxisState', 'SingleAxisStep', 'SmoothMotionParams', 'SmoothPrescribedSource', 'SpacecraftHubDynamics', 'StepController', 'StepCountSolution', 'StepDescription', 'StepRange', 'StepperKinematics', 'StepperMotion', 'StepperMotor', 'StepperMotorMsg', 'StepperMotorMsgPayload', 'StepperMotorMsgReader', 'StepperMotorMsgRecorder', 'StepperMotorProfileMsg', 'StepperMotorProfileMsgPayload', 'StepperMotorProfileMsgReader', 'StepperMotorProfileMsgRecorder', 'StepperParams', 'StepperProfile', 'StepperRun', 'StepperState', 'StopPoint', 'SysModel', 'SysModelTask', 'SysProcess', 'TipTiltLimits', 'bmatMrp', 'c1', 'c2', 'c3', 'day2nano', 'dcmToEp', 'dcmToEuler2', 'dcmToMrp', 'dcmToPrv', 'describedStep', 'describedSteps', 'epCompose', 'epRelative', 'epToDcm', 'epToMrp', 'epToPrv', 'euler2Rates', 'euler2ToDcm', 'euler3ToDcm', 'evaluateGimbal', 'evaluateGimbalMany', 'evaluateGimbalMotion', 'evaluateMotion', 'evaluatePrescribedProfile', 'evaluateSingleAxis', 'evaluateSingleAxisMany', 'findAngleLimitViolation', 'findJointLimitViolation', 'findLimitViolation', 'findTableLimitViolation', 'gimbalFromMotorStates', 'gimbalStepsInWindow', 'hour2nano', 'hubStep', 'kDcmOrthoTol', 'kEuler2Singular', 'kMaxProfileSegments', 'kPrvSmallAngle', 'kSlerpSmallAngle', 'makePrescribedProfile', 'min2nano', 'motionEndTime', 'motionFromPayload', 'motionPhaseAt', 'motorAnglesForTipTilt', 'mrpCompose', 'mrpRate', 'mrpRelative', 'mrpShadow', 'mrpSwitch', 'mrpToDcm', 'mrpToEp', 'mrpToPrv', 'nano2day', 'nano2hour', 'nano2min', 'nano2sec', 'normalizeColumnName', 'normalizedAxis', 'principalRotationToDcm', 'profileBreakpoints', 'profileSegments', 'prvAdd', 'prvSubtract', 'prvToDcm', 'prvToEp', 'prvToMrp', 'requireInertia', 'requireSequential', 'sec2nano', 'singleAxisDcm', 'singleAxisFromMotorState', 'singleAxisStepsInWindow', 'slerp', 'stepCountsForTipTilt', 'stepNodeCrossings', 'stepSegment', 'stepsMeeting', 'stopIfCommandedAt', 'tableColumnAliases', 'tableFingerprint', 'tableRateAxis', 'tilde', 'toProfilePayload', 'validateConfig', 'validatePrescribedProfile']
 class PrincipalRotation:
     def __init__(self, axis: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], angle: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
@@ -4278,6 +4278,320 @@ class GimbalProfiler(SysModel):
     @property
     def state(self) -> GimbalProfiler.State:
         ...
+class JointAngleLimits:
+    """
+    Joint angle limits [rad]; +-inf: no limit.
+    """
+    def __init__(self, *, thetaMin: typing.SupportsFloat | typing.SupportsIndex = ..., thetaMax: typing.SupportsFloat | typing.SupportsIndex = ...) -> None:
+        ...
+    def contains(self, theta: typing.SupportsFloat | typing.SupportsIndex) -> bool:
+        ...
+    def validate(self) -> None:
+        ...
+    @property
+    def thetaMax(self) -> float:
+        """
+        [rad]
+        """
+    @thetaMax.setter
+    def thetaMax(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def thetaMin(self) -> float:
+        """
+        [rad]
+        """
+    @thetaMin.setter
+    def thetaMin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class SingleAxisDrive:
+    """
+    Validated single-axis drive geometry: hinge axis fixed in M, gear ratio (motor angle per joint angle), attitude at joint angle 0.
+    """
+    def __init__(self, hingeAxis_M: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], gearRatio: typing.SupportsFloat | typing.SupportsIndex, sigma_P0M: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ...) -> None:
+        ...
+    def rotationAt(self, theta: typing.SupportsFloat | typing.SupportsIndex, thetaDot: typing.SupportsFloat | typing.SupportsIndex = 0.0, thetaDDot: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> RotationState:
+        """
+        RotationState at joint angle theta [rad], rate [rad/s], acceleration [rad/s^2].
+        """
+    @property
+    def dcm_P0M(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
+        """
+        [P0M] at joint angle 0
+        """
+    @property
+    def gearRatio(self) -> float:
+        ...
+    @property
+    def hingeAxis_M(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [-] unit, M
+        """
+    @property
+    def hingeAxis_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [-] unit, P
+        """
+    @property
+    def motorAxis_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [rad/rad] omega_PM_P per motor rate: the motor torque is this . L
+        """
+class SingleAxisState:
+    """
+    The drive at one instant.
+    """
+    @property
+    def motor(self) -> StepperKinematics:
+        """
+        StepperKinematics of the motor
+        """
+    @property
+    def rotation(self) -> RotationState:
+        ...
+    @property
+    def theta(self) -> float:
+        """
+        [rad] joint angle, motor angle / N
+        """
+    @property
+    def thetaDDot(self) -> float:
+        """
+        [rad/s^2]
+        """
+    @property
+    def thetaDot(self) -> float:
+        """
+        [rad/s]
+        """
+class SingleAxisStep:
+    """
+    One motor step and its rotation segment in the step's local time [s].
+    """
+    @property
+    def segment(self) -> RotationSegment:
+        ...
+    @property
+    def step(self) -> MotionStep:
+        ...
+class SingleAxisProfiler(SysModel):
+    """
+    One stepper motor turning a body about a hinge axis fixed in the mount frame through a gear ratio (solar-array drive); see docs/single_axis.md.
+    """
+    class LimitAction:
+        """
+        Members:
+        
+          kReject
+        
+          kFlag
+        """
+        __members__: typing.ClassVar[dict[str, SingleAxisProfiler.LimitAction]]
+        kFlag: typing.ClassVar[SingleAxisProfiler.LimitAction]
+        kReject: typing.ClassVar[SingleAxisProfiler.LimitAction]
+        @typing.overload
+        def __eq__(self, other: SingleAxisProfiler.LimitAction) -> bool:
+            ...
+        @typing.overload
+        def __eq__(self, other: typing.Any) -> bool:
+            ...
+        def __getstate__(self) -> int:
+            ...
+        def __hash__(self) -> int:
+            ...
+        def __index__(self) -> int:
+            ...
+        def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+            ...
+        def __int__(self) -> int:
+            ...
+        @typing.overload
+        def __ne__(self, other: SingleAxisProfiler.LimitAction) -> bool:
+            ...
+        @typing.overload
+        def __ne__(self, other: typing.Any) -> bool:
+            ...
+        def __repr__(self) -> str:
+            ...
+        def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+            ...
+        def __str__(self) -> str:
+            ...
+        @property
+        def name(self) -> str:
+            ...
+        @property
+        def value(self) -> int:
+            ...
+    class MotorInput:
+        """
+        Members:
+        
+          kProfile
+        
+          kState
+        """
+        __members__: typing.ClassVar[dict[str, SingleAxisProfiler.MotorInput]]
+        kProfile: typing.ClassVar[SingleAxisProfiler.MotorInput]
+        kState: typing.ClassVar[SingleAxisProfiler.MotorInput]
+        @typing.overload
+        def __eq__(self, other: SingleAxisProfiler.MotorInput) -> bool:
+            ...
+        @typing.overload
+        def __eq__(self, other: typing.Any) -> bool:
+            ...
+        def __getstate__(self) -> int:
+            ...
+        def __hash__(self) -> int:
+            ...
+        def __index__(self) -> int:
+            ...
+        def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+            ...
+        def __int__(self) -> int:
+            ...
+        @typing.overload
+        def __ne__(self, other: SingleAxisProfiler.MotorInput) -> bool:
+            ...
+        @typing.overload
+        def __ne__(self, other: typing.Any) -> bool:
+            ...
+        def __repr__(self) -> str:
+            ...
+        def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+            ...
+        def __str__(self) -> str:
+            ...
+        @property
+        def name(self) -> str:
+            ...
+        @property
+        def value(self) -> int:
+            ...
+    class Config:
+        """
+        Set before Reset; read-only afterwards.
+        """
+        def __init__(self) -> None:
+            ...
+        @property
+        def gearRatio(self) -> float:
+            """
+            [-] motor angle per joint angle (> 0): joint angle = motor angle / gearRatio
+            """
+        @gearRatio.setter
+        def gearRatio(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+            ...
+        @property
+        def hingeAxis_M(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+            """
+            [-] hinge axis, M components (required, nonzero; normalised by Reset)
+            """
+        @hingeAxis_M.setter
+        def hingeAxis_M(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+            ...
+        @property
+        def limitAction(self) -> SingleAxisProfiler.LimitAction:
+            """
+            kReject (raise) or kFlag (count)
+            """
+        @limitAction.setter
+        def limitAction(self, arg0: SingleAxisProfiler.LimitAction) -> None:
+            ...
+        @property
+        def limits(self) -> JointAngleLimits:
+            """
+            JointAngleLimits [rad]
+            """
+        @limits.setter
+        def limits(self, arg0: JointAngleLimits) -> None:
+            ...
+        @property
+        def motorInput(self) -> SingleAxisProfiler.MotorInput:
+            """
+            kProfile (motorProfileInMsg, exact) or kState (motorInMsg alone)
+            """
+        @motorInput.setter
+        def motorInput(self, arg0: SingleAxisProfiler.MotorInput) -> None:
+            ...
+        @property
+        def profileHorizon(self) -> float:
+            """
+            [s] window of prescribedRotationProfileOutMsg (>= the task period)
+            """
+        @profileHorizon.setter
+        def profileHorizon(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+            ...
+        @property
+        def sigma_P0M(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+            """
+            [-] MRP of P relative to M at joint angle 0
+            """
+        @sigma_P0M.setter
+        def sigma_P0M(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+            ...
+    class State:
+        """
+        Read-only copy of the module's state.
+        """
+        @property
+        def hasOutput(self) -> bool:
+            ...
+        @property
+        def isReset(self) -> bool:
+            ...
+        @property
+        def lastLimitViolation(self) -> str:
+            ...
+        @property
+        def lastUpdateTime(self) -> int:
+            """
+            [ns]
+            """
+        @property
+        def limitViolationCount(self) -> int:
+            """
+            commands (kProfile) or excursions (kState) that left the limits (kFlag)
+            """
+        @property
+        def output(self) -> SingleAxisState:
+            """
+            SingleAxisState written at lastUpdateTime
+            """
+        @property
+        def outsideLimits(self) -> bool:
+            """
+            kState: the last update was outside the limits
+            """
+    config: SingleAxisProfiler.Config
+    def __init__(self) -> None:
+        ...
+    @property
+    def drive(self) -> SingleAxisDrive:
+        """
+        SingleAxisDrive validated by the last Reset.
+        """
+    @property
+    def hingedRigidBodyOutMsg(self) -> HingedRigidBodyMsg:
+        ...
+    @property
+    def motorInMsg(self) -> StepperMotorMsgReader:
+        ...
+    @property
+    def motorProfileInMsg(self) -> StepperMotorProfileMsgReader:
+        ...
+    @property
+    def prescribedRotationOutMsg(self) -> PrescribedRotationMsg:
+        ...
+    @property
+    def prescribedRotationProfileOutMsg(self) -> PrescribedRotationProfileMsg:
+        ...
+    @property
+    def prescribedTranslationOutMsg(self) -> PrescribedTranslationMsg:
+        ...
+    @property
+    def state(self) -> SingleAxisProfiler.State:
+        ...
 class CouplingMode:
     """
     kExact: prescribed motion evaluated at every RK4 stage, steps split at its jumps; kSampled: as Basilisk's effector, the sample at the step start seeds the step, its accelerations held, omega extrapolated and sigma_PM integrated.
@@ -5251,9 +5565,21 @@ def evaluatePrescribedProfile(profile: PrescribedRotationProfileMsgPayload, t_s:
     """
     RotationState of the profile at t_s [s] (at rest between segments).
     """
+def evaluateSingleAxis(drive: SingleAxisDrive, motion: StepperMotion, t: typing.SupportsInt | typing.SupportsIndex, limit: Limit = ...) -> SingleAxisState:
+    """
+    The drive at t [ns] (integer) driven by the described motor motion.
+    """
+def evaluateSingleAxisMany(drive: SingleAxisDrive, motion: StepperMotion, t: typing.Annotated[numpy.typing.ArrayLike, numpy.uint64], limit: Limit = ...) -> dict:
+    """
+    evaluateSingleAxis at an array of times [ns]: dict of numpy arrays theta (N, 3: theta, thetaDot, thetaDDot of the joint), sigma_PM, omega_PM_P, omegaPrime_PM_P (N, 3).
+    """
 def findAngleLimitViolation(table: LookupTable, theta1: typing.SupportsFloat | typing.SupportsIndex, theta2: typing.SupportsFloat | typing.SupportsIndex, limits: TipTiltLimits, where: str = '') -> str | None:
     """
     Message if the gimbal at these motor angles leaves the table or the limits, else None.
+    """
+def findJointLimitViolation(drive: SingleAxisDrive, motion: StepperMotion, t: typing.SupportsInt | typing.SupportsIndex, limits: JointAngleLimits) -> str | None:
+    """
+    Message of the first step from t [ns] on that leaves the joint limits, else None.
     """
 def findLimitViolation(table: LookupTable, motion1: StepperMotion, motion2: StepperMotion, limits: TipTiltLimits) -> str | None:
     """
@@ -5374,6 +5700,14 @@ def sec2nano(seconds: typing.SupportsFloat | typing.SupportsIndex) -> int:
 def singleAxisDcm(axis: typing.SupportsInt | typing.SupportsIndex, angle: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
     """
     C_axis(angle) for axis in {1, 2, 3}.
+    """
+def singleAxisFromMotorState(drive: SingleAxisDrive, theta: typing.SupportsFloat | typing.SupportsIndex, thetaDot: typing.SupportsFloat | typing.SupportsIndex, thetaDDot: typing.SupportsFloat | typing.SupportsIndex) -> SingleAxisState:
+    """
+    The drive from the motor's sampled theta [rad], thetaDot [rad/s], thetaDDot [rad/s^2].
+    """
+def singleAxisStepsInWindow(drive: SingleAxisDrive, motion: StepperMotion, t0: typing.SupportsInt | typing.SupportsIndex, t1: typing.SupportsInt | typing.SupportsIndex) -> list[SingleAxisStep]:
+    """
+    Every described step meeting [t0, t1] [ns], as SingleAxisSteps in time order.
     """
 def slerp(dcm0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 3]"], dcm1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 3]"], u: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
     """
