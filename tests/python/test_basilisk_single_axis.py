@@ -44,12 +44,12 @@ def bsk_drive(motor=None):
     return drive
 
 
-def bsk_motor(steps, tag="arrayMotor"):
+def bsk_motor(steps, step_time=STEP_TIME):
     motor = stepperMotor.StepperMotor()
-    motor.ModelTag = tag
+    motor.ModelTag = "arrayMotor"
     motor.setThetaInit(0.2)
     motor.setStepAngle(STEP_ANGLE)
-    motor.setStepTime(STEP_TIME)
+    motor.setStepTime(step_time)
     cmd = messaging.MotorStepCommandMsg().write(
         messaging.MotorStepCommandMsgPayload(stepsCommanded=steps))
     motor.motorStepCommandInMsg.subscribeTo(cmd)
@@ -73,7 +73,7 @@ def test_setters_validate_and_getters_report():
     drive.setMotorInput("state")
     assert drive.getGearRatio() == 4.0 and drive.getThetaMax() == 0.5
     assert drive.getMotorInput() == "state" and drive.getLimitAction() == "reject"
-    with pytest.raises(AttributeError):
+    with pytest.raises(ValueError, match="You tried to add this variable"):
         drive.gearRatio = 3.0  # protectAllClasses: no unknown attributes
 
 
@@ -178,13 +178,14 @@ def test_basilisks_stepper_drives_it_in_state_mode():
     assert np.asarray(j.theta)[-1] == pytest.approx(3 * STEP_ANGLE / GEAR, abs=1e-15)
 
 
-def spacecraft_run(exact_effector, stop_s=4.0):
+def spacecraft_run(exact_effector, stop_s=8.0):
     """A free Basilisk spacecraft with the drive's body as a prescribed-motion effector; the
-    drive turns 20 steps out and 12 back. Returns the momentum drift and the exchange."""
+    drive turns 8 steps out and 5 back (0.53 s steps: RK4's truncation at 10 ms stays at
+    round-off). Returns the momentum drift and the exchange."""
     sim = SimulationBaseClass.SimBaseClass()
     sim.CreateNewProcess("fsw", 10).addTask(sim.CreateNewTask("drive", macros.sec2nano(0.1)))
     sim.CreateNewProcess("dyn", 0).addTask(sim.CreateNewTask("dyn", macros.sec2nano(0.01)))
-    motor, cmd = bsk_motor(20)
+    motor, cmd = bsk_motor(8, step_time=0.5300000017)
     drive = bsk_drive(motor)
     sc = spacecraft.Spacecraft()
     sc.ModelTag = "sc"
@@ -220,9 +221,9 @@ def spacecraft_run(exact_effector, stop_s=4.0):
     sim.AddModelToTask("dyn", log)
     sim.AddModelToTask("dyn", st)
     sim.InitializeSimulation()
-    sim.ConfigureStopTime(macros.sec2nano(2.0))
+    sim.ConfigureStopTime(macros.sec2nano(5.0))
     sim.ExecuteSimulation()
-    cmd.write(messaging.MotorStepCommandMsgPayload(stepsCommanded=-12), macros.sec2nano(2.0))
+    cmd.write(messaging.MotorStepCommandMsgPayload(stepsCommanded=-5), macros.sec2nano(5.0))
     sim.ConfigureStopTime(macros.sec2nano(stop_s))
     sim.ExecuteSimulation()
     H = np.asarray(log.totOrbAngMomPntN_N) + np.asarray(log.totRotAngMomPntC_N)
@@ -234,6 +235,8 @@ def spacecraft_run(exact_effector, stop_s=4.0):
 def test_exact_effector_on_the_drive_profile_conserves_momentum():
     drift, exchange = spacecraft_run(exact_effector=True)
     sampled, _ = spacecraft_run(exact_effector=False)
+    print(f"Basilisk spacecraft + single-axis drive: |dH| = {drift:.2e} (exact effector), "
+          f"{sampled:.2e} (Basilisk's effector) of {exchange:.2e} kg m^2/s exchanged")
     assert exchange > 1e-3
     assert drift <= 1e-11 * exchange, (drift, exchange)
     assert sampled > 1e3 * drift
