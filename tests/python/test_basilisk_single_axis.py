@@ -85,7 +85,8 @@ def test_zero_axis_and_missing_input_are_reset_errors_naming_them():
     drive.setHingeAxis_M([0.0, 0.0, 0.0])
     sim.AddModelToTask("t", motor, 2)
     sim.AddModelToTask("t", drive, 1)
-    with pytest.raises((RuntimeError, ValueError), match=r"arrayDrive config: hingeAxis_M.*\[0, 0, 0\]"):
+    zero_axis = r"arrayDrive config: hingeAxis_M.*\[0, 0, 0\]"
+    with pytest.raises((RuntimeError, ValueError), match=zero_axis):
         sim.InitializeSimulation()
     lone = bsk_drive()
     with pytest.raises((RuntimeError, ValueError), match="motorProfileInMsg"):
