@@ -223,6 +223,9 @@ void SingleAxisProfiler::step(uint64_t t) {
     store(dcmToMrpUnchecked(st.segment.dcm_P0M), out.sigma_P0M);
     store(st.segment.axis_P, out.axis_P);
     out.phiRef = st.segment.phiRef;
+    // The joint is the hinge: its Jacobian column is the axis and its torque h_P . L.
+    out.joint = 1;
+    out.jointAngle = st.segment.phiRef;
   }
   validatePrescribedProfile(prof, "SingleAxisProfiler.prescribedRotationProfileOutMsg");
   prescribedRotationProfileOutMsg.write(prof, moduleID, t);

@@ -59,6 +59,9 @@ struct Chain {
 struct Drift {
   double h{0.0}, p{0.0};          // max |H_N(t) - H_N(0)|, |P_N(t) - P_N(0)|
   double hPeak{0.0}, pPeak{0.0};  // peak hub momentum (it starts at rest): the exchange
+  // The hinge torque h_P . L the outputs report (jointTorque1) against it computed here, and
+  // its power against the joint power L . omega_PM_P.
+  double torqueGap{0.0}, torquePeak{0.0}, powerGap{0.0}, powerPeak{0.0};
 };
 
 Drift runChain(CouplingMode mode, uint64_t dynamicsPeriod) {
@@ -78,6 +81,13 @@ Drift runChain(CouplingMode mode, uint64_t dynamicsPeriod) {
     d.p = std::max(d.p, (o.P_N - o0.P_N).norm());
     d.hPeak = std::max(d.hPeak, (hc.IHubPntBc_B * c.hub.state().hub.omega_BN_B).norm());
     d.pPeak = std::max(d.pPeak, hc.mHub * c.hub.state().hub.v_BN_N.norm());
+    const Mat3 dcm_P0M = mrpToDcm(c.drive.config.sigma_P0M);
+    const Vec3 h_P = dcm_P0M * c.drive.config.hingeAxis_M.normalized();  // fixed in P and P0
+    const double hinge = h_P.dot(o.mountTorquePntP_P);
+    d.torqueGap = std::max(d.torqueGap, std::abs(o.jointTorque1 - hinge));
+    d.torquePeak = std::max(d.torquePeak, std::abs(hinge));
+    d.powerGap = std::max(d.powerGap, std::abs(o.jointTorquePower - o.jointPower));
+    d.powerPeak = std::max(d.powerPeak, std::abs(o.jointPower));
   }
   EXPECT_EQ(c.hub.state().sampledFallbackSteps, 0u);
   // The drive ended where the motor says: (0.7 + 3 * 1.8 deg) / 4.
@@ -91,6 +101,12 @@ TEST(SingleAxisCoupling, ExactCouplingConservesMomentumThroughTheDrive) {
   EXPECT_GT(exact.pPeak, 1e-4);
   EXPECT_LE(exact.h, kTolMomentum * exact.hPeak);
   EXPECT_LE(exact.p, kTolMomentum * exact.pPeak);
+  // The drive's segments name the hinge as the joint: its torque and power reach the outputs.
+  constexpr double kTolTorque = 1e-12;  // relative to the peak
+  EXPECT_GT(exact.torquePeak, 0.0);
+  EXPECT_LE(exact.torqueGap, kTolTorque * exact.torquePeak);
+  EXPECT_GT(exact.powerPeak, 0.0);
+  EXPECT_LE(exact.powerGap, kTolTorque * exact.powerPeak);
   std::printf("single-axis chain, kExact at 5 ms: |dH| = %.2e of %.2e, |dP| = %.2e of %.2e\n",
               exact.h, exact.hPeak, exact.p, exact.pPeak);
   // The same chain sampled: the steps' jumps fall inside the dynamics steps.
