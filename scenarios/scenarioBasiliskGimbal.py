@@ -35,6 +35,14 @@ whatever the profiler's period, and the momenta are conserved to round-off.
 ``split_integrator=True`` (``--split-integrator``) also sets ``svIntegratorSplitRK4``, which
 splits each step at the profile's acceleration jumps (here they all fall on the 0.01 s grid, so
 it takes the same steps as Basilisk's RK4).
+
+Both motors at once: a configuration with ``[motors] order = "simultaneous"`` and ``[gimbal]
+kinematics = "table"`` (``scenarios/gimbalThrusterPointingSimultaneous.toml``, ``--config``) sets
+``StepController.setMotorOrder("simultaneous")`` and ``GimbalProfiler.setKinematics("table")``;
+with ``exact_effector`` the effector then reads the gimbal motion profile
+(``gimbalMotionProfileOutMsg``, with the profiler's table shared through ``setGimbalTable``) and
+evaluates the table kinematics at every stage. The exact effector's mount reaction and motor
+torques are recorded as ``recorders["mount"]``.
 """
 from __future__ import annotations
 
@@ -145,12 +153,20 @@ def build(config: ScenarioConfig | str | None = None, *,
     steps = _step_counts(cfg, table_path)
     theta0 = [deg(a) for a in mot_c.initial_angles_deg]
 
-    first, second = mot_c.order[0] - 1, mot_c.order[1] - 1
-    first_end = abs(steps[first]) * mot_c.step_time_used_s
-    second_start = (math.ceil(round(first_end / prof_s, 9)) * prof_s if steps[second]
-                    else first_end)
-    motion_end = (second_start + abs(steps[second]) * mot_c.step_time_used_s
-                  if abs(steps[0]) + abs(steps[1]) else 0.0)
+    if mot_c.simultaneous:
+        if basilisk_motors:
+            raise ValueError('basilisk_motors runs the motors one after the other; [motors] '
+                             'order = "simultaneous" needs gimbalkit_bsk\'s step controller')
+        first, second = 0, 1
+        motion_end = max(abs(steps[0]), abs(steps[1])) * mot_c.step_time_used_s
+        second_start = 0.0
+    else:
+        first, second = mot_c.order[0] - 1, mot_c.order[1] - 1
+        first_end = abs(steps[first]) * mot_c.step_time_used_s
+        second_start = (math.ceil(round(first_end / prof_s, 9)) * prof_s if steps[second]
+                        else first_end)
+        motion_end = (second_start + abs(steps[second]) * mot_c.step_time_used_s
+                      if abs(steps[0]) + abs(steps[1]) else 0.0)
     stop_s = sim_c.stop_time_s if sim_c.stop_time_s is not None else motion_end + 8.0
 
     sim = SimulationBaseClass.SimBaseClass()
@@ -162,7 +178,7 @@ def build(config: ScenarioConfig | str | None = None, *,
 
     controller = stepController.StepController()
     controller.ModelTag = "stepController"
-    controller.setFirstMotor(mot_c.order[0])
+    controller.setMotorOrder("simultaneous" if mot_c.simultaneous else list(mot_c.order))
     if cfg.command.tip_tilt_deg is not None:  # the controller solves the inverse lookup itself
         controller.setTableFile(table_path, eulerI, eulerJ)
         controller.setStepAngle(deg(mot_c.step_angle_deg))
@@ -222,6 +238,7 @@ def build(config: ScenarioConfig | str | None = None, *,
     if gim_c.tilt_limits_deg is not None:
         gimbal.setTiltLimits(*(deg(a) for a in gim_c.tilt_limits_deg))
     gimbal.setLimitAction(gim_c.limit_action)
+    gimbal.setKinematics(gim_c.kinematics)
     gimbal.motor1InMsg.subscribeTo(motors[0].stepperMotorOutMsg)
     gimbal.motor2InMsg.subscribeTo(motors[1].stepperMotorOutMsg)
     if basilisk_motors:
@@ -251,7 +268,11 @@ def build(config: ScenarioConfig | str | None = None, *,
     table = gimbalkit.LookupTable.fromFile(table_path, eulerI=eulerI, eulerJ=eulerJ)
     sigma_PM0 = np.asarray(table.mrp(theta0[0], theta0[1]))
     eff.setSigma_PM(sigma_PM0)  # the platform's initial attitude, before the first message
-    if exact_effector:
+    if exact_effector and gim_c.kinematics == "table":
+        # Both motors and the table kinematics, through the profiler's own (shared) table.
+        eff.setGimbalTable(gimbal.getTable())
+        eff.gimbalMotionProfileInMsg.subscribeTo(gimbal.gimbalMotionProfileOutMsg)
+    elif exact_effector:
         eff.prescribedRotationProfileInMsg.subscribeTo(gimbal.prescribedRotationProfileOutMsg)
     else:
         eff.prescribedRotationInMsg.subscribeTo(gimbal.prescribedRotationOutMsg)
@@ -286,6 +307,8 @@ def build(config: ScenarioConfig | str | None = None, *,
         "sc": sc.scStateOutMsg.recorder(),
         "momentum": sc.logger(["totOrbAngMomPntN_N", "totRotAngMomPntC_N"]),
     }
+    if exact_effector:
+        recorders["mount"] = eff.mountReactionOutMsg.recorder()
     if "output" in parts:
         for rec in recorders.values():
             sim.AddModelToTask("outputTask", rec)

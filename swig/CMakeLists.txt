@@ -64,6 +64,7 @@ set(GK_BSK_PAYLOADS
   "${CMAKE_CURRENT_SOURCE_DIR}/msgPayloadDefC/GimbalTipTiltRefMsgPayload.h"
   "${CMAKE_CURRENT_SOURCE_DIR}/msgPayloadDefC/PrescribedRotationProfileMsgPayload.h"
   "${CMAKE_CURRENT_SOURCE_DIR}/msgPayloadDefC/MountReactionMsgPayload.h"
+  "${CMAKE_CURRENT_SOURCE_DIR}/msgPayloadDefC/GimbalMotionProfileMsgPayload.h"
 )
 bsk_generate_messages(
   OUTPUT_DIR "${GK_BSK_PACKAGE_DIR}/messaging"

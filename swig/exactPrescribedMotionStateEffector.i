@@ -11,6 +11,7 @@ from Basilisk.architecture.swig_common_model import *
 %}
 
 %include "std_string.i"
+%include "stdint.i"
 %include "swig_conly_data.i"
 %include "swig_eigen.i"
 %include "sys_model.i"
@@ -22,6 +23,7 @@ from Basilisk.architecture.swig_common_model import *
 
 // Basilisk's StateEffector, so that Spacecraft.addStateEffector accepts the class.
 %include "simulation/dynamics/_GeneralModuleFiles/stateEffector.h"
+%include "gimbal_table.h"
 %include "exact_prescribed_effector_bsk.h"
 
 // Basilisk's payloads (message types shared with Basilisk.architecture.messaging).
@@ -35,6 +37,8 @@ struct SCStatesMsg_C;
 // The extension's payloads (message types of gimbalkit_bsk.messaging).
 %include "msgPayloadDefC/PrescribedRotationProfileMsgPayload.h"
 %include "msgPayloadDefC/MountReactionMsgPayload.h"
+%include "msgPayloadDefC/StepperMotorProfileMsgPayload.h"
+%include "msgPayloadDefC/GimbalMotionProfileMsgPayload.h"
 
 // A payload's segments array is not indexable from Python: these read and write one entry.
 %inline %{

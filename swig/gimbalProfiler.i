@@ -1,5 +1,6 @@
 // SWIG interface of gimbalkit_bsk.gimbalProfiler (a bsk-sdk extension module; see docs/basilisk.md).
-// GimbalProfiler: setMotorInput("profile" | "state") chooses the inputs that drive it.
+// GimbalProfiler: setMotorInput("profile" | "state") chooses the inputs that drive it,
+// setKinematics("step_geodesic" | "table") the kinematic model; getTable() shares its table.
 %module gimbalProfiler
 
 %{
@@ -11,6 +12,7 @@ from Basilisk.architecture.swig_common_model import *
 %}
 
 %include "std_string.i"
+%include "stdint.i"
 %include "swig_conly_data.i"
 %include "sys_model.i"
 
@@ -21,6 +23,7 @@ from Basilisk.architecture.swig_common_model import *
     catch (const std::invalid_argument& e) { SWIG_exception(SWIG_ValueError, e.what()); }
     catch (const std::exception& e) { SWIG_exception(SWIG_RuntimeError, e.what()); });
 
+%include "gimbal_table.h"
 %include "gimbal_profiler_bsk.h"
 
 // Basilisk's payloads (message types shared with Basilisk.architecture.messaging).
@@ -35,6 +38,7 @@ struct PrescribedTranslationMsg_C;
 %include "msgPayloadDefC/StepperMotorProfileMsgPayload.h"
 %include "msgPayloadDefC/GimbalAnglesMsgPayload.h"
 %include "msgPayloadDefC/PrescribedRotationProfileMsgPayload.h"
+%include "msgPayloadDefC/GimbalMotionProfileMsgPayload.h"
 
 %pythoncode %{
 import sys

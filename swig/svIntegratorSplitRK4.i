@@ -31,6 +31,9 @@ class svIntegratorSplitRK4 : public StateVecIntegrator {
   void integrate(double currentTime, double timeStep);
   unsigned long long getSubstepCount() const;
   unsigned long long getSplitStepCount() const;
+  unsigned long long getVelocityJumpCount() const;
+  void setApplyVelocityJumps(bool apply);
+  bool getApplyVelocityJumps() const;
 };
 }
 

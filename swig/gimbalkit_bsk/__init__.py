@@ -7,8 +7,8 @@ Basilisk modules (a bsk-sdk extension, see docs/basilisk.md).
 The modules are Basilisk ``SysModel`` objects: add them to a Basilisk task, connect them with
 ``subscribeTo``. ``gimbalProfiler.GimbalProfiler.prescribedRotationOutMsg`` feeds Basilisk's
 ``prescribedMotionStateEffector``. The extension's own message types (``StepperMotorProfileMsg``,
-``GimbalAnglesMsg``, ``MotorStepCountsMsg``, ``GimbalTipTiltRefMsg``) are in
-``gimbalkit_bsk.messaging``.
+``GimbalAnglesMsg``, ``MotorStepCountsMsg``, ``GimbalTipTiltRefMsg``, ``GimbalMotionProfileMsg``,
+...) are in ``gimbalkit_bsk.messaging``.
 """
 from ._bsk_compatibility import EXPECTED_BSK_VERSION, check_basilisk_compatibility
 

@@ -1,15 +1,19 @@
 #include "exact_prescribed_effector_bsk.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "dynamics/hub_dynamics.h"
 #include "dynamics/prescribed_effector_terms.h"
 #include "framework/sim_time.h"
+#include "modules/joint_torques.h"
 #include "modules/profile_stage_motion.h"
+#include "modules/velocity_jump.h"
 #include "payload_bridge.h"
 #include "split_protocol.h"
 #include "value_checks.h"
@@ -54,10 +58,16 @@ struct ExactPrescribedMotionStateEffector::Impl {
   gimbalkit::PrescribedBodyConfig body{};
   Vec3 sigma_PM{Vec3::Zero()};  // platform attitude before any profile
   Vec3 r_PM_M{Vec3::Zero()};    // platform position without a translation input
+  GimbalTable gimbalTable{};    // the profiler's table (shared), for gimbalMotionProfileInMsg
 
   // State.
   Mat3 dcm_BM{Mat3::Identity()};
-  Eigen::MatrixXd* jumpProperty{nullptr};  // split_protocol.h
+  Eigen::MatrixXd* jumpProperty{nullptr};          // split_protocol.h
+  Eigen::MatrixXd* velocityJumpProperty{nullptr};  // split_protocol.h (null: hub names unknown)
+  Eigen::MatrixXd* mSc{nullptr};                   // the spacecraft's m_SC, centerOfMassSC,
+  Eigen::MatrixXd* cSc_B{nullptr};                 // inertiaSC properties (the velocity jump)
+  Eigen::MatrixXd* ISc_B{nullptr};
+  uint64_t velocityJumpsArmed{0};
   StateData* hubPosition{nullptr};
   StateData* hubVelocity{nullptr};
   StateData* hubSigma{nullptr};
@@ -68,6 +78,8 @@ struct ExactPrescribedMotionStateEffector::Impl {
   // message holds another one (a writer may rewrite it at the same time, e.g. Reset then the
   // first update at t = 0, so the write time does not tell).
   PrescribedRotationProfileMsgPayload profileBytes{};
+  bool haveGimbalProfile{false};  // the cached motion is a gimbal motion profile's
+  GimbalMotionProfileMsgPayload gimbalBytes{};
   // The stage being served: time, step start and the terms of its prescribed state.
   bool haveStage{false};
   double stageTime{0.0};
@@ -77,6 +89,7 @@ struct ExactPrescribedMotionStateEffector::Impl {
   Vec3 omega_BN_B{Vec3::Zero()};
   Vec3 g_N{Vec3::Zero()};
   gimbalkit::MountReaction reaction{};
+  gimbalkit::JointTorques torques{};
   uint64_t stageCount{0};
   bool linked{false};
 
@@ -134,6 +147,17 @@ void ExactPrescribedMotionStateEffector::setSigma_PM(Eigen::Vector3d sigma_PM) {
 void ExactPrescribedMotionStateEffector::setR_PM_M(Eigen::Vector3d r_PM_M) {
   impl_->r_PM_M = requireFinite3(std::string(kClass) + ".setR_PM_M: r_PM_M [m]", r_PM_M);
 }
+void ExactPrescribedMotionStateEffector::setGimbalTable(const GimbalTable& table) {
+  if (!table.isSet()) {
+    throw std::invalid_argument(std::string(kClass) +
+                                ".setGimbalTable: the handle holds no table (give it "
+                                "gimbalProfiler.getTable() after the profiler's setTableFile)");
+  }
+  impl_->gimbalTable = table;
+}
+GimbalTable ExactPrescribedMotionStateEffector::getGimbalTable() const {
+  return impl_->gimbalTable;
+}
 double ExactPrescribedMotionStateEffector::getMass() const { return impl_->body.mass; }
 Eigen::Matrix3d ExactPrescribedMotionStateEffector::getIPntPc_P() const {
   return impl_->body.IPntPc_P;
@@ -148,6 +172,9 @@ Eigen::Vector3d ExactPrescribedMotionStateEffector::getSigma_MB() const {
 Eigen::Vector3d ExactPrescribedMotionStateEffector::getSigma_PM() const { return impl_->sigma_PM; }
 Eigen::Vector3d ExactPrescribedMotionStateEffector::getR_PM_M() const { return impl_->r_PM_M; }
 uint64_t ExactPrescribedMotionStateEffector::getStageCount() const { return impl_->stageCount; }
+uint64_t ExactPrescribedMotionStateEffector::getVelocityJumpCount() const {
+  return impl_->velocityJumpsArmed;
+}
 
 namespace {
 
@@ -164,15 +191,35 @@ void ExactPrescribedMotionStateEffector::registerStates(DynParamManager& states)
   const std::string name =
       std::string(kJumpPropertyPrefix) + std::to_string(reinterpret_cast<uintptr_t>(this));
   m.jumpProperty = states.createProperty(name, Eigen::MatrixXd::Zero(1, 1));
+  m.velocityJumpProperty = nullptr;
+  const std::string v = getStateNameOfVelocity(), w = getStateNameOfOmega(),
+                    sg = getStateNameOfSigma();
+  if (!v.empty() && !w.empty() && !sg.empty()) {
+    const std::string sep(1, kVelocityJumpNameSeparator);
+    m.velocityJumpProperty = states.createProperty(
+        std::string(kVelocityJumpPropertyPrefix) +
+            std::to_string(reinterpret_cast<uintptr_t>(this)) + sep + v + sep + w + sep + sg,
+        Eigen::MatrixXd::Zero(0, kVelocityJumpColumns));
+  }
+  m.velocityJumpsArmed = 0;
   m.dcm_BM = dcmFromMrpBsk(m.body.sigma_MB);
   m.haveStage = false;
   m.stageCount = 0;
   m.haveProfile = false;
+  m.haveGimbalProfile = false;
+  if (gimbalMotionProfileInMsg.isLinked() && !m.gimbalTable.isSet()) {
+    throw std::invalid_argument(who(ModelTag) +
+                                ".gimbalMotionProfileInMsg is connected but no gimbal table is "
+                                "set: call setGimbalTable(gimbalProfiler.getTable())");
+  }
   // The spacecraft computes mass properties at t = 0 before it links the effectors.
-  const double t0 =
-      prescribedRotationProfileInMsg.isLinked() && prescribedRotationProfileInMsg.isWritten()
-          ? gimbalkit::nano2sec(prescribedRotationProfileInMsg().validFrom)
-          : 0.0;
+  double t0 = 0.0;
+  if (gimbalMotionProfileInMsg.isLinked() && gimbalMotionProfileInMsg.isWritten()) {
+    t0 = gimbalkit::nano2sec(gimbalMotionProfileInMsg().validFrom);
+  } else if (prescribedRotationProfileInMsg.isLinked() &&
+             prescribedRotationProfileInMsg.isWritten()) {
+    t0 = gimbalkit::nano2sec(prescribedRotationProfileInMsg().validFrom);
+  }
   cacheStep(t0);
 }
 
@@ -188,6 +235,12 @@ void ExactPrescribedMotionStateEffector::linkInStates(DynParamManager& states) {
   m.hubVelocity = state(getStateNameOfVelocity());
   m.hubSigma = state(getStateNameOfSigma());
   m.hubOmega = state(getStateNameOfOmega());
+  auto property = [&](const std::string& name) -> Eigen::MatrixXd* {
+    return name.empty() ? nullptr : states.getPropertyReference(name);
+  };
+  m.mSc = property(getPropName_m_SC());
+  m.cSc_B = property(getPropName_centerOfMassSC());
+  m.ISc_B = property(getPropName_inertiaSC());
   m.linked = true;
   cacheStep(m.stepStart());
 }
@@ -210,16 +263,28 @@ void ExactPrescribedMotionStateEffector::cacheStep(double t_s) {
   ExactPrescribedMotionStateEffector& e = *this;
   const std::string tag = who(ModelTag);
   (*m.jumpProperty)(0, 0) = t_s;
-  if (e.prescribedRotationProfileInMsg.isLinked() && e.prescribedRotationProfileInMsg.isWritten()) {
+  if (e.gimbalMotionProfileInMsg.isLinked() && e.gimbalMotionProfileInMsg.isWritten()) {
+    const GimbalMotionProfileMsgPayload bytes = e.gimbalMotionProfileInMsg();
+    if (!m.haveGimbalProfile || std::memcmp(&bytes, &m.gimbalBytes, sizeof bytes) != 0) {
+      m.motion.setGimbalProfile(toGk(bytes), m.gimbalTable.table(), m.gimbalTable.getFingerprint(),
+                                (tag + ".gimbalMotionProfileInMsg").c_str());
+      m.haveGimbalProfile = true;
+      m.gimbalBytes = bytes;
+    }
+    m.haveProfile = false;
+  } else if (e.prescribedRotationProfileInMsg.isLinked() &&
+             e.prescribedRotationProfileInMsg.isWritten()) {
     const PrescribedRotationProfileMsgPayload bytes = e.prescribedRotationProfileInMsg();
     if (!m.haveProfile || std::memcmp(&bytes, &m.profileBytes, sizeof bytes) != 0) {
       m.motion.setProfile(toGk(bytes), (tag + ".prescribedRotationProfileInMsg").c_str());
       m.haveProfile = true;
       m.profileBytes = bytes;
     }
+    m.haveGimbalProfile = false;
   } else {
     m.motion.setRest(dcmFromMrpBsk(m.sigma_PM).transpose(), m.sigma_PM);
     m.haveProfile = false;
+    m.haveGimbalProfile = false;
   }
   if (e.prescribedTranslationInMsg.isLinked() && e.prescribedTranslationInMsg.isWritten()) {
     const PrescribedTranslationMsgPayload tr = e.prescribedTranslationInMsg();
@@ -241,6 +306,16 @@ void ExactPrescribedMotionStateEffector::cacheStep(double t_s) {
   (*m.jumpProperty)(0, 0) = t_s;
   for (size_t k = 0; k < jumps.size(); ++k) {
     (*m.jumpProperty)(static_cast<Eigen::Index>(k + 1), 0) = jumps[k];
+  }
+  if (m.velocityJumpProperty) {
+    // The velocity jumps of the cached motion, none armed yet.
+    const std::vector<double>& vj = m.motion.velocityJumps();
+    const auto first = std::lower_bound(vj.begin(), vj.end(), t_s);
+    m.velocityJumpProperty->setZero(static_cast<Eigen::Index>(vj.end() - first),
+                                    kVelocityJumpColumns);
+    for (auto it = first; it != vj.end(); ++it) {
+      (*m.velocityJumpProperty)(static_cast<Eigen::Index>(it - first), 0) = *it;
+    }
   }
   m.haveStage = false;
 }
@@ -285,6 +360,36 @@ void ExactPrescribedMotionStateEffector::updateContributions(double integTime,
   m.g_N = g_N;
   backSubContr.vecTrans += m.terms.vecTrans;
   backSubContr.vecRot += gimbalkit::prescribedEffectorVecRot(m.terms, omega_BN_B);
+  armVelocityJump(integTime);
+}
+
+void ExactPrescribedMotionStateEffector::armVelocityJump(double t) {
+  Impl& m = *impl_;
+  if (!m.velocityJumpProperty || m.velocityJumpProperty->rows() == 0) return;
+  const std::optional<double> c = m.motion.velocityJumpAt(t);
+  // Only the stage closing a (sub)step at the instant: the left limit there.
+  if (!c || std::abs(t - m.stepStart()) <= gimbalkit::stageSnapTolerance(m.stepStart())) return;
+  if (!m.mSc || !m.cSc_B || !m.ISc_B) {
+    throw std::runtime_error(who(ModelTag) +
+                             ": the spacecraft's m_SC, centerOfMassSC or inertiaSC property is "
+                             "missing (needed for the velocity jump at t = " +
+                             formatDouble(*c) + " s)");
+  }
+  Eigen::MatrixXd& p = *m.velocityJumpProperty;
+  for (Eigen::Index r = 0; r < p.rows(); ++r) {
+    if (p(r, 0) != *c) continue;
+    const gimbalkit::PrescribedState after = m.motion.at(*c, *c, who(ModelTag).c_str());
+    const gimbalkit::PrescribedEffectorTerms kAfter =
+        gimbalkit::prescribedEffectorTerms(m.body, m.dcm_BM, after);
+    const gimbalkit::HubVelocityJump j = gimbalkit::hubVelocityJump(
+        m.terms, kAfter, m.body.mass, (*m.mSc)(0, 0), Vec3(m.cSc_B->col(0).head<3>()),
+        Mat3(m.ISc_B->topLeftCorner<3, 3>()));
+    p(r, 1) = 1.0;
+    p.block<1, 3>(r, 2) = j.dv_BN_B.transpose();
+    p.block<1, 3>(r, 5) = j.dOmega_BN_B.transpose();
+    ++m.velocityJumpsArmed;
+    return;
+  }
 }
 
 void ExactPrescribedMotionStateEffector::updateEnergyMomContributions(
@@ -307,6 +412,9 @@ void ExactPrescribedMotionStateEffector::computeDerivatives(double integTime,
   const Mat3 dcm_BN = sigma_BN.toRotationMatrix().transpose();
   m.reaction = gimbalkit::prescribedEffectorMountReaction(m.terms, m.omega_BN_B, omegaDot_BN_B,
                                                           dcm_BN * rDDot_BN_N, dcm_BN * m.g_N);
+  m.torques =
+      gimbalkit::jointTorques(m.stageState, m.terms.dcm_BP, m.terms.r_PcB_B - m.terms.r_PcP_B,
+                              m.reaction.mountForce_B, m.reaction.mountTorque_B);
 }
 
 void ExactPrescribedMotionStateEffector::modifyStates(double integTime) { cacheStep(integTime); }
@@ -351,6 +459,11 @@ void ExactPrescribedMotionStateEffector::writeOutputStateMessages(uint64_t integ
     MountReactionMsgPayload out = mountReactionOutMsg.zeroMsgPayload;
     store(m.reaction.mountForce_B, out.mountForce_B);
     store(m.reaction.mountTorque_B, out.mountTorque_B);
+    store(m.torques.mountTorquePntP_P, out.mountTorquePntP_P);
+    out.motor1Torque = m.torques.motor1Torque;
+    out.motor2Torque = m.torques.motor2Torque;
+    out.motorPower = m.torques.motorPower;
+    out.jointPower = m.torques.jointPower;
     mountReactionOutMsg.write(&out, moduleID, integTimeNanos);
   }
 }

@@ -11,12 +11,20 @@
 // ending there). A cached profile that does not cover a stage time is refused (RuntimeError).
 // So the result does not depend on where the effector sits in a task, or whether it is in one.
 //
-// Without a written profile (or with the input unconnected) the platform rests at setSigma_PM.
+// gimbalMotionProfileInMsg (GimbalProfiler.gimbalMotionProfileOutMsg: both motors and the
+// kinematic model, step geodesic or table) takes precedence over prescribedRotationProfileInMsg
+// when it is connected and written; it needs setGimbalTable(profiler.getTable()) (the table is
+// shared, and the message's tableFingerprint must be its fingerprint). The effector then evaluates
+// gimbalkit's GimbalMotionPlan at every stage and publishes its breakpoints (both motors'
+// acceleration jumps and, in table kinematics, the node crossings) to svIntegratorSplitRK4.
+// Without a written profile (or with the inputs unconnected) the platform rests at setSigma_PM.
 // Basilisk's integTime is snapped to the profile's ns breakpoints (modules/profile_stage_motion.h).
 // Outputs are written when the spacecraft writes its own (after each step, and at Reset):
 // prescribedRotationOutMsg / prescribedTranslationOutMsg (the state at that time, right limit),
 // prescribedMotionConfigLogOutMsg (Pc and P relative to N) and mountReactionOutMsg (the mount's
-// force and torque on the hub at the step's last equations-of-motion evaluation).
+// force and torque on the hub at the step's last equations-of-motion evaluation, and from it the
+// gimbal motors' torques J_i . L, L the mount's torque on the platform about P; zero without a
+// gimbal motion profile).
 #pragma once
 
 #include <Eigen/Dense>
@@ -29,6 +37,8 @@
 #include "architecture/msgPayloadDefC/PrescribedTranslationMsgPayload.h"
 #include "architecture/msgPayloadDefC/SCStatesMsgPayload.h"
 #include "architecture/utilities/avsEigenMRP.h"
+#include "gimbal_table.h"
+#include "msgPayloadDefC/GimbalMotionProfileMsgPayload.h"
 #include "msgPayloadDefC/MountReactionMsgPayload.h"
 #include "msgPayloadDefC/PrescribedRotationProfileMsgPayload.h"
 #include "simulation/dynamics/_GeneralModuleFiles/stateEffector.h"
@@ -50,6 +60,10 @@ class ExactPrescribedMotionStateEffector : public StateEffector, public SysModel
   void setSigma_PM(Eigen::Vector3d sigma_PM);
   //! [m] position of P relative to M without prescribedTranslationInMsg
   void setR_PM_M(Eigen::Vector3d r_PM_M);
+  //! The gimbal's lookup table for gimbalMotionProfileInMsg: the profiler's, shared
+  //! (gimbal.getTable()); ValueError for an empty handle.
+  void setGimbalTable(const GimbalTable& table);
+  GimbalTable getGimbalTable() const;
   double getMass() const;
   Eigen::Matrix3d getIPntPc_P() const;
   Eigen::Vector3d getR_PcP_P() const;
@@ -59,6 +73,9 @@ class ExactPrescribedMotionStateEffector : public StateEffector, public SysModel
   Eigen::Vector3d getR_PM_M() const;
   //! Equations-of-motion evaluations served since Reset (a diagnostic: 4 per RK4 (sub)step).
   uint64_t getStageCount() const;
+  //! Velocity jumps of the prescribed motion computed for the hub since Reset (table
+  //! kinematics: node crossings while turning); svIntegratorSplitRK4 applies them.
+  uint64_t getVelocityJumpCount() const;
 
   // SysModel
   void Reset(uint64_t CurrentSimNanos) override;
@@ -78,12 +95,15 @@ class ExactPrescribedMotionStateEffector : public StateEffector, public SysModel
   void writeOutputStateMessages(uint64_t integTimeNanos) override;
 
   ReadFunctor<PrescribedRotationProfileMsgPayload> prescribedRotationProfileInMsg;  //!< optional
-  ReadFunctor<PrescribedTranslationMsgPayload> prescribedTranslationInMsg;          //!< optional
-  Message<PrescribedRotationMsgPayload> prescribedRotationOutMsg;        //!< state at each step
-  Message<PrescribedTranslationMsgPayload> prescribedTranslationOutMsg;  //!< state at each step
+  //! optional; takes precedence over prescribedRotationProfileInMsg (needs setGimbalTable)
+  ReadFunctor<GimbalMotionProfileMsgPayload> gimbalMotionProfileInMsg;
+  ReadFunctor<PrescribedTranslationMsgPayload> prescribedTranslationInMsg;  //!< optional
+  Message<PrescribedRotationMsgPayload> prescribedRotationOutMsg;           //!< state at each step
+  Message<PrescribedTranslationMsgPayload> prescribedTranslationOutMsg;     //!< state at each step
   Message<SCStatesMsgPayload>
-      prescribedMotionConfigLogOutMsg;                   //!< r_PcN_N, v_PcN_N, sigma_PN, omega_PN_P
-  Message<MountReactionMsgPayload> mountReactionOutMsg;  //!< mount force and torque on the hub
+      prescribedMotionConfigLogOutMsg;  //!< r_PcN_N, v_PcN_N, sigma_PN, omega_PN_P
+  //! mount force and torque on the hub, motor torques
+  Message<MountReactionMsgPayload> mountReactionOutMsg;
 
  private:
   //! Cache the motion for the step starting at t_s (the profile re-validated only when a new
@@ -92,6 +112,9 @@ class ExactPrescribedMotionStateEffector : public StateEffector, public SysModel
   //! The prescribed state and its terms at stage time t (computed once per stage: the
   //! spacecraft calls the mass properties, contributions and derivatives at the same t).
   void serveStage(double t);
+  //! At the stage closing a (sub)step on a velocity-jump instant: the hub's velocity jump there,
+  //! for the splitting integrator (split_protocol.h).
+  void armVelocityJump(double t);
 
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -91,6 +91,25 @@ std::string GimbalProfiler::getMotorInput() const {
                                                                                         : "profile";
 }
 
+void GimbalProfiler::setKinematics(const std::string& kinematics) {
+  using K = gimbalkit::GimbalKinematics;
+  if (kinematics == "step_geodesic") {
+    impl_->core.config.kinematics = K::kStepGeodesic;
+  } else if (kinematics == "table") {
+    impl_->core.config.kinematics = K::kTable;
+  } else {
+    throw std::invalid_argument(
+        "GimbalProfiler.kinematics must be \"step_geodesic\" or \"table\", got \"" + kinematics +
+        "\"");
+  }
+}
+std::string GimbalProfiler::getKinematics() const {
+  return impl_->core.config.kinematics == gimbalkit::GimbalKinematics::kTable ? "table"
+                                                                              : "step_geodesic";
+}
+
+GimbalTable GimbalProfiler::getTable() const { return GimbalTable(impl_->core.config.table); }
+
 int GimbalProfiler::getLimitViolationCount() const {
   return impl_->core.state().limitViolationCount;
 }
@@ -120,6 +139,8 @@ void GimbalProfiler::Reset(uint64_t CurrentSimNanos) {
   publishOutput(m.core.gimbalAnglesOutMsg, gimbalAnglesOutMsg, moduleID, CurrentSimNanos);
   publishOutput(m.core.prescribedRotationProfileOutMsg, prescribedRotationProfileOutMsg, moduleID,
                 CurrentSimNanos);
+  publishOutput(m.core.gimbalMotionProfileOutMsg, gimbalMotionProfileOutMsg, moduleID,
+                CurrentSimNanos);
 }
 
 void GimbalProfiler::UpdateState(uint64_t CurrentSimNanos) {
@@ -135,6 +156,8 @@ void GimbalProfiler::UpdateState(uint64_t CurrentSimNanos) {
                 CurrentSimNanos);
   publishOutput(m.core.gimbalAnglesOutMsg, gimbalAnglesOutMsg, moduleID, CurrentSimNanos);
   publishOutput(m.core.prescribedRotationProfileOutMsg, prescribedRotationProfileOutMsg, moduleID,
+                CurrentSimNanos);
+  publishOutput(m.core.gimbalMotionProfileOutMsg, gimbalMotionProfileOutMsg, moduleID,
                 CurrentSimNanos);
 }
 

@@ -9,8 +9,14 @@
 // motor2InMsg (Basilisk's StepperMotorMsg) are optional consistency checks, as in gimbalkit.
 // setMotorInput("state"): motor1InMsg / motor2InMsg alone drive the gimbal (theta, thetaDot,
 // thetaDDot at each update), so Basilisk's own stepperMotor can drive it (docs/basilisk.md).
-// prescribedRotationProfileOutMsg ("profile" only) carries the analytic rotation over
-// [t, t + profileHorizon] to gimbalkit_bsk's ExactPrescribedMotionStateEffector.
+// setKinematics("step_geodesic") (default, the paper's per-step geodesic, motors one at a time)
+// or setKinematics("table") (the table's slerp at both motors' instantaneous angles, exact rates,
+// any overlap: both motors at once; needs "profile").
+// prescribedRotationProfileOutMsg ("profile", "step_geodesic" only) carries the analytic rotation
+// over [t, t + profileHorizon] to gimbalkit_bsk's ExactPrescribedMotionStateEffector;
+// gimbalMotionProfileOutMsg ("profile", either kinematics) carries both motors' descriptions and
+// the kinematic model over that window, with the fingerprint of the table, which the effector
+// shares through getTable() / setGimbalTable.
 #pragma once
 
 #include <cstdint>
@@ -22,7 +28,9 @@
 #include "architecture/msgPayloadDefC/PrescribedRotationMsgPayload.h"
 #include "architecture/msgPayloadDefC/PrescribedTranslationMsgPayload.h"
 #include "architecture/msgPayloadDefC/StepperMotorMsgPayload.h"
+#include "gimbal_table.h"
 #include "msgPayloadDefC/GimbalAnglesMsgPayload.h"
+#include "msgPayloadDefC/GimbalMotionProfileMsgPayload.h"
 #include "msgPayloadDefC/PrescribedRotationProfileMsgPayload.h"
 #include "msgPayloadDefC/StepperMotorProfileMsgPayload.h"
 
@@ -54,6 +62,14 @@ class GimbalProfiler : public SysModel {
   //! (motor1/2InMsg alone, e.g. Basilisk's stepperMotor).
   void setMotorInput(const std::string& input);
   std::string getMotorInput() const;
+  //! The kinematic model: "step_geodesic" (default; the paper's per-step geodesic, the motors one
+  //! at a time) or "table" (the table's attitude at both motors' instantaneous angles with its
+  //! exact rates: any overlap, e.g. StepController.setMotorOrder("simultaneous")).
+  void setKinematics(const std::string& kinematics);
+  std::string getKinematics() const;
+  //! A handle on the table loaded by setTableFile (shared, not copied; empty before), for
+  //! ExactPrescribedMotionStateEffector.setGimbalTable.
+  GimbalTable getTable() const;
   //! Commands ("profile") or excursions ("state") that left the limits ("flag"), and the
   //! message of the last one.
   int getLimitViolationCount() const;
@@ -68,6 +84,8 @@ class GimbalProfiler : public SysModel {
   Message<GimbalAnglesMsgPayload> gimbalAnglesOutMsg;                    //!< tip, tilt and rates
   //! "profile": the analytic rotation over [t, t + profileHorizon] (exact coupling)
   Message<PrescribedRotationProfileMsgPayload> prescribedRotationProfileOutMsg;
+  //! "profile": both motors' descriptions and the kinematic model over [t, t + profileHorizon]
+  Message<GimbalMotionProfileMsgPayload> gimbalMotionProfileOutMsg;
 
  private:
   struct Impl;

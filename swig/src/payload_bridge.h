@@ -13,6 +13,7 @@
 #include "architecture/msgPayloadDefC/PrescribedTranslationMsgPayload.h"
 #include "architecture/msgPayloadDefC/StepperMotorMsgPayload.h"
 #include "msgPayloadDefC/GimbalAnglesMsgPayload.h"
+#include "msgPayloadDefC/GimbalMotionProfileMsgPayload.h"
 #include "msgPayloadDefC/GimbalTipTiltRefMsgPayload.h"
 #include "msgPayloadDefC/MotorStepCountsMsgPayload.h"
 #include "msgPayloadDefC/PrescribedRotationProfileMsgPayload.h"
@@ -42,6 +43,8 @@ static_assert(sizeof(::PrescribedRotationSegmentPayload) ==
 static_assert(sizeof(::PrescribedRotationProfileMsgPayload) ==
               sizeof(gimbalkit::PrescribedRotationProfileMsgPayload));
 static_assert(GK_MAX_PROFILE_SEGMENTS == gimbalkit::kMaxProfileSegments);
+static_assert(sizeof(::GimbalMotionProfileMsgPayload) ==
+              sizeof(gimbalkit::GimbalMotionProfileMsgPayload));
 
 inline void copy3(const double (&from)[3], double (&to)[3]) {
   to[0] = from[0];
@@ -119,6 +122,18 @@ inline gimbalkit::PrescribedRotationProfileMsgPayload toGk(
   return g;
 }
 
+inline gimbalkit::GimbalMotionProfileMsgPayload toGk(const ::GimbalMotionProfileMsgPayload& b) {
+  gimbalkit::GimbalMotionProfileMsgPayload g;
+  g.validFrom = b.validFrom;
+  g.validUntil = b.validUntil;
+  g.kinematics = b.kinematics;
+  g.clampToTable = b.clampToTable;
+  g.tableFingerprint = b.tableFingerprint;
+  g.motor1 = toGk(b.motor1);
+  g.motor2 = toGk(b.motor2);
+  return g;
+}
+
 // ---- gimbalkit -> Basilisk --------------------------------------------------------------------
 
 inline ::MotorStepCommandMsgPayload toBsk(const gimbalkit::MotorStepCommandMsgPayload& g) {
@@ -181,6 +196,18 @@ inline ::PrescribedRotationProfileMsgPayload toBsk(
     copy3(g.segments[k].axis_P, b.segments[k].axis_P);
     b.segments[k].phiRef = g.segments[k].phiRef;
   }
+  return b;
+}
+
+inline ::GimbalMotionProfileMsgPayload toBsk(const gimbalkit::GimbalMotionProfileMsgPayload& g) {
+  ::GimbalMotionProfileMsgPayload b{};
+  b.validFrom = g.validFrom;
+  b.validUntil = g.validUntil;
+  b.kinematics = g.kinematics;
+  b.clampToTable = g.clampToTable;
+  b.tableFingerprint = g.tableFingerprint;
+  b.motor1 = toBsk(g.motor1);
+  b.motor2 = toBsk(g.motor2);
   return b;
 }
 

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
+#include "architecture/utilities/avsEigenMRP.h"
 #include "modules/profile_stage_motion.h"
 #include "split_protocol.h"
 
@@ -24,7 +26,60 @@ void forEachJumpProperty(const std::vector<DynamicObject*>& dyns, Fn&& fn) {
   }
 }
 
+// [s] The hub state names in a velocity-jump property's name (split_protocol.h).
+struct HubStateNames {
+  std::string velocity, omega, sigma;
+};
+std::optional<HubStateNames> hubStateNames(const std::string& key) {
+  std::vector<std::string> parts;
+  std::string::size_type start = 0;
+  for (;;) {
+    const auto end = key.find(kVelocityJumpNameSeparator, start);
+    parts.push_back(key.substr(start, end == std::string::npos ? end : end - start));
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  if (parts.size() != 4) return std::nullopt;  // prefix + id, velocity, omega, sigma
+  return HubStateNames{parts[1], parts[2], parts[3]};
+}
+
 }  // namespace
+
+void svIntegratorSplitRK4::applyVelocityJumps(double b) {
+  const std::string prefix = kVelocityJumpPropertyPrefix;
+  const double tol = gimbalkit::stageSnapTolerance(b);
+  for (DynamicObject* dyn : dynPtrs) {
+    auto& props = dyn->dynManager.dynProperties;
+    for (auto it = props.lower_bound(prefix);
+         it != props.end() && it->first.compare(0, prefix.size(), prefix) == 0; ++it) {
+      Eigen::MatrixXd& p = it->second;
+      for (Eigen::Index r = 0; r < p.rows(); ++r) {
+        if (p(r, 1) != 1.0 || !(std::abs(p(r, 0) - b) <= tol)) continue;
+        const std::optional<HubStateNames> names = hubStateNames(it->first);
+        StateData* v = names ? dyn->dynManager.getStateObject(names->velocity) : nullptr;
+        StateData* w = names ? dyn->dynManager.getStateObject(names->omega) : nullptr;
+        StateData* s = names ? dyn->dynManager.getStateObject(names->sigma) : nullptr;
+        if (!v || !w || !s) {
+          throw std::runtime_error("svIntegratorSplitRK4: property \"" + it->first +
+                                   "\" names no hub velocity, omega and sigma states");
+        }
+        Eigen::MRPd sigma_BN;
+        sigma_BN = Eigen::Vector3d(s->getStateReference().col(0).head<3>());
+        const Eigen::Matrix3d dcm_NB = sigma_BN.toRotationMatrix();  // Basilisk's: [NB]
+        const Eigen::Vector3d dv_B = p.block<1, 3>(r, 2).transpose();
+        const Eigen::Vector3d dw_B = p.block<1, 3>(r, 5).transpose();
+        Eigen::MatrixXd vNew = v->getState();
+        vNew.col(0).head<3>() += dcm_NB * dv_B;
+        v->setState(vNew);
+        Eigen::MatrixXd wNew = w->getState();
+        wNew.col(0).head<3>() += dw_B;
+        w->setState(wNew);
+        p(r, 1) = 0.0;
+        ++velocityJumps_;
+      }
+    }
+  }
+}
 
 svIntegratorSplitRK4::svIntegratorSplitRK4(DynamicObject* dyn) : svIntegratorRK4(dyn) {
   if (dyn == nullptr) {
@@ -54,6 +109,7 @@ void svIntegratorSplitRK4::integrate(double currentTime, double timeStep) {
     forEachJumpProperty(dynPtrs, [&](Eigen::MatrixXd& p) { p(0, 0) = a; });
     svIntegratorRK4::integrate(a, b - a);
     ++substeps_;
+    if (b < t1 && applyVelocityJumps_) applyVelocityJumps(b);
     a = b;
   };
   for (double b : jumps_) subStep(b);

@@ -37,6 +37,27 @@ void StepController::setFirstMotor(int firstMotor) {
 }
 int StepController::getFirstMotor() const { return impl_->core.config.firstMotor; }
 
+void StepController::setMotorOrder(const std::string& order) {
+  using O = gimbalkit::StepController::MotorOrder;
+  auto& c = impl_->core.config;
+  if (order == "simultaneous") {
+    c.order = O::kSimultaneous;
+  } else if (order == "1,2" || order == "2,1") {
+    c.order = O::kSequential;
+    c.firstMotor = order == "1,2" ? 1 : 2;
+  } else {
+    throw std::invalid_argument(
+        "StepController.motorOrder must be \"simultaneous\", [1, 2] or [2, 1] (\"1,2\", \"2,1\"), "
+        "got " +
+        order);
+  }
+}
+std::string StepController::getMotorOrder() const {
+  const auto& c = impl_->core.config;
+  if (c.order == gimbalkit::StepController::MotorOrder::kSimultaneous) return "simultaneous";
+  return c.firstMotor == 2 ? "2,1" : "1,2";
+}
+
 void StepController::setTableFile(const std::string& path, int eulerI, int eulerJ, bool clamp) {
   impl_->core.config.table = loadTable(path, eulerI, eulerJ, clamp);
   impl_->tablePath = path;

@@ -1,8 +1,9 @@
 // gimbalkit's StepController (src/modules/step_controller.h) as a Basilisk module: sequential
-// actuation of the two gimbal motors. A thin SysModel that owns the gimbalkit module, mirrors its
-// inputs into it before each update and copies the two step commands to Basilisk's
-// MotorStepCommandMsg after. Add it to the motors' task with a higher priority than the motors,
-// so that a command written at t starts at t.
+// actuation of the two gimbal motors (setMotorOrder([1, 2]) or [2, 1]), or both at once
+// (setMotorOrder("simultaneous"), which needs the gimbal profiler's table kinematics). A thin
+// SysModel that owns the gimbalkit module, mirrors its inputs into it before each update and copies
+// the two step commands to Basilisk's MotorStepCommandMsg after. Add it to the motors' task with a
+// higher priority than the motors, so that a command written at t starts at t.
 //
 // The request comes from stepCountsInMsg, from tipTiltRefInMsg (then setTableFile and
 // setStepAngle are required), or, with neither connected, from setMotorSteps once at the first
@@ -38,6 +39,12 @@ class StepController : public SysModel {
   //! Motor that moves first: 1 or 2.
   void setFirstMotor(int firstMotor);
   int getFirstMotor() const;
+  //! The motors' order: "simultaneous" (both commanded at each request; the gimbal profiler must
+  //! use setKinematics("table")), or sequential with the first motor, "1,2" or "2,1" (Python also
+  //! takes [1, 2] / [2, 1], as the TOML key [motors] order). Sequential "a,b" sets firstMotor a.
+  void setMotorOrder(const std::string& order);
+  //! "simultaneous", "1,2" or "2,1" (Python: "simultaneous", [1, 2] or [2, 1]).
+  std::string getMotorOrder() const;
   //! Tip/tilt mode: the lookup table whose inverse turns a reference into step counts.
   void setTableFile(const std::string& path, int eulerI = 1, int eulerJ = 2, bool clamp = false);
   std::string getTableFile() const;

@@ -2,6 +2,7 @@
 gimbalkit_add_test_suite(gk_test_gimbal LIBS gk_modules SOURCES
   gimbal/test_prescribed_profile.cpp
   gimbal/test_profile_stage_motion.cpp
+  gimbal/test_stage_motion_gimbal.cpp
   gimbal/test_lookup_table.cpp
   gimbal/test_table_checks.cpp
   gimbal/test_table_corpus.cpp

@@ -1,0 +1,35 @@
+#include "modules/velocity_jump.h"
+
+#include <Eigen/LU>
+#include <cmath>
+#include <stdexcept>
+
+#include "math/format.h"
+
+namespace gimbalkit {
+
+HubVelocityJump hubVelocityJump(const PrescribedEffectorTerms& before,
+                                const PrescribedEffectorTerms& after, double mBody, double mSc,
+                                const Vec3& c_B, const Mat3& ISc_B) {
+  if (!std::isfinite(mSc) || !(mSc > 0.0)) {
+    throw std::invalid_argument(
+        "hubVelocityJump: the spacecraft mass must be finite and > 0 kg, got " + formatDouble(mSc));
+  }
+  const Vec3 dRPrime = after.rPrime_PcB_B - before.rPrime_PcB_B;
+  const Vec3 dOmegaPB = after.omega_PB_B - before.omega_PB_B;
+  const Vec3 R27 = -mBody * dRPrime;
+  const Vec3 R28 = -mBody * after.r_PcB_B.cross(dRPrime) - after.IPntPc_B * dOmegaPB;
+  const Mat3 cTilde = tilde(c_B);
+  const Mat3 IScPntC_B = ISc_B + mSc * cTilde * cTilde;
+  const Eigen::FullPivLU<Mat3> lu(IScPntC_B);
+  if (!lu.isInvertible()) {
+    throw std::invalid_argument(
+        "hubVelocityJump: the spacecraft inertia about its centre of mass is singular");
+  }
+  HubVelocityJump j;
+  j.dOmega_BN_B = lu.solve(R28 - c_B.cross(R27));
+  j.dv_BN_B = R27 / mSc + c_B.cross(j.dOmega_BN_B);
+  return j;
+}
+
+}  // namespace gimbalkit
