@@ -9,7 +9,8 @@ The modules are Basilisk ``SysModel`` objects: add them to a Basilisk task, conn
 ``prescribedMotionStateEffector``, as does
 ``singleAxisProfiler.SingleAxisProfiler.prescribedRotationOutMsg`` (docs/single_axis.md). The
 extension's own message types (``StepperMotorProfileMsg``, ``GimbalAnglesMsg``,
-``MotorStepCountsMsg``, ``GimbalTipTiltRefMsg``) are in ``gimbalkit_bsk.messaging``.
+``MotorStepCountsMsg``, ``GimbalTipTiltRefMsg``, ``GimbalMotionProfileMsg``, ...) are in
+``gimbalkit_bsk.messaging``.
 """
 from ._bsk_compatibility import EXPECTED_BSK_VERSION, check_basilisk_compatibility
 
