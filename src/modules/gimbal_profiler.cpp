@@ -10,13 +10,11 @@
 
 #include "framework/sim_time.h"
 #include "modules/prescribed_profile.h"
+#include "modules/profiler_common.h"
 #include "modules/stepper_motor.h"
 
 namespace gimbalkit {
 namespace {
-
-// [rad] a description's final angle may move by this (rounding) and still be the same plan.
-constexpr double kPlanAngleTol = 1e-12;
 
 bool sameValue(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
 
@@ -33,21 +31,6 @@ void store(const Vec3& v, double (&a)[3]) {
   a[0] = v(0);
   a[1] = v(1);
   a[2] = v(2);
-}
-
-// [ns] start + duration, throwing on overflow.
-uint64_t later(uint64_t start, uint64_t duration, const std::string& who) {
-  if (duration > std::numeric_limits<uint64_t>::max() - start) {
-    throw std::invalid_argument(who + ": " + std::to_string(duration) + " ns after " +
-                                std::to_string(start) + " ns overflows the 64-bit time");
-  }
-  return start + duration;
-}
-
-// [rad] angle after the described motion.
-double finalAngle(const DescribedMotion& m) {
-  const int64_t n = m.steps();
-  return n == 0 ? m.motion().thetaStepStart : m.step(n - 1).thetaEnd;
 }
 
 DescribedMotion describedInput(const StepperMotorProfileMsgPayload& p, int motor,
@@ -229,7 +212,7 @@ void GimbalProfiler::step(uint64_t t) {
   }
 
   // Analytic profile over [t, t + horizon].
-  const uint64_t until = later(t, horizonNanos_, who);
+  const uint64_t until = laterNanos(t, horizonNanos_, who);
   const int64_t count = m1.meeting(t, until).count() + m2.meeting(t, until).count();
   if (count > kMaxProfileSegments) {
     const uint64_t d = std::max(m1.steps() ? m1.motion().stepDuration : 0,
@@ -324,7 +307,7 @@ void GimbalProfiler::stepTable(uint64_t t, const DescribedMotion& m1, const Desc
   const Vec2 rates = euler2Rates(i, j, g.rotation.dcm_PM, g.rotation.omega_PM_P);
   g.tipDot = rates(0);
   g.tiltDot = rates(1);
-  const uint64_t until = later(t, horizonNanos_, who);
+  const uint64_t until = laterNanos(t, horizonNanos_, who);
   writeMotionProfile(t, until);
   publish(g, t);
 }
@@ -373,10 +356,7 @@ void GimbalProfiler::stepState(uint64_t t) {
 }
 
 void GimbalProfiler::publish(const GimbalState& g, uint64_t t) {
-  PrescribedRotationMsgPayload rot;
-  store(g.rotation.omega_PM_P, rot.omega_PM_P);
-  store(g.rotation.omegaPrime_PM_P, rot.omegaPrime_PM_P);
-  store(g.rotation.sigma_PM, rot.sigma_PM);
+  const PrescribedRotationMsgPayload rot = rotationPayload(g.rotation);
   GimbalAnglesMsgPayload angles;
   angles.tip = g.tip;
   angles.tilt = g.tilt;

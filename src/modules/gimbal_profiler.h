@@ -57,14 +57,12 @@
 #include "framework/message.h"
 #include "framework/messages.h"
 #include "framework/sys_model.h"
+#include "modules/profiler_common.h"  // kMotorAngleConsistencyTol
 #include "profiles/gimbal_motion_plan.h"
 #include "profiles/gimbal_profile.h"
 #include "profiles/lookup_table.h"
 
 namespace gimbalkit {
-
-//! [rad] allowed difference between a motor's Basilisk theta and its profile's angle.
-constexpr double kMotorAngleConsistencyTol = 1e-9;
 
 class GimbalProfiler : public SysModel {
  public:

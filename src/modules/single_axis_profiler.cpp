@@ -8,15 +8,12 @@
 
 #include "framework/sim_time.h"
 #include "math/format.h"
-#include "modules/gimbal_profiler.h"  // kMotorAngleConsistencyTol
 #include "modules/prescribed_profile.h"
+#include "modules/profiler_common.h"
 #include "modules/stepper_motor.h"
 
 namespace gimbalkit {
 namespace {
-
-// [rad] a description's final angle may move by this (rounding) and still be the same plan.
-constexpr double kPlanAngleTol = 1e-12;
 
 // Every Config field, once: the read-only check compares these whole. A field added to Config
 // changes its size and fails the static_assert below until it is listed here.
@@ -34,21 +31,6 @@ void store(const Vec3& v, double (&a)[3]) {
   a[0] = v(0);
   a[1] = v(1);
   a[2] = v(2);
-}
-
-// [ns] start + duration, throwing on overflow.
-uint64_t later(uint64_t start, uint64_t duration, const std::string& who) {
-  if (duration > std::numeric_limits<uint64_t>::max() - start) {
-    throw std::invalid_argument(who + ": " + std::to_string(duration) + " ns after " +
-                                std::to_string(start) + " ns overflows the 64-bit time");
-  }
-  return start + duration;
-}
-
-// [rad] motor angle after the described motion.
-double finalAngle(const DescribedMotion& m) {
-  const int64_t n = m.steps();
-  return n == 0 ? m.motion().thetaStepStart : m.step(n - 1).thetaEnd;
 }
 
 }  // namespace
@@ -198,7 +180,7 @@ void SingleAxisProfiler::step(uint64_t t) {
   }
 
   // Analytic profile over [t, t + horizon].
-  const uint64_t until = later(t, horizonNanos_, who);
+  const uint64_t until = laterNanos(t, horizonNanos_, who);
   const int64_t count = m.meeting(t, until).count();
   if (count > kMaxProfileSegments) {
     const uint64_t d = m.motion().stepDuration;
@@ -260,10 +242,7 @@ void SingleAxisProfiler::stepState(uint64_t t) {
 }
 
 void SingleAxisProfiler::publish(const SingleAxisState& s, uint64_t t) {
-  PrescribedRotationMsgPayload rot;
-  store(s.rotation.omega_PM_P, rot.omega_PM_P);
-  store(s.rotation.omegaPrime_PM_P, rot.omegaPrime_PM_P);
-  store(s.rotation.sigma_PM, rot.sigma_PM);
+  const PrescribedRotationMsgPayload rot = rotationPayload(s.rotation);
   HingedRigidBodyMsgPayload joint;
   joint.theta = s.theta;
   joint.thetaDot = s.thetaDot;
