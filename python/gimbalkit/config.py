@@ -89,6 +89,9 @@ class ScenarioConfig:
     source: str = field(default="<defaults>", compare=False)  # file name or "<defaults>"
     text: str = field(default="", compare=False, repr=False)  # the file's text
     data: dict = field(default_factory=dict, compare=False, repr=False)  # the parsed TOML
+    #: (section, address) pairs for where(): a view of a tree's gimbal body as the top-level
+    #: sections ("gimbal" -> "body[3].gimbal"), so errors name that body's lines
+    aliases: tuple = field(default=(), compare=False, repr=False)
 
     @property
     def shorthand(self) -> bool:
@@ -113,6 +116,7 @@ class ScenarioConfig:
         """'file:line' of a key (or table) given in the file, else the file name. ``section``
         is a table's address: "motors", "body[2]" (the third [[body]] entry),
         "body[2].motors" (its sub-table) or "thruster[0]"."""
+        section = dict(self.aliases).get(section, section)
         return _Locator(self.source, self.text).where(section, key_name)
 
     def value(self, dotted: str) -> Any:
@@ -832,9 +836,9 @@ def resolved_toml(cfg: ScenarioConfig, stop_s: float, table_path: str, header: s
 
 
 def require_runnable(cfg: ScenarioConfig) -> None:
-    """The run simulates the paper's spacecraft: the shorthand's gimbal body "platform" on the
-    hub with the [thruster] table's thruster. A config with further [[body]] or [[thruster]]
-    entries parses and is checked, but is refused here rather than run with bodies left out."""
+    """A Monte Carlo campaign's base: the shorthand's gimbal body "platform" on the hub with the
+    [thruster] table's thruster (its dispersible keys are those tables'). A tree of bodies runs
+    with `gimbalkit run`, not yet as a campaign: refused here, naming the first extra entry."""
     if cfg.shorthand and len(cfg.bodies) == 1 and cfg.thruster is not None:
         return
     if not cfg.shorthand:
@@ -844,6 +848,6 @@ def require_runnable(cfg: ScenarioConfig) -> None:
         what = f"[[body]] entry {cfg.bodies[1].name!r} (a body beyond \"platform\")"
     else:
         where, what = cfg.where(cfg.thruster_address(0)), "[[thruster]] entries"
-    raise ConfigError(f"{where}: {what}: `gimbalkit run` simulates the shorthand's single gimbal "
-                      "body and [thruster] table only; trees of bodies are parsed and checked "
-                      "(docs/config.md) but not run yet")
+    raise ConfigError(f"{where}: {what}: a campaign's base must be the shorthand's single gimbal "
+                      "body with the [thruster] table; trees of bodies run with `gimbalkit run` "
+                      "but not yet as Monte Carlo campaigns")

@@ -189,6 +189,35 @@ def fig_motor_torques(plt, data):
     return fig
 
 
+def fig_bodies(plt, data, bodies):
+    """Every body of a tree: its motion relative to its mount (the joint angle of a single-axis
+    drive, else |omega_PM_P|), its actuator torque, and the spacecraft's energy balance."""
+    t = data["time_s"]
+    fig, axes = plt.subplots(3, 1, figsize=(8, 8.5), sharex=True)
+    for name, drive in bodies:
+        if drive == "single_axis":
+            axes[0].plot(t, data[f"{name}_theta_deg"], label=f"{name}: joint angle [deg]")
+        elif drive == "gimbal":
+            w = np.degrees(np.linalg.norm(np.column_stack(
+                [data[f"{name}_omega_PM_P_{i}"] for i in (1, 2, 3)]), axis=1))
+            axes[0].plot(t, w, "--", label=rf"{name}: $|\omega_{{PM}}|$ [deg/s]")
+        tau = data[f"{name}_actuator_torque_Nm"]
+        if drive != "fixed":
+            peak = float(np.max(np.abs(tau))) if len(tau) else 0.0
+            axes[1].plot(t, tau, label=f"{name} (peak {peak:.3g} N m)")
+    axes[0].set(title="Body motion relative to its mount")
+    axes[1].set(ylabel="actuator torque [N m]", title="Actuator torque of each drive")
+    axes[2].plot(t, data["actuator_work_J"], label="actuator work [J]")
+    axes[2].plot(t, data["energy_balance_residual_J"], label="energy balance residual [J]")
+    axes[2].set(xlabel="time [s]", title="Energy: work done and the balance residual")
+    for ax in axes:
+        ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 3))
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="best", fontsize="small")
+    fig.tight_layout()
+    return fig
+
+
 def make_figures(data: dict[str, np.ndarray], *, boundary_deg: Any = None,
                  tip_limits_deg: Any = None, tilt_limits_deg: Any = None,
                  direction_P: Any = (0.0, 0.0, 1.0), sigma_MB: Any = (0.0, 0.0, 0.0)) -> dict:

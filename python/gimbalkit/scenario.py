@@ -29,12 +29,14 @@ import numpy as np
 
 from . import _core as gk
 from .config import (STOP_MARGIN_S, ConfigError, ScenarioConfig, explain_run_error,
-                     require_runnable,
                      kMaxOutputRows, kMaxStopTime_s, load_config, resolved_toml, resolved_values)
 from .checks import ScenarioRunError, check_size, estimate_run, explain_runtime_error, rk4_warnings
 from .output import MANIFEST_NAME, OutputFolder
 from .stream import StatesStream
 from .tables import defaultTablePath
+from .tree import (SingleAxisChain, body_ports, build_single_axis, chain_view, check_tree,
+                   column_names, configure_tree, gimbal_index, gimbal_torque_columns, is_tree,
+                   tree_columns)
 
 __all__ = ["CSV_COLUMNS", "EXTRA_COLUMNS", "ScenarioResult", "run_scenario", "resolve_table_path",
            "MAX_KEPT_ROWS",
@@ -53,7 +55,8 @@ CSV_COLUMNS = (
 EXTRA_COLUMNS = (
     "H_C_N_1,H_C_N_2,H_C_N_3,rotKineticEnergy_J,orbKineticEnergy_J,mountForce_B_1,"
     "mountForce_B_2,mountForce_B_3,mountTorque_B_1,mountTorque_B_2,mountTorque_B_3,"
-    "motor1_torque_Nm,motor2_torque_Nm,motor_power_W,joint_power_W"
+    "motor1_torque_Nm,motor2_torque_Nm,motor_power_W,joint_power_W,actuator_work_J,"
+    "energy_balance_residual_J"
 ).split(",")
 
 _PROGRESS_AFTER_S = 2.0  # show the bar once a run has taken this long
@@ -180,8 +183,12 @@ class _Once:
 
 def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force: bool,
          warn: Callable[[str], None], table: Any) -> ScenarioResult:
-    cfg = config if isinstance(config, ScenarioConfig) else load_config(config)
-    require_runnable(cfg)
+    full = config if isinstance(config, ScenarioConfig) else load_config(config)
+    tree = is_tree(full)
+    if tree:
+        check_tree(full)
+    g = gimbal_index(full)
+    cfg = chain_view(full, g)  # the gimbal chain's sections as the top-level ones
     sim_c, mot_c, cmd_c, gim_c = cfg.simulation, cfg.motors, cfg.command, cfg.gimbal
     deg = math.radians
 
@@ -221,6 +228,12 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
         first_end_ns = first * step_ns
         second_start_ns = -(-first_end_ns // prof_ns) * prof_ns if second else first_end_ns
         motion_end_ns = second_start_ns + second * step_ns if first + second else 0
+    drives: dict[int, SingleAxisChain] = {}
+    if tree:
+        for i, b in enumerate(full.bodies):
+            if b.drive == "single_axis":
+                drives[i] = build_single_axis(b, prof_ns, sim_c.dynamics_step_ns)
+                motion_end_ns = max(motion_end_ns, drives[i].end_ns)
     motion_end = gk.nano2sec(motion_end_ns)
     if sim_c.stop_time_s is not None:
         stop_ns = gk.sec2nano(sim_c.stop_time_s)
@@ -304,10 +317,19 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
 
     dyn = gk.SpacecraftHubDynamics()
     dyn.ModelTag = "hubDynamics"
-    _configure_dynamics(dyn, cfg)
-    dyn.prescribedRotationInMsg.subscribeTo(profiler.prescribedRotationOutMsg)
-    dyn.prescribedTranslationInMsg.subscribeTo(profiler.prescribedTranslationOutMsg)
-    dyn.prescribedRotationProfileInMsg.subscribeTo(profiler.prescribedRotationProfileOutMsg)
+    if tree:
+        configure_tree(dyn, full)
+    else:
+        _configure_dynamics(dyn, cfg)
+    ports = body_ports(dyn, g)
+    ports.prescribedRotationInMsg.subscribeTo(profiler.prescribedRotationOutMsg)
+    ports.prescribedTranslationInMsg.subscribeTo(profiler.prescribedTranslationOutMsg)
+    ports.prescribedRotationProfileInMsg.subscribeTo(profiler.prescribedRotationProfileOutMsg)
+    for i, ch in drives.items():
+        bp = body_ports(dyn, i)
+        bp.prescribedRotationInMsg.subscribeTo(ch.drive.prescribedRotationOutMsg)
+        bp.prescribedTranslationInMsg.subscribeTo(ch.drive.prescribedTranslationOutMsg)
+        bp.prescribedRotationProfileInMsg.subscribeTo(ch.drive.prescribedRotationProfileOutMsg)
     # Table kinematics: both motors and the table (it takes precedence over the segment profile,
     # which that model does not write). The table is shared, not copied. The step geodesic keeps
     # the segment profile, whose segments carry the moving motor and its angle, so the motor
@@ -322,6 +344,9 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
     sim.AddModelToTask("profilerTask", motors[0], 30)
     sim.AddModelToTask("profilerTask", motors[1], 29)
     sim.AddModelToTask("profilerTask", profiler, 20)
+    for ch in drives.values():  # after the gimbal chain; each motor before every drive
+        sim.AddModelToTask("profilerTask", ch.motor, 15)
+        sim.AddModelToTask("profilerTask", ch.drive, 14)
     sim.AddModelToTask("dynamicsTask", dyn, 10)
 
     recs = {
@@ -332,6 +357,11 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
         "sc": dyn.scStateOutMsg.recorder(),
         "hub": dyn.hubDynamicsOutMsg.recorder(),
     }
+    if tree:
+        for i in range(len(full.bodies)):
+            recs[f"body{i}"] = body_ports(dyn, i).prescribedBodyOutMsg.recorder()
+        for i, ch in drives.items():
+            recs[f"hinge{i}"] = ch.drive.hingedRigidBodyOutMsg.recorder()
     for rec in recs.values():
         sim.AddModelToTask("outputTask", rec)
 
@@ -340,7 +370,14 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
     for message in rk4_warnings(cfg, table, cfg.where):
         warn(message)
 
-    names = CSV_COLUMNS + EXTRA_COLUMNS
+    names = CSV_COLUMNS + EXTRA_COLUMNS + (column_names(full) if tree else [])
+
+    def columns(r: dict) -> dict[str, np.ndarray]:
+        d = _columns(r, tree_of=full if tree else None, gimbal=g)
+        return {name: d[name] for name in names}
+
+    # Single-axis commands: written before the first tick at or after their start.
+    events = sorted((ch.start_ns, ch.write_command) for ch in drives.values())
     stride = -(-est.rows // MAX_KEPT_ROWS) if folder is not None else 1
     stream = StatesStream(folder.path("states.csv") if folder is not None else None, names,
                           stride=stride)
@@ -361,8 +398,12 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
                 sim.InitializeSimulation()
         except (ValueError, RuntimeError, OverflowError, FloatingPointError) as exc:
             raise _explain(cfg, exc, 0.0) from None
+        while events and events[0][0] == 0:
+            events.pop(0)[1]()
         while True:
             t_next = min(stop_ns, t_ns + chunk_ns)
+            if events and events[0][0] - 1 < t_next:  # stop just before the event's tick
+                t_next = events[0][0] - 1
             sim.ConfigureStopTime(t_next)
             try:
                 with _module_warnings(warn):
@@ -371,10 +412,12 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
                     sim_seconds += time.perf_counter() - t_sim
             except (ValueError, RuntimeError, OverflowError, FloatingPointError) as exc:
                 raise _explain(cfg, exc, t_ns * 1e-9) from None
-            stream.add(_columns(recs), on_bad=lambda name, t: _not_finite(cfg, name, t))
+            stream.add(columns(recs), on_bad=lambda name, t: _not_finite(cfg, name, t))
             for rec in recs.values():
                 rec.clear()
             t_ns = t_next
+            while events and events[0][0] == t_ns + 1:
+                events.pop(0)[1]()
             progress.update(t_ns * 1e-9)
             if t_ns >= stop_ns:
                 break
@@ -393,7 +436,7 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
                                f"{est.rows} (one per output_step_s from 0 to the stop time)")
 
     data = stream.data()
-    resolved = resolved_values(cfg, stop_s, resolve_table_path(cfg))[0]
+    resolved = resolved_values(full, stop_s, resolve_table_path(cfg))[0]
     result = ScenarioResult(data=data, resolved=resolved, table=table, motion_end_s=motion_end,
                             steps=(int(steps[0]), int(steps[1])), residual_deg=residual_deg,
                             wall_time_s=wall, rows=stream.rows, data_stride=stride,
@@ -401,7 +444,7 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
     if folder is not None:
         header = (f"Every value used by this run (gimbalkit {_version()}); run it again with\n"
                   f"  gimbalkit run {folder.target / 'config.resolved.toml'} --out DIR")
-        resolved_text = resolved_toml(cfg, stop_s, resolve_table_path(cfg), header=header)
+        resolved_text = resolved_toml(full, stop_s, resolve_table_path(cfg), header=header)
         with open(folder.path("config.resolved.toml"), "w", encoding="utf-8") as f:
             f.write(resolved_text)
             f.flush()
@@ -409,7 +452,8 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
     if plots:
         from . import plots as plotting
 
-        result.figures = scenario_figures(data, cfg, table)
+        result.figures = scenario_figures(data, cfg, table, tree_of=full if tree else None,
+                                          gimbal=g)
         if folder is not None:
             plotting.save_all(result.figures, folder.tmp)
             for stem in result.figures:
@@ -532,7 +576,8 @@ def add_vector_columns(d: dict[str, np.ndarray], stem: str, arr: Any) -> None:
         d[f"{stem}_{i + 1}"] = a[:, i]
 
 
-def _columns(recs: dict) -> dict[str, np.ndarray]:
+def _columns(recs: dict, tree_of: ScenarioConfig | None = None,
+             gimbal: int = 0) -> dict[str, np.ndarray]:
     d = recorder_columns(recs)
     if not np.array_equal(recs["hub"].times(), recs["sc"].times()):
         raise RuntimeError("recorder hub sampled at different times than the spacecraft")
@@ -545,17 +590,37 @@ def _columns(recs: dict) -> dict[str, np.ndarray]:
     d["motor2_torque_Nm"] = np.asarray(hub.motor2Torque)
     d["motor_power_W"] = np.asarray(hub.motorPower)
     d["joint_power_W"] = np.asarray(hub.jointPower)
-    return {name: d[name] for name in CSV_COLUMNS + EXTRA_COLUMNS}
+    d["actuator_work_J"] = np.asarray(hub.actuatorWork)
+    d["energy_balance_residual_J"] = np.asarray(hub.energyBalanceResidual)
+    if tree_of is None:
+        return {name: d[name] for name in CSV_COLUMNS + EXTRA_COLUMNS}
+    if gimbal != 0:  # body 0's joint torques are not the gimbal's
+        d.update(gimbal_torque_columns(recs, gimbal))
+    d.update(tree_columns(tree_of, recs, recs["sc"].times()))
+    return d
 
 
-def scenario_figures(data: dict[str, np.ndarray], cfg: ScenarioConfig, table) -> dict:
+def scenario_figures(data: dict[str, np.ndarray], cfg: ScenarioConfig, table,
+                     tree_of: ScenarioConfig | None = None, gimbal: int = 0) -> dict:
     """The scenario's figures (gimbalkit.plots) with the table's boundary and the config's
-    limits, thruster direction and mount attitude."""
+    limits, thruster direction and mount attitude; for a tree (tree_of), also every body's
+    motion and actuator torque. cfg is the gimbal chain's view (tree.chain_view)."""
     from . import plots as plotting
 
-    return plotting.make_figures(
+    if tree_of is None:
+        direction, sigma_MB = cfg.thruster.direction_P, cfg.platform.sigma_MB
+    else:  # the gimbal body's first thruster and its mount in its parent's frame
+        name = tree_of.bodies[gimbal].name
+        direction = next((t.direction_P for t in tree_of.thrusters if t.body == name),
+                         (0.0, 0.0, 1.0))
+        sigma_MB = tree_of.bodies[gimbal].mount_sigma
+    figs = plotting.make_figures(
         data, boundary_deg=np.degrees(table.reachableBoundary()),
         tip_limits_deg=cfg.gimbal.tip_limits_deg, tilt_limits_deg=cfg.gimbal.tilt_limits_deg,
-        direction_P=cfg.thruster.direction_P, sigma_MB=cfg.platform.sigma_MB)
+        direction_P=direction, sigma_MB=sigma_MB)
+    if tree_of is not None:
+        figs["bodies"] = plotting.fig_bodies(
+            plotting._plt(), data, [(b.name, b.drive) for b in tree_of.bodies])
+    return figs
 
 

@@ -1,0 +1,187 @@
+"""Runs of a tree of bodies (issue 13) through run_scenario and the CLI: the shipped example, a
+tree of one against the shorthand, the per-body columns, momentum and the energy balance, and
+the run's own checks on a tree."""
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from gimbalkit.config import ConfigError, load_config
+from gimbalkit.scenario import CSV_COLUMNS, EXTRA_COLUMNS, run_scenario
+
+ROOT = Path(__file__).resolve().parents[2]
+EXAMPLE = ROOT / "scenarios" / "twoArraysAndGimbaledBoom.toml"
+
+kTolMomentum = 1e-11  # relative to the momentum the bodies exchange with the hub
+kTolEnergy = 1e-10    # energy balance residual relative to the work done
+kTolSame = 1e-12      # tree of one vs shorthand, relative to each column's peak
+
+PLATFORM = """
+[[body]]
+name = "platform"
+parent = "hub"
+mass_kg = 50.0
+inertia_kg_m2 = [[10.0, 0.0, 0.0], [0.0, 10.0, 0.0], [0.0, 0.0, 5.0]]
+r_PcP_P_m = [0.01, -0.02, 0.3]
+mount_position_m = [0.2, -0.1, -1.0]
+mount_sigma = [0.05, -0.1, 0.2]
+drive = "gimbal"
+[body.motors]
+step_angle_deg = 0.5
+max_accel_deg_s2 = 2.0
+[body.command]
+steps = [6, -4]
+[body.gimbal]
+table = "default"
+"""
+
+SHORTHAND = """
+[platform]
+mass_kg = 50.0
+inertia_kg_m2 = [[10.0, 0.0, 0.0], [0.0, 10.0, 0.0], [0.0, 0.0, 5.0]]
+r_PcP_P_m = [0.01, -0.02, 0.3]
+r_MB_B_m = [0.2, -0.1, -1.0]
+sigma_MB = [0.05, -0.1, 0.2]
+[motors]
+step_angle_deg = 0.5
+max_accel_deg_s2 = 2.0
+[command]
+steps = [6, -4]
+[thruster]
+thrust_N = 0.5
+location_P_m = [0.0, 0.1, 0.5]
+direction_P = [0.0, 0.0, 1.0]
+"""
+
+HUB = """
+[hub]
+mass_kg = 800.0
+inertia_kg_m2 = [[900.0, 10.0, -5.0], [10.0, 800.0, 3.0], [-5.0, 3.0, 600.0]]
+r_BcB_B_m = [0.05, -0.02, 0.1]
+sigma_BN = [0.1, -0.2, 0.3]
+omega_BN_B_rad_s = [0.001, -0.002, 0.0015]
+"""
+
+ARRAY = """
+[[body]]
+name = "{name}"
+parent = "{parent}"
+mass_kg = 15.0
+inertia_kg_m2 = [[5.0, 0.1, 0.0], [0.1, 1.25, 0.0], [0.0, 0.0, 6.2]]
+r_PcP_P_m = [0.1, 1.5, -0.05]
+mount_position_m = [0.1, 1.2, 0.3]
+mount_sigma = [0.2, 0.1, -0.3]
+drive = "single_axis"
+axis_M = [0.1, 1.0, 0.2]
+gear_ratio = 20.0
+step_angle_deg = 1.8
+step_time_s = 0.25
+steps = {steps}
+start_time_s = {start}
+"""
+
+
+def write(tmp_path: Path, text: str, name: str = "tree.toml") -> Path:
+    p = tmp_path / name
+    p.write_text("[simulation]\ndynamics_step_s = 0.01\nprofiler_step_s = 0.1\n"
+                 "output_step_s = 0.1\n" + text)
+    return p
+
+
+def test_the_shipped_example_runs_every_body_and_conserves_momentum_and_energy(tmp_path):
+    r = run_scenario(EXAMPLE, tmp_path / "out", plots=True, quiet=True)
+    d = r.data
+    cfg = load_config(EXAMPLE)
+    for b in cfg.bodies:
+        for col in (f"{b.name}_sigma_PM_1", f"{b.name}_joint_force_M_3",
+                    f"{b.name}_joint_torque_M_2", f"{b.name}_actuator_torque_Nm",
+                    f"{b.name}_actuator_power_W"):
+            assert col in d
+    # The arrays end at 500 steps of 1.8 deg through 50:1, the mirror one at -18 deg.
+    assert d["array_plus_y_theta_deg"][-1] == pytest.approx(18.0, abs=1e-9)
+    assert d["array_minus_y_theta_deg"][-1] == pytest.approx(-18.0, abs=1e-9)
+    assert np.max(np.abs(d["array_plus_y_actuator_torque_Nm"])) > 0.0
+    # The gimbal on the boom: the contract columns are its, and it ends at the table's (128, 128).
+    assert d["motor1_theta_deg"][-1] == pytest.approx(128.0, abs=1e-9)
+    assert d["motor2_theta_deg"][-1] == pytest.approx(128.0, abs=1e-9)
+    assert np.max(np.abs(d["motor1_torque_Nm"])) > 0.0
+    # The fixed boom does not move, but carries the platform's load through its joint.
+    assert np.max(np.abs(d["boom_omega_PM_P_1"])) == 0.0
+    assert np.max(np.abs(d["boom_joint_force_M_3"])) > 0.0
+    # Free space, thrust on: momentum changes only by the thrust; the energy balances.
+    work = np.max(np.abs(d["actuator_work_J"]))
+    assert work > 0.0
+    assert np.max(np.abs(d["energy_balance_residual_J"])) <= kTolEnergy * work
+    files = {p.name for p in r.files}
+    assert {"states.csv", "bodies.png", "motor_torques.png", "manifest.json"} <= files
+
+
+def test_a_tree_of_one_equals_the_shorthand(tmp_path):
+    thruster = ("[[thruster]]\nbody = \"platform\"\nthrust_N = 0.5\n"
+                "location_P_m = [0.0, 0.1, 0.5]\ndirection_P = [0.0, 0.0, 1.0]\n")
+    a = run_scenario(write(tmp_path, HUB + SHORTHAND, "short.toml"), None, plots=False)
+    b = run_scenario(write(tmp_path, HUB + PLATFORM + thruster, "tree.toml"), None, plots=False)
+    for name in CSV_COLUMNS + EXTRA_COLUMNS:
+        x, y = a.data[name], b.data[name]
+        scale = max(float(np.max(np.abs(x))), 1e-300)
+        assert np.max(np.abs(x - y)) <= kTolSame * scale, name
+
+
+def test_arrays_on_a_gimbaled_boom_in_orbit_start_late_and_balance_energy(tmp_path):
+    orbit = ("[hub]\nmass_kg = 800.0\ninertia_kg_m2 = [[900.0, 0.0, 0.0], [0.0, 800.0, 0.0], "
+             "[0.0, 0.0, 600.0]]\nr_BN_N_m = [7000000.0, 0.0, 0.0]\n"
+             "v_BN_N_m_s = [0.0, 7546.05, 0.0]\nomega_BN_B_rad_s = [0.0, 0.0, 0.001]\n"
+             "[gravity]\nmu_m3_s2 = 3.986004418e14\n")
+    text = (orbit + PLATFORM + ARRAY.format(name="wing", parent="platform", steps=12, start=0.5)
+            + ARRAY.format(name="tip", parent="wing", steps=-8, start=0.0))
+    r = run_scenario(write(tmp_path, text), None, plots=False)
+    d = r.data
+    t = d["time_s"]
+    before = t < 0.5
+    assert np.all(d["wing_theta_deg"][before] == 0.0)  # its command is written at 0.5 s
+    assert d["wing_theta_deg"][-1] == pytest.approx(12 * 1.8 / 20.0, abs=1e-9)
+    assert d["tip_theta_deg"][-1] == pytest.approx(-8 * 1.8 / 20.0, abs=1e-9)
+    work = np.max(np.abs(d["actuator_work_J"]))
+    assert work > 0.0
+    assert np.max(np.abs(d["energy_balance_residual_J"])) <= kTolEnergy * max(
+        work, np.max(np.abs(d["rotKineticEnergy_J"])))
+
+
+def test_a_free_tree_conserves_momentum(tmp_path):
+    text = (HUB + PLATFORM + ARRAY.format(name="wing", parent="hub", steps=10, start=0.0)
+            + ARRAY.format(name="flap", parent="wing", steps=-6, start=0.2))
+    r = run_scenario(write(tmp_path, text), None, plots=False)
+    d = r.data
+    # The momentum the bodies exchange with the hub: its inertia times its rate change.
+    inertia = np.array([[900.0, 10.0, -5.0], [10.0, 800.0, 3.0], [-5.0, 3.0, 600.0]])
+    w = np.column_stack([d[f"omega_BN_B_{i}"] for i in (1, 2, 3)])
+    exchanged = float(np.max(np.linalg.norm((w - w[0]) @ inertia.T, axis=1)))
+    assert exchanged > 1e-4
+    assert r.max_drift["H_N"] <= kTolMomentum * exchanged
+    v = np.column_stack([d[f"v_BN_N_{i}"] for i in (1, 2, 3)])
+    p_exchanged = 800.0 * float(np.max(np.linalg.norm(v - v[0], axis=1)))
+    assert r.max_drift["P_N"] <= kTolMomentum * p_exchanged
+
+
+@pytest.mark.parametrize("extra, line, text", [
+    (PLATFORM.replace('"platform"', '"second"'), 27, "second gimbal body"),
+    (ARRAY.format(name="wing", parent="hub", steps=2, start=0.05), 33, "multiple of"),
+])
+def test_what_a_run_needs_beyond_a_valid_tree_is_a_config_error(tmp_path, extra, line, text):
+    p = write(tmp_path, PLATFORM + extra)
+    with pytest.raises(ConfigError, match=rf"tree.toml:{line}: .*{text}"):
+        run_scenario(p, tmp_path / "o", plots=False)
+    assert not (tmp_path / "o").exists()
+
+
+def test_table_kinematics_needs_the_gimbal_body_first(tmp_path):
+    text = (ARRAY.format(name="wing", parent="hub", steps=2, start=0.0)
+            + PLATFORM.replace('table = "default"', 'table = "default"\nkinematics = "table"'))
+    with pytest.raises(ConfigError, match=r"tree.toml:[0-9]+: .*kinematics = \"table\""):
+        run_scenario(write(tmp_path, text), None, plots=False)
+
+
+def test_a_tree_without_a_gimbal_body_is_refused(tmp_path):
+    text = ARRAY.format(name="wing", parent="hub", steps=2, start=0.0)
+    with pytest.raises(ConfigError, match="no gimbal body"):
+        run_scenario(write(tmp_path, text), None, plots=False)
