@@ -59,13 +59,31 @@ void bindCore(py::module_& m) {
       .def_readwrite("IHubPntBc_B", &HubConfig::IHubPntBc_B, "[kg m^2] inertia about Bc, B")
       .def_readwrite("r_BcB_B", &HubConfig::r_BcB_B, "[m] hub centre of mass relative to B");
 
-  py::class_<PrescribedBodyConfig>(m, "PrescribedBodyConfig", "The prescribed body P.")
+  m.attr("kHub") = kHub;
+  py::class_<PrescribedBodyConfig>(
+      m, "PrescribedBodyConfig",
+      "A prescribed body P of the tree; r_MB_B and sigma_MB are relative to the parent's frame "
+      "(the hub's B, or the parent body's P).")
       .def(py::init<>())
-      .def_readwrite("mass", &PrescribedBodyConfig::mass, "[kg] platform mass")
+      .def_readwrite("mass", &PrescribedBodyConfig::mass, "[kg] body mass")
       .def_readwrite("IPntPc_P", &PrescribedBodyConfig::IPntPc_P, "[kg m^2] inertia about Pc, P")
       .def_readwrite("r_PcP_P", &PrescribedBodyConfig::r_PcP_P, "[m] Pc relative to P, P")
-      .def_readwrite("r_MB_B", &PrescribedBodyConfig::r_MB_B, "[m] mount origin relative to B")
-      .def_readwrite("sigma_MB", &PrescribedBodyConfig::sigma_MB, "[-] MRP of M relative to B");
+      .def_readwrite("r_MB_B", &PrescribedBodyConfig::r_MB_B,
+                     "[m] mount origin relative to the parent's origin, parent components")
+      .def_readwrite("sigma_MB", &PrescribedBodyConfig::sigma_MB,
+                     "[-] MRP of M relative to the parent's frame")
+      .def_readwrite("parent", &PrescribedBodyConfig::parent,
+                     "kHub (-1) or the index of an earlier body");
+
+  py::class_<ThrusterConfig>(m, "ThrusterConfig",
+                             "A thruster fixed in the hub (body = kHub) or in a body; its force "
+                             "is HubInputs.thrusterForces[its index].")
+      .def(py::init<>())
+      .def_readwrite("body", &ThrusterConfig::body, "kHub (-1) or a body index")
+      .def_readwrite("thrLoc_P", &ThrusterConfig::thrLoc_P,
+                     "[m] application point relative to the body's origin, its components")
+      .def_readwrite("thrDir_P", &ThrusterConfig::thrDir_P,
+                     "[-] direction of the force on the spacecraft, the body's components");
 
   py::class_<GimbaledThrusterConfig>(m, "GimbaledThrusterConfig", "Thruster fixed in P.")
       .def(py::init<>())
@@ -79,6 +97,10 @@ void bindCore(py::module_& m) {
       .def_readwrite("hub", &HubDynamicsConfig::hub)
       .def_readwrite("prescribed", &HubDynamicsConfig::prescribed)
       .def_readwrite("thruster", &HubDynamicsConfig::thruster)
+      .def_readwrite("furtherBodies", &HubDynamicsConfig::furtherBodies,
+                     "bodies 1, 2, ... (a list: assign the whole list; parents first)")
+      .def_readwrite("thrusters", &HubDynamicsConfig::thrusters,
+                     "further thrusters (a list: assign the whole list)")
       .def_readwrite("mu", &HubDynamicsConfig::mu,
                      "[m^3/s^2] gravitational parameter (0: no gravity), on each body's CM");
   m.def("validateConfig", &validateConfig, py::arg("config"),
@@ -92,7 +114,9 @@ void bindCore(py::module_& m) {
       .def_readwrite("force_N", &HubInputs::force_N, "[N] external force at B, N")
       .def_readwrite("force_B", &HubInputs::force_B, "[N] external force at B, B")
       .def_readwrite("torque_B", &HubInputs::torque_B, "[N m] external torque about B, B")
-      .def_readwrite("thrust", &HubInputs::thrust, "[N] gimbaled thruster force (>= 0)");
+      .def_readwrite("thrust", &HubInputs::thrust, "[N] gimbaled thruster force (>= 0)")
+      .def_readwrite("thrusterForces", &HubInputs::thrusterForces,
+                     "[N] forces of HubDynamicsConfig.thrusters (empty: all zero)");
 
   py::class_<HubState>(m, "HubState", "Integrated hub state.")
       .def(py::init([](const Vec3& r, const Vec3& v, const Vec3& sigma, const Vec3& omega) {
@@ -111,7 +135,12 @@ void bindCore(py::module_& m) {
       .def_readwrite("omega_BN_B", &HubState::omega_BN_B, "[rad/s]")
       .def_readwrite("TotalAccumDV_CN_N", &HubState::TotalAccumDV_CN_N, "[m/s]")
       .def_readwrite("TotalAccumDVBdy", &HubState::TotalAccumDVBdy, "[m/s]")
-      .def_readwrite("TotalAccumDV_BN_B", &HubState::TotalAccumDV_BN_B, "[m/s]");
+      .def_readwrite("TotalAccumDV_BN_B", &HubState::TotalAccumDV_BN_B, "[m/s]")
+      .def_readwrite("thrustWork", &HubState::thrustWork, "[J] integral of the thrust power")
+      .def_readwrite("externalWork", &HubState::externalWork,
+                     "[J] integral of the input force and torque power")
+      .def_readwrite("actuatorWork", &HubState::actuatorWork,
+                     "[J] per body, the integral of its joint's actuator power");
 
   py::class_<PrescribedState>(m, "PrescribedState", "Prescribed state of P relative to M.")
       .def(py::init(&makePrescribedState), py::arg("sigma_PM") = Vec3::Zero(),
@@ -177,15 +206,25 @@ void bindCore(py::module_& m) {
       .def(py::init<FunctionPrescribedSource::AtFn, FunctionPrescribedSource::BreakpointsFn>(),
            py::arg("at"), py::arg("breakpoints") = nullptr);
 
-  py::class_<PlatformKinematics>(m, "PlatformKinematics", "Platform relative to B, B components.")
-      .def_readonly("dcm_BP", &PlatformKinematics::dcm_BP)
-      .def_readonly("r_PB_B", &PlatformKinematics::r_PB_B, "[m]")
-      .def_readonly("r_PcB_B", &PlatformKinematics::r_PcB_B, "[m]")
-      .def_readonly("rPrime_PcB_B", &PlatformKinematics::rPrime_PcB_B, "[m/s]")
-      .def_readonly("rPrimePrime_PcB_B", &PlatformKinematics::rPrimePrime_PcB_B, "[m/s^2]")
-      .def_readonly("omega_PB_B", &PlatformKinematics::omega_PB_B, "[rad/s]")
-      .def_readonly("omegaPrime_PB_B", &PlatformKinematics::omegaPrime_PB_B, "[rad/s^2]")
-      .def_readonly("IPntPc_B", &PlatformKinematics::IPntPc_B, "[kg m^2]")
+  py::class_<BodyKinematics>(m, "BodyKinematics", "One body relative to B, B components.")
+      .def_readonly("dcm_BP", &BodyKinematics::dcm_BP)
+      .def_readonly("dcm_BM", &BodyKinematics::dcm_BM)
+      .def_readonly("r_PB_B", &BodyKinematics::r_PB_B, "[m]")
+      .def_readonly("rPrime_PB_B", &BodyKinematics::rPrime_PB_B, "[m/s]")
+      .def_readonly("rPrimePrime_PB_B", &BodyKinematics::rPrimePrime_PB_B, "[m/s^2]")
+      .def_readonly("r_PcB_B", &BodyKinematics::r_PcB_B, "[m]")
+      .def_readonly("rPrime_PcB_B", &BodyKinematics::rPrime_PcB_B, "[m/s]")
+      .def_readonly("rPrimePrime_PcB_B", &BodyKinematics::rPrimePrime_PcB_B, "[m/s^2]")
+      .def_readonly("omega_PB_B", &BodyKinematics::omega_PB_B, "[rad/s]")
+      .def_readonly("omegaPrime_PB_B", &BodyKinematics::omegaPrime_PB_B, "[rad/s^2]")
+      .def_readonly("IPntPc_B", &BodyKinematics::IPntPc_B, "[kg m^2]")
+      .def_readonly("omega_PM_B", &BodyKinematics::omega_PM_B, "[rad/s] joint rotation rate")
+      .def_readonly("rPrime_PM_B", &BodyKinematics::rPrime_PM_B, "[m/s] joint translation rate");
+
+  py::class_<PlatformKinematics, BodyKinematics>(
+      m, "PlatformKinematics",
+      "The tree relative to B: body 0's fields, the system terms, and "
+      "furtherBodies (B components).")
       .def_readonly("r_CB_B", &PlatformKinematics::r_CB_B, "[m] system centre of mass")
       .def_readonly("rPrime_CB_B", &PlatformKinematics::rPrime_CB_B, "[m/s]")
       .def_readonly("IScPntB_B", &PlatformKinematics::IScPntB_B, "[kg m^2] system inertia about B")
@@ -194,7 +233,30 @@ void bindCore(py::module_& m) {
       .def_readonly("IScPntCInv_B", &PlatformKinematics::IScPntCInv_B,
                     "[1/(kg m^2)] inverse of the system inertia about C")
       .def_readonly("hRel_B", &PlatformKinematics::hRel_B,
-                    "[kg m^2/s] IPntPc_B omega_PB_B + m_P r_PcB_B x rPrime_PcB_B");
+                    "[kg m^2/s] sum of IPntPc_B omega_PB_B + m_P r_PcB_B x rPrime_PcB_B")
+      .def_readonly("furtherBodies", &PlatformKinematics::furtherBodies, "bodies 1, 2, ...");
+
+  py::class_<BodyOutputs>(m, "BodyOutputs",
+                          "One body's outputs; the joint reaction is what the parent exerts on "
+                          "the body's subtree through the joint.")
+      .def_readonly("sigma_PN", &BodyOutputs::sigma_PN, "[-]")
+      .def_readonly("omega_PN_P", &BodyOutputs::omega_PN_P, "[rad/s]")
+      .def_readonly("sigma_PM", &BodyOutputs::sigma_PM, "[-]")
+      .def_readonly("omega_PM_P", &BodyOutputs::omega_PM_P, "[rad/s]")
+      .def_readonly("omegaPrime_PM_P", &BodyOutputs::omegaPrime_PM_P, "[rad/s^2]")
+      .def_readonly("r_PM_M", &BodyOutputs::r_PM_M, "[m]")
+      .def_readonly("jointForce_M", &BodyOutputs::jointForce_M, "[N] M components")
+      .def_readonly("jointTorque_M", &BodyOutputs::jointTorque_M, "[N m] about M, M components")
+      .def_readonly("jointTorquePntP_P", &BodyOutputs::jointTorquePntP_P,
+                    "[N m] about P, P components")
+      .def_readonly("actuatorTorque", &BodyOutputs::actuatorTorque,
+                    "[N m] jointAxis1_P . jointTorquePntP_P")
+      .def_readonly("actuatorTorque2", &BodyOutputs::actuatorTorque2,
+                    "[N m] jointAxis2_P . jointTorquePntP_P")
+      .def_readonly("actuatorPower", &BodyOutputs::actuatorPower,
+                    "[W] joint torque . omega_PM + joint force . rPrime_PM")
+      .def_readonly("jointTorquePower", &BodyOutputs::jointTorquePower,
+                    "[W] actuatorTorque jointRate1 + actuatorTorque2 jointRate2");
 
   py::class_<HubAccelerations>(m, "HubAccelerations", "Solution of Eqs. 27-28.")
       .def_readonly("rDDot_BN_B", &HubAccelerations::rDDot_BN_B, "[m/s^2]")
@@ -225,12 +287,31 @@ void bindCore(py::module_& m) {
       .def_readonly("jointTorquePower", &HubOutputs::jointTorquePower,
                     "[W] jointTorque1 jointRate1 + jointTorque2 jointRate2")
       .def_readonly("thrustForce_B", &HubOutputs::thrustForce_B, "[N]")
-      .def_readonly("thrustTorque_B", &HubOutputs::thrustTorque_B, "[N m] about B");
+      .def_readonly("thrustTorque_B", &HubOutputs::thrustTorque_B, "[N m] about B")
+      .def_readonly("potentialEnergy", &HubOutputs::potentialEnergy,
+                    "[J] gravitational potential energy of the point masses (0 without mu)")
+      .def_readonly("thrustPower", &HubOutputs::thrustPower, "[W] all thrusters")
+      .def_readonly("externalPower", &HubOutputs::externalPower, "[W] input force and torque")
+      .def_readonly("actuatorPower", &HubOutputs::actuatorPower, "[W] sum over the joints")
+      .def_readonly("bodies", &HubOutputs::bodies, "per body, 0 included");
+
+  m.def("mechanicalEnergy", &mechanicalEnergy, py::arg("outputs"),
+        "[J] rotKineticEnergy + orbKineticEnergy + potentialEnergy.");
+  m.def("accumulatedWork", &accumulatedWork, py::arg("state"),
+        "[J] sum of actuatorWork + thrustWork + externalWork.");
+  m.def("energyBalanceResidual", &energyBalanceResidual, py::arg("outputs0"), py::arg("state0"),
+        py::arg("outputs1"), py::arg("state1"),
+        "[J] (E1 - E0) - (W1 - W0) between two instants of one run.");
 
   py::class_<HubDynamics>(m, "HubDynamics", "Validated model: Eqs. 27-28 at one instant.")
       .def(py::init<const HubDynamicsConfig&>(), py::arg("config"))
       .def_property_readonly("config", &HubDynamics::config)
       .def("systemMass", &HubDynamics::systemMass, "[kg]")
+      .def("numBodies", &HubDynamics::numBodies)
+      .def("kinematics",
+           py::overload_cast<const std::vector<PrescribedState>&>(&HubDynamics::kinematics,
+                                                                  py::const_),
+           py::arg("prescribed"), "The tree's kinematics from one prescribed state per body.")
       .def("platformKinematics",
            py::overload_cast<const PrescribedState&>(&HubDynamics::platformKinematics, py::const_),
            py::arg("prescribed"))
@@ -238,10 +319,22 @@ void bindCore(py::module_& m) {
            py::overload_cast<const HubState&, const PrescribedState&, const HubInputs&>(
                &HubDynamics::accelerations, py::const_),
            py::arg("state"), py::arg("prescribed"), py::arg("inputs") = HubInputs{})
+      .def(
+          "accelerations",
+          py::overload_cast<const HubState&, const std::vector<PrescribedState>&, const HubInputs&>(
+              &HubDynamics::accelerations, py::const_),
+          py::arg("state"), py::arg("prescribed"), py::arg("inputs") = HubInputs{},
+          "With one prescribed state per body.")
       .def("outputs",
            py::overload_cast<const HubState&, const PrescribedState&, const HubInputs&>(
                &HubDynamics::outputs, py::const_),
-           py::arg("state"), py::arg("prescribed"), py::arg("inputs") = HubInputs{});
+           py::arg("state"), py::arg("prescribed"), py::arg("inputs") = HubInputs{})
+      .def(
+          "outputs",
+          py::overload_cast<const HubState&, const std::vector<PrescribedState>&, const HubInputs&>(
+              &HubDynamics::outputs, py::const_),
+          py::arg("state"), py::arg("prescribed"), py::arg("inputs") = HubInputs{},
+          "With one prescribed state per body.");
 
   py::class_<IntegrationOptions>(m, "IntegrationOptions")
       .def(py::init([](CouplingMode mode, bool split) { return IntegrationOptions{mode, split}; }),
@@ -268,19 +361,59 @@ void bindCore(py::module_& m) {
       py::arg("model"), py::arg("state"), py::arg("t0"), py::arg("t1"), py::arg("source"),
       py::arg("inputs") = HubInputs{}, py::arg("options") = IntegrationOptions{},
       "One RK4 step (split at the source's breakpoints): returns (state, stats).");
+  m.def(
+      "hubStep",
+      [](const HubDynamics& model, const HubState& x, double t0, double t1,
+         const std::vector<const PrescribedMotionSource*>& sources, const HubInputs& inputs,
+         const IntegrationOptions& options) {
+        IntegrationStats stats;
+        HubStepWorkspace ws;
+        HubState out = x;
+        hubStep(model, out, t0, t1, SourceSpan(sources), inputs, options, stats, ws);
+        return py::make_tuple(out, stats);
+      },
+      py::arg("model"), py::arg("state"), py::arg("t0"), py::arg("t1"), py::arg("sources"),
+      py::arg("inputs") = HubInputs{}, py::arg("options") = IntegrationOptions{},
+      "One RK4 step of the tree, one source per body: returns (state, stats).");
 
   py::class_<HubPropagator>(m, "HubPropagator",
                             "Model, state and time advanced by fixed RK4 steps (no scheduler).")
       .def(py::init<const HubDynamicsConfig&, const HubState&, double>(), py::arg("config"),
            py::arg("initial") = HubState{}, py::arg("t0") = 0.0)
-      .def("step", &HubPropagator::step, py::arg("h"), py::arg("source"),
-           py::arg("inputs") = HubInputs{}, py::arg("options") = IntegrationOptions{},
-           "One step of h [s].")
-      .def("propagate", &HubPropagator::propagate, py::arg("tEnd"), py::arg("h"), py::arg("source"),
-           py::arg("inputs") = HubInputs{}, py::arg("options") = IntegrationOptions{},
+      .def("step",
+           py::overload_cast<double, const PrescribedMotionSource&, const HubInputs&,
+                             const IntegrationOptions&>(&HubPropagator::step),
+           py::arg("h"), py::arg("source"), py::arg("inputs") = HubInputs{},
+           py::arg("options") = IntegrationOptions{}, "One step of h [s].")
+      .def(
+          "step",
+          [](HubPropagator& p, double h, const std::vector<const PrescribedMotionSource*>& s,
+             const HubInputs& in, const IntegrationOptions& o) { p.step(h, SourceSpan(s), in, o); },
+          py::arg("h"), py::arg("sources"), py::arg("inputs") = HubInputs{},
+          py::arg("options") = IntegrationOptions{}, "One step of the tree, one source per body.")
+      .def("propagate",
+           py::overload_cast<double, double, const PrescribedMotionSource&, const HubInputs&,
+                             const IntegrationOptions&>(&HubPropagator::propagate),
+           py::arg("tEnd"), py::arg("h"), py::arg("source"), py::arg("inputs") = HubInputs{},
+           py::arg("options") = IntegrationOptions{},
            "Steps of h [s] up to tEnd (the last one lands on tEnd).")
-      .def("outputs", &HubPropagator::outputs, py::arg("source"), py::arg("inputs") = HubInputs{},
-           "Outputs at the current time.")
+      .def(
+          "propagate",
+          [](HubPropagator& p, double tEnd, double h,
+             const std::vector<const PrescribedMotionSource*>& s, const HubInputs& in,
+             const IntegrationOptions& o) { p.propagate(tEnd, h, SourceSpan(s), in, o); },
+          py::arg("tEnd"), py::arg("h"), py::arg("sources"), py::arg("inputs") = HubInputs{},
+          py::arg("options") = IntegrationOptions{}, "The tree, one source per body.")
+      .def("outputs",
+           py::overload_cast<const PrescribedMotionSource&, const HubInputs&>(
+               &HubPropagator::outputs, py::const_),
+           py::arg("source"), py::arg("inputs") = HubInputs{}, "Outputs at the current time.")
+      .def(
+          "outputs",
+          [](const HubPropagator& p, const std::vector<const PrescribedMotionSource*>& s,
+             const HubInputs& in) { return p.outputs(SourceSpan(s), in); },
+          py::arg("sources"), py::arg("inputs") = HubInputs{},
+          "Outputs of the tree at the current time, one source per body.")
       .def_property_readonly("model", &HubPropagator::model, py::return_value_policy::copy)
       .def_property_readonly("state", &HubPropagator::state, py::return_value_policy::copy)
       .def_property_readonly("time", &HubPropagator::time, "[s]")

@@ -1,5 +1,13 @@
-// Rigid hub B carrying a prescribed body P (paper Eqs. 27-28 with ERRATA item 8), integrated
-// with RK4 and exactly coupled to an analytic prescribed motion. Pure: no scheduler, no messages.
+// Rigid hub B carrying a tree of prescribed bodies (paper Eqs. 27-28 with ERRATA item 8, summed
+// over the bodies), integrated with RK4 and exactly coupled to analytic prescribed motions. Pure:
+// no scheduler, no messages.
+//
+// The tree: body 0 is HubDynamicsConfig::prescribed (the paper's platform; attached to the hub),
+// bodies 1..n are HubDynamicsConfig::furtherBodies, each attached to the hub or to an earlier
+// body through its mount frame M fixed in the parent. Each body's motion relative to its mount
+// (a PrescribedMotionSource per body) is composed into its motion relative to B (transport
+// theorem, exact), and Eqs. 27-28 take the sums over all bodies. A config without further bodies
+// is the tree of one: the single-body API below is that case.
 //
 // Frames: N inertial, B hub, M mount (fixed in B), P platform. Every vector of Eqs. 27-28 is in
 // B components and ' is a B-frame derivative; c = r_CB is the system centre of mass relative to
@@ -8,6 +16,8 @@
 // [I_sc,C] = [I_sc,B] + m_sc [c~][c~] the (positive definite) system inertia about C.
 #pragma once
 
+#include <Eigen/Core>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -24,13 +34,20 @@ struct HubConfig {
   Vec3 r_BcB_B{Vec3::Zero()};          //!< [m] hub centre of mass relative to B
 };
 
-//! Prescribed body (Basilisk's PrescribedMotionStateEffector body parameters).
+//! Parent index of a body attached to the hub (PrescribedBodyConfig::parent) and body index of a
+//! thruster fixed in the hub (ThrusterConfig::body).
+inline constexpr int kHub = -1;
+
+//! Prescribed body (Basilisk's PrescribedMotionStateEffector body parameters) and where it hangs
+//! in the tree. "B" in r_MB_B and sigma_MB is the parent's frame: the hub's B for a body attached
+//! to the hub (the only case of body 0), else the parent body's P.
 struct PrescribedBodyConfig {
-  double mass{1.0};                 //!< [kg] platform mass (> 0)
-  Mat3 IPntPc_P{Mat3::Identity()};  //!< [kg m^2] platform inertia about Pc, P components
-  Vec3 r_PcP_P{Vec3::Zero()};       //!< [m] platform centre of mass relative to P
-  Vec3 r_MB_B{Vec3::Zero()};        //!< [m] mount origin relative to B
-  Vec3 sigma_MB{Vec3::Zero()};      //!< [-] MRP of the mount frame relative to B
+  double mass{1.0};                 //!< [kg] body mass (> 0)
+  Mat3 IPntPc_P{Mat3::Identity()};  //!< [kg m^2] body inertia about Pc, P components
+  Vec3 r_PcP_P{Vec3::Zero()};       //!< [m] body centre of mass relative to P
+  Vec3 r_MB_B{Vec3::Zero()};        //!< [m] mount origin relative to the parent's origin
+  Vec3 sigma_MB{Vec3::Zero()};      //!< [-] MRP of the mount frame relative to the parent's frame
+  int parent{kHub};                 //!< [-] kHub, or the index of an earlier body
 };
 
 //! Thruster fixed in P: the force thrust * thrDir_P (the direction of the force on the
@@ -40,10 +57,24 @@ struct GimbaledThrusterConfig {
   Vec3 thrDir_P{Vec3::UnitX()};  //!< [-] force direction, P components (normalised)
 };
 
+//! A thruster fixed in the hub (body = kHub: location and direction in B components, relative to
+//! B) or in body `body` (P components, relative to its P); its force magnitude is the matching
+//! entry of HubInputs::thrusterForces.
+struct ThrusterConfig {
+  int body{kHub};                //!< [-] kHub or a body index
+  Vec3 thrLoc_P{Vec3::Zero()};   //!< [m] application point relative to the body's origin
+  Vec3 thrDir_P{Vec3::UnitX()};  //!< [-] force direction, the body's components (normalised)
+};
+
 struct HubDynamicsConfig {
   HubConfig hub{};
-  PrescribedBodyConfig prescribed{};
+  PrescribedBodyConfig prescribed{};  //!< body 0, attached to the hub (parent kHub)
+  //! The gimbaled thruster on body 0 (magnitude HubInputs::thrust), for the paper's spacecraft.
   GimbaledThrusterConfig thruster{};
+  //! Bodies 1, 2, ...: parents first (each parent kHub or a smaller index).
+  std::vector<PrescribedBodyConfig> furtherBodies{};
+  //! Further thrusters on any body or the hub (magnitudes HubInputs::thrusterForces).
+  std::vector<ThrusterConfig> thrusters{};
   //! [m^3/s^2] central-body gravitational parameter; 0 disables gravity. Gravity acts on each
   //! body as a point mass at its own centre of mass (the gravity-gradient torque over each
   //! body's own extent is neglected).
@@ -52,7 +83,9 @@ struct HubDynamicsConfig {
 
 //! Throw std::invalid_argument naming the first bad field: masses finite and > 0; inertias
 //! finite, symmetric, positive definite and physically possible (each principal moment at most
-//! the sum of the other two); vectors finite; thrDir_P of nonzero norm; mu finite and >= 0.
+//! the sum of the other two); vectors finite; thrDir_P of nonzero norm; mu finite and >= 0;
+//! body 0's parent kHub, every further body's parent kHub or an earlier body (no cycle can then
+//! form); every thruster's body kHub or an existing body.
 void validateConfig(const HubDynamicsConfig& config);
 
 //! Throw std::invalid_argument (naming `name`) unless the inertia I is finite, symmetric
@@ -66,9 +99,12 @@ struct HubInputs {
   Vec3 force_B{Vec3::Zero()};   //!< [N] external force acting at B, B components
   Vec3 torque_B{Vec3::Zero()};  //!< [N m] external torque about B, B components
   double thrust{0.0};           //!< [N] gimbaled thruster force magnitude (>= 0)
+  //! [N] force magnitudes of HubDynamicsConfig::thrusters (each >= 0); empty: all zero.
+  std::vector<double> thrusterForces{};
 };
 
-//! Integrated state. The three Delta-V accumulators do not feed back into the motion.
+//! Integrated state. The three Delta-V accumulators and the work accumulators do not feed back
+//! into the motion.
 struct HubState {
   Vec3 r_BN_N{Vec3::Zero()};             //!< [m]
   Vec3 v_BN_N{Vec3::Zero()};             //!< [m/s]
@@ -77,36 +113,57 @@ struct HubState {
   Vec3 TotalAccumDV_CN_N{Vec3::Zero()};  //!< [m/s] integral of F_nc / m_sc, N components
   Vec3 TotalAccumDVBdy{Vec3::Zero()};    //!< [m/s] integral of F_nc / m_sc, B components
   Vec3 TotalAccumDV_BN_B{Vec3::Zero()};  //!< [m/s] integral of nonConservativeAccelpntB_B
+  double thrustWork{0.0};    //!< [J] integral of the thrusters' power (HubOutputs::thrustPower)
+  double externalWork{0.0};  //!< [J] integral of HubOutputs::externalPower (input force, torque)
+  //! [J] per body, the integral of its joint's actuatorPower (impulsive work at velocity jumps
+  //! included); empty means zero for every body (the first step sizes it to numBodies()).
+  std::vector<double> actuatorWork{};
 };
 
-//! Platform kinematics relative to B, B components (' = B-frame derivative), and the terms of
-//! Eqs. 27-28 that depend on them and the mass properties only (not on the hub's state), so
-//! that stages sharing one platform state share them.
-struct PlatformKinematics {
+//! One body's kinematics relative to B, B components (' = B-frame derivative).
+struct BodyKinematics {
   Mat3 dcm_BP{Mat3::Identity()};
+  Mat3 dcm_BM{Mat3::Identity()};         //!< its mount frame
   Vec3 r_PB_B{Vec3::Zero()};             //!< [m] r_MB + [BM] r_PM_M
+  Vec3 rPrime_PB_B{Vec3::Zero()};        //!< [m/s]
+  Vec3 rPrimePrime_PB_B{Vec3::Zero()};   //!< [m/s^2]
   Vec3 r_PcB_B{Vec3::Zero()};            //!< [m] r_PB + [BP] r_PcP_P
   Vec3 rPrime_PcB_B{Vec3::Zero()};       //!< [m/s]
   Vec3 rPrimePrime_PcB_B{Vec3::Zero()};  //!< [m/s^2]
-  Vec3 omega_PB_B{Vec3::Zero()};         //!< [rad/s] [BP] omega_PM_P (M fixed in B)
-  Vec3 omegaPrime_PB_B{Vec3::Zero()};    //!< [rad/s^2] [BP] omegaPrime_PM_P
+  Vec3 omega_PB_B{Vec3::Zero()};         //!< [rad/s] parent's omega_PB + [BP] omega_PM_P
+  Vec3 omegaPrime_PB_B{Vec3::Zero()};    //!< [rad/s^2]
   Mat3 IPntPc_B{Mat3::Identity()};       //!< [kg m^2] [BP] IPntPc_P [PB]
-  Vec3 r_CB_B{Vec3::Zero()};             //!< [m] system centre of mass c
-  Vec3 rPrime_CB_B{Vec3::Zero()};        //!< [m/s] c'
-  Mat3 IScPntB_B{Mat3::Identity()};      //!< [kg m^2] system inertia about B
-  Mat3 IScPntBPrime_B{Mat3::Zero()};     //!< [kg m^2/s] its B-frame derivative
-  Mat3 IScPntCInv_B{Mat3::Identity()};   //!< [1/(kg m^2)] inverse of the system inertia about C
-  Vec3 hRel_B{Vec3::Zero()};             //!< [kg m^2/s] IPntPc_B omega_PB + m_P r_PcB x r'_PcB
-  Vec3 eq27Platform{Vec3::Zero()};       //!< [N] -m_P r''_PcB
-  //! [N m] -m_P r_PcB x r''_PcB - omega_PB x (IPntPc_B omega_PB) - IPntPc_B omega'_PB
-  Vec3 eq28Platform{Vec3::Zero()};
+  Vec3 omega_PM_B{Vec3::Zero()};         //!< [rad/s] [BP] omega_PM_P, the joint's rotation rate
+  Vec3 rPrime_PM_B{Vec3::Zero()};        //!< [m/s] [BM] rPrime_PM_M, the joint's translation rate
 };
 
-//! The platform's motion at one RK4 stage: time, side, prescribed state and its kinematics.
+//! The kinematics of the whole tree and the terms of Eqs. 27-28 that depend on them and the mass
+//! properties only (not on the hub's state), so that stages sharing one prescribed state share
+//! them. Body 0's kinematics is the base (today's single-body names: k.r_PcB_B, k.dcm_BP, ...);
+//! bodies 1.. are in furtherBodies.
+struct PlatformKinematics : BodyKinematics {
+  Vec3 r_CB_B{Vec3::Zero()};            //!< [m] system centre of mass c
+  Vec3 rPrime_CB_B{Vec3::Zero()};       //!< [m/s] c'
+  Mat3 IScPntB_B{Mat3::Identity()};     //!< [kg m^2] system inertia about B
+  Mat3 IScPntBPrime_B{Mat3::Zero()};    //!< [kg m^2/s] its B-frame derivative
+  Mat3 IScPntCInv_B{Mat3::Identity()};  //!< [1/(kg m^2)] inverse of the system inertia about C
+  //! [kg m^2/s] sum over the bodies of IPntPc_B omega_PB + m_P r_PcB x r'_PcB
+  Vec3 hRel_B{Vec3::Zero()};
+  Vec3 eq27Platform{Vec3::Zero()};  //!< [N] sum of -m_P r''_PcB
+  //! [N m] sum of -m_P r_PcB x r''_PcB - omega_PB x (IPntPc_B omega_PB) - IPntPc_B omega'_PB
+  Vec3 eq28Platform{Vec3::Zero()};
+  std::vector<BodyKinematics> furtherBodies{};  //!< bodies 1, 2, ...
+
+  const BodyKinematics& body(std::size_t i) const { return i == 0 ? *this : furtherBodies[i - 1]; }
+  BodyKinematics& body(std::size_t i) { return i == 0 ? *this : furtherBodies[i - 1]; }
+};
+
+//! The tree's motion at one RK4 stage: time, side, every body's prescribed state (body order)
+//! and their kinematics.
 struct StageMotion {
   double t{0.0};  //!< [s]
   Limit side{Limit::kRight};
-  PrescribedState p{};
+  std::vector<PrescribedState> p{};
   PlatformKinematics k{};
 };
 
@@ -115,6 +172,28 @@ struct HubAccelerations {
   Vec3 omegaDot_BN_B{Vec3::Zero()};           //!< [rad/s^2]
   Vec3 forceNonConservative_B{Vec3::Zero()};  //!< [N] external + thrust force
   Vec3 forceGravity_B{Vec3::Zero()};          //!< [N] total gravity force on the system
+};
+
+//! One body's outputs at one instant. The joint reaction is what the parent exerts on the
+//! body's subtree through the joint (Newton-Euler of the subtree).
+struct BodyOutputs {
+  Vec3 sigma_PN{Vec3::Zero()};         //!< [-] short-set MRP
+  Vec3 omega_PN_P{Vec3::Zero()};       //!< [rad/s] P components
+  Vec3 sigma_PM{Vec3::Zero()};         //!< [-] prescribed attitude relative to the mount
+  Vec3 omega_PM_P{Vec3::Zero()};       //!< [rad/s]
+  Vec3 omegaPrime_PM_P{Vec3::Zero()};  //!< [rad/s^2]
+  Vec3 r_PM_M{Vec3::Zero()};           //!< [m]
+  Vec3 jointForce_M{Vec3::Zero()};     //!< [N] joint force on the subtree, M components
+  Vec3 jointTorque_M{Vec3::Zero()};    //!< [N m] joint torque on the subtree about M, M components
+  Vec3 jointTorquePntP_P{Vec3::Zero()};  //!< [N m] the same torque about P, P components
+  //! [N m] jointAxis1_P . jointTorquePntP_P: the torque the drive supplies (0 without joints)
+  double actuatorTorque{0.0};
+  double actuatorTorque2{0.0};  //!< [N m] jointAxis2_P . jointTorquePntP_P (a second drive)
+  //! [W] jointTorquePntP_P . omega_PM_P + jointForce . rPrime_PM: the power the joint delivers
+  double actuatorPower{0.0};
+  //! [W] actuatorTorque jointRate1 + actuatorTorque2 jointRate2 (= actuatorPower when the
+  //! joints drive the whole rotation and there is no translation)
+  double jointTorquePower{0.0};
 };
 
 //! Everything the outputs report at one instant.
@@ -140,8 +219,39 @@ struct HubOutputs {
   //! [W] jointTorque1 jointRate1 + jointTorque2 jointRate2 (= jointPower when the joints drive
   //! the whole rotation)
   double jointTorquePower{0.0};
-  Vec3 thrustForce_B{Vec3::Zero()};   //!< [N] thruster force
-  Vec3 thrustTorque_B{Vec3::Zero()};  //!< [N m] thruster torque about B
+  Vec3 thrustForce_B{Vec3::Zero()};   //!< [N] gimbaled thruster force
+  Vec3 thrustTorque_B{Vec3::Zero()};  //!< [N m] gimbaled thruster torque about B
+  //! [J] gravitational potential energy, -mu sum_i m_i / |r_i| over the hub's and each body's
+  //! centre of mass (0 without gravity): gravity enters the energy balance as this potential.
+  double potentialEnergy{0.0};
+  double thrustPower{0.0};    //!< [W] sum over all thrusters of force . velocity of the point
+  double externalPower{0.0};  //!< [W] input force . v_BN + input torque . omega_BN
+  double actuatorPower{0.0};  //!< [W] sum over the joints of BodyOutputs::actuatorPower
+  std::vector<BodyOutputs> bodies{};  //!< per body, 0 included
+};
+
+//! The energy balance residual [J] between two instants of one run: the change of the
+//! mechanical energy (kinetic + potential) minus the work done meanwhile (actuators, thrusters,
+//! input forces), (E1 - E0) - (W1 - W0) with W = sum actuatorWork + thrustWork + externalWork.
+double mechanicalEnergy(const HubOutputs& o);
+double accumulatedWork(const HubState& x);
+double energyBalanceResidual(const HubOutputs& o0, const HubState& x0, const HubOutputs& o1,
+                             const HubState& x1);
+
+//! A body's constants derived from its config (HubDynamics::bodyModel).
+struct BodyModel {
+  PrescribedBodyConfig config{};
+  Mat3 dcm_FM{Mat3::Identity()};     //!< [-] [MF]^T, F the parent's frame (B or its P)
+  Vec4 beta_MF{1.0, 0.0, 0.0, 0.0};  //!< [-] Euler parameters of [MF]
+};
+
+//! A thruster as the model applies it: HubDynamicsConfig::thruster (input -1: HubInputs::thrust)
+//! or HubDynamicsConfig::thrusters[input] (HubInputs::thrusterForces[input]).
+struct ThrusterModel {
+  int body{kHub};
+  Vec3 thrLoc_P{Vec3::Zero()};
+  Vec3 thrDir_P{Vec3::UnitX()};  //!< normalised
+  int input{-1};
 };
 
 //! The validated configuration with its constant derived quantities.
@@ -151,15 +261,25 @@ class HubDynamics {
 
   const HubDynamicsConfig& config() const { return config_; }
   double systemMass() const { return mSc_; }
-  const Mat3& dcm_BM() const { return dcm_BM_; }
+  const Mat3& dcm_BM() const { return bodies_[0].dcm_FM; }  //!< body 0's mount
+  std::size_t numBodies() const { return bodies_.size(); }
+  const BodyModel& bodyModel(std::size_t i) const { return bodies_[i]; }
+  const std::vector<ThrusterModel>& thrusterModels() const { return thrusters_; }
 
+  //! The tree's kinematics from every body's prescribed state (p[0 .. numBodies()-1]), written
+  //! into k (no allocation once k is sized: for the integrator's stages).
+  void kinematics(const PrescribedState* p, PlatformKinematics& k) const;
+  PlatformKinematics kinematics(const std::vector<PrescribedState>& p) const;
+  //! The tree of one (throws std::invalid_argument when the model has further bodies).
   PlatformKinematics platformKinematics(const PrescribedState& p) const;
-  //! The same, written into k (no allocation or initialisation: for the integrator's stages).
   void platformKinematics(const PrescribedState& p, PlatformKinematics& k) const;
-  //! Eqs. 27-28 at one instant.
+  //! Eqs. 27-28 at one instant (the tree of one).
   HubAccelerations accelerations(const HubState& x, const PrescribedState& p,
                                  const HubInputs& in) const;
-  //! The same with the platform kinematics of p and dcm_NB = [BN]^T of x already computed.
+  //! Eqs. 27-28 at one instant, every body's state given (p.size() == numBodies()).
+  HubAccelerations accelerations(const HubState& x, const std::vector<PrescribedState>& p,
+                                 const HubInputs& in) const;
+  //! The same with the kinematics and dcm_NB = [BN]^T of x already computed.
   HubAccelerations accelerations(const HubState& x, const PlatformKinematics& k,
                                  const HubInputs& in, const Mat3& dcm_NB) const;
   //! The same from the only state entries it needs, r_BN_N and omega_BN_B.
@@ -169,28 +289,61 @@ class HubDynamics {
   //! The hub's velocity jump (Delta v_BN in B components, Delta omega_BN_B) when the prescribed
   //! motion's velocity jumps at an instant, from `before` to `after` (table kinematics: a motor
   //! crossing a table node while turning, where the cell's rate axis changes): Eqs. 27-28
-  //! integrated across the impulse, m_sc Dv - m_sc [c~] Dw = -m_P Dr'_PcB and m_sc [c~] Dv +
-  //! [I_sc,B] Dw = -m_P r_PcB x Dr'_PcB - [I_P,Pc] Domega_PB, so that the total linear and
-  //! angular momentum are the same on both sides. Zero when the velocities agree.
+  //! integrated across the impulse, summed over the bodies: m_sc Dv - m_sc [c~] Dw =
+  //! -sum m_P Dr'_PcB and m_sc [c~] Dv + [I_sc,B] Dw = -sum (m_P r_PcB x Dr'_PcB + [I_P,Pc]
+  //! Domega_PB), so that the total linear and angular momentum are the same on both sides.
+  //! Zero when the velocities agree.
   void velocityJump(const PlatformKinematics& before, const PlatformKinematics& after,
                     Vec3& dv_BN_B, Vec3& dOmega_BN_B) const;
+  //! The work each joint does in that jump [J], added to work[0 .. numBodies()-1]: the joint's
+  //! impulse (subtree momentum change) times the mean of its relative velocity before and
+  //! after. Their sum is the kinetic energy change of the jump exactly (T is quadratic in the
+  //! velocities, the impulses linear), so the energy balance holds through it.
+  void velocityJumpWork(const PlatformKinematics& before, const PlatformKinematics& after,
+                        const Vec3& dv_BN_B, const Vec3& dOmega_BN_B, double* work) const;
+  //! The power [W] each joint delivers at one stage (hub rate w, accelerations a), written into
+  //! power[0 .. numBodies()-1]; force and torque are scratch of numBodies() entries each.
+  void jointPowers(const Vec3& r_BN_N, const Vec3& omega_BN_B, const PlatformKinematics& k,
+                   const HubInputs& in, const Mat3& dcm_NB, const HubAccelerations& a, Vec3* force,
+                   Vec3* torque, double* power) const;
+  //! [W] thrust and input-load power at one stage (v_BN_B: B's inertial velocity, B components).
+  void loadPowers(const Vec3& v_BN_B, const Vec3& omega_BN_B, const PlatformKinematics& k,
+                  const HubInputs& in, const Mat3& dcm_NB, double& thrustPower,
+                  double& externalPower) const;
+
   HubOutputs outputs(const HubState& x, const PrescribedState& p, const HubInputs& in) const;
-  //! The same with k = platformKinematics(p) already computed.
+  HubOutputs outputs(const HubState& x, const std::vector<PrescribedState>& p,
+                     const HubInputs& in) const;
+  //! The same with k = kinematics(p) already computed (tree of one: p is body 0's state).
   HubOutputs outputs(const HubState& x, const PrescribedState& p, const PlatformKinematics& k,
                      const HubInputs& in) const;
+  //! Into o (its vectors reused), p[0 .. numBodies()-1] every body's state.
+  void outputs(const HubState& x, const PrescribedState* p, const PlatformKinematics& k,
+               const HubInputs& in, HubOutputs& o) const;
+
+  //! Throw std::runtime_error naming the input when a thrust is negative or not finite, or
+  //! HubInputs::thrusterForces does not have 0 or thrusters.size() entries.
+  void requireInputs(const HubInputs& in, double t) const;
 
  private:
+  // Force magnitude of thruster j.
+  double thrustOf(const ThrusterModel& j, const HubInputs& in) const;
+  // Point and force of thruster j in B components (relative to B).
+  void thrusterForce(const ThrusterModel& j, double thrust, const PlatformKinematics& k, Vec3& r_B,
+                     Vec3& F_B) const;
+
   HubDynamicsConfig config_{};
-  Mat3 dcm_BM_{Mat3::Identity()};
-  Vec4 beta_MB_{1.0, 0.0, 0.0, 0.0};   // Euler parameters of [MB]
+  std::vector<BodyModel> bodies_{};
+  std::vector<ThrusterModel> thrusters_{};
+  bool anyThruster_{false};            // further thrusters configured
   Mat3 IHubPntB_B_{Mat3::Identity()};  //!< hub inertia about B
   double mSc_{0.0};
   double invMSc_{0.0};
 };
 
-//! kExact: the source is evaluated at every stage time and each step is split at its
-//! breakpoints. kSampled: as Basilisk's prescribedMotionStateEffector, the state read at the
-//! step start t0 seeds the step and only the accelerations are held: omega_PM_P(t) =
+//! kExact: every body's source is evaluated at every stage time and each step is split at the
+//! union of their breakpoints. kSampled: as Basilisk's prescribedMotionStateEffector, the state
+//! read at the step start t0 seeds the step and only the accelerations are held: omega_PM_P(t) =
 //! omega0 + omegaPrime0 (t - t0), sigma_PM integrated with the hub state (sigmaDot =
 //! B(sigma) omega / 4) from sigma0, r_PM_M and rPrime_PM_M from the held rPrimePrime_PM_M.
 enum class CouplingMode { kExact, kSampled };
@@ -206,19 +359,51 @@ struct IntegrationStats {
   uint64_t velocityJumps{0};   //!< [-] breakpoints where the prescribed velocity jumped
 };
 
-//! Advance x from t0 to t1 > t0 [s] with RK4 (kRk4Tableau). kExact: [t0, t1] is split at the
-//! source's breakpoints, each sub-interval one RK4 step whose first stage uses the right limit
-//! at its start and last stage the left limit at its end; where the prescribed velocity
-//! (omega_PM_P, rPrime_PM_M) jumps at a breakpoint strictly inside (t0, t1), the hub's velocity
-//! jumps by HubDynamics::velocityJump there (momentum conserved through the impulse). kSampled:
-//! source.at(t0) seeds the step and only its accelerations are held (see CouplingMode). sigma_BN is
-//! switched to the short set after each RK4 step, never inside one. Throws std::runtime_error
-//! naming the quantity and the time when the prescribed state, an input or the new state is not
-//! finite. firstStage, when given, must be model.accelerations at (x, source.at(t0, kRight),
-//! inputs) (what HubDynamics::outputs computed at t0): the first RK4 stage reuses it instead of
-//! evaluating it again (first same as last). lastStage, when given, receives the motion of the
-//! last stage (t1, kLeft) in kExact, for outputs at t1 where the motion is continuous; in
-//! kSampled it is left unchanged.
+//! The sources of the tree's bodies, one per body in body order (a view: the caller keeps them).
+struct SourceSpan {
+  const PrescribedMotionSource* const* data{nullptr};
+  std::size_t size{0};
+  SourceSpan() = default;
+  SourceSpan(const PrescribedMotionSource* const* d, std::size_t n) : data(d), size(n) {}
+  SourceSpan(const std::vector<const PrescribedMotionSource*>& v)  // NOLINT: implicit on purpose
+      : data(v.data()), size(v.size()) {}
+  const PrescribedMotionSource& operator[](std::size_t i) const { return *data[i]; }
+};
+
+//! Scratch of hubStep, owned by the caller and reused between steps (no allocation once sized).
+//! After a kExact step `end` holds the motion of its last stage (t1, kLeft).
+struct HubStepWorkspace {
+  std::vector<double> knots{};
+  Eigen::VectorXd x{}, xi{}, k1{}, k2{}, k3{}, k4{};
+  StageMotion inner{}, end{};
+  std::vector<PrescribedState> held{};  // kSampled: the samples at t0
+  std::vector<Vec3> force{}, torque{};  // per-body joint loads at a stage
+  std::vector<double> power{};          // per-body joint power at a stage
+};
+
+//! Advance x from t0 to t1 > t0 [s] with RK4 (kRk4Tableau), in place. kExact: [t0, t1] is split
+//! at every source's breakpoints, each sub-interval one RK4 step whose first stage uses the right
+//! limit at its start and last stage the left limit at its end, every source evaluated at every
+//! stage; where a body's prescribed velocity (omega_PM_P, rPrime_PM_M) jumps at a breakpoint
+//! strictly inside (t0, t1), the hub's velocity jumps by HubDynamics::velocityJump there
+//! (momentum conserved through the impulse) and each joint's impulsive work is added to
+//! x.actuatorWork. kSampled: each source.at(t0) seeds the step and only its accelerations are
+//! held (see CouplingMode). sigma_BN is switched to the short set after each RK4 step, never
+//! inside one. The work accumulators (thrustWork, externalWork, actuatorWork) are integrated with
+//! the state. Throws std::runtime_error naming the quantity and the time when a prescribed
+//! state, an input or the new state is not finite (x is then unspecified: keep a copy).
+//! firstStage, when given, must be HubDynamics::outputs at (x, sources at (t0, kRight), inputs):
+//! the first RK4 stage reuses its accelerations and powers. sources.size must be
+//! model.numBodies().
+void hubStep(const HubDynamics& model, HubState& x, double t0, double t1, SourceSpan sources,
+             const HubInputs& inputs, const IntegrationOptions& options, IntegrationStats& stats,
+             HubStepWorkspace& ws, const HubOutputs* firstStage = nullptr);
+
+//! The tree of one, returning the new state: as above with one source; firstStage, when given,
+//! holds the accelerations of the first stage only (the motion there is still evaluated for the
+//! joint power). lastStage, when given,
+//! receives the motion of the last stage (t1, kLeft) in kExact, for outputs at t1 where the
+//! motion is continuous; in kSampled it is left unchanged.
 HubState hubStep(const HubDynamics& model, const HubState& x, double t0, double t1,
                  const PrescribedMotionSource& source, const HubInputs& inputs,
                  const IntegrationOptions& options, IntegrationStats& stats,
@@ -228,6 +413,7 @@ HubState hubStep(const HubDynamics& model, const HubState& x, double t0, double 
 void validateState(const HubState& x);
 
 //! A model, its state and time, advanced by fixed steps (the API used without the scheduler).
+//! The overloads with one source are the tree of one; the others take one source per body.
 class HubPropagator {
  public:
   HubPropagator(const HubDynamicsConfig& config, const HubState& initial, double t0 = 0.0);
@@ -235,11 +421,16 @@ class HubPropagator {
   //! One step to time() + h (h > 0).
   void step(double h, const PrescribedMotionSource& source, const HubInputs& inputs,
             const IntegrationOptions& options = {});
+  void step(double h, SourceSpan sources, const HubInputs& inputs,
+            const IntegrationOptions& options = {});
   //! Steps of h up to tEnd (the last one shortened to land on tEnd exactly).
   void propagate(double tEnd, double h, const PrescribedMotionSource& source,
                  const HubInputs& inputs, const IntegrationOptions& options = {});
-  //! Outputs at the current time (the source's right limit there).
+  void propagate(double tEnd, double h, SourceSpan sources, const HubInputs& inputs,
+                 const IntegrationOptions& options = {});
+  //! Outputs at the current time (the sources' right limits there).
   HubOutputs outputs(const PrescribedMotionSource& source, const HubInputs& inputs) const;
+  HubOutputs outputs(SourceSpan sources, const HubInputs& inputs) const;
 
   const HubDynamics& model() const { return model_; }
   const HubState& state() const { return state_; }
@@ -251,6 +442,7 @@ class HubPropagator {
   HubState state_{};
   double time_{0.0};
   IntegrationStats stats_{};
+  HubStepWorkspace workspace_{};
 };
 
 }  // namespace gimbalkit

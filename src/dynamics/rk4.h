@@ -41,4 +41,20 @@ Vec explicitRkStep(const ButcherTableau<S>& tableau, F&& f, const Vec& x, double
   return sum;
 }
 
+//! The same step in place, with caller-owned storage (no allocation for dynamic vectors once
+//! sized): stage i writes the derivative at x_i into *k[i] by f(i, x_i, *k[i]); xi is scratch.
+//! The arithmetic is that of explicitRkStep, operation for operation.
+template <int S, typename Vec, typename F>
+void explicitRkStepInPlace(const ButcherTableau<S>& tableau, F&& f, Vec& x, double h, Vec& xi,
+                           const std::array<Vec*, S>& k) {
+  for (int i = 0; i < S; ++i) {
+    xi = x;
+    for (int j = 0; j < i; ++j) {
+      if (tableau.a[i][j] != 0.0) xi += (h * tableau.a[i][j]) * *k[j];
+    }
+    f(i, static_cast<const Vec&>(xi), *k[i]);
+  }
+  for (int i = 0; i < S; ++i) x += (h * tableau.b[i]) * *k[i];
+}
+
 }  // namespace gimbalkit

@@ -2,5 +2,7 @@
 set(GK_DYNAMICS_SOURCES
   dynamics/prescribed_motion.cpp
   dynamics/hub_dynamics.cpp
+  dynamics/hub_outputs.cpp
+  dynamics/hub_step.cpp
   dynamics/prescribed_effector_terms.cpp
 )

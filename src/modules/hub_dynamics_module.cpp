@@ -390,7 +390,7 @@ void SpacecraftHubDynamics::writeOutputs(uint64_t t, bool reuseLastStage) {
   }
   HubOutputs o;
   if (reuse) {
-    o = model_->outputs(state_.hub, lastStage_.p, lastStage_.k, state_.inputs);
+    o = model_->outputs(state_.hub, lastStage_.p[0], lastStage_.k, state_.inputs);
   } else {
     const PrescribedState p = state_.source.at(t_s, Limit::kRight);
     if (!isFinite(p)) {

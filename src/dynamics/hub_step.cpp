@@ -1,0 +1,414 @@
+// hubStep (RK4 exactly coupled to the tree's prescribed motions) and HubPropagator.
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "dynamics/hub_detail.h"
+#include "dynamics/hub_dynamics.h"
+#include "dynamics/rk4.h"
+#include "math/attitude_kernels.h"
+#include "math/format.h"
+
+namespace gimbalkit {
+namespace {
+
+// Integrated vector: the hub state (21), thrustWork, externalWork, each body's actuator work and,
+// in kSampled, each body's MRP sigma_PM integrated over the step (3 per body).
+constexpr int kHubSlots = 21;
+constexpr int kThrustWorkSlot = 21;
+constexpr int kExternalWorkSlot = 22;
+constexpr int kActuatorWorkSlot = 23;
+
+int sigmaSlot(std::size_t n, std::size_t i) {
+  return kActuatorWorkSlot + static_cast<int>(n) + 3 * static_cast<int>(i);
+}
+
+void pack(const HubState& x, std::size_t n, bool sampled, Eigen::VectorXd& v) {
+  const Eigen::Index size = kActuatorWorkSlot + static_cast<Eigen::Index>(n) * (sampled ? 4 : 1);
+  if (v.size() != size) v.resize(size);
+  v.segment<3>(0) = x.r_BN_N;
+  v.segment<3>(3) = x.v_BN_N;
+  v.segment<3>(6) = x.sigma_BN;
+  v.segment<3>(9) = x.omega_BN_B;
+  v.segment<3>(12) = x.TotalAccumDV_CN_N;
+  v.segment<3>(15) = x.TotalAccumDVBdy;
+  v.segment<3>(18) = x.TotalAccumDV_BN_B;
+  v(kThrustWorkSlot) = x.thrustWork;
+  v(kExternalWorkSlot) = x.externalWork;
+  for (std::size_t i = 0; i < n; ++i) {
+    v(kActuatorWorkSlot + static_cast<Eigen::Index>(i)) =
+        x.actuatorWork.empty() ? 0.0 : x.actuatorWork[i];
+  }
+}
+
+void unpack(const Eigen::VectorXd& v, std::size_t n, HubState& x) {
+  x.r_BN_N = v.segment<3>(0);
+  x.v_BN_N = v.segment<3>(3);
+  x.sigma_BN = v.segment<3>(6);
+  x.omega_BN_B = v.segment<3>(9);
+  x.TotalAccumDV_CN_N = v.segment<3>(12);
+  x.TotalAccumDVBdy = v.segment<3>(15);
+  x.TotalAccumDV_BN_B = v.segment<3>(18);
+  x.thrustWork = v(kThrustWorkSlot);
+  x.externalWork = v(kExternalWorkSlot);
+  if (x.actuatorWork.size() != n) x.actuatorWork.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x.actuatorWork[i] = v(kActuatorWorkSlot + static_cast<Eigen::Index>(i));
+  }
+}
+
+void requireFiniteVector(const Eigen::VectorXd& v, std::size_t n, double t) {
+  HubState x;
+  unpack(v, n, x);
+  detail::requireFiniteRun(x, t);
+}
+
+bool velocitiesDiffer(const PlatformKinematics& a, const PlatformKinematics& b, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    if (a.body(i).omega_PB_B != b.body(i).omega_PB_B ||
+        a.body(i).rPrime_PcB_B != b.body(i).rPrime_PcB_B) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// hubStep with the first stage's accelerations (firstAccel) or its whole outputs (firstOutputs:
+// accelerations and powers) given, or neither.
+void hubStepImpl(const HubDynamics& model, HubState& x, double t0, double t1, SourceSpan sources,
+                 const HubInputs& inputs, const IntegrationOptions& options,
+                 IntegrationStats& stats, HubStepWorkspace& ws, const HubAccelerations* firstAccel,
+                 const HubOutputs* firstOutputs) {
+  if (!std::isfinite(t0) || !std::isfinite(t1) || !(t1 > t0)) {
+    throw std::invalid_argument("hubStep needs finite t0 < t1, got t0 = " + formatDouble(t0) +
+                                " s, t1 = " + formatDouble(t1) + " s");
+  }
+  const std::size_t n = model.numBodies();
+  if (sources.size != n) {
+    throw std::invalid_argument("hubStep needs one prescribed motion source per body (" +
+                                std::to_string(n) + "), got " + std::to_string(sources.size));
+  }
+  if (!x.actuatorWork.empty() && x.actuatorWork.size() != n) {
+    throw std::invalid_argument("HubState.actuatorWork must be empty or have one entry per body (" +
+                                std::to_string(n) + "), got " +
+                                std::to_string(x.actuatorWork.size()));
+  }
+  model.requireInputs(inputs, t0);
+  const double invMSc = 1.0 / model.systemMass();
+  const bool exact = options.mode == CouplingMode::kExact;
+  // Thrust and input-load powers only when there are such loads.
+  bool loads = inputs.thrust != 0.0 || !inputs.force_N.isZero(0.0) || !inputs.force_B.isZero(0.0) ||
+               !inputs.torque_B.isZero(0.0);
+  for (double f : inputs.thrusterForces) loads = loads || f != 0.0;
+
+  // Sub-interval ends: t0, the breakpoints strictly inside (t0, t1), t1.
+  std::vector<double>& knots = ws.knots;
+  knots.clear();
+  knots.push_back(t0);
+  if (exact && options.splitAtBreakpoints) {
+    for (std::size_t i = 0; i < n; ++i) sources[i].breakpoints(t0, t1, knots);
+    for (std::size_t i = 1; i < knots.size(); ++i) {
+      if (!std::isfinite(knots[i])) {
+        throw std::runtime_error("hub dynamics: non-finite breakpoint in the step from t = " +
+                                 formatDouble(t0) + " s to " + formatDouble(t1) + " s");
+      }
+    }
+    if (knots.size() > 1) {
+      std::sort(knots.begin() + 1, knots.end());
+      knots.erase(std::remove_if(knots.begin() + 1, knots.end(),
+                                 [&](double b) { return !(b > t0 && b < t1); }),
+                  knots.end());
+      knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
+    }
+  }
+  knots.push_back(t1);
+
+  StageMotion& inner = ws.inner;
+  StageMotion& end = ws.end;
+  if (inner.p.size() != n) inner.p.resize(n);
+  if (end.p.size() != n) end.p.resize(n);
+  if (ws.force.size() != n) {
+    ws.force.resize(n);
+    ws.torque.resize(n);
+    ws.power.resize(n);
+  }
+  if (!exact) {
+    if (ws.held.size() != n) ws.held.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      ws.held[i] = sources[i].at(t0, Limit::kRight);
+      requireFiniteState(ws.held[i], "prescribed state", t0);
+      inner.p[i] = ws.held[i];  // kSampled: the sample at t0
+    }
+  }
+
+  Eigen::VectorXd& v = ws.x;
+  pack(x, n, !exact, v);
+  if (!exact) {
+    for (std::size_t i = 0; i < n; ++i) v.segment<3>(sigmaSlot(n, i)) = ws.held[i].sigma_PM;
+  }
+  for (Eigen::VectorXd* k : {&ws.xi, &ws.k1, &ws.k2, &ws.k3, &ws.k4}) {
+    if (k->size() != v.size()) k->resize(v.size());
+  }
+  // The motion and kinematics depend on the stage time only (kExact): stages at the same time
+  // and side (RK4's two midpoint stages) share one evaluation. The stages at c = 1 are evaluated
+  // into `end`.
+  constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  inner.t = end.t = kNone;
+  for (std::size_t s = 0; s + 1 < knots.size(); ++s) {
+    const double ta = knots[s], tb = knots[s + 1], h = tb - ta;
+    auto f = [&](int i, const Eigen::VectorXd& xi, Eigen::VectorXd& d) {
+      const double c = kRk4Tableau.c[static_cast<std::size_t>(i)];
+      const double t = c == 0.0 ? ta : (c == 1.0 ? tb : ta + c * h);
+      const Limit side = c == 1.0 ? Limit::kLeft : Limit::kRight;
+      // The first stage of the step may be the caller's outputs at (x0, t0); inner.p then holds
+      // the sample at t0 (needed in kSampled only, for sigma_PM's rate). With its accelerations
+      // only, the motion is still evaluated for the joint powers.
+      const bool first = s == 0 && i == 0;
+      const bool reuse = first && firstOutputs != nullptr;
+      const HubAccelerations* given =
+          !first ? nullptr : (firstOutputs != nullptr ? &firstOutputs->accel : firstAccel);
+      StageMotion& m = exact && c == 1.0 ? end : inner;
+      if (!reuse && exact && !(t == m.t && side == m.side)) {
+        for (std::size_t b = 0; b < n; ++b) {
+          m.p[b] = sources[b].at(t, side);
+          requireFiniteState(m.p[b], "prescribed state", t);
+        }
+        model.kinematics(m.p.data(), m.k);
+        m.t = t;
+        m.side = side;
+      } else if (!reuse && !exact) {  // first-order hold of the rates, attitude integrated
+        const double tau = t - t0;
+        for (std::size_t b = 0; b < n; ++b) {
+          const PrescribedState& held = ws.held[b];
+          PrescribedState& p = m.p[b];
+          p.sigma_PM = xi.segment<3>(sigmaSlot(n, b));
+          p.dcm_PM = kernels::mrpToDcm(p.sigma_PM);
+          p.omega_PM_P = held.omega_PM_P + tau * held.omegaPrime_PM_P;
+          p.r_PM_M =
+              held.r_PM_M + tau * held.rPrime_PM_M + (0.5 * tau * tau) * held.rPrimePrime_PM_M;
+          p.rPrime_PM_M = held.rPrime_PM_M + tau * held.rPrimePrime_PM_M;
+        }
+        model.kinematics(m.p.data(), m.k);
+      }
+      const PlatformKinematics& k = m.k;
+      const Vec3 r_BN_N = xi.segment<3>(0), v_BN_N = xi.segment<3>(3), sigma_BN = xi.segment<3>(6),
+                 omega_BN_B = xi.segment<3>(9);
+      const Mat3 dcm_NB = kernels::mrpToDcm(sigma_BN).transpose();
+      const HubAccelerations a =
+          given != nullptr ? *given : model.accelerations(r_BN_N, omega_BN_B, k, inputs, dcm_NB);
+      double thrustPower = 0.0, externalPower = 0.0;
+      if (reuse) {
+        for (std::size_t b = 0; b < n; ++b) ws.power[b] = firstOutputs->bodies[b].actuatorPower;
+        thrustPower = firstOutputs->thrustPower;
+        externalPower = firstOutputs->externalPower;
+      } else {
+        model.jointPowers(r_BN_N, omega_BN_B, k, inputs, dcm_NB, a, ws.force.data(),
+                          ws.torque.data(), ws.power.data());
+        if (loads) {
+          model.loadPowers(dcm_NB.transpose() * v_BN_N, omega_BN_B, k, inputs, dcm_NB, thrustPower,
+                           externalPower);
+        }
+      }
+      const Vec3 aNc_B = a.forceNonConservative_B * invMSc;
+      d.segment<3>(0) = v_BN_N;
+      d.segment<3>(3) = dcm_NB * a.rDDot_BN_B;
+      d.segment<3>(6) = kernels::mrpRate(sigma_BN, omega_BN_B);
+      d.segment<3>(9) = a.omegaDot_BN_B;
+      d.segment<3>(12) = dcm_NB * aNc_B;
+      d.segment<3>(15) = aNc_B;
+      d.segment<3>(18) = a.rDDot_BN_B - a.forceGravity_B * invMSc;
+      d(kThrustWorkSlot) = thrustPower;
+      d(kExternalWorkSlot) = externalPower;
+      for (std::size_t b = 0; b < n; ++b) {
+        d(kActuatorWorkSlot + static_cast<Eigen::Index>(b)) = ws.power[b];
+      }
+      if (!exact) {
+        for (std::size_t b = 0; b < n; ++b) {
+          d.segment<3>(sigmaSlot(n, b)) = kernels::mrpRate(m.p[b].sigma_PM, m.p[b].omega_PM_P);
+        }
+      }
+      // One sum tests every entry; when it is not finite, name the cause: overflow inside the
+      // step, or the accelerations (a finite derivative whose sum overflows passes).
+      if (!std::isfinite(d.sum()) && !d.allFinite()) {
+        if (!exact) {
+          for (std::size_t b = 0; b < n; ++b) {
+            detail::requireFiniteRun("integrated sigma_PM", m.p[b].sigma_PM, t);
+          }
+        }
+        requireFiniteVector(xi, n, t);
+        if (!a.forceGravity_B.allFinite()) {
+          throw std::runtime_error(
+              "hub dynamics: non-finite gravity force at t = " + formatDouble(t) +
+              " s (r_BN_N = " + formatDouble(r_BN_N(0)) + ", " + formatDouble(r_BN_N(1)) + ", " +
+              formatDouble(r_BN_N(2)) + " m)");
+        }
+        detail::requireFiniteRun("rDDot_BN_B", a.rDDot_BN_B, t);
+        detail::requireFiniteRun("omegaDot_BN_B", a.omegaDot_BN_B, t);
+        throw std::runtime_error(
+            "hub dynamics: non-finite state derivative at t = " + formatDouble(t) + " s");
+      }
+    };
+    explicitRkStepInPlace(kRk4Tableau, f, v, h, ws.xi, {&ws.k1, &ws.k2, &ws.k3, &ws.k4});
+    ++stats.rkSteps;
+    if (!v.allFinite()) requireFiniteVector(v, n, tb);
+    if (exact && s + 2 < knots.size()) {
+      // An interior breakpoint: the next sub-interval's first stage is (tb, kRight). Evaluate it
+      // now (the stage reuses it) and apply the impulse if a velocity jumps there.
+      for (std::size_t b = 0; b < n; ++b) {
+        inner.p[b] = sources[b].at(tb, Limit::kRight);
+        requireFiniteState(inner.p[b], "prescribed state", tb);
+      }
+      model.kinematics(inner.p.data(), inner.k);
+      inner.t = tb;
+      inner.side = Limit::kRight;
+      if (end.t == tb && velocitiesDiffer(inner.k, end.k, n)) {
+        Vec3 dv_B, dw_B;
+        model.velocityJump(end.k, inner.k, dv_B, dw_B);
+        model.velocityJumpWork(end.k, inner.k, dv_B, dw_B, v.data() + kActuatorWorkSlot);
+        const Mat3 dcm_NB = kernels::mrpToDcm(Vec3(v.segment<3>(6))).transpose();
+        v.segment<3>(3) += dcm_NB * dv_B;
+        v.segment<3>(9) += dw_B;
+        v.segment<3>(18) += dv_B;  // the B point's non-conservative Delta-V
+        ++stats.velocityJumps;
+      }
+    }
+    const Vec3 sigma = v.segment<3>(6);
+    if (sigma.norm() > 1.0) {  // mrpSwitch's test
+      ++stats.mrpSwitchCount;
+      v.segment<3>(6) = mrpShadow(sigma);
+    }
+  }
+  unpack(v, n, x);
+}
+
+}  // namespace
+
+void hubStep(const HubDynamics& model, HubState& x, double t0, double t1, SourceSpan sources,
+             const HubInputs& inputs, const IntegrationOptions& options, IntegrationStats& stats,
+             HubStepWorkspace& ws, const HubOutputs* firstStage) {
+  if (firstStage != nullptr && firstStage->bodies.size() != model.numBodies()) {
+    throw std::invalid_argument("hubStep: firstStage must be outputs of this model (" +
+                                std::to_string(model.numBodies()) + " bodies), got " +
+                                std::to_string(firstStage->bodies.size()) + " bodies");
+  }
+  hubStepImpl(model, x, t0, t1, sources, inputs, options, stats, ws, nullptr, firstStage);
+}
+
+HubState hubStep(const HubDynamics& model, const HubState& x0, double t0, double t1,
+                 const PrescribedMotionSource& source, const HubInputs& inputs,
+                 const IntegrationOptions& options, IntegrationStats& stats,
+                 const HubAccelerations* firstStage, StageMotion* lastStage) {
+  HubStepWorkspace ws;
+  const bool exact = options.mode == CouplingMode::kExact;
+  if (exact && lastStage != nullptr) std::swap(ws.end, *lastStage);  // reuse its storage
+  HubState x = x0;
+  const PrescribedMotionSource* one = &source;
+  try {
+    hubStepImpl(model, x, t0, t1, SourceSpan(&one, 1), inputs, options, stats, ws, firstStage,
+                nullptr);
+  } catch (...) {
+    if (exact && lastStage != nullptr) std::swap(ws.end, *lastStage);
+    throw;
+  }
+  if (exact && lastStage != nullptr) std::swap(ws.end, *lastStage);
+  return x;
+}
+
+HubPropagator::HubPropagator(const HubDynamicsConfig& config, const HubState& initial, double t0)
+    : model_(config), state_(initial), time_(t0) {
+  validateState(initial);
+  if (!initial.actuatorWork.empty() && initial.actuatorWork.size() != model_.numBodies()) {
+    throw std::invalid_argument("initial actuatorWork must be empty or have one entry per body (" +
+                                std::to_string(model_.numBodies()) + "), got " +
+                                std::to_string(initial.actuatorWork.size()));
+  }
+  if (!std::isfinite(t0)) {
+    throw std::invalid_argument("HubPropagator t0 must be finite, got " + formatDouble(t0));
+  }
+  state_.actuatorWork.resize(model_.numBodies(), 0.0);
+}
+
+void HubPropagator::step(double h, const PrescribedMotionSource& source, const HubInputs& inputs,
+                         const IntegrationOptions& options) {
+  const PrescribedMotionSource* one = &source;
+  step(h, SourceSpan(&one, 1), inputs, options);
+}
+
+void HubPropagator::step(double h, SourceSpan sources, const HubInputs& inputs,
+                         const IntegrationOptions& options) {
+  if (!std::isfinite(h) || !(h > 0.0)) {
+    throw std::invalid_argument("step h must be finite and > 0 s, got " + formatDouble(h));
+  }
+  HubState next = state_;  // the step may throw: keep the last good state
+  hubStep(model_, next, time_, time_ + h, sources, inputs, options, stats_, workspace_);
+  state_ = std::move(next);
+  time_ += h;
+}
+
+void HubPropagator::propagate(double tEnd, double h, const PrescribedMotionSource& source,
+                              const HubInputs& inputs, const IntegrationOptions& options) {
+  const PrescribedMotionSource* one = &source;
+  propagate(tEnd, h, SourceSpan(&one, 1), inputs, options);
+}
+
+void HubPropagator::propagate(double tEnd, double h, SourceSpan sources, const HubInputs& inputs,
+                              const IntegrationOptions& options) {
+  if (!std::isfinite(h) || !(h > 0.0)) {
+    throw std::invalid_argument("step h must be finite and > 0 s, got " + formatDouble(h));
+  }
+  if (!std::isfinite(tEnd) || !(tEnd > time_)) {
+    throw std::invalid_argument("tEnd must be finite and after the current time " +
+                                formatDouble(time_) + " s, got " + formatDouble(tEnd) + " s");
+  }
+  const double start = time_;
+  // Steps of h; a remainder below 1e-9 h is absorbed into the last step. A count that a
+  // long long cannot hold (the cast would be undefined), or a step that does not advance the
+  // time at t, is refused.
+  const double steps = std::ceil((tEnd - start) / h - 1e-9);
+  constexpr double kMaxSteps = 9223372036854775807.0;  // 2^63 as a double
+  if (!(steps < kMaxSteps) || !(start + h > start)) {
+    throw std::invalid_argument(
+        "propagate: tEnd = " + formatDouble(tEnd) + " s from t = " + formatDouble(start) +
+        " s in steps of h = " + formatDouble(h) + " s " +
+        (start + h > start ? "would take " + formatDouble(steps) + " steps, at least 2^63"
+                           : "cannot advance: h is below the time resolution at t") +
+        "; choose a closer tEnd or a longer h");
+  }
+  const auto count = static_cast<long long>(steps);
+  HubState next = state_;
+  for (long long i = 1; i <= count; ++i) {
+    const double t = i == count ? tEnd : start + static_cast<double>(i) * h;
+    hubStep(model_, next, time_, t, sources, inputs, options, stats_, workspace_);
+    state_ = next;  // copy-assignment: the work vector's storage is reused
+    time_ = t;
+  }
+}
+
+HubOutputs HubPropagator::outputs(const PrescribedMotionSource& source,
+                                  const HubInputs& inputs) const {
+  const PrescribedMotionSource* one = &source;
+  return outputs(SourceSpan(&one, 1), inputs);
+}
+
+HubOutputs HubPropagator::outputs(SourceSpan sources, const HubInputs& inputs) const {
+  const std::size_t n = model_.numBodies();
+  if (sources.size != n) {
+    throw std::invalid_argument("outputs needs one prescribed motion source per body (" +
+                                std::to_string(n) + "), got " + std::to_string(sources.size));
+  }
+  std::vector<PrescribedState> p(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    p[i] = sources[i].at(time_, Limit::kRight);
+    requireFiniteState(p[i], "prescribed state", time_);
+  }
+  model_.requireInputs(inputs, time_);
+  HubOutputs o;
+  model_.outputs(state_, p.data(), model_.kinematics(p), inputs, o);
+  return o;
+}
+
+}  // namespace gimbalkit
