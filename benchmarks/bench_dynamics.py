@@ -11,7 +11,10 @@ Reports, as the best of several repeats of one C++ call:
     SpacecraftHubDynamics, 10 ms) on the paper's maneuver, per 10-ms dynamics tick, side by side
     in one run (repeats interleaved): sequential step geodesic through the segment profile (the
     default before issue 14), sequential step geodesic through the gimbal motion profile, and
-    both motors at once in table kinematics; the ratio simultaneous / sequential.
+    both motors at once in table kinematics; the ratio simultaneous / sequential;
+  * the tree (issue 13): HubPropagator with N = 1, 2, 4, 8, 16 prescribed bodies on smooth
+    motions (bodies on the hub and chains up to depth 3), per RK4 step, and the least-squares
+    slope per further body (the issue's budget: 0.35 us per body per step).
 
 Usage: GIMBALKIT_BUILD_DIR=build/<dir> PYTHONPATH=python python benchmarks/bench_dynamics.py
        [--quick]
@@ -184,6 +187,48 @@ def bench_chains(seconds, repeats):
     return {k: v / ticks for k, v in best.items()}
 
 
+def tree_config(n):
+    """Body 0 as in spacecraft_config, then bodies on the hub and on earlier bodies (depth <= 3)."""
+    cfg = spacecraft_config()
+    bodies, depth = [], [1]
+    for i in range(1, n):
+        b = gk.PrescribedBodyConfig()
+        b.mass = 10.0 + i
+        b.IPntPc_P = np.diag([2.0, 1.5, 1.0])
+        b.r_PcP_P = [0.0, 0.1, 0.5]
+        b.r_MB_B = [0.2 * i, -0.1, 0.8]
+        b.sigma_MB = [0.05 * i, -0.1, 0.02]
+        b.parent = i - 1 if depth[i - 1] < 3 and i % 2 == 0 else gk.kHub
+        depth.append(1 if b.parent == gk.kHub else depth[b.parent] + 1)
+        bodies.append(b)
+    cfg.furtherBodies = bodies
+    return cfg
+
+
+def tree_sources(n):
+    out = []
+    for i in range(n):
+        sm = gk.SmoothMotionParams()
+        sm.axis1, sm.amplitude1, sm.frequency1 = [1.0, 0.0, 0.0], 0.2 + 0.01 * i, 0.7 + 0.05 * i
+        sm.axis2, sm.amplitude2, sm.frequency2 = [0.0, 1.0, 0.0], 0.1, 1.1
+        out.append(gk.SmoothPrescribedSource(sm))
+    return out
+
+
+def bench_tree(counts, seconds, repeats):
+    """Best time per RK4 step [s] for each body count (repeats interleaved)."""
+    best = {n: math.inf for n in counts}
+    steps = round(seconds / 0.01)
+    for _ in range(repeats):
+        for n in counts:
+            sources = tree_sources(n)
+            prop = gk.HubPropagator(tree_config(n), initial_state())
+            start = time.perf_counter()
+            prop.propagate(seconds, 0.01, sources)
+            best[n] = min(best[n], (time.perf_counter() - start) / steps)
+    return best
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="fewer repeats")
@@ -215,6 +260,15 @@ def main():
                         ("simultaneous", "simultaneous, table kinematics")):
         print(f"| {label} | {per[kind] * 1e6:.2f} |")
     print(f"| ratio simultaneous / sequential | {per['simultaneous'] / per['sequential']:.2f} |")
+    print()
+    counts = (1, 2, 4, 8, 16)
+    tree = bench_tree(counts, 20.0, repeats)
+    print("| tree, N bodies (smooth motions, 20 s at 10 ms) | per RK4 step [us] |")
+    print("|---|---|")
+    for n in counts:
+        print(f"| N = {n} | {tree[n] * 1e6:.2f} |")
+    slope = np.polyfit(np.array(counts, float), np.array([tree[n] for n in counts]), 1)[0]
+    print(f"| slope per further body | {slope * 1e6:.3f} |")
 
 
 if __name__ == "__main__":

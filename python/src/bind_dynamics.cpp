@@ -440,14 +440,18 @@ void bindHubModule(py::module_& m) {
           "gimbalTable",
           [](const Mod::Config& c) { return std::const_pointer_cast<LookupTable>(c.gimbalTable); },
           [](Mod::Config& c, const std::shared_ptr<LookupTable>& t) { c.gimbalTable = t; },
-          "LookupTable of gimbalMotionProfileInMsg (shared with the profiler, not copied)");
+          "LookupTable of gimbalMotionProfileInMsg (shared with the profiler, not copied)")
+      .def_readwrite("thrusterForces", &Mod::Config::thrusterForces,
+                     "[N] forces of dynamics.thrusters without thrArrayCmdForceInMsg (empty: 0)");
   py::class_<Mod::State>(cls, "State", "Read-only copy of the module's state.")
       .def_readonly("isReset", &Mod::State::isReset)
       .def_readonly("lastUpdateTime", &Mod::State::lastUpdateTime, "[ns]")
       .def_readonly("hub", &Mod::State::hub)
       .def_readonly("stats", &Mod::State::stats)
       .def_readonly("sampledFallbackSteps", &Mod::State::sampledFallbackSteps)
-      .def_readonly("outputs", &Mod::State::outputs);
+      .def_readonly("outputs", &Mod::State::outputs)
+      .def_readonly("energyReference", &Mod::State::energyReference,
+                    "[J] mechanical energy minus the work at Reset");
   cls.def_readwrite("config", &Mod::config)
       .def_property_readonly("state", &Mod::state, py::return_value_policy::copy)
       .def_property_readonly("model", &Mod::model, py::return_value_policy::copy);
@@ -456,8 +460,24 @@ void bindHubModule(py::module_& m) {
   bindInMsg(cls, "prescribedRotationProfileInMsg", &Mod::prescribedRotationProfileInMsg);
   bindInMsg(cls, "gimbalMotionProfileInMsg", &Mod::gimbalMotionProfileInMsg);
   bindInMsg(cls, "extForceTorqueInMsg", &Mod::extForceTorqueInMsg);
+  bindInMsg(cls, "thrArrayCmdForceInMsg", &Mod::thrArrayCmdForceInMsg,
+            "thrForce[i]: force of config.dynamics.thrusters[i]");
   bindOutMsg(cls, "scStateOutMsg", &Mod::scStateOutMsg);
   bindOutMsg(cls, "hubDynamicsOutMsg", &Mod::hubDynamicsOutMsg);
+  bindOutMsg(cls, "prescribedBodyOutMsg", &Mod::prescribedBodyOutMsg, "body 0's state and joint");
+
+  py::class_<PrescribedBodyPorts> ports(m, "PrescribedBodyPorts",
+                                        "Ports of a further body of SpacecraftHubDynamics.");
+  bindInMsg(ports, "prescribedRotationInMsg", &PrescribedBodyPorts::prescribedRotationInMsg);
+  bindInMsg(ports, "prescribedTranslationInMsg", &PrescribedBodyPorts::prescribedTranslationInMsg);
+  bindInMsg(ports, "prescribedRotationProfileInMsg",
+            &PrescribedBodyPorts::prescribedRotationProfileInMsg);
+  bindOutMsg(ports, "prescribedBodyOutMsg", &PrescribedBodyPorts::prescribedBodyOutMsg);
+  cls.def("addPrescribedBody", &Mod::addPrescribedBody, py::arg("body"),
+          "Append a body (before Reset) with its own ports; returns its index (1, 2, ...).")
+      .def("body", &Mod::body, py::arg("i"), py::return_value_policy::reference_internal,
+           "Ports of further body i (1 <= i < numBodies()).")
+      .def("numBodies", &Mod::numBodies);
 }
 
 }  // namespace

@@ -124,6 +124,7 @@ void bindPayloads(py::module_& m) {
       .field("tiltRef", &GTR::tiltRef, "[rad] reference tilt angle");
 
   m.attr("kMaxProfileSegments") = kMaxProfileSegments;
+  m.attr("kMaxThrusters") = kMaxThrusters;
   using PRS = PrescribedRotationSegmentPayload;
   bindStruct<PRS>(m, "PrescribedRotationSegmentPayload", "One rest-to-rest bang-bang rotation.")
       .field("t0", &PRS::t0, "[ns] segment start")
@@ -169,7 +170,32 @@ void bindPayloads(py::module_& m) {
       .field("motor1Torque", &HD::motor1Torque, "[N m] torque motor 1 supplies, J1 . L")
       .field("motor2Torque", &HD::motor2Torque, "[N m] torque motor 2 supplies, J2 . L")
       .field("motorPower", &HD::motorPower, "[W] tau1 thetaDot1 + tau2 thetaDot2")
-      .field("jointPower", &HD::jointPower, "[W] L . omega_PM_P");
+      .field("jointPower", &HD::jointPower, "[W] L . omega_PM_P")
+      .field("potentialEnergy", &HD::potentialEnergy, "[J] gravitational potential energy")
+      .field("actuatorWork", &HD::actuatorWork, "[J] work of every joint's actuators since Reset")
+      .field("thrustWork", &HD::thrustWork, "[J] work of every thruster since Reset")
+      .field("externalWork", &HD::externalWork, "[J] work of extForceTorqueInMsg since Reset")
+      .field("energyBalanceResidual", &HD::energyBalanceResidual,
+             "[J] energy change minus the work done since Reset");
+
+  using PBS = PrescribedBodyStateMsgPayload;
+  bindPayload<PBS>(m, "PrescribedBodyState",
+                   "One prescribed body: attitude, rates and the joint reaction on its subtree.")
+      .field("sigma_PN", &PBS::sigma_PN, "[-] MRP of P relative to N")
+      .field("omega_PN_P", &PBS::omega_PN_P, "[rad/s] angular velocity of P, P components")
+      .field("sigma_PM", &PBS::sigma_PM, "[-] MRP of P relative to M")
+      .field("omega_PM_P", &PBS::omega_PM_P, "[rad/s] omega of P relative to M, P components")
+      .field("omegaPrime_PM_P", &PBS::omegaPrime_PM_P, "[rad/s^2] P-frame derivative")
+      .field("jointForce_M", &PBS::jointForce_M, "[N] joint force on the subtree, M components")
+      .field("jointTorque_M", &PBS::jointTorque_M, "[N m] joint torque about M, M components")
+      .field("actuatorTorque", &PBS::actuatorTorque, "[N m] jointAxis1_P . torque about P")
+      .field("actuatorTorque2", &PBS::actuatorTorque2, "[N m] jointAxis2_P . torque about P")
+      .field("actuatorPower", &PBS::actuatorPower, "[W] torque . omega_PM + force . rPrime_PM")
+      .field("actuatorWork", &PBS::actuatorWork, "[J] integral of actuatorPower since Reset");
+
+  using THR = THRArrayCmdForceMsgPayload;
+  bindPayload<THR>(m, "THRArrayCmdForce", "Thruster force commands (Basilisk).")
+      .field("thrForce", &THR::thrForce, "[N] force of each thruster");
 
   using EFT = ExtForceTorqueMsgPayload;
   bindPayload<EFT>(m, "ExtForceTorque", "External force and torque on the hub.")

@@ -141,6 +141,13 @@ HubDynamics::HubDynamics(const HubDynamicsConfig& config) : config_(config) {
     b.beta_MF = mrpToEp(b.config.sigma_MB);
     mSc_ += b.config.mass;
   }
+  for (std::size_t i = 0; i < n; ++i) {
+    bool children = false;
+    for (std::size_t j = i + 1; j < n; ++j) {
+      children = children || bodies_[j].config.parent == static_cast<int>(i);
+    }
+    bodies_[i].leafOnHub = bodies_[i].config.parent == kHub && !children;
+  }
   thrusters_.push_back({0, config_.thruster.thrLoc_P, config_.thruster.thrDir_P, -1});
   for (std::size_t j = 0; j < config_.thrusters.size(); ++j) {
     const ThrusterConfig& t = config_.thrusters[j];
@@ -266,6 +273,16 @@ void HubDynamics::kinematics(const PrescribedState* states, PlatformKinematics& 
       }
     }
     const Vec3 IPwP = IP * wP;
+    if (model.leafOnHub) {  // wP is the joint's rate and rP the joint's velocity of Pc
+      BodyKinematics::LeafPower& lp = b.leaf;
+      lp.mu = mP * rP;
+      lp.q = r.cross(lp.mu);
+      lp.Iw = IPwP;
+      lp.wxIw = wP.cross(IPwP);
+      lp.a0 = b.rPrimePrime_PcB_B.dot(lp.mu);
+      lp.rmu = r.dot(lp.mu);
+      lp.c1 = b.omegaPrime_PB_B.dot(IPwP);
+    }
     k.hRel_B += IPwP + mP * r.cross(rP);
     k.eq27Platform += -mP * b.rPrimePrime_PcB_B;
     k.eq28Platform += -mP * r.cross(b.rPrimePrime_PcB_B) - wP.cross(IPwP) - IP * b.omegaPrime_PB_B;
@@ -438,46 +455,71 @@ void HubDynamics::velocityJumpWork(const PlatformKinematics& before,
 
 void HubDynamics::jointPowers(const Vec3& r_BN_N, const Vec3& w, const PlatformKinematics& k,
                               const HubInputs& in, const Mat3& dcm_NB, const HubAccelerations& a,
-                              Vec3* force, Vec3* torque, double* power) const {
+                              Vec3* force, Vec3* torque, double* power, bool allLoads) const {
   const std::size_t n = bodies_.size();
   const Vec3& wDot = a.omegaDot_BN_B;
-  // Each body's Newton-Euler: the force and torque (about P) the rest of the world must exert.
+  const Vec3& A = a.rDDot_BN_B;
+  const bool gravity = config_.mu != 0.0;
+  const bool thrust = in.thrust != 0.0 || anyThruster_;
+  const double w2 = w.squaredNorm();
+  bool anyTree = false;
   for (std::size_t i = 0; i < n; ++i) {
     const BodyKinematics& b = k.body(i);
     const double m = bodies_[i].config.mass;
     const Vec3& r = b.r_PcB_B;
-    const Vec3 aPc = a.rDDot_BN_B + b.rPrimePrime_PcB_B + wDot.cross(r) +
-                     w.cross(w.cross(r) + 2.0 * b.rPrime_PcB_B);
+    if (!allLoads && bodies_[i].leafOnHub) {
+      // P = f . u + n . w_PB with f = m a_Pc - loads, n = I alpha + omega_PN x I omega_PN about
+      // Pc, expanded so that only dot products with time-only factors remain.
+      const BodyKinematics::LeafPower& lp = b.leaf;
+      const Vec3 Iomega = b.IPntPc_B * w;
+      double p = A.dot(lp.mu) + lp.a0 + wDot.dot(lp.q) + w.dot(r) * w.dot(lp.mu) - w2 * lp.rmu +
+                 wDot.dot(lp.Iw) + lp.c1 + w.dot(lp.wxIw) +
+                 (Iomega + lp.Iw).dot(b.omega_PB_B.cross(w));
+      if (gravity) {
+        const Vec3 g_N = detail::pointMassGravity(config_.mu, m, r_BN_N + dcm_NB * b.r_PcB_B);
+        p -= g_N.dot(dcm_NB * lp.mu) / m;
+      }
+      power[i] = p;
+      continue;
+    }
+    anyTree = true;
+    // Each body's Newton-Euler: the force and torque (about P) the rest of the world must exert.
+    const Vec3 aPc =
+        A + b.rPrimePrime_PcB_B + wDot.cross(r) + w.cross(w.cross(r) + 2.0 * b.rPrime_PcB_B);
     const Vec3 wPN = w + b.omega_PB_B;
     const Vec3 alpha = wDot + b.omegaPrime_PB_B + w.cross(b.omega_PB_B);
     force[i] = m * aPc;
     const Vec3 nPc = b.IPntPc_B * alpha + wPN.cross(b.IPntPc_B * wPN);
     torque[i] = nPc + (r - b.r_PB_B).cross(force[i]);
-  }
-  // Loads applied to the bodies: gravity at each centre of mass, thrusters at their points.
-  if (config_.mu != 0.0) {
-    const Mat3 dcm_BN = dcm_NB.transpose();
-    for (std::size_t i = 0; i < n; ++i) {
-      const BodyKinematics& b = k.body(i);
-      const Vec3 g = dcm_BN * detail::pointMassGravity(config_.mu, bodies_[i].config.mass,
-                                                       r_BN_N + dcm_NB * b.r_PcB_B);
+    // Loads applied to the body: gravity at its centre of mass.
+    if (gravity) {
+      const Vec3 g =
+          dcm_NB.transpose() * detail::pointMassGravity(config_.mu, m, r_BN_N + dcm_NB * r);
       force[i] -= g;
-      torque[i] -= (b.r_PcB_B - b.r_PB_B).cross(g);
+      torque[i] -= (r - b.r_PB_B).cross(g);
     }
   }
-  if (in.thrust != 0.0 || anyThruster_) {
+  // Thrusters at their points.
+  if (thrust) {
     for (const ThrusterModel& j : thrusters_) {
-      const double thrust = thrustOf(j, in);
-      if (thrust == 0.0 || j.body == kHub) continue;
+      const double f = thrustOf(j, in);
+      if (f == 0.0 || j.body == kHub) continue;
       const auto bi = static_cast<std::size_t>(j.body);
       Vec3 rThr, Fthr;
-      thrusterForce(j, thrust, k, rThr, Fthr);
-      force[bi] -= Fthr;
-      torque[bi] -= (rThr - k.body(bi).r_PB_B).cross(Fthr);
+      thrusterForce(j, f, k, rThr, Fthr);
+      const BodyKinematics& b = k.body(bi);
+      if (!allLoads && bodies_[bi].leafOnHub) {  // its velocity from the joint's motion
+        power[bi] -= Fthr.dot(b.rPrime_PB_B + b.omega_PB_B.cross(rThr - b.r_PB_B));
+      } else {
+        force[bi] -= Fthr;
+        torque[bi] -= (rThr - b.r_PB_B).cross(Fthr);
+      }
     }
   }
+  if (!anyTree) return;
   accumulateSubtrees(bodies_, k, force, torque);
   for (std::size_t i = 0; i < n; ++i) {
+    if (!allLoads && bodies_[i].leafOnHub) continue;
     const BodyKinematics& b = k.body(i);
     power[i] = force[i].dot(b.rPrime_PM_B) + torque[i].dot(b.omega_PM_B);
   }

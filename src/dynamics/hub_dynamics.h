@@ -135,6 +135,19 @@ struct BodyKinematics {
   Mat3 IPntPc_B{Mat3::Identity()};       //!< [kg m^2] [BP] IPntPc_P [PB]
   Vec3 omega_PM_B{Vec3::Zero()};         //!< [rad/s] [BP] omega_PM_P, the joint's rotation rate
   Vec3 rPrime_PM_B{Vec3::Zero()};        //!< [m/s] [BM] rPrime_PM_M, the joint's translation rate
+  //! Time-only factors of the joint power of a leaf body on the hub (HubDynamics::jointPowers'
+  //! fast path; set for such bodies only). With u = r'_PcB and w = omega_PB:
+  //! P = A . mu + a0 + wDot . q + (omega . r)(omega . mu) - omega^2 rmu + wDot . Iw + c1 +
+  //! omega . wxIw + (I omega + Iw) . (w x omega) - (external loads) . (their joint velocity).
+  struct LeafPower {
+    Vec3 mu{Vec3::Zero()};    //!< [kg m/s] m_P u
+    Vec3 q{Vec3::Zero()};     //!< [kg m^2/s] r_PcB x mu
+    Vec3 Iw{Vec3::Zero()};    //!< [kg m^2/s] IPntPc_B w
+    Vec3 wxIw{Vec3::Zero()};  //!< [kg m^2/s^2] w x Iw
+    double a0{0.0};           //!< [W] r''_PcB . mu
+    double rmu{0.0};          //!< [kg m^2/s] r_PcB . mu
+    double c1{0.0};           //!< [W] omega'_PB . Iw
+  } leaf{};
 };
 
 //! The kinematics of the whole tree and the terms of Eqs. 27-28 that depend on them and the mass
@@ -241,6 +254,7 @@ double energyBalanceResidual(const HubOutputs& o0, const HubState& x0, const Hub
 //! A body's constants derived from its config (HubDynamics::bodyModel).
 struct BodyModel {
   PrescribedBodyConfig config{};
+  bool leafOnHub{false};             //!< attached to the hub, no children
   Mat3 dcm_FM{Mat3::Identity()};     //!< [-] [MF]^T, F the parent's frame (B or its P)
   Vec4 beta_MF{1.0, 0.0, 0.0, 0.0};  //!< [-] Euler parameters of [MF]
 };
@@ -302,10 +316,13 @@ class HubDynamics {
   void velocityJumpWork(const PlatformKinematics& before, const PlatformKinematics& after,
                         const Vec3& dv_BN_B, const Vec3& dOmega_BN_B, double* work) const;
   //! The power [W] each joint delivers at one stage (hub rate w, accelerations a), written into
-  //! power[0 .. numBodies()-1]; force and torque are scratch of numBodies() entries each.
+  //! power[0 .. numBodies()-1], and the joint loads of every subtree into force and torque
+  //! (numBodies() entries each; B components, the parent on the subtree, torque about its P).
+  //! With allLoads false, leaf bodies on the hub take a shorter path (the same power from
+  //! time-only factors of the kinematics) and their force and torque entries are left unset.
   void jointPowers(const Vec3& r_BN_N, const Vec3& omega_BN_B, const PlatformKinematics& k,
                    const HubInputs& in, const Mat3& dcm_NB, const HubAccelerations& a, Vec3* force,
-                   Vec3* torque, double* power) const;
+                   Vec3* torque, double* power, bool allLoads = true) const;
   //! [W] thrust and input-load power at one stage (v_BN_B: B's inertial velocity, B components).
   void loadPowers(const Vec3& v_BN_B, const Vec3& omega_BN_B, const PlatformKinematics& k,
                   const HubInputs& in, const Mat3& dcm_NB, double& thrustPower,
@@ -370,15 +387,24 @@ struct SourceSpan {
   const PrescribedMotionSource& operator[](std::size_t i) const { return *data[i]; }
 };
 
+//! The vector hubStep integrates: the hub's state, thrustWork and externalWork (23 entries, fixed
+//! size), and in kSampled each body's sigma_PM (3 entries per body). The bodies' actuator work,
+//! which nothing depends on, is summed with the RK4 weights beside it (the same arithmetic).
+struct HubStepVector {
+  Eigen::Matrix<double, 23, 1> hub{Eigen::Matrix<double, 23, 1>::Zero()};
+  Eigen::VectorXd bodies{};
+};
+
 //! Scratch of hubStep, owned by the caller and reused between steps (no allocation once sized).
 //! After a kExact step `end` holds the motion of its last stage (t1, kLeft).
 struct HubStepWorkspace {
   std::vector<double> knots{};
-  Eigen::VectorXd x{}, xi{}, k1{}, k2{}, k3{}, k4{};
+  HubStepVector x{}, xi{}, k1{}, k2{}, k3{}, k4{};
   StageMotion inner{}, end{};
   std::vector<PrescribedState> held{};  // kSampled: the samples at t0
   std::vector<Vec3> force{}, torque{};  // per-body joint loads at a stage
   std::vector<double> power{};          // per-body joint power at a stage
+  std::vector<double> work{};           // per-body actuator work being integrated
 };
 
 //! Advance x from t0 to t1 > t0 [s] with RK4 (kRk4Tableau), in place. kExact: [t0, t1] is split
@@ -391,7 +417,7 @@ struct HubStepWorkspace {
 //! held (see CouplingMode). sigma_BN is switched to the short set after each RK4 step, never
 //! inside one. The work accumulators (thrustWork, externalWork, actuatorWork) are integrated with
 //! the state. Throws std::runtime_error naming the quantity and the time when a prescribed
-//! state, an input or the new state is not finite (x is then unspecified: keep a copy).
+//! state, an input or the new state is not finite (x is then left unchanged).
 //! firstStage, when given, must be HubDynamics::outputs at (x, sources at (t0, kRight), inputs):
 //! the first RK4 stage reuses its accelerations and powers. sources.size must be
 //! model.numBodies().

@@ -14,56 +14,65 @@
 #include "math/format.h"
 
 namespace gimbalkit {
+
+// The vector arithmetic explicitRkStepInPlace needs (in gimbalkit, where argument-dependent lookup
+// finds it): x += s * y, piecewise.
+struct ScaledStepVector {
+  double s;
+  const HubStepVector* v;
+};
+inline ScaledStepVector operator*(double s, const HubStepVector& v) { return {s, &v}; }
+inline HubStepVector& operator+=(HubStepVector& x, const ScaledStepVector& y) {
+  x.hub += y.s * y.v->hub;
+  x.bodies += y.s * y.v->bodies;
+  return x;
+}
+
 namespace {
 
-// Integrated vector: the hub state (21), thrustWork, externalWork, each body's actuator work and,
-// in kSampled, each body's MRP sigma_PM integrated over the step (3 per body).
-constexpr int kHubSlots = 21;
+// Integrated vector: the hub state (21), thrustWork, externalWork in HubStepVector::hub and, in
+// kSampled, each body's MRP sigma_PM integrated over the step (3 per body) in
+// HubStepVector::bodies. The actuator work is summed beside it in HubStepWorkspace::work.
 constexpr int kThrustWorkSlot = 21;
 constexpr int kExternalWorkSlot = 22;
-constexpr int kActuatorWorkSlot = 23;
 
-int sigmaSlot(std::size_t n, std::size_t i) {
-  return kActuatorWorkSlot + static_cast<int>(n) + 3 * static_cast<int>(i);
+Eigen::Index sigmaSlot(std::size_t i) { return static_cast<Eigen::Index>(3 * i); }
+
+void pack(const HubState& x, std::size_t n, bool sampled, HubStepVector& v,
+          std::vector<double>& work) {
+  const auto size = static_cast<Eigen::Index>(sampled ? 3 * n : 0);
+  if (v.bodies.size() != size) v.bodies.resize(size);
+  v.hub.segment<3>(0) = x.r_BN_N;
+  v.hub.segment<3>(3) = x.v_BN_N;
+  v.hub.segment<3>(6) = x.sigma_BN;
+  v.hub.segment<3>(9) = x.omega_BN_B;
+  v.hub.segment<3>(12) = x.TotalAccumDV_CN_N;
+  v.hub.segment<3>(15) = x.TotalAccumDVBdy;
+  v.hub.segment<3>(18) = x.TotalAccumDV_BN_B;
+  v.hub(kThrustWorkSlot) = x.thrustWork;
+  v.hub(kExternalWorkSlot) = x.externalWork;
+  if (work.size() != n) work.resize(n);
+  for (std::size_t i = 0; i < n; ++i) work[i] = x.actuatorWork.empty() ? 0.0 : x.actuatorWork[i];
 }
 
-void pack(const HubState& x, std::size_t n, bool sampled, Eigen::VectorXd& v) {
-  const Eigen::Index size = kActuatorWorkSlot + static_cast<Eigen::Index>(n) * (sampled ? 4 : 1);
-  if (v.size() != size) v.resize(size);
-  v.segment<3>(0) = x.r_BN_N;
-  v.segment<3>(3) = x.v_BN_N;
-  v.segment<3>(6) = x.sigma_BN;
-  v.segment<3>(9) = x.omega_BN_B;
-  v.segment<3>(12) = x.TotalAccumDV_CN_N;
-  v.segment<3>(15) = x.TotalAccumDVBdy;
-  v.segment<3>(18) = x.TotalAccumDV_BN_B;
-  v(kThrustWorkSlot) = x.thrustWork;
-  v(kExternalWorkSlot) = x.externalWork;
-  for (std::size_t i = 0; i < n; ++i) {
-    v(kActuatorWorkSlot + static_cast<Eigen::Index>(i)) =
-        x.actuatorWork.empty() ? 0.0 : x.actuatorWork[i];
-  }
+void unpack(const HubStepVector& v, const std::vector<double>& work, HubState& x) {
+  x.r_BN_N = v.hub.segment<3>(0);
+  x.v_BN_N = v.hub.segment<3>(3);
+  x.sigma_BN = v.hub.segment<3>(6);
+  x.omega_BN_B = v.hub.segment<3>(9);
+  x.TotalAccumDV_CN_N = v.hub.segment<3>(12);
+  x.TotalAccumDVBdy = v.hub.segment<3>(15);
+  x.TotalAccumDV_BN_B = v.hub.segment<3>(18);
+  x.thrustWork = v.hub(kThrustWorkSlot);
+  x.externalWork = v.hub(kExternalWorkSlot);
+  x.actuatorWork = work;  // same size: no allocation
 }
 
-void unpack(const Eigen::VectorXd& v, std::size_t n, HubState& x) {
-  x.r_BN_N = v.segment<3>(0);
-  x.v_BN_N = v.segment<3>(3);
-  x.sigma_BN = v.segment<3>(6);
-  x.omega_BN_B = v.segment<3>(9);
-  x.TotalAccumDV_CN_N = v.segment<3>(12);
-  x.TotalAccumDVBdy = v.segment<3>(15);
-  x.TotalAccumDV_BN_B = v.segment<3>(18);
-  x.thrustWork = v(kThrustWorkSlot);
-  x.externalWork = v(kExternalWorkSlot);
-  if (x.actuatorWork.size() != n) x.actuatorWork.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    x.actuatorWork[i] = v(kActuatorWorkSlot + static_cast<Eigen::Index>(i));
-  }
-}
+bool allFinite(const HubStepVector& v) { return v.hub.allFinite() && v.bodies.allFinite(); }
 
-void requireFiniteVector(const Eigen::VectorXd& v, std::size_t n, double t) {
+void requireFiniteVector(const HubStepVector& v, const std::vector<double>& work, double t) {
   HubState x;
-  unpack(v, n, x);
+  unpack(v, work, x);
   detail::requireFiniteRun(x, t);
 }
 
@@ -145,13 +154,13 @@ void hubStepImpl(const HubDynamics& model, HubState& x, double t0, double t1, So
     }
   }
 
-  Eigen::VectorXd& v = ws.x;
-  pack(x, n, !exact, v);
+  HubStepVector& v = ws.x;
+  pack(x, n, !exact, v, ws.work);
   if (!exact) {
-    for (std::size_t i = 0; i < n; ++i) v.segment<3>(sigmaSlot(n, i)) = ws.held[i].sigma_PM;
+    for (std::size_t i = 0; i < n; ++i) v.bodies.segment<3>(sigmaSlot(i)) = ws.held[i].sigma_PM;
   }
-  for (Eigen::VectorXd* k : {&ws.xi, &ws.k1, &ws.k2, &ws.k3, &ws.k4}) {
-    if (k->size() != v.size()) k->resize(v.size());
+  for (HubStepVector* k : {&ws.xi, &ws.k1, &ws.k2, &ws.k3, &ws.k4}) {
+    if (k->bodies.size() != v.bodies.size()) k->bodies.resize(v.bodies.size());
   }
   // The motion and kinematics depend on the stage time only (kExact): stages at the same time
   // and side (RK4's two midpoint stages) share one evaluation. The stages at c = 1 are evaluated
@@ -160,7 +169,9 @@ void hubStepImpl(const HubDynamics& model, HubState& x, double t0, double t1, So
   inner.t = end.t = kNone;
   for (std::size_t s = 0; s + 1 < knots.size(); ++s) {
     const double ta = knots[s], tb = knots[s + 1], h = tb - ta;
-    auto f = [&](int i, const Eigen::VectorXd& xi, Eigen::VectorXd& d) {
+    auto f = [&](int i, const HubStepVector& xs, HubStepVector& ds) {
+      const Eigen::Matrix<double, 23, 1>& xi = xs.hub;
+      Eigen::Matrix<double, 23, 1>& d = ds.hub;
       const double c = kRk4Tableau.c[static_cast<std::size_t>(i)];
       const double t = c == 0.0 ? ta : (c == 1.0 ? tb : ta + c * h);
       const Limit side = c == 1.0 ? Limit::kLeft : Limit::kRight;
@@ -185,7 +196,7 @@ void hubStepImpl(const HubDynamics& model, HubState& x, double t0, double t1, So
         for (std::size_t b = 0; b < n; ++b) {
           const PrescribedState& held = ws.held[b];
           PrescribedState& p = m.p[b];
-          p.sigma_PM = xi.segment<3>(sigmaSlot(n, b));
+          p.sigma_PM = xs.bodies.segment<3>(sigmaSlot(b));
           p.dcm_PM = kernels::mrpToDcm(p.sigma_PM);
           p.omega_PM_P = held.omega_PM_P + tau * held.omegaPrime_PM_P;
           p.r_PM_M =
@@ -207,7 +218,7 @@ void hubStepImpl(const HubDynamics& model, HubState& x, double t0, double t1, So
         externalPower = firstOutputs->externalPower;
       } else {
         model.jointPowers(r_BN_N, omega_BN_B, k, inputs, dcm_NB, a, ws.force.data(),
-                          ws.torque.data(), ws.power.data());
+                          ws.torque.data(), ws.power.data(), false);
         if (loads) {
           model.loadPowers(dcm_NB.transpose() * v_BN_N, omega_BN_B, k, inputs, dcm_NB, thrustPower,
                            externalPower);
@@ -223,23 +234,20 @@ void hubStepImpl(const HubDynamics& model, HubState& x, double t0, double t1, So
       d.segment<3>(18) = a.rDDot_BN_B - a.forceGravity_B * invMSc;
       d(kThrustWorkSlot) = thrustPower;
       d(kExternalWorkSlot) = externalPower;
-      for (std::size_t b = 0; b < n; ++b) {
-        d(kActuatorWorkSlot + static_cast<Eigen::Index>(b)) = ws.power[b];
-      }
       if (!exact) {
         for (std::size_t b = 0; b < n; ++b) {
-          d.segment<3>(sigmaSlot(n, b)) = kernels::mrpRate(m.p[b].sigma_PM, m.p[b].omega_PM_P);
+          ds.bodies.segment<3>(sigmaSlot(b)) = kernels::mrpRate(m.p[b].sigma_PM, m.p[b].omega_PM_P);
         }
       }
       // One sum tests every entry; when it is not finite, name the cause: overflow inside the
       // step, or the accelerations (a finite derivative whose sum overflows passes).
-      if (!std::isfinite(d.sum()) && !d.allFinite()) {
+      if (!std::isfinite(d.sum() + (exact ? 0.0 : ds.bodies.sum())) && !allFinite(ds)) {
         if (!exact) {
           for (std::size_t b = 0; b < n; ++b) {
             detail::requireFiniteRun("integrated sigma_PM", m.p[b].sigma_PM, t);
           }
         }
-        requireFiniteVector(xi, n, t);
+        requireFiniteVector(xs, {}, t);  // the state entries first
         if (!a.forceGravity_B.allFinite()) {
           throw std::runtime_error(
               "hub dynamics: non-finite gravity force at t = " + formatDouble(t) +
@@ -251,10 +259,13 @@ void hubStepImpl(const HubDynamics& model, HubState& x, double t0, double t1, So
         throw std::runtime_error(
             "hub dynamics: non-finite state derivative at t = " + formatDouble(t) + " s");
       }
+      // The work: RK4's weighted sum of the stage powers, as the integrated entries get it.
+      const double hb = h * kRk4Tableau.b[static_cast<std::size_t>(i)];
+      for (std::size_t b = 0; b < n; ++b) ws.work[b] += hb * ws.power[b];
     };
     explicitRkStepInPlace(kRk4Tableau, f, v, h, ws.xi, {&ws.k1, &ws.k2, &ws.k3, &ws.k4});
     ++stats.rkSteps;
-    if (!v.allFinite()) requireFiniteVector(v, n, tb);
+    if (!allFinite(v)) requireFiniteVector(v, ws.work, tb);
     if (exact && s + 2 < knots.size()) {
       // An interior breakpoint: the next sub-interval's first stage is (tb, kRight). Evaluate it
       // now (the stage reuses it) and apply the impulse if a velocity jumps there.
@@ -268,21 +279,24 @@ void hubStepImpl(const HubDynamics& model, HubState& x, double t0, double t1, So
       if (end.t == tb && velocitiesDiffer(inner.k, end.k, n)) {
         Vec3 dv_B, dw_B;
         model.velocityJump(end.k, inner.k, dv_B, dw_B);
-        model.velocityJumpWork(end.k, inner.k, dv_B, dw_B, v.data() + kActuatorWorkSlot);
-        const Mat3 dcm_NB = kernels::mrpToDcm(Vec3(v.segment<3>(6))).transpose();
-        v.segment<3>(3) += dcm_NB * dv_B;
-        v.segment<3>(9) += dw_B;
-        v.segment<3>(18) += dv_B;  // the B point's non-conservative Delta-V
+        model.velocityJumpWork(end.k, inner.k, dv_B, dw_B, ws.work.data());
+        const Mat3 dcm_NB = kernels::mrpToDcm(Vec3(v.hub.segment<3>(6))).transpose();
+        v.hub.segment<3>(3) += dcm_NB * dv_B;
+        v.hub.segment<3>(9) += dw_B;
+        v.hub.segment<3>(18) += dv_B;  // the B point's non-conservative Delta-V
         ++stats.velocityJumps;
       }
     }
-    const Vec3 sigma = v.segment<3>(6);
+    const Vec3 sigma = v.hub.segment<3>(6);
     if (sigma.norm() > 1.0) {  // mrpSwitch's test
       ++stats.mrpSwitchCount;
-      v.segment<3>(6) = mrpShadow(sigma);
+      v.hub.segment<3>(6) = mrpShadow(sigma);
     }
   }
-  unpack(v, n, x);
+  for (double w : ws.work) {
+    if (!std::isfinite(w)) requireFiniteVector(v, ws.work, t1);
+  }
+  unpack(v, ws.work, x);
 }
 
 }  // namespace
@@ -343,9 +357,8 @@ void HubPropagator::step(double h, SourceSpan sources, const HubInputs& inputs,
   if (!std::isfinite(h) || !(h > 0.0)) {
     throw std::invalid_argument("step h must be finite and > 0 s, got " + formatDouble(h));
   }
-  HubState next = state_;  // the step may throw: keep the last good state
-  hubStep(model_, next, time_, time_ + h, sources, inputs, options, stats_, workspace_);
-  state_ = std::move(next);
+  // hubStep writes the state only once the step has succeeded: a throw keeps the last good one.
+  hubStep(model_, state_, time_, time_ + h, sources, inputs, options, stats_, workspace_);
   time_ += h;
 }
 
@@ -379,11 +392,9 @@ void HubPropagator::propagate(double tEnd, double h, SourceSpan sources, const H
         "; choose a closer tEnd or a longer h");
   }
   const auto count = static_cast<long long>(steps);
-  HubState next = state_;
   for (long long i = 1; i <= count; ++i) {
     const double t = i == count ? tEnd : start + static_cast<double>(i) * h;
-    hubStep(model_, next, time_, t, sources, inputs, options, stats_, workspace_);
-    state_ = next;  // copy-assignment: the work vector's storage is reused
+    hubStep(model_, state_, time_, t, sources, inputs, options, stats_, workspace_);
     time_ = t;
   }
 }

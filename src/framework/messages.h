@@ -138,10 +138,41 @@ struct HubDynamicsMsgPayload {
   double mountTorque_B[3]{};     //!< [N m] torque of the mount on the hub about B, B components
   //! [N m] torque of the mount on the platform about P (the pivot), P components
   double mountTorquePntP_P[3]{};
-  double motor1Torque{0.0};  //!< [N m] torque motor 1 supplies, J1 . mountTorquePntP_P
-  double motor2Torque{0.0};  //!< [N m] torque motor 2 supplies
-  double motorPower{0.0};    //!< [W] motor1Torque thetaDot1 + motor2Torque thetaDot2
-  double jointPower{0.0};    //!< [W] mountTorquePntP_P . omega_PM_P
+  double motor1Torque{0.0};     //!< [N m] torque motor 1 supplies, J1 . mountTorquePntP_P
+  double motor2Torque{0.0};     //!< [N m] torque motor 2 supplies
+  double motorPower{0.0};       //!< [W] motor1Torque thetaDot1 + motor2Torque thetaDot2
+  double jointPower{0.0};       //!< [W] mountTorquePntP_P . omega_PM_P
+  double potentialEnergy{0.0};  //!< [J] gravitational potential energy (0 without gravity)
+  double actuatorWork{0.0};     //!< [J] work of every joint's actuators since Reset
+  double thrustWork{0.0};       //!< [J] work of every thruster since Reset
+  double externalWork{0.0};     //!< [J] work of extForceTorqueInMsg since Reset
+  //! [J] (kinetic + potential energy change) - (actuatorWork + thrustWork + externalWork)
+  double energyBalanceResidual{0.0};
+};
+
+//! One prescribed body of the tree (SpacecraftHubDynamics): its attitude and rates, and the joint
+//! reaction the parent exerts on the body's subtree through the joint.
+struct PrescribedBodyStateMsgPayload {
+  double sigma_PN[3]{};         //!< [-] MRP of P relative to N
+  double omega_PN_P[3]{};       //!< [rad/s] angular velocity of P, P components
+  double sigma_PM[3]{};         //!< [-] MRP of P relative to its mount M
+  double omega_PM_P[3]{};       //!< [rad/s] angular velocity of P relative to M, P components
+  double omegaPrime_PM_P[3]{};  //!< [rad/s^2] P-frame derivative of omega_PM_P
+  double jointForce_M[3]{};     //!< [N] joint force on the subtree, M components
+  double jointTorque_M[3]{};    //!< [N m] joint torque on the subtree about M, M components
+  double actuatorTorque{0.0};   //!< [N m] jointAxis1_P . torque about P (the drive's torque)
+  double actuatorTorque2{0.0};  //!< [N m] jointAxis2_P . torque about P (a second drive)
+  double actuatorPower{0.0};    //!< [W] torque . omega_PM + force . rPrime_PM
+  double actuatorWork{0.0};     //!< [J] integral of actuatorPower since Reset
+};
+
+//! Maximum number of thrusters in THRArrayCmdForceMsgPayload (Basilisk's MAX_EFF_CNT).
+inline constexpr int kMaxThrusters = 36;
+
+//! Thruster force commands (Basilisk's THRArrayCmdForceMsgPayload): entry i is the force of
+//! SpacecraftHubDynamics::Config::dynamics.thrusters[i].
+struct THRArrayCmdForceMsgPayload {
+  double thrForce[kMaxThrusters]{};  //!< [N] force of each thruster (>= 0)
 };
 
 //! External force and torque on the hub.

@@ -23,22 +23,38 @@ void store(const Vec3& v, double (&a)[3]) {
   a[2] = v(2);
 }
 
-bool sameConfig(const SpacecraftHubDynamics::Config& a, const SpacecraftHubDynamics::Config& b) {
-  const HubDynamicsConfig &x = a.dynamics, &y = b.dynamics;
-  return x.hub.mHub == y.hub.mHub && x.hub.IHubPntBc_B == y.hub.IHubPntBc_B &&
-         x.hub.r_BcB_B == y.hub.r_BcB_B && x.prescribed.mass == y.prescribed.mass &&
-         x.prescribed.IPntPc_P == y.prescribed.IPntPc_P &&
-         x.prescribed.r_PcP_P == y.prescribed.r_PcP_P &&
-         x.prescribed.r_MB_B == y.prescribed.r_MB_B &&
-         x.prescribed.sigma_MB == y.prescribed.sigma_MB &&
-         x.thruster.thrLoc_P == y.thruster.thrLoc_P && x.thruster.thrDir_P == y.thruster.thrDir_P &&
-         x.mu == y.mu && a.couplingMode == b.couplingMode && a.thrust == b.thrust &&
-         a.r_BN_NInit == b.r_BN_NInit && a.v_BN_NInit == b.v_BN_NInit &&
-         a.sigma_BNInit == b.sigma_BNInit && a.omega_BN_BInit == b.omega_BN_BInit &&
-         a.sigma_PM == b.sigma_PM && a.r_PM_M == b.r_PM_M && a.gimbalTable == b.gimbalTable;
+bool sameBody(const PrescribedBodyConfig& a, const PrescribedBodyConfig& b) {
+  return a.mass == b.mass && a.IPntPc_P == b.IPntPc_P && a.r_PcP_P == b.r_PcP_P &&
+         a.r_MB_B == b.r_MB_B && a.sigma_MB == b.sigma_MB && a.parent == b.parent;
+}
+
+bool sameThruster(const ThrusterConfig& a, const ThrusterConfig& b) {
+  return a.body == b.body && a.thrLoc_P == b.thrLoc_P && a.thrDir_P == b.thrDir_P;
+}
+
+template <typename T, typename Eq>
+bool sameList(const std::vector<T>& a, const std::vector<T>& b, Eq eq) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!eq(a[i], b[i])) return false;
+  }
+  return true;
 }
 
 }  // namespace
+
+bool SpacecraftHubDynamics::Config::operator==(const Config& o) const {
+  const HubDynamicsConfig &x = dynamics, &y = o.dynamics;
+  return x.hub.mHub == y.hub.mHub && x.hub.IHubPntBc_B == y.hub.IHubPntBc_B &&
+         x.hub.r_BcB_B == y.hub.r_BcB_B && sameBody(x.prescribed, y.prescribed) &&
+         x.thruster.thrLoc_P == y.thruster.thrLoc_P && x.thruster.thrDir_P == y.thruster.thrDir_P &&
+         sameList(x.furtherBodies, y.furtherBodies, sameBody) &&
+         sameList(x.thrusters, y.thrusters, sameThruster) && x.mu == y.mu &&
+         couplingMode == o.couplingMode && thrust == o.thrust && r_BN_NInit == o.r_BN_NInit &&
+         v_BN_NInit == o.v_BN_NInit && sigma_BNInit == o.sigma_BNInit &&
+         omega_BN_BInit == o.omega_BN_BInit && sigma_PM == o.sigma_PM && r_PM_M == o.r_PM_M &&
+         gimbalTable == o.gimbalTable && thrusterForces == o.thrusterForces;
+}
 
 // ---- ModulePrescribedSource ------------------------------------------------------------------
 
@@ -171,6 +187,61 @@ void ModulePrescribedSource::breakpoints(double t0, double t1, std::vector<doubl
 
 // ---- SpacecraftHubDynamics -------------------------------------------------------------------
 
+int SpacecraftHubDynamics::addPrescribedBody(const PrescribedBodyConfig& b) {
+  const int index = numBodies();
+  if (state_.isReset) {
+    throw std::runtime_error(displayName() +
+                             ": addPrescribedBody after Reset (add the bodies "
+                             "first, then Reset)");
+  }
+  if (b.parent != kHub && !(b.parent >= 0 && b.parent < index)) {
+    throw std::invalid_argument(displayName() +
+                                ": addPrescribedBody: parent must be kHub (-1) "
+                                "or an existing body (0 to " +
+                                std::to_string(index - 1) + "), got " + std::to_string(b.parent));
+  }
+  if (static_cast<int>(config.dynamics.furtherBodies.size()) != index - 1) {
+    throw std::invalid_argument(displayName() + ": config.dynamics.furtherBodies has " +
+                                std::to_string(config.dynamics.furtherBodies.size()) +
+                                " entries but " + std::to_string(index - 1) +
+                                " bodies were added: add further bodies with addPrescribedBody");
+  }
+  config.dynamics.furtherBodies.push_back(b);
+  bodies_.push_back(std::make_unique<PrescribedBodyPorts>(this));
+  return index;
+}
+
+PrescribedBodyPorts& SpacecraftHubDynamics::body(int i) {
+  if (i < 1 || i >= numBodies()) {
+    throw std::out_of_range(displayName() + ": body(" + std::to_string(i) +
+                            ") has no ports of its own: further bodies are 1 to " +
+                            std::to_string(numBodies() - 1) +
+                            " (body 0's ports are the module's own)");
+  }
+  return *bodies_[static_cast<std::size_t>(i - 1)];
+}
+
+ModulePrescribedSource SpacecraftHubDynamics::readBodySource(std::size_t i, uint64_t t,
+                                                             uint64_t tRef) const {
+  const PrescribedBodyPorts& b = *bodies_[i - 1];
+  const std::string who = "body " + std::to_string(i) + " ";
+  PrescribedTranslationMsgPayload translation;
+  if (b.prescribedTranslationInMsg.isWritten()) translation = b.prescribedTranslationInMsg();
+  const bool exact = configUsed_.couplingMode == CouplingMode::kExact;
+  try {
+    if (exact && b.prescribedRotationProfileInMsg.isWritten()) {
+      return ModulePrescribedSource::fromProfile(b.prescribedRotationProfileInMsg(), translation,
+                                                 tRef);
+    }
+    PrescribedRotationMsgPayload rotation;
+    if (b.prescribedRotationInMsg.isWritten()) rotation = b.prescribedRotationInMsg();
+    return ModulePrescribedSource::held(rotation, translation, tRef, exact);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(displayName() + " " + who + "input at " + formatNanos(t) +
+                                " s: " + e.what());
+  }
+}
+
 const HubDynamics& SpacecraftHubDynamics::model() const {
   if (!model_) throw std::runtime_error(displayName() + ": model() needs Reset first");
   return *model_;
@@ -203,7 +274,33 @@ void SpacecraftHubDynamics::Reset(uint64_t CurrentSimNanos) {
           "connected");
     }
     gimbalTableFingerprint_ = c.gimbalTable ? tableFingerprint(*c.gimbalTable) : 0;
+    if (c.dynamics.furtherBodies.size() != bodies_.size()) {
+      throw std::invalid_argument(
+          "dynamics.furtherBodies has " + std::to_string(c.dynamics.furtherBodies.size()) +
+          " entries but " + std::to_string(bodies_.size()) +
+          " bodies were added: add further bodies with addPrescribedBody (it creates their ports)");
+    }
+    if (thrArrayCmdForceInMsg.isLinked() &&
+        c.dynamics.thrusters.size() > static_cast<std::size_t>(kMaxThrusters)) {
+      throw std::invalid_argument("dynamics.thrusters has " +
+                                  std::to_string(c.dynamics.thrusters.size()) +
+                                  " entries, more than thrArrayCmdForceInMsg holds (" +
+                                  std::to_string(kMaxThrusters) + ")");
+    }
+    if (!c.thrusterForces.empty() && c.thrusterForces.size() != c.dynamics.thrusters.size()) {
+      throw std::invalid_argument("thrusterForces must be empty or have one entry per thruster (" +
+                                  std::to_string(c.dynamics.thrusters.size()) + "), got " +
+                                  std::to_string(c.thrusterForces.size()));
+    }
+    for (std::size_t j = 0; j < c.thrusterForces.size(); ++j) {
+      if (!std::isfinite(c.thrusterForces[j]) || c.thrusterForces[j] < 0.0) {
+        throw std::invalid_argument("thrusterForces[" + std::to_string(j) +
+                                    "] must be finite and >= 0 N, got " +
+                                    formatDouble(c.thrusterForces[j]));
+      }
+    }
     state_ = State{};
+    x.actuatorWork.assign(model_->numBodies(), 0.0);
     state_.hub = x;
   } catch (const std::invalid_argument& e) {
     model_.reset();
@@ -212,7 +309,9 @@ void SpacecraftHubDynamics::Reset(uint64_t CurrentSimNanos) {
   }
   configUsed_ = c;
   state_.lastUpdateTime = CurrentSimNanos;
+  state_.furtherSources.resize(bodies_.size());
   readInputs(CurrentSimNanos);
+  state_.energyReference = std::nan("");  // set by the outputs at Reset: the residual is then 0
   writeOutputs(CurrentSimNanos, false);
   state_.isReset = true;
 }
@@ -221,7 +320,7 @@ void SpacecraftHubDynamics::UpdateState(uint64_t CurrentSimNanos) {
   if (!state_.isReset) {
     throw std::runtime_error(displayName() + ": UpdateState before Reset");
   }
-  if (!sameConfig(config, configUsed_)) {
+  if (config != configUsed_) {
     throw std::runtime_error(displayName() +
                              ": config changed after Reset (it is read-only; "
                              "call Reset again to apply a new one)");
@@ -233,11 +332,16 @@ void SpacecraftHubDynamics::UpdateState(uint64_t CurrentSimNanos) {
   }
   if (CurrentSimNanos > last) {
     const ModulePrescribedSource& src = state_.source;
-    if (src.isProfile() && CurrentSimNanos > src.validUntil()) {
-      throw std::runtime_error(
-          displayName() + ": the prescribed rotation profile read at " + formatNanos(last) +
-          " s is valid until " + formatNanos(src.validUntil()) + " s, short of this update at " +
-          formatNanos(CurrentSimNanos) + " s (raise the profiler's profileHorizon)");
+    for (std::size_t i = 0; i <= state_.furtherSources.size(); ++i) {
+      const ModulePrescribedSource& s = i == 0 ? src : state_.furtherSources[i - 1];
+      if (s.isProfile() && CurrentSimNanos > s.validUntil()) {
+        throw std::runtime_error(displayName() + ": the prescribed rotation profile" +
+                                 (i == 0 ? std::string() : " of body " + std::to_string(i)) +
+                                 " read at " + formatNanos(last) + " s is valid until " +
+                                 formatNanos(s.validUntil()) + " s, short of this update at " +
+                                 formatNanos(CurrentSimNanos) +
+                                 " s (raise the profiler's profileHorizon)");
+      }
     }
     // The profile in use: the gimbal motion profile (it takes precedence) or the segments.
     const bool gimbalProfile = src.plan() != nullptr;
@@ -258,8 +362,13 @@ void SpacecraftHubDynamics::UpdateState(uint64_t CurrentSimNanos) {
     }
     IntegrationOptions options;
     options.mode = configUsed_.couplingMode;
-    if (options.mode == CouplingMode::kExact && !src.isProfile() &&
-        prescribedRotationInMsg.isWritten()) {
+    bool furtherSampled = false;  // a further body with a sampled rotation and no profile
+    for (std::size_t i = 0; i < state_.furtherSources.size(); ++i) {
+      furtherSampled = furtherSampled || (!state_.furtherSources[i].isProfile() &&
+                                          bodies_[i]->prescribedRotationInMsg.isWritten());
+    }
+    if (options.mode == CouplingMode::kExact &&
+        ((!src.isProfile() && prescribedRotationInMsg.isWritten()) || furtherSampled)) {
       // A sampled rotation has no exact motion: hold its accelerations and integrate sigma_PM
       // (kSampled) rather than freeze an attitude that has a rate.
       options.mode = CouplingMode::kSampled;
@@ -275,9 +384,13 @@ void SpacecraftHubDynamics::UpdateState(uint64_t CurrentSimNanos) {
       }
       ++state_.sampledFallbackSteps;
     }
-    // The outputs written at t_prev evaluated the accelerations the first stage needs.
-    state_.hub = hubStep(*model_, state_.hub, src.local(last), src.local(CurrentSimNanos), src,
-                         state_.inputs, options, state_.stats, &state_.outputs.accel, &lastStage_);
+    // The outputs written at t_prev evaluated the accelerations and powers the first stage needs.
+    sourceList_.clear();
+    sourceList_.push_back(&src);
+    for (const ModulePrescribedSource& s : state_.furtherSources) sourceList_.push_back(&s);
+    hubStep(*model_, state_.hub, src.local(last), src.local(CurrentSimNanos), sourceList_,
+            state_.inputs, options, state_.stats, workspace_, &state_.outputs);
+    if (options.mode != CouplingMode::kExact) workspace_.end.t = std::nan("");
   }
   state_.lastUpdateTime = CurrentSimNanos;
   const bool rebuilt = readInputs(CurrentSimNanos);
@@ -287,6 +400,8 @@ void SpacecraftHubDynamics::UpdateState(uint64_t CurrentSimNanos) {
 bool SpacecraftHubDynamics::readInputs(uint64_t t) {
   bool rebuilt = true;
   const Config& c = configUsed_;
+  // With further bodies every source is rebuilt here, all with local time origin t.
+  if (!bodies_.empty()) state_.sourceFromProfile = false;
   PrescribedTranslationMsgPayload translation;
   if (prescribedTranslationInMsg.isWritten()) {
     translation = prescribedTranslationInMsg();
@@ -361,7 +476,14 @@ bool SpacecraftHubDynamics::readInputs(uint64_t t) {
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(displayName() + " input at " + formatNanos(t) + " s: " + e.what());
   }
-  HubInputs in;
+  for (std::size_t i = 1; i <= bodies_.size(); ++i) {
+    state_.furtherSources[i - 1] = readBodySource(i, t, t);
+  }
+  if (!bodies_.empty()) rebuilt = true;
+  HubInputs& in = state_.inputs;
+  in.force_N.setZero();
+  in.force_B.setZero();
+  in.torque_B.setZero();
   if (extForceTorqueInMsg.isWritten()) {
     const ExtForceTorqueMsgPayload& f = extForceTorqueInMsg();
     in.force_N = vec(f.forceRequestInertial);
@@ -373,32 +495,57 @@ bool SpacecraftHubDynamics::readInputs(uint64_t t) {
     }
   }
   in.thrust = c.thrust;
-  state_.inputs = in;
+  if (thrArrayCmdForceInMsg.isWritten() && !c.dynamics.thrusters.empty()) {
+    const THRArrayCmdForceMsgPayload& cmd = thrArrayCmdForceInMsg();
+    in.thrusterForces.assign(cmd.thrForce, cmd.thrForce + c.dynamics.thrusters.size());
+    for (std::size_t j = 0; j < in.thrusterForces.size(); ++j) {
+      if (!std::isfinite(in.thrusterForces[j]) || in.thrusterForces[j] < 0.0) {
+        throw std::invalid_argument(displayName() + ".thrArrayCmdForceInMsg at " + formatNanos(t) +
+                                    " s: thrForce[" + std::to_string(j) +
+                                    "] must be finite and >= 0 N, got " +
+                                    formatDouble(in.thrusterForces[j]));
+      }
+    }
+  } else {
+    in.thrusterForces = c.thrusterForces;
+  }
   return rebuilt;
 }
 
 void SpacecraftHubDynamics::writeOutputs(uint64_t t, bool reuseLastStage) {
   const double t_s = state_.source.local(t);
+  const std::size_t n = 1 + state_.furtherSources.size();
+  auto sourceOf = [&](std::size_t i) -> const ModulePrescribedSource& {
+    return i == 0 ? state_.source : state_.furtherSources[i - 1];
+  };
   // The last stage's motion (t_s, left limit) is the right limit there unless the motion jumps
   // at t_s: breakpoints strictly inside (t_s - ulp, t_s + ulp) are those at t_s.
-  bool reuse = reuseLastStage && lastStage_.t == t_s;
+  const StageMotion& lastStage = workspace_.end;
+  bool reuse = reuseLastStage && lastStage.t == t_s && lastStage.p.size() == n;
   if (reuse) {
-    thread_local std::vector<double> jumps;
-    jumps.clear();
-    state_.source.breakpoints(std::nextafter(t_s, -INFINITY), std::nextafter(t_s, INFINITY), jumps);
-    reuse = jumps.empty();
-  }
-  HubOutputs o;
-  if (reuse) {
-    o = model_->outputs(state_.hub, lastStage_.p[0], lastStage_.k, state_.inputs);
-  } else {
-    const PrescribedState p = state_.source.at(t_s, Limit::kRight);
-    if (!isFinite(p)) {
-      requireFiniteState(p, (displayName() + " prescribed state").c_str(), nano2sec(t));
+    jumps_.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      sourceOf(i).breakpoints(std::nextafter(t_s, -INFINITY), std::nextafter(t_s, INFINITY),
+                              jumps_);
     }
-    o = model_->outputs(state_.hub, p, state_.inputs);
+    reuse = jumps_.empty();
   }
-  state_.outputs = o;
+  HubOutputs& o = state_.outputs;
+  const StageMotion* motion = &lastStage;
+  if (!reuse) {
+    StageMotion& m = outputMotion_;
+    m.p.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      m.p[i] = sourceOf(i).at(t_s, Limit::kRight);
+      if (!isFinite(m.p[i])) {
+        requireFiniteState(m.p[i], (displayName() + " prescribed state").c_str(), nano2sec(t));
+      }
+      requireValidState(m.p[i], (displayName() + " prescribed state").c_str(), nano2sec(t));
+    }
+    model_->kinematics(m.p.data(), m.k);
+    motion = &m;
+  }
+  model_->outputs(state_.hub, motion->p.data(), motion->k, state_.inputs, o);
   const HubState& x = state_.hub;
 
   SCStatesMsgPayload sc;
@@ -431,10 +578,40 @@ void SpacecraftHubDynamics::writeOutputs(uint64_t t, bool reuseLastStage) {
   hd.motor1Torque = o.jointTorque1;
   hd.motor2Torque = o.jointTorque2;
   hd.motorPower = o.jointTorquePower;
+  hd.potentialEnergy = o.potentialEnergy;
+  hd.actuatorWork = 0.0;
+  for (double w : x.actuatorWork) hd.actuatorWork += w;
+  hd.thrustWork = x.thrustWork;
+  hd.externalWork = x.externalWork;
+  if (std::isnan(state_.energyReference)) {
+    state_.energyReference = mechanicalEnergy(o) - accumulatedWork(x);
+  }
+  hd.energyBalanceResidual = mechanicalEnergy(o) - accumulatedWork(x) - state_.energyReference;
 
   // HubDynamics::outputs has checked every output and hubStep the state: no NaN leaves.
   scStateOutMsg.write(sc, moduleID, t);
   hubDynamicsOutMsg.write(hd, moduleID, t);
+  writeBodyState(prescribedBodyOutMsg, o.bodies[0], x.actuatorWork[0], t);
+  for (std::size_t i = 1; i < n; ++i) {
+    writeBodyState(bodies_[i - 1]->prescribedBodyOutMsg, o.bodies[i], x.actuatorWork[i], t);
+  }
+}
+
+void SpacecraftHubDynamics::writeBodyState(Message<PrescribedBodyStateMsgPayload>& msg,
+                                           const BodyOutputs& b, double work, uint64_t t) {
+  PrescribedBodyStateMsgPayload out;
+  store(b.sigma_PN, out.sigma_PN);
+  store(b.omega_PN_P, out.omega_PN_P);
+  store(b.sigma_PM, out.sigma_PM);
+  store(b.omega_PM_P, out.omega_PM_P);
+  store(b.omegaPrime_PM_P, out.omegaPrime_PM_P);
+  store(b.jointForce_M, out.jointForce_M);
+  store(b.jointTorque_M, out.jointTorque_M);
+  out.actuatorTorque = b.actuatorTorque;
+  out.actuatorTorque2 = b.actuatorTorque2;
+  out.actuatorPower = b.actuatorPower;
+  out.actuatorWork = work;
+  msg.write(out, moduleID, t);
 }
 
 }  // namespace gimbalkit

@@ -38,12 +38,25 @@
 // thruster (config.dynamics.thruster) pushes with config.thrust along its P-fixed direction.
 //
 // Outputs: scStateOutMsg (Basilisk's SCStatesMsgPayload: state of B, the system centre of mass,
-// omegaDot_BN_B, Delta-V accumulators, MRPSwitchCount) and hubDynamicsOutMsg (momenta,
-// energies, platform attitude and rate, mount reaction on the hub about B).
+// omegaDot_BN_B, Delta-V accumulators, MRPSwitchCount), hubDynamicsOutMsg (momenta,
+// energies, platform attitude and rate, mount reaction on the hub about B, the work done and the
+// energy balance residual since Reset) and prescribedBodyOutMsg (body 0's PrescribedBodyState).
+//
+// The tree (issue 13): addPrescribedBody(config) before Reset appends body i = 1, 2, ... to
+// config.dynamics.furtherBodies and gives it its own ports, body(i): prescribedRotationInMsg,
+// prescribedTranslationInMsg, prescribedRotationProfileInMsg (read as body 0's, kExact evaluating
+// the segment profile at every stage; no gimbal motion profile) and prescribedBodyOutMsg. An
+// unconnected rotation or translation input of a further body holds it at its mount (identity,
+// zero offset). With further bodies every source is rebuilt at each update, all in one local
+// time. Thrusters: config.dynamics.thrusters on any body or the hub, their forces from
+// thrArrayCmdForceInMsg (thrForce[i] for thrusters[i]) when it is connected and written, else
+// config.thrusterForces (empty: all off); the gimbaled thruster stays config.thrust.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
+#include <vector>
 
 #include "dynamics/hub_dynamics.h"
 #include "dynamics/prescribed_motion.h"
@@ -102,6 +115,7 @@ class ModulePrescribedSource final : public PrescribedMotionSource {
   bool isProfile() const { return rotation_.has_value() || plan_.has_value(); }
   //! The gimbal plan, when built from a gimbal motion profile (motor torques need its Jacobian).
   const GimbalMotionPlan* plan() const { return plan_ ? &*plan_ : nullptr; }
+  uint64_t origin() const { return origin_; }          //!< [ns] local time 0
   uint64_t validFrom() const { return validFrom_; }    //!< [ns]
   uint64_t validUntil() const { return validUntil_; }  //!< [ns]
 
@@ -115,6 +129,18 @@ class ModulePrescribedSource final : public PrescribedMotionSource {
   uint64_t validUntil_{0};
   double validFromLocal_{0.0};
   double validUntilLocal_{0.0};
+};
+
+//! The ports of a further body of the tree (SpacecraftHubDynamics::body).
+struct PrescribedBodyPorts {
+  explicit PrescribedBodyPorts(const SysModel* owner)
+      : prescribedRotationInMsg{owner, "body.prescribedRotationInMsg"},
+        prescribedTranslationInMsg{owner, "body.prescribedTranslationInMsg"},
+        prescribedRotationProfileInMsg{owner, "body.prescribedRotationProfileInMsg"} {}
+  ReadFunctor<PrescribedRotationMsgPayload> prescribedRotationInMsg;
+  ReadFunctor<PrescribedTranslationMsgPayload> prescribedTranslationInMsg;
+  ReadFunctor<PrescribedRotationProfileMsgPayload> prescribedRotationProfileInMsg;
+  Message<PrescribedBodyStateMsgPayload> prescribedBodyOutMsg{};
 };
 
 class SpacecraftHubDynamics : public SysModel {
@@ -132,6 +158,12 @@ class SpacecraftHubDynamics : public SysModel {
     //! The gimbal's lookup table, shared with the profiler (never copied): needed when
     //! gimbalMotionProfileInMsg is connected.
     std::shared_ptr<const LookupTable> gimbalTable{};
+    //! [N] forces of dynamics.thrusters when thrArrayCmdForceInMsg is not connected or not
+    //! written (empty: all zero; else one entry per thruster, each >= 0).
+    std::vector<double> thrusterForces{};
+
+    bool operator==(const Config& o) const;
+    bool operator!=(const Config& o) const { return !(*this == o); }
   };
 
   struct State {
@@ -148,6 +180,9 @@ class SpacecraftHubDynamics : public SysModel {
     uint64_t sourceGimbalWrites{0};  //!< gimbalMotionProfileInMsg writeCount of the source
     HubInputs inputs{};              //!< forces read at lastUpdateTime, for the next step
     HubOutputs outputs{};            //!< outputs written at lastUpdateTime
+    //! Motions of bodies 1, 2, ... read at lastUpdateTime (same local time as source).
+    std::vector<ModulePrescribedSource> furtherSources{};
+    double energyReference{0.0};  //!< [J] mechanical energy minus the work at Reset
   };
 
   SpacecraftHubDynamics() = default;
@@ -169,8 +204,17 @@ class SpacecraftHubDynamics : public SysModel {
   ReadFunctor<GimbalMotionProfileMsgPayload> gimbalMotionProfileInMsg{this,
                                                                       "gimbalMotionProfileInMsg"};
   ReadFunctor<ExtForceTorqueMsgPayload> extForceTorqueInMsg{this, "extForceTorqueInMsg"};
+  ReadFunctor<THRArrayCmdForceMsgPayload> thrArrayCmdForceInMsg{this, "thrArrayCmdForceInMsg"};
   Message<SCStatesMsgPayload> scStateOutMsg;
   Message<HubDynamicsMsgPayload> hubDynamicsOutMsg;
+  Message<PrescribedBodyStateMsgPayload> prescribedBodyOutMsg;  //!< body 0
+
+  //! Append a body to config.dynamics.furtherBodies with its own ports; returns its index (1,
+  //! 2, ...). Before Reset (its parent must be kHub or an existing body).
+  int addPrescribedBody(const PrescribedBodyConfig& body);
+  //! Ports of further body i (1 <= i < numBodies()).
+  PrescribedBodyPorts& body(int i);
+  int numBodies() const { return 1 + static_cast<int>(bodies_.size()); }
 
  private:
   // state_.source and state_.inputs from t on; true when state_.source was rebuilt.
@@ -179,10 +223,19 @@ class SpacecraftHubDynamics : public SysModel {
   // where it equals the right limit at t (same source, no jump at t).
   void writeOutputs(uint64_t t, bool reuseLastStage);
 
+  // Further body i's source from its ports, with local time origin tRef.
+  ModulePrescribedSource readBodySource(std::size_t i, uint64_t t, uint64_t tRef) const;
+  void writeBodyState(Message<PrescribedBodyStateMsgPayload>& msg, const BodyOutputs& o,
+                      double work, uint64_t t);
+
   Config configUsed_{};
   std::optional<HubDynamics> model_{};
   State state_{};
-  StageMotion lastStage_{};  // last RK4 stage of the latest step (kExact)
+  std::vector<std::unique_ptr<PrescribedBodyPorts>> bodies_{};  // ports of bodies 1, 2, ...
+  HubStepWorkspace workspace_{};  // hubStep's scratch; its `end` is the last RK4 stage (kExact)
+  std::vector<const PrescribedMotionSource*> sourceList_{};  // state_'s sources, body order
+  StageMotion outputMotion_{};                               // scratch of writeOutputs
+  std::vector<double> jumps_{};                              // scratch of writeOutputs
   // The profile and translation state_.source was built from (for same-segment rewrites).
   PrescribedRotationProfileMsgPayload sourceProfile_{};
   PrescribedTranslationMsgPayload sourceTranslation_{};

@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import typing
 from . import _testing
-__all__: list[str] = ['ConstantPrescribedSource', 'CouplingMode', 'ExecutionEntry', 'ExtForceTorqueMsg', 'ExtForceTorqueMsgPayload', 'ExtForceTorqueMsgReader', 'ExtForceTorqueMsgRecorder', 'FunctionPrescribedSource', 'GimbalAnglesMsg', 'GimbalAnglesMsgPayload', 'GimbalAnglesMsgReader', 'GimbalAnglesMsgRecorder', 'GimbalKinematics', 'GimbalMotionProfileMsg', 'GimbalMotionProfileMsgPayload', 'GimbalMotionProfileMsgReader', 'GimbalMotionProfileMsgRecorder', 'GimbalMotionState', 'GimbalProfiler', 'GimbalState', 'GimbalStep', 'GimbalTipTiltRefMsg', 'GimbalTipTiltRefMsgPayload', 'GimbalTipTiltRefMsgReader', 'GimbalTipTiltRefMsgRecorder', 'GimbaledThrusterConfig', 'HingedRigidBodyMsg', 'HingedRigidBodyMsgPayload', 'HingedRigidBodyMsgReader', 'HingedRigidBodyMsgRecorder', 'HubAccelerations', 'HubConfig', 'HubDynamics', 'HubDynamicsConfig', 'HubDynamicsMsg', 'HubDynamicsMsgPayload', 'HubDynamicsMsgReader', 'HubDynamicsMsgRecorder', 'HubInputs', 'HubOutputs', 'HubPropagator', 'HubState', 'IntegrationOptions', 'IntegrationStats', 'Limit', 'LookupTable', 'MotionPhase', 'MotionStep', 'MotorPairKinematics', 'MotorStepCommandMsg', 'MotorStepCommandMsgPayload', 'MotorStepCommandMsgReader', 'MotorStepCommandMsgRecorder', 'MotorStepCountsMsg', 'MotorStepCountsMsgPayload', 'MotorStepCountsMsgReader', 'MotorStepCountsMsgRecorder', 'MsgHeader', 'NodeCrossing', 'PlatformKinematics', 'PrescribedBodyConfig', 'PrescribedMotionSource', 'PrescribedRotationMsg', 'PrescribedRotationMsgPayload', 'PrescribedRotationMsgReader', 'PrescribedRotationMsgRecorder', 'PrescribedRotationProfileMsg', 'PrescribedRotationProfileMsgPayload', 'PrescribedRotationProfileMsgReader', 'PrescribedRotationProfileMsgRecorder', 'PrescribedRotationSegmentPayload', 'PrescribedState', 'PrescribedTranslationMsg', 'PrescribedTranslationMsgPayload', 'PrescribedTranslationMsgReader', 'PrescribedTranslationMsgRecorder', 'PrincipalRotation', 'RotationSegment', 'RotationState', 'SCStatesMsg', 'SCStatesMsgPayload', 'SCStatesMsgReader', 'SCStatesMsgRecorder', 'SegmentRotationSource', 'SimBaseClass', 'SmoothMotionParams', 'SmoothPrescribedSource', 'SpacecraftHubDynamics', 'StepController', 'StepCountSolution', 'StepDescription', 'StepRange', 'StepperKinematics', 'StepperMotion', 'StepperMotor', 'StepperMotorMsg', 'StepperMotorMsgPayload', 'StepperMotorMsgReader', 'StepperMotorMsgRecorder', 'StepperMotorProfileMsg', 'StepperMotorProfileMsgPayload', 'StepperMotorProfileMsgReader', 'StepperMotorProfileMsgRecorder', 'StepperParams', 'StepperProfile', 'StepperRun', 'StepperState', 'StopPoint', 'SysModel', 'SysModelTask', 'SysProcess', 'TipTiltLimits', 'bmatMrp', 'c1', 'c2', 'c3', 'day2nano', 'dcmToEp', 'dcmToEuler2', 'dcmToMrp', 'dcmToPrv', 'describedStep', 'describedSteps', 'epCompose', 'epRelative', 'epToDcm', 'epToMrp', 'epToPrv', 'euler2Rates', 'euler2ToDcm', 'euler3ToDcm', 'evaluateGimbal', 'evaluateGimbalMany', 'evaluateGimbalMotion', 'evaluateMotion', 'evaluatePrescribedProfile', 'findAngleLimitViolation', 'findLimitViolation', 'findTableLimitViolation', 'gimbalFromMotorStates', 'gimbalStepsInWindow', 'hour2nano', 'hubStep', 'kDcmOrthoTol', 'kEuler2Singular', 'kMaxProfileSegments', 'kPrvSmallAngle', 'kSlerpSmallAngle', 'makePrescribedProfile', 'min2nano', 'motionEndTime', 'motionFromPayload', 'motionPhaseAt', 'motorAnglesForTipTilt', 'mrpCompose', 'mrpRate', 'mrpRelative', 'mrpShadow', 'mrpSwitch', 'mrpToDcm', 'mrpToEp', 'mrpToPrv', 'nano2day', 'nano2hour', 'nano2min', 'nano2sec', 'normalizeColumnName', 'normalizedAxis', 'principalRotationToDcm', 'profileBreakpoints', 'profileSegments', 'prvAdd', 'prvSubtract', 'prvToDcm', 'prvToEp', 'prvToMrp', 'requireInertia', 'requireSequential', 'sec2nano', 'singleAxisDcm', 'slerp', 'stepCountsForTipTilt', 'stepNodeCrossings', 'stepSegment', 'stepsMeeting', 'stopIfCommandedAt', 'tableColumnAliases', 'tableFingerprint', 'tableRateAxis', 'tilde', 'toProfilePayload', 'validateConfig', 'validatePrescribedProfile']
+__all__: list[str] = ['BodyKinematics', 'BodyOutputs', 'ConstantPrescribedSource', 'CouplingMode', 'ExecutionEntry', 'ExtForceTorqueMsg', 'ExtForceTorqueMsgPayload', 'ExtForceTorqueMsgReader', 'ExtForceTorqueMsgRecorder', 'FunctionPrescribedSource', 'GimbalAnglesMsg', 'GimbalAnglesMsgPayload', 'GimbalAnglesMsgReader', 'GimbalAnglesMsgRecorder', 'GimbalKinematics', 'GimbalMotionProfileMsg', 'GimbalMotionProfileMsgPayload', 'GimbalMotionProfileMsgReader', 'GimbalMotionProfileMsgRecorder', 'GimbalMotionState', 'GimbalProfiler', 'GimbalState', 'GimbalStep', 'GimbalTipTiltRefMsg', 'GimbalTipTiltRefMsgPayload', 'GimbalTipTiltRefMsgReader', 'GimbalTipTiltRefMsgRecorder', 'GimbaledThrusterConfig', 'HingedRigidBodyMsg', 'HingedRigidBodyMsgPayload', 'HingedRigidBodyMsgReader', 'HingedRigidBodyMsgRecorder', 'HubAccelerations', 'HubConfig', 'HubDynamics', 'HubDynamicsConfig', 'HubDynamicsMsg', 'HubDynamicsMsgPayload', 'HubDynamicsMsgReader', 'HubDynamicsMsgRecorder', 'HubInputs', 'HubOutputs', 'HubPropagator', 'HubState', 'IntegrationOptions', 'IntegrationStats', 'Limit', 'LookupTable', 'MotionPhase', 'MotionStep', 'MotorPairKinematics', 'MotorStepCommandMsg', 'MotorStepCommandMsgPayload', 'MotorStepCommandMsgReader', 'MotorStepCommandMsgRecorder', 'MotorStepCountsMsg', 'MotorStepCountsMsgPayload', 'MotorStepCountsMsgReader', 'MotorStepCountsMsgRecorder', 'MsgHeader', 'NodeCrossing', 'PlatformKinematics', 'PrescribedBodyConfig', 'PrescribedBodyPorts', 'PrescribedBodyStateMsg', 'PrescribedBodyStateMsgPayload', 'PrescribedBodyStateMsgReader', 'PrescribedBodyStateMsgRecorder', 'PrescribedMotionSource', 'PrescribedRotationMsg', 'PrescribedRotationMsgPayload', 'PrescribedRotationMsgReader', 'PrescribedRotationMsgRecorder', 'PrescribedRotationProfileMsg', 'PrescribedRotationProfileMsgPayload', 'PrescribedRotationProfileMsgReader', 'PrescribedRotationProfileMsgRecorder', 'PrescribedRotationSegmentPayload', 'PrescribedState', 'PrescribedTranslationMsg', 'PrescribedTranslationMsgPayload', 'PrescribedTranslationMsgReader', 'PrescribedTranslationMsgRecorder', 'PrincipalRotation', 'RotationSegment', 'RotationState', 'SCStatesMsg', 'SCStatesMsgPayload', 'SCStatesMsgReader', 'SCStatesMsgRecorder', 'SegmentRotationSource', 'SimBaseClass', 'SmoothMotionParams', 'SmoothPrescribedSource', 'SpacecraftHubDynamics', 'StepController', 'StepCountSolution', 'StepDescription', 'StepRange', 'StepperKinematics', 'StepperMotion', 'StepperMotor', 'StepperMotorMsg', 'StepperMotorMsgPayload', 'StepperMotorMsgReader', 'StepperMotorMsgRecorder', 'StepperMotorProfileMsg', 'StepperMotorProfileMsgPayload', 'StepperMotorProfileMsgReader', 'StepperMotorProfileMsgRecorder', 'StepperParams', 'StepperProfile', 'StepperRun', 'StepperState', 'StopPoint', 'SysModel', 'SysModelTask', 'SysProcess', 'THRArrayCmdForceMsg', 'THRArrayCmdForceMsgPayload', 'THRArrayCmdForceMsgReader', 'THRArrayCmdForceMsgRecorder', 'ThrusterConfig', 'TipTiltLimits', 'accumulatedWork', 'bmatMrp', 'c1', 'c2', 'c3', 'day2nano', 'dcmToEp', 'dcmToEuler2', 'dcmToMrp', 'dcmToPrv', 'describedStep', 'describedSteps', 'energyBalanceResidual', 'epCompose', 'epRelative', 'epToDcm', 'epToMrp', 'epToPrv', 'euler2Rates', 'euler2ToDcm', 'euler3ToDcm', 'evaluateGimbal', 'evaluateGimbalMany', 'evaluateGimbalMotion', 'evaluateMotion', 'evaluatePrescribedProfile', 'findAngleLimitViolation', 'findLimitViolation', 'findTableLimitViolation', 'gimbalFromMotorStates', 'gimbalStepsInWindow', 'hour2nano', 'hubStep', 'kDcmOrthoTol', 'kEuler2Singular', 'kHub', 'kMaxProfileSegments', 'kMaxThrusters', 'kPrvSmallAngle', 'kSlerpSmallAngle', 'makePrescribedProfile', 'mechanicalEnergy', 'min2nano', 'motionEndTime', 'motionFromPayload', 'motionPhaseAt', 'motorAnglesForTipTilt', 'mrpCompose', 'mrpRate', 'mrpRelative', 'mrpShadow', 'mrpSwitch', 'mrpToDcm', 'mrpToEp', 'mrpToPrv', 'nano2day', 'nano2hour', 'nano2min', 'nano2sec', 'normalizeColumnName', 'normalizedAxis', 'principalRotationToDcm', 'profileBreakpoints', 'profileSegments', 'prvAdd', 'prvSubtract', 'prvToDcm', 'prvToEp', 'prvToMrp', 'requireInertia', 'requireSequential', 'sec2nano', 'singleAxisDcm', 'slerp', 'stepCountsForTipTilt', 'stepNodeCrossings', 'stepSegment', 'stepsMeeting', 'stopIfCommandedAt', 'tableColumnAliases', 'tableFingerprint', 'tableRateAxis', 'tilde', 'toProfilePayload', 'validateConfig', 'validatePrescribedProfile']
 class PrincipalRotation:
     def __init__(self, axis: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], angle: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
@@ -2476,6 +2476,30 @@ class HubDynamicsMsgPayload:
     def P_N(self, arg1: typing.Any) -> None:
         ...
     @property
+    def actuatorWork(self) -> float:
+        """
+        [J] work of every joint's actuators since Reset
+        """
+    @actuatorWork.setter
+    def actuatorWork(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def energyBalanceResidual(self) -> float:
+        """
+        [J] energy change minus the work done since Reset
+        """
+    @energyBalanceResidual.setter
+    def energyBalanceResidual(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def externalWork(self) -> float:
+        """
+        [J] work of extForceTorqueInMsg since Reset
+        """
+    @externalWork.setter
+    def externalWork(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def jointPower(self) -> float:
         """
         [W] L . omega_PM_P
@@ -2548,6 +2572,14 @@ class HubDynamicsMsgPayload:
     def orbKineticEnergy(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def potentialEnergy(self) -> float:
+        """
+        [J] gravitational potential energy
+        """
+    @potentialEnergy.setter
+    def potentialEnergy(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def rotKineticEnergy(self) -> float:
         """
         [J] rotational kinetic energy
@@ -2562,6 +2594,14 @@ class HubDynamicsMsgPayload:
         """
     @sigma_PN.setter
     def sigma_PN(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def thrustWork(self) -> float:
+        """
+        [J] work of every thruster since Reset
+        """
+    @thrustWork.setter
+    def thrustWork(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class HubDynamicsMsg:
     """
@@ -2638,7 +2678,7 @@ class HubDynamicsMsgRecorder(SysModel):
     """
     Recorder of a HubDynamicsMsg (a SysModel: add it to a task).
     """
-    _fields: typing.ClassVar[tuple] = ('P_N', 'H_N', 'H_C_N', 'rotKineticEnergy', 'orbKineticEnergy', 'sigma_PN', 'omega_PN_P', 'mountForce_B', 'mountTorque_B', 'mountTorquePntP_P', 'motor1Torque', 'motor2Torque', 'motorPower', 'jointPower')
+    _fields: typing.ClassVar[tuple] = ('P_N', 'H_N', 'H_C_N', 'rotKineticEnergy', 'orbKineticEnergy', 'sigma_PN', 'omega_PN_P', 'mountForce_B', 'mountTorque_B', 'mountTorquePntP_P', 'motor1Torque', 'motor2Torque', 'motorPower', 'jointPower', 'potentialEnergy', 'actuatorWork', 'thrustWork', 'externalWork', 'energyBalanceResidual')
     def __init__(self, msg: HubDynamicsMsg, timeDiff: typing.SupportsInt | typing.SupportsIndex = 0, onChange: bool = False) -> None:
         """
         Same as msg.recorder(timeDiff, onChange).
@@ -2679,6 +2719,21 @@ class HubDynamicsMsgRecorder(SysModel):
     def P_N(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         [kg m/s] total linear momentum, N components (one row per sample)
+        """
+    @property
+    def actuatorWork(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [J] work of every joint's actuators since Reset (one row per sample)
+        """
+    @property
+    def energyBalanceResidual(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [J] energy change minus the work done since Reset (one row per sample)
+        """
+    @property
+    def externalWork(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [J] work of extForceTorqueInMsg since Reset (one row per sample)
         """
     @property
     def inMsg(self) -> HubDynamicsMsgReader:
@@ -2732,6 +2787,11 @@ class HubDynamicsMsgRecorder(SysModel):
         [J] orbital kinetic energy (one row per sample)
         """
     @property
+    def potentialEnergy(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [J] gravitational potential energy (one row per sample)
+        """
+    @property
     def rotKineticEnergy(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         [J] rotational kinetic energy (one row per sample)
@@ -2740,6 +2800,425 @@ class HubDynamicsMsgRecorder(SysModel):
     def sigma_PN(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         [-] MRP of the platform relative to N (one row per sample)
+        """
+    @property
+    def thrustWork(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [J] work of every thruster since Reset (one row per sample)
+        """
+    @property
+    def timeInterval(self) -> int:
+        """
+        [ns] recording interval.
+        """
+class PrescribedBodyStateMsgPayload:
+    """
+    One prescribed body: attitude, rates and the joint reaction on its subtree.
+    """
+    @typing.overload
+    def __init__(self, **kwargs) -> None:
+        """
+        Default payload, then any field=value keywords.
+        """
+    @typing.overload
+    def __init__(self, other: PrescribedBodyStateMsgPayload) -> None:
+        """
+        Copy.
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def actuatorPower(self) -> float:
+        """
+        [W] torque . omega_PM + force . rPrime_PM
+        """
+    @actuatorPower.setter
+    def actuatorPower(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def actuatorTorque(self) -> float:
+        """
+        [N m] jointAxis1_P . torque about P
+        """
+    @actuatorTorque.setter
+    def actuatorTorque(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def actuatorTorque2(self) -> float:
+        """
+        [N m] jointAxis2_P . torque about P
+        """
+    @actuatorTorque2.setter
+    def actuatorTorque2(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def actuatorWork(self) -> float:
+        """
+        [J] integral of actuatorPower since Reset
+        """
+    @actuatorWork.setter
+    def actuatorWork(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def jointForce_M(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [N] joint force on the subtree, M components
+        """
+    @jointForce_M.setter
+    def jointForce_M(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def jointTorque_M(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [N m] joint torque about M, M components
+        """
+    @jointTorque_M.setter
+    def jointTorque_M(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def omegaPrime_PM_P(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [rad/s^2] P-frame derivative
+        """
+    @omegaPrime_PM_P.setter
+    def omegaPrime_PM_P(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def omega_PM_P(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [rad/s] omega of P relative to M, P components
+        """
+    @omega_PM_P.setter
+    def omega_PM_P(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def omega_PN_P(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [rad/s] angular velocity of P, P components
+        """
+    @omega_PN_P.setter
+    def omega_PN_P(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def sigma_PM(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [-] MRP of P relative to M
+        """
+    @sigma_PM.setter
+    def sigma_PM(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def sigma_PN(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [-] MRP of P relative to N
+        """
+    @sigma_PN.setter
+    def sigma_PN(self, arg1: typing.Any) -> None:
+        ...
+class PrescribedBodyStateMsg:
+    """
+    Message carrying a PrescribedBodyStateMsgPayload.
+    """
+    def __init__(self) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def addSubscriber(self) -> PrescribedBodyStateMsgReader:
+        """
+        New stand-alone reader subscribed to this message.
+        """
+    def header(self) -> MsgHeader:
+        ...
+    def isLinked(self) -> bool:
+        ...
+    def isWritten(self) -> bool:
+        ...
+    def read(self) -> PrescribedBodyStateMsgPayload:
+        """
+        Copy of the payload.
+        """
+    def recorder(self, timeDiff: typing.SupportsInt | typing.SupportsIndex = 0, onChange: bool = False) -> PrescribedBodyStateMsgRecorder:
+        """
+        New recorder of this message: every tick at or after each multiple of timeDiff [ns] (0: every tick), or on each change of timeWritten when onChange.
+        """
+    def timeWritten(self) -> int:
+        """
+        [ns] time of the last write.
+        """
+    def write(self, payload: PrescribedBodyStateMsgPayload, time: typing.SupportsInt | typing.SupportsIndex = 0, moduleID: typing.SupportsInt | typing.SupportsIndex = 0) -> PrescribedBodyStateMsg:
+        """
+        Store a copy of payload as written at `time` [ns]; returns this message.
+        """
+class PrescribedBodyStateMsgReader:
+    """
+    Input port reading a PrescribedBodyStateMsg.
+    """
+    def __call__(self) -> PrescribedBodyStateMsgPayload:
+        """
+        Copy of the linked payload.
+        """
+    def __init__(self, owner: SysModel = None, portName: str = 'reader') -> None:
+        """
+        Stand-alone input port; owner and portName name it in errors.
+        """
+    def header(self) -> MsgHeader:
+        ...
+    def isLinked(self) -> bool:
+        ...
+    def isWritten(self) -> bool:
+        ...
+    def recorder(self, timeDiff: typing.SupportsInt | typing.SupportsIndex = 0, onChange: bool = False) -> PrescribedBodyStateMsgRecorder:
+        """
+        New recorder of the message this input is linked to now.
+        """
+    def requireLinked(self) -> None:
+        ...
+    def subscribeTo(self, msg: PrescribedBodyStateMsg) -> None:
+        """
+        Read `msg` from now on (keeps it alive while the reader's module lives).
+        """
+    def timeWritten(self) -> int:
+        """
+        [ns] timeWritten of the linked message.
+        """
+    def unsubscribe(self) -> None:
+        ...
+    @property
+    def portName(self) -> str:
+        ...
+class PrescribedBodyStateMsgRecorder(SysModel):
+    """
+    Recorder of a PrescribedBodyStateMsg (a SysModel: add it to a task).
+    """
+    _fields: typing.ClassVar[tuple] = ('sigma_PN', 'omega_PN_P', 'sigma_PM', 'omega_PM_P', 'omegaPrime_PM_P', 'jointForce_M', 'jointTorque_M', 'actuatorTorque', 'actuatorTorque2', 'actuatorPower', 'actuatorWork')
+    def __init__(self, msg: PrescribedBodyStateMsg, timeDiff: typing.SupportsInt | typing.SupportsIndex = 0, onChange: bool = False) -> None:
+        """
+        Same as msg.recorder(timeDiff, onChange).
+        """
+    def __len__(self) -> int:
+        ...
+    def clear(self) -> None:
+        """
+        Drop every sample.
+        """
+    def sample(self, i: typing.SupportsInt | typing.SupportsIndex) -> PrescribedBodyStateMsgPayload:
+        """
+        Copy of the payload of sample i (negative counts from the end).
+        """
+    def size(self) -> int:
+        ...
+    def times(self) -> numpy.typing.NDArray[numpy.uint64]:
+        """
+        [ns] tick time of each sample (uint64 array).
+        """
+    def timesWritten(self) -> numpy.typing.NDArray[numpy.uint64]:
+        """
+        [ns] the message's timeWritten at each sample (uint64 array).
+        """
+    def updateTimeInterval(self, timeDiff: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def actuatorPower(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [W] torque . omega_PM + force . rPrime_PM (one row per sample)
+        """
+    @property
+    def actuatorTorque(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [N m] jointAxis1_P . torque about P (one row per sample)
+        """
+    @property
+    def actuatorTorque2(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [N m] jointAxis2_P . torque about P (one row per sample)
+        """
+    @property
+    def actuatorWork(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [J] integral of actuatorPower since Reset (one row per sample)
+        """
+    @property
+    def inMsg(self) -> PrescribedBodyStateMsgReader:
+        ...
+    @property
+    def jointForce_M(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [N] joint force on the subtree, M components (one row per sample)
+        """
+    @property
+    def jointTorque_M(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [N m] joint torque about M, M components (one row per sample)
+        """
+    @property
+    def omegaPrime_PM_P(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [rad/s^2] P-frame derivative (one row per sample)
+        """
+    @property
+    def omega_PM_P(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [rad/s] omega of P relative to M, P components (one row per sample)
+        """
+    @property
+    def omega_PN_P(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [rad/s] angular velocity of P, P components (one row per sample)
+        """
+    @property
+    def onChange(self) -> bool:
+        ...
+    @property
+    def sigma_PM(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [-] MRP of P relative to M (one row per sample)
+        """
+    @property
+    def sigma_PN(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [-] MRP of P relative to N (one row per sample)
+        """
+    @property
+    def timeInterval(self) -> int:
+        """
+        [ns] recording interval.
+        """
+class THRArrayCmdForceMsgPayload:
+    """
+    Thruster force commands (Basilisk).
+    """
+    @typing.overload
+    def __init__(self, **kwargs) -> None:
+        """
+        Default payload, then any field=value keywords.
+        """
+    @typing.overload
+    def __init__(self, other: THRArrayCmdForceMsgPayload) -> None:
+        """
+        Copy.
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def thrForce(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [N] force of each thruster
+        """
+    @thrForce.setter
+    def thrForce(self, arg1: typing.Any) -> None:
+        ...
+class THRArrayCmdForceMsg:
+    """
+    Message carrying a THRArrayCmdForceMsgPayload.
+    """
+    def __init__(self) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def addSubscriber(self) -> THRArrayCmdForceMsgReader:
+        """
+        New stand-alone reader subscribed to this message.
+        """
+    def header(self) -> MsgHeader:
+        ...
+    def isLinked(self) -> bool:
+        ...
+    def isWritten(self) -> bool:
+        ...
+    def read(self) -> THRArrayCmdForceMsgPayload:
+        """
+        Copy of the payload.
+        """
+    def recorder(self, timeDiff: typing.SupportsInt | typing.SupportsIndex = 0, onChange: bool = False) -> THRArrayCmdForceMsgRecorder:
+        """
+        New recorder of this message: every tick at or after each multiple of timeDiff [ns] (0: every tick), or on each change of timeWritten when onChange.
+        """
+    def timeWritten(self) -> int:
+        """
+        [ns] time of the last write.
+        """
+    def write(self, payload: THRArrayCmdForceMsgPayload, time: typing.SupportsInt | typing.SupportsIndex = 0, moduleID: typing.SupportsInt | typing.SupportsIndex = 0) -> THRArrayCmdForceMsg:
+        """
+        Store a copy of payload as written at `time` [ns]; returns this message.
+        """
+class THRArrayCmdForceMsgReader:
+    """
+    Input port reading a THRArrayCmdForceMsg.
+    """
+    def __call__(self) -> THRArrayCmdForceMsgPayload:
+        """
+        Copy of the linked payload.
+        """
+    def __init__(self, owner: SysModel = None, portName: str = 'reader') -> None:
+        """
+        Stand-alone input port; owner and portName name it in errors.
+        """
+    def header(self) -> MsgHeader:
+        ...
+    def isLinked(self) -> bool:
+        ...
+    def isWritten(self) -> bool:
+        ...
+    def recorder(self, timeDiff: typing.SupportsInt | typing.SupportsIndex = 0, onChange: bool = False) -> THRArrayCmdForceMsgRecorder:
+        """
+        New recorder of the message this input is linked to now.
+        """
+    def requireLinked(self) -> None:
+        ...
+    def subscribeTo(self, msg: THRArrayCmdForceMsg) -> None:
+        """
+        Read `msg` from now on (keeps it alive while the reader's module lives).
+        """
+    def timeWritten(self) -> int:
+        """
+        [ns] timeWritten of the linked message.
+        """
+    def unsubscribe(self) -> None:
+        ...
+    @property
+    def portName(self) -> str:
+        ...
+class THRArrayCmdForceMsgRecorder(SysModel):
+    """
+    Recorder of a THRArrayCmdForceMsg (a SysModel: add it to a task).
+    """
+    _fields: typing.ClassVar[tuple] = ('thrForce')
+    def __init__(self, msg: THRArrayCmdForceMsg, timeDiff: typing.SupportsInt | typing.SupportsIndex = 0, onChange: bool = False) -> None:
+        """
+        Same as msg.recorder(timeDiff, onChange).
+        """
+    def __len__(self) -> int:
+        ...
+    def clear(self) -> None:
+        """
+        Drop every sample.
+        """
+    def sample(self, i: typing.SupportsInt | typing.SupportsIndex) -> THRArrayCmdForceMsgPayload:
+        """
+        Copy of the payload of sample i (negative counts from the end).
+        """
+    def size(self) -> int:
+        ...
+    def times(self) -> numpy.typing.NDArray[numpy.uint64]:
+        """
+        [ns] tick time of each sample (uint64 array).
+        """
+    def timesWritten(self) -> numpy.typing.NDArray[numpy.uint64]:
+        """
+        [ns] the message's timeWritten at each sample (uint64 array).
+        """
+    def updateTimeInterval(self, timeDiff: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def inMsg(self) -> THRArrayCmdForceMsgReader:
+        ...
+    @property
+    def onChange(self) -> bool:
+        ...
+    @property
+    def thrForce(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [N] force of each thruster (one row per sample)
         """
     @property
     def timeInterval(self) -> int:
@@ -4357,7 +4836,7 @@ class HubConfig:
         ...
 class PrescribedBodyConfig:
     """
-    The prescribed body P.
+    A prescribed body P of the tree; r_MB_B and sigma_MB are relative to the parent's frame (the hub's B, or the parent body's P).
     """
     def __init__(self) -> None:
         ...
@@ -4372,15 +4851,23 @@ class PrescribedBodyConfig:
     @property
     def mass(self) -> float:
         """
-        [kg] platform mass
+        [kg] body mass
         """
     @mass.setter
     def mass(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def parent(self) -> int:
+        """
+        kHub (-1) or the index of an earlier body
+        """
+    @parent.setter
+    def parent(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
     def r_MB_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
-        [m] mount origin relative to B
+        [m] mount origin relative to the parent's origin, parent components
         """
     @r_MB_B.setter
     def r_MB_B(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
@@ -4396,10 +4883,40 @@ class PrescribedBodyConfig:
     @property
     def sigma_MB(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
-        [-] MRP of M relative to B
+        [-] MRP of M relative to the parent's frame
         """
     @sigma_MB.setter
     def sigma_MB(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+        ...
+class ThrusterConfig:
+    """
+    A thruster fixed in the hub (body = kHub) or in a body; its force is HubInputs.thrusterForces[its index].
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def body(self) -> int:
+        """
+        kHub (-1) or a body index
+        """
+    @body.setter
+    def body(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def thrDir_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [-] direction of the force on the spacecraft, the body's components
+        """
+    @thrDir_P.setter
+    def thrDir_P(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+        ...
+    @property
+    def thrLoc_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [m] application point relative to the body's origin, its components
+        """
+    @thrLoc_P.setter
+    def thrLoc_P(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
         ...
 class GimbaledThrusterConfig:
     """
@@ -4433,12 +4950,28 @@ class HubDynamicsConfig:
     def __init__(self) -> None:
         ...
     @property
+    def furtherBodies(self) -> list[PrescribedBodyConfig]:
+        """
+        bodies 1, 2, ... (a list: assign the whole list; parents first)
+        """
+    @furtherBodies.setter
+    def furtherBodies(self, arg0: collections.abc.Sequence[PrescribedBodyConfig]) -> None:
+        ...
+    @property
     def mu(self) -> float:
         """
         [m^3/s^2] gravitational parameter (0: no gravity), on each body's CM
         """
     @mu.setter
     def mu(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def thrusters(self) -> list[ThrusterConfig]:
+        """
+        further thrusters (a list: assign the whole list)
+        """
+    @thrusters.setter
+    def thrusters(self, arg0: collections.abc.Sequence[ThrusterConfig]) -> None:
         ...
 class HubInputs:
     """
@@ -4469,6 +5002,14 @@ class HubInputs:
         """
     @thrust.setter
     def thrust(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def thrusterForces(self) -> list[float]:
+        """
+        [N] forces of HubDynamicsConfig.thrusters (empty: all zero)
+        """
+    @thrusterForces.setter
+    def thrusterForces(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
         ...
     @property
     def torque_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
@@ -4509,6 +5050,22 @@ class HubState:
     def TotalAccumDV_CN_N(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
         ...
     @property
+    def actuatorWork(self) -> list[float]:
+        """
+        [J] per body, the integral of its joint's actuator power
+        """
+    @actuatorWork.setter
+    def actuatorWork(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+    @property
+    def externalWork(self) -> float:
+        """
+        [J] integral of the input force and torque power
+        """
+    @externalWork.setter
+    def externalWork(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def omega_BN_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
         [rad/s]
@@ -4531,6 +5088,14 @@ class HubState:
         """
     @sigma_BN.setter
     def sigma_BN(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+        ...
+    @property
+    def thrustWork(self) -> float:
+        """
+        [J] integral of the thrust power
+        """
+    @thrustWork.setter
+    def thrustWork(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def v_BN_N(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
@@ -4765,15 +5330,75 @@ class FunctionPrescribedSource(PrescribedMotionSource):
     """
     def __init__(self, at: collections.abc.Callable[[float, Limit], PrescribedState], breakpoints: collections.abc.Callable[[float, float], collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]] = None) -> None:
         ...
-class PlatformKinematics:
+class BodyKinematics:
     """
-    Platform relative to B, B components.
+    One body relative to B, B components.
     """
     @property
     def IPntPc_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
         """
         [kg m^2]
         """
+    @property
+    def dcm_BM(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
+        ...
+    @property
+    def dcm_BP(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
+        ...
+    @property
+    def omegaPrime_PB_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [rad/s^2]
+        """
+    @property
+    def omega_PB_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [rad/s]
+        """
+    @property
+    def omega_PM_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [rad/s] joint rotation rate
+        """
+    @property
+    def rPrimePrime_PB_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [m/s^2]
+        """
+    @property
+    def rPrimePrime_PcB_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [m/s^2]
+        """
+    @property
+    def rPrime_PB_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [m/s]
+        """
+    @property
+    def rPrime_PM_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [m/s] joint translation rate
+        """
+    @property
+    def rPrime_PcB_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [m/s]
+        """
+    @property
+    def r_PB_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [m]
+        """
+    @property
+    def r_PcB_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [m]
+        """
+class PlatformKinematics(BodyKinematics):
+    """
+    The tree relative to B: body 0's fields, the system terms, and furtherBodies (B components).
+    """
     @property
     def IScPntBPrime_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
         """
@@ -4790,35 +5415,17 @@ class PlatformKinematics:
         [1/(kg m^2)] inverse of the system inertia about C
         """
     @property
-    def dcm_BP(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
-        ...
+    def furtherBodies(self) -> list[BodyKinematics]:
+        """
+        bodies 1, 2, ...
+        """
     @property
     def hRel_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
-        [kg m^2/s] IPntPc_B omega_PB_B + m_P r_PcB_B x rPrime_PcB_B
-        """
-    @property
-    def omegaPrime_PB_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        """
-        [rad/s^2]
-        """
-    @property
-    def omega_PB_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        """
-        [rad/s]
-        """
-    @property
-    def rPrimePrime_PcB_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        """
-        [m/s^2]
+        [kg m^2/s] sum of IPntPc_B omega_PB_B + m_P r_PcB_B x rPrime_PcB_B
         """
     @property
     def rPrime_CB_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        """
-        [m/s]
-        """
-    @property
-    def rPrime_PcB_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
         [m/s]
         """
@@ -4827,15 +5434,74 @@ class PlatformKinematics:
         """
         [m] system centre of mass
         """
+class BodyOutputs:
+    """
+    One body's outputs; the joint reaction is what the parent exerts on the body's subtree through the joint.
+    """
     @property
-    def r_PB_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+    def actuatorPower(self) -> float:
+        """
+        [W] joint torque . omega_PM + joint force . rPrime_PM
+        """
+    @property
+    def actuatorTorque(self) -> float:
+        """
+        [N m] jointAxis1_P . jointTorquePntP_P
+        """
+    @property
+    def actuatorTorque2(self) -> float:
+        """
+        [N m] jointAxis2_P . jointTorquePntP_P
+        """
+    @property
+    def jointForce_M(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [N] M components
+        """
+    @property
+    def jointTorquePntP_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [N m] about P, P components
+        """
+    @property
+    def jointTorquePower(self) -> float:
+        """
+        [W] actuatorTorque jointRate1 + actuatorTorque2 jointRate2
+        """
+    @property
+    def jointTorque_M(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [N m] about M, M components
+        """
+    @property
+    def omegaPrime_PM_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [rad/s^2]
+        """
+    @property
+    def omega_PM_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [rad/s]
+        """
+    @property
+    def omega_PN_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [rad/s]
+        """
+    @property
+    def r_PM_M(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
         [m]
         """
     @property
-    def r_PcB_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+    def sigma_PM(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
-        [m]
+        [-]
+        """
+    @property
+    def sigma_PN(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [-]
         """
 class HubAccelerations:
     """
@@ -4883,6 +5549,21 @@ class HubOutputs:
     @property
     def accel(self) -> HubAccelerations:
         ...
+    @property
+    def actuatorPower(self) -> float:
+        """
+        [W] sum over the joints
+        """
+    @property
+    def bodies(self) -> list[BodyOutputs]:
+        """
+        per body, 0 included
+        """
+    @property
+    def externalPower(self) -> float:
+        """
+        [W] input force and torque
+        """
     @property
     def jointPower(self) -> float:
         """
@@ -4934,6 +5615,11 @@ class HubOutputs:
         [J]
         """
     @property
+    def potentialEnergy(self) -> float:
+        """
+        [J] gravitational potential energy of the point masses (0 without mu)
+        """
+    @property
     def r_CN_N(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
         [m]
@@ -4954,6 +5640,11 @@ class HubOutputs:
         [N]
         """
     @property
+    def thrustPower(self) -> float:
+        """
+        [W] all thrusters
+        """
+    @property
     def thrustTorque_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
         [N m] about B
@@ -4969,10 +5660,28 @@ class HubDynamics:
     """
     def __init__(self, config: HubDynamicsConfig) -> None:
         ...
+    @typing.overload
     def accelerations(self, state: HubState, prescribed: PrescribedState, inputs: HubInputs = ...) -> HubAccelerations:
         ...
+    @typing.overload
+    def accelerations(self, state: HubState, prescribed: collections.abc.Sequence[PrescribedState], inputs: HubInputs = ...) -> HubAccelerations:
+        """
+        With one prescribed state per body.
+        """
+    def kinematics(self, prescribed: collections.abc.Sequence[PrescribedState]) -> PlatformKinematics:
+        """
+        The tree's kinematics from one prescribed state per body.
+        """
+    def numBodies(self) -> int:
+        ...
+    @typing.overload
     def outputs(self, state: HubState, prescribed: PrescribedState, inputs: HubInputs = ...) -> HubOutputs:
         ...
+    @typing.overload
+    def outputs(self, state: HubState, prescribed: collections.abc.Sequence[PrescribedState], inputs: HubInputs = ...) -> HubOutputs:
+        """
+        With one prescribed state per body.
+        """
     def platformKinematics(self, prescribed: PrescribedState) -> PlatformKinematics:
         ...
     def systemMass(self) -> float:
@@ -5009,17 +5718,35 @@ class HubPropagator:
     """
     def __init__(self, config: HubDynamicsConfig, initial: HubState = ..., t0: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
         ...
+    @typing.overload
     def outputs(self, source: PrescribedMotionSource, inputs: HubInputs = ...) -> HubOutputs:
         """
         Outputs at the current time.
         """
+    @typing.overload
+    def outputs(self, sources: collections.abc.Sequence[PrescribedMotionSource], inputs: HubInputs = ...) -> HubOutputs:
+        """
+        Outputs of the tree at the current time, one source per body.
+        """
+    @typing.overload
     def propagate(self, tEnd: typing.SupportsFloat | typing.SupportsIndex, h: typing.SupportsFloat | typing.SupportsIndex, source: PrescribedMotionSource, inputs: HubInputs = ..., options: IntegrationOptions = ...) -> None:
         """
         Steps of h [s] up to tEnd (the last one lands on tEnd).
         """
+    @typing.overload
+    def propagate(self, tEnd: typing.SupportsFloat | typing.SupportsIndex, h: typing.SupportsFloat | typing.SupportsIndex, sources: collections.abc.Sequence[PrescribedMotionSource], inputs: HubInputs = ..., options: IntegrationOptions = ...) -> None:
+        """
+        The tree, one source per body.
+        """
+    @typing.overload
     def step(self, h: typing.SupportsFloat | typing.SupportsIndex, source: PrescribedMotionSource, inputs: HubInputs = ..., options: IntegrationOptions = ...) -> None:
         """
         One step of h [s].
+        """
+    @typing.overload
+    def step(self, h: typing.SupportsFloat | typing.SupportsIndex, sources: collections.abc.Sequence[PrescribedMotionSource], inputs: HubInputs = ..., options: IntegrationOptions = ...) -> None:
+        """
+        One step of the tree, one source per body.
         """
     @property
     def model(self) -> HubDynamics:
@@ -5104,6 +5831,14 @@ class SpacecraftHubDynamics(SysModel):
         def thrust(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
             ...
         @property
+        def thrusterForces(self) -> list[float]:
+            """
+            [N] forces of dynamics.thrusters without thrArrayCmdForceInMsg (empty: 0)
+            """
+        @thrusterForces.setter
+        def thrusterForces(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+            ...
+        @property
         def v_BN_NInit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
             """
             [m/s]
@@ -5115,6 +5850,11 @@ class SpacecraftHubDynamics(SysModel):
         """
         Read-only copy of the module's state.
         """
+        @property
+        def energyReference(self) -> float:
+            """
+            [J] mechanical energy minus the work at Reset
+            """
         @property
         def hub(self) -> HubState:
             ...
@@ -5138,6 +5878,16 @@ class SpacecraftHubDynamics(SysModel):
     config: SpacecraftHubDynamics.Config
     def __init__(self) -> None:
         ...
+    def addPrescribedBody(self, body: PrescribedBodyConfig) -> int:
+        """
+        Append a body (before Reset) with its own ports; returns its index (1, 2, ...).
+        """
+    def body(self, i: typing.SupportsInt | typing.SupportsIndex) -> PrescribedBodyPorts:
+        """
+        Ports of further body i (1 <= i < numBodies()).
+        """
+    def numBodies(self) -> int:
+        ...
     @property
     def extForceTorqueInMsg(self) -> ExtForceTorqueMsgReader:
         ...
@@ -5150,6 +5900,11 @@ class SpacecraftHubDynamics(SysModel):
     @property
     def model(self) -> HubDynamics:
         ...
+    @property
+    def prescribedBodyOutMsg(self) -> PrescribedBodyStateMsg:
+        """
+        body 0's state and joint
+        """
     @property
     def prescribedRotationInMsg(self) -> PrescribedRotationMsgReader:
         ...
@@ -5165,6 +5920,31 @@ class SpacecraftHubDynamics(SysModel):
     @property
     def state(self) -> SpacecraftHubDynamics.State:
         ...
+    @property
+    def thrArrayCmdForceInMsg(self) -> THRArrayCmdForceMsgReader:
+        """
+        thrForce[i]: force of config.dynamics.thrusters[i]
+        """
+class PrescribedBodyPorts:
+    """
+    Ports of a further body of SpacecraftHubDynamics.
+    """
+    @property
+    def prescribedBodyOutMsg(self) -> PrescribedBodyStateMsg:
+        ...
+    @property
+    def prescribedRotationInMsg(self) -> PrescribedRotationMsgReader:
+        ...
+    @property
+    def prescribedRotationProfileInMsg(self) -> PrescribedRotationProfileMsgReader:
+        ...
+    @property
+    def prescribedTranslationInMsg(self) -> PrescribedTranslationMsgReader:
+        ...
+def accumulatedWork(state: HubState) -> float:
+    """
+    [J] sum of actuatorWork + thrustWork + externalWork.
+    """
 def bmatMrp(sigma: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
     """
     [B(sigma)] of MRP kinematics.
@@ -5205,6 +5985,10 @@ def describedStep(motion: StepperMotion, k: typing.SupportsInt | typing.Supports
     ...
 def describedSteps(motion: StepperMotion) -> int:
     ...
+def energyBalanceResidual(outputs0: HubOutputs, state0: HubState, outputs1: HubOutputs, state1: HubState) -> float:
+    """
+    [J] (E1 - E0) - (W1 - W0) between two instants of one run.
+    """
 def epCompose(beta_FB: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], beta_BN: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
     """
     EP of [FB][BN].
@@ -5273,12 +6057,22 @@ def hour2nano(hours: typing.SupportsFloat | typing.SupportsIndex) -> int:
     """
     [h] -> [ns], exactly rounded.
     """
+@typing.overload
 def hubStep(model: HubDynamics, state: HubState, t0: typing.SupportsFloat | typing.SupportsIndex, t1: typing.SupportsFloat | typing.SupportsIndex, source: PrescribedMotionSource, inputs: HubInputs = ..., options: IntegrationOptions = ...) -> tuple[HubState, IntegrationStats]:
     """
     One RK4 step (split at the source's breakpoints): returns (state, stats).
     """
+@typing.overload
+def hubStep(model: HubDynamics, state: HubState, t0: typing.SupportsFloat | typing.SupportsIndex, t1: typing.SupportsFloat | typing.SupportsIndex, sources: collections.abc.Sequence[PrescribedMotionSource], inputs: HubInputs = ..., options: IntegrationOptions = ...) -> tuple[HubState, IntegrationStats]:
+    """
+    One RK4 step of the tree, one source per body: returns (state, stats).
+    """
 def makePrescribedProfile(segments: collections.abc.Sequence[RotationSegment], validFrom_ns: typing.SupportsInt | typing.SupportsIndex, validUntil_ns: typing.SupportsInt | typing.SupportsIndex, dcm_PM_start: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 3]"]) -> PrescribedRotationProfileMsgPayload:
     ...
+def mechanicalEnergy(outputs: HubOutputs) -> float:
+    """
+    [J] rotKineticEnergy + orbKineticEnergy + potentialEnergy.
+    """
 def min2nano(minutes: typing.SupportsFloat | typing.SupportsIndex) -> int:
     """
     [min] -> [ns], exactly rounded.
@@ -5423,6 +6217,8 @@ def validatePrescribedProfile(profile: PrescribedRotationProfileMsgPayload, name
     ...
 kDcmOrthoTol: float = 1e-09
 kEuler2Singular: float = 1e-12
+kHub: int = -1
 kMaxProfileSegments: int = 64
+kMaxThrusters: int = 36
 kPrvSmallAngle: float = 1e-08
 kSlerpSmallAngle: float = 1e-10
