@@ -205,9 +205,15 @@ def tree_config(n):
     return cfg
 
 
-def tree_sources(n):
+def tree_sources(n, constant=False):
+    """Smooth motions, or (constant) each body held at a rotated attitude: the dynamics' own cost
+    without the source's."""
     out = []
     for i in range(n):
+        if constant:
+            out.append(gk.ConstantPrescribedSource(gk.PrescribedState(
+                sigma_PM=[0.05 * i, 0.1, -0.02], omega_PM_P=[0.01, 0.02 * i, 0.0])))
+            continue
         sm = gk.SmoothMotionParams()
         sm.axis1, sm.amplitude1, sm.frequency1 = [1.0, 0.0, 0.0], 0.2 + 0.01 * i, 0.7 + 0.05 * i
         sm.axis2, sm.amplitude2, sm.frequency2 = [0.0, 1.0, 0.0], 0.1, 1.1
@@ -215,13 +221,13 @@ def tree_sources(n):
     return out
 
 
-def bench_tree(counts, seconds, repeats):
+def bench_tree(counts, seconds, repeats, constant=False):
     """Best time per RK4 step [s] for each body count (repeats interleaved)."""
     best = {n: math.inf for n in counts}
     steps = round(seconds / 0.01)
     for _ in range(repeats):
         for n in counts:
-            sources = tree_sources(n)
+            sources = tree_sources(n, constant)
             prop = gk.HubPropagator(tree_config(n), initial_state())
             start = time.perf_counter()
             prop.propagate(seconds, 0.01, sources)
@@ -263,12 +269,16 @@ def main():
     print()
     counts = (1, 2, 4, 8, 16)
     tree = bench_tree(counts, 20.0, repeats)
-    print("| tree, N bodies (smooth motions, 20 s at 10 ms) | per RK4 step [us] |")
-    print("|---|---|")
+    held = bench_tree(counts, 20.0, repeats, constant=True)
+    print("| tree, N bodies, 20 s at 10 ms | per RK4 step, smooth motions [us] "
+          "| per RK4 step, constant sources [us] |")
+    print("|---|---|---|")
     for n in counts:
-        print(f"| N = {n} | {tree[n] * 1e6:.2f} |")
-    slope = np.polyfit(np.array(counts, float), np.array([tree[n] for n in counts]), 1)[0]
-    print(f"| slope per further body | {slope * 1e6:.3f} |")
+        print(f"| N = {n} | {tree[n] * 1e6:.2f} | {held[n] * 1e6:.2f} |")
+    x = np.array(counts, float)
+    slope = np.polyfit(x, np.array([tree[n] for n in counts]), 1)[0]
+    slope_held = np.polyfit(x, np.array([held[n] for n in counts]), 1)[0]
+    print(f"| slope per further body | {slope * 1e6:.3f} | {slope_held * 1e6:.3f} |")
 
 
 if __name__ == "__main__":

@@ -387,11 +387,12 @@ struct SourceSpan {
   const PrescribedMotionSource& operator[](std::size_t i) const { return *data[i]; }
 };
 
-//! The vector hubStep integrates: the hub's state, thrustWork and externalWork (23 entries, fixed
-//! size), and in kSampled each body's sigma_PM (3 entries per body). The bodies' actuator work,
-//! which nothing depends on, is summed with the RK4 weights beside it (the same arithmetic).
+//! The vector hubStep integrates: the hub's state, thrustWork, externalWork and in kSampled body
+//! 0's sigma_PM (26 entries, fixed size), and in kSampled the further bodies' sigma_PM (3 entries
+//! per body). The bodies' actuator work, which nothing depends on, is summed with the RK4
+//! weights beside it (the same arithmetic).
 struct HubStepVector {
-  Eigen::Matrix<double, 23, 1> hub{Eigen::Matrix<double, 23, 1>::Zero()};
+  Eigen::Matrix<double, 26, 1> hub{Eigen::Matrix<double, 26, 1>::Zero()};
   Eigen::VectorXd bodies{};
 };
 

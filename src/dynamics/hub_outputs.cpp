@@ -29,7 +29,7 @@ class Scratch {
 
  private:
   static constexpr std::size_t kInline = 8;
-  T inline_[kInline]{};
+  T inline_[kInline];  // written before read: no initialisation
   std::vector<T> heap_{};
   T* data_{inline_};
 };

@@ -36,11 +36,21 @@ namespace {
 constexpr int kThrustWorkSlot = 21;
 constexpr int kExternalWorkSlot = 22;
 
-Eigen::Index sigmaSlot(std::size_t i) { return static_cast<Eigen::Index>(3 * i); }
+constexpr int kSigma0Slot = 23;
+
+// Body i's integrated sigma_PM (kSampled): body 0's in the fixed part, the others' in bodies.
+Eigen::Ref<Vec3> sigmaOf(HubStepVector& v, std::size_t i) {
+  if (i == 0) return v.hub.segment<3>(kSigma0Slot);
+  return v.bodies.segment<3>(static_cast<Eigen::Index>(3 * (i - 1)));
+}
+Vec3 sigmaOf(const HubStepVector& v, std::size_t i) {
+  if (i == 0) return v.hub.segment<3>(kSigma0Slot);
+  return v.bodies.segment<3>(static_cast<Eigen::Index>(3 * (i - 1)));
+}
 
 void pack(const HubState& x, std::size_t n, bool sampled, HubStepVector& v,
           std::vector<double>& work) {
-  const auto size = static_cast<Eigen::Index>(sampled ? 3 * n : 0);
+  const auto size = static_cast<Eigen::Index>(sampled ? 3 * (n - 1) : 0);
   if (v.bodies.size() != size) v.bodies.resize(size);
   v.hub.segment<3>(0) = x.r_BN_N;
   v.hub.segment<3>(3) = x.v_BN_N;
@@ -51,6 +61,7 @@ void pack(const HubState& x, std::size_t n, bool sampled, HubStepVector& v,
   v.hub.segment<3>(18) = x.TotalAccumDV_BN_B;
   v.hub(kThrustWorkSlot) = x.thrustWork;
   v.hub(kExternalWorkSlot) = x.externalWork;
+  v.hub.segment<3>(kSigma0Slot).setZero();
   if (work.size() != n) work.resize(n);
   for (std::size_t i = 0; i < n; ++i) work[i] = x.actuatorWork.empty() ? 0.0 : x.actuatorWork[i];
 }
@@ -157,7 +168,7 @@ void hubStepImpl(const HubDynamics& model, HubState& x, double t0, double t1, So
   HubStepVector& v = ws.x;
   pack(x, n, !exact, v, ws.work);
   if (!exact) {
-    for (std::size_t i = 0; i < n; ++i) v.bodies.segment<3>(sigmaSlot(i)) = ws.held[i].sigma_PM;
+    for (std::size_t i = 0; i < n; ++i) sigmaOf(v, i) = ws.held[i].sigma_PM;
   }
   for (HubStepVector* k : {&ws.xi, &ws.k1, &ws.k2, &ws.k3, &ws.k4}) {
     if (k->bodies.size() != v.bodies.size()) k->bodies.resize(v.bodies.size());
@@ -170,8 +181,8 @@ void hubStepImpl(const HubDynamics& model, HubState& x, double t0, double t1, So
   for (std::size_t s = 0; s + 1 < knots.size(); ++s) {
     const double ta = knots[s], tb = knots[s + 1], h = tb - ta;
     auto f = [&](int i, const HubStepVector& xs, HubStepVector& ds) {
-      const Eigen::Matrix<double, 23, 1>& xi = xs.hub;
-      Eigen::Matrix<double, 23, 1>& d = ds.hub;
+      const Eigen::Matrix<double, 26, 1>& xi = xs.hub;
+      Eigen::Matrix<double, 26, 1>& d = ds.hub;
       const double c = kRk4Tableau.c[static_cast<std::size_t>(i)];
       const double t = c == 0.0 ? ta : (c == 1.0 ? tb : ta + c * h);
       const Limit side = c == 1.0 ? Limit::kLeft : Limit::kRight;
@@ -196,7 +207,7 @@ void hubStepImpl(const HubDynamics& model, HubState& x, double t0, double t1, So
         for (std::size_t b = 0; b < n; ++b) {
           const PrescribedState& held = ws.held[b];
           PrescribedState& p = m.p[b];
-          p.sigma_PM = xs.bodies.segment<3>(sigmaSlot(b));
+          p.sigma_PM = sigmaOf(xs, b);
           p.dcm_PM = kernels::mrpToDcm(p.sigma_PM);
           p.omega_PM_P = held.omega_PM_P + tau * held.omegaPrime_PM_P;
           p.r_PM_M =
@@ -234,9 +245,10 @@ void hubStepImpl(const HubDynamics& model, HubState& x, double t0, double t1, So
       d.segment<3>(18) = a.rDDot_BN_B - a.forceGravity_B * invMSc;
       d(kThrustWorkSlot) = thrustPower;
       d(kExternalWorkSlot) = externalPower;
+      if (exact) d.segment<3>(kSigma0Slot).setZero();
       if (!exact) {
         for (std::size_t b = 0; b < n; ++b) {
-          ds.bodies.segment<3>(sigmaSlot(b)) = kernels::mrpRate(m.p[b].sigma_PM, m.p[b].omega_PM_P);
+          sigmaOf(ds, b) = kernels::mrpRate(m.p[b].sigma_PM, m.p[b].omega_PM_P);
         }
       }
       // One sum tests every entry; when it is not finite, name the cause: overflow inside the
