@@ -112,8 +112,15 @@ def _run(args: argparse.Namespace) -> int:
               f"tilt {d['tilt_deg'][-1]:.6f} deg")
         if res.residual_deg is not None:
             print(f"  pointing residual of the whole-step command: {res.residual_deg:.6g} deg")
-        print(f"  momentum drift: max|P_N - P_N(0)| = {res.max_drift['P_N']:.3g} kg m/s, "
-              f"max|H_N - H_N(0)| = {res.max_drift['H_N']:.3g} kg m^2/s")
+        print(f"  momentum change: max|P_N - P_N(0)| = {res.max_drift['P_N']:.3g} kg m/s, "
+              f"max|H_N - H_N(0)| = {res.max_drift['H_N']:.3g} kg m^2/s (a drift without "
+              "thrust, gravity or external loads)")
+        residual = float(np.max(np.abs(d["energy_balance_residual_J"])))
+        print(f"  energy balance: actuator work {d['actuator_work_J'][-1]:.6g} J at the end, "
+              f"max|residual| = {residual:.3g} J")
+        for name in res.body_names:
+            print(f"  body {name}: peak actuator torque "
+                  f"{float(np.max(np.abs(d[f'{name}_actuator_torque_Nm']))):.4g} N m")
         print(f"output written to {args.out}/: " + ", ".join(p.name for p in res.files))
     return 0
 

@@ -39,9 +39,9 @@ class OutputError(ValueError):
 
 
 def _figure_names() -> tuple[str, ...]:
-    from .plots import FIGURE_STEMS
+    from .plots import FIGURE_STEMS, TREE_FIGURE_STEMS
 
-    return tuple(f"{stem}.png" for stem in FIGURE_STEMS)
+    return tuple(f"{stem}.png" for stem in FIGURE_STEMS + TREE_FIGURE_STEMS)
 
 
 #: Every file name a run may write into its output folder.

@@ -10,12 +10,14 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["make_figures", "save_all", "FIGURE_STEMS"]
+__all__ = ["make_figures", "save_all", "FIGURE_STEMS", "TREE_FIGURE_STEMS", "fig_bodies"]
 
 #: File stems of the figures make_figures returns (the PNG files of an output folder).
 FIGURE_STEMS = ("fig7_motor_angles", "fig8_prescribed_states", "fig9a_tip_tilt",
                 "fig9b_thrust_direction", "fig10_orientations", "hub_attitude_rate",
                 "momentum_drift", "motor_torques")
+#: Figures only a tree of bodies has (scenario_figures adds them).
+TREE_FIGURE_STEMS = ("bodies",)
 
 
 def _plt():

@@ -78,6 +78,7 @@ class ScenarioResult:
     rows: int = 0  #: rows of states.csv (every row, also when data holds fewer)
     data_stride: int = 1  #: data holds every data_stride-th row and the last
     max_drift: dict[str, float] = field(default_factory=dict)  #: max |P_N - P_N(0)|, |H_N - ...|
+    body_names: tuple[str, ...] = ()  #: bodies with <name>_* columns (a tree run; else none)
 
 
 def resolve_table_path(cfg: ScenarioConfig) -> str:
@@ -377,7 +378,8 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
         return {name: d[name] for name in names}
 
     # Single-axis commands: written before the first tick at or after their start.
-    events = sorted((ch.start_ns, ch.write_command) for ch in drives.values())
+    events = sorted(((ch.start_ns, ch.write_command) for ch in drives.values()),
+                    key=lambda e: e[0])
     stride = -(-est.rows // MAX_KEPT_ROWS) if folder is not None else 1
     stream = StatesStream(folder.path("states.csv") if folder is not None else None, names,
                           stride=stride)
@@ -440,7 +442,8 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
     result = ScenarioResult(data=data, resolved=resolved, table=table, motion_end_s=motion_end,
                             steps=(int(steps[0]), int(steps[1])), residual_deg=residual_deg,
                             wall_time_s=wall, rows=stream.rows, data_stride=stride,
-                            max_drift=dict(stream.max_drift))
+                            max_drift=dict(stream.max_drift),
+                            body_names=tuple(b.name for b in full.bodies) if tree else ())
     if folder is not None:
         header = (f"Every value used by this run (gimbalkit {_version()}); run it again with\n"
                   f"  gimbalkit run {folder.target / 'config.resolved.toml'} --out DIR")

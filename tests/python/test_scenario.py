@@ -301,33 +301,20 @@ def test_module_warnings_reach_the_run_warning_sink_once_formatted():
     assert [str(w.message) for w in other] == ["something else"]  # passed on unchanged
 
 
+
 @pytest.mark.parametrize("extra, where", [
     ('[[body]]\nname = "array"\nmass_kg = 5.0\ninertia_kg_m2 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], '
      '[0.0, 0.0, 1.0]]\ndrive = "fixed"\n', ":3: [[body]] entry 'array'"),
     ('[[thruster]]\nbody = "hub"\nthrust_N = 1.0\nlocation_P_m = [0.0, 0.0, 0.0]\n'
      'direction_P = [0.0, 0.0, 1.0]\n', ":3: [[thruster]] entries"),
 ])
-def test_a_tree_beyond_the_shorthand_is_refused_not_run_with_bodies_left_out(tmp_path, extra,
-                                                                             where):
+def test_a_campaign_refuses_a_tree_base_naming_its_first_extra_entry(tmp_path, extra, where):
     from gimbalkit.campaign import CampaignError, load_campaign
-    from gimbalkit.config import ConfigError
 
     p = tmp_path / "tree.toml"
     p.write_text('[platform]\nmass_kg = 50.0\n' + extra)
-    out = tmp_path / "out"
-    with pytest.raises(ConfigError, match=where.replace("[", r"\[").replace("]", r"\]")):
-        run_scenario(p, out, plots=False, quiet=True)
-    assert not out.exists()
     camp = tmp_path / "c.toml"
     camp.write_text(f'[campaign]\nbase = "{p}"\nruns = 2\nseed = 1\n')
-    with pytest.raises(CampaignError, match="not run yet"):
+    with pytest.raises(CampaignError, match=where.replace("[", r"\[").replace("]", r"\]")
+                       + ".*not yet as Monte Carlo campaigns"):
         load_campaign(camp)
-
-
-def test_the_shipped_tree_example_parses_and_is_refused_by_the_run(tmp_path):
-    from gimbalkit.config import ConfigError
-
-    root = Path(__file__).resolve().parents[2]
-    with pytest.raises(ConfigError, match="twoArraysAndGimbaledBoom.toml:[0-9]+: .*not run yet"):
-        run_scenario(root / "scenarios" / "twoArraysAndGimbaledBoom.toml", tmp_path / "o",
-                     plots=False, quiet=True)

@@ -29,6 +29,7 @@ drive = "gimbal"
 [body.motors]
 step_angle_deg = 0.5
 max_accel_deg_s2 = 2.0
+initial_angles_deg = [10.0, 10.0]
 [body.command]
 steps = [6, -4]
 [body.gimbal]
@@ -45,6 +46,7 @@ sigma_MB = [0.05, -0.1, 0.2]
 [motors]
 step_angle_deg = 0.5
 max_accel_deg_s2 = 2.0
+initial_angles_deg = [10.0, 10.0]
 [command]
 steps = [6, -4]
 [thruster]
@@ -143,8 +145,10 @@ def test_arrays_on_a_gimbaled_boom_in_orbit_start_late_and_balance_energy(tmp_pa
     assert d["tip_theta_deg"][-1] == pytest.approx(-8 * 1.8 / 20.0, abs=1e-9)
     work = np.max(np.abs(d["actuator_work_J"]))
     assert work > 0.0
-    assert np.max(np.abs(d["energy_balance_residual_J"])) <= kTolEnergy * max(
-        work, np.max(np.abs(d["rotKineticEnergy_J"])))
+    # In orbit the residual is the round-off of the orbital energy (~2e10 J here), so it is
+    # measured against the energies taking part.
+    energy = float(np.max(d["orbKineticEnergy_J"] + d["rotKineticEnergy_J"]))
+    assert np.max(np.abs(d["energy_balance_residual_J"])) <= kTolEnergy * energy
 
 
 def test_a_free_tree_conserves_momentum(tmp_path):
@@ -163,12 +167,14 @@ def test_a_free_tree_conserves_momentum(tmp_path):
     assert r.max_drift["P_N"] <= kTolMomentum * p_exchanged
 
 
-@pytest.mark.parametrize("extra, line, text", [
-    (PLATFORM.replace('"platform"', '"second"'), 27, "second gimbal body"),
-    (ARRAY.format(name="wing", parent="hub", steps=2, start=0.05), 33, "multiple of"),
+@pytest.mark.parametrize("extra, marker, text", [
+    (PLATFORM.replace('"platform"', '"second"'), 'drive = "gimbal"', "second gimbal body"),
+    (ARRAY.format(name="wing", parent="hub", steps=2, start=0.05), "start_time_s", "multiple of"),
 ])
-def test_what_a_run_needs_beyond_a_valid_tree_is_a_config_error(tmp_path, extra, line, text):
+def test_what_a_run_needs_beyond_a_valid_tree_is_a_config_error(tmp_path, extra, marker, text):
     p = write(tmp_path, PLATFORM + extra)
+    lines = p.read_text().splitlines()
+    line = max(n for n, l in enumerate(lines, start=1) if l.startswith(marker))  # the entry's
     with pytest.raises(ConfigError, match=rf"tree.toml:{line}: .*{text}"):
         run_scenario(p, tmp_path / "o", plots=False)
     assert not (tmp_path / "o").exists()
@@ -185,3 +191,15 @@ def test_a_tree_without_a_gimbal_body_is_refused(tmp_path):
     text = ARRAY.format(name="wing", parent="hub", steps=2, start=0.0)
     with pytest.raises(ConfigError, match="no gimbal body"):
         run_scenario(write(tmp_path, text), None, plots=False)
+
+
+def test_the_scenario_script_runs_headless(tmp_path):
+    import importlib.util
+
+    path = ROOT / "scenarios" / "scenarioTwoArraysAndGimbaledBoom.py"
+    spec = importlib.util.spec_from_file_location("scenarioTwoArraysAndGimbaledBoom", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    data, figures = module.run(show_plots=False, out_dir=str(tmp_path / "out"))
+    assert "bodies" in figures and (tmp_path / "out" / "bodies.png").is_file()
+    assert data["array_plus_y_theta_deg"][-1] == pytest.approx(18.0, abs=1e-9)
