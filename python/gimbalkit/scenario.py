@@ -35,8 +35,8 @@ from .output import MANIFEST_NAME, OutputFolder
 from .stream import StatesStream
 from .tables import defaultTablePath
 from .tree import (SingleAxisChain, body_ports, build_single_axis, chain_view, check_tree,
-                   column_names, configure_tree, gimbal_index, gimbal_torque_columns, is_tree,
-                   tree_columns)
+                   column_names, configure_tree, explain_body_error, gimbal_index,
+                   gimbal_torque_columns, is_tree, tree_columns)
 
 __all__ = ["CSV_COLUMNS", "EXTRA_COLUMNS", "ScenarioResult", "run_scenario", "resolve_table_path",
            "MAX_KEPT_ROWS",
@@ -399,7 +399,7 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
             with _module_warnings(warn):
                 sim.InitializeSimulation()
         except (ValueError, RuntimeError, OverflowError, FloatingPointError) as exc:
-            raise _explain(cfg, exc, 0.0) from None
+            raise _explain(cfg, exc, 0.0, full if tree else None) from None
         while events and events[0][0] == 0:
             events.pop(0)[1]()
         while True:
@@ -413,7 +413,7 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
                     sim.ExecuteSimulation()
                     sim_seconds += time.perf_counter() - t_sim
             except (ValueError, RuntimeError, OverflowError, FloatingPointError) as exc:
-                raise _explain(cfg, exc, t_ns * 1e-9) from None
+                raise _explain(cfg, exc, t_ns * 1e-9, full if tree else None) from None
             stream.add(columns(recs), on_bad=lambda name, t: _not_finite(cfg, name, t))
             for rec in recs.values():
                 rec.clear()
@@ -496,9 +496,15 @@ def _module_warnings(warn: Callable[[str], None]):
             warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
 
 
-def _explain(cfg: ScenarioConfig, exc: BaseException, t_s: float) -> BaseException:
+def _explain(cfg: ScenarioConfig, exc: BaseException, t_s: float,
+             tree_of: ScenarioConfig | None = None) -> BaseException:
     """A runtime error in the config's terms: limits and divergence as the user wrote them
-    (config.explain_run_error), else the failing part and the keys driving it."""
+    (config.explain_run_error), a single-axis body's modules by its [[body]] entry, else the
+    failing part and the keys driving it."""
+    if tree_of is not None:
+        explained = explain_body_error(tree_of, exc, t_s)
+        if explained is not None:
+            return explained
     explained = explain_run_error(cfg, exc) if isinstance(exc, Exception) else exc
     return explained if explained is not exc else explain_runtime_error(exc, cfg, t_s)
 

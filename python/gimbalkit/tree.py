@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 
@@ -18,7 +18,8 @@ from . import _core as gk
 from .config import ConfigError, ScenarioConfig
 
 __all__ = ["is_tree", "gimbal_index", "check_tree", "chain_view", "configure_tree",
-           "SingleAxisChain", "build_single_axis", "body_ports", "tree_columns", "column_names"]
+           "SingleAxisChain", "build_single_axis", "body_ports", "tree_columns", "column_names",
+           "explain_body_error", "gimbal_torque_columns"]
 
 
 def is_tree(cfg: ScenarioConfig) -> bool:
@@ -214,4 +215,15 @@ def gimbal_torque_columns(recs: dict, g: int) -> dict[str, np.ndarray]:
             "joint_power_W": np.asarray(r.actuatorPower)}
 
 
-Event = tuple[int, Callable[[], None]]
+def explain_body_error(cfg: ScenarioConfig, exc: BaseException, t_s: float):
+    """A runtime error of a single-axis body's motor or drive (ModelTag "<name>Motor",
+    "<name>Drive") as a ScenarioRunError naming that [[body]] entry's line; None otherwise."""
+    from .checks import ScenarioRunError
+
+    msg = str(exc)
+    for i, b in enumerate(cfg.bodies):
+        if b.drive == "single_axis" and (f"'{b.name}Motor'" in msg or f"'{b.name}Drive'" in msg):
+            return ScenarioRunError(f"{cfg.where(cfg.body_address(i))}: body {b.name!r} "
+                                    f"(drive = \"single_axis\") failed at t = {t_s:g} s: check "
+                                    f"its keys (detail: {msg})")
+    return None

@@ -203,3 +203,16 @@ def test_the_scenario_script_runs_headless(tmp_path):
     data, figures = module.run(show_plots=False, out_dir=str(tmp_path / "out"))
     assert "bodies" in figures and (tmp_path / "out" / "bodies.png").is_file()
     assert data["array_plus_y_theta_deg"][-1] == pytest.approx(18.0, abs=1e-9)
+
+
+def test_a_single_axis_failure_names_its_body_entry(tmp_path):
+    from gimbalkit.checks import ScenarioRunError
+
+    # 1 ms steps: one profiler window (0.11 s) would need more segments than a profile holds.
+    text = PLATFORM + ARRAY.format(name="wing", parent="hub", steps=200, start=0.0).replace(
+        "step_time_s = 0.25", "step_time_s = 0.001")
+    p = write(tmp_path, text)
+    lines = p.read_text().splitlines()
+    line = max(n for n, l in enumerate(lines, start=1) if l == "[[body]]")
+    with pytest.raises(ScenarioRunError, match=rf"tree.toml:{line}: body 'wing'"):
+        run_scenario(p, None, plots=False)
