@@ -24,7 +24,7 @@ struct ScaledStepVector {
 inline ScaledStepVector operator*(double s, const HubStepVector& v) { return {s, &v}; }
 inline HubStepVector& operator+=(HubStepVector& x, const ScaledStepVector& y) {
   x.hub += y.s * y.v->hub;
-  x.bodies += y.s * y.v->bodies;
+  if (x.bodies.size() != 0) x.bodies += y.s * y.v->bodies;  // empty in kExact
   return x;
 }
 

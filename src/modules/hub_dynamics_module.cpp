@@ -41,6 +41,53 @@ bool sameList(const std::vector<T>& a, const std::vector<T>& b, Eq eq) {
   return true;
 }
 
+// The cheap per-update test that config is still the one used at Reset: the bytes of every field
+// compared in a few contiguous runs of members without padding between them (each run's length is
+// checked against the sum of its members' sizes; a layout with padding returns false, and the
+// caller then compares values). Bitwise equal implies equal for NaN-free values (a config that
+// passed Reset has none); a bitwise difference (e.g. -0.0 for 0.0) falls back to operator==.
+bool sameBytes(const void* a, const void* b, std::size_t n) { return std::memcmp(a, b, n) == 0; }
+
+template <typename T, typename U>
+std::size_t span(const T& first, const U& last) {
+  return static_cast<std::size_t>(reinterpret_cast<const char*>(&last) + sizeof(U) -
+                                  reinterpret_cast<const char*>(&first));
+}
+
+bool sameBits(const PrescribedBodyConfig& a, const PrescribedBodyConfig& b) {
+  constexpr std::size_t kRun = sizeof(double) + sizeof(Mat3) + 3 * sizeof(Vec3) + sizeof(int);
+  return span(a.mass, a.parent) == kRun && sameBytes(&a.mass, &b.mass, kRun);
+}
+
+bool sameBits(const ThrusterConfig& a, const ThrusterConfig& b) {
+  constexpr std::size_t kRun = 2 * sizeof(Vec3);
+  return a.body == b.body && span(a.thrLoc_P, a.thrDir_P) == kRun &&
+         sameBytes(&a.thrLoc_P, &b.thrLoc_P, kRun);
+}
+
+bool sameBits(const SpacecraftHubDynamics::Config& a, const SpacecraftHubDynamics::Config& b) {
+  const HubDynamicsConfig &x = a.dynamics, &y = b.dynamics;
+  constexpr std::size_t kHubRun =
+      sizeof(HubConfig) + sizeof(double) + sizeof(Mat3) + 3 * sizeof(Vec3) + sizeof(int);
+  constexpr std::size_t kThrusterRun = 2 * sizeof(Vec3);
+  constexpr std::size_t kInitRun = sizeof(double) + 6 * sizeof(Vec3);
+  static_assert(sizeof(HubConfig) == sizeof(double) + sizeof(Mat3) + sizeof(Vec3));
+  auto bodies = [](const PrescribedBodyConfig& u, const PrescribedBodyConfig& v) {
+    return sameBits(u, v);
+  };
+  auto thrusters = [](const ThrusterConfig& u, const ThrusterConfig& v) { return sameBits(u, v); };
+  return span(x.hub, x.prescribed.parent) == kHubRun && sameBytes(&x.hub, &y.hub, kHubRun) &&
+         span(x.thruster.thrLoc_P, x.thruster.thrDir_P) == kThrusterRun &&
+         sameBytes(&x.thruster.thrLoc_P, &y.thruster.thrLoc_P, kThrusterRun) &&
+         sameBytes(&x.mu, &y.mu, sizeof(double)) && a.couplingMode == b.couplingMode &&
+         span(a.thrust, a.r_PM_M) == kInitRun && sameBytes(&a.thrust, &b.thrust, kInitRun) &&
+         a.gimbalTable == b.gimbalTable && sameList(x.furtherBodies, y.furtherBodies, bodies) &&
+         sameList(x.thrusters, y.thrusters, thrusters) &&
+         a.thrusterForces.size() == b.thrusterForces.size() &&
+         (a.thrusterForces.empty() || sameBytes(a.thrusterForces.data(), b.thrusterForces.data(),
+                                                sizeof(double) * a.thrusterForces.size()));
+}
+
 }  // namespace
 
 bool SpacecraftHubDynamics::Config::operator==(const Config& o) const {
@@ -318,7 +365,7 @@ void SpacecraftHubDynamics::UpdateState(uint64_t CurrentSimNanos) {
   if (!state_.isReset) {
     throw std::runtime_error(displayName() + ": UpdateState before Reset");
   }
-  if (config != configUsed_) {
+  if (!sameBits(config, configUsed_) && config != configUsed_) {
     throw std::runtime_error(displayName() +
                              ": config changed after Reset (it is read-only; "
                              "call Reset again to apply a new one)");
