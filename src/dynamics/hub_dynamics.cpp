@@ -276,12 +276,14 @@ void HubDynamics::kinematics(const PrescribedState* states, PlatformKinematics& 
     if (model.leafOnHub) {  // wP is the joint's rate and rP the joint's velocity of Pc
       BodyKinematics::LeafPower& lp = b.leaf;
       lp.mu = mP * rP;
-      lp.q = r.cross(lp.mu);
-      lp.Iw = IPwP;
-      lp.wxIw = wP.cross(IPwP);
       lp.a0 = b.rPrimePrime_PcB_B.dot(lp.mu);
-      lp.rmu = r.dot(lp.mu);
       lp.c1 = b.omegaPrime_PB_B.dot(IPwP);
+      if (n > 1) {  // the tree of one takes the system's sums instead
+        lp.q = r.cross(lp.mu);
+        lp.Iw = IPwP;
+        lp.wxIw = wP.cross(IPwP);
+        lp.rmu = r.dot(lp.mu);
+      }
     }
     k.hRel_B += IPwP + mP * r.cross(rP);
     k.eq27Platform += -mP * b.rPrimePrime_PcB_B;
@@ -349,7 +351,27 @@ void HubDynamics::thrusterForce(const ThrusterModel& j, double thrust, const Pla
 HubAccelerations HubDynamics::accelerations(const Vec3& r_BN_N, const Vec3& w,
                                             const PlatformKinematics& k, const HubInputs& in,
                                             const Mat3& dcm_NB) const {
+  return accelerationsImpl(r_BN_N, w, k, in, dcm_NB, nullptr);
+}
+
+HubAccelerations HubDynamics::accelerations(const Vec3& r_BN_N, const Vec3& w,
+                                            const PlatformKinematics& k, const HubInputs& in,
+                                            const Mat3& dcm_NB, double& power0) const {
+  if (bodies_.size() != 1) {
+    throw std::logic_error(
+        "accelerations with body 0's joint power needs the tree of one, but "
+        "the model has " +
+        std::to_string(bodies_.size()) + " bodies");
+  }
+  return accelerationsImpl(r_BN_N, w, k, in, dcm_NB, &power0);
+}
+
+HubAccelerations HubDynamics::accelerationsImpl(const Vec3& r_BN_N, const Vec3& w,
+                                                const PlatformKinematics& k, const HubInputs& in,
+                                                const Mat3& dcm_NB, double* power0) const {
   const Vec3& c = k.r_CB_B;
+  // power0 (the tree of one): the external loads' part, with the joint velocity of their point.
+  double loadPower0 = 0.0;
 
   // Forces and torques about B.
   HubAccelerations a;
@@ -363,6 +385,9 @@ HubAccelerations HubDynamics::accelerations(const Vec3& r_BN_N, const Vec3& w,
       thrusterForce(j, thrust, k, rThr, Fthr);
       F += Fthr;
       L += rThr.cross(Fthr);
+      if (power0 != nullptr && j.body == 0) {
+        loadPower0 += Fthr.dot(k.rPrime_PB_B + k.omega_PB_B.cross(rThr - k.r_PB_B));
+      }
     }
   }
   a.forceNonConservative_B = F;
@@ -378,6 +403,7 @@ HubAccelerations HubDynamics::accelerations(const Vec3& r_BN_N, const Vec3& w,
                                                         r_BN_N + dcm_NB * r);
       G += gP;
       T += r.cross(gP);
+      if (power0 != nullptr) loadPower0 += gP.dot(k.leaf.mu) / bodies_[i].config.mass;
     }
     a.forceGravity_B = G;
     F += a.forceGravity_B;
@@ -389,11 +415,23 @@ HubAccelerations HubDynamics::accelerations(const Vec3& r_BN_N, const Vec3& w,
       F + k.eq27Platform - 2.0 * mSc_ * w.cross(k.rPrime_CB_B) - mSc_ * w.cross(w.cross(c));
   // Eq. 28: m_sc [c~] rDDot + [I_sc,B] omegaDot = R28, where the terms that are products with
   // omega are [I'_sc,B] omega, omega x ([I_sc,B] omega) and omega x hRel.
-  const Vec3 R28 = L + k.eq28Platform - k.IScPntBPrime_B * w - w.cross(k.IScPntB_B * w + k.hRel_B);
+  const Vec3 IPrimeW = k.IScPntBPrime_B * w;
+  const Vec3 R28 = L + k.eq28Platform - IPrimeW - w.cross(k.IScPntB_B * w + k.hRel_B);
   // Eliminate rDDot: ([I_sc,B] + m_sc [c~][c~]) omegaDot = R28 - [c~] R27.
   a.omegaDot_BN_B = k.IScPntCInv_B * (R28 - c.cross(R27));
   a.rDDot_BN_B = R27 * invMSc_ + c.cross(a.omegaDot_BN_B);
+  if (power0 != nullptr) {
+    *power0 = treeOfOnePower(k, w, IPrimeW, a) - loadPower0;
+  }
   return a;
+}
+
+double HubDynamics::treeOfOnePower(const PlatformKinematics& k, const Vec3& w, const Vec3& IPrimeW,
+                                   const HubAccelerations& a) {
+  // BodyKinematics::LeafPower: the leaf's power with the system sums of the tree of one.
+  const BodyKinematics::LeafPower& lp = k.leaf;
+  return a.rDDot_BN_B.dot(lp.mu) + (lp.a0 + lp.c1) + a.omegaDot_BN_B.dot(k.hRel_B) -
+         0.5 * w.dot(IPrimeW);
 }
 
 void HubDynamics::velocityJump(const PlatformKinematics& before, const PlatformKinematics& after,
@@ -471,10 +509,14 @@ void HubDynamics::jointPowers(const Vec3& r_BN_N, const Vec3& w, const PlatformK
       // P = f . u + n . w_PB with f = m a_Pc - loads, n = I alpha + omega_PN x I omega_PN about
       // Pc, expanded so that only dot products with time-only factors remain.
       const BodyKinematics::LeafPower& lp = b.leaf;
-      const Vec3 Iomega = b.IPntPc_B * w;
-      double p = A.dot(lp.mu) + lp.a0 + wDot.dot(lp.q) + w.dot(r) * w.dot(lp.mu) - w2 * lp.rmu +
-                 wDot.dot(lp.Iw) + lp.c1 + w.dot(lp.wxIw) +
-                 (Iomega + lp.Iw).dot(b.omega_PB_B.cross(w));
+      double p;
+      if (n == 1) {
+        p = treeOfOnePower(k, w, k.IScPntBPrime_B * w, a);
+      } else {
+        const Vec3 Iomega = b.IPntPc_B * w;
+        p = A.dot(lp.mu) + lp.a0 + wDot.dot(lp.q) + w.dot(r) * w.dot(lp.mu) - w2 * lp.rmu +
+            wDot.dot(lp.Iw) + lp.c1 + w.dot(lp.wxIw) + (Iomega + lp.Iw).dot(b.omega_PB_B.cross(w));
+      }
       if (gravity) {
         const Vec3 g_N = detail::pointMassGravity(config_.mu, m, r_BN_N + dcm_NB * b.r_PcB_B);
         p -= g_N.dot(dcm_NB * lp.mu) / m;

@@ -139,6 +139,10 @@ struct BodyKinematics {
   //! fast path; set for such bodies only). With u = r'_PcB and w = omega_PB:
   //! P = A . mu + a0 + wDot . q + (omega . r)(omega . mu) - omega^2 rmu + wDot . Iw + c1 +
   //! omega . wxIw + (I omega + Iw) . (w x omega) - (external loads) . (their joint velocity).
+  //! In the tree of one only mu, a0 and c1 are set: there q + Iw is the system's hRel_B,
+  //! Iw . (w x omega) = -omega . wxIw cancels, and the terms quadratic in omega, with
+  //! (I omega) . (w x omega), are -1/2 omega . [I'_sc,B] omega, so P = A . mu + a0 + c1 +
+  //! wDot . hRel_B - 1/2 omega . [I'_sc,B] omega - (external loads) . (their joint velocity).
   struct LeafPower {
     Vec3 mu{Vec3::Zero()};    //!< [kg m/s] m_P u
     Vec3 q{Vec3::Zero()};     //!< [kg m^2/s] r_PcB x mu
@@ -300,6 +304,13 @@ class HubDynamics {
   HubAccelerations accelerations(const Vec3& r_BN_N, const Vec3& omega_BN_B,
                                  const PlatformKinematics& k, const HubInputs& in,
                                  const Mat3& dcm_NB) const;
+  //! The same and, in the tree of one (numBodies() == 1; throws std::logic_error otherwise),
+  //! body 0's joint power at that stage in the same pass, written into power0: what
+  //! jointPowers(..., allLoads = false) gives, from the products the accelerations form anyway
+  //! (hubStep's stages).
+  HubAccelerations accelerations(const Vec3& r_BN_N, const Vec3& omega_BN_B,
+                                 const PlatformKinematics& k, const HubInputs& in,
+                                 const Mat3& dcm_NB, double& power0) const;
   //! The hub's velocity jump (Delta v_BN in B components, Delta omega_BN_B) when the prescribed
   //! motion's velocity jumps at an instant, from `before` to `after` (table kinematics: a motor
   //! crossing a table node while turning, where the cell's rate axis changes): Eqs. 27-28
@@ -343,6 +354,14 @@ class HubDynamics {
   void requireInputs(const HubInputs& in, double t) const;
 
  private:
+  // accelerations, and with power0 the tree of one's joint power.
+  HubAccelerations accelerationsImpl(const Vec3& r_BN_N, const Vec3& omega_BN_B,
+                                     const PlatformKinematics& k, const HubInputs& in,
+                                     const Mat3& dcm_NB, double* power0) const;
+  // Body 0's joint power in the tree of one without the external loads' part (IPrimeW:
+  // [I'_sc,B] omega_BN_B).
+  static double treeOfOnePower(const PlatformKinematics& k, const Vec3& omega_BN_B,
+                               const Vec3& IPrimeW, const HubAccelerations& a);
   // Force magnitude of thruster j.
   double thrustOf(const ThrusterModel& j, const HubInputs& in) const;
   // Point and force of thruster j in B components (relative to B).

@@ -220,16 +220,22 @@ void hubStepImpl(const HubDynamics& model, HubState& x, double t0, double t1, So
       const Vec3 r_BN_N = xi.segment<3>(0), v_BN_N = xi.segment<3>(3), sigma_BN = xi.segment<3>(6),
                  omega_BN_B = xi.segment<3>(9);
       const Mat3 dcm_NB = kernels::mrpToDcm(sigma_BN).transpose();
+      // The tree of one takes its joint power from the accelerations' pass.
+      const bool fused = given == nullptr && n == 1;
       const HubAccelerations a =
-          given != nullptr ? *given : model.accelerations(r_BN_N, omega_BN_B, k, inputs, dcm_NB);
+          given != nullptr ? *given
+          : fused          ? model.accelerations(r_BN_N, omega_BN_B, k, inputs, dcm_NB, ws.power[0])
+                           : model.accelerations(r_BN_N, omega_BN_B, k, inputs, dcm_NB);
       double thrustPower = 0.0, externalPower = 0.0;
       if (reuse) {
         for (std::size_t b = 0; b < n; ++b) ws.power[b] = firstOutputs->bodies[b].actuatorPower;
         thrustPower = firstOutputs->thrustPower;
         externalPower = firstOutputs->externalPower;
       } else {
-        model.jointPowers(r_BN_N, omega_BN_B, k, inputs, dcm_NB, a, ws.force.data(),
-                          ws.torque.data(), ws.power.data(), false);
+        if (!fused) {
+          model.jointPowers(r_BN_N, omega_BN_B, k, inputs, dcm_NB, a, ws.force.data(),
+                            ws.torque.data(), ws.power.data(), false);
+        }
         if (loads) {
           model.loadPowers(dcm_NB.transpose() * v_BN_N, omega_BN_B, k, inputs, dcm_NB, thrustPower,
                            externalPower);
