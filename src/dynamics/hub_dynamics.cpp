@@ -185,7 +185,9 @@ PlatformKinematics HubDynamics::kinematics(const std::vector<PrescribedState>& p
   return k;
 }
 
-void HubDynamics::kinematics(const PrescribedState* states, PlatformKinematics& k) const {
+// Flattened (GCC, Clang): the 3x3 products inside are otherwise called out of line.
+[[gnu::flatten]] void HubDynamics::kinematics(const PrescribedState* states,
+                                              PlatformKinematics& k) const {
   const std::size_t n = bodies_.size();
   if (k.furtherBodies.size() != n - 1) k.furtherBodies.resize(n - 1);
   const double mHub = config_.hub.mHub;

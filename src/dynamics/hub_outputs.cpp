@@ -80,8 +80,10 @@ HubOutputs HubDynamics::outputs(const HubState& x, const PrescribedState& p,
   return o;
 }
 
-void HubDynamics::outputs(const HubState& x, const PrescribedState* p, const PlatformKinematics& k,
-                          const HubInputs& in, HubOutputs& o) const {
+// Flattened (GCC, Clang): accelerations, jointPowers and the small products inline.
+[[gnu::flatten]] void HubDynamics::outputs(const HubState& x, const PrescribedState* p,
+                                           const PlatformKinematics& k, const HubInputs& in,
+                                           HubOutputs& o) const {
   const std::size_t n = bodies_.size();
   const Mat3 dcm_BN = kernels::mrpToDcm(x.sigma_BN);
   const Mat3 dcm_NB = dcm_BN.transpose();
