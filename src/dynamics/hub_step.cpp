@@ -99,10 +99,12 @@ bool velocitiesDiffer(const PlatformKinematics& a, const PlatformKinematics& b, 
 
 // hubStep with the first stage's accelerations (firstAccel) or its whole outputs (firstOutputs:
 // accelerations and powers) given, or neither.
-void hubStepImpl(const HubDynamics& model, HubState& x, double t0, double t1, SourceSpan sources,
-                 const HubInputs& inputs, const IntegrationOptions& options,
-                 IntegrationStats& stats, HubStepWorkspace& ws, const HubAccelerations* firstAccel,
-                 const HubOutputs* firstOutputs) {
+// Flattened (GCC, Clang): the stages' vector arithmetic and calls into the model inline.
+[[gnu::flatten]] void hubStepImpl(const HubDynamics& model, HubState& x, double t0, double t1,
+                                  SourceSpan sources, const HubInputs& inputs,
+                                  const IntegrationOptions& options, IntegrationStats& stats,
+                                  HubStepWorkspace& ws, const HubAccelerations* firstAccel,
+                                  const HubOutputs* firstOutputs) {
   if (!std::isfinite(t0) || !std::isfinite(t1) || !(t1 > t0)) {
     throw std::invalid_argument("hubStep needs finite t0 < t1, got t0 = " + formatDouble(t0) +
                                 " s, t1 = " + formatDouble(t1) + " s");
