@@ -368,9 +368,12 @@ HubAccelerations HubDynamics::accelerations(const Vec3& r_BN_N, const Vec3& w,
   return accelerationsImpl(r_BN_N, w, k, in, dcm_NB, &power0);
 }
 
-HubAccelerations HubDynamics::accelerationsImpl(const Vec3& r_BN_N, const Vec3& w,
-                                                const PlatformKinematics& k, const HubInputs& in,
-                                                const Mat3& dcm_NB, double* power0) const {
+// Flattened (GCC, Clang): its 3x3 products inline.
+[[gnu::flatten]] HubAccelerations HubDynamics::accelerationsImpl(const Vec3& r_BN_N, const Vec3& w,
+                                                                 const PlatformKinematics& k,
+                                                                 const HubInputs& in,
+                                                                 const Mat3& dcm_NB,
+                                                                 double* power0) const {
   const Vec3& c = k.r_CB_B;
   // power0 (the tree of one): the external loads' part, with the joint velocity of their point.
   double loadPower0 = 0.0;

@@ -129,7 +129,8 @@ HubOutputs HubDynamics::outputs(const HubState& x, const PrescribedState& p,
   Scratch<Vec3> force(n), torque(n);
   Scratch<double> power(n);
   jointPowers(x.r_BN_N, w, k, in, dcm_NB, o.accel, force.data(), torque.data(), power.data());
-  loadPowers(v_BN_B, w, k, in, dcm_NB, o.thrustPower, o.externalPower);
+  o.thrustPower = o.externalPower = 0.0;
+  if (detail::anyLoad(in)) loadPowers(v_BN_B, w, k, in, dcm_NB, o.thrustPower, o.externalPower);
   if (o.bodies.size() != n) o.bodies.resize(n);
   Scratch<Vec4> beta_PN(n);
   const Vec4 beta_BN = kernels::mrpToEp(x.sigma_BN);

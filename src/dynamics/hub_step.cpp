@@ -123,9 +123,7 @@ bool velocitiesDiffer(const PlatformKinematics& a, const PlatformKinematics& b, 
   const double invMSc = 1.0 / model.systemMass();
   const bool exact = options.mode == CouplingMode::kExact;
   // Thrust and input-load powers only when there are such loads.
-  bool loads = inputs.thrust != 0.0 || !inputs.force_N.isZero(0.0) || !inputs.force_B.isZero(0.0) ||
-               !inputs.torque_B.isZero(0.0);
-  for (double f : inputs.thrusterForces) loads = loads || f != 0.0;
+  const bool loads = detail::anyLoad(inputs);
 
   // Sub-interval ends: t0, the breakpoints strictly inside (t0, t1), t1.
   std::vector<double>& knots = ws.knots;
