@@ -416,9 +416,12 @@ struct HubStepVector {
 };
 
 //! Scratch of hubStep, owned by the caller and reused between steps (no allocation once sized).
-//! After a kExact step `end` holds the motion of its last stage (t1, kLeft).
+//! After a kExact step `end` holds the motion of its last stage (t1, kLeft), and endAtBreakpoint
+//! says whether a source reported a breakpoint exactly at t1 (where that left limit may differ
+//! from the right limit).
 struct HubStepWorkspace {
   std::vector<double> knots{};
+  bool endAtBreakpoint{false};
   HubStepVector x{}, xi{}, k1{}, k2{}, k3{}, k4{};
   StageMotion inner{}, end{};
   std::vector<PrescribedState> held{};  // kSampled: the samples at t0

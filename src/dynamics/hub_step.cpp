@@ -27,6 +27,20 @@ inline HubStepVector& operator+=(HubStepVector& x, const ScaledStepVector& y) {
   if (x.bodies.size() != 0) x.bodies += y.s * y.v->bodies;  // empty in kExact
   return x;
 }
+// rk4.h's hooks in one pass each (the same roundings: x + s k, then left to right).
+inline void rkAssignScaledSum(HubStepVector& out, const HubStepVector& x, double s,
+                              const HubStepVector& k) {
+  out.hub = x.hub + s * k.hub;
+  if (x.bodies.size() != 0) out.bodies = x.bodies + s * k.bodies;
+}
+inline void rkAccumulate(HubStepVector& x, const std::array<double, 4>& w,
+                         const std::array<HubStepVector*, 4>& k) {
+  x.hub = x.hub + w[0] * k[0]->hub + w[1] * k[1]->hub + w[2] * k[2]->hub + w[3] * k[3]->hub;
+  if (x.bodies.size() != 0) {
+    x.bodies = x.bodies + w[0] * k[0]->bodies + w[1] * k[1]->bodies + w[2] * k[2]->bodies +
+               w[3] * k[3]->bodies;
+  }
+}
 
 namespace {
 
@@ -129,8 +143,11 @@ bool velocitiesDiffer(const PlatformKinematics& a, const PlatformKinematics& b, 
   std::vector<double>& knots = ws.knots;
   knots.clear();
   knots.push_back(t0);
+  ws.endAtBreakpoint = false;
   if (exact && options.splitAtBreakpoints) {
-    for (std::size_t i = 0; i < n; ++i) sources[i].breakpoints(t0, t1, knots);
+    // Up to the next double after t1, so that a breakpoint at t1 itself is seen (and dropped).
+    const double past = std::nextafter(t1, std::numeric_limits<double>::infinity());
+    for (std::size_t i = 0; i < n; ++i) sources[i].breakpoints(t0, past, knots);
     for (std::size_t i = 1; i < knots.size(); ++i) {
       if (!std::isfinite(knots[i])) {
         throw std::runtime_error("hub dynamics: non-finite breakpoint in the step from t = " +
@@ -138,6 +155,7 @@ bool velocitiesDiffer(const PlatformKinematics& a, const PlatformKinematics& b, 
       }
     }
     if (knots.size() > 1) {
+      ws.endAtBreakpoint = std::find(knots.begin() + 1, knots.end(), t1) != knots.end();
       std::sort(knots.begin() + 1, knots.end());
       knots.erase(std::remove_if(knots.begin() + 1, knots.end(),
                                  [&](double b) { return !(b > t0 && b < t1); }),

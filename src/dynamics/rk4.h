@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 
 namespace gimbalkit {
 
@@ -41,20 +42,46 @@ Vec explicitRkStep(const ButcherTableau<S>& tableau, F&& f, const Vec& x, double
   return sum;
 }
 
+//! out = x + s k, as out = x; out += s k (a vector type may overload it with one pass).
+template <typename Vec>
+void rkAssignScaledSum(Vec& out, const Vec& x, double s, const Vec& k) {
+  out = x;
+  out += s * k;
+}
+
+//! x += w[0] k[0]; ...; x += w[S-1] k[S-1], in that order (a vector type may overload it with
+//! one pass that rounds the same way).
+template <int S, typename Vec>
+void rkAccumulate(Vec& x, const std::array<double, S>& w, const std::array<Vec*, S>& k) {
+  for (int i = 0; i < S; ++i) x += w[static_cast<std::size_t>(i)] * *k[static_cast<std::size_t>(i)];
+}
+
 //! The same step in place, with caller-owned storage (no allocation for dynamic vectors once
-//! sized): stage i writes the derivative at x_i into *k[i] by f(i, x_i, *k[i]); xi is scratch.
-//! The arithmetic is that of explicitRkStep, operation for operation.
+//! sized): stage i writes the derivative at x_i into *k[i] by f(i, x_i, *k[i]); xi is scratch
+//! (the first stage reads x itself). The arithmetic is that of explicitRkStep, operation for
+//! operation.
 template <int S, typename Vec, typename F>
 void explicitRkStepInPlace(const ButcherTableau<S>& tableau, F&& f, Vec& x, double h, Vec& xi,
                            const std::array<Vec*, S>& k) {
-  for (int i = 0; i < S; ++i) {
-    xi = x;
+  f(0, static_cast<const Vec&>(x), *k[0]);  // a[0][*] = 0: the first stage is at x
+  for (int i = 1; i < S; ++i) {
+    bool first = true;
     for (int j = 0; j < i; ++j) {
-      if (tableau.a[i][j] != 0.0) xi += (h * tableau.a[i][j]) * *k[j];
+      const double a = tableau.a[i][j];
+      if (a == 0.0) continue;
+      if (first) {
+        rkAssignScaledSum(xi, static_cast<const Vec&>(x), h * a, static_cast<const Vec&>(*k[j]));
+      } else {
+        xi += (h * a) * *k[j];
+      }
+      first = false;
     }
+    if (first) xi = x;  // a row of zeros
     f(i, static_cast<const Vec&>(xi), *k[i]);
   }
-  for (int i = 0; i < S; ++i) x += (h * tableau.b[i]) * *k[i];
+  std::array<double, S> w;
+  for (int i = 0; i < S; ++i) w[static_cast<std::size_t>(i)] = h * tableau.b[i];
+  rkAccumulate(x, w, k);
 }
 
 }  // namespace gimbalkit

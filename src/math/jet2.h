@@ -118,6 +118,74 @@ inline Jet2 atan2(const Jet2& y, const Jet2& x) {
   return r;
 }
 
+//! A second-order jet in one variable (value, first and second derivative): the parts of a
+//! two-variable computation that depend on x1 only, carried at a third of Jet2's cost. A Jet1
+//! is the Jet2 with d[1] = h[1] = h[2] = 0 (toJet2); mixed products give Jet2.
+struct Jet1 {
+  double v{0.0};   //!< value
+  double d{0.0};   //!< f_1
+  double dd{0.0};  //!< f_11
+
+  Jet1() = default;
+  Jet1(double value) : v(value) {}  // NOLINT: implicit, so constants mix with jets
+  Jet1(double value, double first, double second) : v(value), d(first), dd(second) {}
+};
+
+inline Jet1 chain(const Jet1& f, double p0, double p1, double p2) {
+  return {p0, p1 * f.d, p2 * f.d * f.d + p1 * f.dd};
+}
+inline Jet1 operator+(const Jet1& a, const Jet1& b) { return {a.v + b.v, a.d + b.d, a.dd + b.dd}; }
+inline Jet1 operator-(const Jet1& a, const Jet1& b) { return {a.v - b.v, a.d - b.d, a.dd - b.dd}; }
+inline Jet1 operator-(const Jet1& a) { return {-a.v, -a.d, -a.dd}; }
+inline Jet1 operator*(const Jet1& a, const Jet1& b) {
+  return {a.v * b.v, a.d * b.v + a.v * b.d, a.dd * b.v + 2.0 * a.d * b.d + a.v * b.dd};
+}
+inline Jet1 operator*(double s, const Jet1& a) { return {s * a.v, s * a.d, s * a.dd}; }
+inline Jet1 operator*(const Jet1& a, double s) { return s * a; }
+inline Jet1 reciprocal(const Jet1& f) {
+  const double i = 1.0 / f.v;
+  return chain(f, i, -i * i, 2.0 * i * i * i);
+}
+inline Jet1 operator/(const Jet1& a, const Jet1& b) { return a * reciprocal(b); }
+inline Jet1 sqrt(const Jet1& f) {
+  const double s = std::sqrt(f.v);
+  return chain(f, s, 0.5 / s, -0.25 / (s * f.v));
+}
+inline void sinCos(const Jet1& f, Jet1& sOut, Jet1& cOut) {
+  const double s = std::sin(f.v), c = std::cos(f.v);
+  sOut = chain(f, s, c, -s);
+  cOut = chain(f, c, -s, -c);
+}
+//! atan2(y, x): d = n / r2 with n = x y' - y x', r2 = x^2 + y^2; dd = (n' r2 - n r2') / r2^2
+//! with n' = x y'' - y x''.
+inline Jet1 atan2(const Jet1& y, const Jet1& x) {
+  const double r2 = x.v * x.v + y.v * y.v;
+  const double n = x.v * y.d - y.v * x.d;
+  const double nP = x.v * y.dd - y.v * x.dd;
+  const double r2P = 2.0 * (x.v * x.d + y.v * y.d);
+  return {std::atan2(y.v, x.v), n / r2, (nP * r2 - n * r2P) / (r2 * r2)};
+}
+//! The Jet2 of a Jet1 (x1 its variable).
+inline Jet2 toJet2(const Jet1& f) {
+  Jet2 r(f.v);
+  r.d[0] = f.d;
+  r.h[0] = f.dd;
+  return r;
+}
+//! a b for a Jet2 a and a Jet1 b: Jet2's product with b's x2 partials zero.
+inline Jet2 operator*(const Jet2& a, const Jet1& b) {
+  Jet2 r(a.v * b.v);
+  r.d[0] = a.d[0] * b.v + a.v * b.d;
+  r.d[1] = a.d[1] * b.v;
+  r.h[0] = a.h[0] * b.v + 2.0 * a.d[0] * b.d + a.v * b.dd;
+  r.h[1] = a.h[1] * b.v + a.d[1] * b.d;
+  r.h[2] = a.h[2] * b.v;
+  return r;
+}
+inline Jet2 operator*(const Jet1& b, const Jet2& a) { return a * b; }
+
+inline double valueOf(const Jet1& x) { return x.v; }
+
 //! The value of a scalar (identity for double).
 inline double valueOf(double x) { return x; }
 inline double valueOf(const Jet2& x) { return x.v; }

@@ -564,17 +564,10 @@ void SpacecraftHubDynamics::writeOutputs(uint64_t t, bool reuseLastStage) {
     return i == 0 ? state_.source : state_.furtherSources[i - 1];
   };
   // The last stage's motion (t_s, left limit) is the right limit there unless the motion jumps
-  // at t_s: breakpoints strictly inside (t_s - ulp, t_s + ulp) are those at t_s.
+  // at t_s, which hubStep has noted (the sources are the ones it integrated: not rebuilt).
   const StageMotion& lastStage = workspace_.end;
-  bool reuse = reuseLastStage && lastStage.t == t_s && lastStage.p.size() == n;
-  if (reuse) {
-    jumps_.clear();
-    for (std::size_t i = 0; i < n; ++i) {
-      sourceOf(i).breakpoints(std::nextafter(t_s, -INFINITY), std::nextafter(t_s, INFINITY),
-                              jumps_);
-    }
-    reuse = jumps_.empty();
-  }
+  const bool reuse = reuseLastStage && lastStage.t == t_s && lastStage.p.size() == n &&
+                     !workspace_.endAtBreakpoint;
   HubOutputs& o = state_.outputs;
   const StageMotion* motion = &lastStage;
   if (!reuse) {

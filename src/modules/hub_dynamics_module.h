@@ -235,7 +235,6 @@ class SpacecraftHubDynamics : public SysModel {
   HubStepWorkspace workspace_{};  // hubStep's scratch; its `end` is the last RK4 stage (kExact)
   std::vector<const PrescribedMotionSource*> sourceList_{};  // state_'s sources, body order
   StageMotion outputMotion_{};                               // scratch of writeOutputs
-  std::vector<double> jumps_{};                              // scratch of writeOutputs
   // The profile and translation state_.source was built from (for same-segment rewrites).
   PrescribedRotationProfileMsgPayload sourceProfile_{};
   PrescribedTranslationMsgPayload sourceTranslation_{};

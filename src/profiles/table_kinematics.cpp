@@ -55,11 +55,43 @@ Mat3 cellDcmAt(const TableCell& cell, double theta1, double theta2) {
   return m;
 }
 
+namespace {
+
+// qD^u2 (quatPower) for qD a function of theta1 only (Jet1) and u2 = g2 (theta2 - n2lo): the
+// angle u2 h(theta1) is the only Jet2 quantity before the products.
+Quat<Jet2> powerSplit(const Quat<Jet1>& r, double u2, double g2) {
+  const Jet1 s2 = r[1] * r[1] + r[2] * r[2] + r[3] * r[3];
+  if (s2.v < kJetSlerpSmallHalfAngle * kJetSlerpSmallHalfAngle) {  // quatPower's series
+    Jet2 u = Jet2(u2);
+    u.d[1] = g2;
+    return quatPower(Quat<Jet2>{toJet2(r[0]), toJet2(r[1]), toJet2(r[2]), toJet2(r[3])}, u);
+  }
+  const Jet1 s = sqrt(s2);
+  const Jet1 h = atan2(s, r[0]);
+  Jet2 phi(u2 * h.v);  // u2 h: d/dtheta2 = g2 h, d2/dtheta2^2 = 0
+  phi.d[0] = u2 * h.d;
+  phi.d[1] = g2 * h.v;
+  phi.h[0] = u2 * h.dd;
+  phi.h[1] = g2 * h.d;
+  Jet2 sn, c;
+  sinCos(phi, sn, c);
+  const Jet2 k = sn * reciprocal(s);
+  return Quat<Jet2>{c, k * r[1], k * r[2], k * r[3]};
+}
+
+}  // namespace
+
+Quat<Jet2> cellEpJet(const TableCell& cell, double theta1, double theta2) {
+  // u = (theta - n_lo) / w as the Jet2 path forms it: (1/w) times the difference.
+  const double g1 = 1.0 / cell.w1, g2 = 1.0 / cell.w2;
+  const Jet1 u1(g1 * (theta1 - cell.n1lo), g1, 0.0);
+  Quat<Jet1> qA, qD;
+  cellFirstStage(cell, u1, qA, qD);
+  return quatCompose(powerSplit(qD, g2 * (theta2 - cell.n2lo), g2), qA);
+}
+
 TableAttitudePartials cellPartials(const TableCell& cell, double theta1, double theta2) {
-  // The motor angles are the jet's variables; u = (theta - n_lo) / w carries the 1/w scaling.
-  const Jet2 u1 = (Jet2::variable(0, theta1) - Jet2(cell.n1lo)) / cell.w1;
-  const Jet2 u2 = (Jet2::variable(1, theta2) - Jet2(cell.n2lo)) / cell.w2;
-  const Quat<Jet2> q = cellEp<Jet2>(cell, u1, u2);
+  const Quat<Jet2> q = cellEpJet(cell, theta1, theta2);
   const std::array<Jet2, 9> e = quatToDcmEntries(q);
   TableAttitudePartials p;
   for (int k = 0; k < 9; ++k) {
@@ -77,9 +109,7 @@ TableAttitudePartials cellPartials(const TableCell& cell, double theta1, double 
 }
 
 TableEpPartials cellEpPartials(const TableCell& cell, double theta1, double theta2) {
-  const Jet2 u1 = (Jet2::variable(0, theta1) - Jet2(cell.n1lo)) / cell.w1;
-  const Jet2 u2 = (Jet2::variable(1, theta2) - Jet2(cell.n2lo)) / cell.w2;
-  const Quat<Jet2> q = cellEp<Jet2>(cell, u1, u2);
+  const Quat<Jet2> q = cellEpJet(cell, theta1, theta2);
   TableEpPartials p;
   for (int k = 0; k < 4; ++k) {
     const Jet2& j = q[static_cast<std::size_t>(k)];

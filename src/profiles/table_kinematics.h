@@ -78,10 +78,11 @@ constexpr double kJetSlerpSmallHalfAngle = 1e-6;
 template <typename T>
 using Quat = std::array<T, 4>;
 
-//! a (x) b for EPs (S&J Eq. 3.98; as kernels::epCompose), templated on the scalar.
-template <typename T>
-Quat<T> quatCompose(const Quat<T>& a, const Quat<T>& c) {
-  Quat<T> r;
+//! a (x) b for EPs (S&J Eq. 3.98; as kernels::epCompose), templated on the scalars (a Jet2 and
+//! a Jet1 give a Jet2).
+template <typename A, typename C>
+auto quatCompose(const Quat<A>& a, const Quat<C>& c) -> Quat<decltype(a[0] * c[0])> {
+  Quat<decltype(a[0] * c[0])> r;
   r[0] = a[0] * c[0] - (a[1] * c[1] + a[2] * c[2] + a[3] * c[3]);
   // a0 c + c0 a + c x a
   r[1] = a[0] * c[1] + c[0] * a[1] + (c[2] * a[3] - c[3] * a[2]);
@@ -134,23 +135,36 @@ Quat<T> quatPowerConst(const T& u, double h, const Vec3& e) {
   return Quat<T>{c, s * e(0), s * e(1), s * e(2)};
 }
 
-//! Euler parameters of the cell interpolation at (u1, u2) (file comment). With P_k = rel_k^u1,
-//! qD = qB (x) qA^-1 = P1 (x) K (x) P0^-1, K = q01 (x) q00^-1 (cell.k01) constant, and
-//! X (x) (c, -s e) = c X - s X (x) (0, e): fewer jet products than the general composition.
+//! The first stage of the cell interpolation at u1 (file comment): qA and qD, which depend on
+//! u1 only. With P_k = rel_k^u1, qD = qB (x) qA^-1 = P1 (x) K (x) P0^-1, K = q01 (x) q00^-1
+//! (cell.k01) constant, and X (x) (c, -s e) = c X - s X (x) (0, e): fewer jet products than the
+//! general composition.
 template <typename T>
-Quat<T> cellEp(const TableCell& cell, const T& u1, const T& u2) {
+void cellFirstStage(const TableCell& cell, const T& u1, Quat<T>& qA, Quat<T>& qD) {
   T s0, c0;
   sinCos(u1 * cell.h0, s0, c0);
   const Quat<T> p0{c0, s0 * cell.e0(0), s0 * cell.e0(1), s0 * cell.e0(2)};
-  const Quat<T> qA = quatComposeConst(p0, cell.q00);
+  qA = quatComposeConst(p0, cell.q00);
   const Quat<T> x = quatComposeConst(quatPowerConst(u1, cell.h1, cell.e1), cell.k01);
   const Vec4 e0(0.0, cell.e0(0), cell.e0(1), cell.e0(2));
   const Quat<T> xe = quatComposeConst(x, e0);
-  Quat<T> qD{c0 * x[0] - s0 * xe[0], c0 * x[1] - s0 * xe[1], c0 * x[2] - s0 * xe[2],
-             c0 * x[3] - s0 * xe[3]};
+  qD = Quat<T>{c0 * x[0] - s0 * xe[0], c0 * x[1] - s0 * xe[1], c0 * x[2] - s0 * xe[2],
+               c0 * x[3] - s0 * xe[3]};
   if (valueOf(qD[0]) < 0.0) qD = Quat<T>{-qD[0], -qD[1], -qD[2], -qD[3]};
+}
+
+//! Euler parameters of the cell interpolation at (u1, u2) (file comment): qD^u2 (x) qA.
+template <typename T>
+Quat<T> cellEp(const TableCell& cell, const T& u1, const T& u2) {
+  Quat<T> qA, qD;
+  cellFirstStage(cell, u1, qA, qD);
   return quatCompose(quatPower(qD, u2), qA);
 }
+
+//! cellEp with Jet2 in the motor angles (theta1, theta2) [rad], the same values and partials
+//! (to round-off) for a third of the work: u1 depends on theta1 only and u2 on theta2 only, so
+//! the first stage is carried in Jet1 and only qD^u2 and the last product in Jet2.
+Quat<Jet2> cellEpJet(const TableCell& cell, double theta1, double theta2);
 
 //! Row-major DCM entries of a unit EP (S&J Eq. 3.90; as kernels::unitEpToDcm).
 template <typename T>

@@ -82,6 +82,78 @@ TEST(Jet2, ClosedFormPartials) {
   }
 }
 
+TEST(Jet1, ClosedFormDerivativesAndMixedProducts) {
+  const double x = 0.7, y = -1.3;
+  const Jet1 X(x, 1.0, 0.0);
+  const Jet2 X2 = Jet2::variable(0, x), Y2 = Jet2::variable(1, y);
+  Jet1 s, c;
+  sinCos(X * X, s, c);
+  const Jet1 cases[] = {X * X * X, s, atan2(X, Jet1(2.0) - X * X), sqrt(X * X + 1.0),
+                        reciprocal(X + 5.0)};
+  const double r = 2.0 - x * x;
+  const double expect[][3] = {
+      {x * x * x, 3 * x * x, 6 * x},
+      {std::sin(x * x), 2 * x * std::cos(x * x), 2 * std::cos(x * x) - 4 * x * x * std::sin(x * x)},
+      // atan(x / r) with r = 2 - x^2: d = (r + 2 x^2) / (r^2 + x^2) = (2 + x^2) / (x^4 - 3x^2 + 4)
+      {std::atan2(x, r), (2 + x * x) / (x * x * x * x - 3 * x * x + 4),
+       (2 * x * (x * x * x * x - 3 * x * x + 4) - (2 + x * x) * (4 * x * x * x - 6 * x)) /
+           std::pow(x * x * x * x - 3 * x * x + 4, 2)},
+      {std::sqrt(x * x + 1), x / std::sqrt(x * x + 1), std::pow(x * x + 1, -1.5)},
+      {1 / (x + 5), -1 / std::pow(x + 5, 2), 2 / std::pow(x + 5, 3)},
+  };
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_NEAR(cases[k].v, expect[k][0], kTolClosedForm) << k;
+    EXPECT_NEAR(cases[k].d, expect[k][1], kTolClosedForm) << k;
+    EXPECT_NEAR(cases[k].dd, expect[k][2], kTolClosedForm) << k;
+  }
+  // A Jet2 times a Jet1 is the Jet2 product with the Jet1 as a Jet2.
+  const Jet2 f = sin(X2) * Y2 * Y2, g = toJet2(X * X * X);
+  const Jet2 mixed = f * (X * X * X), full = f * g;
+  EXPECT_EQ(mixed.v, full.v);
+  for (int i = 0; i < 2; ++i) EXPECT_NEAR(mixed.d[i], full.d[i], 1e-15);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(mixed.h[i], full.h[i], 1e-15);
+}
+
+// cellEpJet (the first stage in Jet1) against the generic Jet2 instantiation of cellEp, on
+// random cells, their edges, and cells whose rows b and b + 1 turn alike (qD near identity:
+// quatPower's series branch).
+TEST(TableKinematics, SplitJetEqualsTheGenericJet2Instantiation) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  double worst = 0.0;
+  auto compare = [&](const TableCell& c, double th1, double th2) {
+    const Jet2 u1 = (Jet2::variable(0, th1) - Jet2(c.n1lo)) / c.w1;
+    const Jet2 u2 = (Jet2::variable(1, th2) - Jet2(c.n2lo)) / c.w2;
+    const Quat<Jet2> ref = cellEp<Jet2>(c, u1, u2);
+    const Quat<Jet2> fast = cellEpJet(c, th1, th2);
+    for (int k = 0; k < 4; ++k) {
+      const Jet2 &a = ref[static_cast<std::size_t>(k)], &b = fast[static_cast<std::size_t>(k)];
+      worst = std::max({worst, std::abs(a.v - b.v), std::abs(a.d[0] - b.d[0]),
+                        std::abs(a.d[1] - b.d[1]), std::abs(a.h[0] - b.h[0]),
+                        std::abs(a.h[1] - b.h[1]), std::abs(a.h[2] - b.h[2])});
+    }
+  };
+  for (int k = 0; k < 6; ++k) {
+    const LookupTable t = test::randomSmoothTable(300 + k);
+    for (int q = 0; q < 50; ++q) {
+      const int a = q % static_cast<int>(t.motor1Nodes().size() - 1);
+      const int b = (q / 2) % static_cast<int>(t.motor2Nodes().size() - 1);
+      const TableCell c = tableCell(t, a, b);
+      const double u1 = q % 5 == 0 ? 0.0 : (q % 7 == 0 ? 1.0 : u(rng));
+      const double u2 = q % 3 == 0 ? 0.0 : (q % 11 == 0 ? 1.0 : u(rng));
+      compare(c, c.n1lo + u1 * c.w1, c.n2lo + u2 * c.w2);
+      // The same cell with the second row equal to the first turned slightly: qD ~ identity.
+      TableCell near = c;
+      near.q01 = c.q00;
+      near.k01 = Vec4(std::sqrt(1.0 - 1e-14), 1e-7, 0.0, 0.0);
+      near.h1 = c.h0;
+      near.e1 = c.e0;
+      compare(near, c.n1lo + u1 * c.w1, c.n2lo + u2 * c.w2);
+    }
+  }
+  EXPECT_LE(worst, 1e-13);
+}
+
 TEST(TableKinematics, DoubleInstantiationEqualsLookupTableDcm) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0.0, 1.0);
