@@ -8,7 +8,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 # The libraries are linked into one extension: no symbol of theirs is interposed, so calls
 # between their functions may be inlined (-fPIC alone forbids it). Paper run: -0.8 % instructions.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  add_compile_options(-fno-semantic-interposition)
+  add_compile_options(-fno-semantic-interposition -fno-math-errno)
 endif()
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

@@ -214,7 +214,7 @@ bool velocitiesDiffer(const PlatformKinematics& a, const PlatformKinematics& b, 
       StageMotion& m = exact && c == 1.0 ? end : inner;
       if (!reuse && exact && !(t == m.t && side == m.side)) {
         for (std::size_t b = 0; b < n; ++b) {
-          m.p[b] = sources[b].at(t, side);
+          sources[b].atInto(t, side, m.p[b]);
           requireFiniteState(m.p[b], "prescribed state", t);
         }
         model.kinematics(m.p.data(), m.k);
@@ -301,12 +301,15 @@ bool velocitiesDiffer(const PlatformKinematics& a, const PlatformKinematics& b, 
     };
     explicitRkStepInPlace(kRk4Tableau, f, v, h, ws.xi, {&ws.k1, &ws.k2, &ws.k3, &ws.k4});
     ++stats.rkSteps;
-    if (!allFinite(v)) requireFiniteVector(v, ws.work, tb);
+    // One sum tests every entry (a finite sum that overflows goes on to the entry-wise test).
+    if (!std::isfinite(v.hub.sum() + v.bodies.sum()) && !allFinite(v)) {
+      requireFiniteVector(v, ws.work, tb);
+    }
     if (exact && s + 2 < knots.size()) {
       // An interior breakpoint: the next sub-interval's first stage is (tb, kRight). Evaluate it
       // now (the stage reuses it) and apply the impulse if a velocity jumps there.
       for (std::size_t b = 0; b < n; ++b) {
-        inner.p[b] = sources[b].at(tb, Limit::kRight);
+        sources[b].atInto(tb, Limit::kRight, inner.p[b]);
         requireFiniteState(inner.p[b], "prescribed state", tb);
       }
       model.kinematics(inner.p.data(), inner.k);

@@ -163,18 +163,30 @@ SegmentRotationSource::SegmentRotationSource(const Mat3& dcm_PM_initial,
 }
 
 PrescribedState SegmentRotationSource::at(double t, Limit limit) const {
+  PrescribedState out;
+  atInto(t, limit, out);
+  return out;
+}
+
+void SegmentRotationSource::atInto(double t, Limit limit, PrescribedState& out) const {
   // The last segment that has started at t (at t == t0 only from the right).
   auto startsAfter = [](double v, const RotationSegment& s) { return v < s.t0; };
   auto startsBefore = [](const RotationSegment& s, double v) { return s.t0 < v; };
   const auto it = limit == Limit::kRight
                       ? std::upper_bound(segments_.begin(), segments_.end(), t, startsAfter)
                       : std::lower_bound(segments_.begin(), segments_.end(), t, startsBefore);
-  PrescribedState out;
   out.r_PM_M = r_PM_M_;
+  out.rPrime_PM_M.setZero();
+  out.rPrimePrime_PM_M.setZero();
+  out.jointAxis1_P.setZero();
+  out.jointAxis2_P.setZero();
+  out.jointRate1 = out.jointRate2 = 0.0;
   if (it == segments_.begin()) {
     out.dcm_PM = dcm_PM_initial_;
     out.sigma_PM = sigma_PM_initial_;
-    return out;
+    out.omega_PM_P.setZero();
+    out.omegaPrime_PM_P.setZero();
+    return;
   }
   // evaluateSegment picks the phase by comparing t with the t0, ts(), tf that breakpoints()
   // reports, so the one-sided limits jump exactly there.
@@ -200,7 +212,6 @@ PrescribedState SegmentRotationSource::at(double t, Limit limit) const {
       out.jointRate2 = rate;
     }
   }
-  return out;
 }
 
 void SegmentRotationSource::breakpoints(double t0, double t1, std::vector<double>& out) const {

@@ -57,6 +57,9 @@ class PrescribedMotionSource {
   virtual ~PrescribedMotionSource() = default;
   virtual PrescribedState at(double t, Limit limit) const = 0;
   virtual void breakpoints(double t0, double t1, std::vector<double>& out) const = 0;
+  //! at(t, limit) written into out (every field); the integrator's stages call this, and a
+  //! source may override it to fill out in place.
+  virtual void atInto(double t, Limit limit, PrescribedState& out) const { out = at(t, limit); }
 };
 
 //! A state held constant in time (a fixed platform, or a sampled message).
@@ -81,6 +84,7 @@ class SegmentRotationSource final : public PrescribedMotionSource {
   SegmentRotationSource(const Mat3& dcm_PM_initial, std::vector<RotationSegment> segments,
                         const Vec3& r_PM_M = Vec3::Zero());
   PrescribedState at(double t, Limit limit) const override;
+  void atInto(double t, Limit limit, PrescribedState& out) const override;
   void breakpoints(double t0, double t1, std::vector<double>& out) const override;
   const std::vector<RotationSegment>& segments() const { return segments_; }
 

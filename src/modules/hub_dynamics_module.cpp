@@ -184,6 +184,12 @@ ModulePrescribedSource ModulePrescribedSource::fromGimbalProfile(
 }
 
 PrescribedState ModulePrescribedSource::at(double t, Limit limit) const {
+  PrescribedState s;
+  atInto(t, limit, s);
+  return s;
+}
+
+void ModulePrescribedSource::atInto(double t, Limit limit, PrescribedState& s) const {
   if (isProfile() &&
       !(t >= validFromLocal_ - kWindowTol_s && t <= validUntilLocal_ + kWindowTol_s)) {
     throw std::runtime_error("prescribed rotation profile valid on [" + formatNanos(validFrom_) +
@@ -193,7 +199,11 @@ PrescribedState ModulePrescribedSource::at(double t, Limit limit) const {
                              "profileHorizon to at least the dynamics' period)");
   }
   // The rotation from the profile or plan (translation fields zero) or the held one.
-  PrescribedState s = rotation_ ? rotation_->at(t, limit) : held_;
+  if (rotation_) {
+    rotation_->atInto(t, limit, s);
+  } else {
+    s = held_;
+  }
   if (plan_) {
     const GimbalMotionState g = plan_->at(t, limit);
     s.dcm_PM = g.rotation.dcm_PM;
@@ -215,7 +225,6 @@ PrescribedState ModulePrescribedSource::at(double t, Limit limit) const {
     s.rPrime_PM_M = held_.rPrime_PM_M;
     s.rPrimePrime_PM_M = held_.rPrimePrime_PM_M;
   }
-  return s;
 }
 
 void ModulePrescribedSource::setWindow(uint64_t validFrom, uint64_t validUntil) {

@@ -107,6 +107,7 @@ class ModulePrescribedSource final : public PrescribedMotionSource {
 
   //! t, and the breakpoints, in local seconds.
   PrescribedState at(double t, Limit limit) const override;
+  void atInto(double t, Limit limit, PrescribedState& out) const override;
   void breakpoints(double t0, double t1, std::vector<double>& out) const override;
 
   //! A later profile with the same segments (and translation) moves only the window [ns].
