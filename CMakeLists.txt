@@ -7,6 +7,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 # The libraries are linked into one extension: no symbol of theirs is interposed, so calls
 # between their functions may be inlined (-fPIC alone forbids it). Paper run: -0.8 % instructions.
+# Nothing reads errno: the math functions need not set it (same results, fewer branches).
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   add_compile_options(-fno-semantic-interposition -fno-math-errno)
 endif()
