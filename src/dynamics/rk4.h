@@ -51,9 +51,9 @@ void rkAssignScaledSum(Vec& out, const Vec& x, double s, const Vec& k) {
 
 //! x += w[0] k[0]; ...; x += w[S-1] k[S-1], in that order (a vector type may overload it with
 //! one pass that rounds the same way).
-template <int S, typename Vec>
+template <std::size_t S, typename Vec>
 void rkAccumulate(Vec& x, const std::array<double, S>& w, const std::array<Vec*, S>& k) {
-  for (int i = 0; i < S; ++i) x += w[static_cast<std::size_t>(i)] * *k[static_cast<std::size_t>(i)];
+  for (std::size_t i = 0; i < S; ++i) x += w[i] * *k[i];
 }
 
 //! The same step in place, with caller-owned storage (no allocation for dynamic vectors once

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <array>
 #include <cmath>
 
 #include "dynamics/rk4.h"
@@ -61,6 +62,60 @@ TEST(ButcherTableau, Rk4ConvergesAtOrderFour) {
   const double e1 = std::abs(run(20) - ref), e2 = std::abs(run(40) - ref);
   EXPECT_GT(e1 / e2, 14.0);
   EXPECT_LT(e1 / e2, 18.0);
+}
+
+// A vector type with rk4.h's one-pass hooks, as hub_step.cpp gives HubStepVector.
+struct Hooked {
+  Eigen::Vector3d v{Eigen::Vector3d::Zero()};
+  int assigns{0};  // how many times the hooks ran
+};
+struct ScaledHooked {
+  double s;
+  const Hooked* x;
+};
+ScaledHooked operator*(double s, const Hooked& x) { return {s, &x}; }
+Hooked& operator+=(Hooked& a, const ScaledHooked& b) {
+  a.v += b.s * b.x->v;
+  return a;
+}
+void rkAssignScaledSum(Hooked& out, const Hooked& x, double s, const Hooked& k) {
+  out.v = x.v + s * k.v;
+  ++out.assigns;
+}
+void rkAccumulate(Hooked& x, const std::array<double, 4>& w, const std::array<Hooked*, 4>& k) {
+  x.v = x.v + w[0] * k[0]->v + w[1] * k[1]->v + w[2] * k[2]->v + w[3] * k[3]->v;
+  ++x.assigns;
+}
+
+TEST(ButcherTableau, InPlaceStepEqualsTheExplicitStepBitForBit) {
+  // A nonlinear system; the in-place step, generic and with the one-pass hooks, rounds as
+  // explicitRkStep does.
+  using V3 = Eigen::Vector3d;
+  auto g = [](int i, const V3& x) {
+    return V3(std::sin(x(1)) - 0.3 * x(0) * x(2), x(0) * x(0) - std::cos(x(2)) + i,
+              std::exp(-x(1)) * x(0));
+  };
+  V3 ref(0.3, -1.1, 2.7), generic = ref;
+  Hooked hooked;
+  hooked.v = ref;
+  V3 xi, k1, k2, k3, k4;
+  Hooked hxi, h1, h2, h3, h4;
+  for (int step = 0; step < 50; ++step) {
+    const double h = 0.01 + 0.003 * step;
+    ref = explicitRkStep(kRk4Tableau, g, ref, h);
+    explicitRkStepInPlace(
+        kRk4Tableau, [&](int i, const V3& x, V3& d) { d = g(i, x); }, generic, h, xi,
+        {&k1, &k2, &k3, &k4});
+    explicitRkStepInPlace(
+        kRk4Tableau, [&](int i, const Hooked& x, Hooked& d) { d.v = g(i, x.v); }, hooked, h, hxi,
+        {&h1, &h2, &h3, &h4});
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_EQ(generic(j), ref(j)) << "step " << step;
+      EXPECT_EQ(hooked.v(j), ref(j)) << "step " << step;
+    }
+  }
+  EXPECT_EQ(hooked.assigns, 50);  // rkAccumulate's overload, once a step
+  EXPECT_EQ(hxi.assigns, 150);    // rkAssignScaledSum's, for stages 2, 3, 4
 }
 
 }  // namespace
