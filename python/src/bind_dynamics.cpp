@@ -140,7 +140,9 @@ void bindCore(py::module_& m) {
       .def_readwrite("externalWork", &HubState::externalWork,
                      "[J] integral of the input force and torque power")
       .def_readwrite("actuatorWork", &HubState::actuatorWork,
-                     "[J] per body, the integral of its joint's actuator power");
+                     "[J] per body, the integral of its joint's actuator power")
+      .def_readwrite("relativeLoadWork", &HubState::relativeLoadWork,
+                     "[J] integral of the loads' power on the motion relative to the CM");
 
   py::class_<PrescribedState>(m, "PrescribedState", "Prescribed state of P relative to M.")
       .def(py::init(&makePrescribedState), py::arg("sigma_PM") = Vec3::Zero(),
@@ -293,6 +295,8 @@ void bindCore(py::module_& m) {
       .def_readonly("thrustPower", &HubOutputs::thrustPower, "[W] all thrusters")
       .def_readonly("externalPower", &HubOutputs::externalPower, "[W] input force and torque")
       .def_readonly("actuatorPower", &HubOutputs::actuatorPower, "[W] sum over the joints")
+      .def_readonly("relativeLoadPower", &HubOutputs::relativeLoadPower,
+                    "[W] thrust, input loads and gravity on the motion relative to the CM")
       .def_readonly("bodies", &HubOutputs::bodies, "per body, 0 included");
 
   m.def("mechanicalEnergy", &mechanicalEnergy, py::arg("outputs"),
@@ -302,6 +306,11 @@ void bindCore(py::module_& m) {
   m.def("energyBalanceResidual", &energyBalanceResidual, py::arg("outputs0"), py::arg("state0"),
         py::arg("outputs1"), py::arg("state1"),
         "[J] (E1 - E0) - (W1 - W0) between two instants of one run.");
+  m.def("relativeWork", &relativeWork, py::arg("state"),
+        "[J] sum of actuatorWork + relativeLoadWork.");
+  m.def("relativeEnergyBalanceResidual", &relativeEnergyBalanceResidual, py::arg("outputs0"),
+        py::arg("state0"), py::arg("outputs1"), py::arg("state1"),
+        "[J] the balance of the motion relative to the CM between two instants of one run.");
 
   py::class_<HubDynamics>(m, "HubDynamics", "Validated model: Eqs. 27-28 at one instant.")
       .def(py::init<const HubDynamicsConfig&>(), py::arg("config"))
@@ -347,7 +356,26 @@ void bindCore(py::module_& m) {
       .def_readonly("mrpSwitchCount", &IntegrationStats::mrpSwitchCount)
       .def_readonly("rkSteps", &IntegrationStats::rkSteps, "RK4 steps, sub-steps included")
       .def_readonly("velocityJumps", &IntegrationStats::velocityJumps,
-                    "breakpoints where the prescribed velocity jumped (impulse applied)");
+                    "instants where a prescribed velocity jumped by more than "
+                    "kVelocityJumpRelTol (impulse applied)");
+  m.attr("kVelocityJumpRelTol") = kVelocityJumpRelTol;
+
+  py::class_<BodyJumpImpulse>(m, "BodyJumpImpulse",
+                              "One body's share of a velocity jump (its joint's impulse).")
+      .def_readonly("force_M", &BodyJumpImpulse::force_M, "[N s] on the subtree, M components")
+      .def_readonly("torquePntP_P", &BodyJumpImpulse::torquePntP_P,
+                    "[N m s] on the subtree about P, P components")
+      .def_readonly("joint1", &BodyJumpImpulse::joint1, "[N m s] along joint column 1")
+      .def_readonly("joint2", &BodyJumpImpulse::joint2, "[N m s] along joint column 2")
+      .def_readonly("dOmega_PM_P", &BodyJumpImpulse::dOmega_PM_P, "[rad/s]")
+      .def_readonly("work", &BodyJumpImpulse::work, "[J] the joint's impulsive work");
+  py::class_<VelocityJumpEvent>(m, "VelocityJumpEvent", "A velocity jump at one instant.")
+      .def_readonly("t", &VelocityJumpEvent::t, "[s] the instant")
+      .def_readonly("time_ns", &VelocityJumpEvent::time_ns,
+                    "[ns] the instant to the nearest ns (scheduler modules; else 0)")
+      .def_readonly("dv_BN_B", &VelocityJumpEvent::dv_BN_B, "[m/s]")
+      .def_readonly("dOmega_BN_B", &VelocityJumpEvent::dOmega_BN_B, "[rad/s]")
+      .def_readonly("bodies", &VelocityJumpEvent::bodies, "per body, in body order");
 
   m.def(
       "hubStep",
@@ -417,7 +445,10 @@ void bindCore(py::module_& m) {
       .def_property_readonly("model", &HubPropagator::model, py::return_value_policy::copy)
       .def_property_readonly("state", &HubPropagator::state, py::return_value_policy::copy)
       .def_property_readonly("time", &HubPropagator::time, "[s]")
-      .def_property_readonly("stats", &HubPropagator::stats, py::return_value_policy::copy);
+      .def_property_readonly("stats", &HubPropagator::stats, py::return_value_policy::copy)
+      .def("jumps", &HubPropagator::jumps, py::return_value_policy::copy,
+           "The significant velocity jumps applied so far (list of VelocityJumpEvent).")
+      .def("clearJumps", &HubPropagator::clearJumps);
 }
 
 void bindHubModule(py::module_& m) {
@@ -477,7 +508,11 @@ void bindHubModule(py::module_& m) {
           "Append a body (before Reset) with its own ports; returns its index (1, 2, ...).")
       .def("body", &Mod::body, py::arg("i"), py::return_value_policy::reference_internal,
            "Ports of further body i (1 <= i < numBodies()).")
-      .def("numBodies", &Mod::numBodies);
+      .def("numBodies", &Mod::numBodies)
+      .def("velocityJumps", &Mod::velocityJumps, py::return_value_policy::copy,
+           "The significant velocity jumps since Reset or clearVelocityJumps (list of "
+           "VelocityJumpEvent, time_ns the instant).")
+      .def("clearVelocityJumps", &Mod::clearVelocityJumps);
 }
 
 }  // namespace

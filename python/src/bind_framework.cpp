@@ -178,7 +178,11 @@ void bindPayloads(py::module_& m) {
       .field("thrustWork", &HD::thrustWork, "[J] work of every thruster since Reset")
       .field("externalWork", &HD::externalWork, "[J] work of extForceTorqueInMsg since Reset")
       .field("energyBalanceResidual", &HD::energyBalanceResidual,
-             "[J] energy change minus the work done since Reset");
+             "[J] energy change minus the work done since Reset")
+      .field("relativeLoadWork", &HD::relativeLoadWork,
+             "[J] work of the loads on the motion relative to the CM since Reset")
+      .field("relativeEnergyBalanceResidual", &HD::relativeEnergyBalanceResidual,
+             "[J] kinetic energy change relative to the CM minus its work since Reset");
 
   using PBS = PrescribedBodyStateMsgPayload;
   bindPayload<PBS>(m, "PrescribedBodyState",

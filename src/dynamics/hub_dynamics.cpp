@@ -115,9 +115,12 @@ void validateState(const HubState& x) {
   requireFiniteVec("TotalAccumDV_CN_N", x.TotalAccumDV_CN_N);
   requireFiniteVec("TotalAccumDVBdy", x.TotalAccumDVBdy);
   requireFiniteVec("TotalAccumDV_BN_B", x.TotalAccumDV_BN_B);
-  if (!std::isfinite(x.thrustWork) || !std::isfinite(x.externalWork)) {
-    throw std::invalid_argument("thrustWork and externalWork must be finite, got " +
-                                formatDouble(x.thrustWork) + ", " + formatDouble(x.externalWork));
+  if (!std::isfinite(x.thrustWork) || !std::isfinite(x.externalWork) ||
+      !std::isfinite(x.relativeLoadWork)) {
+    throw std::invalid_argument("thrustWork, externalWork and relativeLoadWork must be finite, "
+                                "got " + formatDouble(x.thrustWork) + ", " +
+                                formatDouble(x.externalWork) + ", " +
+                                formatDouble(x.relativeLoadWork));
   }
   for (std::size_t i = 0; i < x.actuatorWork.size(); ++i) {
     if (!std::isfinite(x.actuatorWork[i])) {
@@ -476,8 +479,15 @@ void accumulateSubtrees(const std::vector<BodyModel>& bodies, const PlatformKine
 void HubDynamics::velocityJumpWork(const PlatformKinematics& before,
                                    const PlatformKinematics& after, const Vec3& dv, const Vec3& dw,
                                    double* work) const {
+  std::vector<Vec3> force(bodies_.size()), torque(bodies_.size());
+  velocityJumpImpulses(before, after, dv, dw, force.data(), torque.data(), work);
+}
+
+void HubDynamics::velocityJumpImpulses(const PlatformKinematics& before,
+                                       const PlatformKinematics& after, const Vec3& dv,
+                                       const Vec3& dw, Vec3* force, Vec3* torque,
+                                       double* work) const {
   const std::size_t n = bodies_.size();
-  std::vector<Vec3> force(n), torque(n);
   for (std::size_t i = 0; i < n; ++i) {
     const BodyKinematics& b0 = before.body(i);
     const BodyKinematics& b1 = after.body(i);
@@ -487,7 +497,7 @@ void HubDynamics::velocityJumpWork(const PlatformKinematics& before,
     force[i] = bodies_[i].config.mass * dvPc;
     torque[i] = b1.IPntPc_B * dwPN + (b1.r_PcB_B - b1.r_PB_B).cross(force[i]);
   }
-  accumulateSubtrees(bodies_, after, force.data(), torque.data());
+  accumulateSubtrees(bodies_, after, force, torque);
   for (std::size_t i = 0; i < n; ++i) {
     const BodyKinematics& b0 = before.body(i);
     const BodyKinematics& b1 = after.body(i);
@@ -592,6 +602,45 @@ void HubDynamics::loadPowers(const Vec3& v_BN_B, const Vec3& w, const PlatformKi
     }
   }
   externalPower = (dcm_NB.transpose() * in.force_N + in.force_B).dot(v_BN_B) + in.torque_B.dot(w);
+}
+
+double HubDynamics::relativeLoadPower(const Vec3& r_BN_N, const Vec3& w, const PlatformKinematics& k,
+                                      const HubInputs& in, const Mat3& dcm_NB) const {
+  const Vec3& c = k.r_CB_B;
+  const Vec3& cPrime = k.rPrime_CB_B;
+  // Inertial velocity relative to C of a point at r (relative to B) moving at r' in B.
+  auto relative = [&](const Vec3& r, const Vec3& rPrime) -> Vec3 {
+    return w.cross(r - c) + rPrime - cPrime;
+  };
+  const Mat3 dcm_BN = dcm_NB.transpose();
+  double p = (dcm_BN * in.force_N + in.force_B).dot(relative(Vec3::Zero(), Vec3::Zero())) +
+             in.torque_B.dot(w);
+  if (in.thrust != 0.0 || anyThruster_) {
+    for (const ThrusterModel& j : thrusters_) {
+      const double thrust = thrustOf(j, in);
+      if (thrust == 0.0) continue;
+      Vec3 rThr, Fthr;
+      thrusterForce(j, thrust, k, rThr, Fthr);
+      Vec3 rPrime = Vec3::Zero();
+      if (j.body != kHub) {
+        const BodyKinematics& b = k.body(static_cast<std::size_t>(j.body));
+        rPrime = b.rPrime_PB_B + b.omega_PB_B.cross(rThr - b.r_PB_B);
+      }
+      p += Fthr.dot(relative(rThr, rPrime));
+    }
+  }
+  if (config_.mu != 0.0) {  // the gravity gradient: each centre of mass's weight relative to C
+    const Vec3& rBc = config_.hub.r_BcB_B;
+    p += (dcm_BN * detail::pointMassGravity(config_.mu, config_.hub.mHub, r_BN_N + dcm_NB * rBc))
+             .dot(relative(rBc, Vec3::Zero()));
+    for (std::size_t i = 0; i < bodies_.size(); ++i) {
+      const BodyKinematics& b = k.body(i);
+      const Vec3 g = dcm_BN * detail::pointMassGravity(config_.mu, bodies_[i].config.mass,
+                                                       r_BN_N + dcm_NB * b.r_PcB_B);
+      p += g.dot(relative(b.r_PcB_B, b.rPrime_PcB_B));
+    }
+  }
+  return p;
 }
 
 void HubDynamics::requireInputs(const HubInputs& in, double t) const {

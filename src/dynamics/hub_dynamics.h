@@ -115,6 +115,9 @@ struct HubState {
   Vec3 TotalAccumDV_BN_B{Vec3::Zero()};  //!< [m/s] integral of nonConservativeAccelpntB_B
   double thrustWork{0.0};    //!< [J] integral of the thrusters' power (HubOutputs::thrustPower)
   double externalWork{0.0};  //!< [J] integral of HubOutputs::externalPower (input force, torque)
+  //! [J] integral of HubOutputs::relativeLoadPower: the work the thrusters, input loads and
+  //! gravity do on the motion relative to the system's centre of mass
+  double relativeLoadWork{0.0};
   //! [J] per body, the integral of its joint's actuatorPower (impulsive work at velocity jumps
   //! included); empty means zero for every body (the first step sizes it to numBodies()).
   std::vector<double> actuatorWork{};
@@ -244,6 +247,10 @@ struct HubOutputs {
   double thrustPower{0.0};    //!< [W] sum over all thrusters of force . velocity of the point
   double externalPower{0.0};  //!< [W] input force . v_BN + input torque . omega_BN
   double actuatorPower{0.0};  //!< [W] sum over the joints of BodyOutputs::actuatorPower
+  //! [W] the loads' power on the motion relative to the centre of mass C: sum of F . (v - v_C)
+  //! over the thrusters (v their point's velocity), the input force (at B) and gravity on each
+  //! centre of mass (the gravity gradient), plus input torque . omega_BN
+  double relativeLoadPower{0.0};
   std::vector<BodyOutputs> bodies{};  //!< per body, 0 included
 };
 
@@ -254,6 +261,14 @@ double mechanicalEnergy(const HubOutputs& o);
 double accumulatedWork(const HubState& x);
 double energyBalanceResidual(const HubOutputs& o0, const HubState& x0, const HubOutputs& o1,
                              const HubState& x1);
+//! The balance of the motion relative to the system's centre of mass (König: T = T_orb + T_rel,
+//! dT_rel/dt = actuator power + relativeLoadPower): (T_rel1 - T_rel0) - (actuator work +
+//! relativeLoadWork, each from x0 to x1) [J]. Neither the orbital kinetic energy nor the
+//! potential enters, so in orbit its round-off is that of the energies taking part, not of the
+//! orbital energy.
+double relativeEnergyBalanceResidual(const HubOutputs& o0, const HubState& x0,
+                                     const HubOutputs& o1, const HubState& x1);
+double relativeWork(const HubState& x);  //!< [J] actuator work + relativeLoadWork
 
 //! A body's constants derived from its config (HubDynamics::bodyModel).
 struct BodyModel {
@@ -326,6 +341,11 @@ class HubDynamics {
   //! velocities, the impulses linear), so the energy balance holds through it.
   void velocityJumpWork(const PlatformKinematics& before, const PlatformKinematics& after,
                         const Vec3& dv_BN_B, const Vec3& dOmega_BN_B, double* work) const;
+  //! The impulses behind it: force[i] and torque[i] (B components, about body i's P) the joint
+  //! delivers to body i's subtree (numBodies() entries each), and work[i] += as above.
+  void velocityJumpImpulses(const PlatformKinematics& before, const PlatformKinematics& after,
+                            const Vec3& dv_BN_B, const Vec3& dOmega_BN_B, Vec3* force,
+                            Vec3* torque, double* work) const;
   //! The power [W] each joint delivers at one stage (hub rate w, accelerations a), written into
   //! power[0 .. numBodies()-1], and the joint loads of every subtree into force and torque
   //! (numBodies() entries each; B components, the parent on the subtree, torque about its P).
@@ -338,6 +358,11 @@ class HubDynamics {
   void loadPowers(const Vec3& v_BN_B, const Vec3& omega_BN_B, const PlatformKinematics& k,
                   const HubInputs& in, const Mat3& dcm_NB, double& thrustPower,
                   double& externalPower) const;
+  //! [W] HubOutputs::relativeLoadPower at one stage (0 without loads and gravity).
+  double relativeLoadPower(const Vec3& r_BN_N, const Vec3& omega_BN_B, const PlatformKinematics& k,
+                           const HubInputs& in, const Mat3& dcm_NB) const;
+  //! Whether relativeLoadPower can be nonzero: some load (detail::anyLoad) or gravity.
+  bool hasRelativeLoads(bool anyLoad) const { return anyLoad || config_.mu != 0.0; }
 
   HubOutputs outputs(const HubState& x, const PrescribedState& p, const HubInputs& in) const;
   HubOutputs outputs(const HubState& x, const std::vector<PrescribedState>& p,
@@ -392,7 +417,37 @@ struct IntegrationOptions {
 struct IntegrationStats {
   uint64_t mrpSwitchCount{0};  //!< [-] shadow-set switches of sigma_BN
   uint64_t rkSteps{0};         //!< [-] RK4 steps taken (sub-steps included)
-  uint64_t velocityJumps{0};   //!< [-] breakpoints where the prescribed velocity jumped
+  //! [-] instants where a prescribed velocity jumped by more than kVelocityJumpRelTol
+  uint64_t velocityJumps{0};
+};
+
+//! [-] A body's prescribed velocity jump counts (IntegrationStats::velocityJumps, the jump log)
+//! when |d omega_PB_B| or |d rPrime_PcB_B| exceeds this times the larger magnitude of its two
+//! sides. Smaller differences down to kVelocityJumpApplyTol are applied all the same but not
+//! reported; below that they are the two one-sided limits rounding differently (a rate evaluated
+//! on either side of a bang-bang switch) and are left alone: what they would move is round-off.
+constexpr double kVelocityJumpRelTol = 1e-9;
+constexpr double kVelocityJumpApplyTol = 64.0 * 2.220446049250313e-16;
+
+//! One body's share of a velocity jump: the impulse its joint delivers to its subtree.
+struct BodyJumpImpulse {
+  Vec3 force_M{Vec3::Zero()};       //!< [N s] linear impulse on the subtree, M components
+  Vec3 torquePntP_P{Vec3::Zero()};  //!< [N m s] angular impulse on the subtree about P, P comps.
+  //! [N m s] torquePntP_P along the joint columns (the mean of both sides' jointAxis_P): the
+  //! impulse each motor or drive delivers, so that joint1 jointRate1 + joint2 jointRate2 = work.
+  double joint1{0.0};
+  double joint2{0.0};
+  Vec3 dOmega_PM_P{Vec3::Zero()};  //!< [rad/s] jump of the body's own omega_PM_P
+  double work{0.0};                //!< [J] the joint's impulsive work
+};
+
+//! A velocity jump at one instant: the hub's velocity change and every body's impulse.
+struct VelocityJumpEvent {
+  double t{0.0};  //!< [s] the instant, in the clock of the call that applied it
+  uint64_t time_ns{0};  //!< [ns] the instant to the nearest ns (scheduler modules; else 0)
+  Vec3 dv_BN_B{Vec3::Zero()};      //!< [m/s] jump of v_BN, B components
+  Vec3 dOmega_BN_B{Vec3::Zero()};  //!< [rad/s]
+  std::vector<BodyJumpImpulse> bodies{};  //!< per body, in body order
 };
 
 //! The sources of the tree's bodies, one per body in body order (a view: the caller keeps them).
@@ -416,53 +471,80 @@ struct HubStepVector {
 };
 
 //! Scratch of hubStep, owned by the caller and reused between steps (no allocation once sized).
-//! After a kExact step `end` holds the motion of its last stage (t1, kLeft), and endAtBreakpoint
-//! says whether a source reported a breakpoint exactly at t1 (where that left limit may differ
-//! from the right limit).
+//! After a kExact step, stateMotion() is the motion at t1 that the new state goes with: the right
+//! limit (t1, kRight) in `inner` when a source reported a breakpoint exactly at t1
+//! (endAtBreakpoint; a jump there has been applied), else the last stage's (t1, kLeft) in `end`,
+//! which then equals it.
 struct HubStepWorkspace {
   std::vector<double> knots{};
   bool endAtBreakpoint{false};
+  //! Significant velocity jumps applied (hubStep and applyVelocityJump append; the caller
+  //! clears it when it has read them).
+  std::vector<VelocityJumpEvent> jumps{};
+  std::vector<Vec3> jumpForce{}, jumpTorque{};  // per-body impulses of a jump
+  const StageMotion& stateMotion() const { return endAtBreakpoint ? inner : end; }
   HubStepVector x{}, xi{}, k1{}, k2{}, k3{}, k4{};
   StageMotion inner{}, end{};
   std::vector<PrescribedState> held{};  // kSampled: the samples at t0
   std::vector<Vec3> force{}, torque{};  // per-body joint loads at a stage
   std::vector<double> power{};          // per-body joint power at a stage
   std::vector<double> work{};           // per-body actuator work being integrated
+  double relativeWork{0.0};             // HubState::relativeLoadWork being integrated
 };
 
-//! Advance x from t0 to t1 > t0 [s] with RK4 (kRk4Tableau), in place. kExact: [t0, t1] is split
-//! at every source's breakpoints, each sub-interval one RK4 step whose first stage uses the right
-//! limit at its start and last stage the left limit at its end, every source evaluated at every
-//! stage; where a body's prescribed velocity (omega_PM_P, rPrime_PM_M) jumps at a breakpoint
-//! strictly inside (t0, t1), the hub's velocity jumps by HubDynamics::velocityJump there
-//! (momentum conserved through the impulse) and each joint's impulsive work is added to
-//! x.actuatorWork. kSampled: each source.at(t0) seeds the step and only its accelerations are
-//! held (see CouplingMode). sigma_BN is switched to the short set after each RK4 step, never
-//! inside one. The work accumulators (thrustWork, externalWork, actuatorWork) are integrated with
-//! the state. Throws std::runtime_error naming the quantity and the time when a prescribed
-//! state, an input or the new state is not finite (x is then left unchanged).
-//! firstStage, when given, must be HubDynamics::outputs at (x, sources at (t0, kRight), inputs):
-//! the first RK4 stage reuses its accelerations and powers. sources.size must be
-//! model.numBodies().
+//! Advance x from t0 to t1 > t0 [s] with RK4 (kRk4Tableau), in place. x is the state at t0 that
+//! goes with the sources' right limit there (a jump at t0 itself is the caller's:
+//! applyVelocityJump). kExact: [t0, t1] is split at every source's breakpoints, each
+//! sub-interval one RK4 step whose first stage uses the right limit at its start and last stage
+//! the left limit at its end, every source evaluated at every stage; wherever a body's prescribed
+//! velocity (omega_PB_B, rPrime_PcB_B) differs between the left and right limits at a breakpoint
+//! in (t0, t1], the end t1 included, the hub's velocity jumps there (applyVelocityJump: momentum
+//! conserved through the impulse, the joints' impulsive work added to x.actuatorWork), so the
+//! state returned goes with the right limit at t1. kSampled: each source.at(t0) seeds the step
+//! and only its accelerations are held (see CouplingMode); nothing jumps. sigma_BN is switched to
+//! the short set after each RK4 step, never inside one. The work accumulators (thrustWork,
+//! externalWork, actuatorWork) are integrated with the state. Throws std::runtime_error naming
+//! the quantity and the time when a prescribed state, an input or the new state is not finite (x
+//! is then left unchanged). firstStage, when given, must be HubDynamics::outputs at (x, sources
+//! at (t0, kRight), inputs): the first RK4 stage reuses its accelerations and powers.
+//! sources.size must be model.numBodies().
 void hubStep(const HubDynamics& model, HubState& x, double t0, double t1, SourceSpan sources,
              const HubInputs& inputs, const IntegrationOptions& options, IntegrationStats& stats,
              HubStepWorkspace& ws, const HubOutputs* firstStage = nullptr);
 
 //! The tree of one, returning the new state: as above with one source; firstStage, when given,
 //! holds the accelerations of the first stage only (the motion there is still evaluated for the
-//! joint power). lastStage, when given,
-//! receives the motion of the last stage (t1, kLeft) in kExact, for outputs at t1 where the
-//! motion is continuous; in kSampled it is left unchanged.
+//! joint power).
 HubState hubStep(const HubDynamics& model, const HubState& x, double t0, double t1,
                  const PrescribedMotionSource& source, const HubInputs& inputs,
                  const IntegrationOptions& options, IntegrationStats& stats,
-                 const HubAccelerations* firstStage = nullptr, StageMotion* lastStage = nullptr);
+                 const HubAccelerations* firstStage = nullptr);
+
+//! The velocity jump between two one-sided motions of the tree at one instant: `before` is the
+//! motion x goes with (the left limit, or what the previous step ended with), `after` the right
+//! limit. Where any body's omega_PB_B or rPrime_PcB_B differs between them, x's v_BN_N,
+//! omega_BN_B and TotalAccumDV_BN_B jump by HubDynamics::velocityJump (momentum conserved) and
+//! each joint's impulsive work is added to x.actuatorWork (sized to the bodies if empty); a
+//! significant jump (kVelocityJumpRelTol) is counted in stats and appended to log (when given)
+//! with time t. Returns whether x changed. ws: scratch (its jump vectors).
+bool applyVelocityJump(const HubDynamics& model, const StageMotion& before,
+                       const StageMotion& after, double t, HubState& x, IntegrationStats& stats,
+                       HubStepWorkspace& ws, std::vector<VelocityJumpEvent>* log);
+//! The same between the sources' left and right limits at t: the first instant of a run, whose
+//! initial state goes with the motion before t. Fills ws.end (left) and ws.inner (right: the
+//! motion x goes with afterwards).
+bool applyVelocityJumpAt(const HubDynamics& model, double t, SourceSpan sources, HubState& x,
+                         IntegrationStats& stats, HubStepWorkspace& ws,
+                         std::vector<VelocityJumpEvent>* log);
 
 //! Validate an initial state (finite values); throws std::invalid_argument.
 void validateState(const HubState& x);
 
 //! A model, its state and time, advanced by fixed steps (the API used without the scheduler).
-//! The overloads with one source are the tree of one; the others take one source per body.
+//! The overloads with one source are the tree of one; the others take one source per body. The
+//! initial state goes with the motion just before t0: the first kExact step applies a velocity
+//! jump at t0 where the sources' left and right limits there differ (applyVelocityJumpAt), and
+//! every step the jumps in (t, t + h]. jumps() lists the significant ones.
 class HubPropagator {
  public:
   HubPropagator(const HubDynamicsConfig& config, const HubState& initial, double t0 = 0.0);
@@ -477,7 +559,8 @@ class HubPropagator {
                  const HubInputs& inputs, const IntegrationOptions& options = {});
   void propagate(double tEnd, double h, SourceSpan sources, const HubInputs& inputs,
                  const IntegrationOptions& options = {});
-  //! Outputs at the current time (the sources' right limits there).
+  //! Outputs at the current time: with the sources' right limits there, or their left limits
+  //! before the first step (the motion the initial state goes with).
   HubOutputs outputs(const PrescribedMotionSource& source, const HubInputs& inputs) const;
   HubOutputs outputs(SourceSpan sources, const HubInputs& inputs) const;
 
@@ -485,11 +568,19 @@ class HubPropagator {
   const HubState& state() const { return state_; }
   double time() const { return time_; }
   const IntegrationStats& stats() const { return stats_; }
+  //! The significant velocity jumps applied so far (times in this propagator's clock).
+  const std::vector<VelocityJumpEvent>& jumps() const { return workspace_.jumps; }
+  void clearJumps() { workspace_.jumps.clear(); }
 
  private:
+  // hubStep to t, applying the jump at the initial instant first (kExact, first step only).
+  void stepTo(double t, SourceSpan sources, const HubInputs& inputs,
+              const IntegrationOptions& options);
+
   HubDynamics model_;
   HubState state_{};
   double time_{0.0};
+  bool started_{false};  // a step has been taken (the jump at t0 is behind)
   IntegrationStats stats_{};
   HubStepWorkspace workspace_{};
 };

@@ -52,6 +52,17 @@ double energyBalanceResidual(const HubOutputs& o0, const HubState& x0, const Hub
          (accumulatedWork(x1) - accumulatedWork(x0));
 }
 
+double relativeWork(const HubState& x) {
+  double w = x.relativeLoadWork;
+  for (double a : x.actuatorWork) w += a;
+  return w;
+}
+
+double relativeEnergyBalanceResidual(const HubOutputs& o0, const HubState& x0,
+                                     const HubOutputs& o1, const HubState& x1) {
+  return (o1.rotKineticEnergy - o0.rotKineticEnergy) - (relativeWork(x1) - relativeWork(x0));
+}
+
 HubOutputs HubDynamics::outputs(const HubState& x, const PrescribedState& p,
                                 const HubInputs& in) const {
   requireValidState(p, "prescribed state", 0.0);
@@ -130,7 +141,10 @@ HubOutputs HubDynamics::outputs(const HubState& x, const PrescribedState& p,
   Scratch<double> power(n);
   jointPowers(x.r_BN_N, w, k, in, dcm_NB, o.accel, force.data(), torque.data(), power.data());
   o.thrustPower = o.externalPower = 0.0;
-  if (detail::anyLoad(in)) loadPowers(v_BN_B, w, k, in, dcm_NB, o.thrustPower, o.externalPower);
+  const bool loads = detail::anyLoad(in);
+  if (loads) loadPowers(v_BN_B, w, k, in, dcm_NB, o.thrustPower, o.externalPower);
+  o.relativeLoadPower =
+      hasRelativeLoads(loads) ? relativeLoadPower(x.r_BN_N, w, k, in, dcm_NB) : 0.0;
   if (o.bodies.size() != n) o.bodies.resize(n);
   Scratch<Vec4> beta_PN(n);
   const Vec4 beta_BN = kernels::mrpToEp(x.sigma_BN);
@@ -201,7 +215,8 @@ HubOutputs HubDynamics::outputs(const HubState& x, const PrescribedState& p,
       {"omegaDot_BN_B", &o.accel.omegaDot_BN_B}};
   Vec3 sum =
       Vec3::Constant(o.rotKineticEnergy + o.orbKineticEnergy + o.potentialEnergy + o.jointPower +
-                     o.jointTorquePower + o.thrustPower + o.externalPower + o.actuatorPower);
+                     o.jointTorquePower + o.thrustPower + o.externalPower + o.actuatorPower +
+                     o.relativeLoadPower);
   for (const auto& entry : vectors) sum += *entry.second;
   for (const BodyOutputs& b : o.bodies) {
     sum += b.sigma_PN + b.omega_PN_P + b.jointForce_M + b.jointTorque_M;

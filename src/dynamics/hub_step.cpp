@@ -101,14 +101,99 @@ void requireFiniteVector(const HubStepVector& v, const std::vector<double>& work
   detail::requireFiniteRun(x, t);
 }
 
-bool velocitiesDiffer(const PlatformKinematics& a, const PlatformKinematics& b, std::size_t n) {
+// Whether some body's velocity differs between a and b by more than kVelocityJumpApplyTol of its
+// magnitude (the jump is applied), and by more than kVelocityJumpRelTol (it is reported).
+struct VelocityDifference {
+  bool any{false};
+  bool significant{false};
+};
+VelocityDifference compareVelocities(const PlatformKinematics& a, const PlatformKinematics& b,
+                                     std::size_t n) {
+  VelocityDifference d;
   for (std::size_t i = 0; i < n; ++i) {
-    if (a.body(i).omega_PB_B != b.body(i).omega_PB_B ||
-        a.body(i).rPrime_PcB_B != b.body(i).rPrime_PcB_B) {
-      return true;
-    }
+    const BodyKinematics &x = a.body(i), &y = b.body(i);
+    if (x.omega_PB_B == y.omega_PB_B && x.rPrime_PcB_B == y.rPrime_PcB_B) continue;
+    const double w = std::max(x.omega_PB_B.norm(), y.omega_PB_B.norm());
+    const double v = std::max(x.rPrime_PcB_B.norm(), y.rPrime_PcB_B.norm());
+    const double dw = (y.omega_PB_B - x.omega_PB_B).norm();
+    const double dv = (y.rPrime_PcB_B - x.rPrime_PcB_B).norm();
+    d.any = d.any || dw > kVelocityJumpApplyTol * w || dv > kVelocityJumpApplyTol * v;
+    d.significant = d.significant || dw > kVelocityJumpRelTol * w || dv > kVelocityJumpRelTol * v;
   }
-  return false;
+  return d;
+}
+
+// The log entry of a jump: the hub's velocity change and every joint's impulse and work (ws's
+// jump vectors, B components).
+VelocityJumpEvent jumpEvent(const StageMotion& before, const StageMotion& after, double t,
+                            const Vec3& dv, const Vec3& dw, const HubStepWorkspace& ws,
+                            const double* work) {
+  VelocityJumpEvent e;
+  e.t = t;
+  e.dv_BN_B = dv;
+  e.dOmega_BN_B = dw;
+  e.bodies.resize(after.p.size());
+  for (std::size_t i = 0; i < e.bodies.size(); ++i) {
+    const BodyKinematics& k = after.k.body(i);
+    const PrescribedState &p0 = before.p[i], &p1 = after.p[i];
+    BodyJumpImpulse& b = e.bodies[i];
+    b.force_M = k.dcm_BM.transpose() * ws.jumpForce[i];
+    b.torquePntP_P = k.dcm_BP.transpose() * ws.jumpTorque[i];
+    b.joint1 = 0.5 * (p0.jointAxis1_P + p1.jointAxis1_P).dot(b.torquePntP_P);
+    b.joint2 = 0.5 * (p0.jointAxis2_P + p1.jointAxis2_P).dot(b.torquePntP_P);
+    b.dOmega_PM_P = p1.omega_PM_P - p0.omega_PM_P;
+    b.work = work[i];
+  }
+  return e;
+}
+
+// The jump from `before` to `after` at t onto the hub's velocity entries (v_BN_N, omega_BN_B,
+// the B point's non-conservative Delta-V) and the joints' work; true when anything changed. Out
+// of line: rare, and kept out of hubStep's flattened stages.
+[[gnu::noinline]] bool jumpOnto(const HubDynamics& model, const StageMotion& before, const StageMotion& after,
+              double t, const Vec3& sigma_BN, Eigen::Ref<Vec3> v_BN_N, Eigen::Ref<Vec3> omega_BN_B,
+              Eigen::Ref<Vec3> dvAccum_BN_B, double* work, IntegrationStats& stats,
+              HubStepWorkspace& ws, std::vector<VelocityJumpEvent>* log) {
+  const std::size_t n = model.numBodies();
+  const VelocityDifference d = compareVelocities(before.k, after.k, n);
+  if (!d.any) return false;
+  Vec3 dv_B, dw_B;
+  model.velocityJump(before.k, after.k, dv_B, dw_B);
+  ws.jumpForce.resize(n);
+  ws.jumpTorque.resize(n);
+  double inlineWork[8];
+  std::vector<double> heapWork;
+  double* dWork = inlineWork;
+  if (n > 8) {
+    heapWork.resize(n);
+    dWork = heapWork.data();
+  }
+  std::fill(dWork, dWork + n, 0.0);
+  model.velocityJumpImpulses(before.k, after.k, dv_B, dw_B, ws.jumpForce.data(),
+                             ws.jumpTorque.data(), dWork);
+  for (std::size_t i = 0; i < n; ++i) work[i] += dWork[i];
+  v_BN_N += kernels::mrpToDcm(sigma_BN).transpose() * dv_B;
+  omega_BN_B += dw_B;
+  dvAccum_BN_B += dv_B;  // the B point's non-conservative Delta-V
+  if (d.significant) {
+    ++stats.velocityJumps;
+    if (log != nullptr) log->push_back(jumpEvent(before, after, t, dv_B, dw_B, ws, dWork));
+  }
+  return true;
+}
+
+// Every source's state at (t, side) and the tree's kinematics, into m (out of line, as jumpOnto).
+[[gnu::noinline]] void evaluateMotion(const HubDynamics& model, SourceSpan sources, double t, Limit side,
+                    StageMotion& m) {
+  const std::size_t n = model.numBodies();
+  if (m.p.size() != n) m.p.resize(n);
+  for (std::size_t b = 0; b < n; ++b) {
+    sources[b].atInto(t, side, m.p[b]);
+    requireFiniteState(m.p[b], "prescribed state", t);
+  }
+  model.kinematics(m.p.data(), m.k);
+  m.t = t;
+  m.side = side;
 }
 
 // hubStep with the first stage's accelerations (firstAccel) or its whole outputs (firstOutputs:
@@ -136,8 +221,10 @@ bool velocitiesDiffer(const PlatformKinematics& a, const PlatformKinematics& b, 
   model.requireInputs(inputs, t0);
   const double invMSc = 1.0 / model.systemMass();
   const bool exact = options.mode == CouplingMode::kExact;
-  // Thrust and input-load powers only when there are such loads.
+  // Thrust and input-load powers only when there are such loads; the loads' power relative to
+  // the centre of mass also with gravity.
   const bool loads = detail::anyLoad(inputs);
+  const bool relativeLoads = model.hasRelativeLoads(loads);
 
   // Sub-interval ends: t0, the breakpoints strictly inside (t0, t1), t1.
   std::vector<double>& knots = ws.knots;
@@ -185,6 +272,7 @@ bool velocitiesDiffer(const PlatformKinematics& a, const PlatformKinematics& b, 
 
   HubStepVector& v = ws.x;
   pack(x, n, !exact, v, ws.work);
+  ws.relativeWork = x.relativeLoadWork;
   if (!exact) {
     for (std::size_t i = 0; i < n; ++i) sigmaOf(v, i) = ws.held[i].sigma_PM;
   }
@@ -244,12 +332,16 @@ bool velocitiesDiffer(const PlatformKinematics& a, const PlatformKinematics& b, 
           given != nullptr ? *given
           : fused          ? model.accelerations(r_BN_N, omega_BN_B, k, inputs, dcm_NB, ws.power[0])
                            : model.accelerations(r_BN_N, omega_BN_B, k, inputs, dcm_NB);
-      double thrustPower = 0.0, externalPower = 0.0;
+      double thrustPower = 0.0, externalPower = 0.0, relativePower = 0.0;
       if (reuse) {
         for (std::size_t b = 0; b < n; ++b) ws.power[b] = firstOutputs->bodies[b].actuatorPower;
         thrustPower = firstOutputs->thrustPower;
         externalPower = firstOutputs->externalPower;
+        relativePower = firstOutputs->relativeLoadPower;
       } else {
+        if (relativeLoads) {
+          relativePower = model.relativeLoadPower(r_BN_N, omega_BN_B, k, inputs, dcm_NB);
+        }
         if (!fused) {
           model.jointPowers(r_BN_N, omega_BN_B, k, inputs, dcm_NB, a, ws.force.data(),
                             ws.torque.data(), ws.power.data(), false);
@@ -298,6 +390,7 @@ bool velocitiesDiffer(const PlatformKinematics& a, const PlatformKinematics& b, 
       // The work: RK4's weighted sum of the stage powers, as the integrated entries get it.
       const double hb = h * kRk4Tableau.b[static_cast<std::size_t>(i)];
       for (std::size_t b = 0; b < n; ++b) ws.work[b] += hb * ws.power[b];
+      if (relativeLoads) ws.relativeWork += hb * relativePower;
     };
     explicitRkStepInPlace(kRk4Tableau, f, v, h, ws.xi, {&ws.k1, &ws.k2, &ws.k3, &ws.k4});
     ++stats.rkSteps;
@@ -305,25 +398,13 @@ bool velocitiesDiffer(const PlatformKinematics& a, const PlatformKinematics& b, 
     if (!std::isfinite(v.hub.sum() + v.bodies.sum()) && !allFinite(v)) {
       requireFiniteVector(v, ws.work, tb);
     }
-    if (exact && s + 2 < knots.size()) {
-      // An interior breakpoint: the next sub-interval's first stage is (tb, kRight). Evaluate it
-      // now (the stage reuses it) and apply the impulse if a velocity jumps there.
-      for (std::size_t b = 0; b < n; ++b) {
-        sources[b].atInto(tb, Limit::kRight, inner.p[b]);
-        requireFiniteState(inner.p[b], "prescribed state", tb);
-      }
-      model.kinematics(inner.p.data(), inner.k);
-      inner.t = tb;
-      inner.side = Limit::kRight;
-      if (end.t == tb && velocitiesDiffer(inner.k, end.k, n)) {
-        Vec3 dv_B, dw_B;
-        model.velocityJump(end.k, inner.k, dv_B, dw_B);
-        model.velocityJumpWork(end.k, inner.k, dv_B, dw_B, ws.work.data());
-        const Mat3 dcm_NB = kernels::mrpToDcm(Vec3(v.hub.segment<3>(6))).transpose();
-        v.hub.segment<3>(3) += dcm_NB * dv_B;
-        v.hub.segment<3>(9) += dw_B;
-        v.hub.segment<3>(18) += dv_B;  // the B point's non-conservative Delta-V
-        ++stats.velocityJumps;
+    if (exact && (s + 2 < knots.size() || ws.endAtBreakpoint)) {
+      // A breakpoint, interior or at t1: the right limit there (the next sub-interval's first
+      // stage reuses it) and the impulse where a velocity jumps.
+      evaluateMotion(model, sources, tb, Limit::kRight, inner);
+      if (end.t == tb && end.side == Limit::kLeft) {
+        jumpOnto(model, end, inner, tb, Vec3(v.hub.segment<3>(6)), v.hub.segment<3>(3),
+                 v.hub.segment<3>(9), v.hub.segment<3>(18), ws.work.data(), stats, ws, &ws.jumps);
       }
     }
     const Vec3 sigma = v.hub.segment<3>(6);
@@ -335,7 +416,12 @@ bool velocitiesDiffer(const PlatformKinematics& a, const PlatformKinematics& b, 
   for (double w : ws.work) {
     if (!std::isfinite(w)) requireFiniteVector(v, ws.work, t1);
   }
+  if (relativeLoads && !std::isfinite(ws.relativeWork)) {
+    throw std::runtime_error("hub dynamics: relativeLoadWork is not finite at t = " +
+                             formatDouble(t1) + " s");
+  }
   unpack(v, ws.work, x);
+  x.relativeLoadWork = ws.relativeWork;
 }
 
 }  // namespace
@@ -354,21 +440,39 @@ void hubStep(const HubDynamics& model, HubState& x, double t0, double t1, Source
 HubState hubStep(const HubDynamics& model, const HubState& x0, double t0, double t1,
                  const PrescribedMotionSource& source, const HubInputs& inputs,
                  const IntegrationOptions& options, IntegrationStats& stats,
-                 const HubAccelerations* firstStage, StageMotion* lastStage) {
+                 const HubAccelerations* firstStage) {
   HubStepWorkspace ws;
-  const bool exact = options.mode == CouplingMode::kExact;
-  if (exact && lastStage != nullptr) std::swap(ws.end, *lastStage);  // reuse its storage
   HubState x = x0;
   const PrescribedMotionSource* one = &source;
-  try {
-    hubStepImpl(model, x, t0, t1, SourceSpan(&one, 1), inputs, options, stats, ws, firstStage,
-                nullptr);
-  } catch (...) {
-    if (exact && lastStage != nullptr) std::swap(ws.end, *lastStage);
-    throw;
-  }
-  if (exact && lastStage != nullptr) std::swap(ws.end, *lastStage);
+  hubStepImpl(model, x, t0, t1, SourceSpan(&one, 1), inputs, options, stats, ws, firstStage,
+              nullptr);
   return x;
+}
+
+bool applyVelocityJump(const HubDynamics& model, const StageMotion& before,
+                       const StageMotion& after, double t, HubState& x, IntegrationStats& stats,
+                       HubStepWorkspace& ws, std::vector<VelocityJumpEvent>* log) {
+  const std::size_t n = model.numBodies();
+  if (before.p.size() != n || after.p.size() != n) {
+    throw std::invalid_argument("applyVelocityJump needs both motions of every body (" +
+                                std::to_string(n) + ")");
+  }
+  if (x.actuatorWork.size() != n) x.actuatorWork.resize(n, 0.0);
+  return jumpOnto(model, before, after, t, x.sigma_BN, x.v_BN_N, x.omega_BN_B,
+                  x.TotalAccumDV_BN_B, x.actuatorWork.data(), stats, ws, log);
+}
+
+bool applyVelocityJumpAt(const HubDynamics& model, double t, SourceSpan sources, HubState& x,
+                         IntegrationStats& stats, HubStepWorkspace& ws,
+                         std::vector<VelocityJumpEvent>* log) {
+  if (sources.size != model.numBodies()) {
+    throw std::invalid_argument("applyVelocityJumpAt needs one prescribed motion source per body (" +
+                                std::to_string(model.numBodies()) + "), got " +
+                                std::to_string(sources.size));
+  }
+  evaluateMotion(model, sources, t, Limit::kLeft, ws.end);
+  evaluateMotion(model, sources, t, Limit::kRight, ws.inner);
+  return applyVelocityJump(model, ws.end, ws.inner, t, x, stats, ws, log);
 }
 
 HubPropagator::HubPropagator(const HubDynamicsConfig& config, const HubState& initial, double t0)
@@ -396,9 +500,29 @@ void HubPropagator::step(double h, SourceSpan sources, const HubInputs& inputs,
   if (!std::isfinite(h) || !(h > 0.0)) {
     throw std::invalid_argument("step h must be finite and > 0 s, got " + formatDouble(h));
   }
-  // hubStep writes the state only once the step has succeeded: a throw keeps the last good one.
-  hubStep(model_, state_, time_, time_ + h, sources, inputs, options, stats_, workspace_);
-  time_ += h;
+  stepTo(time_ + h, sources, inputs, options);
+}
+
+void HubPropagator::stepTo(double t, SourceSpan sources, const HubInputs& inputs,
+                           const IntegrationOptions& options) {
+  // hubStep writes the state only once the step has succeeded: a throw keeps the last good one
+  // (and the jump log as it was).
+  const std::size_t logged = workspace_.jumps.size();
+  try {
+    if (started_ || options.mode != CouplingMode::kExact) {
+      hubStep(model_, state_, time_, t, sources, inputs, options, stats_, workspace_);
+    } else {
+      HubState x = state_;
+      applyVelocityJumpAt(model_, time_, sources, x, stats_, workspace_, &workspace_.jumps);
+      hubStep(model_, x, time_, t, sources, inputs, options, stats_, workspace_);
+      state_ = std::move(x);
+    }
+  } catch (...) {
+    workspace_.jumps.resize(logged);
+    throw;
+  }
+  time_ = t;
+  started_ = true;
 }
 
 void HubPropagator::propagate(double tEnd, double h, const PrescribedMotionSource& source,
@@ -432,9 +556,7 @@ void HubPropagator::propagate(double tEnd, double h, SourceSpan sources, const H
   }
   const auto count = static_cast<long long>(steps);
   for (long long i = 1; i <= count; ++i) {
-    const double t = i == count ? tEnd : start + static_cast<double>(i) * h;
-    hubStep(model_, state_, time_, t, sources, inputs, options, stats_, workspace_);
-    time_ = t;
+    stepTo(i == count ? tEnd : start + static_cast<double>(i) * h, sources, inputs, options);
   }
 }
 
@@ -450,9 +572,11 @@ HubOutputs HubPropagator::outputs(SourceSpan sources, const HubInputs& inputs) c
     throw std::invalid_argument("outputs needs one prescribed motion source per body (" +
                                 std::to_string(n) + "), got " + std::to_string(sources.size));
   }
+  // Before the first step the state goes with the motion just before t0.
+  const Limit side = started_ ? Limit::kRight : Limit::kLeft;
   std::vector<PrescribedState> p(n);
   for (std::size_t i = 0; i < n; ++i) {
-    p[i] = sources[i].at(time_, Limit::kRight);
+    p[i] = sources[i].at(time_, side);
     requireFiniteState(p[i], "prescribed state", time_);
   }
   model_.requireInputs(inputs, time_);

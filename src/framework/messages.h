@@ -150,6 +150,11 @@ struct HubDynamicsMsgPayload {
   double externalWork{0.0};     //!< [J] work of extForceTorqueInMsg since Reset
   //! [J] (kinetic + potential energy change) - (actuatorWork + thrustWork + externalWork)
   double energyBalanceResidual{0.0};
+  //! [J] work of the thrusters, input loads and gravity on the motion relative to the system CM
+  double relativeLoadWork{0.0};
+  //! [J] change of the kinetic energy relative to the system CM - (actuatorWork +
+  //! relativeLoadWork): the balance that checks the joints in orbit (no orbital energy in it)
+  double relativeEnergyBalanceResidual{0.0};
 };
 
 //! One prescribed body of the tree (SpacecraftHubDynamics): its attitude and rates, and the joint

@@ -364,10 +364,42 @@ void SpacecraftHubDynamics::Reset(uint64_t CurrentSimNanos) {
   configUsed_ = c;
   state_.lastUpdateTime = CurrentSimNanos;
   state_.furtherSources.resize(bodies_.size());
+  jumpLog_.clear();
+  workspace_.end.t = std::nan("");
   readInputs(CurrentSimNanos);
   state_.energyReference = std::nan("");  // set by the outputs at Reset: the residual is then 0
-  writeOutputs(CurrentSimNanos, false);
+  // The initial state goes with the motion just before t0: a jump at t0 is applied (kExact).
+  listSources();  // state_.source and furtherSources stay where they are until the next Reset
+  const StageMotion* prior = nullptr;
+  if (c.couplingMode == CouplingMode::kExact) {
+    const double t0 = state_.source.local(CurrentSimNanos);
+    priorMotion_.p.resize(sourceList_.size());
+    for (std::size_t i = 0; i < sourceList_.size(); ++i) {
+      sourceList_[i]->atInto(t0, Limit::kLeft, priorMotion_.p[i]);
+      requireValidState(priorMotion_.p[i], (displayName() + " prescribed state").c_str(),
+                        nano2sec(CurrentSimNanos));
+    }
+    model_->kinematics(priorMotion_.p.data(), priorMotion_.k);
+    prior = &priorMotion_;
+  }
+  writeOutputs(CurrentSimNanos, prior, false);
   state_.isReset = true;
+}
+
+void SpacecraftHubDynamics::listSources() {
+  sourceList_.clear();
+  sourceList_.push_back(&state_.source);
+  for (const ModulePrescribedSource& s : state_.furtherSources) sourceList_.push_back(&s);
+}
+
+void SpacecraftHubDynamics::moveJumps(uint64_t origin) {
+  for (VelocityJumpEvent& e : workspace_.jumps) {
+    const double ns = std::nearbyint(e.t * 1e9);
+    e.time_ns = ns <= 0.0 ? origin - static_cast<uint64_t>(-ns) : origin + static_cast<uint64_t>(ns);
+    e.t = nano2sec(e.time_ns);
+    jumpLog_.push_back(std::move(e));
+  }
+  workspace_.jumps.clear();
 }
 
 void SpacecraftHubDynamics::UpdateState(uint64_t CurrentSimNanos) {
@@ -439,16 +471,23 @@ void SpacecraftHubDynamics::UpdateState(uint64_t CurrentSimNanos) {
       ++state_.sampledFallbackSteps;
     }
     // The outputs written at t_prev evaluated the accelerations and powers the first stage needs.
-    sourceList_.clear();
-    sourceList_.push_back(&src);
-    for (const ModulePrescribedSource& s : state_.furtherSources) sourceList_.push_back(&s);
     hubStep(*model_, state_.hub, src.local(last), src.local(CurrentSimNanos), sourceList_,
             state_.inputs, options, state_.stats, workspace_, &state_.outputs);
+    takeJumps(src.origin());
     if (options.mode != CouplingMode::kExact) workspace_.end.t = std::nan("");
+  }
+  // The motion the state goes with at t (kExact): what the step ended with, or at an update
+  // that integrates nothing the motion of the last outputs.
+  const bool exactEnd = CurrentSimNanos > last && !std::isnan(workspace_.end.t);
+  const StageMotion* prior = exactEnd ? &workspace_.stateMotion() : nullptr;
+  if (CurrentSimNanos == last && lastMotion_ != nullptr &&
+      configUsed_.couplingMode == CouplingMode::kExact) {
+    priorMotion_ = *lastMotion_;
+    prior = &priorMotion_;
   }
   state_.lastUpdateTime = CurrentSimNanos;
   const bool rebuilt = readInputs(CurrentSimNanos);
-  writeOutputs(CurrentSimNanos, CurrentSimNanos > last && !rebuilt);
+  writeOutputs(CurrentSimNanos, prior, exactEnd && !rebuilt);
 }
 
 bool SpacecraftHubDynamics::readInputs(uint64_t t) {
@@ -566,17 +605,15 @@ bool SpacecraftHubDynamics::readInputs(uint64_t t) {
   return rebuilt;
 }
 
-void SpacecraftHubDynamics::writeOutputs(uint64_t t, bool reuseLastStage) {
+void SpacecraftHubDynamics::writeOutputs(uint64_t t, const StageMotion* prior, bool sameSources) {
   const double t_s = state_.source.local(t);
   const std::size_t n = 1 + state_.furtherSources.size();
   auto sourceOf = [&](std::size_t i) -> const ModulePrescribedSource& {
     return i == 0 ? state_.source : state_.furtherSources[i - 1];
   };
-  // The last stage's motion (t_s, left limit) is the right limit there unless the motion jumps
-  // at t_s, which hubStep has noted (the sources are the ones it integrated: not rebuilt).
-  const StageMotion& lastStage = workspace_.end;
-  const bool reuse = reuseLastStage && lastStage.t == t_s && lastStage.p.size() == n &&
-                     !workspace_.endAtBreakpoint;
+  // The step's end motion is the right limit at t_s (hubStep's contract) of the same sources.
+  const StageMotion& lastStage = workspace_.stateMotion();
+  const bool reuse = sameSources && lastStage.t == t_s && lastStage.p.size() == n;
   HubOutputs& o = state_.outputs;
   const StageMotion* motion = &lastStage;
   if (!reuse) {
@@ -590,8 +627,16 @@ void SpacecraftHubDynamics::writeOutputs(uint64_t t, bool reuseLastStage) {
       requireValidState(m.p[i], (displayName() + " prescribed state").c_str(), nano2sec(t));
     }
     model_->kinematics(m.p.data(), m.k);
+    m.t = t_s;
+    m.side = Limit::kRight;
     motion = &m;
+    if (prior != nullptr && prior->p.size() == n) {
+      applyVelocityJump(*model_, *prior, m, 0.0, state_.hub, state_.stats, workspace_,
+                        &workspace_.jumps);
+      takeJumps(t);
+    }
   }
+  lastMotion_ = motion;
   model_->outputs(state_.hub, motion->p.data(), motion->k, state_.inputs, o);
   const HubState& x = state_.hub;
 
@@ -630,10 +675,14 @@ void SpacecraftHubDynamics::writeOutputs(uint64_t t, bool reuseLastStage) {
   for (double w : x.actuatorWork) hd.actuatorWork += w;
   hd.thrustWork = x.thrustWork;
   hd.externalWork = x.externalWork;
+  const double relative = hd.actuatorWork + x.relativeLoadWork;  // relativeWork(x)
   if (std::isnan(state_.energyReference)) {
     state_.energyReference = mechanicalEnergy(o) - accumulatedWork(x);
+    state_.relativeEnergyReference = o.rotKineticEnergy - relative;
   }
   hd.energyBalanceResidual = mechanicalEnergy(o) - accumulatedWork(x) - state_.energyReference;
+  hd.relativeLoadWork = x.relativeLoadWork;
+  hd.relativeEnergyBalanceResidual = o.rotKineticEnergy - relative - state_.relativeEnergyReference;
 
   // HubDynamics::outputs has checked every output and hubStep the state: no NaN leaves.
   scStateOutMsg.write(sc, moduleID, t);

@@ -184,6 +184,8 @@ class SpacecraftHubDynamics : public SysModel {
     //! Motions of bodies 1, 2, ... read at lastUpdateTime (same local time as source).
     std::vector<ModulePrescribedSource> furtherSources{};
     double energyReference{0.0};  //!< [J] mechanical energy minus the work at Reset
+    //! [J] kinetic energy relative to the CM minus relativeWork at Reset
+    double relativeEnergyReference{0.0};
   };
 
   SpacecraftHubDynamics() = default;
@@ -217,12 +219,28 @@ class SpacecraftHubDynamics : public SysModel {
   PrescribedBodyPorts& body(int i);
   int numBodies() const { return 1 + static_cast<int>(bodies_.size()); }
 
+  //! The significant velocity jumps applied since Reset or the last clearVelocityJumps (each
+  //! with its instant in time_ns, the nearest ns, and t in seconds of simulation time): where a
+  //! prescribed velocity jumps inside a step, at its end, at an update where the inputs change
+  //! the motion, or at Reset (the initial state goes with the motion just before it).
+  const std::vector<VelocityJumpEvent>& velocityJumps() const { return jumpLog_; }
+  void clearVelocityJumps() { jumpLog_.clear(); }
+
  private:
   // state_.source and state_.inputs from t on; true when state_.source was rebuilt.
   bool readInputs(uint64_t t);
-  // Outputs of state_.hub at t. With reuseLastStage, the motion of the step's last stage is used
-  // where it equals the right limit at t (same source, no jump at t).
-  void writeOutputs(uint64_t t, bool reuseLastStage);
+  // Outputs of state_.hub at t with the sources' right limit there. With sameSources, the motion
+  // the step ended with (workspace_.end, the same sources' right limit at t) is used. Else the
+  // sources are evaluated, and with prior (the motion the state goes with, kExact) the velocity
+  // jump from prior to that right limit is applied first.
+  void writeOutputs(uint64_t t, const StageMotion* prior, bool sameSources);
+  // The sources in body order (sourceList_).
+  void listSources();
+  // Significant jumps hubStep logged in workspace_ (local time of origin [ns]) into jumpLog_.
+  void takeJumps(uint64_t origin) {
+    if (!workspace_.jumps.empty()) moveJumps(origin);
+  }
+  void moveJumps(uint64_t origin);
 
   // Further body i's source from its ports, with local time origin tRef.
   ModulePrescribedSource readBodySource(std::size_t i, uint64_t t, uint64_t tRef) const;
@@ -236,6 +254,9 @@ class SpacecraftHubDynamics : public SysModel {
   HubStepWorkspace workspace_{};  // hubStep's scratch; its `end` is the last RK4 stage (kExact)
   std::vector<const PrescribedMotionSource*> sourceList_{};  // state_'s sources, body order
   StageMotion outputMotion_{};                               // scratch of writeOutputs
+  StageMotion priorMotion_{};  // the motion the state goes with, when not workspace_.end
+  const StageMotion* lastMotion_{nullptr};  // the motion of the last outputs
+  std::vector<VelocityJumpEvent> jumpLog_{};  // significant jumps since the last clear
   // The profile and translation state_.source was built from (for same-segment rewrites).
   PrescribedRotationProfileMsgPayload sourceProfile_{};
   PrescribedTranslationMsgPayload sourceTranslation_{};

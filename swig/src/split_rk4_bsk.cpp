@@ -105,17 +105,21 @@ void svIntegratorSplitRK4::integrate(double currentTime, double timeStep) {
       jumps_.end());
   if (!jumps_.empty()) ++splitSteps_;
   double a = currentTime;
+  // A velocity jump at a sub-step's end, t1 included, is applied right after it (the stage that
+  // closed the sub-step there armed it), so the state the step returns goes with the motion
+  // after every jump up to t1.
   auto subStep = [&](double b) {
     forEachJumpProperty(dynPtrs, [&](Eigen::MatrixXd& p) { p(0, 0) = a; });
     svIntegratorRK4::integrate(a, b - a);
     ++substeps_;
-    if (b < t1 && applyVelocityJumps_) applyVelocityJumps(b);
+    if (applyVelocityJumps_) applyVelocityJumps(b);
     a = b;
   };
   for (double b : jumps_) subStep(b);
   if (jumps_.empty()) {
     svIntegratorRK4::integrate(currentTime, timeStep);  // exactly Basilisk's step
     ++substeps_;
+    if (applyVelocityJumps_) applyVelocityJumps(t1);
   } else {
     subStep(t1);
   }

@@ -99,6 +99,9 @@ struct RunStats {
   double powerGap{0.0};   // max |motorPower - jointPower| [W]
   double powerPeak{0.0};  // max |jointPower| [W]
   double torquePeak{0.0};
+  double residualPeak{0.0};  // max |energyBalanceResidual| [J]
+  double energyPeak{0.0};    // max rotational kinetic energy [J], for scale
+  uint64_t jumps{0};         // velocity jumps the dynamics applied
 };
 
 // Runs the chain to tEnd [ns] in ticks of `every`, comparing the outputs with those at 0.
@@ -118,6 +121,8 @@ RunStats run(Chain& c, uint64_t tEnd, uint64_t every) {
     s.powerGap = std::max(s.powerGap, std::abs(hd.motorPower - hd.jointPower));
     s.powerPeak = std::max(s.powerPeak, std::abs(hd.jointPower));
     s.torquePeak = std::max({s.torquePeak, std::abs(hd.motor1Torque), std::abs(hd.motor2Torque)});
+    s.residualPeak = std::max(s.residualPeak, std::abs(hd.energyBalanceResidual));
+    s.energyPeak = std::max(s.energyPeak, hd.rotKineticEnergy);
   }
   return s;
 }
@@ -155,6 +160,10 @@ TEST(GimbalCoupling, PaperManeuverSimultaneouslyEndsAt256sAndConservesMomentum) 
   EXPECT_LE(s.pDrift, kTolMomentum * s.pPeak);
   EXPECT_GT(s.powerPeak, 0.0);
   EXPECT_LE(s.powerGap, kTolPower * s.powerPeak + 1e-300);
+  // Steps on nodes cross them at rest: the velocity is continuous, and rounding-level
+  // differences of the two limits at the bang-bang switches are not jumps (issue 22).
+  EXPECT_EQ(c.hub.state().stats.velocityJumps, 0u);
+  EXPECT_TRUE(c.hub.velocityJumps().empty());
   std::printf(
       "simultaneous paper maneuver (%d steps): |dH| = %.2e (peak exchange %.2e), "
       "|dP| = %.2e, peak |tau| = %.3e N m, power gap %.2e of %.2e W\n",
@@ -185,6 +194,65 @@ TEST(GimbalCoupling, StepsStraddlingNodesJumpTheHubVelocityAndConserveMomentum) 
   std::printf("straddling nodes: %llu velocity jumps, |dH| = %.2e of %.2e\n",
               static_cast<unsigned long long>(c.hub.state().stats.velocityJumps), s.hDrift,
               s.hRelPeak);
+}
+
+// Issue 22: 4 deg steps on the default 2 deg table cross a node at their mid-angle, that is at
+// the switch instant t0 + D/2, a whole ns that is often a dynamics tick (a step's end). Every
+// step time conserves momentum and balances energy, whether the crossings fall on ticks, one ns
+// off them or anywhere (before the fix, 0.4, 0.6 and 1.2 s lost 0.15 kg m/s).
+RunStats nodeCrossingRun(const std::shared_ptr<const LookupTable>& table, uint64_t stepTime,
+                         uint64_t dyn) {
+  ChainOptions o;
+  o.table = table;
+  o.dynamics = fuzzedFree(static_cast<unsigned>(stepTime % 1000 + 7));
+  o.sigma_BN = Vec3(0.2, -0.1, 0.3);
+  o.stepAngle = 4.0 * kDeg;
+  o.stepTime = 1e-9 * static_cast<double>(stepTime);
+  o.steps[0] = o.steps[1] = 5;
+  o.profilerPeriod = 100'000'000;
+  o.dynamicsPeriod = dyn;
+  Chain c(o);
+  RunStats s = run(c, 5 * stepTime + 1'000'000'000ull, 100'000'000ull);
+  s.jumps = c.hub.state().stats.velocityJumps;
+  return s;
+}
+
+TEST(GimbalCoupling, NodeCrossingsOnTicksConserveMomentumForEveryStepTime) {
+  constexpr double kTolEnergy = 1e-11;  // relative to the peak rotational kinetic energy
+  const auto table = std::make_shared<const LookupTable>(test::defaultTable());
+  const uint64_t stepTimes_ns[] = {400'000'000, 500'000'000, 600'000'000, 610'000'000,
+                                   800'000'000, 1'000'000'000, 1'200'000'000, 2'000'000'000,
+                                   600'000'001, 599'999'999, 400'000'001, 1'200'000'003};
+  uint64_t jumps = 0;
+  for (uint64_t stepTime : stepTimes_ns) {
+    // At 5 ms RK4's truncation is below 1e-11 for the fastest of these motions.
+    const RunStats s = nodeCrossingRun(table, stepTime, 5'000'000);
+    const std::string what = "step time " + std::to_string(stepTime) + " ns";
+    EXPECT_GT(s.hRelPeak, 1e-3) << what;
+    EXPECT_LE(s.hDrift, kTolMomentum * s.hRelPeak) << what;
+    EXPECT_LE(s.pDrift, kTolMomentum * s.pPeak) << what;
+    EXPECT_LE(s.residualPeak, kTolEnergy * s.energyPeak) << what;
+    jumps += s.jumps;
+  }
+  EXPECT_GT(jumps, 0u);  // crossings while turning happen
+}
+
+// At any dynamics step what is left is RK4's truncation: it falls at fourth order (a lost jump
+// would not fall at all).
+TEST(GimbalCoupling, NodeCrossingsOnTicksDriftAtRk4OrderAtAnyDynamicsStep) {
+  const auto table = std::make_shared<const LookupTable>(test::defaultTable());
+  for (uint64_t stepTime : {400'000'000ull, 600'000'000ull, 1'200'000'000ull}) {
+    for (uint64_t dyn : {20'000'000ull, 12'500'000ull, 10'000'000ull}) {
+      if (testing::kSlowBuild && dyn != 20'000'000ull) continue;
+      const RunStats a = nodeCrossingRun(table, stepTime, dyn);
+      const RunStats b = nodeCrossingRun(table, stepTime, dyn / 2);
+      const std::string what =
+          "step time " + std::to_string(stepTime) + " ns, dynamics " + std::to_string(dyn) + " ns";
+      EXPECT_GT(a.hDrift / b.hDrift, 12.0) << what << ": " << a.hDrift << " " << b.hDrift;
+      EXPECT_GT(a.pDrift / b.pDrift, 12.0) << what << ": " << a.pDrift << " " << b.pDrift;
+      EXPECT_LE(a.hDrift, 1e-8 * a.hRelPeak) << what;
+    }
+  }
 }
 
 TEST(GimbalCoupling, SequentialStepGeodesicThroughTheMotionProfile) {

@@ -736,6 +736,119 @@ TEST(HubTree, VelocityJumpWorkIsTheKineticEnergyChange) {
   }
 }
 
+// The balance of the motion relative to the centre of mass (issue 22): in orbit the absolute
+// balance's floor is the round-off of the orbital energy (~1e-16 of 3e10 J), larger than the
+// joints' work; the relative one is measured against the energies that take part.
+double relativeEnergyScale(const HubOutputs& o0, const HubOutputs& o1, const HubState& x) {
+  double s = o0.rotKineticEnergy + o1.rotKineticEnergy + std::abs(x.relativeLoadWork);
+  for (double w : x.actuatorWork) s += std::abs(w);
+  return s;
+}
+
+TEST(HubTree, RelativeEnergyBalanceChecksTheJointsInOrbit) {
+  constexpr double kTolRelativeBalance = 1e-10;  // relative to the energies taking part
+  constexpr double kRunTime = kSlowBuild ? 1.0 : 20.0;  // [s]
+  constexpr double h = 0.005;
+  std::mt19937 rng(79);
+  for (int c = 0; c < 4; ++c) {
+    const int n = 2 + 2 * c;
+    TreeRun run = randomRun(rng, n);
+    run.cfg.mu = kMuEarth;
+    // A velocity jump on the last body, at a whole number of steps (a step's end) or inside one.
+    run.owned.push_back(std::make_unique<RateJumpSource>(randomVec(rng, 1.0), 0.1, -0.2,
+                                                          c % 2 ? 0.4 : 0.4 + 0.3 * h));
+    run.sources.back() = run.owned.back().get();
+    HubState x = randomState(rng);
+    x.r_BN_N = 7.0e6 * x.r_BN_N.normalized();
+    x.v_BN_N = 7.5e3 * x.r_BN_N.cross(randomVec(rng, 1.0)).normalized();
+    HubPropagator prop(run.cfg, x);
+    HubInputs in;
+    in.force_N = randomVec(rng, 5.0);
+    in.force_B = randomVec(rng, 5.0);
+    in.torque_B = randomVec(rng, 2.0);
+    in.thrust = 4.0;
+    for (std::size_t j = 0; j < run.cfg.thrusters.size(); ++j) in.thrusterForces.push_back(3.0);
+    const HubOutputs o0 = prop.outputs(run.sources, in);
+    const HubState x0 = prop.state();
+    prop.propagate(kRunTime, h, run.sources, in);
+    const HubOutputs o1 = prop.outputs(run.sources, in);
+    const HubState& x1 = prop.state();
+    const double residual = relativeEnergyBalanceResidual(o0, x0, o1, x1);
+    const double scale = relativeEnergyScale(o0, o1, x1);
+    std::printf(
+        "tree of %d in orbit, relative balance: residual %.2e J (%.2e rel); actuator %.4g J, "
+        "loads relative to C %.4g J, absolute balance %.2e J\n",
+        n, residual, std::abs(residual) / scale, accumulatedWork(x1) - x1.thrustWork -
+        x1.externalWork, x1.relativeLoadWork, energyBalanceResidual(o0, x0, o1, x1));
+    EXPECT_EQ(prop.stats().velocityJumps, 1u) << c;
+    EXPECT_LT(std::abs(residual), kTolRelativeBalance * scale) << c;
+    EXPECT_GT(std::abs(x1.relativeLoadWork), 1e-6) << c;  // the loads do work relative to C
+  }
+}
+
+// The relative load power is each load's force times its point's velocity relative to C, the
+// gravity gradient included: against a direct sum over N-frame velocities at one instant.
+TEST(HubTree, RelativeLoadPowerIsTheLoadsPowerRelativeToTheCentreOfMass) {
+  std::mt19937 rng(81);
+  for (int c = 0; c < 20; ++c) {
+    const int n = 1 + c % 4;
+    HubDynamicsConfig cfg = randomTree(rng, n);
+    cfg.mu = c % 2 ? kMuEarth : 0.0;
+    const HubDynamics model(cfg);
+    std::vector<PrescribedState> p;
+    for (int i = 0; i < n; ++i) p.push_back(randomPrescribed(rng));
+    HubState x = randomState(rng);
+    x.r_BN_N = 7.0e6 * x.r_BN_N.normalized();
+    HubInputs in;
+    in.force_N = randomVec(rng, 5.0);
+    in.force_B = randomVec(rng, 5.0);
+    in.torque_B = randomVec(rng, 2.0);
+    in.thrust = 4.0;
+    for (std::size_t j = 0; j < cfg.thrusters.size(); ++j) in.thrusterForces.push_back(3.0);
+    const HubOutputs o = model.outputs(x, p, in);
+    // Independently: the total power of the loads minus the total force times v_C, with the
+    // gravity power from each centre of mass's inertial velocity.
+    const PlatformKinematics k = model.kinematics(p);
+    const Mat3 NB = mrpToDcm(x.sigma_BN).transpose();
+    const Vec3 v_B = NB.transpose() * x.v_BN_N;
+    auto vel = [&](const Vec3& r, const Vec3& rPrime) {
+      return Vec3(v_B + x.omega_BN_B.cross(r) + rPrime);
+    };
+    const Vec3 vC = vel(k.r_CB_B, k.rPrime_CB_B);
+    Vec3 Ftot = NB.transpose() * in.force_N + in.force_B;
+    double power = Ftot.dot(v_B) + in.torque_B.dot(x.omega_BN_B) + o.thrustPower;
+    Vec3 Fthr = Vec3::Zero();
+    {
+      // The thrusters' total force: the gimbaled one and the list, from the model's own.
+      for (const ThrusterModel& j : model.thrusterModels()) {
+        const double f = j.input < 0 ? in.thrust : in.thrusterForces[static_cast<std::size_t>(j.input)];
+        const Mat3 BP = j.body == kHub ? Mat3::Identity() : k.body(static_cast<std::size_t>(j.body)).dcm_BP;
+        Fthr += f * (BP * j.thrDir_P);
+      }
+    }
+    Ftot += Fthr;
+    if (cfg.mu != 0.0) {
+      auto g = [&](double m, const Vec3& r) {
+        const Vec3 rN = x.r_BN_N + NB * r;
+        return Vec3(NB.transpose() * (-cfg.mu * m * rN / std::pow(rN.norm(), 3)));
+      };
+      const Vec3 gHub = g(cfg.hub.mHub, cfg.hub.r_BcB_B);
+      power += gHub.dot(vel(cfg.hub.r_BcB_B, Vec3::Zero()));
+      Ftot += gHub;
+      for (int i = 0; i < n; ++i) {
+        const BodyKinematics& b = k.body(static_cast<std::size_t>(i));
+        const Vec3 gi = g(bodyConfig(cfg, static_cast<std::size_t>(i)).mass, b.r_PcB_B);
+        power += gi.dot(vel(b.r_PcB_B, b.rPrime_PcB_B));
+        Ftot += gi;
+      }
+    }
+    const double expected = power - Ftot.dot(vC);
+    const double scale = std::abs(power) + Ftot.norm() * vC.norm();
+    EXPECT_NEAR(o.relativeLoadPower, expected, 1e-9 * scale) << c;
+    EXPECT_GT(std::abs(o.relativeLoadPower), 1e-6) << c;
+  }
+}
+
 // ---- sampled coupling ------------------------------------------------------------------------
 
 TEST(HubTree, SampledTreeOfHeldMotionsEqualsExact) {
