@@ -2,4 +2,5 @@
 set(GK_MATH_SOURCES
   math/attitude.cpp
   math/bang_bang.cpp
+  math/cubic_spline.cpp
 )

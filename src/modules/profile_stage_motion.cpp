@@ -131,6 +131,7 @@ void StepMotion::setGimbalProfile(const GimbalMotionProfileMsgPayload& profile,
                      planJumps_);
   velocityJumps_.clear();
   for (int motor : {1, 2}) {
+    if (!plan_->crossingsJumpVelocity()) break;  // a cubic table: C2 across its node lines
     for (const PlannedStep& step : plan_->steps(motor)) {
       velocityJumps_.insert(velocityJumps_.end(), step.crossings.begin(), step.crossings.end());
     }

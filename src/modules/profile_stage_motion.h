@@ -98,7 +98,8 @@ class StepMotion {
   void jumps(double t0_s, double t1_s, std::vector<double>& out) const;
 
   //! The instants where the prescribed velocity itself jumps (a motor crossing a table node
-  //! while turning, gimbal motion profile in table kinematics): the plan's crossings, ascending.
+  //! while turning, gimbal motion profile in table kinematics): the plan's crossings, ascending;
+  //! none on a cubic table (GimbalMotionPlan::crossingsJumpVelocity).
   const std::vector<double>& velocityJumps() const { return velocityJumps_; }
   //! The velocity-jump instant within the snapping tolerance of tau_s, if any.
   std::optional<double> velocityJumpAt(double tau_s) const;
@@ -111,7 +112,7 @@ class StepMotion {
   std::vector<ProfileJump> jumps_{};
   std::optional<GimbalMotionPlan> plan_{};
   std::vector<double> planJumps_{};      // [s] the plan's breakpoints in the window, ascending
-  std::vector<double> velocityJumps_{};  // [s] the plan's node crossings, ascending
+  std::vector<double> velocityJumps_{};  // [s] the plan's velocity-jumping crossings, ascending
   std::string input_{};                  // the profile's input, for the window error
   uint64_t validFrom_{0};
   uint64_t validUntil_{0};

@@ -36,6 +36,19 @@ int enteredCell(const std::vector<double>& nodes, double theta, int direction) {
   return std::clamp(direction > 0 ? on : on - 1, 0, n - 2);
 }
 
+// A step in the plan of a cubic table: the bang-bang with theta and thetaDot the same double
+// from both sides of every breakpoint (at the switch both take the first half's formula, at the
+// end theta is thetaEnd itself, as at rest after it); only thetaDDot has one-sided limits.
+void smoothStepAt(const PlannedStep& s, double t, Limit limit, double& theta, double& thetaDot,
+                  double& thetaDDot) {
+  const double d = s.thetaEnd - s.thetaStart;
+  const BangBangState x = bangBangAt(d, s.t0, s.tf, t, limit);
+  const BangBangState y = t == s.ts ? bangBangAt(d, s.t0, s.tf, t, Limit::kLeft) : x;
+  theta = t == s.tf ? s.thetaEnd : s.thetaStart + y.x;
+  thetaDot = y.xDot;
+  thetaDDot = x.xDDot;
+}
+
 double angleAt(const StepperMotion& m, uint64_t t) {
   const MotionPhase p = motionPhaseAt(m, t, Limit::kRight);
   if (!p.moving) return p.theta;
@@ -59,6 +72,7 @@ GimbalMotionPlan::GimbalMotionPlan(std::shared_ptr<const LookupTable> table,
                                    uint64_t until, bool clampToTable)
     : table_(std::move(table)), kinematics_(kinematics), origin_(origin), clamp_(clampToTable) {
   if (!table_) throw std::invalid_argument("GimbalMotionPlan: table must be set (a LookupTable)");
+  smooth_ = kinematics == GimbalKinematics::kTable && table_->spline() != nullptr;
   if (kinematics != GimbalKinematics::kStepGeodesic && kinematics != GimbalKinematics::kTable) {
     throw std::invalid_argument(
         "GimbalMotionPlan: kinematics must be kStepGeodesic (0) or kTable "
@@ -115,10 +129,12 @@ GimbalMotionPlan::GimbalMotionPlan(std::shared_ptr<const LookupTable> table,
         const int last =
             std::clamp(p.cellStart + p.direction * static_cast<int>(p.crossings.size()), 0,
                        static_cast<int>(nodes.size()) - 2);
-        // At rest after the step, the cell containing its end angle (motorAt's choice).
+        // At rest after the step, the cell containing its end angle (motorAt's choice); a cubic
+        // table's plan takes the containing cell all along (smooth_), its start's included.
         const int rest = containingCell(nodes, s.thetaEnd);
-        lo[k] = std::min({lo[k], p.cellStart, last, rest});
-        hi[k] = std::max({hi[k], p.cellStart, last, rest});
+        const int start = smooth_ ? containingCell(nodes, s.thetaStart) : p.cellStart;
+        lo[k] = std::min({lo[k], p.cellStart, last, rest, start});
+        hi[k] = std::max({hi[k], p.cellStart, last, rest, start});
       }
       mp.steps.push_back(std::move(p));
     }
@@ -128,9 +144,21 @@ GimbalMotionPlan::GimbalMotionPlan(std::shared_ptr<const LookupTable> table,
     cellB0_ = lo[1];
     cellsA_ = hi[0] - lo[0] + 1;
     cellsB_ = hi[1] - lo[1] + 1;
-    cells_.reserve(static_cast<std::size_t>(cellsA_ * cellsB_));
+    const TableSpline* spline = tab.spline();
+    const auto count = static_cast<std::size_t>(cellsA_ * cellsB_);
+    if (spline) {
+      splineCells_.reserve(count);
+    } else {
+      cells_.reserve(count);
+    }
     for (int a = lo[0]; a <= hi[0]; ++a) {
-      for (int b = lo[1]; b <= hi[1]; ++b) cells_.push_back(tableCell(tab, a, b));
+      for (int b = lo[1]; b <= hi[1]; ++b) {
+        if (spline) {
+          splineCells_.push_back(spline->cell(a, b));
+        } else {
+          cells_.push_back(tableCell(tab, a, b));
+        }
+      }
     }
   }
 }
@@ -140,13 +168,13 @@ double GimbalMotionPlan::local(uint64_t t) const {
                       : -(static_cast<double>(origin_ - t) * 1e-9);
 }
 
-const TableCell& GimbalMotionPlan::cell(int a, int b) const {
+std::size_t GimbalMotionPlan::cellIndex(int a, int b) const {
   const int i = a - cellA0_, j = b - cellB0_;
   if (i < 0 || i >= cellsA_ || j < 0 || j >= cellsB_) {
     throw std::logic_error("GimbalMotionPlan: cell (" + std::to_string(a) + ", " +
                            std::to_string(b) + ") outside the planned window's cells");
   }
-  return cells_[static_cast<std::size_t>(i * cellsB_ + j)];
+  return static_cast<std::size_t>(i * cellsB_ + j);
 }
 
 void GimbalMotionPlan::motorAt(int k, double t, Limit limit, double& theta, double& thetaDot,
@@ -172,17 +200,22 @@ void GimbalMotionPlan::motorAt(int k, double t, Limit limit, double& theta, doub
     cellIndex = containingCell(nodes, theta);
     step = nullptr;
   } else {
-    const BangBangState x =
-        bangBangAt(step->thetaEnd - step->thetaStart, step->t0, step->tf, t, limit);
-    theta = step->thetaStart + x.x;
-    thetaDot = x.xDot;
-    thetaDDot = x.xDDot;
-    int crossed = 0;
-    for (double c : step->crossings) {
-      if (c < t || (c == t && right)) ++crossed;
+    if (smooth_) {
+      smoothStepAt(*step, t, limit, theta, thetaDot, thetaDDot);
+      cellIndex = containingCell(nodes, theta);
+    } else {
+      const BangBangState x =
+          bangBangAt(step->thetaEnd - step->thetaStart, step->t0, step->tf, t, limit);
+      theta = step->thetaStart + x.x;
+      thetaDot = x.xDot;
+      thetaDDot = x.xDDot;
+      int crossed = 0;
+      for (double c : step->crossings) {
+        if (c < t || (c == t && right)) ++crossed;
+      }
+      cellIndex = std::clamp(step->cellStart + step->direction * crossed, 0,
+                             static_cast<int>(nodes.size()) - 2);
     }
-    cellIndex = std::clamp(step->cellStart + step->direction * crossed, 0,
-                           static_cast<int>(nodes.size()) - 2);
   }
   const double front = nodes.front(), back = nodes.back();
   if (theta < front - kTableEdgeTol || theta > back + kTableEdgeTol) {
@@ -206,7 +239,13 @@ GimbalMotionState GimbalMotionPlan::at(double t, Limit limit) const {
     motorAt(k, t, limit, m.theta[k], m.thetaDot[k], m.thetaDDot[k], cells[k], steps[k]);
   }
   if (kinematics_ == GimbalKinematics::kTable) {
-    return tableMotion(cellEpPartials(cell(cells[0], cells[1]), m.theta[0], m.theta[1]), m);
+    const std::size_t c = cellIndex(cells[0], cells[1]);
+    if (!splineCells_.empty()) {
+      return tableMotion(splineEpPartials(splineCells_[c], table_->eulerI(), table_->eulerJ(),
+                                          m.theta[0], m.theta[1]),
+                         m);
+    }
+    return tableMotion(cellEpPartials(cells_[c], m.theta[0], m.theta[1]), m);
   }
   GimbalMotionState s;
   s.motors = m;
@@ -285,6 +324,12 @@ uint64_t tableFingerprint(const LookupTable& table) {
       static_cast<std::size_t>(table.tiltGrid().size()) * sizeof(double));
   const int ints[3] = {table.eulerI(), table.eulerJ(), table.clamps() ? 1 : 0};
   fnv(h, ints, sizeof(ints));
+  if (table.interpolation() != TableInterpolation::kSlerp) {  // slerp: the value it always had
+    const int interpolation = static_cast<int>(table.interpolation());
+    const double sigma = table.smoothingSigma();
+    fnv(h, &interpolation, sizeof(interpolation));
+    fnv(h, &sigma, sizeof(sigma));
+  }
   return h;
 }
 

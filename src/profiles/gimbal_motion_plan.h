@@ -11,7 +11,11 @@
 // stage time with exactly those doubles: the phase of a step with its local t0, ts = (t0 + tf)/2,
 // tf (bangBangAt), the cell of a moving motor by counting its crossings before t (at t from the
 // left) or at or before t (from the right). So at(b, kLeft) is the limit from below of the
-// piece ending at b, as PrescribedMotionSource's contract requires.
+// piece ending at b, as PrescribedMotionSource's contract requires. On a cubic table a crossing
+// is a breakpoint of the third derivative only, and the plan makes the velocity continuous bit
+// for bit at every breakpoint, so the dynamics sees no velocity jump: a motor's cell is the one
+// containing its angle (either cell gives the C2 spline's value at a node), and a step's angle
+// and rate are the same double from both sides of its switch and end (smoothStepAt).
 #pragma once
 
 #include <cstdint>
@@ -60,6 +64,11 @@ class GimbalMotionPlan {
   void breakpoints(double t0, double t1, std::vector<double>& out) const;
 
   GimbalKinematics kinematics() const { return kinematics_; }
+  //! Whether a node crossing while turning jumps omega_PM_P (table kinematics on a slerp table;
+  //! a cubic table is C2 across node lines, so its crossings jump only the third derivative).
+  bool crossingsJumpVelocity() const {
+    return kinematics_ == GimbalKinematics::kTable && table_->spline() == nullptr;
+  }
   const LookupTable& table() const { return *table_; }
   const std::vector<PlannedStep>& steps(int motor) const {
     return motors_[motor == 1 ? 0 : 1].steps;
@@ -74,15 +83,18 @@ class GimbalMotionPlan {
   // the cell containing its angle.
   void motorAt(int k, double t, Limit limit, double& theta, double& thetaDot, double& thetaDDot,
                int& cell, const PlannedStep*& step) const;
-  const TableCell& cell(int a, int b) const;
+  // Index of cell (a, b) in cells_ / splineCells_ (throws std::logic_error outside the window).
+  std::size_t cellIndex(int a, int b) const;
 
   std::shared_ptr<const LookupTable> table_{};
   GimbalKinematics kinematics_{GimbalKinematics::kTable};
   uint64_t origin_{0};
   bool clamp_{false};
+  bool smooth_{false};  // table kinematics on a cubic table: C2, no velocity jump anywhere
   MotorPlan motors_[2]{};
   int cellA0_{0}, cellB0_{0}, cellsA_{0}, cellsB_{0};  // the cells the window visits
-  std::vector<TableCell> cells_{};
+  std::vector<TableCell> cells_{};                     // slerp tables
+  std::vector<SplineCell> splineCells_{};              // cubic tables
 };
 
 //! The gimbal at t [ns] in either model (a one-instant plan): rotation, Jacobian columns and
@@ -100,8 +112,9 @@ std::optional<std::string> findTableLimitViolation(const LookupTable& table,
                                                    const StepperMotion& m1, const StepperMotion& m2,
                                                    const TipTiltLimits& limits);
 
-//! 64-bit FNV-1a fingerprint of a table's nodes, tip/tilt values, sequence and clamping: the
-//! dynamics checks that the table it was given is the one the profiler used.
+//! 64-bit FNV-1a fingerprint of a table's nodes, tip/tilt values, sequence and clamping, and
+//! (cubic tables only, so a slerp table's is unchanged) its interpolation and smoothing sigma:
+//! the dynamics checks that the table it was given is the one the profiler used.
 uint64_t tableFingerprint(const LookupTable& table);
 
 }  // namespace gimbalkit

@@ -1,5 +1,6 @@
 #include "profiles/gimbal_profile.h"
 #include "math/format.h"
+#include "profiles/table_kinematics.h"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -77,6 +78,42 @@ bool motionCell(const std::vector<double>& nodes, double theta, int direction, s
   if (k == 0 || k >= n) return false;  // beyond the range (clamped): the attitude is held
   lo = k - 1;
   return true;
+}
+
+// Throws the table's own range error (naming the angle and the range) unless (theta1, theta2)
+// lies in the table or is clamped.
+void requireInTable(const LookupTable& table, double theta1, double theta2, bool clamp) {
+  if (!clamp && !table.contains(theta1, theta2)) static_cast<void>(table.dcm(theta1, theta2));
+}
+
+// Cubic tables: omega_PM_P, omegaPrime_PM_P and the Jacobian columns of [PM](theta(t)) exactly
+// (tableMotion on the spline's partials), each moving motor in the cell its motion enters (the
+// sign of its rate, or of its acceleration at zero rate), a resting one in the cell containing
+// its angle; a motor whose motion leaves the table at its edge contributes nothing.
+GimbalMotionState splineMotorMotion(const LookupTable& table, const double theta[2],
+                                    const double rate[2], const double accel[2],
+                                    bool clampToTable) {
+  requireInTable(table, theta[0], theta[1], clampToTable);
+  MotorPairKinematics m;
+  int cell[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    const std::vector<double>& nodes = k == 0 ? table.motor1Nodes() : table.motor2Nodes();
+    m.theta[k] = std::clamp(theta[k], nodes.front(), nodes.back());
+    const double lead = rate[k] != 0.0 ? rate[k] : accel[k];
+    std::size_t lo = 0;
+    if (lead != 0.0 && motionCell(nodes, theta[k], lead > 0.0 ? 1 : -1, lo)) {
+      m.thetaDot[k] = rate[k];
+      m.thetaDDot[k] = accel[k];
+    } else {
+      const auto up = std::upper_bound(nodes.begin(), nodes.end(), m.theta[k]) - nodes.begin();
+      lo = static_cast<std::size_t>(
+          std::clamp(static_cast<int>(up) - 1, 0, static_cast<int>(nodes.size()) - 2));
+    }
+    cell[k] = static_cast<int>(lo);
+  }
+  const SplineCell c = table.spline()->cell(cell[0], cell[1]);
+  return tableMotion(splineEpPartials(c, table.eulerI(), table.eulerJ(), m.theta[0], m.theta[1]),
+                     m);
 }
 
 }  // namespace
@@ -284,6 +321,15 @@ Vec3 tableRateAxis(const LookupTable& table, int motor, double theta1, double th
     throw std::invalid_argument("tableRateAxis: direction must be +1 or -1, got " +
                                 std::to_string(direction));
   }
+  if (table.spline() != nullptr) {
+    const double theta[2] = {theta1, theta2};
+    const double rate[2] = {motor == 1 ? double(direction) : 0.0,
+                            motor == 2 ? double(direction) : 0.0};
+    const double accel[2] = {0.0, 0.0};
+    const GimbalMotionState s = splineMotorMotion(table, theta, rate, accel, clampToTable);
+    if (s.motors.thetaDot[motor - 1] == 0.0) return Vec3::Zero();  // leaves the table here
+    return motor == 1 ? s.J1_P : s.J2_P;
+  }
   const std::vector<double>& nodes = motor == 1 ? table.motor1Nodes() : table.motor2Nodes();
   std::size_t lo = 0;
   if (!motionCell(nodes, motor == 1 ? theta1 : theta2, direction, lo)) return Vec3::Zero();
@@ -328,7 +374,13 @@ GimbalState gimbalFromMotorStates(const LookupTable& table, double theta1, doubl
   g.rotation.sigma_PM = dcmToMrp(g.rotation.dcm_PM);
   const double rate[2] = {thetaDot1, thetaDot2};
   const double accel[2] = {thetaDDot1, thetaDDot2};
-  for (int k = 0; k < 2; ++k) {
+  if (table.spline() != nullptr) {
+    const double theta[2] = {theta1, theta2};
+    const GimbalMotionState s = splineMotorMotion(table, theta, rate, accel, clampToTable);
+    g.rotation.omega_PM_P = s.rotation.omega_PM_P;
+    g.rotation.omegaPrime_PM_P = s.rotation.omegaPrime_PM_P;
+  }
+  for (int k = 0; k < 2 && table.spline() == nullptr; ++k) {
     const double lead = rate[k] != 0.0 ? rate[k] : accel[k];
     if (lead == 0.0) continue;
     const Vec3 w = tableRateAxis(table, k + 1, theta1, theta2, lead > 0.0 ? 1 : -1, clampToTable);

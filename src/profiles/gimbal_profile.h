@@ -144,7 +144,9 @@ constexpr double kMotorNodeSnap = 1e-9;
 //! so omega_PM_P = w thetaDot. Exact when the table's attitude moves along that geodesic: for
 //! motor 2 always (the second slerp stage), for motor 1 when theta2 is on a node; with theta2
 //! off the grid the two-stage interpolation is not a geodesic in theta1 and w is the cell's
-//! chord at theta2 (docs/gimbal.md). Zero when the motion leaves the table at its edge.
+//! chord at theta2 (docs/gimbal.md). Zero when the motion leaves the table at its edge. On a
+//! cubic table: the exact Jacobian column J_motor = vee(-d[PM]/dtheta_motor [PM]^T) of the
+//! spline in that cell (the spline is C2, so either side of a node gives it to round-off).
 Vec3 tableRateAxis(const LookupTable& table, int motor, double theta1, double theta2, int direction,
                    bool clampToTable = false);
 
@@ -155,6 +157,8 @@ Vec3 tableRateAxis(const LookupTable& table, int motor, double theta1, double th
 //! finite, or both thetaDot nonzero (simultaneous motion), throws std::invalid_argument.
 //! Inside one table cell with one motor moving this equals evaluateGimbal at the same instant
 //! (ERRATA item 5) whenever w is exact (above). clampToTable forces clamping into the table.
+//! On a cubic table omega_PM_P and omegaPrime_PM_P are the exact derivatives of the spline's
+//! attitude at the sample (tableMotion: omegaPrime includes the thetaDot^2 terms).
 GimbalState gimbalFromMotorStates(const LookupTable& table, double theta1, double thetaDot1,
                                   double thetaDDot1, double theta2, double thetaDot2,
                                   double thetaDDot2, bool clampToTable = false);

@@ -501,6 +501,11 @@ Mat3 LookupTable::cellDcm(int a, int b, double u1, double u2) const {
                                 ") is outside [0, " + std::to_string(n1 - 2) + "] x [0, " +
                                 std::to_string(n2 - 2) + "]");
   }
+  if (spline_) {
+    const SplineCell s = spline_->cell(a, b);
+    const Vec2 v = splineCellAngles(s, s.n1lo + u1 * s.w1, s.n2lo + u2 * s.w2);
+    return euler2ToDcm(options_.eulerI, options_.eulerJ, v(0), v(1));
+  }
   const Mat3& c00 = dcm_[static_cast<size_t>(a * n2 + b)];
   const Mat3& c10 = dcm_[static_cast<size_t>((a + 1) * n2 + b)];
   if (u2 == 0.0) return slerp(c00, c10, u1);
@@ -533,9 +538,99 @@ Vec2 LookupTable::tipTilt(double theta1, double theta2, bool clamp) const {
   locate(nodes2_, theta2, clamp || options_.clamp, "theta2", b, u2);
   if ((u1 == 0.0 || u1 == 1.0) && (u2 == 0.0 || u2 == 1.0)) {
     const Eigen::Index na = a + (u1 == 1.0 ? 1 : 0), nb = b + (u2 == 1.0 ? 1 : 0);
+    if (spline_) return spline_->nodeAngles(static_cast<int>(na), static_cast<int>(nb));
     return Vec2(tip_(na, nb), tilt_(na, nb));
   }
-  return dcmToEuler2(options_.eulerI, options_.eulerJ, cellDcm(a, b, u1, u2));
+  return cellTipTilt(a, b, u1, u2);
+}
+
+Vec2 LookupTable::cellTipTilt(int a, int b, double u1, double u2) const {
+  if (!spline_) return dcmToEuler2(options_.eulerI, options_.eulerJ, cellDcm(a, b, u1, u2));
+  const int n1 = static_cast<int>(nodes1_.size()), n2 = static_cast<int>(nodes2_.size());
+  if (a < 0 || a >= n1 - 1 || b < 0 || b >= n2 - 1) {
+    throw std::invalid_argument("cellTipTilt: cell (" + std::to_string(a) + ", " +
+                                std::to_string(b) + ") is outside [0, " + std::to_string(n1 - 2) +
+                                "] x [0, " + std::to_string(n2 - 2) + "]");
+  }
+  const SplineCell s = spline_->cell(a, b);
+  const Vec2 v = splineCellAngles(s, s.n1lo + u1 * s.w1, s.n2lo + u2 * s.w2);
+  return Vec2(wrapAnglePi(v(0)), wrapAnglePi(v(1)));
+}
+
+LookupTable LookupTable::withInterpolation(TableInterpolation interpolation,
+                                           double sigma_rad) const {
+  if (interpolation != TableInterpolation::kSlerp && interpolation != TableInterpolation::kCubic) {
+    throw std::invalid_argument("interpolation must be kSlerp (0) or kCubic (1), got " +
+                                std::to_string(static_cast<int>(interpolation)));
+  }
+  if (interpolation == TableInterpolation::kSlerp && sigma_rad != 0.0) {
+    throw std::invalid_argument(
+        "sigma_rad = " + formatDouble(sigma_rad) +
+        " applies only to the cubic interpolation (kCubic, a smoothing spline); the slerp "
+        "interpolates the node attitudes exactly: expected sigma_rad = 0 with kSlerp");
+  }
+  LookupTable t = *this;
+  t.spline_.reset();
+  if (interpolation == TableInterpolation::kCubic) {
+    t.spline_ = std::make_shared<const TableSpline>(nodes1_, nodes2_, tip_, tilt_, sigma_rad,
+                                                    escapeForMessage(source_, 4096));
+  }
+  const auto n1 = static_cast<Eigen::Index>(nodes1_.size());
+  const auto n2 = static_cast<Eigen::Index>(nodes2_.size());
+  for (Eigen::Index a = 0; a < n1; ++a) {
+    for (Eigen::Index b = 0; b < n2; ++b) {
+      const Vec2 v = t.spline_ ? t.spline_->nodeAngles(static_cast<int>(a), static_cast<int>(b))
+                               : Vec2(tip_(a, b), tilt_(a, b));
+      t.dcm_[static_cast<std::size_t>(a * n2 + b)] =
+          euler2ToDcm(options_.eulerI, options_.eulerJ, v(0), v(1));
+    }
+  }
+  t.maxRateGain_ = t.nodeRateGain();
+  if (t.spline_) t.maxRateGain_ = std::max(t.maxRateGain_, t.splineRateGain());
+  return t;
+}
+
+double LookupTable::nodeRateGain() const {
+  const auto n1 = static_cast<Eigen::Index>(nodes1_.size());
+  const auto n2 = static_cast<Eigen::Index>(nodes2_.size());
+  double gain = 0.0;
+  for (Eigen::Index a = 0; a < n1; ++a) {
+    for (Eigen::Index b = 0; b < n2; ++b) {
+      const Mat3& c0 = dcm_[static_cast<std::size_t>(a * n2 + b)];
+      if (a + 1 < n1) {
+        const Mat3& c1 = dcm_[static_cast<std::size_t>((a + 1) * n2 + b)];
+        gain = std::max(gain, dcmToPrv(Mat3(c1 * c0.transpose())).norm() /
+                                  (nodes1_[static_cast<std::size_t>(a + 1)] -
+                                   nodes1_[static_cast<std::size_t>(a)]));
+      }
+      if (b + 1 < n2) {
+        const Mat3& c1 = dcm_[static_cast<std::size_t>(a * n2 + b + 1)];
+        gain = std::max(gain, dcmToPrv(Mat3(c1 * c0.transpose())).norm() /
+                                  (nodes2_[static_cast<std::size_t>(b + 1)] -
+                                   nodes2_[static_cast<std::size_t>(b)]));
+      }
+    }
+  }
+  return gain;
+}
+
+double LookupTable::splineRateGain() const {
+  double gain = 0.0;
+  const int c1 = static_cast<int>(nodes1_.size()) - 1, c2 = static_cast<int>(nodes2_.size()) - 1;
+  for (int a = 0; a < c1; ++a) {
+    for (int b = 0; b < c2; ++b) {
+      const SplineCell s = spline_->cell(a, b);
+      for (double u1 : {0.0, 0.5, 1.0}) {
+        for (double u2 : {0.0, 0.5, 1.0}) {
+          Jet2 tip, tilt;
+          splineCellAngleJets(s, s.n1lo + u1 * s.w1, s.n2lo + u2 * s.w2, tip, tilt);
+          // |J_k| = |d tilt/d theta_k e_j + d tip/d theta_k C_j(tilt) e_i|, orthogonal terms.
+          for (int k = 0; k < 2; ++k) gain = std::max(gain, std::hypot(tip.d[k], tilt.d[k]));
+        }
+      }
+    }
+  }
+  return gain;
 }
 
 bool LookupTable::contains(double theta1, double theta2) const {
@@ -545,6 +640,7 @@ bool LookupTable::contains(double theta1, double theta2) const {
 }
 
 Eigen::MatrixX2d LookupTable::reachableBoundary() const {
+  if (spline_) return spline_->boundary();
   const Eigen::Index n1 = static_cast<Eigen::Index>(nodes1_.size());
   const Eigen::Index n2 = static_cast<Eigen::Index>(nodes2_.size());
   std::vector<std::pair<Eigen::Index, Eigen::Index>> ring;

@@ -24,17 +24,25 @@
 // (the first case, how many, the largest). Every other defect throws
 // std::invalid_argument("<path>:<line>: ...").
 //
+// The interpolation is a property of the table value: withInterpolation(kCubic, sigma) returns a
+// new immutable table that interpolates by a C2 bicubic spline of (tip, tilt) instead
+// (table_spline.h), and every query below (dcm, tipTilt, mrp, cellDcm, cellTipTilt,
+// reachableBoundary, maxRateGain) follows it; so do the step geodesics, the table kinematics,
+// the inverse lookup and the limit checks that take the table.
+//
 // The inverse solve (motor angles and step counts of a tip/tilt reference) is table_inverse.h,
 // included at the end.
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "math/attitude.h"
 #include "profiles/table_csv.h"
+#include "profiles/table_spline.h"
 
 namespace gimbalkit {
 
@@ -95,8 +103,26 @@ class LookupTable {
   Mat3 dcm(double theta1, double theta2, bool clamp) const;
   Vec2 tipTilt(double theta1, double theta2, bool clamp) const;
   //! [FM] of cell (a, b) at cell coordinates (u1, u2); u outside [0, 1] extrapolates along the
-  //! same slerp formula (used by the inverse solve).
+  //! same slerp formula, or the same bicubics (used by the inverse solve).
   Mat3 cellDcm(int a, int b, double u1, double u2) const;
+  //! (tip, tilt) of cell (a, b) at (u1, u2): dcmToEuler2 of cellDcm (slerp), the splined angles
+  //! wrapped to (-pi, pi] (cubic).
+  Vec2 cellTipTilt(int a, int b, double u1, double u2) const;
+
+  // ---- interpolation -------------------------------------------------------------------------
+  //! This table interpolated by `interpolation` (a new value; nodes, values, options, source and
+  //! warnings are this table's). kSlerp: sigma_rad must be 0. kCubic: sigma_rad = 0 interpolates
+  //! the nodes' tip and tilt, sigma_rad > 0 (finite; the tip/tilt noise of a measured table [rad])
+  //! makes it a smoothing spline with residual N sigma_rad^2 (table_spline.h). Throws
+  //! std::invalid_argument naming the input, the value and the allowed range.
+  LookupTable withInterpolation(TableInterpolation interpolation, double sigma_rad = 0.0) const;
+  TableInterpolation interpolation() const {
+    return spline_ ? TableInterpolation::kCubic : TableInterpolation::kSlerp;
+  }
+  //! [rad] the smoothing spline's sigma (0: slerp or an interpolating spline).
+  double smoothingSigma() const { return spline_ ? spline_->sigma() : 0.0; }
+  //! The cubic interpolation's spline (nullptr for slerp): cells for the table kinematics.
+  const TableSpline* spline() const { return spline_.get(); }
 
   //! True when both angles lie in the motor-angle range (edges included, within kTableEdgeTol).
   bool contains(double theta1, double theta2) const;
@@ -117,11 +143,14 @@ class LookupTable {
   const std::vector<std::string>& warnings() const { return warnings_; }
   //! Largest rotation between neighbouring nodes divided by their motor-angle distance
   //! [rad/rad]: a bound on |omega_PM_P| / |thetaDot| of the interpolated table, from its nodes.
+  //! Cubic: at least the largest |J_k| = sqrt(tip_k^2 + tilt_k^2) (the partials in theta_k)
+  //! sampled at every cell's corners, edge midpoints and centre.
   double maxRateGain() const { return maxRateGain_; }
 
   // ---- reachable set ---------------------------------------------------------------------------
   //! Boundary polygon of the table's image: (tip, tilt) [rad] of the outer nodes in order
   //! (motor-2 row 0, last motor-1 column, last motor-2 row reversed, motor-1 column 0 reversed).
+  //! Cubic: the splined edges, kSplineBoundarySamplesPerCell points per edge cell, same order.
   Eigen::MatrixX2d reachableBoundary() const;
   //! Whether (tip, tilt) lies inside (or on) the boundary polygon (winding number).
   bool inReachableSet(double tip, double tilt) const;
@@ -129,6 +158,8 @@ class LookupTable {
  private:
   LookupTable() = default;
   void build(const TableGridDeg& g);
+  double nodeRateGain() const;    // max rotation between neighbouring nodes / their distance
+  double splineRateGain() const;  // max sampled |J_k| of the cubic interpolation
   // Cell index a and coordinate u of theta on nodes (u exactly 0 on a node, except u = 1 at the
   // last node). Throws (naming `what`) outside the range unless clamp.
   void locate(const std::vector<double>& nodes, double theta, bool clamp, const char* what,
@@ -141,8 +172,9 @@ class LookupTable {
   std::vector<double> nodes2_{};  // [rad]
   Eigen::MatrixXd tip_{};         // [rad]
   Eigen::MatrixXd tilt_{};        // [rad]
-  std::vector<Mat3> dcm_{};       // node DCMs, index a * n2 + b
+  std::vector<Mat3> dcm_{};       // node DCMs, index a * n2 + b (cubic: of the spline's nodes)
   double maxRateGain_{0.0};       // [rad/rad]
+  std::shared_ptr<const TableSpline> spline_{};  // the cubic interpolation; null: slerp
 };
 
 }  // namespace gimbalkit

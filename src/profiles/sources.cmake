@@ -3,6 +3,7 @@ set(GK_PROFILES_SOURCES
   profiles/stepper_profile.cpp
   profiles/table_csv.cpp
   profiles/lookup_table.cpp
+  profiles/table_spline.cpp
   profiles/table_inverse.cpp
   profiles/gimbal_profile.cpp
   profiles/table_kinematics.cpp

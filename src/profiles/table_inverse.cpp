@@ -36,7 +36,13 @@ double wrapPi(double a) {
 }
 
 Vec2 cellTipTilt(const LookupTable& t, int a, int b, double u1, double u2) {
-  return dcmToEuler2(t.eulerI(), t.eulerJ(), t.cellDcm(a, b, u1, u2));
+  return t.cellTipTilt(a, b, u1, u2);
+}
+
+// (tip, tilt) the interpolation takes at node (a, b): the file's, or a smoothing spline's.
+Vec2 nodeTipTilt(const LookupTable& t, int a, int b) {
+  if (const TableSpline* s = t.spline()) return s->nodeAngles(a, b);
+  return Vec2(t.tipGrid()(a, b), t.tiltGrid()(a, b));
 }
 
 // Newton in cell (a, b); true with u when it converges inside the cell.
@@ -93,8 +99,6 @@ Vec2 motorAnglesForTipTilt(const LookupTable& table, double tipRef_rad, double t
   const Vec2 ref(tipRef_rad, tiltRef_rad);
   const auto& n1 = table.motor1Nodes();
   const auto& n2 = table.motor2Nodes();
-  const Eigen::MatrixXd& tip = table.tipGrid();
-  const Eigen::MatrixXd& tilt = table.tiltGrid();
   bool found = false;
   Vec2 best = Vec2::Zero();
   double bestCost = std::numeric_limits<double>::infinity();
@@ -103,9 +107,9 @@ Vec2 motorAnglesForTipTilt(const LookupTable& table, double tipRef_rad, double t
       double lo[2] = {std::numeric_limits<double>::infinity(),
                       std::numeric_limits<double>::infinity()};
       double hi[2] = {-lo[0], -lo[1]};
-      for (int da = 0; da < 2; ++da) {
+      for (int da = 0; da < 2; ++da) {  // the corners' image: its bounding box
         for (int db = 0; db < 2; ++db) {
-          const double v[2] = {tip(a + da, b + db), tilt(a + da, b + db)};
+          const Vec2 v = nodeTipTilt(table, a + da, b + db);
           for (int c = 0; c < 2; ++c) {
             lo[c] = std::min(lo[c], v[c]);
             hi[c] = std::max(hi[c], v[c]);

@@ -22,6 +22,9 @@
 // J2 thetaDot2 (P components). omegaPrime_PM_P is the P-frame derivative (the time derivative of
 // the P components).
 //
+// Cubic tables (table_spline.h) give the same partials from their bicubic tip and tilt through
+// the two-axis sequence (splineEpPartials), continuous to the second order across node lines.
+//
 // Breakpoints: omegaPrime jumps where a motor's acceleration jumps (step start, switch, end) and
 // where a motor angle crosses a table node (the cell changes, so do the second partials). Inside
 // a step of distance d over [t0, t0 + D] the angle is the bang-bang quadratic, so a node n
@@ -39,6 +42,7 @@
 #include "math/jet2.h"
 #include "profiles/lookup_table.h"
 #include "profiles/stepper_profile.h"
+#include "profiles/table_spline.h"
 
 namespace gimbalkit {
 
@@ -219,6 +223,31 @@ struct TableEpPartials {
   Vec4 b22{Vec4::Zero()};
 };
 TableEpPartials cellEpPartials(const TableCell& cell, double theta1, double theta2);
+
+//! Euler parameters of the two-axis attitude [PM] = C_j(b) C_i(a) (i != j in 1..3): with
+//! (ca, sa) = (cos, sin)(a/2), (cb, sb) likewise and eps the Levi-Civita symbol of (i, j, k),
+//! beta_0 = ca cb, beta_i = sa cb, beta_j = ca sb, beta_k = eps sa sb (the EP of C_i(a) is
+//! (ca, sa e_i); composed as quatCompose). Templated on the scalar (Jet2: exact partials).
+template <typename T>
+Quat<T> euler2Ep(int i, int j, const T& a, const T& b) {
+  T sa, ca, sb, cb;
+  sinCos(0.5 * a, sa, ca);
+  sinCos(0.5 * b, sb, cb);
+  const int k = 6 - i - j;
+  const double eps = ((j - i + 3) % 3 == 1) ? 1.0 : -1.0;
+  Quat<T> q;
+  q[0] = ca * cb;
+  q[static_cast<std::size_t>(i)] = sa * cb;
+  q[static_cast<std::size_t>(j)] = ca * sb;
+  q[static_cast<std::size_t>(k)] = eps * (sa * sb);
+  return q;
+}
+
+//! The cubic interpolation's EP and their partials in the motor angles at (theta1, theta2) [rad]
+//! in `cell`: the bicubics' tip and tilt jets (splineCellAngleJets) through euler2Ep with the
+//! table's sequence (eulerI, eulerJ).
+TableEpPartials splineEpPartials(const SplineCell& cell, int eulerI, int eulerJ, double theta1,
+                                 double theta2);
 
 //! Rotation from the EP partials and the motor rates. With betaDot = 1/2 [B(beta)] omega (S&J
 //! Eq. 3.104, omega in P components) and [B(beta)]^T beta = 0 for a unit beta:

@@ -187,6 +187,41 @@ TEST(GimbalCoupling, StepsStraddlingNodesJumpTheHubVelocityAndConserveMomentum) 
               s.hRelPeak);
 }
 
+TEST(GimbalCoupling, CubicTableCrossesNodesWhileTurningWithoutVelocityJumps) {
+  // The straddling run above on the cubic interpolation of the same table (issue 22): C2 across
+  // node lines, so no velocity jump, no impulse, and momentum is conserved all the same.
+  ChainOptions o;
+  o.table = std::make_shared<const LookupTable>(
+      test::randomSmoothTable(41).withInterpolation(TableInterpolation::kCubic));
+  o.dynamics = fuzzedFree(7);
+  o.sigma_BN = Vec3(-0.3, 0.2, 0.1);
+  o.stepAngle = 1.3 * kDeg;
+  o.stepTime = 0.37;
+  const auto& n1 = o.table->motor1Nodes();
+  const auto& n2 = o.table->motor2Nodes();
+  o.theta0[0] = n1.front() + 0.3 * kDeg;
+  o.theta0[1] = n2.back() - 0.2 * kDeg;
+  o.steps[0] = 12;
+  o.steps[1] = -9;
+  o.profilerPeriod = 30'000'000;
+  // The splined attitude curves inside a cell (a slerp cell along one motor is a geodesic), so
+  // its higher time derivatives, and RK4's h^4 truncation, are larger: |dH| 9.9e-11 at 2.5 ms,
+  // 6.3e-12 at 1.25 ms (slerp: 5.2e-12, 3.2e-13).
+  o.dynamicsPeriod = 1'250'000;
+  Chain c(o);
+  const RunStats s = run(c, 5'000'000'000ull, 100'000'000ull);
+  EXPECT_EQ(c.hub.state().stats.velocityJumps, 0u);
+  EXPECT_GT(s.hRelPeak, 1e-4);
+  EXPECT_LE(s.hDrift, kTolMomentum * s.hRelPeak);
+  EXPECT_LE(s.pDrift, kTolMomentum * s.pPeak);
+  EXPECT_LE(s.powerGap, kTolPower * s.powerPeak);
+  std::printf(
+      "cubic table straddling nodes: %llu velocity jumps, |dH| = %.2e of %.2e, "
+      "|dP| = %.2e of %.2e\n",
+      static_cast<unsigned long long>(c.hub.state().stats.velocityJumps), s.hDrift, s.hRelPeak,
+      s.pDrift, s.pPeak);
+}
+
 TEST(GimbalCoupling, SequentialStepGeodesicThroughTheMotionProfile) {
   ChainOptions o;
   o.table = std::make_shared<const LookupTable>(test::defaultTable());

@@ -11,4 +11,5 @@ gimbalkit_add_test_suite(gk_test_gimbal LIBS gk_modules SOURCES
   gimbal/test_gimbal_motor_state.cpp
   gimbal/test_gimbal_time.cpp
   gimbal/test_table_kinematics.cpp
+  gimbal/test_table_spline.cpp
 )
