@@ -176,11 +176,13 @@ def build(config: ScenarioConfig | str | None = None, *,
     proc.addTask(sim.CreateNewTask("outputTask", _ns(sim_c.output_step_s)), 10)
     keep: list = []
 
+    # [gimbal] interpolation and table_sigma_deg, as setTableFile's last two arguments.
+    interp = (gim_c.interpolation, deg(gim_c.table_sigma_deg or 0.0))
     controller = stepController.StepController()
     controller.ModelTag = "stepController"
     controller.setMotorOrder("simultaneous" if mot_c.simultaneous else list(mot_c.order))
     if cfg.command.tip_tilt_deg is not None:  # the controller solves the inverse lookup itself
-        controller.setTableFile(table_path, eulerI, eulerJ)
+        controller.setTableFile(table_path, eulerI, eulerJ, False, *interp)
         controller.setStepAngle(deg(mot_c.step_angle_deg))
         ref = gimbalkit_bsk.messaging.GimbalTipTiltRefMsgPayload()
         ref.tipRef, ref.tiltRef = (deg(a) for a in cfg.command.tip_tilt_deg)
@@ -231,7 +233,7 @@ def build(config: ScenarioConfig | str | None = None, *,
 
     gimbal = gimbalProfiler.GimbalProfiler()
     gimbal.ModelTag = "gimbalProfiler"
-    gimbal.setTableFile(table_path, eulerI, eulerJ)
+    gimbal.setTableFile(table_path, eulerI, eulerJ, False, *interp)
     gimbal.setProfileHorizon(prof_s)
     if gim_c.tip_limits_deg is not None:
         gimbal.setTipLimits(*(deg(a) for a in gim_c.tip_limits_deg))

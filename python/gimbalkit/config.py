@@ -461,6 +461,12 @@ def _check_gimbal(ctx: _Context, c: GimbalConfig, s: str = "gimbal") -> GimbalCo
         except ValueError:
             raise ctx.fail(s, k, lim, "[lower, upper] with lower <= upper, "
                                       "or [] for no limit") from None
+    if c.table_sigma_deg is not None and c.interpolation != "cubic":
+        raise ctx.fail(s, "table_sigma_deg", c.table_sigma_deg,
+                       f"no table_sigma_deg with interpolation = "
+                       f"{ctx.written(s, 'interpolation', c.interpolation)}: the smoothing "
+                       'spline needs interpolation = "cubic" (slerp interpolates the nodes '
+                       "exactly)")
     return c
 
 

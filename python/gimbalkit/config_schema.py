@@ -42,6 +42,7 @@ kMinStep_s = 1.0e-9
 kMaxStep_s = 1.0e6
 kMaxAccel_deg_s2 = 1.0e12
 kMaxGearRatio = 1.0e6  # motor angle / joint angle
+kMaxTableSigma_deg = 180.0  # [deg] a table's tip/tilt noise (the C++ check bounds it by the table)
 
 
 @dataclass(frozen=True)
@@ -215,8 +216,18 @@ class GimbalConfig:
     limit_action: str = key("reject", "choice", options=("reject", "flag"), doc="")
     kinematics: str = key("step_geodesic", "choice", options=("step_geodesic", "table"),
                           doc="step_geodesic: the paper's per-step geodesic, one motor at a "
-                              "time; table: the table's slerp at the instantaneous motor "
-                              "angles, exact rates, both motors at once")
+                              "time; table: the table's interpolated attitude at the "
+                              "instantaneous motor angles, exact rates, both motors at once")
+    interpolation: str = key("slerp", "choice", options=("slerp", "cubic"),
+                             doc="slerp: the paper's two-stage slerp of the node attitudes; "
+                                 "cubic: a C2 spline of tip and tilt (rates and accelerations "
+                                 "continuous across the nodes: no velocity jumps)")
+    table_sigma_deg: float | None = key(None, "float", lo=0.0, lo_open=True,
+                                        hi=kMaxTableSigma_deg,
+                                        doc="[deg] tip/tilt noise of a measured table: the cubic "
+                                            "spline smooths it (residual sum of squares N "
+                                            "sigma^2 over the N nodes); interpolation = "
+                                            "\"cubic\" only; unset: interpolate")
 
 
 _I_HUB = ((900.0, 0.0, 0.0), (0.0, 800.0, 0.0), (0.0, 0.0, 600.0))

@@ -29,7 +29,7 @@ class RunSpec:
     table_noise_deg: float
 
 
-_TABLES: dict[tuple, Any] = {}  # per worker process: (path, i, j) -> LookupTable
+_TABLES: dict[tuple, Any] = {}  # per worker process: (path, (i, j), stamp, interp.) -> table
 TABLE_LOADS = 0  # tables this process has loaded (the tests check it is one per worker)
 
 
@@ -43,7 +43,8 @@ def _worker_table(cfg: ScenarioConfig):
         stamp = (st.st_mtime_ns, st.st_size)
     except OSError:
         stamp = None  # _load_table names the missing file
-    k = (path, tuple(cfg.gimbal.euler_sequence), stamp)
+    k = (path, tuple(cfg.gimbal.euler_sequence), stamp, cfg.gimbal.interpolation,
+         cfg.gimbal.table_sigma_deg)
     t = _TABLES.get(k)
     if t is None:
         t = _TABLES[k] = _load_table(cfg)
@@ -52,7 +53,8 @@ def _worker_table(cfg: ScenarioConfig):
 
 
 def _noisy_table(table, std_deg: float, seed: int, index: int):
-    """The table with N(0, std_deg) added to every tip and tilt entry, from (seed, index)."""
+    """The table with N(0, std_deg) added to every tip and tilt entry, from (seed, index),
+    interpolated as ``table`` is (a cubic table's smoothing spline smooths the noisy values)."""
     from . import _core as gk
 
     rng = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(index, 1)))
@@ -60,9 +62,12 @@ def _noisy_table(table, std_deg: float, seed: int, index: int):
     tilt = np.degrees(table.tiltGrid)
     tip = tip + rng.normal(0.0, std_deg, size=tip.shape)
     tilt = tilt + rng.normal(0.0, std_deg, size=tilt.shape)
-    return gk.LookupTable.fromGrid(np.degrees(table.motor1Nodes), np.degrees(table.motor2Nodes),
-                                   tip, tilt, eulerI=table.eulerI, eulerJ=table.eulerJ,
-                                   clamp=table.clamps)
+    noisy = gk.LookupTable.fromGrid(np.degrees(table.motor1Nodes), np.degrees(table.motor2Nodes),
+                                    tip, tilt, eulerI=table.eulerI, eulerJ=table.eulerJ,
+                                    clamp=table.clamps)
+    if table.interpolation == gk.TableInterpolation.kSlerp:
+        return noisy
+    return noisy.withInterpolation(table.interpolation, table.smoothingSigma)
 
 
 def run_one(spec: RunSpec, base: ScenarioConfig) -> dict:

@@ -101,7 +101,22 @@ def _load_table(cfg: ScenarioConfig):
         raise ConfigError(f"{cfg.where('gimbal', 'table')}: [gimbal] table = "
                           f"{cfg.gimbal.table!r}: {what}: {path!r}: expected "
                           "\"default\" or a CSV path relative to the config file")
-    return gk.LookupTable.fromFile(path, eulerI=i, eulerJ=j)
+    return _interpolated_table(cfg, gk.LookupTable.fromFile(path, eulerI=i, eulerJ=j))
+
+
+def _interpolated_table(cfg: ScenarioConfig, table: Any) -> Any:
+    """``table`` with [gimbal] interpolation and table_sigma_deg applied (a new table for
+    "cubic"; a C++ refusal, e.g. a sigma too large for the table, names the key's line)."""
+    g = cfg.gimbal
+    if g.interpolation == "slerp":
+        return table
+    sigma = math.radians(g.table_sigma_deg) if g.table_sigma_deg is not None else 0.0
+    try:
+        return table.withInterpolation(gk.TableInterpolation.kCubic, sigma)
+    except ValueError as exc:
+        k = "table_sigma_deg" if g.table_sigma_deg is not None else "interpolation"
+        raise ConfigError(f"{cfg.where('gimbal', k)}: [gimbal] {k} = "
+                          f"{getattr(g, k)!r} with [gimbal] table = {g.table!r}: {exc}") from None
 
 
 class _Progress:

@@ -12,6 +12,7 @@
 
 #include "bind_framework.h"
 #include "bindings.h"
+#include "math/format.h"
 #include "modules/gimbal_profiler.h"
 #include "modules/prescribed_profile.h"
 #include "profiles/gimbal_motion_plan.h"
@@ -109,6 +110,13 @@ void bindTable(py::module_& m) {
                ", pointingResidual=" + std::to_string(s.pointingResidual) + ")";
       });
 
+  py::enum_<TableInterpolation>(m, "TableInterpolation",
+                                "How a LookupTable interpolates between its nodes.")
+      .value("kSlerp", TableInterpolation::kSlerp,
+             "the paper's two-stage slerp of the node attitudes (the default)")
+      .value("kCubic", TableInterpolation::kCubic,
+             "C2 bicubic spline of (tip, tilt), the attitude by the table's Euler sequence");
+
   const char* optsDoc =
       "columns: dict role -> column name (str) or 0-based index (int), roles 'motor1', 'motor2', "
       "'tip', 'tilt'; eulerI, eulerJ: the (i-j) sequence of tip and tilt; clamp: clamp queries "
@@ -116,7 +124,8 @@ void bindTable(py::module_& m) {
   py::class_<LookupTable, TablePtr>(
       m, "LookupTable",
       "Motor-to-gimbal lookup table (degrees in files and factories, radians in queries), "
-      "interpolated by slerp between node attitudes. See docs/gimbal.md.")
+      "interpolated by slerp between node attitudes (or a cubic spline: withInterpolation). See "
+      "docs/gimbal.md.")
       .def_static(
           "fromFile",
           [](const std::string& path, const py::object& columns, int eulerI, int eulerJ,
@@ -189,7 +198,44 @@ void bindTable(py::module_& m) {
           "(N, 2) array of (tip, tilt) [rad] at arrays of motor angles [rad].")
       .def("cellDcm", &LookupTable::cellDcm, py::arg("a"), py::arg("b"), py::arg("u1"),
            py::arg("u2"), "[FM] of cell (a, b) at cell coordinates (u1, u2).")
+      .def("cellTipTilt", &LookupTable::cellTipTilt, py::arg("a"), py::arg("b"), py::arg("u1"),
+           py::arg("u2"), "(tip, tilt) [rad] of cell (a, b) at cell coordinates (u1, u2).")
       .def("nodeDcm", &LookupTable::nodeDcm, py::arg("a"), py::arg("b"))
+      .def(
+          "withInterpolation",
+          [](const LookupTable& t, TableInterpolation interpolation, double sigma_rad) {
+            auto p = std::make_shared<LookupTable>(t.withInterpolation(interpolation, sigma_rad));
+            if (const TableSpline* s = p->spline(); s != nullptr && !s->warning().empty()) {
+              py::module_::import("warnings")
+                  .attr("warn")(s->warning(), py::reinterpret_borrow<py::object>(PyExc_UserWarning),
+                                2);
+            }
+            return p;
+          },
+          py::arg("interpolation"), py::arg("sigma_rad") = 0.0,
+          "This table interpolated by `interpolation` (a new table; this one is unchanged). "
+          "kCubic with sigma_rad > 0 [rad, the tip/tilt noise of a measured table] smooths: the "
+          "residual sum of squares of each angle over the N nodes is N sigma_rad^2 (a UserWarning "
+          "when that exceeds the scatter about the smoothest fit, which is then the result). "
+          "ValueError for sigma_rad < 0 or not finite, or nonzero with kSlerp.")
+      .def_property_readonly("interpolation", &LookupTable::interpolation)
+      .def_property_readonly("smoothingSigma", &LookupTable::smoothingSigma,
+                             "[rad] the smoothing spline's sigma (0: slerp or interpolating)")
+      .def_property_readonly(
+          "smoothingResidual",
+          [](const LookupTable& t) {
+            const TableSpline* s = t.spline();
+            return std::array<double, 2>{s ? s->residual(0) : 0.0, s ? s->residual(1) : 0.0};
+          },
+          "[rad^2] (tip, tilt): each angle's residual sum of squares at the nodes, N sigma^2 "
+          "for a smoothing spline")
+      .def_property_readonly(
+          "smoothingParameter",
+          [](const LookupTable& t) {
+            const TableSpline* s = t.spline();
+            return std::array<double, 2>{s ? s->mu(0) : 0.0, s ? s->mu(1) : 0.0};
+          },
+          "[-] (tip, tilt): the smoothing parameters mu found for the residual target (0: none)")
       .def("contains", &LookupTable::contains, py::arg("theta1"), py::arg("theta2"))
       .def("reachableBoundary", &LookupTable::reachableBoundary,
            "(M, 2) array [rad]: (tip, tilt) of the outer nodes in order.")
@@ -216,7 +262,13 @@ void bindTable(py::module_& m) {
         return "LookupTable(source='" + t.source() +
                "', nodes=" + std::to_string(t.motor1Nodes().size()) + "x" +
                std::to_string(t.motor2Nodes().size()) + ", sequence=(" +
-               std::to_string(t.eulerI()) + "-" + std::to_string(t.eulerJ()) + "))";
+               std::to_string(t.eulerI()) + "-" + std::to_string(t.eulerJ()) + ")" +
+               (t.spline() ? std::string(", interpolation=cubic") +
+                                 (t.smoothingSigma() > 0.0
+                                      ? ", sigma_rad=" + formatDouble(t.smoothingSigma())
+                                      : std::string())
+                           : std::string()) +
+               ")";
       });
 
   m.def("normalizeColumnName", &normalizeColumnName, py::arg("name"));

@@ -84,59 +84,89 @@ void SplineSlopes::apply(const double* y, std::ptrdiff_t yStride, double* m,
   for (std::size_t k = n - 1; k-- > 0;) M(k) -= supRatio_[k] * M(k + 1);
 }
 
-ThirdDifferenceSmoother::ThirdDifferenceSmoother(const std::vector<double>& x, double mu)
+DifferenceSmoother::DifferenceSmoother(const std::vector<double>& x, int order, double mu)
     : n_(x.size()) {
-  requireGrid("ThirdDifferenceSmoother", x);
+  requireGrid("DifferenceSmoother", x);
+  if (order < 1 || order > 8) {
+    throw std::invalid_argument("DifferenceSmoother: order must be 1..8, got " +
+                                std::to_string(order));
+  }
   if (!(mu >= 0.0) || !std::isfinite(mu)) {
-    throw std::invalid_argument("ThirdDifferenceSmoother: mu must be finite and >= 0, got " +
+    throw std::invalid_argument("DifferenceSmoother: mu must be finite and >= 0, got " +
                                 formatDouble(mu));
   }
-  if (n_ < 4) return;
-  constexpr std::size_t w = kBand + 1;
+  band_ = static_cast<std::size_t>(order);
+  if (n_ <= band_) return;
+  const std::size_t p = band_, w = p + 1;
   const double hMean = (x.back() - x.front()) / static_cast<double>(n_ - 1);
-  const double lambda = mu * std::pow(hMean, 6);
+  const double lambda = mu * std::pow(hMean, 2.0 * static_cast<double>(p));
   // A = I + lambda sum_k w_k d_k d_k^T, a[i * w + d] = A(i, i - d).
-  std::vector<double> a(n_ * w, 0.0);
+  std::vector<double> a(n_ * w, 0.0), d(w);
   for (std::size_t i = 0; i < n_; ++i) a[i * w] = 1.0;
-  for (std::size_t k = 0; k + 3 < n_; ++k) {
-    double d[4];
-    for (std::size_t j = 0; j < 4; ++j) {
-      double p = 1.0;
-      for (std::size_t l = 0; l < 4; ++l) {
-        if (l != j) p *= x[k + j] - x[k + l];
+  for (std::size_t k = 0; k + p < n_; ++k) {
+    for (std::size_t j = 0; j <= p; ++j) {  // the divided difference's weights
+      double prod = 1.0;
+      for (std::size_t l = 0; l <= p; ++l) {
+        if (l != j) prod *= x[k + j] - x[k + l];
       }
-      d[j] = 1.0 / p;
+      d[j] = 1.0 / prod;
     }
-    const double wk = lambda * (x[k + 3] - x[k]) / (3.0 * hMean);
-    for (std::size_t i = 0; i < 4; ++i) {
+    const double wk = lambda * (x[k + p] - x[k]) / (static_cast<double>(p) * hMean);
+    for (std::size_t i = 0; i <= p; ++i) {
       for (std::size_t j = 0; j <= i; ++j) a[(k + i) * w + (i - j)] += wk * d[i] * d[j];
     }
   }
+  pen_ = a;
+  for (std::size_t i = 0; i < n_; ++i) pen_[i * w] -= 1.0;
   // Banded Cholesky: L(i, j) = l_[i * w + (i - j)].
   l_.assign(n_ * w, 0.0);
   for (std::size_t i = 0; i < n_; ++i) {
-    const std::size_t j0 = i >= kBand ? i - kBand : 0;
+    const std::size_t j0 = i >= p ? i - p : 0;
     for (std::size_t j = j0; j <= i; ++j) {
       double s = a[i * w + (i - j)];
-      for (std::size_t k = std::max(j0, j >= kBand ? j - kBand : 0); k < j; ++k) {
+      for (std::size_t k = std::max(j0, j >= p ? j - p : 0); k < j; ++k) {
         s -= l_[i * w + (i - k)] * l_[j * w + (j - k)];
       }
-      l_[i * w + (i - j)] = i == j ? std::sqrt(s) : s / l_[j * w + 0];
+      l_[i * w + (i - j)] = i == j ? std::sqrt(s) : s / l_[j * w];
     }
   }
 }
 
-void ThirdDifferenceSmoother::apply(const double* y, std::ptrdiff_t yStride, double* z,
-                                    std::ptrdiff_t zStride) const {
-  auto Z = [&](std::size_t k) -> double& { return z[static_cast<std::ptrdiff_t>(k) * zStride]; };
-  if (n_ < 4) {
-    for (std::size_t k = 0; k < n_; ++k) Z(k) = y[static_cast<std::ptrdiff_t>(k) * yStride];
+void DifferenceSmoother::apply(const double* y, std::ptrdiff_t yStride, double* z,
+                               std::ptrdiff_t zStride) const {
+  for (std::size_t k = 0; k < n_; ++k) {
+    z[static_cast<std::ptrdiff_t>(k) * zStride] = y[static_cast<std::ptrdiff_t>(k) * yStride];
+  }
+  if (n_ > band_) solve(z, zStride);
+}
+
+void DifferenceSmoother::residual(const double* y, std::ptrdiff_t yStride, double* r,
+                                  std::ptrdiff_t rStride) const {
+  auto Y = [&](std::size_t k) { return y[static_cast<std::ptrdiff_t>(k) * yStride]; };
+  auto R = [&](std::size_t k) -> double& { return r[static_cast<std::ptrdiff_t>(k) * rStride]; };
+  if (n_ <= band_) {
+    for (std::size_t k = 0; k < n_; ++k) R(k) = 0.0;
     return;
   }
-  constexpr std::size_t w = kBand + 1;
-  for (std::size_t i = 0; i < n_; ++i) {  // L u = y (u in z)
-    double s = y[static_cast<std::ptrdiff_t>(i) * yStride];
-    for (std::size_t k = i >= kBand ? i - kBand : 0; k < i; ++k) s -= l_[i * w + (i - k)] * Z(k);
+  const std::size_t p = band_, w = p + 1;
+  std::vector<double> py(n_, 0.0);  // lambda D^T W D y, from the symmetric band
+  for (std::size_t i = 0; i < n_; ++i) {
+    py[i] += pen_[i * w] * Y(i);
+    for (std::size_t d = 1; d <= p && d <= i; ++d) {
+      py[i] += pen_[i * w + d] * Y(i - d);
+      py[i - d] += pen_[i * w + d] * Y(i);
+    }
+  }
+  for (std::size_t k = 0; k < n_; ++k) R(k) = py[k];
+  solve(r, rStride);
+}
+
+void DifferenceSmoother::solve(double* z, std::ptrdiff_t zStride) const {
+  auto Z = [&](std::size_t k) -> double& { return z[static_cast<std::ptrdiff_t>(k) * zStride]; };
+  const std::size_t p = band_, w = p + 1;
+  for (std::size_t i = 0; i < n_; ++i) {  // L u = z
+    double s = Z(i);
+    for (std::size_t k = i >= p ? i - p : 0; k < i; ++k) s -= l_[i * w + (i - k)] * Z(k);
     Z(i) = s / l_[i * w];
   }
   for (std::size_t i = n_; i-- > 0;) {  // L^T z = u

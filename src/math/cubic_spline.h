@@ -16,15 +16,17 @@
 //   more than 2 h_{k-1} + h_k, the last more than 0). n = 3 gives the parabola through the three
 //   points, n = 2 the line. The spline reproduces cubics exactly; its error for a smooth function
 //   is O(h^4) in value, O(h^(4-r)) in the r-th derivative.
-// - ThirdDifferenceSmoother: the Whittaker-Henderson smoother of order 3, z = S y minimising
-//     sum_k (z_k - y_k)^2 + lambda sum_k w_k (z[x_k, ..., x_{k+3}])^2,
-//   z[...] the third divided differences, w_k = (x_{k+3} - x_k)/(3 hMean) (so that the sum
-//   approximates the integral of z'''^2 on a non-uniform grid), lambda = mu hMean^6 with
+// - DifferenceSmoother: the Whittaker-Henderson smoother of order p (4 for the table), z = S y
+//   minimising
+//     sum_k (z_k - y_k)^2 + lambda sum_k w_k (z[x_k, ..., x_{k+p}])^2,
+//   z[...] the p-th divided differences, w_k = (x_{k+p} - x_k)/(p hMean) (so that the sum
+//   approximates the integral of (z^(p))^2 on a non-uniform grid), lambda = mu hMean^(2p) with
 //   hMean = (x_{n-1} - x_0)/(n - 1): mu is dimensionless, the same smoothing in grid steps on
-//   any grid. (I + lambda D^T W D) is banded (half-bandwidth 3), factorised once by Cholesky.
-//   Quadratics pass unchanged (they have no third difference), so the smoother does not bend a
-//   table's curvature at its edges as a natural smoothing spline (z'' = 0 there) would. n < 4:
-//   no third difference exists and S is the identity.
+//   any grid. (I + lambda D^T W D) is banded (half-bandwidth p), factorised once by Cholesky.
+//   Polynomials of degree < p pass unchanged (no p-th difference): with p = 4 the cubics the
+//   spline reproduces exactly, so the smoother does not bend a table's curvature at its edges as
+//   a natural smoothing spline (z'' = 0 there) would. n <= p: no p-th difference exists and S is
+//   the identity.
 #pragma once
 
 #include <Eigen/Core>
@@ -49,19 +51,28 @@ class SplineSlopes {
   std::vector<double> sub_{}, supRatio_{}, pivot_{};
 };
 
-class ThirdDifferenceSmoother {
+class DifferenceSmoother {
  public:
-  //! The grid x (as SplineSlopes) and the dimensionless smoothing parameter mu >= 0 (finite).
-  ThirdDifferenceSmoother(const std::vector<double>& x, double mu);
+  //! The grid x (as SplineSlopes), the order p (1..8) and the dimensionless smoothing parameter
+  //! mu >= 0 (finite); throws std::invalid_argument otherwise.
+  DifferenceSmoother(const std::vector<double>& x, int order, double mu);
 
   //! z[k * zStride] = (S y)_k for y[k * yStride]; z may be y (same stride).
   void apply(const double* y, std::ptrdiff_t yStride, double* z, std::ptrdiff_t zStride) const;
+  //! r = y - S y, computed as (I + lambda D^T W D)^-1 (lambda D^T W D y): without the
+  //! cancellation of y - S y when the residual is small (strong smoothing of smooth values).
+  void residual(const double* y, std::ptrdiff_t yStride, double* r, std::ptrdiff_t rStride) const;
   std::size_t size() const { return n_; }
 
  private:
-  static constexpr int kBand = 3;  // half-bandwidth of D^T W D
+  // z = (L L^T)^-1 z in place (stride zStride).
+  void solve(double* z, std::ptrdiff_t zStride) const;
+
   std::size_t n_{0};
-  // Cholesky factor L of I + lambda D^T W D: l_[k * (kBand + 1) + d] = L(k, k - d).
+  std::size_t band_{0};  // half-bandwidth of D^T W D: the order
+  // lambda D^T W D: pen_[k * (band_ + 1) + d] = its entry (k, k - d).
+  std::vector<double> pen_{};
+  // Cholesky factor L of I + lambda D^T W D: l_[k * (band_ + 1) + d] = L(k, k - d).
   std::vector<double> l_{};
 };
 

@@ -570,10 +570,15 @@ LookupTable LookupTable::withInterpolation(TableInterpolation interpolation,
         "interpolates the node attitudes exactly: expected sigma_rad = 0 with kSlerp");
   }
   LookupTable t = *this;
+  if (spline_ && !spline_->warning().empty()) {  // this table's own spline: not the new one's
+    t.warnings_.erase(std::remove(t.warnings_.begin(), t.warnings_.end(), spline_->warning()),
+                      t.warnings_.end());
+  }
   t.spline_.reset();
   if (interpolation == TableInterpolation::kCubic) {
     t.spline_ = std::make_shared<const TableSpline>(nodes1_, nodes2_, tip_, tilt_, sigma_rad,
                                                     escapeForMessage(source_, 4096));
+    if (!t.spline_->warning().empty()) t.warnings_.push_back(t.spline_->warning());
   }
   const auto n1 = static_cast<Eigen::Index>(nodes1_.size());
   const auto n2 = static_cast<Eigen::Index>(nodes2_.size());

@@ -113,7 +113,8 @@ class LookupTable {
   //! This table interpolated by `interpolation` (a new value; nodes, values, options, source and
   //! warnings are this table's). kSlerp: sigma_rad must be 0. kCubic: sigma_rad = 0 interpolates
   //! the nodes' tip and tilt, sigma_rad > 0 (finite; the tip/tilt noise of a measured table [rad])
-  //! makes it a smoothing spline with residual N sigma_rad^2 (table_spline.h). Throws
+  //! makes it a smoothing spline with residual N sigma_rad^2 per angle (table_spline.h; a sigma
+  //! beyond the data's scatter about their smoothest fit gives that fit and a warning). Throws
   //! std::invalid_argument naming the input, the value and the allowed range.
   LookupTable withInterpolation(TableInterpolation interpolation, double sigma_rad = 0.0) const;
   TableInterpolation interpolation() const {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -17,11 +18,13 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2.0 * kPi;
 constexpr double kRadToDeg = 180.0 / kPi;
 // Root finding of the smoothing parameter: the bracket's search range and growth factor, the
-// relative residual tolerance and the iteration cap.
+// relative residual tolerance and the iteration cap. The residual itself is computed to about
+// 1e-6 relative at the mu of a measured table (a 4th-order penalty's band matrix has a condition
+// number near 1e9 there), so the root is RSS = s within a few 1e-6.
 constexpr double kMuMin = 1e-30;
 constexpr double kMuMax = 1e16;
 constexpr double kMuBracketFactor = 100.0;
-constexpr double kResidualRelTol = 1e-10;
+constexpr double kResidualRelTol = 1e-7;
 constexpr int kMuMaxIter = 200;
 
 const char* angleName(int k) { return k == 0 ? "tip" : "tilt"; }
@@ -37,31 +40,38 @@ double nearestTurn(double value, double near) {
   return value + kTwoPi * std::round((near - value) / kTwoPi);
 }
 
-// g = S1(mu) f S2(mu)^T: each motor-1 column, then each motor-2 row (Eigen is column-major).
-void smoothGrid(const std::vector<double>& n1, const std::vector<double>& n2, double mu,
-                const Eigen::MatrixXd& f, Eigen::MatrixXd& g) {
-  const ThirdDifferenceSmoother s1(n1, mu), s2(n2, mu);
-  g = f;
-  const Eigen::Index r = g.rows();
-  for (Eigen::Index b = 0; b < g.cols(); ++b) s1.apply(&g(0, b), 1, &g(0, b), 1);
-  for (Eigen::Index a = 0; a < r; ++a) s2.apply(&g(a, 0), r, &g(a, 0), r);
+// The smoothing residual e = f - S1(mu) f S2(mu)^T = R1 f + S1 (f R2^T), R_k = I - S_k, each
+// factor formed without cancellation (DifferenceSmoother::residual): motor-1 columns and motor-2
+// rows (Eigen is column-major).
+void smoothingResidual(const std::vector<double>& n1, const std::vector<double>& n2, double mu,
+                       const Eigen::MatrixXd& f, Eigen::MatrixXd& e) {
+  const DifferenceSmoother s1(n1, kSplineSmoothingOrder, mu), s2(n2, kSplineSmoothingOrder, mu);
+  const Eigen::Index r = f.rows();
+  Eigen::MatrixXd rows(f.rows(), f.cols());
+  for (Eigen::Index a = 0; a < r; ++a) s2.residual(&f(a, 0), r, &rows(a, 0), r);
+  e.resize(f.rows(), f.cols());
+  for (Eigen::Index b = 0; b < f.cols(); ++b) {
+    s1.residual(&f(0, b), 1, &e(0, b), 1);
+    s1.apply(&rows(0, b), 1, &rows(0, b), 1);
+  }
+  e += rows;
 }
 
-// The least-squares projector onto quadratics along a grid (the smoother's limit mu -> inf);
-// the identity below 4 nodes (no third difference: nothing is smoothed).
-Eigen::MatrixXd quadraticProjector(const std::vector<double>& x) {
+// The least-squares projector onto the polynomials of degree < kSplineSmoothingOrder along a
+// grid (the smoother's limit mu -> inf); the identity where the smoother is (too few nodes).
+Eigen::MatrixXd polynomialProjector(const std::vector<double>& x) {
   const auto n = static_cast<Eigen::Index>(x.size());
-  if (n < 4) return Eigen::MatrixXd::Identity(n, n);
+  const Eigen::Index p = kSplineSmoothingOrder;
+  if (n <= p) return Eigen::MatrixXd::Identity(n, n);
   const double mid = 0.5 * (x.front() + x.back()), half = 0.5 * (x.back() - x.front());
-  Eigen::MatrixXd v(n, 3);
+  Eigen::MatrixXd v(n, p);
   for (Eigen::Index k = 0; k < n; ++k) {
     const double t = (x[static_cast<std::size_t>(k)] - mid) / half;
     v(k, 0) = 1.0;
-    v(k, 1) = t;
-    v(k, 2) = t * t;
+    for (Eigen::Index j = 1; j < p; ++j) v(k, j) = v(k, j - 1) * t;
   }
   const Eigen::HouseholderQR<Eigen::MatrixXd> qr(v);
-  const Eigen::MatrixXd q = qr.householderQ() * Eigen::MatrixXd::Identity(n, 3);
+  const Eigen::MatrixXd q = qr.householderQ() * Eigen::MatrixXd::Identity(n, p);
   return q * q.transpose();
 }
 
@@ -194,39 +204,41 @@ void TableSpline::unwrap(const Eigen::MatrixXd& values, int k, const std::string
 void TableSpline::smooth(const std::string& source) {
   const double n = static_cast<double>(f_[0].size());
   target_ = n * sigma_ * sigma_;
-  auto rssOf = [&](double mu) {
-    double r = 0.0;
-    Eigen::MatrixXd g;
-    for (int k = 0; k < 2; ++k) {
-      smoothGrid(n1_, n2_, mu, f_[k], g);
-      r += (g - f_[k]).squaredNorm();
-    }
-    return r;
-  };
-  const Eigen::MatrixXd p1 = quadraticProjector(n1_), p2 = quadraticProjector(n2_);
-  double limit = 0.0;
-  for (int k = 0; k < 2; ++k) limit += (f_[k] - p1 * f_[k] * p2.transpose()).squaredNorm();
-  const double mu = target_ < limit ? solveMu(rssOf, target_) : -1.0;
-  if (mu < 0.0) {
-    const double sigmaMax = std::sqrt(limit / n);
-    throw std::invalid_argument(
-        "sigma_rad = " + formatDouble(sigma_) + " rad (" + formatConverted(sigma_ * kRadToDeg) +
-        " deg) is too large for the smoothing spline of " + source +
-        ": its residual target N sigma^2 = " + formatDouble(target_) +
-        " rad^2 (N = " + std::to_string(f_[0].size()) +
-        " nodes) must be below the residual of the smoothest fit (a quadratic along each motor "
-        "with 4 or more nodes), " +
-        formatDouble(limit) + " rad^2: expected 0 < sigma < " +
-        formatConverted(sigmaMax * kRadToDeg) + " deg");
-  }
-  mu_ = mu;
-  rss_ = 0.0;
+  const Eigen::MatrixXd p1 = polynomialProjector(n1_), p2 = polynomialProjector(n2_);
+  std::string atLimit;  // the angles whose target the smoothest fit does not reach
   for (int k = 0; k < 2; ++k) {
+    const Eigen::MatrixXd& f = f_[k];
+    auto rssOf = [&](double mu) {
+      Eigen::MatrixXd e;
+      smoothingResidual(n1_, n2_, mu, f, e);
+      return e.squaredNorm();
+    };
+    const double limit = (f - p1 * f * p2.transpose()).squaredNorm();
+    const double mu = target_ < limit ? solveMu(rssOf, target_) : -1.0;
     Eigen::MatrixXd g;
-    smoothGrid(n1_, n2_, mu_, f_[k], g);
-    rss_ += (g - f_[k]).squaredNorm();
+    if (mu < 0.0) {  // at or beyond the smoothest fit: that fit (as FITPACK does), and a warning
+      g = p1 * f * p2.transpose();
+      mu_[k] = std::numeric_limits<double>::infinity();
+      atLimit += std::string(atLimit.empty() ? "" : ", ") + angleName(k) + " " +
+                 formatConverted(std::sqrt(limit / n) * kRadToDeg) + " deg";
+    } else {
+      Eigen::MatrixXd e;
+      smoothingResidual(n1_, n2_, mu, f, e);
+      g = f - e;
+      mu_[k] = mu;
+    }
+    rss_[k] = (g - f).squaredNorm();
     f_[k] = g;
     node_[k] = g.unaryExpr([](double v) { return wrapAnglePi(v); });
+  }
+  if (!atLimit.empty()) {
+    warning_ = source + ": the smoothing spline's sigma_rad = " + formatDouble(sigma_) + " (" +
+               formatConverted(sigma_ * kRadToDeg) +
+               " deg) is at least the scatter sqrt(RSS / N) of the table's values about their "
+               "smoothest fit (a cubic along each motor with more than 4 nodes): " +
+               atLimit +
+               "; the spline is that fit (a sigma in the wrong unit, or a table this "
+               "noisy?)";
   }
 }
 

@@ -7,12 +7,14 @@
 // motor 2 along every row, each node moved by a whole turn to within pi of its neighbour; a node
 // that then differs from its motor-1 neighbour by pi or more throws: the angle winds around the
 // grid). With sigma = 0 the spline interpolates the file's values; with sigma > 0 it smooths a
-// measured table: the node values are first replaced by G = S1(mu) F S2(mu)^T, S_k the
-// third-difference smoothers of math/cubic_spline.h along motor k (a separable tensor-product
-// smoother), mu found by root finding so that the residual sum of squares of both angles over
-// the N = n1 n2 nodes, RSS(mu) = |G_tip - F_tip|^2 + |G_tilt - F_tilt|^2, equals s = N sigma^2
-// (RSS grows monotonically with mu). s must lie below RSS(infinity), the residual of the
-// smoothest fit (a quadratic along each motor with 4 or more nodes); a larger sigma throws.
+// measured table: each angle's node values F are first replaced by G = S1(mu) F S2(mu)^T, S_k
+// the difference smoothers of math/cubic_spline.h of order kSplineSmoothingOrder along motor k
+// (a separable tensor-product smoother), each angle's mu found by root finding so that its
+// residual sum of squares over the N = n1 n2 nodes, RSS(mu) = |G - F|^2, equals s = N sigma^2,
+// the RSS that noise of standard deviation sigma leaves about the true values (RSS grows
+// monotonically with mu). Where s reaches RSS(infinity), the residual of the smoothest fit (a
+// cubic along each motor with more than 4 nodes, the smoother's limit), that fit is the result
+// (mu = inf, as FITPACK's smoothing splines do) and warning() says so.
 //
 // The spline through G: tensor-product not-a-knot cubic splines (SplineSlopes along each motor,
 // the cross slopes along motor 2 of the motor-1 slopes), held as Hermite data per node (value,
@@ -36,6 +38,10 @@ enum class TableInterpolation {
   kSlerp = 0,  //!< the paper's two-stage slerp of the node attitudes (the default)
   kCubic = 1,  //!< C2 bicubic spline of (tip, tilt), attitude by the table's Euler sequence
 };
+
+//! [-] order of the smoothing spline's difference penalty: cubics (which the spline reproduces)
+//! pass the smoother unchanged, so the table's curvature at its edges is not bent.
+constexpr int kSplineSmoothingOrder = 4;
 
 //! [-] edge samples per cell of a cubic table's reachableBoundary: chords of 1/8 cell, whose
 //! distance from the curve is 1/64 of one chord per cell's.
@@ -67,8 +73,8 @@ class TableSpline {
  public:
   //! Nodes [rad] (as the table's), tip and tilt [rad] (n1 x n2), sigma [rad] (0: interpolate,
   //! > 0 finite: smooth). `source` names the table in messages. Throws std::invalid_argument
-  //! for a bad sigma (naming sigma_rad, its value and the allowed range), an angle that cannot
-  //! be unwrapped (naming the nodes).
+  //! for a bad sigma (naming sigma_rad, its value and the allowed range) or an angle that
+  //! cannot be unwrapped (naming the nodes).
   TableSpline(const std::vector<double>& nodes1, const std::vector<double>& nodes2,
               const Eigen::MatrixXd& tip, const Eigen::MatrixXd& tilt, double sigma,
               const std::string& source);
@@ -82,10 +88,14 @@ class TableSpline {
   //! per edge cell, in LookupTable::reachableBoundary's order.
   const Eigen::MatrixX2d& boundary() const { return boundary_; }
 
-  double sigma() const { return sigma_; }            //!< [rad] 0: interpolating
-  double mu() const { return mu_; }                  //!< [-] smoothing parameter (0: none)
-  double residual() const { return rss_; }           //!< [rad^2] RSS of both angles at the nodes
-  double residualTarget() const { return target_; }  //!< [rad^2] N sigma^2
+  double sigma() const { return sigma_; }  //!< [rad] 0: interpolating
+  //! [-] smoothing parameter of angle k (0 tip, 1 tilt; 0: no smoothing)
+  double mu(int k) const { return mu_[k]; }
+  //! [rad^2] RSS of angle k at the nodes (its target when smoothing)
+  double residual(int k) const { return rss_[k]; }
+  double residualTarget() const { return target_; }  //!< [rad^2] N sigma^2, each angle
+  //! "<source>: ..." when an angle's target reached its smoothest fit (else empty).
+  const std::string& warning() const { return warning_; }
 
  private:
   void unwrap(const Eigen::MatrixXd& values, int k, const std::string& source);
@@ -97,7 +107,9 @@ class TableSpline {
   Eigen::MatrixXd f_[2]{}, fx_[2]{}, fy_[2]{}, fxy_[2]{};  // unwrapped values and slopes
   Eigen::MatrixXd node_[2]{};                              // wrapped node values
   Eigen::MatrixX2d boundary_{};
-  double sigma_{0.0}, mu_{0.0}, rss_{0.0}, target_{0.0};
+  double sigma_{0.0}, target_{0.0};
+  double mu_[2]{0.0, 0.0}, rss_[2]{0.0, 0.0};
+  std::string warning_{};
 };
 
 }  // namespace gimbalkit

@@ -36,8 +36,9 @@ struct GimbalProfiler::Impl {
 GimbalProfiler::GimbalProfiler() : impl_(std::make_unique<Impl>()) {}
 GimbalProfiler::~GimbalProfiler() = default;
 
-void GimbalProfiler::setTableFile(const std::string& path, int eulerI, int eulerJ, bool clamp) {
-  impl_->core.config.table = loadTable(path, eulerI, eulerJ, clamp);
+void GimbalProfiler::setTableFile(const std::string& path, int eulerI, int eulerJ, bool clamp,
+                                  const std::string& interpolation, double sigma_rad) {
+  impl_->core.config.table = loadTable(path, eulerI, eulerJ, clamp, interpolation, sigma_rad);
   impl_->tablePath = path;
 }
 std::string GimbalProfiler::getTableFile() const { return impl_->tablePath; }

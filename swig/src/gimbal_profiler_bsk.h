@@ -46,7 +46,10 @@ class GimbalProfiler : public SysModel {
 
   //! Load the motor-to-gimbal lookup table (CSV in degrees, docs/gimbal.md) with the (i-j)
   //! tip/tilt sequence; clamp: queries beyond the motor range are clamped to its edge.
-  void setTableFile(const std::string& path, int eulerI = 1, int eulerJ = 2, bool clamp = false);
+  //! interpolation: "slerp" (the paper's, default) or "cubic" (C2 spline of tip and tilt;
+  //! sigma_rad > 0 [rad]: a smoothing spline for a measured table's noise; docs/gimbal.md).
+  void setTableFile(const std::string& path, int eulerI = 1, int eulerJ = 2, bool clamp = false,
+                    const std::string& interpolation = "slerp", double sigma_rad = 0.0);
   //! Path of the table loaded ("" before setTableFile).
   std::string getTableFile() const;
   //! [s] window that the profile covers ahead of each update (>= the module's period).

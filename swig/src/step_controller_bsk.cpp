@@ -58,8 +58,9 @@ std::string StepController::getMotorOrder() const {
   return c.firstMotor == 2 ? "2,1" : "1,2";
 }
 
-void StepController::setTableFile(const std::string& path, int eulerI, int eulerJ, bool clamp) {
-  impl_->core.config.table = loadTable(path, eulerI, eulerJ, clamp);
+void StepController::setTableFile(const std::string& path, int eulerI, int eulerJ, bool clamp,
+                                  const std::string& interpolation, double sigma_rad) {
+  impl_->core.config.table = loadTable(path, eulerI, eulerJ, clamp, interpolation, sigma_rad);
   impl_->tablePath = path;
 }
 std::string StepController::getTableFile() const { return impl_->tablePath; }

@@ -46,7 +46,10 @@ class StepController : public SysModel {
   //! "simultaneous", "1,2" or "2,1" (Python: "simultaneous", [1, 2] or [2, 1]).
   std::string getMotorOrder() const;
   //! Tip/tilt mode: the lookup table whose inverse turns a reference into step counts.
-  void setTableFile(const std::string& path, int eulerI = 1, int eulerJ = 2, bool clamp = false);
+  //! interpolation: "slerp" (the paper's, default) or "cubic" (C2 spline of tip and tilt;
+  //! sigma_rad > 0 [rad]: a smoothing spline for a measured table's noise; docs/gimbal.md).
+  void setTableFile(const std::string& path, int eulerI = 1, int eulerJ = 2, bool clamp = false,
+                    const std::string& interpolation = "slerp", double sigma_rad = 0.0);
   std::string getTableFile() const;
   //! [rad] motor step angle of the tip/tilt mode (> 0).
   void setStepAngle(double stepAngle);

@@ -187,6 +187,26 @@ def test_without_the_impulse_the_momentum_drifts():
         assert drift(bsk, "P_N") > kNoImpulseDriftRel * scale_P, kw
 
 
+def test_cubic_table_crosses_nodes_without_velocity_jumps_and_equals_gimbalkits_run():
+    # The crossing run on the cubic interpolation (issue 22): no velocity jump to split at or
+    # to apply, momentum conserved all the same, and the same run as gimbalkit's.
+    extra = copy.deepcopy(CROSSING)
+    extra["gimbal"]["interpolation"] = "cubic"
+    cfg = config(0.01, profiler_step_s=0.1, output_step_s=0.1, extra=extra)
+    ref = gimbalkit_run(cfg)
+    bsk, built, integ = run_basilisk(cfg)
+    assert integ.getVelocityJumpCount() == 0
+    assert built.modules["effector"].getVelocityJumpCount() == 0
+    cubic = gimbalkit.defaultTable().withInterpolation(gimbalkit.TableInterpolation.kCubic)
+    assert built.modules["gimbal"].getTable().getFingerprint() == \
+        gimbalkit.tableFingerprint(cubic)
+    for stem in HUB_STEMS:
+        err = max_norm(vec(bsk, stem) - vec(ref, stem))
+        assert err <= hub_bound(ref, cfg, stem), f"{stem}: {err:.3e}"
+    slerp = gimbalkit_run(crossing_config())
+    assert max_norm(vec(ref, "omega_BN_B") - vec(slerp, "omega_BN_B")) > 0.0
+
+
 def test_crossings_with_fuzzed_frames_equal_gimbalkits_run_at_every_output_time():
     cfg = crossing_config(fuzzed=True)
     ref = gimbalkit_run(cfg)

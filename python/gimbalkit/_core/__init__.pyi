@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import typing
 from . import _testing
-__all__: list[str] = ['BodyKinematics', 'BodyOutputs', 'ConstantPrescribedSource', 'CouplingMode', 'ExecutionEntry', 'ExtForceTorqueMsg', 'ExtForceTorqueMsgPayload', 'ExtForceTorqueMsgReader', 'ExtForceTorqueMsgRecorder', 'FunctionPrescribedSource', 'GimbalAnglesMsg', 'GimbalAnglesMsgPayload', 'GimbalAnglesMsgReader', 'GimbalAnglesMsgRecorder', 'GimbalKinematics', 'GimbalMotionProfileMsg', 'GimbalMotionProfileMsgPayload', 'GimbalMotionProfileMsgReader', 'GimbalMotionProfileMsgRecorder', 'GimbalMotionState', 'GimbalProfiler', 'GimbalState', 'GimbalStep', 'GimbalTipTiltRefMsg', 'GimbalTipTiltRefMsgPayload', 'GimbalTipTiltRefMsgReader', 'GimbalTipTiltRefMsgRecorder', 'GimbaledThrusterConfig', 'HingedRigidBodyMsg', 'HingedRigidBodyMsgPayload', 'HingedRigidBodyMsgReader', 'HingedRigidBodyMsgRecorder', 'HubAccelerations', 'HubConfig', 'HubDynamics', 'HubDynamicsConfig', 'HubDynamicsMsg', 'HubDynamicsMsgPayload', 'HubDynamicsMsgReader', 'HubDynamicsMsgRecorder', 'HubInputs', 'HubOutputs', 'HubPropagator', 'HubState', 'IntegrationOptions', 'IntegrationStats', 'JointAngleLimits', 'Limit', 'LookupTable', 'MotionPhase', 'MotionStep', 'MotorPairKinematics', 'MotorStepCommandMsg', 'MotorStepCommandMsgPayload', 'MotorStepCommandMsgReader', 'MotorStepCommandMsgRecorder', 'MotorStepCountsMsg', 'MotorStepCountsMsgPayload', 'MotorStepCountsMsgReader', 'MotorStepCountsMsgRecorder', 'MsgHeader', 'NodeCrossing', 'PlatformKinematics', 'PrescribedBodyConfig', 'PrescribedBodyPorts', 'PrescribedBodyStateMsg', 'PrescribedBodyStateMsgPayload', 'PrescribedBodyStateMsgReader', 'PrescribedBodyStateMsgRecorder', 'PrescribedMotionSource', 'PrescribedRotationMsg', 'PrescribedRotationMsgPayload', 'PrescribedRotationMsgReader', 'PrescribedRotationMsgRecorder', 'PrescribedRotationProfileMsg', 'PrescribedRotationProfileMsgPayload', 'PrescribedRotationProfileMsgReader', 'PrescribedRotationProfileMsgRecorder', 'PrescribedRotationSegmentPayload', 'PrescribedState', 'PrescribedTranslationMsg', 'PrescribedTranslationMsgPayload', 'PrescribedTranslationMsgReader', 'PrescribedTranslationMsgRecorder', 'PrincipalRotation', 'RotationSegment', 'RotationState', 'SCStatesMsg', 'SCStatesMsgPayload', 'SCStatesMsgReader', 'SCStatesMsgRecorder', 'SegmentRotationSource', 'SimBaseClass', 'SingleAxisDrive', 'SingleAxisProfiler', 'SingleAxisState', 'SingleAxisStep', 'SmoothMotionParams', 'SmoothPrescribedSource', 'SpacecraftHubDynamics', 'StepController', 'StepCountSolution', 'StepDescription', 'StepRange', 'StepperKinematics', 'StepperMotion', 'StepperMotor', 'StepperMotorMsg', 'StepperMotorMsgPayload', 'StepperMotorMsgReader', 'StepperMotorMsgRecorder', 'StepperMotorProfileMsg', 'StepperMotorProfileMsgPayload', 'StepperMotorProfileMsgReader', 'StepperMotorProfileMsgRecorder', 'StepperParams', 'StepperProfile', 'StepperRun', 'StepperState', 'StopPoint', 'SysModel', 'SysModelTask', 'SysProcess', 'THRArrayCmdForceMsg', 'THRArrayCmdForceMsgPayload', 'THRArrayCmdForceMsgReader', 'THRArrayCmdForceMsgRecorder', 'ThrusterConfig', 'TipTiltLimits', 'accumulatedWork', 'bmatMrp', 'c1', 'c2', 'c3', 'day2nano', 'dcmToEp', 'dcmToEuler2', 'dcmToMrp', 'dcmToPrv', 'describedStep', 'describedSteps', 'energyBalanceResidual', 'epCompose', 'epRelative', 'epToDcm', 'epToMrp', 'epToPrv', 'euler2Rates', 'euler2ToDcm', 'euler3ToDcm', 'evaluateGimbal', 'evaluateGimbalMany', 'evaluateGimbalMotion', 'evaluateMotion', 'evaluatePrescribedProfile', 'evaluateSingleAxis', 'evaluateSingleAxisMany', 'findAngleLimitViolation', 'findJointLimitViolation', 'findLimitViolation', 'findTableLimitViolation', 'gimbalFromMotorStates', 'gimbalStepsInWindow', 'hour2nano', 'hubStep', 'kDcmOrthoTol', 'kEuler2Singular', 'kHub', 'kMaxProfileSegments', 'kMaxThrusters', 'kPrvSmallAngle', 'kSlerpSmallAngle', 'makePrescribedProfile', 'mechanicalEnergy', 'min2nano', 'motionEndTime', 'motionFromPayload', 'motionPhaseAt', 'motorAnglesForTipTilt', 'mrpCompose', 'mrpRate', 'mrpRelative', 'mrpShadow', 'mrpSwitch', 'mrpToDcm', 'mrpToEp', 'mrpToPrv', 'nano2day', 'nano2hour', 'nano2min', 'nano2sec', 'normalizeColumnName', 'normalizedAxis', 'principalRotationToDcm', 'profileBreakpoints', 'profileSegments', 'prvAdd', 'prvSubtract', 'prvToDcm', 'prvToEp', 'prvToMrp', 'requireInertia', 'requireSequential', 'sec2nano', 'singleAxisDcm', 'singleAxisFromMotorState', 'singleAxisStepsInWindow', 'slerp', 'stepCountsForTipTilt', 'stepNodeCrossings', 'stepSegment', 'stepsMeeting', 'stopIfCommandedAt', 'tableColumnAliases', 'tableFingerprint', 'tableRateAxis', 'tilde', 'toProfilePayload', 'validateConfig', 'validatePrescribedProfile']
+__all__: list[str] = ['BodyKinematics', 'BodyOutputs', 'ConstantPrescribedSource', 'CouplingMode', 'ExecutionEntry', 'ExtForceTorqueMsg', 'ExtForceTorqueMsgPayload', 'ExtForceTorqueMsgReader', 'ExtForceTorqueMsgRecorder', 'FunctionPrescribedSource', 'GimbalAnglesMsg', 'GimbalAnglesMsgPayload', 'GimbalAnglesMsgReader', 'GimbalAnglesMsgRecorder', 'GimbalKinematics', 'GimbalMotionProfileMsg', 'GimbalMotionProfileMsgPayload', 'GimbalMotionProfileMsgReader', 'GimbalMotionProfileMsgRecorder', 'GimbalMotionState', 'GimbalProfiler', 'GimbalState', 'GimbalStep', 'GimbalTipTiltRefMsg', 'GimbalTipTiltRefMsgPayload', 'GimbalTipTiltRefMsgReader', 'GimbalTipTiltRefMsgRecorder', 'GimbaledThrusterConfig', 'HingedRigidBodyMsg', 'HingedRigidBodyMsgPayload', 'HingedRigidBodyMsgReader', 'HingedRigidBodyMsgRecorder', 'HubAccelerations', 'HubConfig', 'HubDynamics', 'HubDynamicsConfig', 'HubDynamicsMsg', 'HubDynamicsMsgPayload', 'HubDynamicsMsgReader', 'HubDynamicsMsgRecorder', 'HubInputs', 'HubOutputs', 'HubPropagator', 'HubState', 'IntegrationOptions', 'IntegrationStats', 'JointAngleLimits', 'Limit', 'LookupTable', 'MotionPhase', 'MotionStep', 'MotorPairKinematics', 'MotorStepCommandMsg', 'MotorStepCommandMsgPayload', 'MotorStepCommandMsgReader', 'MotorStepCommandMsgRecorder', 'MotorStepCountsMsg', 'MotorStepCountsMsgPayload', 'MotorStepCountsMsgReader', 'MotorStepCountsMsgRecorder', 'MsgHeader', 'NodeCrossing', 'PlatformKinematics', 'PrescribedBodyConfig', 'PrescribedBodyPorts', 'PrescribedBodyStateMsg', 'PrescribedBodyStateMsgPayload', 'PrescribedBodyStateMsgReader', 'PrescribedBodyStateMsgRecorder', 'PrescribedMotionSource', 'PrescribedRotationMsg', 'PrescribedRotationMsgPayload', 'PrescribedRotationMsgReader', 'PrescribedRotationMsgRecorder', 'PrescribedRotationProfileMsg', 'PrescribedRotationProfileMsgPayload', 'PrescribedRotationProfileMsgReader', 'PrescribedRotationProfileMsgRecorder', 'PrescribedRotationSegmentPayload', 'PrescribedState', 'PrescribedTranslationMsg', 'PrescribedTranslationMsgPayload', 'PrescribedTranslationMsgReader', 'PrescribedTranslationMsgRecorder', 'PrincipalRotation', 'RotationSegment', 'RotationState', 'SCStatesMsg', 'SCStatesMsgPayload', 'SCStatesMsgReader', 'SCStatesMsgRecorder', 'SegmentRotationSource', 'SimBaseClass', 'SingleAxisDrive', 'SingleAxisProfiler', 'SingleAxisState', 'SingleAxisStep', 'SmoothMotionParams', 'SmoothPrescribedSource', 'SpacecraftHubDynamics', 'StepController', 'StepCountSolution', 'StepDescription', 'StepRange', 'StepperKinematics', 'StepperMotion', 'StepperMotor', 'StepperMotorMsg', 'StepperMotorMsgPayload', 'StepperMotorMsgReader', 'StepperMotorMsgRecorder', 'StepperMotorProfileMsg', 'StepperMotorProfileMsgPayload', 'StepperMotorProfileMsgReader', 'StepperMotorProfileMsgRecorder', 'StepperParams', 'StepperProfile', 'StepperRun', 'StepperState', 'StopPoint', 'SysModel', 'SysModelTask', 'SysProcess', 'THRArrayCmdForceMsg', 'THRArrayCmdForceMsgPayload', 'THRArrayCmdForceMsgReader', 'THRArrayCmdForceMsgRecorder', 'TableInterpolation', 'ThrusterConfig', 'TipTiltLimits', 'accumulatedWork', 'bmatMrp', 'c1', 'c2', 'c3', 'day2nano', 'dcmToEp', 'dcmToEuler2', 'dcmToMrp', 'dcmToPrv', 'describedStep', 'describedSteps', 'energyBalanceResidual', 'epCompose', 'epRelative', 'epToDcm', 'epToMrp', 'epToPrv', 'euler2Rates', 'euler2ToDcm', 'euler3ToDcm', 'evaluateGimbal', 'evaluateGimbalMany', 'evaluateGimbalMotion', 'evaluateMotion', 'evaluatePrescribedProfile', 'evaluateSingleAxis', 'evaluateSingleAxisMany', 'findAngleLimitViolation', 'findJointLimitViolation', 'findLimitViolation', 'findTableLimitViolation', 'gimbalFromMotorStates', 'gimbalStepsInWindow', 'hour2nano', 'hubStep', 'kDcmOrthoTol', 'kEuler2Singular', 'kHub', 'kMaxProfileSegments', 'kMaxThrusters', 'kPrvSmallAngle', 'kSlerpSmallAngle', 'makePrescribedProfile', 'mechanicalEnergy', 'min2nano', 'motionEndTime', 'motionFromPayload', 'motionPhaseAt', 'motorAnglesForTipTilt', 'mrpCompose', 'mrpRate', 'mrpRelative', 'mrpShadow', 'mrpSwitch', 'mrpToDcm', 'mrpToEp', 'mrpToPrv', 'nano2day', 'nano2hour', 'nano2min', 'nano2sec', 'normalizeColumnName', 'normalizedAxis', 'principalRotationToDcm', 'profileBreakpoints', 'profileSegments', 'prvAdd', 'prvSubtract', 'prvToDcm', 'prvToEp', 'prvToMrp', 'requireInertia', 'requireSequential', 'sec2nano', 'singleAxisDcm', 'singleAxisFromMotorState', 'singleAxisStepsInWindow', 'slerp', 'stepCountsForTipTilt', 'stepNodeCrossings', 'stepSegment', 'stepsMeeting', 'stopIfCommandedAt', 'tableColumnAliases', 'tableFingerprint', 'tableRateAxis', 'tilde', 'toProfilePayload', 'validateConfig', 'validatePrescribedProfile']
 class PrincipalRotation:
     def __init__(self, axis: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], angle: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
@@ -4284,9 +4284,56 @@ class StepCountSolution:
         """
         [rad] reached - reference
         """
+class TableInterpolation:
+    """
+    How a LookupTable interpolates between its nodes.
+    
+    Members:
+    
+      kSlerp : the paper's two-stage slerp of the node attitudes (the default)
+    
+      kCubic : C2 bicubic spline of (tip, tilt), the attitude by the table's Euler sequence
+    """
+    __members__: typing.ClassVar[dict[str, TableInterpolation]]
+    kCubic: typing.ClassVar[TableInterpolation]
+    kSlerp: typing.ClassVar[TableInterpolation]
+    @typing.overload
+    def __eq__(self, other: TableInterpolation) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: TableInterpolation) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class LookupTable:
     """
-    Motor-to-gimbal lookup table (degrees in files and factories, radians in queries), interpolated by slerp between node attitudes. See docs/gimbal.md.
+    Motor-to-gimbal lookup table (degrees in files and factories, radians in queries), interpolated by slerp between node attitudes (or a cubic spline: withInterpolation). See docs/gimbal.md.
     """
     @staticmethod
     def fromCsvText(text: str, sourceName: str = '<text>', *, columns: typing.Any = None, eulerI: typing.SupportsInt | typing.SupportsIndex = 1, eulerJ: typing.SupportsInt | typing.SupportsIndex = 2, clamp: bool = False) -> LookupTable:
@@ -4314,6 +4361,10 @@ class LookupTable:
         """
         [FM] of cell (a, b) at cell coordinates (u1, u2).
         """
+    def cellTipTilt(self, a: typing.SupportsInt | typing.SupportsIndex, b: typing.SupportsInt | typing.SupportsIndex, u1: typing.SupportsFloat | typing.SupportsIndex, u2: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (tip, tilt) [rad] of cell (a, b) at cell coordinates (u1, u2).
+        """
     def contains(self, theta1: typing.SupportsFloat | typing.SupportsIndex, theta2: typing.SupportsFloat | typing.SupportsIndex) -> bool:
         ...
     def dcm(self, theta1: typing.SupportsFloat | typing.SupportsIndex, theta2: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
@@ -4340,6 +4391,10 @@ class LookupTable:
         """
         (N, 2) array of (tip, tilt) [rad] at arrays of motor angles [rad].
         """
+    def withInterpolation(self, interpolation: TableInterpolation, sigma_rad: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> LookupTable:
+        """
+        This table interpolated by `interpolation` (a new table; this one is unchanged). kCubic with sigma_rad > 0 [rad, the tip/tilt noise of a measured table] smooths: the residual sum of squares of each angle over the N nodes is N sigma_rad^2 (a UserWarning when that exceeds the scatter about the smoothest fit, which is then the result). ValueError for sigma_rad < 0 or not finite, or nonzero with kSlerp.
+        """
     @property
     def clamps(self) -> bool:
         ...
@@ -4348,6 +4403,9 @@ class LookupTable:
         ...
     @property
     def eulerJ(self) -> int:
+        ...
+    @property
+    def interpolation(self) -> TableInterpolation:
         ...
     @property
     def maxRateGain(self) -> float:
@@ -4363,6 +4421,21 @@ class LookupTable:
     def motor2Nodes(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         [rad]
+        """
+    @property
+    def smoothingParameter(self) -> typing.Annotated[list[float], "FixedSize(2)"]:
+        """
+        [-] (tip, tilt): the smoothing parameters mu found for the residual target (0: none)
+        """
+    @property
+    def smoothingResidual(self) -> typing.Annotated[list[float], "FixedSize(2)"]:
+        """
+        [rad^2] (tip, tilt): each angle's residual sum of squares at the nodes, N sigma^2 for a smoothing spline
+        """
+    @property
+    def smoothingSigma(self) -> float:
+        """
+        [rad] the smoothing spline's sigma (0: slerp or interpolating)
         """
     @property
     def source(self) -> str:
