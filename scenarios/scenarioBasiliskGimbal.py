@@ -111,12 +111,22 @@ def _check_supported(cfg: ScenarioConfig) -> None:
                           "Basilisk scenario runs in free space; allowed: 0")
 
 
+def _table(cfg: ScenarioConfig, table_path: str):
+    """The config's table as the modules load it: [gimbal] euler_sequence, interpolation and
+    table_sigma_deg (setTableFile's arguments)."""
+    i, j = cfg.gimbal.euler_sequence
+    table = gimbalkit.LookupTable.fromFile(table_path, eulerI=i, eulerJ=j)
+    if cfg.gimbal.interpolation == "slerp":
+        return table
+    return table.withInterpolation(gimbalkit.TableInterpolation.kCubic,
+                                   math.radians(cfg.gimbal.table_sigma_deg or 0.0))
+
+
 def _step_counts(cfg: ScenarioConfig, table_path: str) -> tuple[int, int]:
     cmd, mot = cfg.command, cfg.motors
     if cmd.tip_tilt_deg is None:
         return int(cmd.steps[0]), int(cmd.steps[1])
-    i, j = cfg.gimbal.euler_sequence
-    table = gimbalkit.LookupTable.fromFile(table_path, eulerI=i, eulerJ=j)
+    table = _table(cfg, table_path)
     sol = gimbalkit.stepCountsForTipTilt(
         table, *(math.radians(a) for a in cmd.tip_tilt_deg),
         *(math.radians(a) for a in mot.initial_angles_deg), math.radians(mot.step_angle_deg))
@@ -267,8 +277,7 @@ def build(config: ScenarioConfig | str | None = None, *,
     eff.setR_PcP_P(np.array(plat_c.r_PcP_P_m))
     eff.setR_MB_B(np.array(plat_c.r_MB_B_m))
     eff.setSigma_MB(np.array(plat_c.sigma_MB))
-    table = gimbalkit.LookupTable.fromFile(table_path, eulerI=eulerI, eulerJ=eulerJ)
-    sigma_PM0 = np.asarray(table.mrp(theta0[0], theta0[1]))
+    sigma_PM0 = np.asarray(_table(cfg, table_path).mrp(theta0[0], theta0[1]))
     eff.setSigma_PM(sigma_PM0)  # the platform's initial attitude, before the first message
     if exact_effector and gim_c.kinematics == "table":
         # Both motors and the table kinematics, through the profiler's own (shared) table.
@@ -369,9 +378,7 @@ def run(show_plots: bool = False, config: Optional[str] = CONFIG,
     built.execute()
     data = columns(built)
     cfg = built.config
-    i, j = cfg.gimbal.euler_sequence
-    table = gimbalkit.LookupTable.fromFile(resolve_table_path(cfg), eulerI=i, eulerJ=j)
-    figures = scenario_figures(data, cfg, table)
+    figures = scenario_figures(data, cfg, _table(cfg, resolve_table_path(cfg)))
     if show_plots:
         import matplotlib.pyplot as plt
 
