@@ -426,7 +426,10 @@ struct IntegrationStats {
 //! sides. Smaller differences down to kVelocityJumpApplyTol are applied all the same but not
 //! reported; below that they are the two one-sided limits rounding differently (a rate evaluated
 //! on either side of a bang-bang switch) and are left alone: what they would move is round-off.
+//! A difference below kVelocityJumpAbsTol (rad/s for omega, m/s for r') is never reported either:
+//! at rest both sides are rounding noise (1e-18 rad/s), however large it is relative to itself.
 constexpr double kVelocityJumpRelTol = 1e-9;
+constexpr double kVelocityJumpAbsTol = 1e-14;
 constexpr double kVelocityJumpApplyTol = 64.0 * 2.220446049250313e-16;
 
 //! One body's share of a velocity jump: the impulse its joint delivers to its subtree.

@@ -118,7 +118,8 @@ VelocityDifference compareVelocities(const PlatformKinematics& a, const Platform
     const double dw = (y.omega_PB_B - x.omega_PB_B).norm();
     const double dv = (y.rPrime_PcB_B - x.rPrime_PcB_B).norm();
     d.any = d.any || dw > kVelocityJumpApplyTol * w || dv > kVelocityJumpApplyTol * v;
-    d.significant = d.significant || dw > kVelocityJumpRelTol * w || dv > kVelocityJumpRelTol * v;
+    d.significant = d.significant || (dw > kVelocityJumpRelTol * w && dw > kVelocityJumpAbsTol) ||
+                    (dv > kVelocityJumpRelTol * v && dv > kVelocityJumpAbsTol);
   }
   return d;
 }

@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import typing
 from . import _testing
-__all__: list[str] = ['BodyKinematics', 'BodyOutputs', 'ConstantPrescribedSource', 'CouplingMode', 'ExecutionEntry', 'ExtForceTorqueMsg', 'ExtForceTorqueMsgPayload', 'ExtForceTorqueMsgReader', 'ExtForceTorqueMsgRecorder', 'FunctionPrescribedSource', 'GimbalAnglesMsg', 'GimbalAnglesMsgPayload', 'GimbalAnglesMsgReader', 'GimbalAnglesMsgRecorder', 'GimbalKinematics', 'GimbalMotionProfileMsg', 'GimbalMotionProfileMsgPayload', 'GimbalMotionProfileMsgReader', 'GimbalMotionProfileMsgRecorder', 'GimbalMotionState', 'GimbalProfiler', 'GimbalState', 'GimbalStep', 'GimbalTipTiltRefMsg', 'GimbalTipTiltRefMsgPayload', 'GimbalTipTiltRefMsgReader', 'GimbalTipTiltRefMsgRecorder', 'GimbaledThrusterConfig', 'HingedRigidBodyMsg', 'HingedRigidBodyMsgPayload', 'HingedRigidBodyMsgReader', 'HingedRigidBodyMsgRecorder', 'HubAccelerations', 'HubConfig', 'HubDynamics', 'HubDynamicsConfig', 'HubDynamicsMsg', 'HubDynamicsMsgPayload', 'HubDynamicsMsgReader', 'HubDynamicsMsgRecorder', 'HubInputs', 'HubOutputs', 'HubPropagator', 'HubState', 'IntegrationOptions', 'IntegrationStats', 'JointAngleLimits', 'Limit', 'LookupTable', 'MotionPhase', 'MotionStep', 'MotorPairKinematics', 'MotorStepCommandMsg', 'MotorStepCommandMsgPayload', 'MotorStepCommandMsgReader', 'MotorStepCommandMsgRecorder', 'MotorStepCountsMsg', 'MotorStepCountsMsgPayload', 'MotorStepCountsMsgReader', 'MotorStepCountsMsgRecorder', 'MsgHeader', 'NodeCrossing', 'PlatformKinematics', 'PrescribedBodyConfig', 'PrescribedBodyPorts', 'PrescribedBodyStateMsg', 'PrescribedBodyStateMsgPayload', 'PrescribedBodyStateMsgReader', 'PrescribedBodyStateMsgRecorder', 'PrescribedMotionSource', 'PrescribedRotationMsg', 'PrescribedRotationMsgPayload', 'PrescribedRotationMsgReader', 'PrescribedRotationMsgRecorder', 'PrescribedRotationProfileMsg', 'PrescribedRotationProfileMsgPayload', 'PrescribedRotationProfileMsgReader', 'PrescribedRotationProfileMsgRecorder', 'PrescribedRotationSegmentPayload', 'PrescribedState', 'PrescribedTranslationMsg', 'PrescribedTranslationMsgPayload', 'PrescribedTranslationMsgReader', 'PrescribedTranslationMsgRecorder', 'PrincipalRotation', 'RotationSegment', 'RotationState', 'SCStatesMsg', 'SCStatesMsgPayload', 'SCStatesMsgReader', 'SCStatesMsgRecorder', 'SegmentRotationSource', 'SimBaseClass', 'SingleAxisDrive', 'SingleAxisProfiler', 'SingleAxisState', 'SingleAxisStep', 'SmoothMotionParams', 'SmoothPrescribedSource', 'SpacecraftHubDynamics', 'StepController', 'StepCountSolution', 'StepDescription', 'StepRange', 'StepperKinematics', 'StepperMotion', 'StepperMotor', 'StepperMotorMsg', 'StepperMotorMsgPayload', 'StepperMotorMsgReader', 'StepperMotorMsgRecorder', 'StepperMotorProfileMsg', 'StepperMotorProfileMsgPayload', 'StepperMotorProfileMsgReader', 'StepperMotorProfileMsgRecorder', 'StepperParams', 'StepperProfile', 'StepperRun', 'StepperState', 'StopPoint', 'SysModel', 'SysModelTask', 'SysProcess', 'THRArrayCmdForceMsg', 'THRArrayCmdForceMsgPayload', 'THRArrayCmdForceMsgReader', 'THRArrayCmdForceMsgRecorder', 'TableInterpolation', 'ThrusterConfig', 'TipTiltLimits', 'accumulatedWork', 'bmatMrp', 'c1', 'c2', 'c3', 'day2nano', 'dcmToEp', 'dcmToEuler2', 'dcmToMrp', 'dcmToPrv', 'describedStep', 'describedSteps', 'energyBalanceResidual', 'epCompose', 'epRelative', 'epToDcm', 'epToMrp', 'epToPrv', 'euler2Rates', 'euler2ToDcm', 'euler3ToDcm', 'evaluateGimbal', 'evaluateGimbalMany', 'evaluateGimbalMotion', 'evaluateMotion', 'evaluatePrescribedProfile', 'evaluateSingleAxis', 'evaluateSingleAxisMany', 'findAngleLimitViolation', 'findJointLimitViolation', 'findLimitViolation', 'findTableLimitViolation', 'gimbalFromMotorStates', 'gimbalStepsInWindow', 'hour2nano', 'hubStep', 'kDcmOrthoTol', 'kEuler2Singular', 'kHub', 'kMaxProfileSegments', 'kMaxThrusters', 'kPrvSmallAngle', 'kSlerpSmallAngle', 'makePrescribedProfile', 'mechanicalEnergy', 'min2nano', 'motionEndTime', 'motionFromPayload', 'motionPhaseAt', 'motorAnglesForTipTilt', 'mrpCompose', 'mrpRate', 'mrpRelative', 'mrpShadow', 'mrpSwitch', 'mrpToDcm', 'mrpToEp', 'mrpToPrv', 'nano2day', 'nano2hour', 'nano2min', 'nano2sec', 'normalizeColumnName', 'normalizedAxis', 'principalRotationToDcm', 'profileBreakpoints', 'profileSegments', 'prvAdd', 'prvSubtract', 'prvToDcm', 'prvToEp', 'prvToMrp', 'requireInertia', 'requireSequential', 'sec2nano', 'singleAxisDcm', 'singleAxisFromMotorState', 'singleAxisStepsInWindow', 'slerp', 'stepCountsForTipTilt', 'stepNodeCrossings', 'stepSegment', 'stepsMeeting', 'stopIfCommandedAt', 'tableColumnAliases', 'tableFingerprint', 'tableRateAxis', 'tilde', 'toProfilePayload', 'validateConfig', 'validatePrescribedProfile']
+__all__: list[str] = ['BodyJumpImpulse', 'BodyKinematics', 'BodyOutputs', 'ConstantPrescribedSource', 'CouplingMode', 'ExecutionEntry', 'ExtForceTorqueMsg', 'ExtForceTorqueMsgPayload', 'ExtForceTorqueMsgReader', 'ExtForceTorqueMsgRecorder', 'FunctionPrescribedSource', 'GimbalAnglesMsg', 'GimbalAnglesMsgPayload', 'GimbalAnglesMsgReader', 'GimbalAnglesMsgRecorder', 'GimbalKinematics', 'GimbalMotionProfileMsg', 'GimbalMotionProfileMsgPayload', 'GimbalMotionProfileMsgReader', 'GimbalMotionProfileMsgRecorder', 'GimbalMotionState', 'GimbalProfiler', 'GimbalState', 'GimbalStep', 'GimbalTipTiltRefMsg', 'GimbalTipTiltRefMsgPayload', 'GimbalTipTiltRefMsgReader', 'GimbalTipTiltRefMsgRecorder', 'GimbaledThrusterConfig', 'HingedRigidBodyMsg', 'HingedRigidBodyMsgPayload', 'HingedRigidBodyMsgReader', 'HingedRigidBodyMsgRecorder', 'HubAccelerations', 'HubConfig', 'HubDynamics', 'HubDynamicsConfig', 'HubDynamicsMsg', 'HubDynamicsMsgPayload', 'HubDynamicsMsgReader', 'HubDynamicsMsgRecorder', 'HubInputs', 'HubOutputs', 'HubPropagator', 'HubState', 'IntegrationOptions', 'IntegrationStats', 'JointAngleLimits', 'Limit', 'LookupTable', 'MotionPhase', 'MotionStep', 'MotorPairKinematics', 'MotorStepCommandMsg', 'MotorStepCommandMsgPayload', 'MotorStepCommandMsgReader', 'MotorStepCommandMsgRecorder', 'MotorStepCountsMsg', 'MotorStepCountsMsgPayload', 'MotorStepCountsMsgReader', 'MotorStepCountsMsgRecorder', 'MsgHeader', 'NodeCrossing', 'PlatformKinematics', 'PrescribedBodyConfig', 'PrescribedBodyPorts', 'PrescribedBodyStateMsg', 'PrescribedBodyStateMsgPayload', 'PrescribedBodyStateMsgReader', 'PrescribedBodyStateMsgRecorder', 'PrescribedMotionSource', 'PrescribedRotationMsg', 'PrescribedRotationMsgPayload', 'PrescribedRotationMsgReader', 'PrescribedRotationMsgRecorder', 'PrescribedRotationProfileMsg', 'PrescribedRotationProfileMsgPayload', 'PrescribedRotationProfileMsgReader', 'PrescribedRotationProfileMsgRecorder', 'PrescribedRotationSegmentPayload', 'PrescribedState', 'PrescribedTranslationMsg', 'PrescribedTranslationMsgPayload', 'PrescribedTranslationMsgReader', 'PrescribedTranslationMsgRecorder', 'PrincipalRotation', 'RotationSegment', 'RotationState', 'SCStatesMsg', 'SCStatesMsgPayload', 'SCStatesMsgReader', 'SCStatesMsgRecorder', 'SegmentRotationSource', 'SimBaseClass', 'SingleAxisDrive', 'SingleAxisProfiler', 'SingleAxisState', 'SingleAxisStep', 'SmoothMotionParams', 'SmoothPrescribedSource', 'SpacecraftHubDynamics', 'StepController', 'StepCountSolution', 'StepDescription', 'StepRange', 'StepperKinematics', 'StepperMotion', 'StepperMotor', 'StepperMotorMsg', 'StepperMotorMsgPayload', 'StepperMotorMsgReader', 'StepperMotorMsgRecorder', 'StepperMotorProfileMsg', 'StepperMotorProfileMsgPayload', 'StepperMotorProfileMsgReader', 'StepperMotorProfileMsgRecorder', 'StepperParams', 'StepperProfile', 'StepperRun', 'StepperState', 'StopPoint', 'SysModel', 'SysModelTask', 'SysProcess', 'THRArrayCmdForceMsg', 'THRArrayCmdForceMsgPayload', 'THRArrayCmdForceMsgReader', 'THRArrayCmdForceMsgRecorder', 'TableInterpolation', 'ThrusterConfig', 'TipTiltLimits', 'VelocityJumpEvent', 'accumulatedWork', 'bmatMrp', 'c1', 'c2', 'c3', 'day2nano', 'dcmToEp', 'dcmToEuler2', 'dcmToMrp', 'dcmToPrv', 'describedStep', 'describedSteps', 'energyBalanceResidual', 'epCompose', 'epRelative', 'epToDcm', 'epToMrp', 'epToPrv', 'euler2Rates', 'euler2ToDcm', 'euler3ToDcm', 'evaluateGimbal', 'evaluateGimbalMany', 'evaluateGimbalMotion', 'evaluateMotion', 'evaluatePrescribedProfile', 'evaluateSingleAxis', 'evaluateSingleAxisMany', 'findAngleLimitViolation', 'findJointLimitViolation', 'findLimitViolation', 'findTableLimitViolation', 'gimbalFromMotorStates', 'gimbalStepsInWindow', 'hour2nano', 'hubStep', 'kDcmOrthoTol', 'kEuler2Singular', 'kHub', 'kMaxProfileSegments', 'kMaxThrusters', 'kPrvSmallAngle', 'kSlerpSmallAngle', 'kVelocityJumpRelTol', 'makePrescribedProfile', 'mechanicalEnergy', 'min2nano', 'motionEndTime', 'motionFromPayload', 'motionPhaseAt', 'motorAnglesForTipTilt', 'mrpCompose', 'mrpRate', 'mrpRelative', 'mrpShadow', 'mrpSwitch', 'mrpToDcm', 'mrpToEp', 'mrpToPrv', 'nano2day', 'nano2hour', 'nano2min', 'nano2sec', 'normalizeColumnName', 'normalizedAxis', 'principalRotationToDcm', 'profileBreakpoints', 'profileSegments', 'prvAdd', 'prvSubtract', 'prvToDcm', 'prvToEp', 'prvToMrp', 'relativeEnergyBalanceResidual', 'relativeWork', 'requireInertia', 'requireSequential', 'sec2nano', 'singleAxisDcm', 'singleAxisFromMotorState', 'singleAxisStepsInWindow', 'slerp', 'stepCountsForTipTilt', 'stepNodeCrossings', 'stepSegment', 'stepsMeeting', 'stopIfCommandedAt', 'tableColumnAliases', 'tableFingerprint', 'tableRateAxis', 'tilde', 'toProfilePayload', 'validateConfig', 'validatePrescribedProfile']
 class PrincipalRotation:
     def __init__(self, axis: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], angle: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
@@ -2612,6 +2612,22 @@ class HubDynamicsMsgPayload:
     def potentialEnergy(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def relativeEnergyBalanceResidual(self) -> float:
+        """
+        [J] kinetic energy change relative to the CM minus its work since Reset
+        """
+    @relativeEnergyBalanceResidual.setter
+    def relativeEnergyBalanceResidual(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def relativeLoadWork(self) -> float:
+        """
+        [J] work of the loads on the motion relative to the CM since Reset
+        """
+    @relativeLoadWork.setter
+    def relativeLoadWork(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def rotKineticEnergy(self) -> float:
         """
         [J] rotational kinetic energy
@@ -2710,7 +2726,7 @@ class HubDynamicsMsgRecorder(SysModel):
     """
     Recorder of a HubDynamicsMsg (a SysModel: add it to a task).
     """
-    _fields: typing.ClassVar[tuple] = ('P_N', 'H_N', 'H_C_N', 'rotKineticEnergy', 'orbKineticEnergy', 'sigma_PN', 'omega_PN_P', 'mountForce_B', 'mountTorque_B', 'mountTorquePntP_P', 'motor1Torque', 'motor2Torque', 'motorPower', 'jointPower', 'potentialEnergy', 'actuatorWork', 'thrustWork', 'externalWork', 'energyBalanceResidual')
+    _fields: typing.ClassVar[tuple] = ('P_N', 'H_N', 'H_C_N', 'rotKineticEnergy', 'orbKineticEnergy', 'sigma_PN', 'omega_PN_P', 'mountForce_B', 'mountTorque_B', 'mountTorquePntP_P', 'motor1Torque', 'motor2Torque', 'motorPower', 'jointPower', 'potentialEnergy', 'actuatorWork', 'thrustWork', 'externalWork', 'energyBalanceResidual', 'relativeLoadWork', 'relativeEnergyBalanceResidual')
     def __init__(self, msg: HubDynamicsMsg, timeDiff: typing.SupportsInt | typing.SupportsIndex = 0, onChange: bool = False) -> None:
         """
         Same as msg.recorder(timeDiff, onChange).
@@ -2822,6 +2838,16 @@ class HubDynamicsMsgRecorder(SysModel):
     def potentialEnergy(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         [J] gravitational potential energy (one row per sample)
+        """
+    @property
+    def relativeEnergyBalanceResidual(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [J] kinetic energy change relative to the CM minus its work since Reset (one row per sample)
+        """
+    @property
+    def relativeLoadWork(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [J] work of the loads on the motion relative to the CM since Reset (one row per sample)
         """
     @property
     def rotKineticEnergy(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -5501,6 +5527,14 @@ class HubState:
     def r_BN_N(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
         ...
     @property
+    def relativeLoadWork(self) -> float:
+        """
+        [J] integral of the loads' power on the motion relative to the CM
+        """
+    @relativeLoadWork.setter
+    def relativeLoadWork(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def sigma_BN(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
         [-]
@@ -6044,6 +6078,11 @@ class HubOutputs:
         [m]
         """
     @property
+    def relativeLoadPower(self) -> float:
+        """
+        [W] thrust, input loads and gravity on the motion relative to the CM
+        """
+    @property
     def rotKineticEnergy(self) -> float:
         """
         [J]
@@ -6129,7 +6168,70 @@ class IntegrationStats:
     @property
     def velocityJumps(self) -> int:
         """
-        breakpoints where the prescribed velocity jumped (impulse applied)
+        instants where a prescribed velocity jumped by more than kVelocityJumpRelTol (impulse applied)
+        """
+class BodyJumpImpulse:
+    """
+    One body's share of a velocity jump (its joint's impulse).
+    """
+    @property
+    def dOmega_PM_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [rad/s]
+        """
+    @property
+    def force_M(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [N s] on the subtree, M components
+        """
+    @property
+    def joint1(self) -> float:
+        """
+        [N m s] along joint column 1
+        """
+    @property
+    def joint2(self) -> float:
+        """
+        [N m s] along joint column 2
+        """
+    @property
+    def torquePntP_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [N m s] on the subtree about P, P components
+        """
+    @property
+    def work(self) -> float:
+        """
+        [J] the joint's impulsive work
+        """
+class VelocityJumpEvent:
+    """
+    A velocity jump at one instant.
+    """
+    @property
+    def bodies(self) -> list[BodyJumpImpulse]:
+        """
+        per body, in body order
+        """
+    @property
+    def dOmega_BN_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [rad/s]
+        """
+    @property
+    def dv_BN_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [m/s]
+        """
+    @property
+    def t(self) -> float:
+        """
+        [s] the instant
+        """
+    @property
+    def time_ns(self) -> int:
+        """
+        [ns] the instant to the nearest ns (scheduler modules; else 0)
         """
 class HubPropagator:
     """
@@ -6137,6 +6239,12 @@ class HubPropagator:
     """
     def __init__(self, config: HubDynamicsConfig, initial: HubState = ..., t0: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
         ...
+    def clearJumps(self) -> None:
+        ...
+    def jumps(self) -> list[VelocityJumpEvent]:
+        """
+        The significant velocity jumps applied so far (list of VelocityJumpEvent).
+        """
     @typing.overload
     def outputs(self, source: PrescribedMotionSource, inputs: HubInputs = ...) -> HubOutputs:
         """
@@ -6305,8 +6413,14 @@ class SpacecraftHubDynamics(SysModel):
         """
         Ports of further body i (1 <= i < numBodies()).
         """
+    def clearVelocityJumps(self) -> None:
+        ...
     def numBodies(self) -> int:
         ...
+    def velocityJumps(self) -> list[VelocityJumpEvent]:
+        """
+        The significant velocity jumps since Reset or clearVelocityJumps (list of VelocityJumpEvent, time_ns the instant).
+        """
     @property
     def extForceTorqueInMsg(self) -> ExtForceTorqueMsgReader:
         ...
@@ -6586,6 +6700,14 @@ def prvToEp(gamma: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 
     ...
 def prvToMrp(gamma: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
     ...
+def relativeEnergyBalanceResidual(outputs0: HubOutputs, state0: HubState, outputs1: HubOutputs, state1: HubState) -> float:
+    """
+    [J] the balance of the motion relative to the CM between two instants of one run.
+    """
+def relativeWork(state: HubState) -> float:
+    """
+    [J] sum of actuatorWork + relativeLoadWork.
+    """
 def requireInertia(name: str, inertia: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 3]"]) -> None:
     """
     Raise ValueError naming `name` unless the 3x3 inertia is finite, symmetric, positive definite and physically possible (the check HubDynamicsConfig uses).
@@ -6661,3 +6783,4 @@ kMaxProfileSegments: int = 64
 kMaxThrusters: int = 36
 kPrvSmallAngle: float = 1e-08
 kSlerpSmallAngle: float = 1e-10
+kVelocityJumpRelTol: float = 1e-09

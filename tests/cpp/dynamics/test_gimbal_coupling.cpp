@@ -187,7 +187,7 @@ TEST(GimbalCoupling, StepsStraddlingNodesJumpTheHubVelocityAndConserveMomentum) 
   o.dynamicsPeriod = 2'500'000;  // the motion is fast: RK4's truncation ~h^4
   Chain c(o);
   const RunStats s = run(c, 5'000'000'000ull, 100'000'000ull);
-  EXPECT_GT(c.hub.state().stats.velocityJumps, 5u);
+  EXPECT_EQ(c.hub.state().stats.velocityJumps, 5u);  // the crossings while turning, no more
   EXPECT_GT(s.hRelPeak, 1e-4);
   EXPECT_LE(s.hDrift, kTolMomentum * s.hRelPeak);
   EXPECT_LE(s.powerGap, kTolPower * s.powerPeak);
