@@ -40,7 +40,8 @@ import numpy as np
 
 import gimbalkit as gk
 from gimbalkit.config import parse_config
-from gimbalkit.scenario import _configure_dynamics, run_scenario
+from gimbalkit.chain import dynamics_config
+from gimbalkit.scenario import run_scenario
 
 from Basilisk.architecture import messaging
 from Basilisk.simulation import stepperMotor as bskStepperMotor
@@ -114,10 +115,15 @@ def gk_staged(cfg, parts):
         getattr(gimbal, f"motor{k + 1}InMsg").subscribeTo(m.stepperMotorOutMsg)
         getattr(gimbal, f"motor{k + 1}ProfileInMsg").subscribeTo(m.stepperMotorProfileOutMsg)
     dyn = gk.SpacecraftHubDynamics()
-    _configure_dynamics(dyn, cfg)
-    dyn.prescribedRotationInMsg.subscribeTo(gimbal.prescribedRotationOutMsg)
-    dyn.prescribedTranslationInMsg.subscribeTo(gimbal.prescribedTranslationOutMsg)
-    dyn.prescribedRotationProfileInMsg.subscribeTo(gimbal.prescribedRotationProfileOutMsg)
+    c = dyn.config
+    d = dynamics_config(cfg)
+    bodies, d.bodies = d.bodies, []
+    c.dynamics = d
+    dyn.config = c
+    body = dyn.body(dyn.addPrescribedBody(bodies[0]))
+    body.prescribedRotationInMsg.subscribeTo(gimbal.prescribedRotationOutMsg)
+    body.prescribedTranslationInMsg.subscribeTo(gimbal.prescribedTranslationOutMsg)
+    body.prescribedRotationProfileInMsg.subscribeTo(gimbal.prescribedRotationProfileOutMsg)
     if "motors" in parts:
         sim.AddModelToTask("profilerTask", controller, 40)
         sim.AddModelToTask("profilerTask", motors[0], 30)

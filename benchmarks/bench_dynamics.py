@@ -34,12 +34,24 @@ def spacecraft_config():
     cfg.hub.mHub = 800.0
     cfg.hub.IHubPntBc_B = np.diag([900.0, 800.0, 600.0])
     cfg.hub.r_BcB_B = [0.1, -0.05, 0.2]
-    cfg.prescribed.mass = 50.0
-    cfg.prescribed.IPntPc_P = np.diag([6.0, 5.0, 3.0])
-    cfg.prescribed.r_PcP_P = [0.05, 0.02, 0.4]
-    cfg.prescribed.r_MB_B = [0.3, -0.2, 1.1]
-    cfg.prescribed.sigma_MB = [0.1, 0.2, -0.15]
+    platform = gk.PrescribedBodyConfig()
+    platform.mass = 50.0
+    platform.IPntPc_P = np.diag([6.0, 5.0, 3.0])
+    platform.r_PcP_P = [0.05, 0.02, 0.4]
+    platform.r_MB_B = [0.3, -0.2, 1.1]
+    platform.sigma_MB = [0.1, 0.2, -0.15]
+    cfg.bodies = [platform]
     return cfg
+
+
+def add_bodies(hub, cfg, table=None):
+    """hub.config.dynamics = cfg, its bodies added with addPrescribedBody (each with table), so
+    that body i has its ports hub.body(i)."""
+    bodies = cfg.bodies
+    cfg.bodies = []
+    hub.config.dynamics = cfg
+    for body in bodies:
+        hub.addPrescribedBody(body, table)
 
 
 def initial_state():
@@ -84,7 +96,7 @@ def module_sim(exact, seconds):
     sim = gk.SimBaseClass()
     sim.CreateNewProcess("dyn").addTask(sim.CreateNewTask("dynamics", 10_000_000))
     hub = gk.SpacecraftHubDynamics()
-    hub.config.dynamics = spacecraft_config()
+    add_bodies(hub, spacecraft_config())
     hub.config.r_BN_NInit = initial_state().r_BN_N
     hub.config.omega_BN_BInit = initial_state().omega_BN_B
     keep = []
@@ -100,12 +112,12 @@ def module_sim(exact, seconds):
             gk.PrescribedRotationSegmentPayload(t0=half, tf=2 * half, sigma_P0M=sigma1,
                                                 axis_P=[0.0, 1.0, 0.0], phiRef=0.01)]
         msg = gk.PrescribedRotationProfileMsg().write(profile)
-        hub.prescribedRotationProfileInMsg.subscribeTo(msg)
+        hub.body(0).prescribedRotationProfileInMsg.subscribeTo(msg)
     else:
         hub.config.couplingMode = gk.CouplingMode.kSampled
         msg = gk.PrescribedRotationMsg().write(gk.PrescribedRotationMsgPayload(
             sigma_PM=[0.1, 0.0, 0.0], omega_PM_P=[0.01, 0.0, 0.0]))
-        hub.prescribedRotationInMsg.subscribeTo(msg)
+        hub.body(0).prescribedRotationInMsg.subscribeTo(msg)
     keep.append(msg)
     sim.AddModelToTask("dynamics", hub)
     return sim, hub, keep
@@ -155,15 +167,13 @@ def chain_sim(kind, seconds):
     prof.motor1ProfileInMsg.subscribeTo(motors[0].stepperMotorProfileOutMsg)
     prof.motor2ProfileInMsg.subscribeTo(motors[1].stepperMotorProfileOutMsg)
     hub = gk.SpacecraftHubDynamics()
-    c = hub.config
-    c.dynamics = spacecraft_config()
-    c.gimbalTable = table
-    hub.config = c
-    hub.prescribedTranslationInMsg.subscribeTo(prof.prescribedTranslationOutMsg)
+    add_bodies(hub, spacecraft_config(), table)
+    platform = hub.body(0)
+    platform.prescribedTranslationInMsg.subscribeTo(prof.prescribedTranslationOutMsg)
     if kind == "sequential":
-        hub.prescribedRotationProfileInMsg.subscribeTo(prof.prescribedRotationProfileOutMsg)
+        platform.prescribedRotationProfileInMsg.subscribeTo(prof.prescribedRotationProfileOutMsg)
     else:
-        hub.gimbalMotionProfileInMsg.subscribeTo(prof.gimbalMotionProfileOutMsg)
+        platform.gimbalMotionProfileInMsg.subscribeTo(prof.gimbalMotionProfileOutMsg)
     sim.AddModelToTask("profiler", ctrl, 40)
     sim.AddModelToTask("profiler", motors[0], 30)
     sim.AddModelToTask("profiler", motors[1], 29)
@@ -201,7 +211,7 @@ def tree_config(n):
         b.parent = i - 1 if depth[i - 1] < 3 and i % 2 == 0 else gk.kHub
         depth.append(1 if b.parent == gk.kHub else depth[b.parent] + 1)
         bodies.append(b)
-    cfg.furtherBodies = bodies
+    cfg.bodies = cfg.bodies + bodies
     return cfg
 
 

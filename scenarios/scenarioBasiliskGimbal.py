@@ -57,7 +57,7 @@ import numpy as np
 import gimbalkit
 from gimbalkit.config import ConfigError, ScenarioConfig, load_config
 from gimbalkit.scenario import (CSV_COLUMNS, add_vector_columns, recorder_columns,
-                                resolve_table_path, scenario_figures)
+                                resolve_table_path)
 
 from Basilisk.simulation import prescribedMotionStateEffector, spacecraft
 from Basilisk.utilities import RigidBodyKinematics as rbk
@@ -362,6 +362,31 @@ def columns(run_: BasiliskGimbalSim) -> dict[str, np.ndarray]:
     return {name: d[name] for name in CSV_COLUMNS}
 
 
+def _figures(data: dict, cfg: ScenarioConfig, table: Any) -> dict:
+    """gimbalkit's figures of the columns this run has (the motor torques only with them)."""
+    from gimbalkit import plots
+
+    figs = plots.hub_figures(data) if "H_N_1" in data else {}
+    gim = plots.gimbal_figures if "motor1_torque_Nm" in data else _gimbal_figures_without_torques
+    figs.update(gim(data, boundary_deg=np.degrees(table.reachableBoundary()),
+                    tip_limits_deg=cfg.gimbal.tip_limits_deg,
+                    tilt_limits_deg=cfg.gimbal.tilt_limits_deg,
+                    direction_P=cfg.thruster.direction_P, sigma_MB=cfg.platform.sigma_MB))
+    return figs
+
+
+def _gimbal_figures_without_torques(data: dict, **kw: Any) -> dict:
+    from gimbalkit import plots
+
+    plt = plots._plt()
+    return {"fig7_motor_angles": plots.fig_motor_angles(plt, data),
+            "fig8_prescribed_states": plots.fig_prescribed_states(plt, data),
+            "fig9a_tip_tilt": plots.fig_tip_tilt(plt, data, kw["boundary_deg"],
+                                                 kw["tip_limits_deg"], kw["tilt_limits_deg"]),
+            "fig9b_thrust_direction": plots.fig_thrust_direction(plt, data, kw["direction_P"]),
+            "fig10_orientations": plots.fig_orientations(plt, data, kw["sigma_MB"])}
+
+
 def run(show_plots: bool = False, config: Optional[str] = CONFIG,
         profiler_step_s: Optional[float] = None, basilisk_motors: bool = False,
         exact_effector: bool = False, split_integrator: bool = False):
@@ -378,7 +403,7 @@ def run(show_plots: bool = False, config: Optional[str] = CONFIG,
     built.execute()
     data = columns(built)
     cfg = built.config
-    figures = scenario_figures(data, cfg, _table(cfg, resolve_table_path(cfg)))
+    figures = _figures(data, cfg, _table(cfg, resolve_table_path(cfg)))
     if show_plots:
         import matplotlib.pyplot as plt
 

@@ -87,33 +87,54 @@ def check_size(est: RunEstimate, where: str, *, streaming: bool, force: bool) ->
                          "(run_scenario(force=True)) to run it anyway")
 
 
-def rk4_warnings(cfg: Any, table: Any, where: Callable[[str, str], str]) -> list[str]:
+def rk4_warnings(cfg: Any, chain: Any) -> list[str]:
     """Warnings when |omega| * dynamics_step_s exceeds MAX_ROTATION_PER_STEP_RAD: the hub's
-    initial rate, and the platform's rate bound (peak motor rate of a bang-bang step,
-    sqrt(step angle * max acceleration), times the table's largest rotation per motor angle)."""
+    initial rate; each gimbal's rate bound (peak motor rate of a bang-bang step, 2 step angle /
+    step time, times its table's largest rotation per motor angle); each single-axis drive's
+    (its motor's peak rate divided by the gear ratio)."""
     dt = cfg.simulation.dynamics_step_s
     out = []
     w_hub = math.sqrt(sum(x * x for x in cfg.hub.omega_BN_B_rad_s))
     if w_hub * dt > MAX_ROTATION_PER_STEP_RAD:
-        out.append(f"{where('hub', 'omega_BN_B_rad_s')}: the hub turns {w_hub * dt:.3g} rad in "
-                   f"one RK4 step ([hub] omega_BN_B_rad_s = {list(cfg.hub.omega_BN_B_rad_s)}, "
+        out.append(f"{cfg.where('hub', 'omega_BN_B_rad_s')}: the hub turns {w_hub * dt:.3g} rad "
+                   f"in one RK4 step ([hub] omega_BN_B_rad_s = {list(cfg.hub.omega_BN_B_rad_s)}, "
                    f"|omega| = {w_hub:.6g} rad/s, [simulation] dynamics_step_s = {dt:g} s); "
                    f"above {MAX_ROTATION_PER_STEP_RAD} rad a step RK4 is not accurate: shorten "
                    "dynamics_step_s")
-    m = cfg.motors
-    # The peak rate of a bang-bang step, from the step time actually used (integer ns).
-    step_s = m.step_nanos * 1e-9
-    peak = 2.0 * math.radians(m.step_angle_deg) / step_s
-    w_plat = peak * table.maxRateGain
-    if w_plat * dt > MAX_ROTATION_PER_STEP_RAD:
-        out.append(f"{where('motors', 'max_accel_deg_s2')}: the platform may turn "
-                   f"{w_plat * dt:.3g} rad in one RK4 step (peak motor rate {peak:.6g} rad/s "
-                   f"from [motors] step_angle_deg and max_accel_deg_s2, times the table's "
-                   f"{table.maxRateGain:.3g} rad of attitude per rad of motor angle; "
-                   f"[simulation] dynamics_step_s = {dt:g} s); above "
-                   f"{MAX_ROTATION_PER_STEP_RAD} rad a step RK4 is not accurate: shorten "
-                   "dynamics_step_s")
+    for ch in chain.bodies:
+        if ch.drive == "gimbal":
+            out += _gimbal_rate_warning(ch, dt)
+        elif ch.drive == "single_axis":
+            out += _drive_rate_warning(cfg, ch, dt)
     return out
+
+
+def _gimbal_rate_warning(ch: Any, dt: float) -> list[str]:
+    m, table = ch.view.motors, ch.table
+    # The peak rate of a bang-bang step, from the step time actually used (integer ns).
+    peak = 2.0 * math.radians(m.step_angle_deg) / (m.step_nanos * 1e-9)
+    w = peak * table.maxRateGain
+    if w * dt <= MAX_ROTATION_PER_STEP_RAD:
+        return []
+    return [f"{ch.view.where('motors', 'max_accel_deg_s2')}: the gimbal {ch.name!r} may turn "
+            f"{w * dt:.3g} rad in one RK4 step (peak motor rate {peak:.6g} rad/s from [motors] "
+            f"step_angle_deg and max_accel_deg_s2, times the table's {table.maxRateGain:.3g} rad "
+            f"of attitude per rad of motor angle; [simulation] dynamics_step_s = {dt:g} s); above "
+            f"{MAX_ROTATION_PER_STEP_RAD} rad a step RK4 is not accurate: shorten dynamics_step_s"]
+
+
+def _drive_rate_warning(cfg: Any, ch: Any, dt: float) -> list[str]:
+    s = cfg.bodies[ch.index].single_axis
+    peak = 2.0 * math.radians(s.step_angle_deg) / (s.step_nanos * 1e-9)
+    w = peak / s.gear_ratio
+    if w * dt <= MAX_ROTATION_PER_STEP_RAD:
+        return []
+    return [f"{cfg.where(cfg.body_address(ch.index), 'gear_ratio')}: body {ch.name!r} may turn "
+            f"{w * dt:.3g} rad in one RK4 step (its motor's peak rate {peak:.6g} rad/s from "
+            f"step_angle_deg and max_accel_deg_s2 or step_time_s, divided by gear_ratio = "
+            f"{s.gear_ratio:g}; [simulation] dynamics_step_s = {dt:g} s); above "
+            f"{MAX_ROTATION_PER_STEP_RAD} rad a step RK4 is not accurate: shorten dynamics_step_s "
+            "or raise gear_ratio"]
 
 
 # Which config keys drive each module of the chain (by ModelTag), for runtime errors.

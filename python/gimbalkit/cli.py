@@ -102,27 +102,94 @@ def _run(args: argparse.Namespace) -> int:
         import matplotlib.pyplot as plt
 
         plt.close("all")
-    d = res.data
     if not args.quiet:
-        print(f"gimbal thruster pointing: {res.rows} rows, t = 0 .. {d['time_s'][-1]:g} s, "
-              f"steps {res.steps[0]} / {res.steps[1]}, motion ends at {res.motion_end_s:g} s "
-              f"({res.wall_time_s:.2f} s of simulation loop)")
-        print(f"  motors end at {d['motor1_theta_deg'][-1]:.6f} / "
-              f"{d['motor2_theta_deg'][-1]:.6f} deg; gimbal at tip {d['tip_deg'][-1]:.6f}, "
-              f"tilt {d['tilt_deg'][-1]:.6f} deg")
-        if res.residual_deg is not None:
-            print(f"  pointing residual of the whole-step command: {res.residual_deg:.6g} deg")
-        print(f"  momentum change: max|P_N - P_N(0)| = {res.max_drift['P_N']:.3g} kg m/s, "
-              f"max|H_N - H_N(0)| = {res.max_drift['H_N']:.3g} kg m^2/s (a drift without "
-              "thrust, gravity or external loads)")
-        residual = float(np.max(np.abs(d["energy_balance_residual_J"])))
-        print(f"  energy balance: actuator work {d['actuator_work_J'][-1]:.6g} J at the end, "
-              f"max|residual| = {residual:.3g} J")
-        for name in res.body_names:
-            print(f"  body {name}: peak actuator torque "
-                  f"{float(np.max(np.abs(d[f'{name}_actuator_torque_Nm']))):.4g} N m")
-        print(f"output written to {args.out}/: " + ", ".join(p.name for p in res.files))
+        print(summary_text(res, args.out))
     return 0
+
+
+def _peak(values: np.ndarray) -> tuple[float, float]:
+    """(peak |value|, its value with sign)."""
+    k = int(np.argmax(np.abs(values)))
+    return float(abs(values[k])), float(values[k])
+
+
+def _gimbal_lines(res, g) -> list[str]:
+    d, p = res.data, g.prefix
+    who = "gimbal" if not p else f"gimbal {g.name!r}"
+    lines = [f"  {who}: steps {g.steps[0]} / {g.steps[1]}, motion ends at {g.motion_end_s:g} s; "
+             f"motors end at {d[p + 'motor1_theta_deg'][-1]:.6f} / "
+             f"{d[p + 'motor2_theta_deg'][-1]:.6f} deg; tip {d[p + 'tip_deg'][-1]:.6f}, tilt "
+             f"{d[p + 'tilt_deg'][-1]:.6f} deg"]
+    if g.residual_deg is not None:
+        lines.append(f"    pointing residual of the whole-step command: {g.residual_deg:.6g} deg")
+    peaks = [_peak(d[f"{p}motor{k}_torque_Nm"])[0] for k in (1, 2)]
+    lines.append(f"    peak motor torque (smooth part): motor 1 {peaks[0]:.4g} N m, motor 2 "
+                 f"{peaks[1]:.4g} N m")
+    return lines
+
+
+def _drive_lines(res, cfg) -> list[str]:
+    d, lines = res.data, []
+    for b in cfg.bodies:
+        if b.drive != "single_axis":
+            continue
+        hinge, motor = _peak(d[f"{b.name}_actuator_torque_Nm"])[0], _peak(
+            d[f"{b.name}_motor_torque_Nm"])[0]
+        lines.append(f"  body {b.name} (single axis): peak hinge torque {hinge:.4g} N m (the "
+                     f"gear's output), motor torque {motor:.4g} N m (hinge / gear_ratio "
+                     f"{b.single_axis.gear_ratio:g})")
+    return lines
+
+
+def _momentum_line(res, cfg) -> str:
+    loads = [name for name, on in (
+        ("thrust", any(t.thrust_N != 0.0 for t in cfg.thrusters)),
+        ("gravity", cfg.gravity.mu_m3_s2 != 0.0)) if on]
+    why = (f"driven by {' and '.join(loads)}; the balances below check it" if loads
+           else "no thrust, gravity or external load: a drift, round-off and RK4 truncation")
+    return (f"  momentum change: max|P_N - P_N(0)| = {res.max_drift['P_N']:.3g} kg m/s, "
+            f"max|H_N - H_N(0)| = {res.max_drift['H_N']:.3g} kg m^2/s ({why})")
+
+
+def _energy_lines(res, cfg) -> list[str]:
+    d = res.data
+    lines = [f"  energy balance: actuator work {d['actuator_work_J'][-1]:.6g} J at the end "
+             f"(smooth part and impulses), max|residual| = "
+             f"{float(np.max(np.abs(d['energy_balance_residual_J']))):.3g} J"]
+    if "energy_balance_residual_C_J" in d:
+        lines.append("  balance relative to the centre of mass (free of the orbital energy's "
+                     "round-off): max|residual| = "
+                     f"{float(np.max(np.abs(d['energy_balance_residual_C_J']))):.3g} J")
+    return lines
+
+
+def _jump_line(res) -> str:
+    if not res.events:
+        return "  velocity jumps: none (no impulse through any joint)"
+    times = {row[0] for row in res.events}
+    row = max(res.events, key=lambda r: max(abs(r[4]), abs(r[5])))
+    impulse = max(abs(row[4]), abs(row[5]))
+    return (f"  velocity jumps: {len(times)} (impulses through the joints, listed in events.csv); "
+            f"largest motor impulse {impulse:.3g} N m s ({row[1]!s} at t = {row[0]:g} s)")
+
+
+def summary_text(res, out: str) -> str:
+    """What `gimbalkit run` prints at the end of a run."""
+    cfg = res.config
+    d = res.data
+    lines = [f"gimbalkit run: {res.rows} rows, t = 0 .. {d['time_s'][-1]:g} s, {len(cfg.bodies)} "
+             f"bod{'y' if len(cfg.bodies) == 1 else 'ies'}, motion ends at "
+             f"{res.motion_end_s:g} s ({res.wall_time_s:.2f} s of simulation loop)"]
+    for g in res.gimbals:
+        lines += _gimbal_lines(res, g)
+    lines += _drive_lines(res, cfg)
+    lines.append(_momentum_line(res, cfg))
+    lines += _energy_lines(res, cfg)
+    lines.append(_jump_line(res))
+    lines.append("  (torque and power columns are the smooth part of the motion; the impulses at "
+                 "velocity jumps are in events.csv)")
+    lines.append(f"output written to {out}/: " + ", ".join(p.name for p in res.files))
+    return "\n".join(lines)
 
 
 def _positive_int(text: str) -> int:

@@ -44,8 +44,16 @@ def _figure_names() -> tuple[str, ...]:
     return tuple(f"{stem}.png" for stem in FIGURE_STEMS + TREE_FIGURE_STEMS)
 
 
-#: Every file name a run may write into its output folder.
-OUTPUT_NAMES = ("states.csv", "config.resolved.toml", MANIFEST_NAME) + _figure_names()
+#: Every file name a run may write into its output folder; and a gimbal body's figures,
+#: "<stem>_<body name>.png" (is_output_name).
+OUTPUT_NAMES = ("states.csv", "events.csv", "config.resolved.toml", MANIFEST_NAME) + _figure_names()
+_BODY_FIGURE = re.compile(r"(?:" + "|".join(re.escape(n[:-4]) for n in _figure_names())
+                          + r")_[A-Za-z0-9_.-]+\.png")
+
+
+def is_output_name(name: str) -> bool:
+    """Whether a run may write a file of this name (OUTPUT_NAMES or a body's figure)."""
+    return name in OUTPUT_NAMES or _BODY_FIGURE.fullmatch(name) is not None
 
 
 def _pid_alive(pid: int) -> bool:
@@ -146,7 +154,7 @@ class OutputFolder:
             raise OutputError(f"cannot read the output folder {self.shown!r}: "
                               f"{exc.strerror or exc}") from None
         foreign = [e for e in entries
-                   if e not in OUTPUT_NAMES or not (self.target / e).is_file()
+                   if not is_output_name(e) or not (self.target / e).is_file()
                    or (self.target / e).is_symlink()]
         if foreign:
             listed = ", ".join(repr(e) for e in foreign[:5]) + (" ..." if len(foreign) > 5 else "")
@@ -172,9 +180,9 @@ class OutputFolder:
     # ---- writing --------------------------------------------------------------------------
     def path(self, name: str) -> Path:
         """Where to write output file `name` (inside the temporary folder)."""
-        if name not in OUTPUT_NAMES:
+        if not is_output_name(name):
             raise ValueError(f"{name!r} is not an output file name: expected one of "
-                             + ", ".join(OUTPUT_NAMES))
+                             + ", ".join(OUTPUT_NAMES) + " or a body's figure <stem>_<name>.png")
         if name not in self.written:
             self.written.append(name)
         return self.tmp / name

@@ -10,7 +10,8 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["make_figures", "save_all", "FIGURE_STEMS", "TREE_FIGURE_STEMS", "fig_bodies"]
+__all__ = ["make_figures", "gimbal_figures", "hub_figures", "save_all", "FIGURE_STEMS",
+           "TREE_FIGURE_STEMS", "fig_bodies"]
 
 #: File stems of the figures make_figures returns (the PNG files of an output folder).
 FIGURE_STEMS = ("fig7_motor_angles", "fig8_prescribed_states", "fig9a_tip_tilt",
@@ -191,22 +192,31 @@ def fig_motor_torques(plt, data):
     return fig
 
 
+def _torques(data, name, drive, prefix):
+    """(label, torque) of a body's drive: a gimbal's two motors, a single-axis drive's hinge."""
+    if drive == "gimbal":
+        return [(f"{name} motor {k}", data[f"{prefix}motor{k}_torque_Nm"]) for k in (1, 2)]
+    if drive == "single_axis":
+        return [(f"{name} (hinge)", data[f"{prefix}actuator_torque_Nm"])]
+    return []
+
+
 def fig_bodies(plt, data, bodies):
-    """Every body of a tree: its motion relative to its mount (the joint angle of a single-axis
-    drive, else |omega_PM_P|), its actuator torque, and the spacecraft's energy balance."""
+    """Every body of a tree (name, drive, column prefix): its motion relative to its mount (the
+    joint angle of a single-axis drive, else |omega_PM_P|), its drive's torques, and the
+    spacecraft's energy balance."""
     t = data["time_s"]
     fig, axes = plt.subplots(3, 1, figsize=(8, 8.5), sharex=True)
-    for name, drive in bodies:
+    for name, drive, prefix in bodies:
         if drive == "single_axis":
-            axes[0].plot(t, data[f"{name}_theta_deg"], label=f"{name}: joint angle [deg]")
+            axes[0].plot(t, data[f"{prefix}theta_deg"], label=f"{name}: joint angle [deg]")
         elif drive == "gimbal":
             w = np.degrees(np.linalg.norm(np.column_stack(
-                [data[f"{name}_omega_PM_P_{i}"] for i in (1, 2, 3)]), axis=1))
+                [data[f"{prefix}omega_PM_P_{i}"] for i in (1, 2, 3)]), axis=1))
             axes[0].plot(t, w, "--", label=rf"{name}: $|\omega_{{PM}}|$ [deg/s]")
-        tau = data[f"{name}_actuator_torque_Nm"]
-        if drive != "fixed":
+        for label, tau in _torques(data, name, drive, prefix):
             peak = float(np.max(np.abs(tau))) if len(tau) else 0.0
-            axes[1].plot(t, tau, label=f"{name} (peak {peak:.3g} N m)")
+            axes[1].plot(t, tau, label=f"{label} (peak {peak:.3g} N m)")
     axes[0].set(title="Body motion relative to its mount")
     axes[1].set(ylabel="actuator torque [N m]", title="Actuator torque of each drive")
     axes[2].plot(t, data["actuator_work_J"], label="actuator work [J]")
@@ -220,10 +230,10 @@ def fig_bodies(plt, data, bodies):
     return fig
 
 
-def make_figures(data: dict[str, np.ndarray], *, boundary_deg: Any = None,
-                 tip_limits_deg: Any = None, tilt_limits_deg: Any = None,
-                 direction_P: Any = (0.0, 0.0, 1.0), sigma_MB: Any = (0.0, 0.0, 0.0)) -> dict:
-    """All figures, keyed by file stem."""
+def gimbal_figures(data: dict[str, np.ndarray], *, boundary_deg: Any = None,
+                   tip_limits_deg: Any = None, tilt_limits_deg: Any = None,
+                   direction_P: Any = (0.0, 0.0, 1.0), sigma_MB: Any = (0.0, 0.0, 0.0)) -> dict:
+    """A gimbal's figures (its columns under the shorthand platform's names), keyed by stem."""
     plt = _plt()
     return {
         "fig7_motor_angles": fig_motor_angles(plt, data),
@@ -231,10 +241,21 @@ def make_figures(data: dict[str, np.ndarray], *, boundary_deg: Any = None,
         "fig9a_tip_tilt": fig_tip_tilt(plt, data, boundary_deg, tip_limits_deg, tilt_limits_deg),
         "fig9b_thrust_direction": fig_thrust_direction(plt, data, direction_P),
         "fig10_orientations": fig_orientations(plt, data, sigma_MB),
-        "hub_attitude_rate": fig_hub(plt, data),
-        "momentum_drift": fig_momentum(plt, data),
         "motor_torques": fig_motor_torques(plt, data),
     }
+
+
+def hub_figures(data: dict[str, np.ndarray]) -> dict:
+    """The hub's attitude and rate and the momenta, keyed by stem."""
+    plt = _plt()
+    return {"hub_attitude_rate": fig_hub(plt, data), "momentum_drift": fig_momentum(plt, data)}
+
+
+def make_figures(data: dict[str, np.ndarray], **gimbal: Any) -> dict:
+    """All figures of the paper's spacecraft (gimbal_figures' keywords), keyed by file stem."""
+    figs = gimbal_figures(data, **gimbal)
+    hub = hub_figures(data)
+    return {**{k: figs[k] for k in list(figs)[:5]}, **hub, "motor_torques": figs["motor_torques"]}
 
 
 def save_all(figures: dict, out_dir: str | Path, dpi: int = 110) -> list[Path]:

@@ -76,8 +76,8 @@ void bindCore(py::module_& m) {
                      "kHub (-1) or the index of an earlier body");
 
   py::class_<ThrusterConfig>(m, "ThrusterConfig",
-                             "A thruster fixed in the hub (body = kHub) or in a body; its force "
-                             "is HubInputs.thrusterForces[its index].")
+                             "A thruster fixed in the hub (body = kHub) or in a body (a gimbaled "
+                             "thruster); its force is HubInputs.thrusterForces[its index].")
       .def(py::init<>())
       .def_readwrite("body", &ThrusterConfig::body, "kHub (-1) or a body index")
       .def_readwrite("thrLoc_P", &ThrusterConfig::thrLoc_P,
@@ -85,22 +85,13 @@ void bindCore(py::module_& m) {
       .def_readwrite("thrDir_P", &ThrusterConfig::thrDir_P,
                      "[-] direction of the force on the spacecraft, the body's components");
 
-  py::class_<GimbaledThrusterConfig>(m, "GimbaledThrusterConfig", "Thruster fixed in P.")
-      .def(py::init<>())
-      .def_readwrite("thrLoc_P", &GimbaledThrusterConfig::thrLoc_P,
-                     "[m] application point relative to P, P components")
-      .def_readwrite("thrDir_P", &GimbaledThrusterConfig::thrDir_P,
-                     "[-] direction of the force on the spacecraft, P components");
-
-  py::class_<HubDynamicsConfig>(m, "HubDynamicsConfig", "Hub, platform, thruster and gravity.")
+  py::class_<HubDynamicsConfig>(m, "HubDynamicsConfig", "Hub, bodies, thrusters and gravity.")
       .def(py::init<>())
       .def_readwrite("hub", &HubDynamicsConfig::hub)
-      .def_readwrite("prescribed", &HubDynamicsConfig::prescribed)
-      .def_readwrite("thruster", &HubDynamicsConfig::thruster)
-      .def_readwrite("furtherBodies", &HubDynamicsConfig::furtherBodies,
-                     "bodies 1, 2, ... (a list: assign the whole list; parents first)")
+      .def_readwrite("bodies", &HubDynamicsConfig::bodies,
+                     "the bodies (a list: assign the whole list; parents first)")
       .def_readwrite("thrusters", &HubDynamicsConfig::thrusters,
-                     "further thrusters (a list: assign the whole list)")
+                     "the thrusters on any body or the hub (a list: assign the whole list)")
       .def_readwrite("mu", &HubDynamicsConfig::mu,
                      "[m^3/s^2] gravitational parameter (0: no gravity), on each body's CM");
   m.def("validateConfig", &validateConfig, py::arg("config"),
@@ -114,7 +105,6 @@ void bindCore(py::module_& m) {
       .def_readwrite("force_N", &HubInputs::force_N, "[N] external force at B, N")
       .def_readwrite("force_B", &HubInputs::force_B, "[N] external force at B, B")
       .def_readwrite("torque_B", &HubInputs::torque_B, "[N m] external torque about B, B")
-      .def_readwrite("thrust", &HubInputs::thrust, "[N] gimbaled thruster force (>= 0)")
       .def_readwrite("thrusterForces", &HubInputs::thrusterForces,
                      "[N] forces of HubDynamicsConfig.thrusters (empty: all zero)");
 
@@ -223,20 +213,19 @@ void bindCore(py::module_& m) {
       .def_readonly("omega_PM_B", &BodyKinematics::omega_PM_B, "[rad/s] joint rotation rate")
       .def_readonly("rPrime_PM_B", &BodyKinematics::rPrime_PM_B, "[m/s] joint translation rate");
 
-  py::class_<PlatformKinematics, BodyKinematics>(
-      m, "PlatformKinematics",
-      "The tree relative to B: body 0's fields, the system terms, and "
-      "furtherBodies (B components).")
-      .def_readonly("r_CB_B", &PlatformKinematics::r_CB_B, "[m] system centre of mass")
-      .def_readonly("rPrime_CB_B", &PlatformKinematics::rPrime_CB_B, "[m/s]")
-      .def_readonly("IScPntB_B", &PlatformKinematics::IScPntB_B, "[kg m^2] system inertia about B")
-      .def_readonly("IScPntBPrime_B", &PlatformKinematics::IScPntBPrime_B,
+  py::class_<TreeKinematics>(m, "TreeKinematics",
+                             "The tree relative to B: every body's kinematics and the system "
+                             "terms (B components).")
+      .def_readonly("bodies", &TreeKinematics::bodies, "per body, in body order")
+      .def_readonly("r_CB_B", &TreeKinematics::r_CB_B, "[m] system centre of mass")
+      .def_readonly("rPrime_CB_B", &TreeKinematics::rPrime_CB_B, "[m/s]")
+      .def_readonly("IScPntB_B", &TreeKinematics::IScPntB_B, "[kg m^2] system inertia about B")
+      .def_readonly("IScPntBPrime_B", &TreeKinematics::IScPntBPrime_B,
                     "[kg m^2/s] B-frame derivative of IScPntB_B")
-      .def_readonly("IScPntCInv_B", &PlatformKinematics::IScPntCInv_B,
+      .def_readonly("IScPntCInv_B", &TreeKinematics::IScPntCInv_B,
                     "[1/(kg m^2)] inverse of the system inertia about C")
-      .def_readonly("hRel_B", &PlatformKinematics::hRel_B,
-                    "[kg m^2/s] sum of IPntPc_B omega_PB_B + m_P r_PcB_B x rPrime_PcB_B")
-      .def_readonly("furtherBodies", &PlatformKinematics::furtherBodies, "bodies 1, 2, ...");
+      .def_readonly("hRel_B", &TreeKinematics::hRel_B,
+                    "[kg m^2/s] sum of IPntPc_B omega_PB_B + m_P r_PcB_B x rPrime_PcB_B");
 
   py::class_<BodyOutputs>(m, "BodyOutputs",
                           "One body's outputs; the joint reaction is what the parent exerts on "
@@ -258,7 +247,13 @@ void bindCore(py::module_& m) {
       .def_readonly("actuatorPower", &BodyOutputs::actuatorPower,
                     "[W] joint torque . omega_PM + joint force . rPrime_PM")
       .def_readonly("jointTorquePower", &BodyOutputs::jointTorquePower,
-                    "[W] actuatorTorque jointRate1 + actuatorTorque2 jointRate2");
+                    "[W] actuatorTorque jointRate1 + actuatorTorque2 jointRate2")
+      .def_readonly("jointPower", &BodyOutputs::jointPower,
+                    "[W] jointTorquePntP_P . omega_PM_P, actuatorPower's rotational part")
+      .def_readonly("mountForce_B", &BodyOutputs::mountForce_B,
+                    "[N] the subtree's force on its parent, B components")
+      .def_readonly("mountTorque_B", &BodyOutputs::mountTorque_B,
+                    "[N m] the subtree's torque on its parent about B, B components");
 
   py::class_<HubAccelerations>(m, "HubAccelerations", "Solution of Eqs. 27-28.")
       .def_readonly("rDDot_BN_B", &HubAccelerations::rDDot_BN_B, "[m/s^2]")
@@ -277,19 +272,6 @@ void bindCore(py::module_& m) {
       .def_readonly("H_C_N", &HubOutputs::H_C_N, "[kg m^2/s] about the system CM")
       .def_readonly("rotKineticEnergy", &HubOutputs::rotKineticEnergy, "[J]")
       .def_readonly("orbKineticEnergy", &HubOutputs::orbKineticEnergy, "[J]")
-      .def_readonly("sigma_PN", &HubOutputs::sigma_PN, "[-]")
-      .def_readonly("omega_PN_P", &HubOutputs::omega_PN_P, "[rad/s]")
-      .def_readonly("mountForce_B", &HubOutputs::mountForce_B, "[N] on the hub")
-      .def_readonly("mountTorque_B", &HubOutputs::mountTorque_B, "[N m] on the hub, about B")
-      .def_readonly("mountTorquePntP_P", &HubOutputs::mountTorquePntP_P,
-                    "[N m] on the platform, about P, P components")
-      .def_readonly("jointPower", &HubOutputs::jointPower, "[W] mountTorquePntP_P . omega_PM_P")
-      .def_readonly("jointTorque1", &HubOutputs::jointTorque1, "[N m] jointAxis1_P . L")
-      .def_readonly("jointTorque2", &HubOutputs::jointTorque2, "[N m] jointAxis2_P . L")
-      .def_readonly("jointTorquePower", &HubOutputs::jointTorquePower,
-                    "[W] jointTorque1 jointRate1 + jointTorque2 jointRate2")
-      .def_readonly("thrustForce_B", &HubOutputs::thrustForce_B, "[N]")
-      .def_readonly("thrustTorque_B", &HubOutputs::thrustTorque_B, "[N m] about B")
       .def_readonly("potentialEnergy", &HubOutputs::potentialEnergy,
                     "[J] gravitational potential energy of the point masses (0 without mu)")
       .def_readonly("thrustPower", &HubOutputs::thrustPower, "[W] all thrusters")
@@ -297,7 +279,7 @@ void bindCore(py::module_& m) {
       .def_readonly("actuatorPower", &HubOutputs::actuatorPower, "[W] sum over the joints")
       .def_readonly("relativeLoadPower", &HubOutputs::relativeLoadPower,
                     "[W] thrust, input loads and gravity on the motion relative to the CM")
-      .def_readonly("bodies", &HubOutputs::bodies, "per body, 0 included");
+      .def_readonly("bodies", &HubOutputs::bodies, "per body, in body order");
 
   m.def("mechanicalEnergy", &mechanicalEnergy, py::arg("outputs"),
         "[J] rotKineticEnergy + orbKineticEnergy + potentialEnergy.");
@@ -321,9 +303,9 @@ void bindCore(py::module_& m) {
            py::overload_cast<const std::vector<PrescribedState>&>(&HubDynamics::kinematics,
                                                                   py::const_),
            py::arg("prescribed"), "The tree's kinematics from one prescribed state per body.")
-      .def("platformKinematics",
-           py::overload_cast<const PrescribedState&>(&HubDynamics::platformKinematics, py::const_),
-           py::arg("prescribed"))
+      .def("kinematics",
+           py::overload_cast<const PrescribedState&>(&HubDynamics::kinematics, py::const_),
+           py::arg("prescribed"), "A model of one body: its kinematics from its state.")
       .def("accelerations",
            py::overload_cast<const HubState&, const PrescribedState&, const HubInputs&>(
                &HubDynamics::accelerations, py::const_),
@@ -454,24 +436,30 @@ void bindCore(py::module_& m) {
 void bindHubModule(py::module_& m) {
   using Mod = SpacecraftHubDynamics;
   auto cls = bindModule<Mod>(m, "SpacecraftHubDynamics",
-                             "Rigid hub carrying the gimbal platform, RK4, exactly coupled to "
-                             "the prescribed-rotation profile (see docs/dynamics.md).");
+                             "Rigid hub carrying a tree of prescribed bodies (every body alike: "
+                             "addPrescribedBody, body(i)), RK4, exactly coupled to their "
+                             "analytic motions (see docs/dynamics.md).");
   py::class_<Mod::Config>(cls, "Config", "Set before Reset; read-only afterwards.")
       .def(py::init<>())
       .def_readwrite("dynamics", &Mod::Config::dynamics)
       .def_readwrite("couplingMode", &Mod::Config::couplingMode)
-      .def_readwrite("thrust", &Mod::Config::thrust, "[N] gimbaled thruster force")
       .def_readwrite("r_BN_NInit", &Mod::Config::r_BN_NInit, "[m]")
       .def_readwrite("v_BN_NInit", &Mod::Config::v_BN_NInit, "[m/s]")
       .def_readwrite("sigma_BNInit", &Mod::Config::sigma_BNInit, "[-]")
       .def_readwrite("omega_BN_BInit", &Mod::Config::omega_BN_BInit, "[rad/s]")
-      .def_readwrite("sigma_PM", &Mod::Config::sigma_PM, "[-] platform without rotation input")
-      .def_readwrite("r_PM_M", &Mod::Config::r_PM_M, "[m] platform without translation input")
       .def_property(
-          "gimbalTable",
-          [](const Mod::Config& c) { return std::const_pointer_cast<LookupTable>(c.gimbalTable); },
-          [](Mod::Config& c, const std::shared_ptr<LookupTable>& t) { c.gimbalTable = t; },
-          "LookupTable of gimbalMotionProfileInMsg (shared with the profiler, not copied)")
+          "gimbalTables",
+          [](const Mod::Config& c) {
+            std::vector<std::shared_ptr<LookupTable>> out;
+            for (const auto& t : c.gimbalTables)
+              out.push_back(std::const_pointer_cast<LookupTable>(t));
+            return out;
+          },
+          [](Mod::Config& c, const std::vector<std::shared_ptr<LookupTable>>& tables) {
+            c.gimbalTables.assign(tables.begin(), tables.end());
+          },
+          "per body: the LookupTable of its gimbalMotionProfileInMsg (shared with the profiler, "
+          "not copied; None without)")
       .def_readwrite("thrusterForces", &Mod::Config::thrusterForces,
                      "[N] forces of dynamics.thrusters without thrArrayCmdForceInMsg (empty: 0)");
   py::class_<Mod::State>(cls, "State", "Read-only copy of the module's state.")
@@ -482,32 +470,36 @@ void bindHubModule(py::module_& m) {
       .def_readonly("sampledFallbackSteps", &Mod::State::sampledFallbackSteps)
       .def_readonly("outputs", &Mod::State::outputs)
       .def_readonly("energyReference", &Mod::State::energyReference,
-                    "[J] mechanical energy minus the work at Reset");
+                    "[J] mechanical energy minus the work at Reset")
+      .def_readonly("origin", &Mod::State::origin, "[ns] local time 0 of every body's source");
   cls.def_readwrite("config", &Mod::config)
       .def_property_readonly("state", &Mod::state, py::return_value_policy::copy)
       .def_property_readonly("model", &Mod::model, py::return_value_policy::copy);
-  bindInMsg(cls, "prescribedRotationInMsg", &Mod::prescribedRotationInMsg);
-  bindInMsg(cls, "prescribedTranslationInMsg", &Mod::prescribedTranslationInMsg);
-  bindInMsg(cls, "prescribedRotationProfileInMsg", &Mod::prescribedRotationProfileInMsg);
-  bindInMsg(cls, "gimbalMotionProfileInMsg", &Mod::gimbalMotionProfileInMsg);
   bindInMsg(cls, "extForceTorqueInMsg", &Mod::extForceTorqueInMsg);
   bindInMsg(cls, "thrArrayCmdForceInMsg", &Mod::thrArrayCmdForceInMsg,
             "thrForce[i]: force of config.dynamics.thrusters[i]");
   bindOutMsg(cls, "scStateOutMsg", &Mod::scStateOutMsg);
   bindOutMsg(cls, "hubDynamicsOutMsg", &Mod::hubDynamicsOutMsg);
-  bindOutMsg(cls, "prescribedBodyOutMsg", &Mod::prescribedBodyOutMsg, "body 0's state and joint");
 
   py::class_<PrescribedBodyPorts> ports(m, "PrescribedBodyPorts",
-                                        "Ports of a further body of SpacecraftHubDynamics.");
+                                        "Ports of one body of SpacecraftHubDynamics.");
   bindInMsg(ports, "prescribedRotationInMsg", &PrescribedBodyPorts::prescribedRotationInMsg);
   bindInMsg(ports, "prescribedTranslationInMsg", &PrescribedBodyPorts::prescribedTranslationInMsg);
   bindInMsg(ports, "prescribedRotationProfileInMsg",
             &PrescribedBodyPorts::prescribedRotationProfileInMsg);
+  bindInMsg(ports, "gimbalMotionProfileInMsg", &PrescribedBodyPorts::gimbalMotionProfileInMsg,
+            "both motors and the kinematic model (needs the body's gimbal table)");
   bindOutMsg(ports, "prescribedBodyOutMsg", &PrescribedBodyPorts::prescribedBodyOutMsg);
-  cls.def("addPrescribedBody", &Mod::addPrescribedBody, py::arg("body"),
-          "Append a body (before Reset) with its own ports; returns its index (1, 2, ...).")
+  cls.def(
+         "addPrescribedBody",
+         [](Mod& mod, const PrescribedBodyConfig& body, const std::shared_ptr<LookupTable>& t) {
+           return mod.addPrescribedBody(body, t);
+         },
+         py::arg("body"), py::arg("gimbalTable") = nullptr,
+         "Append a body (before Reset) with its own ports and, for a gimbal driven through "
+         "gimbalMotionProfileInMsg, its profiler's table; returns its index (0, 1, ...).")
       .def("body", &Mod::body, py::arg("i"), py::return_value_policy::reference_internal,
-           "Ports of further body i (1 <= i < numBodies()).")
+           "Ports of body i (0 <= i < numBodies()).")
       .def("numBodies", &Mod::numBodies)
       .def("velocityJumps", &Mod::velocityJumps, py::return_value_policy::copy,
            "The significant velocity jumps since Reset or clearVelocityJumps (list of "

@@ -163,16 +163,6 @@ void bindPayloads(py::module_& m) {
       .field("H_C_N", &HD::H_C_N, "[kg m^2/s] total angular momentum about the system CM, N")
       .field("rotKineticEnergy", &HD::rotKineticEnergy, "[J] rotational kinetic energy")
       .field("orbKineticEnergy", &HD::orbKineticEnergy, "[J] orbital kinetic energy")
-      .field("sigma_PN", &HD::sigma_PN, "[-] MRP of the platform relative to N")
-      .field("omega_PN_P", &HD::omega_PN_P, "[rad/s] platform angular velocity, P components")
-      .field("mountForce_B", &HD::mountForce_B, "[N] force of the mount on the hub, B")
-      .field("mountTorque_B", &HD::mountTorque_B, "[N m] torque of the mount on the hub about B")
-      .field("mountTorquePntP_P", &HD::mountTorquePntP_P,
-             "[N m] torque of the mount on the platform about P, P components")
-      .field("motor1Torque", &HD::motor1Torque, "[N m] torque motor 1 supplies, J1 . L")
-      .field("motor2Torque", &HD::motor2Torque, "[N m] torque motor 2 supplies, J2 . L")
-      .field("motorPower", &HD::motorPower, "[W] tau1 thetaDot1 + tau2 thetaDot2")
-      .field("jointPower", &HD::jointPower, "[W] L . omega_PM_P")
       .field("potentialEnergy", &HD::potentialEnergy, "[J] gravitational potential energy")
       .field("actuatorWork", &HD::actuatorWork, "[J] work of every joint's actuators since Reset")
       .field("thrustWork", &HD::thrustWork, "[J] work of every thruster since Reset")
@@ -194,9 +184,16 @@ void bindPayloads(py::module_& m) {
       .field("omegaPrime_PM_P", &PBS::omegaPrime_PM_P, "[rad/s^2] P-frame derivative")
       .field("jointForce_M", &PBS::jointForce_M, "[N] joint force on the subtree, M components")
       .field("jointTorque_M", &PBS::jointTorque_M, "[N m] joint torque about M, M components")
+      .field("jointTorquePntP_P", &PBS::jointTorquePntP_P, "[N m] the same about P, P components")
+      .field("mountForce_B", &PBS::mountForce_B, "[N] the subtree's force on its parent, B")
+      .field("mountTorque_B", &PBS::mountTorque_B,
+             "[N m] the subtree's torque on its parent about B, B components")
       .field("actuatorTorque", &PBS::actuatorTorque, "[N m] jointAxis1_P . torque about P")
       .field("actuatorTorque2", &PBS::actuatorTorque2, "[N m] jointAxis2_P . torque about P")
       .field("actuatorPower", &PBS::actuatorPower, "[W] torque . omega_PM + force . rPrime_PM")
+      .field("jointTorquePower", &PBS::jointTorquePower,
+             "[W] actuatorTorque jointRate1 + actuatorTorque2 jointRate2")
+      .field("jointPower", &PBS::jointPower, "[W] jointTorquePntP_P . omega_PM_P")
       .field("actuatorWork", &PBS::actuatorWork, "[J] integral of actuatorPower since Reset");
 
   using THR = THRArrayCmdForceMsgPayload;

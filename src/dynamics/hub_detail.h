@@ -25,8 +25,7 @@ inline double pointMassPotential(double mu, double m, const Vec3& r) {
 //! Whether any input load (force, torque or thrust) is nonzero: without one, the thrust and
 //! input-load powers are zero and need not be formed.
 inline bool anyLoad(const HubInputs& in) {
-  bool loads = in.thrust != 0.0 || !in.force_N.isZero(0.0) || !in.force_B.isZero(0.0) ||
-               !in.torque_B.isZero(0.0);
+  bool loads = !in.force_N.isZero(0.0) || !in.force_B.isZero(0.0) || !in.torque_B.isZero(0.0);
   for (double f : in.thrusterForces) loads = loads || f != 0.0;
   return loads;
 }

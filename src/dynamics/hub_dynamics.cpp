@@ -72,23 +72,17 @@ void validateConfig(const HubDynamicsConfig& c) {
   requirePositiveFinite("hub.mHub", c.hub.mHub, "kg");
   requireInertia("hub.IHubPntBc_B", c.hub.IHubPntBc_B);
   requireFiniteVec("hub.r_BcB_B", c.hub.r_BcB_B);
-  requireBody("prescribed", c.prescribed);
-  if (c.prescribed.parent != kHub) {
-    throw std::invalid_argument(
-        "prescribed.parent must be kHub (-1): body 0 hangs on the hub, got " +
-        std::to_string(c.prescribed.parent));
-  }
-  requireFiniteVec("thruster.thrLoc_P", c.thruster.thrLoc_P);
-  (void)normalizedAxis("thruster.thrDir_P", c.thruster.thrDir_P);
-  const int n = 1 + static_cast<int>(c.furtherBodies.size());
-  for (int i = 1; i < n; ++i) {
-    const std::string name =
-        "furtherBodies[" + std::to_string(i - 1) + "] (body " + std::to_string(i) + ")";
-    const PrescribedBodyConfig& b = c.furtherBodies[static_cast<std::size_t>(i - 1)];
+  const int n = static_cast<int>(c.bodies.size());
+  for (int i = 0; i < n; ++i) {
+    const std::string name = "bodies[" + std::to_string(i) + "]";
+    const PrescribedBodyConfig& b = c.bodies[static_cast<std::size_t>(i)];
     requireBody(name, b);
     if (b.parent != kHub && !(b.parent >= 0 && b.parent < i)) {
-      throw std::invalid_argument(name + ".parent must be kHub (-1) or an earlier body (0 to " +
-                                  std::to_string(i - 1) + "), got " + std::to_string(b.parent));
+      throw std::invalid_argument(name + ".parent must be kHub (-1)" +
+                                  (i > 0
+                                       ? " or an earlier body (0 to " + std::to_string(i - 1) + ")"
+                                       : std::string(" (the first body hangs on the hub)")) +
+                                  ", got " + std::to_string(b.parent));
     }
   }
   for (std::size_t j = 0; j < c.thrusters.size(); ++j) {
@@ -117,10 +111,11 @@ void validateState(const HubState& x) {
   requireFiniteVec("TotalAccumDV_BN_B", x.TotalAccumDV_BN_B);
   if (!std::isfinite(x.thrustWork) || !std::isfinite(x.externalWork) ||
       !std::isfinite(x.relativeLoadWork)) {
-    throw std::invalid_argument("thrustWork, externalWork and relativeLoadWork must be finite, "
-                                "got " + formatDouble(x.thrustWork) + ", " +
-                                formatDouble(x.externalWork) + ", " +
-                                formatDouble(x.relativeLoadWork));
+    throw std::invalid_argument(
+        "thrustWork, externalWork and relativeLoadWork must be finite, "
+        "got " +
+        formatDouble(x.thrustWork) + ", " + formatDouble(x.externalWork) + ", " +
+        formatDouble(x.relativeLoadWork));
   }
   for (std::size_t i = 0; i < x.actuatorWork.size(); ++i) {
     if (!std::isfinite(x.actuatorWork[i])) {
@@ -132,14 +127,13 @@ void validateState(const HubState& x) {
 
 HubDynamics::HubDynamics(const HubDynamicsConfig& config) : config_(config) {
   validateConfig(config_);
-  config_.thruster.thrDir_P = normalizedAxis("thruster.thrDir_P", config_.thruster.thrDir_P);
   for (ThrusterConfig& t : config_.thrusters) t.thrDir_P = t.thrDir_P.normalized();
-  const std::size_t n = 1 + config_.furtherBodies.size();
+  const std::size_t n = config_.bodies.size();
   bodies_.resize(n);
   mSc_ = config_.hub.mHub;
   for (std::size_t i = 0; i < n; ++i) {
     BodyModel& b = bodies_[i];
-    b.config = i == 0 ? config_.prescribed : config_.furtherBodies[i - 1];
+    b.config = config_.bodies[i];
     b.dcm_FM = mrpToDcm(b.config.sigma_MB).transpose();
     b.beta_MF = mrpToEp(b.config.sigma_MB);
     mSc_ += b.config.mass;
@@ -151,7 +145,6 @@ HubDynamics::HubDynamics(const HubDynamicsConfig& config) : config_(config) {
     }
     bodies_[i].leafOnHub = bodies_[i].config.parent == kHub && !children;
   }
-  thrusters_.push_back({0, config_.thruster.thrLoc_P, config_.thruster.thrDir_P, -1});
   for (std::size_t j = 0; j < config_.thrusters.size(); ++j) {
     const ThrusterConfig& t = config_.thrusters[j];
     thrusters_.push_back({t.body, t.thrLoc_P, t.thrDir_P, static_cast<int>(j)});
@@ -162,37 +155,34 @@ HubDynamics::HubDynamics(const HubDynamicsConfig& config) : config_(config) {
   invMSc_ = 1.0 / mSc_;
 }
 
-PlatformKinematics HubDynamics::platformKinematics(const PrescribedState& p) const {
-  PlatformKinematics k;
-  platformKinematics(p, k);
+TreeKinematics HubDynamics::kinematics(const PrescribedState& p) const {
+  if (bodies_.size() != 1) {
+    throw std::invalid_argument(
+        "kinematics of one prescribed state needs a model of one body, "
+        "but the model has " +
+        std::to_string(bodies_.size()) + " bodies: give one state per body");
+  }
+  TreeKinematics k;
+  kinematics(&p, k);
   return k;
 }
 
-void HubDynamics::platformKinematics(const PrescribedState& p, PlatformKinematics& k) const {
-  if (bodies_.size() != 1) {
-    throw std::invalid_argument("platformKinematics takes one body's state, but the model has " +
-                                std::to_string(bodies_.size()) +
-                                " bodies: use kinematics with one state per body");
-  }
-  kinematics(&p, k);
-}
-
-PlatformKinematics HubDynamics::kinematics(const std::vector<PrescribedState>& p) const {
+TreeKinematics HubDynamics::kinematics(const std::vector<PrescribedState>& p) const {
   if (p.size() != bodies_.size()) {
     throw std::invalid_argument("kinematics needs one prescribed state per body (" +
                                 std::to_string(bodies_.size()) + "), got " +
                                 std::to_string(p.size()));
   }
-  PlatformKinematics k;
+  TreeKinematics k;
   kinematics(p.data(), k);
   return k;
 }
 
 // Flattened (GCC, Clang): the 3x3 products inside are otherwise called out of line.
 [[gnu::flatten]] void HubDynamics::kinematics(const PrescribedState* states,
-                                              PlatformKinematics& k) const {
+                                              TreeKinematics& k) const {
   const std::size_t n = bodies_.size();
-  if (k.furtherBodies.size() != n - 1) k.furtherBodies.resize(n - 1);
+  if (k.bodies.size() != n) k.bodies.resize(n);
   const double mHub = config_.hub.mHub;
   // System sums, accumulated body by body in the order of the single-body expressions (the tree
   // of one reproduces them to the bit).
@@ -320,7 +310,7 @@ PlatformKinematics HubDynamics::kinematics(const std::vector<PrescribedState>& p
 HubAccelerations HubDynamics::accelerations(const HubState& x, const PrescribedState& p,
                                             const HubInputs& in) const {
   requireValidState(p, "prescribed state", 0.0);
-  return accelerations(x, platformKinematics(p), in, mrpToDcm(x.sigma_BN).transpose());
+  return accelerations(x, kinematics(p), in, mrpToDcm(x.sigma_BN).transpose());
 }
 
 HubAccelerations HubDynamics::accelerations(const HubState& x,
@@ -330,18 +320,17 @@ HubAccelerations HubDynamics::accelerations(const HubState& x,
   return accelerations(x, kinematics(p), in, mrpToDcm(x.sigma_BN).transpose());
 }
 
-HubAccelerations HubDynamics::accelerations(const HubState& x, const PlatformKinematics& k,
+HubAccelerations HubDynamics::accelerations(const HubState& x, const TreeKinematics& k,
                                             const HubInputs& in, const Mat3& dcm_NB) const {
   return accelerations(x.r_BN_N, x.omega_BN_B, k, in, dcm_NB);
 }
 
 double HubDynamics::thrustOf(const ThrusterModel& j, const HubInputs& in) const {
-  if (j.input < 0) return in.thrust;
   const auto i = static_cast<std::size_t>(j.input);
   return i < in.thrusterForces.size() ? in.thrusterForces[i] : 0.0;
 }
 
-void HubDynamics::thrusterForce(const ThrusterModel& j, double thrust, const PlatformKinematics& k,
+void HubDynamics::thrusterForce(const ThrusterModel& j, double thrust, const TreeKinematics& k,
                                 Vec3& r_B, Vec3& F_B) const {
   if (j.body == kHub) {
     F_B = thrust * j.thrDir_P;
@@ -354,17 +343,17 @@ void HubDynamics::thrusterForce(const ThrusterModel& j, double thrust, const Pla
 }
 
 HubAccelerations HubDynamics::accelerations(const Vec3& r_BN_N, const Vec3& w,
-                                            const PlatformKinematics& k, const HubInputs& in,
+                                            const TreeKinematics& k, const HubInputs& in,
                                             const Mat3& dcm_NB) const {
   return accelerationsImpl(r_BN_N, w, k, in, dcm_NB, nullptr);
 }
 
 HubAccelerations HubDynamics::accelerations(const Vec3& r_BN_N, const Vec3& w,
-                                            const PlatformKinematics& k, const HubInputs& in,
+                                            const TreeKinematics& k, const HubInputs& in,
                                             const Mat3& dcm_NB, double& power0) const {
   if (bodies_.size() != 1) {
     throw std::logic_error(
-        "accelerations with body 0's joint power needs the tree of one, but "
+        "accelerations with the joint power in the same pass needs a model of one body, but "
         "the model has " +
         std::to_string(bodies_.size()) + " bodies");
   }
@@ -373,7 +362,7 @@ HubAccelerations HubDynamics::accelerations(const Vec3& r_BN_N, const Vec3& w,
 
 // Flattened (GCC, Clang): its 3x3 products inline.
 [[gnu::flatten]] HubAccelerations HubDynamics::accelerationsImpl(const Vec3& r_BN_N, const Vec3& w,
-                                                                 const PlatformKinematics& k,
+                                                                 const TreeKinematics& k,
                                                                  const HubInputs& in,
                                                                  const Mat3& dcm_NB,
                                                                  double* power0) const {
@@ -385,7 +374,7 @@ HubAccelerations HubDynamics::accelerations(const Vec3& r_BN_N, const Vec3& w,
   HubAccelerations a;
   Vec3 F = dcm_NB.transpose() * in.force_N + in.force_B;
   Vec3 L = in.torque_B;
-  if (in.thrust != 0.0 || anyThruster_) {
+  if (anyThruster_) {
     for (const ThrusterModel& j : thrusters_) {
       const double thrust = thrustOf(j, in);
       if (thrust == 0.0) continue;
@@ -394,7 +383,8 @@ HubAccelerations HubDynamics::accelerations(const Vec3& r_BN_N, const Vec3& w,
       F += Fthr;
       L += rThr.cross(Fthr);
       if (power0 != nullptr && j.body == 0) {
-        loadPower0 += Fthr.dot(k.rPrime_PB_B + k.omega_PB_B.cross(rThr - k.r_PB_B));
+        const BodyKinematics& b0 = k.bodies[0];
+        loadPower0 += Fthr.dot(b0.rPrime_PB_B + b0.omega_PB_B.cross(rThr - b0.r_PB_B));
       }
     }
   }
@@ -411,7 +401,7 @@ HubAccelerations HubDynamics::accelerations(const Vec3& r_BN_N, const Vec3& w,
                                                         r_BN_N + dcm_NB * r);
       G += gP;
       T += r.cross(gP);
-      if (power0 != nullptr) loadPower0 += gP.dot(k.leaf.mu) / bodies_[i].config.mass;
+      if (power0 != nullptr) loadPower0 += gP.dot(k.bodies[0].leaf.mu) / bodies_[i].config.mass;
     }
     a.forceGravity_B = G;
     F += a.forceGravity_B;
@@ -434,15 +424,15 @@ HubAccelerations HubDynamics::accelerations(const Vec3& r_BN_N, const Vec3& w,
   return a;
 }
 
-double HubDynamics::treeOfOnePower(const PlatformKinematics& k, const Vec3& w, const Vec3& IPrimeW,
+double HubDynamics::treeOfOnePower(const TreeKinematics& k, const Vec3& w, const Vec3& IPrimeW,
                                    const HubAccelerations& a) {
   // BodyKinematics::LeafPower: the leaf's power with the system sums of the tree of one.
-  const BodyKinematics::LeafPower& lp = k.leaf;
+  const BodyKinematics::LeafPower& lp = k.bodies[0].leaf;
   return a.rDDot_BN_B.dot(lp.mu) + (lp.a0 + lp.c1) + a.omegaDot_BN_B.dot(k.hRel_B) -
          0.5 * w.dot(IPrimeW);
 }
 
-void HubDynamics::velocityJump(const PlatformKinematics& before, const PlatformKinematics& after,
+void HubDynamics::velocityJump(const TreeKinematics& before, const TreeKinematics& after,
                                Vec3& dv_BN_B, Vec3& dOmega_BN_B) const {
   // The attitudes and positions are continuous: the mass properties of either side serve.
   Vec3 R27 = Vec3::Zero(), R28 = Vec3::Zero();
@@ -463,8 +453,8 @@ namespace {
 
 // Accumulate each body's load onto its parent, from the leaves up: force[i] and torque[i] (about
 // P_i) become the subtree's.
-void accumulateSubtrees(const std::vector<BodyModel>& bodies, const PlatformKinematics& k,
-                        Vec3* force, Vec3* torque) {
+void accumulateSubtrees(const std::vector<BodyModel>& bodies, const TreeKinematics& k, Vec3* force,
+                        Vec3* torque) {
   for (std::size_t i = bodies.size(); i-- > 1;) {
     const int q = bodies[i].config.parent;
     if (q == kHub) continue;
@@ -476,16 +466,14 @@ void accumulateSubtrees(const std::vector<BodyModel>& bodies, const PlatformKine
 
 }  // namespace
 
-void HubDynamics::velocityJumpWork(const PlatformKinematics& before,
-                                   const PlatformKinematics& after, const Vec3& dv, const Vec3& dw,
-                                   double* work) const {
+void HubDynamics::velocityJumpWork(const TreeKinematics& before, const TreeKinematics& after,
+                                   const Vec3& dv, const Vec3& dw, double* work) const {
   std::vector<Vec3> force(bodies_.size()), torque(bodies_.size());
   velocityJumpImpulses(before, after, dv, dw, force.data(), torque.data(), work);
 }
 
-void HubDynamics::velocityJumpImpulses(const PlatformKinematics& before,
-                                       const PlatformKinematics& after, const Vec3& dv,
-                                       const Vec3& dw, Vec3* force, Vec3* torque,
+void HubDynamics::velocityJumpImpulses(const TreeKinematics& before, const TreeKinematics& after,
+                                       const Vec3& dv, const Vec3& dw, Vec3* force, Vec3* torque,
                                        double* work) const {
   const std::size_t n = bodies_.size();
   for (std::size_t i = 0; i < n; ++i) {
@@ -506,14 +494,14 @@ void HubDynamics::velocityJumpImpulses(const PlatformKinematics& before,
   }
 }
 
-void HubDynamics::jointPowers(const Vec3& r_BN_N, const Vec3& w, const PlatformKinematics& k,
+void HubDynamics::jointPowers(const Vec3& r_BN_N, const Vec3& w, const TreeKinematics& k,
                               const HubInputs& in, const Mat3& dcm_NB, const HubAccelerations& a,
                               Vec3* force, Vec3* torque, double* power, bool allLoads) const {
   const std::size_t n = bodies_.size();
   const Vec3& wDot = a.omegaDot_BN_B;
   const Vec3& A = a.rDDot_BN_B;
   const bool gravity = config_.mu != 0.0;
-  const bool thrust = in.thrust != 0.0 || anyThruster_;
+  const bool thrust = anyThruster_;
   const double w2 = w.squaredNorm();
   bool anyTree = false;
   for (std::size_t i = 0; i < n; ++i) {
@@ -582,11 +570,11 @@ void HubDynamics::jointPowers(const Vec3& r_BN_N, const Vec3& w, const PlatformK
   }
 }
 
-void HubDynamics::loadPowers(const Vec3& v_BN_B, const Vec3& w, const PlatformKinematics& k,
+void HubDynamics::loadPowers(const Vec3& v_BN_B, const Vec3& w, const TreeKinematics& k,
                              const HubInputs& in, const Mat3& dcm_NB, double& thrustPower,
                              double& externalPower) const {
   thrustPower = 0.0;
-  if (in.thrust != 0.0 || anyThruster_) {
+  if (anyThruster_) {
     for (const ThrusterModel& j : thrusters_) {
       const double thrust = thrustOf(j, in);
       if (thrust == 0.0) continue;
@@ -604,7 +592,7 @@ void HubDynamics::loadPowers(const Vec3& v_BN_B, const Vec3& w, const PlatformKi
   externalPower = (dcm_NB.transpose() * in.force_N + in.force_B).dot(v_BN_B) + in.torque_B.dot(w);
 }
 
-double HubDynamics::relativeLoadPower(const Vec3& r_BN_N, const Vec3& w, const PlatformKinematics& k,
+double HubDynamics::relativeLoadPower(const Vec3& r_BN_N, const Vec3& w, const TreeKinematics& k,
                                       const HubInputs& in, const Mat3& dcm_NB) const {
   const Vec3& c = k.r_CB_B;
   const Vec3& cPrime = k.rPrime_CB_B;
@@ -615,7 +603,7 @@ double HubDynamics::relativeLoadPower(const Vec3& r_BN_N, const Vec3& w, const P
   const Mat3 dcm_BN = dcm_NB.transpose();
   double p = (dcm_BN * in.force_N + in.force_B).dot(relative(Vec3::Zero(), Vec3::Zero())) +
              in.torque_B.dot(w);
-  if (in.thrust != 0.0 || anyThruster_) {
+  if (anyThruster_) {
     for (const ThrusterModel& j : thrusters_) {
       const double thrust = thrustOf(j, in);
       if (thrust == 0.0) continue;
@@ -644,24 +632,20 @@ double HubDynamics::relativeLoadPower(const Vec3& r_BN_N, const Vec3& w, const P
 }
 
 void HubDynamics::requireInputs(const HubInputs& in, double t) const {
-  double sum = in.force_N.sum() + in.force_B.sum() + in.torque_B.sum() + in.thrust;
-  bool nonNegative = in.thrust >= 0.0;
+  double sum = in.force_N.sum() + in.force_B.sum() + in.torque_B.sum();
+  bool nonNegative = true;
   for (double f : in.thrusterForces) {
     sum += f;
     nonNegative = nonNegative && f >= 0.0;
   }
-  const bool sized = in.thrusterForces.empty() || in.thrusterForces.size() == thrusters_.size() - 1;
+  const bool sized = in.thrusterForces.empty() || in.thrusterForces.size() == thrusters_.size();
   if (std::isfinite(sum) && nonNegative && sized) return;  // the common case in one test
   detail::requireFiniteRun("input force_N", in.force_N, t);
   detail::requireFiniteRun("input force_B", in.force_B, t);
   detail::requireFiniteRun("input torque_B", in.torque_B, t);
-  if (!std::isfinite(in.thrust) || in.thrust < 0.0) {
-    throw std::runtime_error("hub dynamics: input thrust must be finite and >= 0 N, got " +
-                             formatDouble(in.thrust) + " at t = " + formatDouble(t) + " s");
-  }
   if (!sized) {
     throw std::runtime_error("hub dynamics: input thrusterForces must have 0 or " +
-                             std::to_string(thrusters_.size() - 1) + " entries (one per " +
+                             std::to_string(thrusters_.size()) + " entries (one per " +
                              "config thruster), got " + std::to_string(in.thrusterForces.size()));
   }
   for (std::size_t j = 0; j < in.thrusterForces.size(); ++j) {

@@ -2,12 +2,12 @@
 // over the bodies), integrated with RK4 and exactly coupled to analytic prescribed motions. Pure:
 // no scheduler, no messages.
 //
-// The tree: body 0 is HubDynamicsConfig::prescribed (the paper's platform; attached to the hub),
-// bodies 1..n are HubDynamicsConfig::furtherBodies, each attached to the hub or to an earlier
-// body through its mount frame M fixed in the parent. Each body's motion relative to its mount
-// (a PrescribedMotionSource per body) is composed into its motion relative to B (transport
-// theorem, exact), and Eqs. 27-28 take the sums over all bodies. A config without further bodies
-// is the tree of one: the single-body API below is that case.
+// The tree: HubDynamicsConfig::bodies, a list in which every body is alike (as MuJoCo's rows with
+// body_parentid), each attached to the hub or to an earlier body through its mount frame M fixed
+// in the parent. Each body's motion relative to its mount (a PrescribedMotionSource per body) is
+// composed into its motion relative to B (transport theorem, exact), and Eqs. 27-28 take the
+// sums over all bodies. The paper's spacecraft is the list of one; the overloads below taking one
+// prescribed state or source are that list's shorthand.
 //
 // Frames: N inertial, B hub, M mount (fixed in B), P platform. Every vector of Eqs. 27-28 is in
 // B components and ' is a B-frame derivative; c = r_CB is the system centre of mass relative to
@@ -40,7 +40,7 @@ inline constexpr int kHub = -1;
 
 //! Prescribed body (Basilisk's PrescribedMotionStateEffector body parameters) and where it hangs
 //! in the tree. "B" in r_MB_B and sigma_MB is the parent's frame: the hub's B for a body attached
-//! to the hub (the only case of body 0), else the parent body's P.
+//! to the hub, else the parent body's P.
 struct PrescribedBodyConfig {
   double mass{1.0};                 //!< [kg] body mass (> 0)
   Mat3 IPntPc_P{Mat3::Identity()};  //!< [kg m^2] body inertia about Pc, P components
@@ -50,16 +50,10 @@ struct PrescribedBodyConfig {
   int parent{kHub};                 //!< [-] kHub, or the index of an earlier body
 };
 
-//! Thruster fixed in P: the force thrust * thrDir_P (the direction of the force on the
-//! spacecraft) acts at the point thrLoc_P, so force and torque turn with the platform.
-struct GimbaledThrusterConfig {
-  Vec3 thrLoc_P{Vec3::Zero()};   //!< [m] application point relative to P, P components
-  Vec3 thrDir_P{Vec3::UnitX()};  //!< [-] force direction, P components (normalised)
-};
-
 //! A thruster fixed in the hub (body = kHub: location and direction in B components, relative to
-//! B) or in body `body` (P components, relative to its P); its force magnitude is the matching
-//! entry of HubInputs::thrusterForces.
+//! B) or in body `body` (P components, relative to its P, so force and torque turn with the
+//! body: a gimbaled thruster); the force thrusterForces[j] * thrDir_P (the direction of the force
+//! on the spacecraft) acts at thrLoc_P.
 struct ThrusterConfig {
   int body{kHub};                //!< [-] kHub or a body index
   Vec3 thrLoc_P{Vec3::Zero()};   //!< [m] application point relative to the body's origin
@@ -68,12 +62,9 @@ struct ThrusterConfig {
 
 struct HubDynamicsConfig {
   HubConfig hub{};
-  PrescribedBodyConfig prescribed{};  //!< body 0, attached to the hub (parent kHub)
-  //! The gimbaled thruster on body 0 (magnitude HubInputs::thrust), for the paper's spacecraft.
-  GimbaledThrusterConfig thruster{};
-  //! Bodies 1, 2, ...: parents first (each parent kHub or a smaller index).
-  std::vector<PrescribedBodyConfig> furtherBodies{};
-  //! Further thrusters on any body or the hub (magnitudes HubInputs::thrusterForces).
+  //! The bodies, parents first (each parent kHub or a smaller index); may be empty.
+  std::vector<PrescribedBodyConfig> bodies{};
+  //! Thrusters on any body or the hub (magnitudes HubInputs::thrusterForces).
   std::vector<ThrusterConfig> thrusters{};
   //! [m^3/s^2] central-body gravitational parameter; 0 disables gravity. Gravity acts on each
   //! body as a point mass at its own centre of mass (the gravity-gradient torque over each
@@ -84,8 +75,8 @@ struct HubDynamicsConfig {
 //! Throw std::invalid_argument naming the first bad field: masses finite and > 0; inertias
 //! finite, symmetric, positive definite and physically possible (each principal moment at most
 //! the sum of the other two); vectors finite; thrDir_P of nonzero norm; mu finite and >= 0;
-//! body 0's parent kHub, every further body's parent kHub or an earlier body (no cycle can then
-//! form); every thruster's body kHub or an existing body.
+//! every body's parent kHub or an earlier body (no cycle can then form); every thruster's body
+//! kHub or an existing body.
 void validateConfig(const HubDynamicsConfig& config);
 
 //! Throw std::invalid_argument (naming `name`) unless the inertia I is finite, symmetric
@@ -98,7 +89,6 @@ struct HubInputs {
   Vec3 force_N{Vec3::Zero()};   //!< [N] external force acting at B, N components
   Vec3 force_B{Vec3::Zero()};   //!< [N] external force acting at B, B components
   Vec3 torque_B{Vec3::Zero()};  //!< [N m] external torque about B, B components
-  double thrust{0.0};           //!< [N] gimbaled thruster force magnitude (>= 0)
   //! [N] force magnitudes of HubDynamicsConfig::thrusters (each >= 0); empty: all zero.
   std::vector<double> thrusterForces{};
 };
@@ -142,7 +132,7 @@ struct BodyKinematics {
   //! fast path; set for such bodies only). With u = r'_PcB and w = omega_PB:
   //! P = A . mu + a0 + wDot . q + (omega . r)(omega . mu) - omega^2 rmu + wDot . Iw + c1 +
   //! omega . wxIw + (I omega + Iw) . (w x omega) - (external loads) . (their joint velocity).
-  //! In the tree of one only mu, a0 and c1 are set: there q + Iw is the system's hRel_B,
+  //! With one body only mu, a0 and c1 are set: there q + Iw is the system's hRel_B,
   //! Iw . (w x omega) = -omega . wxIw cancels, and the terms quadratic in omega, with
   //! (I omega) . (w x omega), are -1/2 omega . [I'_sc,B] omega, so P = A . mu + a0 + c1 +
   //! wDot . hRel_B - 1/2 omega . [I'_sc,B] omega - (external loads) . (their joint velocity).
@@ -157,11 +147,11 @@ struct BodyKinematics {
   } leaf{};
 };
 
-//! The kinematics of the whole tree and the terms of Eqs. 27-28 that depend on them and the mass
-//! properties only (not on the hub's state), so that stages sharing one prescribed state share
-//! them. Body 0's kinematics is the base (today's single-body names: k.r_PcB_B, k.dcm_BP, ...);
-//! bodies 1.. are in furtherBodies.
-struct PlatformKinematics : BodyKinematics {
+//! The kinematics of the whole tree (one BodyKinematics per body, body order) and the terms of
+//! Eqs. 27-28 that depend on them and the mass properties only (not on the hub's state), so that
+//! stages sharing one prescribed state share them.
+struct TreeKinematics {
+  std::vector<BodyKinematics> bodies{};
   Vec3 r_CB_B{Vec3::Zero()};            //!< [m] system centre of mass c
   Vec3 rPrime_CB_B{Vec3::Zero()};       //!< [m/s] c'
   Mat3 IScPntB_B{Mat3::Identity()};     //!< [kg m^2] system inertia about B
@@ -172,10 +162,9 @@ struct PlatformKinematics : BodyKinematics {
   Vec3 eq27Platform{Vec3::Zero()};  //!< [N] sum of -m_P r''_PcB
   //! [N m] sum of -m_P r_PcB x r''_PcB - omega_PB x (IPntPc_B omega_PB) - IPntPc_B omega'_PB
   Vec3 eq28Platform{Vec3::Zero()};
-  std::vector<BodyKinematics> furtherBodies{};  //!< bodies 1, 2, ...
 
-  const BodyKinematics& body(std::size_t i) const { return i == 0 ? *this : furtherBodies[i - 1]; }
-  BodyKinematics& body(std::size_t i) { return i == 0 ? *this : furtherBodies[i - 1]; }
+  const BodyKinematics& body(std::size_t i) const { return bodies[i]; }
+  BodyKinematics& body(std::size_t i) { return bodies[i]; }
 };
 
 //! The tree's motion at one RK4 stage: time, side, every body's prescribed state (body order)
@@ -184,7 +173,7 @@ struct StageMotion {
   double t{0.0};  //!< [s]
   Limit side{Limit::kRight};
   std::vector<PrescribedState> p{};
-  PlatformKinematics k{};
+  TreeKinematics k{};
 };
 
 struct HubAccelerations {
@@ -206,6 +195,9 @@ struct BodyOutputs {
   Vec3 jointForce_M{Vec3::Zero()};     //!< [N] joint force on the subtree, M components
   Vec3 jointTorque_M{Vec3::Zero()};    //!< [N m] joint torque on the subtree about M, M components
   Vec3 jointTorquePntP_P{Vec3::Zero()};  //!< [N m] the same torque about P, P components
+  Vec3 mountForce_B{Vec3::Zero()};       //!< [N] the subtree's force on its parent, B components
+  //! [N m] the subtree's torque on its parent about B, B components
+  Vec3 mountTorque_B{Vec3::Zero()};
   //! [N m] jointAxis1_P . jointTorquePntP_P: the torque the drive supplies (0 without joints)
   double actuatorTorque{0.0};
   double actuatorTorque2{0.0};  //!< [N m] jointAxis2_P . jointTorquePntP_P (a second drive)
@@ -214,6 +206,7 @@ struct BodyOutputs {
   //! [W] actuatorTorque jointRate1 + actuatorTorque2 jointRate2 (= actuatorPower when the
   //! joints drive the whole rotation and there is no translation)
   double jointTorquePower{0.0};
+  double jointPower{0.0};  //!< [W] jointTorquePntP_P . omega_PM_P, actuatorPower's rotational part
 };
 
 //! Everything the outputs report at one instant.
@@ -223,24 +216,10 @@ struct HubOutputs {
   HubAccelerations accel{};
   Vec3 nonConservativeAccelpntB_B{Vec3::Zero()};  //!< [m/s^2] rDDot_BN - F_gravity / m_sc
   Vec3 P_N{Vec3::Zero()};                         //!< [kg m/s] total linear momentum
-  Vec3 H_N{Vec3::Zero()};            //!< [kg m^2/s] total angular momentum about N's origin
-  Vec3 H_C_N{Vec3::Zero()};          //!< [kg m^2/s] about the system centre of mass
-  double rotKineticEnergy{0.0};      //!< [J] kinetic energy of the motion relative to C
-  double orbKineticEnergy{0.0};      //!< [J] 1/2 m_sc |v_CN|^2
-  Vec3 sigma_PN{Vec3::Zero()};       //!< [-] platform attitude, short-set MRP
-  Vec3 omega_PN_P{Vec3::Zero()};     //!< [rad/s] platform angular velocity, P components
-  Vec3 mountForce_B{Vec3::Zero()};   //!< [N] force of the mount on the hub
-  Vec3 mountTorque_B{Vec3::Zero()};  //!< [N m] torque of the mount on the hub about B
-  //! [N m] torque of the mount on the platform about P (the pivot), P components
-  Vec3 mountTorquePntP_P{Vec3::Zero()};
-  double jointPower{0.0};    //!< [W] mountTorquePntP_P . omega_PM_P, the power the joint delivers
-  double jointTorque1{0.0};  //!< [N m] jointAxis1_P . mountTorquePntP_P (0 without joints)
-  double jointTorque2{0.0};  //!< [N m] jointAxis2_P . mountTorquePntP_P
-  //! [W] jointTorque1 jointRate1 + jointTorque2 jointRate2 (= jointPower when the joints drive
-  //! the whole rotation)
-  double jointTorquePower{0.0};
-  Vec3 thrustForce_B{Vec3::Zero()};   //!< [N] gimbaled thruster force
-  Vec3 thrustTorque_B{Vec3::Zero()};  //!< [N m] gimbaled thruster torque about B
+  Vec3 H_N{Vec3::Zero()};        //!< [kg m^2/s] total angular momentum about N's origin
+  Vec3 H_C_N{Vec3::Zero()};      //!< [kg m^2/s] about the system centre of mass
+  double rotKineticEnergy{0.0};  //!< [J] kinetic energy of the motion relative to C
+  double orbKineticEnergy{0.0};  //!< [J] 1/2 m_sc |v_CN|^2
   //! [J] gravitational potential energy, -mu sum_i m_i / |r_i| over the hub's and each body's
   //! centre of mass (0 without gravity): gravity enters the energy balance as this potential.
   double potentialEnergy{0.0};
@@ -251,7 +230,7 @@ struct HubOutputs {
   //! over the thrusters (v their point's velocity), the input force (at B) and gravity on each
   //! centre of mass (the gravity gradient), plus input torque . omega_BN
   double relativeLoadPower{0.0};
-  std::vector<BodyOutputs> bodies{};  //!< per body, 0 included
+  std::vector<BodyOutputs> bodies{};  //!< per body
 };
 
 //! The energy balance residual [J] between two instants of one run: the change of the
@@ -266,8 +245,8 @@ double energyBalanceResidual(const HubOutputs& o0, const HubState& x0, const Hub
 //! relativeLoadWork, each from x0 to x1) [J]. Neither the orbital kinetic energy nor the
 //! potential enters, so in orbit its round-off is that of the energies taking part, not of the
 //! orbital energy.
-double relativeEnergyBalanceResidual(const HubOutputs& o0, const HubState& x0,
-                                     const HubOutputs& o1, const HubState& x1);
+double relativeEnergyBalanceResidual(const HubOutputs& o0, const HubState& x0, const HubOutputs& o1,
+                                     const HubState& x1);
 double relativeWork(const HubState& x);  //!< [J] actuator work + relativeLoadWork
 
 //! A body's constants derived from its config (HubDynamics::bodyModel).
@@ -278,13 +257,13 @@ struct BodyModel {
   Vec4 beta_MF{1.0, 0.0, 0.0, 0.0};  //!< [-] Euler parameters of [MF]
 };
 
-//! A thruster as the model applies it: HubDynamicsConfig::thruster (input -1: HubInputs::thrust)
-//! or HubDynamicsConfig::thrusters[input] (HubInputs::thrusterForces[input]).
+//! A thruster as the model applies it: HubDynamicsConfig::thrusters[input] (its force
+//! HubInputs::thrusterForces[input]).
 struct ThrusterModel {
   int body{kHub};
   Vec3 thrLoc_P{Vec3::Zero()};
   Vec3 thrDir_P{Vec3::UnitX()};  //!< normalised
-  int input{-1};
+  int input{0};
 };
 
 //! The validated configuration with its constant derived quantities.
@@ -294,38 +273,36 @@ class HubDynamics {
 
   const HubDynamicsConfig& config() const { return config_; }
   double systemMass() const { return mSc_; }
-  const Mat3& dcm_BM() const { return bodies_[0].dcm_FM; }  //!< body 0's mount
   std::size_t numBodies() const { return bodies_.size(); }
   const BodyModel& bodyModel(std::size_t i) const { return bodies_[i]; }
   const std::vector<ThrusterModel>& thrusterModels() const { return thrusters_; }
 
   //! The tree's kinematics from every body's prescribed state (p[0 .. numBodies()-1]), written
   //! into k (no allocation once k is sized: for the integrator's stages).
-  void kinematics(const PrescribedState* p, PlatformKinematics& k) const;
-  PlatformKinematics kinematics(const std::vector<PrescribedState>& p) const;
-  //! The tree of one (throws std::invalid_argument when the model has further bodies).
-  PlatformKinematics platformKinematics(const PrescribedState& p) const;
-  void platformKinematics(const PrescribedState& p, PlatformKinematics& k) const;
-  //! Eqs. 27-28 at one instant (the tree of one).
+  void kinematics(const PrescribedState* p, TreeKinematics& k) const;
+  TreeKinematics kinematics(const std::vector<PrescribedState>& p) const;
+  //! A model of one body: the list of one (throws std::invalid_argument otherwise).
+  TreeKinematics kinematics(const PrescribedState& p) const;
+  //! Eqs. 27-28 at one instant (a model of one body).
   HubAccelerations accelerations(const HubState& x, const PrescribedState& p,
                                  const HubInputs& in) const;
   //! Eqs. 27-28 at one instant, every body's state given (p.size() == numBodies()).
   HubAccelerations accelerations(const HubState& x, const std::vector<PrescribedState>& p,
                                  const HubInputs& in) const;
   //! The same with the kinematics and dcm_NB = [BN]^T of x already computed.
-  HubAccelerations accelerations(const HubState& x, const PlatformKinematics& k,
-                                 const HubInputs& in, const Mat3& dcm_NB) const;
+  HubAccelerations accelerations(const HubState& x, const TreeKinematics& k, const HubInputs& in,
+                                 const Mat3& dcm_NB) const;
   //! The same from the only state entries it needs, r_BN_N and omega_BN_B.
   HubAccelerations accelerations(const Vec3& r_BN_N, const Vec3& omega_BN_B,
-                                 const PlatformKinematics& k, const HubInputs& in,
+                                 const TreeKinematics& k, const HubInputs& in,
                                  const Mat3& dcm_NB) const;
-  //! The same and, in the tree of one (numBodies() == 1; throws std::logic_error otherwise),
-  //! body 0's joint power at that stage in the same pass, written into power0: what
+  //! The same and, for a model of one body (numBodies() == 1; throws std::logic_error
+  //! otherwise), that body's joint power at that stage in the same pass, written into power0: what
   //! jointPowers(..., allLoads = false) gives, from the products the accelerations form anyway
   //! (hubStep's stages).
   HubAccelerations accelerations(const Vec3& r_BN_N, const Vec3& omega_BN_B,
-                                 const PlatformKinematics& k, const HubInputs& in,
-                                 const Mat3& dcm_NB, double& power0) const;
+                                 const TreeKinematics& k, const HubInputs& in, const Mat3& dcm_NB,
+                                 double& power0) const;
   //! The hub's velocity jump (Delta v_BN in B components, Delta omega_BN_B) when the prescribed
   //! motion's velocity jumps at an instant, from `before` to `after` (table kinematics: a motor
   //! crossing a table node while turning, where the cell's rate axis changes): Eqs. 27-28
@@ -333,70 +310,68 @@ class HubDynamics {
   //! -sum m_P Dr'_PcB and m_sc [c~] Dv + [I_sc,B] Dw = -sum (m_P r_PcB x Dr'_PcB + [I_P,Pc]
   //! Domega_PB), so that the total linear and angular momentum are the same on both sides.
   //! Zero when the velocities agree.
-  void velocityJump(const PlatformKinematics& before, const PlatformKinematics& after,
-                    Vec3& dv_BN_B, Vec3& dOmega_BN_B) const;
+  void velocityJump(const TreeKinematics& before, const TreeKinematics& after, Vec3& dv_BN_B,
+                    Vec3& dOmega_BN_B) const;
   //! The work each joint does in that jump [J], added to work[0 .. numBodies()-1]: the joint's
   //! impulse (subtree momentum change) times the mean of its relative velocity before and
   //! after. Their sum is the kinetic energy change of the jump exactly (T is quadratic in the
   //! velocities, the impulses linear), so the energy balance holds through it.
-  void velocityJumpWork(const PlatformKinematics& before, const PlatformKinematics& after,
+  void velocityJumpWork(const TreeKinematics& before, const TreeKinematics& after,
                         const Vec3& dv_BN_B, const Vec3& dOmega_BN_B, double* work) const;
   //! The impulses behind it: force[i] and torque[i] (B components, about body i's P) the joint
   //! delivers to body i's subtree (numBodies() entries each), and work[i] += as above.
-  void velocityJumpImpulses(const PlatformKinematics& before, const PlatformKinematics& after,
-                            const Vec3& dv_BN_B, const Vec3& dOmega_BN_B, Vec3* force,
-                            Vec3* torque, double* work) const;
+  void velocityJumpImpulses(const TreeKinematics& before, const TreeKinematics& after,
+                            const Vec3& dv_BN_B, const Vec3& dOmega_BN_B, Vec3* force, Vec3* torque,
+                            double* work) const;
   //! The power [W] each joint delivers at one stage (hub rate w, accelerations a), written into
   //! power[0 .. numBodies()-1], and the joint loads of every subtree into force and torque
   //! (numBodies() entries each; B components, the parent on the subtree, torque about its P).
   //! With allLoads false, leaf bodies on the hub take a shorter path (the same power from
   //! time-only factors of the kinematics) and their force and torque entries are left unset.
-  void jointPowers(const Vec3& r_BN_N, const Vec3& omega_BN_B, const PlatformKinematics& k,
+  void jointPowers(const Vec3& r_BN_N, const Vec3& omega_BN_B, const TreeKinematics& k,
                    const HubInputs& in, const Mat3& dcm_NB, const HubAccelerations& a, Vec3* force,
                    Vec3* torque, double* power, bool allLoads = true) const;
   //! [W] thrust and input-load power at one stage (v_BN_B: B's inertial velocity, B components).
-  void loadPowers(const Vec3& v_BN_B, const Vec3& omega_BN_B, const PlatformKinematics& k,
+  void loadPowers(const Vec3& v_BN_B, const Vec3& omega_BN_B, const TreeKinematics& k,
                   const HubInputs& in, const Mat3& dcm_NB, double& thrustPower,
                   double& externalPower) const;
   //! [W] HubOutputs::relativeLoadPower at one stage (0 without loads and gravity).
-  double relativeLoadPower(const Vec3& r_BN_N, const Vec3& omega_BN_B, const PlatformKinematics& k,
+  double relativeLoadPower(const Vec3& r_BN_N, const Vec3& omega_BN_B, const TreeKinematics& k,
                            const HubInputs& in, const Mat3& dcm_NB) const;
   //! Whether relativeLoadPower can be nonzero: some load (detail::anyLoad) or gravity.
   bool hasRelativeLoads(bool anyLoad) const { return anyLoad || config_.mu != 0.0; }
 
-  HubOutputs outputs(const HubState& x, const PrescribedState& p, const HubInputs& in) const;
+  //! The outputs at one instant, every body's state given (or the one body's).
   HubOutputs outputs(const HubState& x, const std::vector<PrescribedState>& p,
                      const HubInputs& in) const;
-  //! The same with k = kinematics(p) already computed (tree of one: p is body 0's state).
-  HubOutputs outputs(const HubState& x, const PrescribedState& p, const PlatformKinematics& k,
-                     const HubInputs& in) const;
+  HubOutputs outputs(const HubState& x, const PrescribedState& p, const HubInputs& in) const;
   //! Into o (its vectors reused), p[0 .. numBodies()-1] every body's state.
-  void outputs(const HubState& x, const PrescribedState* p, const PlatformKinematics& k,
+  void outputs(const HubState& x, const PrescribedState* p, const TreeKinematics& k,
                const HubInputs& in, HubOutputs& o) const;
 
-  //! Throw std::runtime_error naming the input when a thrust is negative or not finite, or
-  //! HubInputs::thrusterForces does not have 0 or thrusters.size() entries.
+  //! Throw std::runtime_error naming the input when a thruster force is negative or not finite,
+  //! or HubInputs::thrusterForces does not have 0 or thrusters.size() entries.
   void requireInputs(const HubInputs& in, double t) const;
 
  private:
-  // accelerations, and with power0 the tree of one's joint power.
+  // accelerations, and with power0 the one body's joint power.
   HubAccelerations accelerationsImpl(const Vec3& r_BN_N, const Vec3& omega_BN_B,
-                                     const PlatformKinematics& k, const HubInputs& in,
+                                     const TreeKinematics& k, const HubInputs& in,
                                      const Mat3& dcm_NB, double* power0) const;
-  // Body 0's joint power in the tree of one without the external loads' part (IPrimeW:
+  // The joint power of a model of one body without the external loads' part (IPrimeW:
   // [I'_sc,B] omega_BN_B).
-  static double treeOfOnePower(const PlatformKinematics& k, const Vec3& omega_BN_B,
-                               const Vec3& IPrimeW, const HubAccelerations& a);
+  static double treeOfOnePower(const TreeKinematics& k, const Vec3& omega_BN_B, const Vec3& IPrimeW,
+                               const HubAccelerations& a);
   // Force magnitude of thruster j.
   double thrustOf(const ThrusterModel& j, const HubInputs& in) const;
   // Point and force of thruster j in B components (relative to B).
-  void thrusterForce(const ThrusterModel& j, double thrust, const PlatformKinematics& k, Vec3& r_B,
+  void thrusterForce(const ThrusterModel& j, double thrust, const TreeKinematics& k, Vec3& r_B,
                      Vec3& F_B) const;
 
   HubDynamicsConfig config_{};
   std::vector<BodyModel> bodies_{};
   std::vector<ThrusterModel> thrusters_{};
-  bool anyThruster_{false};            // further thrusters configured
+  bool anyThruster_{false};            // thrusters configured
   Mat3 IHubPntB_B_{Mat3::Identity()};  //!< hub inertia about B
   double mSc_{0.0};
   double invMSc_{0.0};
@@ -446,10 +421,10 @@ struct BodyJumpImpulse {
 
 //! A velocity jump at one instant: the hub's velocity change and every body's impulse.
 struct VelocityJumpEvent {
-  double t{0.0};  //!< [s] the instant, in the clock of the call that applied it
-  uint64_t time_ns{0};  //!< [ns] the instant to the nearest ns (scheduler modules; else 0)
-  Vec3 dv_BN_B{Vec3::Zero()};      //!< [m/s] jump of v_BN, B components
-  Vec3 dOmega_BN_B{Vec3::Zero()};  //!< [rad/s]
+  double t{0.0};               //!< [s] the instant, in the clock of the call that applied it
+  uint64_t time_ns{0};         //!< [ns] the instant to the nearest ns (scheduler modules; else 0)
+  Vec3 dv_BN_B{Vec3::Zero()};  //!< [m/s] jump of v_BN, B components
+  Vec3 dOmega_BN_B{Vec3::Zero()};         //!< [rad/s]
   std::vector<BodyJumpImpulse> bodies{};  //!< per body, in body order
 };
 
@@ -464,12 +439,11 @@ struct SourceSpan {
   const PrescribedMotionSource& operator[](std::size_t i) const { return *data[i]; }
 };
 
-//! The vector hubStep integrates: the hub's state, thrustWork, externalWork and in kSampled body
-//! 0's sigma_PM (26 entries, fixed size), and in kSampled the further bodies' sigma_PM (3 entries
-//! per body). The bodies' actuator work, which nothing depends on, is summed with the RK4
-//! weights beside it (the same arithmetic).
+//! The vector hubStep integrates: the hub's state, thrustWork and externalWork (23 entries, fixed
+//! size), and in kSampled every body's sigma_PM (3 entries per body). The bodies' actuator work,
+//! which nothing depends on, is summed with the RK4 weights beside it (the same arithmetic).
 struct HubStepVector {
-  Eigen::Matrix<double, 26, 1> hub{Eigen::Matrix<double, 26, 1>::Zero()};
+  Eigen::Matrix<double, 23, 1> hub{Eigen::Matrix<double, 23, 1>::Zero()};
   Eigen::VectorXd bodies{};
 };
 
@@ -515,7 +489,7 @@ void hubStep(const HubDynamics& model, HubState& x, double t0, double t1, Source
              const HubInputs& inputs, const IntegrationOptions& options, IntegrationStats& stats,
              HubStepWorkspace& ws, const HubOutputs* firstStage = nullptr);
 
-//! The tree of one, returning the new state: as above with one source; firstStage, when given,
+//! A model of one body, returning the new state: as above with one source; firstStage, when given,
 //! holds the accelerations of the first stage only (the motion there is still evaluated for the
 //! joint power).
 HubState hubStep(const HubDynamics& model, const HubState& x, double t0, double t1,
@@ -544,7 +518,8 @@ bool applyVelocityJumpAt(const HubDynamics& model, double t, SourceSpan sources,
 void validateState(const HubState& x);
 
 //! A model, its state and time, advanced by fixed steps (the API used without the scheduler).
-//! The overloads with one source are the tree of one; the others take one source per body. The
+//! The overloads with one source are for a model of one body; the others take one source per
+//! body. The
 //! initial state goes with the motion just before t0: the first kExact step applies a velocity
 //! jump at t0 where the sources' left and right limits there differ (applyVelocityJumpAt), and
 //! every step the jumps in (t, t + h]. jumps() lists the significant ones.

@@ -58,42 +58,32 @@ double relativeWork(const HubState& x) {
   return w;
 }
 
-double relativeEnergyBalanceResidual(const HubOutputs& o0, const HubState& x0,
-                                     const HubOutputs& o1, const HubState& x1) {
+double relativeEnergyBalanceResidual(const HubOutputs& o0, const HubState& x0, const HubOutputs& o1,
+                                     const HubState& x1) {
   return (o1.rotKineticEnergy - o0.rotKineticEnergy) - (relativeWork(x1) - relativeWork(x0));
 }
 
 HubOutputs HubDynamics::outputs(const HubState& x, const PrescribedState& p,
                                 const HubInputs& in) const {
   requireValidState(p, "prescribed state", 0.0);
-  return outputs(x, p, platformKinematics(p), in);
-}
-
-HubOutputs HubDynamics::outputs(const HubState& x, const std::vector<PrescribedState>& p,
-                                const HubInputs& in) const {
-  for (const PrescribedState& s : p) requireValidState(s, "prescribed state", 0.0);
-  const PlatformKinematics k = kinematics(p);
-  HubOutputs o;
-  outputs(x, p.data(), k, in, o);
-  return o;
-}
-
-HubOutputs HubDynamics::outputs(const HubState& x, const PrescribedState& p,
-                                const PlatformKinematics& k, const HubInputs& in) const {
-  if (bodies_.size() != 1) {
-    throw std::invalid_argument(
-        "outputs with one prescribed state needs the tree of one, but "
-        "the model has " +
-        std::to_string(bodies_.size()) + " bodies");
-  }
+  const TreeKinematics k = kinematics(p);
   HubOutputs o;
   outputs(x, &p, k, in, o);
   return o;
 }
 
+HubOutputs HubDynamics::outputs(const HubState& x, const std::vector<PrescribedState>& p,
+                                const HubInputs& in) const {
+  for (const PrescribedState& s : p) requireValidState(s, "prescribed state", 0.0);
+  const TreeKinematics k = kinematics(p);
+  HubOutputs o;
+  outputs(x, p.data(), k, in, o);
+  return o;
+}
+
 // Flattened (GCC, Clang): accelerations, jointPowers and the small products inline.
 [[gnu::flatten]] void HubDynamics::outputs(const HubState& x, const PrescribedState* p,
-                                           const PlatformKinematics& k, const HubInputs& in,
+                                           const TreeKinematics& k, const HubInputs& in,
                                            HubOutputs& o) const {
   const std::size_t n = bodies_.size();
   const Mat3 dcm_BN = kernels::mrpToDcm(x.sigma_BN);
@@ -175,51 +165,26 @@ HubOutputs HubDynamics::outputs(const HubState& x, const PrescribedState& p,
     out.actuatorTorque2 = s.jointAxis2_P.dot(out.jointTorquePntP_P);
     out.actuatorPower = power[i];
     out.jointTorquePower = out.actuatorTorque * s.jointRate1 + out.actuatorTorque2 * s.jointRate2;
+    out.jointPower = out.jointTorquePntP_P.dot(s.omega_PM_P);
+    // The subtree's reaction on its parent, about B.
+    out.mountForce_B = -force[i];
+    out.mountTorque_B = -(torque[i] + b.r_PB_B.cross(force[i]));
     o.actuatorPower += power[i];
-  }
-
-  // Body 0's platform in the single-body names: its attitude, rate and mount reaction on the
-  // hub (about B), the gimbaled thruster.
-  const BodyOutputs& b0 = o.bodies[0];
-  o.sigma_PN = b0.sigma_PN;
-  o.omega_PN_P = b0.omega_PN_P;
-  o.mountForce_B = -force[0];
-  o.mountTorque_B = -(torque[0] + k.r_PB_B.cross(force[0]));
-  o.mountTorquePntP_P = b0.jointTorquePntP_P;
-  o.jointPower = o.mountTorquePntP_P.dot(p[0].omega_PM_P);
-  o.jointTorque1 = b0.actuatorTorque;
-  o.jointTorque2 = b0.actuatorTorque2;
-  o.jointTorquePower = b0.jointTorquePower;
-  o.thrustForce_B.setZero();
-  o.thrustTorque_B.setZero();
-  if (in.thrust != 0.0) {
-    const Vec3 rThr = k.r_PB_B + k.dcm_BP * config_.thruster.thrLoc_P;
-    o.thrustForce_B = in.thrust * (k.dcm_BP * config_.thruster.thrDir_P);
-    o.thrustTorque_B = rThr.cross(o.thrustForce_B);
   }
 
   o.nonConservativeAccelpntB_B = o.accel.rDDot_BN_B - o.accel.forceGravity_B / mSc_;
   // No NaN leaves: e.g. gravity evaluated at a centre of mass sitting at the central body. One
   // sum tests them all; a non-finite (or overflowing) sum names the field.
   const std::pair<const char*, const Vec3*> vectors[] = {
-      {"r_CN_N", &o.r_CN_N},
-      {"v_CN_N", &o.v_CN_N},
-      {"P_N", &o.P_N},
-      {"H_N", &o.H_N},
-      {"H_C_N", &o.H_C_N},
-      {"sigma_PN", &o.sigma_PN},
-      {"omega_PN_P", &o.omega_PN_P},
-      {"mountForce_B", &o.mountForce_B},
-      {"mountTorque_B", &o.mountTorque_B},
-      {"mountTorquePntP_P", &o.mountTorquePntP_P},
-      {"omegaDot_BN_B", &o.accel.omegaDot_BN_B}};
+      {"r_CN_N", &o.r_CN_N}, {"v_CN_N", &o.v_CN_N}, {"P_N", &o.P_N},
+      {"H_N", &o.H_N},       {"H_C_N", &o.H_C_N},   {"omegaDot_BN_B", &o.accel.omegaDot_BN_B}};
   Vec3 sum =
-      Vec3::Constant(o.rotKineticEnergy + o.orbKineticEnergy + o.potentialEnergy + o.jointPower +
-                     o.jointTorquePower + o.thrustPower + o.externalPower + o.actuatorPower +
-                     o.relativeLoadPower);
+      Vec3::Constant(o.rotKineticEnergy + o.orbKineticEnergy + o.potentialEnergy + o.thrustPower +
+                     o.externalPower + o.actuatorPower + o.relativeLoadPower);
   for (const auto& entry : vectors) sum += *entry.second;
   for (const BodyOutputs& b : o.bodies) {
-    sum += b.sigma_PN + b.omega_PN_P + b.jointForce_M + b.jointTorque_M;
+    sum += b.sigma_PN + b.omega_PN_P + b.jointForce_M + b.jointTorque_M + b.mountTorque_B +
+           Vec3::Constant(b.jointTorquePower + b.jointPower);
   }
   if (!sum.allFinite()) {
     for (const auto& [name, v] : vectors) {

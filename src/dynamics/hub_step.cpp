@@ -49,22 +49,19 @@ namespace {
 // HubStepVector::bodies. The actuator work is summed beside it in HubStepWorkspace::work.
 constexpr int kThrustWorkSlot = 21;
 constexpr int kExternalWorkSlot = 22;
+using HubVector = Eigen::Matrix<double, 23, 1>;
 
-constexpr int kSigma0Slot = 23;
-
-// Body i's integrated sigma_PM (kSampled): body 0's in the fixed part, the others' in bodies.
+// Body i's integrated sigma_PM (kSampled).
 Eigen::Ref<Vec3> sigmaOf(HubStepVector& v, std::size_t i) {
-  if (i == 0) return v.hub.segment<3>(kSigma0Slot);
-  return v.bodies.segment<3>(static_cast<Eigen::Index>(3 * (i - 1)));
+  return v.bodies.segment<3>(static_cast<Eigen::Index>(3 * i));
 }
 Vec3 sigmaOf(const HubStepVector& v, std::size_t i) {
-  if (i == 0) return v.hub.segment<3>(kSigma0Slot);
-  return v.bodies.segment<3>(static_cast<Eigen::Index>(3 * (i - 1)));
+  return v.bodies.segment<3>(static_cast<Eigen::Index>(3 * i));
 }
 
 void pack(const HubState& x, std::size_t n, bool sampled, HubStepVector& v,
           std::vector<double>& work) {
-  const auto size = static_cast<Eigen::Index>(sampled ? 3 * (n - 1) : 0);
+  const auto size = static_cast<Eigen::Index>(sampled ? 3 * n : 0);
   if (v.bodies.size() != size) v.bodies.resize(size);
   v.hub.segment<3>(0) = x.r_BN_N;
   v.hub.segment<3>(3) = x.v_BN_N;
@@ -75,7 +72,6 @@ void pack(const HubState& x, std::size_t n, bool sampled, HubStepVector& v,
   v.hub.segment<3>(18) = x.TotalAccumDV_BN_B;
   v.hub(kThrustWorkSlot) = x.thrustWork;
   v.hub(kExternalWorkSlot) = x.externalWork;
-  v.hub.segment<3>(kSigma0Slot).setZero();
   if (work.size() != n) work.resize(n);
   for (std::size_t i = 0; i < n; ++i) work[i] = x.actuatorWork.empty() ? 0.0 : x.actuatorWork[i];
 }
@@ -107,7 +103,7 @@ struct VelocityDifference {
   bool any{false};
   bool significant{false};
 };
-VelocityDifference compareVelocities(const PlatformKinematics& a, const PlatformKinematics& b,
+VelocityDifference compareVelocities(const TreeKinematics& a, const TreeKinematics& b,
                                      std::size_t n) {
   VelocityDifference d;
   for (std::size_t i = 0; i < n; ++i) {
@@ -151,10 +147,12 @@ VelocityJumpEvent jumpEvent(const StageMotion& before, const StageMotion& after,
 // The jump from `before` to `after` at t onto the hub's velocity entries (v_BN_N, omega_BN_B,
 // the B point's non-conservative Delta-V) and the joints' work; true when anything changed. Out
 // of line: rare, and kept out of hubStep's flattened stages.
-[[gnu::noinline]] bool jumpOnto(const HubDynamics& model, const StageMotion& before, const StageMotion& after,
-              double t, const Vec3& sigma_BN, Eigen::Ref<Vec3> v_BN_N, Eigen::Ref<Vec3> omega_BN_B,
-              Eigen::Ref<Vec3> dvAccum_BN_B, double* work, IntegrationStats& stats,
-              HubStepWorkspace& ws, std::vector<VelocityJumpEvent>* log) {
+[[gnu::noinline]] bool jumpOnto(const HubDynamics& model, const StageMotion& before,
+                                const StageMotion& after, double t, const Vec3& sigma_BN,
+                                Eigen::Ref<Vec3> v_BN_N, Eigen::Ref<Vec3> omega_BN_B,
+                                Eigen::Ref<Vec3> dvAccum_BN_B, double* work,
+                                IntegrationStats& stats, HubStepWorkspace& ws,
+                                std::vector<VelocityJumpEvent>* log) {
   const std::size_t n = model.numBodies();
   const VelocityDifference d = compareVelocities(before.k, after.k, n);
   if (!d.any) return false;
@@ -184,8 +182,8 @@ VelocityJumpEvent jumpEvent(const StageMotion& before, const StageMotion& after,
 }
 
 // Every source's state at (t, side) and the tree's kinematics, into m (out of line, as jumpOnto).
-[[gnu::noinline]] void evaluateMotion(const HubDynamics& model, SourceSpan sources, double t, Limit side,
-                    StageMotion& m) {
+[[gnu::noinline]] void evaluateMotion(const HubDynamics& model, SourceSpan sources, double t,
+                                      Limit side, StageMotion& m) {
   const std::size_t n = model.numBodies();
   if (m.p.size() != n) m.p.resize(n);
   for (std::size_t b = 0; b < n; ++b) {
@@ -197,14 +195,8 @@ VelocityJumpEvent jumpEvent(const StageMotion& before, const StageMotion& after,
   m.side = side;
 }
 
-// hubStep with the first stage's accelerations (firstAccel) or its whole outputs (firstOutputs:
-// accelerations and powers) given, or neither.
-// Flattened (GCC, Clang): the stages' vector arithmetic and calls into the model inline.
-[[gnu::flatten]] void hubStepImpl(const HubDynamics& model, HubState& x, double t0, double t1,
-                                  SourceSpan sources, const HubInputs& inputs,
-                                  const IntegrationOptions& options, IntegrationStats& stats,
-                                  HubStepWorkspace& ws, const HubAccelerations* firstAccel,
-                                  const HubOutputs* firstOutputs) {
+void requireStepArguments(const HubDynamics& model, const HubState& x, double t0, double t1,
+                          SourceSpan sources) {
   if (!std::isfinite(t0) || !std::isfinite(t1) || !(t1 > t0)) {
     throw std::invalid_argument("hubStep needs finite t0 < t1, got t0 = " + formatDouble(t0) +
                                 " s, t1 = " + formatDouble(t1) + " s");
@@ -219,23 +211,19 @@ VelocityJumpEvent jumpEvent(const StageMotion& before, const StageMotion& after,
                                 std::to_string(n) + "), got " +
                                 std::to_string(x.actuatorWork.size()));
   }
-  model.requireInputs(inputs, t0);
-  const double invMSc = 1.0 / model.systemMass();
-  const bool exact = options.mode == CouplingMode::kExact;
-  // Thrust and input-load powers only when there are such loads; the loads' power relative to
-  // the centre of mass also with gravity.
-  const bool loads = detail::anyLoad(inputs);
-  const bool relativeLoads = model.hasRelativeLoads(loads);
+}
 
-  // Sub-interval ends: t0, the breakpoints strictly inside (t0, t1), t1.
+// Sub-interval ends into ws.knots: t0, every source's breakpoints strictly inside (t0, t1), t1;
+// ws.endAtBreakpoint says whether one falls at t1 itself.
+void collectKnots(SourceSpan sources, double t0, double t1, bool split, HubStepWorkspace& ws) {
   std::vector<double>& knots = ws.knots;
   knots.clear();
   knots.push_back(t0);
   ws.endAtBreakpoint = false;
-  if (exact && options.splitAtBreakpoints) {
-    // Up to the next double after t1, so that a breakpoint at t1 itself is seen (and dropped).
+  if (split) {
+    // Up to the next double after t1, so that a breakpoint at t1 itself is seen.
     const double past = std::nextafter(t1, std::numeric_limits<double>::infinity());
-    for (std::size_t i = 0; i < n; ++i) sources[i].breakpoints(t0, past, knots);
+    for (std::size_t i = 0; i < sources.size; ++i) sources[i].breakpoints(t0, past, knots);
     for (std::size_t i = 1; i < knots.size(); ++i) {
       if (!std::isfinite(knots[i])) {
         throw std::runtime_error("hub dynamics: non-finite breakpoint in the step from t = " +
@@ -252,174 +240,264 @@ VelocityJumpEvent jumpEvent(const StageMotion& before, const StageMotion& after,
     }
   }
   knots.push_back(t1);
+}
 
-  StageMotion& inner = ws.inner;
-  StageMotion& end = ws.end;
-  if (inner.p.size() != n) inner.p.resize(n);
-  if (end.p.size() != n) end.p.resize(n);
+// What every stage of one hubStep call shares.
+struct Step {
+  const HubDynamics& model;
+  SourceSpan sources;
+  const HubInputs& inputs;
+  HubStepWorkspace& ws;
+  const HubAccelerations* firstAccel;  // the first stage's accelerations, given
+  const HubOutputs* firstOutputs;      // or its whole outputs (accelerations and powers)
+  double t0;
+  std::size_t n;
+  double invMSc;
+  bool exact;
+  bool loads;          // thrust and input-load powers only when there are such loads
+  bool relativeLoads;  // the loads' power relative to the centre of mass (also with gravity)
+};
+
+// Scratch sized for n bodies; kSampled: the samples at t0 into ws.held (and inner.p).
+void prepareWorkspace(const Step& c) {
+  HubStepWorkspace& ws = c.ws;
+  const std::size_t n = c.n;
+  if (ws.inner.p.size() != n) ws.inner.p.resize(n);
+  if (ws.end.p.size() != n) ws.end.p.resize(n);
   if (ws.force.size() != n) {
     ws.force.resize(n);
     ws.torque.resize(n);
     ws.power.resize(n);
   }
-  if (!exact) {
-    if (ws.held.size() != n) ws.held.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      ws.held[i] = sources[i].at(t0, Limit::kRight);
-      requireFiniteState(ws.held[i], "prescribed state", t0);
-      inner.p[i] = ws.held[i];  // kSampled: the sample at t0
+  if (c.exact) return;
+  if (ws.held.size() != n) ws.held.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    ws.held[i] = c.sources[i].at(c.t0, Limit::kRight);
+    requireFiniteState(ws.held[i], "prescribed state", c.t0);
+    ws.inner.p[i] = ws.held[i];
+  }
+}
+
+// The motion at stage time t into m. kExact: every source at (t, side), unless m holds it
+// already (RK4's two midpoint stages share one evaluation). kSampled: the held rates, sigma_PM
+// from the integrated entries xs.
+void stageMotion(const Step& c, double t, Limit side, const HubStepVector& xs, StageMotion& m) {
+  if (c.exact) {
+    if (t == m.t && side == m.side) return;
+    for (std::size_t b = 0; b < c.n; ++b) {
+      c.sources[b].atInto(t, side, m.p[b]);
+      requireFiniteState(m.p[b], "prescribed state", t);
+    }
+    m.t = t;
+    m.side = side;
+  } else {  // first-order hold of the rates, attitude integrated
+    const double tau = t - c.t0;
+    for (std::size_t b = 0; b < c.n; ++b) {
+      const PrescribedState& held = c.ws.held[b];
+      PrescribedState& p = m.p[b];
+      p.sigma_PM = sigmaOf(xs, b);
+      p.dcm_PM = kernels::mrpToDcm(p.sigma_PM);
+      p.omega_PM_P = held.omega_PM_P + tau * held.omegaPrime_PM_P;
+      p.r_PM_M = held.r_PM_M + tau * held.rPrime_PM_M + (0.5 * tau * tau) * held.rPrimePrime_PM_M;
+      p.rPrime_PM_M = held.rPrime_PM_M + tau * held.rPrimePrime_PM_M;
     }
   }
+  c.model.kinematics(m.p.data(), m.k);
+}
 
+// The hub state entries a stage reads.
+struct StageState {
+  Vec3 r_BN_N, v_BN_N, sigma_BN, omega_BN_B;
+  Mat3 dcm_NB;
+  explicit StageState(const HubVector& x)
+      : r_BN_N(x.segment<3>(0)),
+        v_BN_N(x.segment<3>(3)),
+        sigma_BN(x.segment<3>(6)),
+        omega_BN_B(x.segment<3>(9)),
+        dcm_NB(kernels::mrpToDcm(sigma_BN).transpose()) {}
+};
+
+struct StagePowers {
+  double thrust{0.0}, external{0.0}, relative{0.0};
+};
+
+// The accelerations and powers of a stage (the joints' into ws.power). The first stage may take
+// them from the caller's outputs at (x0, t0), or its accelerations only; one body takes its joint
+// power from the accelerations' pass.
+HubAccelerations stageLoads(const Step& c, bool first, const TreeKinematics& k, const StageState& x,
+                            StagePowers& pw) {
+  const bool reuse = first && c.firstOutputs != nullptr;
+  const HubAccelerations* given =
+      !first ? nullptr : (reuse ? &c.firstOutputs->accel : c.firstAccel);
+  if (reuse) {
+    for (std::size_t b = 0; b < c.n; ++b) c.ws.power[b] = c.firstOutputs->bodies[b].actuatorPower;
+    pw = {c.firstOutputs->thrustPower, c.firstOutputs->externalPower,
+          c.firstOutputs->relativeLoadPower};
+    return *given;
+  }
+  const bool fused = given == nullptr && c.n == 1;
+  const HubAccelerations a =
+      given != nullptr ? *given
+      : fused ? c.model.accelerations(x.r_BN_N, x.omega_BN_B, k, c.inputs, x.dcm_NB, c.ws.power[0])
+              : c.model.accelerations(x.r_BN_N, x.omega_BN_B, k, c.inputs, x.dcm_NB);
+  if (c.relativeLoads) {
+    pw.relative = c.model.relativeLoadPower(x.r_BN_N, x.omega_BN_B, k, c.inputs, x.dcm_NB);
+  }
+  if (!fused) {
+    c.model.jointPowers(x.r_BN_N, x.omega_BN_B, k, c.inputs, x.dcm_NB, a, c.ws.force.data(),
+                        c.ws.torque.data(), c.ws.power.data(), false);
+  }
+  if (c.loads) {
+    c.model.loadPowers(x.dcm_NB.transpose() * x.v_BN_N, x.omega_BN_B, k, c.inputs, x.dcm_NB,
+                       pw.thrust, pw.external);
+  }
+  return a;
+}
+
+// A non-finite derivative, named: overflow inside the step, or the accelerations.
+[[noreturn]] void throwNonFiniteDerivative(const Step& c, const HubStepVector& xs,
+                                           const StageMotion& m, const HubAccelerations& a,
+                                           const StageState& x, double t) {
+  if (!c.exact) {
+    for (std::size_t b = 0; b < c.n; ++b) {
+      detail::requireFiniteRun("integrated sigma_PM", m.p[b].sigma_PM, t);
+    }
+  }
+  requireFiniteVector(xs, {}, t);  // the state entries first
+  if (!a.forceGravity_B.allFinite()) {
+    throw std::runtime_error("hub dynamics: non-finite gravity force at t = " + formatDouble(t) +
+                             " s (r_BN_N = " + formatDouble(x.r_BN_N(0)) + ", " +
+                             formatDouble(x.r_BN_N(1)) + ", " + formatDouble(x.r_BN_N(2)) + " m)");
+  }
+  detail::requireFiniteRun("rDDot_BN_B", a.rDDot_BN_B, t);
+  detail::requireFiniteRun("omegaDot_BN_B", a.omegaDot_BN_B, t);
+  throw std::runtime_error("hub dynamics: non-finite state derivative at t = " + formatDouble(t) +
+                           " s");
+}
+
+// The state derivative of a stage into ds.
+void writeDerivative(const Step& c, const StageState& x, const HubAccelerations& a,
+                     const StagePowers& pw, const StageMotion& m, HubStepVector& ds) {
+  HubVector& d = ds.hub;
+  const Vec3 aNc_B = a.forceNonConservative_B * c.invMSc;
+  d.segment<3>(0) = x.v_BN_N;
+  d.segment<3>(3) = x.dcm_NB * a.rDDot_BN_B;
+  d.segment<3>(6) = kernels::mrpRate(x.sigma_BN, x.omega_BN_B);
+  d.segment<3>(9) = a.omegaDot_BN_B;
+  d.segment<3>(12) = x.dcm_NB * aNc_B;
+  d.segment<3>(15) = aNc_B;
+  d.segment<3>(18) = a.rDDot_BN_B - a.forceGravity_B * c.invMSc;
+  d(kThrustWorkSlot) = pw.thrust;
+  d(kExternalWorkSlot) = pw.external;
+  if (!c.exact) {
+    for (std::size_t b = 0; b < c.n; ++b) {
+      sigmaOf(ds, b) = kernels::mrpRate(m.p[b].sigma_PM, m.p[b].omega_PM_P);
+    }
+  }
+}
+
+// Stage i of the RK4 step over [ta, tb] (sub-interval s): its derivative into ds, its powers
+// into the work sums (RK4's weighted sum, as the integrated entries get it).
+void stage(const Step& c, std::size_t s, int i, double ta, double tb, const HubStepVector& xs,
+           HubStepVector& ds) {
+  const double h = tb - ta;
+  const double cc = kRk4Tableau.c[static_cast<std::size_t>(i)];
+  const double t = cc == 0.0 ? ta : (cc == 1.0 ? tb : ta + cc * h);
+  const Limit side = cc == 1.0 ? Limit::kLeft : Limit::kRight;
+  const bool first = s == 0 && i == 0;
+  // The stages at c = 1 are evaluated into `end`. With the caller's whole outputs the first
+  // stage needs no motion; inner.p then holds the sample at t0 (kSampled's sigma_PM rate).
+  StageMotion& m = c.exact && cc == 1.0 ? c.ws.end : c.ws.inner;
+  if (!(first && c.firstOutputs != nullptr)) stageMotion(c, t, side, xs, m);
+  const StageState x(xs.hub);
+  StagePowers pw;
+  const HubAccelerations a = stageLoads(c, first, m.k, x, pw);
+  writeDerivative(c, x, a, pw, m, ds);
+  // One sum tests every entry (a finite derivative whose sum overflows passes).
+  if (!std::isfinite(ds.hub.sum() + (c.exact ? 0.0 : ds.bodies.sum())) && !allFinite(ds)) {
+    throwNonFiniteDerivative(c, xs, m, a, x, t);
+  }
+  const double hb = h * kRk4Tableau.b[static_cast<std::size_t>(i)];
+  for (std::size_t b = 0; b < c.n; ++b) c.ws.work[b] += hb * c.ws.power[b];
+  if (c.relativeLoads) c.ws.relativeWork += hb * pw.relative;
+}
+
+// After the sub-step ending at tb: the finite test, a breakpoint's jump (interior, or at t1 when
+// a source reported one there: the right limit, which the next sub-interval's first stage
+// reuses), and the MRP switch to the short set.
+void afterSubStep(const Step& c, bool breakpoint, double tb, IntegrationStats& stats) {
+  HubStepWorkspace& ws = c.ws;
   HubStepVector& v = ws.x;
-  pack(x, n, !exact, v, ws.work);
+  ++stats.rkSteps;
+  if (!std::isfinite(v.hub.sum() + v.bodies.sum()) && !allFinite(v)) {
+    requireFiniteVector(v, ws.work, tb);
+  }
+  if (c.exact && breakpoint) {
+    evaluateMotion(c.model, c.sources, tb, Limit::kRight, ws.inner);
+    if (ws.end.t == tb && ws.end.side == Limit::kLeft) {
+      jumpOnto(c.model, ws.end, ws.inner, tb, Vec3(v.hub.segment<3>(6)), v.hub.segment<3>(3),
+               v.hub.segment<3>(9), v.hub.segment<3>(18), ws.work.data(), stats, ws, &ws.jumps);
+    }
+  }
+  const Vec3 sigma = v.hub.segment<3>(6);
+  if (sigma.norm() > 1.0) {  // mrpSwitch's test
+    ++stats.mrpSwitchCount;
+    v.hub.segment<3>(6) = mrpShadow(sigma);
+  }
+}
+
+// hubStep with the first stage's accelerations (firstAccel) or its whole outputs (firstOutputs:
+// accelerations and powers) given, or neither.
+// Flattened (GCC, Clang): the stages' vector arithmetic and calls into the model inline.
+[[gnu::flatten]] void hubStepImpl(const HubDynamics& model, HubState& x, double t0, double t1,
+                                  SourceSpan sources, const HubInputs& inputs,
+                                  const IntegrationOptions& options, IntegrationStats& stats,
+                                  HubStepWorkspace& ws, const HubAccelerations* firstAccel,
+                                  const HubOutputs* firstOutputs) {
+  requireStepArguments(model, x, t0, t1, sources);
+  model.requireInputs(inputs, t0);
+  const bool exact = options.mode == CouplingMode::kExact;
+  const bool loads = detail::anyLoad(inputs);
+  const Step c{model,
+               sources,
+               inputs,
+               ws,
+               firstAccel,
+               firstOutputs,
+               t0,
+               model.numBodies(),
+               1.0 / model.systemMass(),
+               exact,
+               loads,
+               model.hasRelativeLoads(loads)};
+  collectKnots(sources, t0, t1, exact && options.splitAtBreakpoints, ws);
+  prepareWorkspace(c);
+  HubStepVector& v = ws.x;
+  pack(x, c.n, !exact, v, ws.work);
   ws.relativeWork = x.relativeLoadWork;
   if (!exact) {
-    for (std::size_t i = 0; i < n; ++i) sigmaOf(v, i) = ws.held[i].sigma_PM;
+    for (std::size_t i = 0; i < c.n; ++i) sigmaOf(v, i) = ws.held[i].sigma_PM;
   }
   for (HubStepVector* k : {&ws.xi, &ws.k1, &ws.k2, &ws.k3, &ws.k4}) {
     if (k->bodies.size() != v.bodies.size()) k->bodies.resize(v.bodies.size());
   }
-  // The motion and kinematics depend on the stage time only (kExact): stages at the same time
-  // and side (RK4's two midpoint stages) share one evaluation. The stages at c = 1 are evaluated
-  // into `end`.
   constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
-  inner.t = end.t = kNone;
+  ws.inner.t = ws.end.t = kNone;
+  const std::vector<double>& knots = ws.knots;
   for (std::size_t s = 0; s + 1 < knots.size(); ++s) {
-    const double ta = knots[s], tb = knots[s + 1], h = tb - ta;
+    const double ta = knots[s], tb = knots[s + 1];
     auto f = [&](int i, const HubStepVector& xs, HubStepVector& ds) {
-      const Eigen::Matrix<double, 26, 1>& xi = xs.hub;
-      Eigen::Matrix<double, 26, 1>& d = ds.hub;
-      const double c = kRk4Tableau.c[static_cast<std::size_t>(i)];
-      const double t = c == 0.0 ? ta : (c == 1.0 ? tb : ta + c * h);
-      const Limit side = c == 1.0 ? Limit::kLeft : Limit::kRight;
-      // The first stage of the step may be the caller's outputs at (x0, t0); inner.p then holds
-      // the sample at t0 (needed in kSampled only, for sigma_PM's rate). With its accelerations
-      // only, the motion is still evaluated for the joint powers.
-      const bool first = s == 0 && i == 0;
-      const bool reuse = first && firstOutputs != nullptr;
-      const HubAccelerations* given =
-          !first ? nullptr : (firstOutputs != nullptr ? &firstOutputs->accel : firstAccel);
-      StageMotion& m = exact && c == 1.0 ? end : inner;
-      if (!reuse && exact && !(t == m.t && side == m.side)) {
-        for (std::size_t b = 0; b < n; ++b) {
-          sources[b].atInto(t, side, m.p[b]);
-          requireFiniteState(m.p[b], "prescribed state", t);
-        }
-        model.kinematics(m.p.data(), m.k);
-        m.t = t;
-        m.side = side;
-      } else if (!reuse && !exact) {  // first-order hold of the rates, attitude integrated
-        const double tau = t - t0;
-        for (std::size_t b = 0; b < n; ++b) {
-          const PrescribedState& held = ws.held[b];
-          PrescribedState& p = m.p[b];
-          p.sigma_PM = sigmaOf(xs, b);
-          p.dcm_PM = kernels::mrpToDcm(p.sigma_PM);
-          p.omega_PM_P = held.omega_PM_P + tau * held.omegaPrime_PM_P;
-          p.r_PM_M =
-              held.r_PM_M + tau * held.rPrime_PM_M + (0.5 * tau * tau) * held.rPrimePrime_PM_M;
-          p.rPrime_PM_M = held.rPrime_PM_M + tau * held.rPrimePrime_PM_M;
-        }
-        model.kinematics(m.p.data(), m.k);
-      }
-      const PlatformKinematics& k = m.k;
-      const Vec3 r_BN_N = xi.segment<3>(0), v_BN_N = xi.segment<3>(3), sigma_BN = xi.segment<3>(6),
-                 omega_BN_B = xi.segment<3>(9);
-      const Mat3 dcm_NB = kernels::mrpToDcm(sigma_BN).transpose();
-      // The tree of one takes its joint power from the accelerations' pass.
-      const bool fused = given == nullptr && n == 1;
-      const HubAccelerations a =
-          given != nullptr ? *given
-          : fused          ? model.accelerations(r_BN_N, omega_BN_B, k, inputs, dcm_NB, ws.power[0])
-                           : model.accelerations(r_BN_N, omega_BN_B, k, inputs, dcm_NB);
-      double thrustPower = 0.0, externalPower = 0.0, relativePower = 0.0;
-      if (reuse) {
-        for (std::size_t b = 0; b < n; ++b) ws.power[b] = firstOutputs->bodies[b].actuatorPower;
-        thrustPower = firstOutputs->thrustPower;
-        externalPower = firstOutputs->externalPower;
-        relativePower = firstOutputs->relativeLoadPower;
-      } else {
-        if (relativeLoads) {
-          relativePower = model.relativeLoadPower(r_BN_N, omega_BN_B, k, inputs, dcm_NB);
-        }
-        if (!fused) {
-          model.jointPowers(r_BN_N, omega_BN_B, k, inputs, dcm_NB, a, ws.force.data(),
-                            ws.torque.data(), ws.power.data(), false);
-        }
-        if (loads) {
-          model.loadPowers(dcm_NB.transpose() * v_BN_N, omega_BN_B, k, inputs, dcm_NB, thrustPower,
-                           externalPower);
-        }
-      }
-      const Vec3 aNc_B = a.forceNonConservative_B * invMSc;
-      d.segment<3>(0) = v_BN_N;
-      d.segment<3>(3) = dcm_NB * a.rDDot_BN_B;
-      d.segment<3>(6) = kernels::mrpRate(sigma_BN, omega_BN_B);
-      d.segment<3>(9) = a.omegaDot_BN_B;
-      d.segment<3>(12) = dcm_NB * aNc_B;
-      d.segment<3>(15) = aNc_B;
-      d.segment<3>(18) = a.rDDot_BN_B - a.forceGravity_B * invMSc;
-      d(kThrustWorkSlot) = thrustPower;
-      d(kExternalWorkSlot) = externalPower;
-      if (exact) d.segment<3>(kSigma0Slot).setZero();
-      if (!exact) {
-        for (std::size_t b = 0; b < n; ++b) {
-          sigmaOf(ds, b) = kernels::mrpRate(m.p[b].sigma_PM, m.p[b].omega_PM_P);
-        }
-      }
-      // One sum tests every entry; when it is not finite, name the cause: overflow inside the
-      // step, or the accelerations (a finite derivative whose sum overflows passes).
-      if (!std::isfinite(d.sum() + (exact ? 0.0 : ds.bodies.sum())) && !allFinite(ds)) {
-        if (!exact) {
-          for (std::size_t b = 0; b < n; ++b) {
-            detail::requireFiniteRun("integrated sigma_PM", m.p[b].sigma_PM, t);
-          }
-        }
-        requireFiniteVector(xs, {}, t);  // the state entries first
-        if (!a.forceGravity_B.allFinite()) {
-          throw std::runtime_error(
-              "hub dynamics: non-finite gravity force at t = " + formatDouble(t) +
-              " s (r_BN_N = " + formatDouble(r_BN_N(0)) + ", " + formatDouble(r_BN_N(1)) + ", " +
-              formatDouble(r_BN_N(2)) + " m)");
-        }
-        detail::requireFiniteRun("rDDot_BN_B", a.rDDot_BN_B, t);
-        detail::requireFiniteRun("omegaDot_BN_B", a.omegaDot_BN_B, t);
-        throw std::runtime_error(
-            "hub dynamics: non-finite state derivative at t = " + formatDouble(t) + " s");
-      }
-      // The work: RK4's weighted sum of the stage powers, as the integrated entries get it.
-      const double hb = h * kRk4Tableau.b[static_cast<std::size_t>(i)];
-      for (std::size_t b = 0; b < n; ++b) ws.work[b] += hb * ws.power[b];
-      if (relativeLoads) ws.relativeWork += hb * relativePower;
+      stage(c, s, i, ta, tb, xs, ds);
     };
-    explicitRkStepInPlace(kRk4Tableau, f, v, h, ws.xi, {&ws.k1, &ws.k2, &ws.k3, &ws.k4});
-    ++stats.rkSteps;
-    // One sum tests every entry (a finite sum that overflows goes on to the entry-wise test).
-    if (!std::isfinite(v.hub.sum() + v.bodies.sum()) && !allFinite(v)) {
-      requireFiniteVector(v, ws.work, tb);
-    }
-    if (exact && (s + 2 < knots.size() || ws.endAtBreakpoint)) {
-      // A breakpoint, interior or at t1: the right limit there (the next sub-interval's first
-      // stage reuses it) and the impulse where a velocity jumps.
-      evaluateMotion(model, sources, tb, Limit::kRight, inner);
-      if (end.t == tb && end.side == Limit::kLeft) {
-        jumpOnto(model, end, inner, tb, Vec3(v.hub.segment<3>(6)), v.hub.segment<3>(3),
-                 v.hub.segment<3>(9), v.hub.segment<3>(18), ws.work.data(), stats, ws, &ws.jumps);
-      }
-    }
-    const Vec3 sigma = v.hub.segment<3>(6);
-    if (sigma.norm() > 1.0) {  // mrpSwitch's test
-      ++stats.mrpSwitchCount;
-      v.hub.segment<3>(6) = mrpShadow(sigma);
-    }
+    explicitRkStepInPlace(kRk4Tableau, f, v, tb - ta, ws.xi, {&ws.k1, &ws.k2, &ws.k3, &ws.k4});
+    afterSubStep(c, s + 2 < knots.size() || ws.endAtBreakpoint, tb, stats);
   }
   for (double w : ws.work) {
     if (!std::isfinite(w)) requireFiniteVector(v, ws.work, t1);
   }
-  if (relativeLoads && !std::isfinite(ws.relativeWork)) {
-    throw std::runtime_error("hub dynamics: relativeLoadWork is not finite at t = " +
-                             formatDouble(t1) + " s");
+  if (c.relativeLoads && !std::isfinite(ws.relativeWork)) {
+    throw std::runtime_error(
+        "hub dynamics: relativeLoadWork is not finite at t = " + formatDouble(t1) + " s");
   }
   unpack(v, ws.work, x);
   x.relativeLoadWork = ws.relativeWork;
@@ -459,17 +537,17 @@ bool applyVelocityJump(const HubDynamics& model, const StageMotion& before,
                                 std::to_string(n) + ")");
   }
   if (x.actuatorWork.size() != n) x.actuatorWork.resize(n, 0.0);
-  return jumpOnto(model, before, after, t, x.sigma_BN, x.v_BN_N, x.omega_BN_B,
-                  x.TotalAccumDV_BN_B, x.actuatorWork.data(), stats, ws, log);
+  return jumpOnto(model, before, after, t, x.sigma_BN, x.v_BN_N, x.omega_BN_B, x.TotalAccumDV_BN_B,
+                  x.actuatorWork.data(), stats, ws, log);
 }
 
 bool applyVelocityJumpAt(const HubDynamics& model, double t, SourceSpan sources, HubState& x,
                          IntegrationStats& stats, HubStepWorkspace& ws,
                          std::vector<VelocityJumpEvent>* log) {
   if (sources.size != model.numBodies()) {
-    throw std::invalid_argument("applyVelocityJumpAt needs one prescribed motion source per body (" +
-                                std::to_string(model.numBodies()) + "), got " +
-                                std::to_string(sources.size));
+    throw std::invalid_argument(
+        "applyVelocityJumpAt needs one prescribed motion source per body (" +
+        std::to_string(model.numBodies()) + "), got " + std::to_string(sources.size));
   }
   evaluateMotion(model, sources, t, Limit::kLeft, ws.end);
   evaluateMotion(model, sources, t, Limit::kRight, ws.inner);

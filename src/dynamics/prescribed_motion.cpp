@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -159,6 +160,26 @@ SegmentRotationSource::SegmentRotationSource(const Mat3& dcm_PM_initial,
     beta_P0M_.push_back(dcmToEp(s.dcm_P0M));
     previousEnd = principalRotationToDcm(s.axis_P, s.phiRef) * s.dcm_P0M;
     previousTf = s.tf;
+  }
+}
+
+void SegmentRotationSource::retime(const std::vector<double>& times) {
+  if (times.size() != 2 * segments_.size()) {
+    throw std::invalid_argument("SegmentRotationSource::retime needs t0 and tf of each of the " +
+                                std::to_string(segments_.size()) + " segments, got " +
+                                std::to_string(times.size()) + " times");
+  }
+  double previousTf = -std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < segments_.size(); ++k) {
+    const double t0 = times[2 * k], tf = times[2 * k + 1];
+    if (!(std::isfinite(t0) && std::isfinite(tf) && tf > t0 && t0 >= previousTf)) {
+      throw std::invalid_argument("SegmentRotationSource::retime: segment " + std::to_string(k) +
+                                  " on [" + formatDouble(t0) + ", " + formatDouble(tf) +
+                                  "] s is not after the previous one or not finite");
+    }
+    segments_[k].t0 = t0;
+    segments_[k].tf = tf;
+    previousTf = tf;
   }
 }
 

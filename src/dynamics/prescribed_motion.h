@@ -87,6 +87,9 @@ class SegmentRotationSource final : public PrescribedMotionSource {
   void atInto(double t, Limit limit, PrescribedState& out) const override;
   void breakpoints(double t0, double t1, std::vector<double>& out) const override;
   const std::vector<RotationSegment>& segments() const { return segments_; }
+  //! The same segments on new times: times = (t0, tf) of each segment in order (a clock moved,
+  //! the order kept; throws std::invalid_argument otherwise).
+  void retime(const std::vector<double>& times);
 
  private:
   Mat3 dcm_PM_initial_{Mat3::Identity()};

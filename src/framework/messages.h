@@ -132,19 +132,9 @@ struct HubDynamicsMsgPayload {
   double P_N[3]{};               //!< [kg m/s] total linear momentum, N components
   double H_N[3]{};               //!< [kg m^2/s] total angular momentum about N's origin, N
   double H_C_N[3]{};             //!< [kg m^2/s] total angular momentum about the system CM, N
-  double rotKineticEnergy{0.0};  //!< [J] rotational kinetic energy
+  double rotKineticEnergy{0.0};  //!< [J] kinetic energy of the motion relative to the CM
   double orbKineticEnergy{0.0};  //!< [J] orbital (translational) kinetic energy
-  double sigma_PN[3]{};          //!< [-] MRP of the platform relative to N
-  double omega_PN_P[3]{};        //!< [rad/s] platform angular velocity, P components
-  double mountForce_B[3]{};      //!< [N] force the mount exerts on the hub, B components
-  double mountTorque_B[3]{};     //!< [N m] torque of the mount on the hub about B, B components
-  //! [N m] torque of the mount on the platform about P (the pivot), P components
-  double mountTorquePntP_P[3]{};
-  double motor1Torque{0.0};     //!< [N m] torque motor 1 supplies, J1 . mountTorquePntP_P
-  double motor2Torque{0.0};     //!< [N m] torque motor 2 supplies
-  double motorPower{0.0};       //!< [W] motor1Torque thetaDot1 + motor2Torque thetaDot2
-  double jointPower{0.0};       //!< [W] mountTorquePntP_P . omega_PM_P
-  double potentialEnergy{0.0};  //!< [J] gravitational potential energy (0 without gravity)
+  double potentialEnergy{0.0};   //!< [J] gravitational potential energy (0 without gravity)
   double actuatorWork{0.0};     //!< [J] work of every joint's actuators since Reset
   double thrustWork{0.0};       //!< [J] work of every thruster since Reset
   double externalWork{0.0};     //!< [J] work of extForceTorqueInMsg since Reset
@@ -167,10 +157,18 @@ struct PrescribedBodyStateMsgPayload {
   double omegaPrime_PM_P[3]{};  //!< [rad/s^2] P-frame derivative of omega_PM_P
   double jointForce_M[3]{};     //!< [N] joint force on the subtree, M components
   double jointTorque_M[3]{};    //!< [N m] joint torque on the subtree about M, M components
-  double actuatorTorque{0.0};   //!< [N m] jointAxis1_P . torque about P (the drive's torque)
-  double actuatorTorque2{0.0};  //!< [N m] jointAxis2_P . torque about P (a second drive)
+  double jointTorquePntP_P[3]{};  //!< [N m] the same torque about P (the pivot), P components
+  double mountForce_B[3]{};     //!< [N] the subtree's force on its parent, B components
+  double mountTorque_B[3]{};    //!< [N m] the subtree's torque on its parent about B, B components
+  //! [N m] jointAxis1_P . jointTorquePntP_P: the drive's torque (a gimbal's motor 1; a
+  //! single-axis drive's hinge torque, the gear's output)
+  double actuatorTorque{0.0};
+  double actuatorTorque2{0.0};  //!< [N m] jointAxis2_P . jointTorquePntP_P (a gimbal's motor 2)
   double actuatorPower{0.0};    //!< [W] torque . omega_PM + force . rPrime_PM
-  double actuatorWork{0.0};     //!< [J] integral of actuatorPower since Reset
+  //! [W] actuatorTorque jointRate1 + actuatorTorque2 jointRate2 (a gimbal's motor power)
+  double jointTorquePower{0.0};
+  double jointPower{0.0};    //!< [W] jointTorquePntP_P . omega_PM_P (the rotation's power)
+  double actuatorWork{0.0};  //!< [J] integral of actuatorPower since Reset
 };
 
 //! Maximum number of thrusters in THRArrayCmdForceMsgPayload (Basilisk's MAX_EFF_CNT).

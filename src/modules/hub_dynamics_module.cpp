@@ -1,14 +1,14 @@
 #include "modules/hub_dynamics_module.h"
-#include "math/format.h"
 
 #include <cmath>
 #include <cstring>
-#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "framework/sim_time.h"
+#include "math/format.h"
 #include "modules/prescribed_profile.h"
 #include "modules/stepper_motor.h"
 
@@ -23,66 +23,84 @@ void store(const Vec3& v, double (&a)[3]) {
   a[2] = v(2);
 }
 
-bool sameBody(const PrescribedBodyConfig& a, const PrescribedBodyConfig& b) {
-  return a.mass == b.mass && a.IPntPc_P == b.IPntPc_P && a.r_PcP_P == b.r_PcP_P &&
-         a.r_MB_B == b.r_MB_B && a.sigma_MB == b.sigma_MB && a.parent == b.parent;
+// Every field of the configuration structs, once: the read-only check compares these whole. A
+// field added changes the struct's size and fails its static_assert until it is listed here.
+auto fieldsOf(const HubConfig& c) { return std::tie(c.mHub, c.IHubPntBc_B, c.r_BcB_B); }
+static_assert(sizeof(HubConfig) == sizeof(double) + sizeof(Mat3) + sizeof(Vec3),
+              "HubConfig changed: list the new field in fieldsOf");
+auto fieldsOf(const PrescribedBodyConfig& c) {
+  return std::tie(c.mass, c.IPntPc_P, c.r_PcP_P, c.r_MB_B, c.sigma_MB, c.parent);
+}
+static_assert(sizeof(PrescribedBodyConfig) ==
+                  2 * sizeof(double) + sizeof(Mat3) + 3 * sizeof(Vec3),  // int + padding
+              "PrescribedBodyConfig changed: list the new field in fieldsOf");
+auto fieldsOf(const ThrusterConfig& c) { return std::tie(c.body, c.thrLoc_P, c.thrDir_P); }
+static_assert(sizeof(ThrusterConfig) == sizeof(double) + 2 * sizeof(Vec3),  // int + padding
+              "ThrusterConfig changed: list the new field in fieldsOf");
+auto fieldsOf(const HubDynamicsConfig& c) { return std::tie(c.hub, c.bodies, c.thrusters, c.mu); }
+static_assert(sizeof(HubDynamicsConfig) == sizeof(HubConfig) +
+                                               sizeof(std::vector<PrescribedBodyConfig>) +
+                                               sizeof(std::vector<ThrusterConfig>) + sizeof(double),
+              "HubDynamicsConfig changed: list the new field in fieldsOf");
+auto fieldsOf(const SpacecraftHubDynamics::Config& c) {
+  return std::tie(c.dynamics, c.couplingMode, c.r_BN_NInit, c.v_BN_NInit, c.sigma_BNInit,
+                  c.omega_BN_BInit, c.gimbalTables, c.thrusterForces);
+}
+static_assert(sizeof(SpacecraftHubDynamics::Config) ==
+                  sizeof(HubDynamicsConfig) + sizeof(double) /* mode + padding */ +
+                      4 * sizeof(Vec3) + sizeof(std::vector<std::shared_ptr<const LookupTable>>) +
+                      sizeof(std::vector<double>),
+              "SpacecraftHubDynamics::Config changed: list the new field in fieldsOf");
+
+}  // namespace
+
+bool operator==(const HubConfig& a, const HubConfig& b) { return fieldsOf(a) == fieldsOf(b); }
+bool operator==(const PrescribedBodyConfig& a, const PrescribedBodyConfig& b) {
+  return fieldsOf(a) == fieldsOf(b);
+}
+bool operator==(const ThrusterConfig& a, const ThrusterConfig& b) {
+  return fieldsOf(a) == fieldsOf(b);
+}
+bool operator==(const HubDynamicsConfig& a, const HubDynamicsConfig& b) {
+  return fieldsOf(a) == fieldsOf(b);
 }
 
-bool sameThruster(const ThrusterConfig& a, const ThrusterConfig& b) {
-  return a.body == b.body && a.thrLoc_P == b.thrLoc_P && a.thrDir_P == b.thrDir_P;
-}
+namespace {
 
-template <typename T, typename Eq>
-bool sameList(const std::vector<T>& a, const std::vector<T>& b, Eq eq) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (!eq(a[i], b[i])) return false;
-  }
-  return true;
-}
-
-// The cheap per-update test that config is still the one used at Reset: the bytes of every field
-// compared in a few contiguous runs of members without padding between them (each run's length is
-// checked against the sum of its members' sizes; a layout with padding returns false, and the
-// caller then compares values). Bitwise equal implies equal for NaN-free values (a config that
-// passed Reset has none); a bitwise difference (e.g. -0.0 for 0.0) falls back to operator==.
+// The cheap per-update test that config is still the one used at Reset: the bytes of each
+// padding-free run of members compared at once (a bitwise difference such as -0.0 for 0.0 falls
+// back to operator==, which compares every field).
 bool sameBytes(const void* a, const void* b, std::size_t n) { return std::memcmp(a, b, n) == 0; }
 
 template <typename T, typename U>
-std::size_t span(const T& first, const U& last) {
+constexpr std::size_t spanOf(const T& first, const U& last) {
   return static_cast<std::size_t>(reinterpret_cast<const char*>(&last) + sizeof(U) -
                                   reinterpret_cast<const char*>(&first));
 }
 
-bool sameBits(const PrescribedBodyConfig& a, const PrescribedBodyConfig& b) {
-  constexpr std::size_t kRun = sizeof(double) + sizeof(Mat3) + 3 * sizeof(Vec3) + sizeof(int);
-  return span(a.mass, a.parent) == kRun && sameBytes(&a.mass, &b.mass, kRun);
-}
-
-bool sameBits(const ThrusterConfig& a, const ThrusterConfig& b) {
-  constexpr std::size_t kRun = 2 * sizeof(Vec3);
-  return a.body == b.body && span(a.thrLoc_P, a.thrDir_P) == kRun &&
-         sameBytes(&a.thrLoc_P, &b.thrLoc_P, kRun);
+template <typename T, typename Run>
+bool sameRuns(const std::vector<T>& a, const std::vector<T>& b, Run run) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!run(a[i], b[i])) return false;
+  }
+  return true;
 }
 
 bool sameBits(const SpacecraftHubDynamics::Config& a, const SpacecraftHubDynamics::Config& b) {
+  constexpr std::size_t kBodyRun = sizeof(double) + sizeof(Mat3) + 3 * sizeof(Vec3) + sizeof(int);
+  constexpr std::size_t kInitRun = 4 * sizeof(Vec3);
   const HubDynamicsConfig &x = a.dynamics, &y = b.dynamics;
-  constexpr std::size_t kHubRun =
-      sizeof(HubConfig) + sizeof(double) + sizeof(Mat3) + 3 * sizeof(Vec3) + sizeof(int);
-  constexpr std::size_t kThrusterRun = 2 * sizeof(Vec3);
-  constexpr std::size_t kInitRun = sizeof(double) + 6 * sizeof(Vec3);
-  static_assert(sizeof(HubConfig) == sizeof(double) + sizeof(Mat3) + sizeof(Vec3));
-  auto bodies = [](const PrescribedBodyConfig& u, const PrescribedBodyConfig& v) {
-    return sameBits(u, v);
+  auto body = [](const PrescribedBodyConfig& u, const PrescribedBodyConfig& v) {
+    return spanOf(u.mass, u.parent) == kBodyRun && sameBytes(&u.mass, &v.mass, kBodyRun);
   };
-  auto thrusters = [](const ThrusterConfig& u, const ThrusterConfig& v) { return sameBits(u, v); };
-  return span(x.hub, x.prescribed.parent) == kHubRun && sameBytes(&x.hub, &y.hub, kHubRun) &&
-         span(x.thruster.thrLoc_P, x.thruster.thrDir_P) == kThrusterRun &&
-         sameBytes(&x.thruster.thrLoc_P, &y.thruster.thrLoc_P, kThrusterRun) &&
-         sameBytes(&x.mu, &y.mu, sizeof(double)) && a.couplingMode == b.couplingMode &&
-         span(a.thrust, a.r_PM_M) == kInitRun && sameBytes(&a.thrust, &b.thrust, kInitRun) &&
-         a.gimbalTable == b.gimbalTable && sameList(x.furtherBodies, y.furtherBodies, bodies) &&
-         sameList(x.thrusters, y.thrusters, thrusters) &&
+  auto thruster = [](const ThrusterConfig& u, const ThrusterConfig& v) {
+    return u.body == v.body && sameBytes(&u.thrLoc_P, &v.thrLoc_P, 2 * sizeof(Vec3));
+  };
+  return sameBytes(&x.hub, &y.hub, sizeof(HubConfig)) && x.mu == y.mu &&
+         a.couplingMode == b.couplingMode && spanOf(a.r_BN_NInit, a.omega_BN_BInit) == kInitRun &&
+         sameBytes(&a.r_BN_NInit, &b.r_BN_NInit, kInitRun) && sameRuns(x.bodies, y.bodies, body) &&
+         sameRuns(x.thrusters, y.thrusters, thruster) && a.gimbalTables == b.gimbalTables &&
          a.thrusterForces.size() == b.thrusterForces.size() &&
          (a.thrusterForces.empty() || sameBytes(a.thrusterForces.data(), b.thrusterForces.data(),
                                                 sizeof(double) * a.thrusterForces.size()));
@@ -91,16 +109,7 @@ bool sameBits(const SpacecraftHubDynamics::Config& a, const SpacecraftHubDynamic
 }  // namespace
 
 bool SpacecraftHubDynamics::Config::operator==(const Config& o) const {
-  const HubDynamicsConfig &x = dynamics, &y = o.dynamics;
-  return x.hub.mHub == y.hub.mHub && x.hub.IHubPntBc_B == y.hub.IHubPntBc_B &&
-         x.hub.r_BcB_B == y.hub.r_BcB_B && sameBody(x.prescribed, y.prescribed) &&
-         x.thruster.thrLoc_P == y.thruster.thrLoc_P && x.thruster.thrDir_P == y.thruster.thrDir_P &&
-         sameList(x.furtherBodies, y.furtherBodies, sameBody) &&
-         sameList(x.thrusters, y.thrusters, sameThruster) && x.mu == y.mu &&
-         couplingMode == o.couplingMode && thrust == o.thrust && r_BN_NInit == o.r_BN_NInit &&
-         v_BN_NInit == o.v_BN_NInit && sigma_BNInit == o.sigma_BNInit &&
-         omega_BN_BInit == o.omega_BN_BInit && sigma_PM == o.sigma_PM && r_PM_M == o.r_PM_M &&
-         gimbalTable == o.gimbalTable && thrusterForces == o.thrusterForces;
+  return fieldsOf(*this) == fieldsOf(o);
 }
 
 // ---- ModulePrescribedSource ------------------------------------------------------------------
@@ -114,6 +123,7 @@ ModulePrescribedSource ModulePrescribedSource::held(
                                 vec(rotation.omegaPrime_PM_P), vec(translation.r_PM_M),
                                 vec(translation.rPrime_PM_M), vec(translation.rPrimePrime_PM_M));
   s.origin_ = tRef;
+  s.tRef_ = tRef;
   s.extrapolate_ = extrapolateTranslation;
   return s;
 }
@@ -133,6 +143,8 @@ ModulePrescribedSource ModulePrescribedSource::fromProfile(
   // the breakpoints reported and the phases chosen in at() compare the same doubles.
   std::vector<RotationSegment> segs = profileSegments(profile);
   for (int k = 0; k < profile.numSegments; ++k) {
+    s.segmentNs_.push_back(profile.segments[k].t0);
+    s.segmentNs_.push_back(profile.segments[k].tf);
     segs[static_cast<std::size_t>(k)].t0 = s.local(profile.segments[k].t0);
     segs[static_cast<std::size_t>(k)].tf = s.local(profile.segments[k].tf);
   }
@@ -155,7 +167,7 @@ ModulePrescribedSource ModulePrescribedSource::fromGimbalProfile(
   PrescribedRotationMsgPayload rest;  // rotation fields unused: the plan gives them
   ModulePrescribedSource s = held(rest, translation, tRef, true);
   if (!table) {
-    throw std::invalid_argument("gimbal motion profile: config.gimbalTable must be set");
+    throw std::invalid_argument("gimbal motion profile: the body's gimbal table must be set");
   }
   if (profile.validFrom > profile.validUntil) {
     throw std::invalid_argument(
@@ -164,16 +176,14 @@ ModulePrescribedSource ModulePrescribedSource::fromGimbalProfile(
   }
   if (profile.kinematics != 0 && profile.kinematics != 1) {
     throw std::invalid_argument(
-        "gimbal motion profile: kinematics must be 0 (step geodesic) or 1 "
-        "(table), got " +
+        "gimbal motion profile: kinematics must be 0 (step geodesic) or 1 (table), got " +
         std::to_string(profile.kinematics));
   }
-  const uint64_t mine = fingerprint;
-  if (profile.tableFingerprint != mine) {
+  if (profile.tableFingerprint != fingerprint) {
     throw std::invalid_argument("gimbal motion profile: the profiler's table (fingerprint " +
                                 std::to_string(profile.tableFingerprint) +
-                                ") is not config.gimbalTable (" + table->source() +
-                                ", fingerprint " + std::to_string(mine) +
+                                ") is not the body's gimbal table (" + table->source() +
+                                ", fingerprint " + std::to_string(fingerprint) +
                                 "): give the dynamics the profiler's table");
   }
   s.setWindow(profile.validFrom, profile.validUntil);
@@ -181,6 +191,20 @@ ModulePrescribedSource ModulePrescribedSource::fromGimbalProfile(
                   motionFromPayload(profile.motor1), motionFromPayload(profile.motor2), tRef,
                   profile.validFrom, profile.validUntil, profile.clampToTable != 0);
   return s;
+}
+
+void ModulePrescribedSource::rebase(uint64_t origin) {
+  if (origin == origin_) return;
+  origin_ = origin;
+  tRefLocal_ = local(tRef_);
+  validFromLocal_ = local(validFrom_);
+  validUntilLocal_ = local(validUntil_);
+  if (rotation_) {
+    std::vector<double> times(segmentNs_.size());
+    for (std::size_t k = 0; k < times.size(); ++k) times[k] = local(segmentNs_[k]);
+    rotation_->retime(times);
+  }
+  if (plan_) plan_->rebase(origin);
 }
 
 PrescribedState ModulePrescribedSource::at(double t, Limit limit) const {
@@ -216,7 +240,7 @@ void ModulePrescribedSource::atInto(double t, Limit limit, PrescribedState& s) c
     s.jointRate2 = g.motors.thetaDot[1];
   }
   if (extrapolate_) {
-    const double tau = t;  // local time: seconds since tRef
+    const double tau = t - tRefLocal_;  // seconds since the translation was sampled
     s.r_PM_M = held_.r_PM_M + tau * held_.rPrime_PM_M + (0.5 * tau * tau) * held_.rPrimePrime_PM_M;
     s.rPrime_PM_M = held_.rPrime_PM_M + tau * held_.rPrimePrime_PM_M;
     s.rPrimePrime_PM_M = held_.rPrimePrime_PM_M;
@@ -239,61 +263,43 @@ void ModulePrescribedSource::breakpoints(double t0, double t1, std::vector<doubl
   if (plan_) plan_->breakpoints(t0, t1, out);
 }
 
-// ---- SpacecraftHubDynamics -------------------------------------------------------------------
+// ---- SpacecraftHubDynamics: bodies and configuration ------------------------------------------
 
-int SpacecraftHubDynamics::addPrescribedBody(const PrescribedBodyConfig& b) {
+int SpacecraftHubDynamics::addPrescribedBody(const PrescribedBodyConfig& b,
+                                             std::shared_ptr<const LookupTable> gimbalTable) {
   const int index = numBodies();
   if (state_.isReset) {
     throw std::runtime_error(displayName() +
-                             ": addPrescribedBody after Reset (add the bodies "
-                             "first, then Reset)");
+                             ": addPrescribedBody after Reset (add the bodies first, then Reset)");
   }
   if (b.parent != kHub && !(b.parent >= 0 && b.parent < index)) {
-    throw std::invalid_argument(displayName() +
-                                ": addPrescribedBody: parent must be kHub (-1) "
-                                "or an existing body (0 to " +
-                                std::to_string(index - 1) + "), got " + std::to_string(b.parent));
+    throw std::invalid_argument(
+        displayName() + ": addPrescribedBody: parent must be kHub (-1)" +
+        (index > 0 ? " or an existing body (0 to " + std::to_string(index - 1) + ")"
+                   : std::string(" (the first body hangs on the hub)")) +
+        ", got " + std::to_string(b.parent));
   }
-  if (static_cast<int>(config.dynamics.furtherBodies.size()) != index - 1) {
-    throw std::invalid_argument(displayName() + ": config.dynamics.furtherBodies has " +
-                                std::to_string(config.dynamics.furtherBodies.size()) +
-                                " entries but " + std::to_string(index - 1) +
-                                " bodies were added: add further bodies with addPrescribedBody");
+  if (static_cast<int>(config.dynamics.bodies.size()) != index ||
+      static_cast<int>(config.gimbalTables.size()) != index) {
+    throw std::invalid_argument(
+        displayName() + ": config.dynamics.bodies has " +
+        std::to_string(config.dynamics.bodies.size()) + " entries and config.gimbalTables " +
+        std::to_string(config.gimbalTables.size()) + " but " + std::to_string(index) +
+        " bodies were added: add bodies with addPrescribedBody");
   }
-  config.dynamics.furtherBodies.push_back(b);
-  bodies_.push_back(std::make_unique<PrescribedBodyPorts>(this));
+  config.dynamics.bodies.push_back(b);
+  config.gimbalTables.push_back(std::move(gimbalTable));
+  ports_.push_back(std::make_unique<PrescribedBodyPorts>(this, index));
   return index;
 }
 
 PrescribedBodyPorts& SpacecraftHubDynamics::body(int i) {
-  if (i < 1 || i >= numBodies()) {
-    throw std::out_of_range(displayName() + ": body(" + std::to_string(i) +
-                            ") has no ports of its own: further bodies are 1 to " +
-                            std::to_string(numBodies() - 1) +
-                            " (body 0's ports are the module's own)");
+  if (i < 0 || i >= numBodies()) {
+    throw std::out_of_range(displayName() + ": body(" + std::to_string(i) + "): the bodies are " +
+                            (numBodies() == 0 ? std::string("none yet (addPrescribedBody)")
+                                              : "0 to " + std::to_string(numBodies() - 1)));
   }
-  return *bodies_[static_cast<std::size_t>(i - 1)];
-}
-
-ModulePrescribedSource SpacecraftHubDynamics::readBodySource(std::size_t i, uint64_t t,
-                                                             uint64_t tRef) const {
-  const PrescribedBodyPorts& b = *bodies_[i - 1];
-  const std::string who = "body " + std::to_string(i) + " ";
-  PrescribedTranslationMsgPayload translation;
-  if (b.prescribedTranslationInMsg.isWritten()) translation = b.prescribedTranslationInMsg();
-  const bool exact = configUsed_.couplingMode == CouplingMode::kExact;
-  try {
-    if (exact && b.prescribedRotationProfileInMsg.isWritten()) {
-      return ModulePrescribedSource::fromProfile(b.prescribedRotationProfileInMsg(), translation,
-                                                 tRef);
-    }
-    PrescribedRotationMsgPayload rotation;
-    if (b.prescribedRotationInMsg.isWritten()) rotation = b.prescribedRotationInMsg();
-    return ModulePrescribedSource::held(rotation, translation, tRef, exact);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(displayName() + " " + who + "input at " + formatNanos(t) +
-                                " s: " + e.what());
-  }
+  return *ports_[static_cast<std::size_t>(i)];
 }
 
 const HubDynamics& SpacecraftHubDynamics::model() const {
@@ -301,85 +307,85 @@ const HubDynamics& SpacecraftHubDynamics::model() const {
   return *model_;
 }
 
+void SpacecraftHubDynamics::requireConfig(const Config& c) const {
+  requireFinite("sigma_BNInit", c.sigma_BNInit);
+  if (c.couplingMode != CouplingMode::kExact && c.couplingMode != CouplingMode::kSampled) {
+    throw std::invalid_argument("couplingMode must be kExact or kSampled, got " +
+                                std::to_string(static_cast<int>(c.couplingMode)));
+  }
+  const std::size_t n = c.dynamics.bodies.size();
+  if (n != ports_.size() || c.gimbalTables.size() != n) {
+    throw std::invalid_argument(
+        "dynamics.bodies has " + std::to_string(n) + " entries and gimbalTables " +
+        std::to_string(c.gimbalTables.size()) + " but " + std::to_string(ports_.size()) +
+        " bodies were added: add bodies with addPrescribedBody (it creates their ports)");
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (ports_[i]->gimbalMotionProfileInMsg.isLinked() && !c.gimbalTables[i]) {
+      throw std::invalid_argument("gimbalTables[" + std::to_string(i) +
+                                  "] must be set (the profiler's LookupTable) when body(" +
+                                  std::to_string(i) + ").gimbalMotionProfileInMsg is connected");
+    }
+  }
+  if (thrArrayCmdForceInMsg.isLinked() &&
+      c.dynamics.thrusters.size() > static_cast<std::size_t>(kMaxThrusters)) {
+    throw std::invalid_argument(
+        "dynamics.thrusters has " + std::to_string(c.dynamics.thrusters.size()) +
+        " entries, more than thrArrayCmdForceInMsg holds (" + std::to_string(kMaxThrusters) + ")");
+  }
+  if (!c.thrusterForces.empty() && c.thrusterForces.size() != c.dynamics.thrusters.size()) {
+    throw std::invalid_argument("thrusterForces must be empty or have one entry per thruster (" +
+                                std::to_string(c.dynamics.thrusters.size()) + "), got " +
+                                std::to_string(c.thrusterForces.size()));
+  }
+  for (std::size_t j = 0; j < c.thrusterForces.size(); ++j) {
+    if (!std::isfinite(c.thrusterForces[j]) || c.thrusterForces[j] < 0.0) {
+      throw std::invalid_argument("thrusterForces[" + std::to_string(j) +
+                                  "] must be finite and >= 0 N, got " +
+                                  formatDouble(c.thrusterForces[j]));
+    }
+  }
+}
+
+// ---- Reset and UpdateState ---------------------------------------------------------------------
+
 void SpacecraftHubDynamics::Reset(uint64_t CurrentSimNanos) {
-  const std::string who = displayName() + " config: ";
   const Config& c = config;
+  HubState x;
   try {
     model_.emplace(c.dynamics);
-    HubState x;
     x.r_BN_N = c.r_BN_NInit;
     x.v_BN_N = c.v_BN_NInit;
     x.sigma_BN = c.sigma_BNInit;
     x.omega_BN_B = c.omega_BN_BInit;
     validateState(x);
-    requireFinite("sigma_PM", c.sigma_PM);
-    requireFinite("r_PM_M", c.r_PM_M);
-    if (!std::isfinite(c.thrust) || c.thrust < 0.0) {
-      throw std::invalid_argument("thrust must be finite and >= 0 N, got " +
-                                  formatDouble(c.thrust));
-    }
-    if (c.couplingMode != CouplingMode::kExact && c.couplingMode != CouplingMode::kSampled) {
-      throw std::invalid_argument("couplingMode must be kExact or kSampled, got " +
-                                  std::to_string(static_cast<int>(c.couplingMode)));
-    }
-    if (gimbalMotionProfileInMsg.isLinked() && !c.gimbalTable) {
-      throw std::invalid_argument(
-          "gimbalTable must be set (the profiler's LookupTable) when gimbalMotionProfileInMsg is "
-          "connected");
-    }
-    gimbalTableFingerprint_ = c.gimbalTable ? tableFingerprint(*c.gimbalTable) : 0;
-    if (c.dynamics.furtherBodies.size() != bodies_.size()) {
-      throw std::invalid_argument(
-          "dynamics.furtherBodies has " + std::to_string(c.dynamics.furtherBodies.size()) +
-          " entries but " + std::to_string(bodies_.size()) +
-          " bodies were added: add further bodies with addPrescribedBody (it creates their ports)");
-    }
-    if (thrArrayCmdForceInMsg.isLinked() &&
-        c.dynamics.thrusters.size() > static_cast<std::size_t>(kMaxThrusters)) {
-      throw std::invalid_argument("dynamics.thrusters has " +
-                                  std::to_string(c.dynamics.thrusters.size()) +
-                                  " entries, more than thrArrayCmdForceInMsg holds (" +
-                                  std::to_string(kMaxThrusters) + ")");
-    }
-    if (!c.thrusterForces.empty() && c.thrusterForces.size() != c.dynamics.thrusters.size()) {
-      throw std::invalid_argument("thrusterForces must be empty or have one entry per thruster (" +
-                                  std::to_string(c.dynamics.thrusters.size()) + "), got " +
-                                  std::to_string(c.thrusterForces.size()));
-    }
-    for (std::size_t j = 0; j < c.thrusterForces.size(); ++j) {
-      if (!std::isfinite(c.thrusterForces[j]) || c.thrusterForces[j] < 0.0) {
-        throw std::invalid_argument("thrusterForces[" + std::to_string(j) +
-                                    "] must be finite and >= 0 N, got " +
-                                    formatDouble(c.thrusterForces[j]));
-      }
-    }
-    state_ = State{};
-    x.actuatorWork.assign(model_->numBodies(), 0.0);
-    state_.hub = x;
+    requireConfig(c);
   } catch (const std::invalid_argument& e) {
     model_.reset();
     state_ = State{};
-    throw std::invalid_argument(who + e.what());
+    throw std::invalid_argument(displayName() + " config: " + e.what());
   }
+  tableFingerprints_.assign(c.gimbalTables.size(), 0);
+  for (std::size_t i = 0; i < c.gimbalTables.size(); ++i) {
+    if (c.gimbalTables[i]) tableFingerprints_[i] = tableFingerprint(*c.gimbalTables[i]);
+  }
+  state_ = State{};
+  x.actuatorWork.assign(model_->numBodies(), 0.0);
+  state_.hub = x;
   configUsed_ = c;
   state_.lastUpdateTime = CurrentSimNanos;
-  state_.furtherSources.resize(bodies_.size());
+  state_.origin = CurrentSimNanos;
+  state_.bodies.resize(ports_.size());
+  listSources();  // state_.bodies stay where they are until the next Reset
   jumpLog_.clear();
   workspace_.end.t = std::nan("");
+  lastMotion_ = nullptr;
   readInputs(CurrentSimNanos);
   state_.energyReference = std::nan("");  // set by the outputs at Reset: the residual is then 0
   // The initial state goes with the motion just before t0: a jump at t0 is applied (kExact).
-  listSources();  // state_.source and furtherSources stay where they are until the next Reset
   const StageMotion* prior = nullptr;
   if (c.couplingMode == CouplingMode::kExact) {
-    const double t0 = state_.source.local(CurrentSimNanos);
-    priorMotion_.p.resize(sourceList_.size());
-    for (std::size_t i = 0; i < sourceList_.size(); ++i) {
-      sourceList_[i]->atInto(t0, Limit::kLeft, priorMotion_.p[i]);
-      requireValidState(priorMotion_.p[i], (displayName() + " prescribed state").c_str(),
-                        nano2sec(CurrentSimNanos));
-    }
-    model_->kinematics(priorMotion_.p.data(), priorMotion_.k);
+    evaluateSources(CurrentSimNanos, Limit::kLeft, priorMotion_);
     prior = &priorMotion_;
   }
   writeOutputs(CurrentSimNanos, prior, false);
@@ -388,18 +394,67 @@ void SpacecraftHubDynamics::Reset(uint64_t CurrentSimNanos) {
 
 void SpacecraftHubDynamics::listSources() {
   sourceList_.clear();
-  sourceList_.push_back(&state_.source);
-  for (const ModulePrescribedSource& s : state_.furtherSources) sourceList_.push_back(&s);
+  for (const BodySource& b : state_.bodies) sourceList_.push_back(&b.source);
 }
 
 void SpacecraftHubDynamics::moveJumps(uint64_t origin) {
   for (VelocityJumpEvent& e : workspace_.jumps) {
     const double ns = std::nearbyint(e.t * 1e9);
-    e.time_ns = ns <= 0.0 ? origin - static_cast<uint64_t>(-ns) : origin + static_cast<uint64_t>(ns);
+    e.time_ns =
+        ns <= 0.0 ? origin - static_cast<uint64_t>(-ns) : origin + static_cast<uint64_t>(ns);
     e.t = nano2sec(e.time_ns);
     jumpLog_.push_back(std::move(e));
   }
   workspace_.jumps.clear();
+}
+
+IntegrationOptions SpacecraftHubDynamics::stepOptions(uint64_t last, uint64_t t) {
+  IntegrationOptions options;
+  options.mode = configUsed_.couplingMode;
+  bool sampled = false;  // a body with a sampled rotation and no profile
+  for (std::size_t i = 0; i < state_.bodies.size(); ++i) {
+    const BodySource& b = state_.bodies[i];
+    const PrescribedBodyPorts& p = *ports_[i];
+    if (b.source.isProfile() && t > b.source.validUntil()) {
+      throw std::runtime_error(displayName() + ": the prescribed rotation profile of body " +
+                               std::to_string(i) + " read at " + formatNanos(last) +
+                               " s is valid until " + formatNanos(b.source.validUntil()) +
+                               " s, short of this update at " + formatNanos(t) +
+                               " s (raise the profiler's profileHorizon)");
+    }
+    sampled = sampled || b.sampled;
+    if (!b.fromProfile || state_.midStepProfileWarned) continue;
+    const bool written = b.fromGimbal ? p.gimbalMotionProfileInMsg.isWritten()
+                                      : p.prescribedRotationProfileInMsg.isWritten();
+    const uint64_t writtenAt = !written       ? 0
+                               : b.fromGimbal ? p.gimbalMotionProfileInMsg.timeWritten()
+                                              : p.prescribedRotationProfileInMsg.timeWritten();
+    if (written && writtenAt > last && writtenAt < t) {
+      state_.midStepProfileWarned = true;
+      warn((b.fromGimbal ? p.gimbalMotionProfileInMsg.portName()
+                         : p.prescribedRotationProfileInMsg.portName()) +
+           " was rewritten at t = " + formatNanos(writtenAt) + " s, inside the dynamics step [" +
+           formatNanos(last) + ", " + formatNanos(t) +
+           "] s, which integrates the profile read at its start: a command arriving then is "
+           "seen one step late. Make the profiler's period a multiple of the dynamics step.");
+    }
+  }
+  if (options.mode == CouplingMode::kExact && sampled) {
+    // A sampled rotation has no exact motion: hold its accelerations and integrate sigma_PM
+    // (kSampled) rather than freeze an attitude that has a rate.
+    options.mode = CouplingMode::kSampled;
+    if (state_.sampledFallbackSteps == 0) {
+      warn(
+          "couplingMode kExact, but a body's prescribedRotationInMsg is written without a "
+          "rotation profile at t = " +
+          formatNanos(last) +
+          " s: integrating the sampled rotations as kSampled (accelerations held, sigma_PM "
+          "integrated); momentum is then conserved only to the sampling error. Connect the "
+          "profiler's prescribedRotationProfileOutMsg for exact coupling.");
+    }
+    ++state_.sampledFallbackSteps;
+  }
+  return options;
 }
 
 void SpacecraftHubDynamics::UpdateState(uint64_t CurrentSimNanos) {
@@ -417,63 +472,11 @@ void SpacecraftHubDynamics::UpdateState(uint64_t CurrentSimNanos) {
                              " ns, before the previous update at " + std::to_string(last) + " ns");
   }
   if (CurrentSimNanos > last) {
-    const ModulePrescribedSource& src = state_.source;
-    for (std::size_t i = 0; i <= state_.furtherSources.size(); ++i) {
-      const ModulePrescribedSource& s = i == 0 ? src : state_.furtherSources[i - 1];
-      if (s.isProfile() && CurrentSimNanos > s.validUntil()) {
-        throw std::runtime_error(displayName() + ": the prescribed rotation profile" +
-                                 (i == 0 ? std::string() : " of body " + std::to_string(i)) +
-                                 " read at " + formatNanos(last) + " s is valid until " +
-                                 formatNanos(s.validUntil()) + " s, short of this update at " +
-                                 formatNanos(CurrentSimNanos) +
-                                 " s (raise the profiler's profileHorizon)");
-      }
-    }
-    // The profile in use: the gimbal motion profile (it takes precedence) or the segments.
-    const bool gimbalProfile = src.plan() != nullptr;
-    const bool profileWritten = gimbalProfile ? gimbalMotionProfileInMsg.isWritten()
-                                              : prescribedRotationProfileInMsg.isWritten();
-    const uint64_t profileTime = !profileWritten ? 0
-                                 : gimbalProfile ? gimbalMotionProfileInMsg.timeWritten()
-                                                 : prescribedRotationProfileInMsg.timeWritten();
-    if (src.isProfile() && !state_.midStepProfileWarned && profileWritten && profileTime > last &&
-        profileTime < CurrentSimNanos) {
-      state_.midStepProfileWarned = true;
-      warn(std::string(gimbalProfile ? "gimbalMotionProfileInMsg"
-                                     : "prescribedRotationProfileInMsg") +
-           " was rewritten at t = " + formatNanos(profileTime) + " s, inside the dynamics step [" +
-           formatNanos(last) + ", " + formatNanos(CurrentSimNanos) +
-           "] s, which integrates the profile read at its start: a command arriving then is "
-           "seen one step late. Make the profiler's period a multiple of the dynamics step.");
-    }
-    IntegrationOptions options;
-    options.mode = configUsed_.couplingMode;
-    bool furtherSampled = false;  // a further body with a sampled rotation and no profile
-    for (std::size_t i = 0; i < state_.furtherSources.size(); ++i) {
-      furtherSampled = furtherSampled || (!state_.furtherSources[i].isProfile() &&
-                                          bodies_[i]->prescribedRotationInMsg.isWritten());
-    }
-    if (options.mode == CouplingMode::kExact &&
-        ((!src.isProfile() && prescribedRotationInMsg.isWritten()) || furtherSampled)) {
-      // A sampled rotation has no exact motion: hold its accelerations and integrate sigma_PM
-      // (kSampled) rather than freeze an attitude that has a rate.
-      options.mode = CouplingMode::kSampled;
-      if (state_.sampledFallbackSteps == 0) {
-        warn("couplingMode kExact, but prescribedRotationProfileInMsg " +
-             std::string(prescribedRotationProfileInMsg.isLinked() ? "has not been written"
-                                                                   : "is not connected") +
-             " at t = " + formatNanos(last) +
-             " s: integrating the sampled prescribedRotationInMsg as kSampled (accelerations "
-             "held, sigma_PM integrated); momentum is then conserved only to the sampling "
-             "error. Connect the profiler's prescribedRotationProfileOutMsg for exact "
-             "coupling.");
-      }
-      ++state_.sampledFallbackSteps;
-    }
+    const IntegrationOptions options = stepOptions(last, CurrentSimNanos);
     // The outputs written at t_prev evaluated the accelerations and powers the first stage needs.
-    hubStep(*model_, state_.hub, src.local(last), src.local(CurrentSimNanos), sourceList_,
-            state_.inputs, options, state_.stats, workspace_, &state_.outputs);
-    takeJumps(src.origin());
+    hubStep(*model_, state_.hub, local(last), local(CurrentSimNanos), sourceList_, state_.inputs,
+            options, state_.stats, workspace_, &state_.outputs);
+    takeJumps(state_.origin);
     if (options.mode != CouplingMode::kExact) workspace_.end.t = std::nan("");
   }
   // The motion the state goes with at t (kExact): what the step ended with, or at an update
@@ -490,89 +493,120 @@ void SpacecraftHubDynamics::UpdateState(uint64_t CurrentSimNanos) {
   writeOutputs(CurrentSimNanos, prior, exactEnd && !rebuilt);
 }
 
+// ---- inputs ----------------------------------------------------------------------------------
+
 bool SpacecraftHubDynamics::readInputs(uint64_t t) {
-  bool rebuilt = true;
-  const Config& c = configUsed_;
-  // With further bodies every source is rebuilt here, all with local time origin t.
-  if (!bodies_.empty()) state_.sourceFromProfile = false;
-  PrescribedTranslationMsgPayload translation;
-  if (prescribedTranslationInMsg.isWritten()) {
-    translation = prescribedTranslationInMsg();
-  } else {
-    store(c.r_PM_M, translation.r_PM_M);
-  }
-  const bool exact = c.couplingMode == CouplingMode::kExact;
+  // A body whose messages changed is rebuilt with local time origin t; then every other body's
+  // source is re-timed to that origin (one clock for the integrator).
+  bool rebuilt = false;
+  const bool first = !state_.isReset;
   try {
-    if (exact && gimbalMotionProfileInMsg.isWritten()) {
-      // Both motors' descriptions: rebuilt at every write (the plan covers its window only).
-      const uint64_t gimbalWrites = gimbalMotionProfileInMsg.header().writeCount;
-      const uint64_t translationWrites = prescribedTranslationInMsg.isWritten()
-                                             ? prescribedTranslationInMsg.header().writeCount
-                                             : 0;
-      if (!state_.sourceFromProfile || gimbalWrites != state_.sourceGimbalWrites ||
-          translationWrites != state_.sourceTranslationWrites) {
-        state_.source = ModulePrescribedSource::fromGimbalProfile(
-            gimbalMotionProfileInMsg(), translation, t, c.gimbalTable, gimbalTableFingerprint_);
-      } else {
-        rebuilt = false;
-      }
-      state_.sourceFromProfile = true;
-      state_.sourceGimbalWrites = gimbalWrites;
-      state_.sourceProfileWrites = 0;
-      state_.sourceTranslationWrites = translationWrites;
-    } else if (exact && prescribedRotationProfileInMsg.isWritten()) {
-      // The profile changes only when the profiler writes it: rebuild the source then.
-      const uint64_t profileWrites = prescribedRotationProfileInMsg.header().writeCount;
-      const uint64_t translationWrites = prescribedTranslationInMsg.isWritten()
-                                             ? prescribedTranslationInMsg.header().writeCount
-                                             : 0;
-      if (!state_.sourceFromProfile || state_.source.plan() != nullptr ||
-          profileWrites != state_.sourceProfileWrites ||
-          translationWrites != state_.sourceTranslationWrites) {
-        const PrescribedRotationProfileMsgPayload& profile = prescribedRotationProfileInMsg();
-        // A rewrite with the same segments (a step spans many profiler updates) and the same
-        // fixed translation describes the same motion: only the window moves.
-        // (sourceProfile_ was validated: an equal numSegments is in range.)
-        const bool sameMotion =
-            state_.sourceFromProfile && profile.numSegments == sourceProfile_.numSegments &&
-            std::memcmp(profile.segments, sourceProfile_.segments,
-                        static_cast<std::size_t>(profile.numSegments) *
-                            sizeof(PrescribedRotationSegmentPayload)) == 0 &&
-            std::memcmp(&translation, &sourceTranslation_, sizeof(translation)) == 0 &&
-            vec(translation.rPrime_PM_M).isZero(0.0) &&
-            vec(translation.rPrimePrime_PM_M).isZero(0.0);
-        if (sameMotion) {
-          validatePrescribedProfile(profile, "prescribedRotationProfileInMsg");
-          state_.source.setWindow(profile.validFrom, profile.validUntil);
-          rebuilt = false;
-        } else {
-          state_.source = ModulePrescribedSource::fromProfile(profile, translation, t);
-          sourceProfile_ = profile;
-          sourceTranslation_ = translation;
-        }
-        state_.sourceFromProfile = true;
-        state_.sourceProfileWrites = profileWrites;
-        state_.sourceTranslationWrites = translationWrites;
-      } else {
-        rebuilt = false;
-      }
-    } else {
-      state_.sourceFromProfile = false;
-      PrescribedRotationMsgPayload rotation;
-      if (prescribedRotationInMsg.isWritten()) {
-        rotation = prescribedRotationInMsg();
-      } else {
-        store(c.sigma_PM, rotation.sigma_PM);
-      }
-      state_.source = ModulePrescribedSource::held(rotation, translation, t, exact);
-    }
+    for (std::size_t i = 0; i < state_.bodies.size(); ++i)
+      rebuilt = readBody(i, t, first) || rebuilt;
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(displayName() + " input at " + formatNanos(t) + " s: " + e.what());
   }
-  for (std::size_t i = 1; i <= bodies_.size(); ++i) {
-    state_.furtherSources[i - 1] = readBodySource(i, t, t);
+  // With several bodies every source is re-timed to origin t at every update, so that an
+  // instant at t (a step's start, switch or end) is exactly local time 0 in each, and the outputs
+  // at t take its right limit; one body keeps its origin until it is rebuilt.
+  const bool retime = rebuilt || (state_.bodies.size() > 1 && t != state_.origin);
+  if (retime) {
+    state_.origin = t;
+    for (BodySource& b : state_.bodies) b.source.rebase(t);
   }
-  if (!bodies_.empty()) rebuilt = true;
+  readLoads(t);
+  return retime;
+}
+
+namespace {
+// The port's name in front of a message's complaint.
+[[noreturn]] void rethrowFor(const std::string& port, const std::invalid_argument& e) {
+  throw std::invalid_argument(port + ": " + e.what());
+}
+}  // namespace
+
+bool SpacecraftHubDynamics::readBody(std::size_t i, uint64_t t, bool force) {
+  BodySource& b = state_.bodies[i];
+  const PrescribedBodyPorts& p = *ports_[i];
+  const bool exact = configUsed_.couplingMode == CouplingMode::kExact;
+  const bool translated = p.prescribedTranslationInMsg.isWritten();
+  const uint64_t translationWrites =
+      translated ? p.prescribedTranslationInMsg.header().writeCount : 0;
+  const bool sameTranslation = !force && translationWrites == b.translationWrites;
+  b.translationWrites = translationWrites;
+  static const PrescribedTranslationMsgPayload kAtMount{};
+  const PrescribedTranslationMsgPayload& translation =
+      translated ? p.prescribedTranslationInMsg() : kAtMount;
+  if (exact && p.gimbalMotionProfileInMsg.isWritten()) {
+    // Both motors' descriptions: rebuilt at every write (the plan covers its window only).
+    const uint64_t writes = p.gimbalMotionProfileInMsg.header().writeCount;
+    if (b.fromGimbal && writes == b.profileWrites && sameTranslation) return false;
+    try {
+      b.source = ModulePrescribedSource::fromGimbalProfile(
+          p.gimbalMotionProfileInMsg(), translation, t, configUsed_.gimbalTables[i],
+          tableFingerprints_[i]);
+    } catch (const std::invalid_argument& e) {
+      rethrowFor(p.gimbalMotionProfileInMsg.portName(), e);
+    }
+    b.fromProfile = b.fromGimbal = true;
+    b.sampled = false;
+    b.profileWrites = writes;
+    return true;
+  }
+  if (exact && p.prescribedRotationProfileInMsg.isWritten()) {
+    const uint64_t writes = p.prescribedRotationProfileInMsg.header().writeCount;
+    if (b.fromProfile && !b.fromGimbal && writes == b.profileWrites && sameTranslation) {
+      return false;
+    }
+    const PrescribedRotationProfileMsgPayload& profile = p.prescribedRotationProfileInMsg();
+    // A rewrite with the same segments (a step spans many profiler updates) and the same fixed
+    // translation describes the same motion: only the window moves. (b.profile was validated:
+    // an equal numSegments is in range.)
+    const bool sameMotion =
+        b.fromProfile && !b.fromGimbal && profile.numSegments == b.profile.numSegments &&
+        std::memcmp(profile.segments, b.profile.segments,
+                    static_cast<std::size_t>(profile.numSegments) *
+                        sizeof(PrescribedRotationSegmentPayload)) == 0 &&
+        std::memcmp(&translation, &b.translation, sizeof(translation)) == 0 &&
+        vec(translation.rPrime_PM_M).isZero(0.0) && vec(translation.rPrimePrime_PM_M).isZero(0.0);
+    b.profileWrites = writes;
+    if (sameMotion) {
+      validatePrescribedProfile(profile, p.prescribedRotationProfileInMsg.portName().c_str());
+      b.source.setWindow(profile.validFrom, profile.validUntil);
+      return false;
+    }
+    try {
+      b.source = ModulePrescribedSource::fromProfile(profile, translation, t);
+    } catch (const std::invalid_argument& e) {
+      rethrowFor(p.prescribedRotationProfileInMsg.portName(), e);
+    }
+    b.fromProfile = true;
+    b.fromGimbal = b.sampled = false;
+    b.profile = profile;
+    b.translation = translation;
+    return true;
+  }
+  // A held rotation: the sampled message, or the mount's attitude when none is written.
+  const bool rotated = p.prescribedRotationInMsg.isWritten();
+  const uint64_t rotationWrites = rotated ? p.prescribedRotationInMsg.header().writeCount : 0;
+  if (!force && !b.fromProfile && rotationWrites == b.rotationWrites && sameTranslation) {
+    return false;
+  }
+  static const PrescribedRotationMsgPayload kAtRest{};
+  try {
+    b.source = ModulePrescribedSource::held(rotated ? p.prescribedRotationInMsg() : kAtRest,
+                                            translation, t, exact);
+  } catch (const std::invalid_argument& e) {
+    rethrowFor(p.prescribedRotationInMsg.portName(), e);
+  }
+  b.fromProfile = b.fromGimbal = false;
+  b.sampled = rotated;
+  b.rotationWrites = rotationWrites;
+  return true;
+}
+
+void SpacecraftHubDynamics::readLoads(uint64_t t) {
+  const Config& c = configUsed_;
   HubInputs& in = state_.inputs;
   in.force_N.setZero();
   in.force_B.setZero();
@@ -587,7 +621,6 @@ bool SpacecraftHubDynamics::readInputs(uint64_t t) {
                                   " s holds a non-finite force or torque");
     }
   }
-  in.thrust = c.thrust;
   if (thrArrayCmdForceInMsg.isWritten() && !c.dynamics.thrusters.empty()) {
     const THRArrayCmdForceMsgPayload& cmd = thrArrayCmdForceInMsg();
     in.thrusterForces.assign(cmd.thrForce, cmd.thrForce + c.dynamics.thrusters.size());
@@ -599,47 +632,58 @@ bool SpacecraftHubDynamics::readInputs(uint64_t t) {
                                     formatDouble(in.thrusterForces[j]));
       }
     }
-  } else {
+  } else if (in.thrusterForces.size() != c.thrusterForces.size()) {
     in.thrusterForces = c.thrusterForces;
   }
-  return rebuilt;
+}
+
+// ---- outputs ---------------------------------------------------------------------------------
+
+double SpacecraftHubDynamics::local(uint64_t t) const {
+  const uint64_t o = state_.origin;
+  return t >= o ? nano2sec(t - o) : -nano2sec(o - t);
+}
+
+void SpacecraftHubDynamics::evaluateSources(uint64_t t, Limit side, StageMotion& m) const {
+  const std::size_t n = state_.bodies.size();
+  const double t_s = local(t);
+  m.p.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    state_.bodies[i].source.atInto(t_s, side, m.p[i]);
+    if (!isFinite(m.p[i])) {
+      requireFiniteState(m.p[i], (displayName() + " prescribed state").c_str(), nano2sec(t));
+    }
+    requireValidState(m.p[i], (displayName() + " prescribed state").c_str(), nano2sec(t));
+  }
+  model_->kinematics(m.p.data(), m.k);
+  m.t = t_s;
+  m.side = side;
 }
 
 void SpacecraftHubDynamics::writeOutputs(uint64_t t, const StageMotion* prior, bool sameSources) {
-  const double t_s = state_.source.local(t);
-  const std::size_t n = 1 + state_.furtherSources.size();
-  auto sourceOf = [&](std::size_t i) -> const ModulePrescribedSource& {
-    return i == 0 ? state_.source : state_.furtherSources[i - 1];
-  };
-  // The step's end motion is the right limit at t_s (hubStep's contract) of the same sources.
-  const StageMotion& lastStage = workspace_.stateMotion();
-  const bool reuse = sameSources && lastStage.t == t_s && lastStage.p.size() == n;
-  HubOutputs& o = state_.outputs;
-  const StageMotion* motion = &lastStage;
+  const std::size_t n = state_.bodies.size();
+  // The step's end motion is the right limit at t (hubStep's contract) of the same sources.
+  const StageMotion& end = workspace_.stateMotion();
+  const double t_s = local(t);
+  const bool reuse = sameSources && end.t == t_s && end.p.size() == n;
+  const StageMotion* motion = &end;
   if (!reuse) {
-    StageMotion& m = outputMotion_;
-    m.p.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      m.p[i] = sourceOf(i).at(t_s, Limit::kRight);
-      if (!isFinite(m.p[i])) {
-        requireFiniteState(m.p[i], (displayName() + " prescribed state").c_str(), nano2sec(t));
-      }
-      requireValidState(m.p[i], (displayName() + " prescribed state").c_str(), nano2sec(t));
-    }
-    model_->kinematics(m.p.data(), m.k);
-    m.t = t_s;
-    m.side = Limit::kRight;
-    motion = &m;
+    evaluateSources(t, Limit::kRight, outputMotion_);
+    motion = &outputMotion_;
     if (prior != nullptr && prior->p.size() == n) {
-      applyVelocityJump(*model_, *prior, m, 0.0, state_.hub, state_.stats, workspace_,
+      applyVelocityJump(*model_, *prior, outputMotion_, 0.0, state_.hub, state_.stats, workspace_,
                         &workspace_.jumps);
       takeJumps(t);
     }
   }
   lastMotion_ = motion;
-  model_->outputs(state_.hub, motion->p.data(), motion->k, state_.inputs, o);
-  const HubState& x = state_.hub;
+  model_->outputs(state_.hub, motion->p.data(), motion->k, state_.inputs, state_.outputs);
+  writeMessages(t);
+}
 
+void SpacecraftHubDynamics::writeMessages(uint64_t t) {
+  const HubOutputs& o = state_.outputs;
+  const HubState& x = state_.hub;
   SCStatesMsgPayload sc;
   store(x.r_BN_N, sc.r_BN_N);
   store(x.v_BN_N, sc.v_BN_N);
@@ -660,16 +704,6 @@ void SpacecraftHubDynamics::writeOutputs(uint64_t t, const StageMotion* prior, b
   store(o.H_C_N, hd.H_C_N);
   hd.rotKineticEnergy = o.rotKineticEnergy;
   hd.orbKineticEnergy = o.orbKineticEnergy;
-  store(o.sigma_PN, hd.sigma_PN);
-  store(o.omega_PN_P, hd.omega_PN_P);
-  store(o.mountForce_B, hd.mountForce_B);
-  store(o.mountTorque_B, hd.mountTorque_B);
-  store(o.mountTorquePntP_P, hd.mountTorquePntP_P);
-  hd.jointPower = o.jointPower;
-  // The gimbal plan's prescribed states carry the motors' Jacobian columns and rates.
-  hd.motor1Torque = o.jointTorque1;
-  hd.motor2Torque = o.jointTorque2;
-  hd.motorPower = o.jointTorquePower;
   hd.potentialEnergy = o.potentialEnergy;
   hd.actuatorWork = 0.0;
   for (double w : x.actuatorWork) hd.actuatorWork += w;
@@ -687,14 +721,13 @@ void SpacecraftHubDynamics::writeOutputs(uint64_t t, const StageMotion* prior, b
   // HubDynamics::outputs has checked every output and hubStep the state: no NaN leaves.
   scStateOutMsg.write(sc, moduleID, t);
   hubDynamicsOutMsg.write(hd, moduleID, t);
-  writeBodyState(prescribedBodyOutMsg, o.bodies[0], x.actuatorWork[0], t);
-  for (std::size_t i = 1; i < n; ++i) {
-    writeBodyState(bodies_[i - 1]->prescribedBodyOutMsg, o.bodies[i], x.actuatorWork[i], t);
+  for (std::size_t i = 0; i < state_.bodies.size(); ++i) {
+    writeBodyState(i, o.bodies[i], x.actuatorWork[i], t);
   }
 }
 
-void SpacecraftHubDynamics::writeBodyState(Message<PrescribedBodyStateMsgPayload>& msg,
-                                           const BodyOutputs& b, double work, uint64_t t) {
+void SpacecraftHubDynamics::writeBodyState(std::size_t i, const BodyOutputs& b, double work,
+                                           uint64_t t) {
   PrescribedBodyStateMsgPayload out;
   store(b.sigma_PN, out.sigma_PN);
   store(b.omega_PN_P, out.omega_PN_P);
@@ -703,11 +736,16 @@ void SpacecraftHubDynamics::writeBodyState(Message<PrescribedBodyStateMsgPayload
   store(b.omegaPrime_PM_P, out.omegaPrime_PM_P);
   store(b.jointForce_M, out.jointForce_M);
   store(b.jointTorque_M, out.jointTorque_M);
+  store(b.jointTorquePntP_P, out.jointTorquePntP_P);
+  store(b.mountForce_B, out.mountForce_B);
+  store(b.mountTorque_B, out.mountTorque_B);
   out.actuatorTorque = b.actuatorTorque;
   out.actuatorTorque2 = b.actuatorTorque2;
   out.actuatorPower = b.actuatorPower;
+  out.jointTorquePower = b.jointTorquePower;
+  out.jointPower = b.jointPower;
   out.actuatorWork = work;
-  msg.write(out, moduleID, t);
+  ports_[i]->prescribedBodyOutMsg.write(out, moduleID, t);
 }
 
 }  // namespace gimbalkit

@@ -107,6 +107,8 @@ GimbalMotionPlan::GimbalMotionPlan(std::shared_ptr<const LookupTable> table,
     for (int64_t i = range.first; i <= range.last; ++i) {
       const MotionStep s = describedStep(m, i);
       PlannedStep p;
+      p.t0_ns = s.t0;
+      p.tf_ns = s.tf();
       p.t0 = local(s.t0);
       p.tf = local(s.tf());
       p.ts = 0.5 * (p.t0 + p.tf);
@@ -125,6 +127,7 @@ GimbalMotionPlan::GimbalMotionPlan(std::shared_ptr<const LookupTable> table,
         for (const NodeCrossing& c :
              stepNodeCrossings(nodes, s.thetaStart, s.thetaEnd, s.duration)) {
           p.crossings.push_back(p.t0 + c.tau);
+          p.crossingTaus.push_back(c.tau);
         }
         const int last =
             std::clamp(p.cellStart + p.direction * static_cast<int>(p.crossings.size()), 0,
@@ -159,6 +162,21 @@ GimbalMotionPlan::GimbalMotionPlan(std::shared_ptr<const LookupTable> table,
           cells_.push_back(tableCell(tab, a, b));
         }
       }
+    }
+  }
+}
+
+void GimbalMotionPlan::rebase(uint64_t origin) {
+  origin_ = origin;
+  for (MotorPlan& mp : motors_) {
+    for (PlannedStep& p : mp.steps) {
+      p.t0 = local(p.t0_ns);
+      p.tf = local(p.tf_ns);
+      p.ts = 0.5 * (p.t0 + p.tf);
+      p.segment.t0 = p.t0;
+      p.segment.tf = p.tf;
+      for (std::size_t j = 0; j < p.crossings.size(); ++j)
+        p.crossings[j] = p.t0 + p.crossingTaus[j];
     }
   }
 }

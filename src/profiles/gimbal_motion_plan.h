@@ -34,6 +34,8 @@ namespace gimbalkit {
 
 //! One motor step of the plan in local time.
 struct PlannedStep {
+  uint64_t t0_ns{0};       //!< [ns] start
+  uint64_t tf_ns{0};       //!< [ns] end
   double t0{0.0};          //!< [s] local start
   double tf{0.0};          //!< [s] local end
   double ts{0.0};          //!< [s] 0.5 (t0 + tf), the switch bangBangAt compares with
@@ -42,6 +44,7 @@ struct PlannedStep {
   int direction{0};        //!< +1 / -1
   int cellStart{0};        //!< the motor's cell index entered at the start (table kinematics)
   std::vector<double> crossings{};  //!< [s] local instants of the node crossings, ascending
+  std::vector<double> crossingTaus{};  //!< [s] the same, since the step's start
   RotationSegment segment{};        //!< step-geodesic kinematics: the step's geodesic (local)
   Vec4 beta_P0M{1.0, 0.0, 0.0, 0.0};
 };
@@ -58,6 +61,9 @@ class GimbalMotionPlan {
 
   //! [s] the instant t [ns] in local time (signed).
   double local(uint64_t t) const;
+  //! The same plan with local time 0 at origin [ns]: every instant converted again from its
+  //! integer ns, as a plan built with that origin has them.
+  void rebase(uint64_t origin);
   //! State at local time t [s]; limit picks the side at a breakpoint.
   GimbalMotionState at(double t, Limit limit) const;
   //! Appends every breakpoint strictly inside (t0, t1), ascending, once each.

@@ -109,7 +109,9 @@ namespace {
 // field, the value and the allowed range).
 void checkBody(const char* setter, const gimbalkit::PrescribedBodyConfig& body) {
   gimbalkit::HubDynamicsConfig cfg;
-  cfg.prescribed = body;
+  gimbalkit::PrescribedBodyConfig onHub = body;
+  onHub.parent = gimbalkit::kHub;
+  cfg.bodies = {onHub};
   try {
     gimbalkit::validateConfig(cfg);
   } catch (const std::invalid_argument& e) {

@@ -188,14 +188,11 @@ class GimbalkitTree:
         c.dynamics.hub.mHub = HUB["mHub"]
         c.dynamics.hub.IHubPntBc_B = np.array(HUB["IHubPntBc_B"])
         c.dynamics.hub.r_BcB_B = HUB["r_BcB_B"]
-        c.dynamics.prescribed = body_config(bodies[0])
         c.couplingMode = gk.CouplingMode.kSampled
         c.r_BN_NInit, c.v_BN_NInit = HUB["r_BN_N"], HUB["v_BN_N"]
         c.sigma_BNInit, c.omega_BN_BInit = HUB["sigma_BN"], HUB["omega_BN_B"]
         hub.config = c
-        ports = [hub]
-        for b in bodies[1:]:
-            ports.append(hub.body(hub.addPrescribedBody(body_config(b))))
+        ports = [hub.body(hub.addPrescribedBody(body_config(b))) for b in bodies]
         self.rot_msgs, self.trans_msgs = [], []
         for p in ports:
             rot, trans = gk.PrescribedRotationMsg(), gk.PrescribedTranslationMsg()

@@ -16,16 +16,31 @@ kTolDeltaV = 1e-6  # relative, accumulated DV of a constant force
 kTolFreeFallRel = 1e-3  # relative, position under constant acceleration vs 1/2 a t^2
 
 
-def spacecraft_config():
+def platform_body(inertia=(6.0, 5.0, 3.0)):
+    b = gk.PrescribedBodyConfig()
+    b.mass = 50.0
+    b.IPntPc_P = np.diag(inertia)
+    b.r_PcP_P = [0.05, 0.02, 0.4]
+    b.r_MB_B = [0.3, -0.2, 1.1]
+    b.sigma_MB = [0.1, 0.2, -0.15]
+    return b
+
+
+def thruster(direction=(0.0, 0.0, 1.0)):
+    t = gk.ThrusterConfig()
+    t.body = 0
+    t.thrLoc_P = [0.0, 0.0, 0.5]
+    t.thrDir_P = list(direction)
+    return t
+
+
+def spacecraft_config(body=None):
+    """The hub and the platform (the list of one body)."""
     cfg = gk.HubDynamicsConfig()
     cfg.hub.mHub = 800.0
     cfg.hub.IHubPntBc_B = [[900.0, 0.0, 0.0], [0.0, 800.0, 0.0], [0.0, 0.0, 600.0]]
     cfg.hub.r_BcB_B = [0.1, -0.05, 0.2]
-    cfg.prescribed.mass = 50.0
-    cfg.prescribed.IPntPc_P = np.diag([6.0, 5.0, 3.0])
-    cfg.prescribed.r_PcP_P = [0.05, 0.02, 0.4]
-    cfg.prescribed.r_MB_B = [0.3, -0.2, 1.1]
-    cfg.prescribed.sigma_MB = [0.1, 0.2, -0.15]
+    cfg.bodies = [body or platform_body()]
     return cfg
 
 
@@ -57,13 +72,18 @@ def test_config_numpy_and_validation_errors():
     cfg.hub.mHub = -1.0
     with pytest.raises(ValueError, match=r"hub\.mHub must be finite and > 0 kg, got -1"):
         gk.HubPropagator(cfg)
-    cfg = spacecraft_config()
-    cfg.prescribed.IPntPc_P = np.diag([1.0, 1.0, 3.0])
-    with pytest.raises(ValueError, match="not physically possible"):
+    cfg = spacecraft_config(platform_body(inertia=(1.0, 1.0, 3.0)))
+    with pytest.raises(ValueError, match=r"bodies\[0\]\.IPntPc_P.*not physically possible"):
         gk.HubDynamics(cfg)
     cfg = spacecraft_config()
-    cfg.thruster.thrDir_P = [0.0, 0.0, 0.0]
-    with pytest.raises(ValueError, match="thrDir_P"):
+    cfg.thrusters = [thruster(direction=(0.0, 0.0, 0.0))]
+    with pytest.raises(ValueError, match=r"thrusters\[0\]\.thrDir_P"):
+        gk.validateConfig(cfg)
+    cfg.bodies = cfg.bodies + [platform_body()]
+    b = cfg.bodies
+    b[1].parent = 1  # itself: not an earlier body
+    cfg.bodies = b
+    with pytest.raises(ValueError, match=r"bodies\[1\]\.parent must be kHub"):
         gk.validateConfig(cfg)
 
 
@@ -75,8 +95,8 @@ def test_propagator_with_segment_source_numpy_out():
     prop.propagate(3.2, 0.01, src)
     assert prop.time == pytest.approx(3.2)
     out1 = prop.outputs(src)
-    for name in ("P_N", "H_N", "H_C_N", "sigma_PN", "omega_PN_P", "mountForce_B"):
-        value = getattr(out1, name)
+    for value in (out1.P_N, out1.H_N, out1.H_C_N, out1.bodies[0].sigma_PN,
+                  out1.bodies[0].omega_PN_P, out1.bodies[0].mountForce_B):
         assert isinstance(value, np.ndarray) and value.shape == (3,) and np.all(np.isfinite(value))
     np.testing.assert_allclose(out1.P_N, out0.P_N, rtol=kTolConservationP)
     np.testing.assert_allclose(out1.H_C_N, out0.H_C_N, rtol=kTolConservationH)
@@ -160,7 +180,10 @@ def test_module_in_simulation_with_recorders_and_ports():
     sim.CreateNewProcess("dyn").addTask(sim.CreateNewTask("dynamics", 10_000_000))
     hub = gk.SpacecraftHubDynamics()
     hub.ModelTag = "scObject"
-    hub.config.dynamics = spacecraft_config()
+    d = spacecraft_config()
+    bodies, d.bodies = d.bodies, []
+    hub.config.dynamics = d
+    assert hub.addPrescribedBody(bodies[0]) == 0  # unconnected: held at its mount
     hub.config.r_BN_NInit = [7.0e6, 0.0, 0.0]
     hub.config.v_BN_NInit = [0.0, 7.5e3, 0.0]
     hub.config.dynamics.mu = 3.986004418e14
@@ -183,7 +206,10 @@ def test_module_in_simulation_with_recorders_and_ports():
     m = hub.model.systemMass()
     np.testing.assert_allclose(rec.TotalAccumDVBdy[-1], [1.0 / m, 0, 0], rtol=kTolDeltaV, atol=kTolConservationP)
     assert rec.r_BN_N[-1][1] == pytest.approx(7.5e3, rel=kTolFreeFallRel)
-    hub.config.thrust = 1.0
+    c = hub.config
+    c.thrusterForces = []
+    c.r_BN_NInit = [7.0e6, 1.0, 0.0]
+    hub.config = c
     with pytest.raises(RuntimeError, match="config changed after Reset"):
         sim.ConfigureStopTime(1_100_000_000)
         sim.ExecuteSimulation()

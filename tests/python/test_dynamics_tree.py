@@ -14,16 +14,22 @@ kTolEnergyBalance = 1e-10  # energy balance residual relative to the energies ta
 kTolSame = 1e-13  # the same quantity through two paths
 
 
+def platform_body():
+    b = gk.PrescribedBodyConfig()
+    b.mass = 50.0
+    b.IPntPc_P = np.diag([6.0, 5.0, 3.0])
+    b.r_PcP_P = [0.05, 0.02, 0.4]
+    b.r_MB_B = [0.3, -0.2, 1.1]
+    b.sigma_MB = [0.1, 0.2, -0.15]
+    return b
+
+
 def hub_config():
+    """The hub without bodies."""
     cfg = gk.HubDynamicsConfig()
     cfg.hub.mHub = 800.0
     cfg.hub.IHubPntBc_B = np.diag([900.0, 800.0, 600.0])
     cfg.hub.r_BcB_B = [0.1, -0.05, 0.2]
-    cfg.prescribed.mass = 50.0
-    cfg.prescribed.IPntPc_P = np.diag([6.0, 5.0, 3.0])
-    cfg.prescribed.r_PcP_P = [0.05, 0.02, 0.4]
-    cfg.prescribed.r_MB_B = [0.3, -0.2, 1.1]
-    cfg.prescribed.sigma_MB = [0.1, 0.2, -0.15]
     return cfg
 
 
@@ -40,8 +46,8 @@ def array_body(parent, r_MB_B, sigma_MB):
 
 def tree_config():
     cfg = hub_config()
-    cfg.furtherBodies = [array_body(gk.kHub, [0.0, 1.0, 0.0], [0.1, 0.0, 0.0]),
-                         array_body(1, [0.0, 0.0, 2.0], [0.0, 0.2, 0.1])]
+    cfg.bodies = [platform_body(), array_body(gk.kHub, [0.0, 1.0, 0.0], [0.1, 0.0, 0.0]),
+                  array_body(1, [0.0, 0.0, 2.0], [0.0, 0.2, 0.1])]
     t = gk.ThrusterConfig()
     t.body = 2
     t.thrLoc_P = [0.0, 0.1, 0.5]
@@ -71,14 +77,14 @@ def energy_scale(o0, o1, x):
 
 def test_tree_config_lists_and_errors():
     cfg = tree_config()
-    assert len(cfg.furtherBodies) == 2 and cfg.furtherBodies[1].parent == 1
+    assert len(cfg.bodies) == 3 and cfg.bodies[2].parent == 1
     assert cfg.thrusters[0].body == 2
     gk.validateConfig(cfg)
     bad = tree_config()
-    b = bad.furtherBodies
-    b[0].parent = 1  # itself
-    bad.furtherBodies = b
-    with pytest.raises(ValueError, match=r"furtherBodies\[0\] \(body 1\)\.parent must be kHub"):
+    b = bad.bodies
+    b[1].parent = 1  # itself
+    bad.bodies = b
+    with pytest.raises(ValueError, match=r"bodies\[1\]\.parent must be kHub"):
         gk.validateConfig(bad)
     bad = tree_config()
     t = bad.thrusters
@@ -104,17 +110,16 @@ def test_tree_propagator_outputs_momentum_and_energy():
     assert abs(residual) <= kTolEnergyBalance * energy_scale(o0, o1, x1)
     assert abs(gk.accumulatedWork(x1)) > 1e-3  # the joints did work
     assert sum(x1.actuatorWork) == pytest.approx(gk.accumulatedWork(x1), rel=1e-12)
-    # Per-body outputs are numpy arrays; body 0's equal the single-body names.
+    # Per-body outputs are numpy arrays; every body's mount reaction on its parent.
     b0 = o1.bodies[0]
-    assert b0.jointForce_M.shape == (3,)
-    np.testing.assert_array_equal(b0.sigma_PN, o1.sigma_PN)
+    assert b0.jointForce_M.shape == (3,) and b0.mountForce_B.shape == (3,)
     assert o1.actuatorPower == pytest.approx(sum(b.actuatorPower for b in o1.bodies), rel=1e-12)
     # The single-instant core API with one state per body agrees with the propagator's outputs.
     states = [s.at(prop.time) for s in sources]
     o = prop.model.outputs(x1, states)
     np.testing.assert_allclose(o.H_N, o1.H_N, rtol=kTolSame)
     k = prop.model.kinematics(states)
-    assert len(k.furtherBodies) == 2
+    assert len(k.bodies) == 3
     with pytest.raises(ValueError, match="one prescribed state per body"):
         prop.model.kinematics(states[:2])
     with pytest.raises(ValueError, match="one prescribed motion source per body"):
@@ -157,8 +162,7 @@ def test_module_tree_ports_messages_and_energy_balance():
     hub.ModelTag = "sc"
     hub.config.dynamics = hub_config()
     cfg = tree_config()
-    assert hub.addPrescribedBody(cfg.furtherBodies[0]) == 1
-    assert hub.addPrescribedBody(cfg.furtherBodies[1]) == 2
+    assert [hub.addPrescribedBody(b) for b in cfg.bodies] == [0, 1, 2]
     assert hub.numBodies() == 3
     c = hub.config
     c.dynamics.thrusters = cfg.thrusters
@@ -166,7 +170,7 @@ def test_module_tree_ports_messages_and_energy_balance():
     keep = [gk.PrescribedRotationProfileMsg().write(profile_payload(seconds, [0.0, 0.0, 1.0], 0.3)),
             gk.PrescribedRotationProfileMsg().write(profile_payload(seconds, [1.0, 0.0, 0.0], 0.2)),
             gk.PrescribedRotationProfileMsg().write(profile_payload(seconds, [0.0, 1.0, 0.0], -0.4))]
-    hub.prescribedRotationProfileInMsg.subscribeTo(keep[0])
+    hub.body(0).prescribedRotationProfileInMsg.subscribeTo(keep[0])
     hub.body(1).prescribedRotationProfileInMsg.subscribeTo(keep[1])
     hub.body(2).prescribedRotationProfileInMsg.subscribeTo(keep[2])
     thr = gk.THRArrayCmdForceMsgPayload()
@@ -176,7 +180,7 @@ def test_module_tree_ports_messages_and_energy_balance():
     keep.append(gk.THRArrayCmdForceMsg().write(thr))
     hub.thrArrayCmdForceInMsg.subscribeTo(keep[-1])
     hrec = hub.hubDynamicsOutMsg.recorder()
-    b0rec = hub.prescribedBodyOutMsg.recorder()
+    b0rec = hub.body(0).prescribedBodyOutMsg.recorder()
     b2rec = hub.body(2).prescribedBodyOutMsg.recorder()
     for m in (hub, hrec, b0rec, b2rec):
         sim.AddModelToTask("dynamics", m)
@@ -196,23 +200,26 @@ def test_module_tree_ports_messages_and_energy_balance():
     works = [hub.state.hub.actuatorWork[i] for i in range(3)]
     assert b2rec.actuatorWork[-1] == pytest.approx(works[2], rel=1e-15)
     assert hrec.actuatorWork[-1] == pytest.approx(sum(works), rel=1e-12)
-    np.testing.assert_array_equal(b0rec.sigma_PN[-1], hrec.sigma_PN[-1])
+    np.testing.assert_array_equal(b0rec.sigma_PN[-1], hub.state.outputs.bodies[0].sigma_PN)
 
 
 def test_module_tree_errors():
     hub = gk.SpacecraftHubDynamics()
     hub.ModelTag = "sc"
-    with pytest.raises(IndexError, match=r"body\(0\) has no ports of its own"):
+    with pytest.raises(IndexError, match=r"body\(0\): the bodies are none yet"):
         hub.body(0)
     with pytest.raises(ValueError, match="parent must be kHub"):
-        hub.addPrescribedBody(array_body(3, [0.0, 0.0, 1.0], [0.0, 0.0, 0.0]))
+        hub.addPrescribedBody(array_body(0, [0.0, 0.0, 1.0], [0.0, 0.0, 0.0]))
     c = hub.config
-    c.dynamics.furtherBodies = [array_body(gk.kHub, [0.0, 0.0, 1.0], [0.0, 0.0, 0.0])]
+    c.dynamics.bodies = [array_body(gk.kHub, [0.0, 0.0, 1.0], [0.0, 0.0, 0.0])]
     hub.config = c
-    with pytest.raises(ValueError, match="add further bodies with addPrescribedBody"):
+    with pytest.raises(ValueError, match="add bodies with addPrescribedBody"):
         hub.Reset(0)
     hub = gk.SpacecraftHubDynamics()
+    hub.addPrescribedBody(array_body(gk.kHub, [0.0, 0.0, 1.0], [0.0, 0.0, 0.0]))
     hub.addPrescribedBody(array_body(0, [0.0, 0.0, 1.0], [0.0, 0.0, 0.0]))
+    with pytest.raises(IndexError, match=r"body\(2\): the bodies are 0 to 1"):
+        hub.body(2)
     hub.Reset(0)
     with pytest.raises(RuntimeError, match="addPrescribedBody after Reset"):
         hub.addPrescribedBody(array_body(0, [0.0, 0.0, 1.0], [0.0, 0.0, 0.0]))

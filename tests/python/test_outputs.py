@@ -77,8 +77,8 @@ def test_failed_run_leaves_the_previous_result_and_says_so(tmp_path, capsys):
     # A successful --no-plots run replaces the whole folder: no figures of the old run remain.
     assert main(["run", str(write(tmp_path, SHORT)), "--out", str(out), "--no-plots",
                  "--quiet"]) == 0
-    assert sorted(p.name for p in out.iterdir()) == ["config.resolved.toml", "manifest.json",
-                                                     "states.csv"]
+    assert sorted(p.name for p in out.iterdir()) == ["config.resolved.toml", "events.csv",
+                                                     "manifest.json", "states.csv"]
     assert not [p for p in tmp_path.iterdir() if ".gimbalkit-" in p.name]
 
 
@@ -209,7 +209,15 @@ def test_manifest_describes_the_folder(tmp_path):
     m = json.loads((tmp_path / "out" / "manifest.json").read_text())
     assert m["states.csv"]["rows"] == res.rows == 31
     assert m["config"].endswith("c.toml")
-    assert [p.name for p in res.files] == ["states.csv", "config.resolved.toml", "manifest.json"]
+    assert [p.name for p in res.files] == ["states.csv", "events.csv", "config.resolved.toml",
+                                           "manifest.json"]
+    # Every column's unit and frame, and the (empty) events file.
+    units = m["states.csv"]["units"]
+    assert set(units) == set(res.data) and units["omega_BN_B_1"]["unit"] == "rad/s"
+    assert units["H_N_2"] == {"unit": "kg m^2/s", "frame": "about N's origin, N components"}
+    assert units["motor1_torque_Nm"]["unit"] == "N m"
+    assert m["events.csv"]["rows"] == 0
+    assert (tmp_path / "out" / "events.csv").read_text().startswith("time_s,body,joint1_impulse")
 
 
 def test_flagged_limit_violations_are_warned(tmp_path, capsys):

@@ -1,6 +1,7 @@
-"""Runs of a tree of bodies (issue 13) through run_scenario and the CLI: the shipped example, a
-tree of one against the shorthand, the per-body columns, momentum and the energy balance, and
-the run's own checks on a tree."""
+"""Runs of a tree of bodies (issues 13, 23) through run_scenario and the CLI: the shipped example,
+a tree of one against the shorthand, the per-body columns (every body alike: "<name>_..."),
+several gimbals, table kinematics on any body, momentum and the energy balance, and the run's own
+checks on a tree."""
 from pathlib import Path
 
 import numpy as np
@@ -96,17 +97,21 @@ def test_the_shipped_example_runs_every_body_and_conserves_momentum_and_energy(t
     cfg = load_config(EXAMPLE)
     for b in cfg.bodies:
         for col in (f"{b.name}_sigma_PM_1", f"{b.name}_joint_force_M_3",
-                    f"{b.name}_joint_torque_M_2", f"{b.name}_actuator_torque_Nm",
+                    f"{b.name}_joint_torque_M_2", f"{b.name}_mountForce_B_1",
                     f"{b.name}_actuator_power_W"):
             assert col in d
+    for b in ("array_plus_y", "array_minus_y"):  # the hinge torque and the motor's
+        np.testing.assert_allclose(d[f"{b}_motor_torque_Nm"],
+                                   d[f"{b}_actuator_torque_Nm"] / 50.0, rtol=1e-15)
     # The arrays end at 500 steps of 1.8 deg through 50:1, the mirror one at -18 deg.
     assert d["array_plus_y_theta_deg"][-1] == pytest.approx(18.0, abs=1e-9)
     assert d["array_minus_y_theta_deg"][-1] == pytest.approx(-18.0, abs=1e-9)
     assert np.max(np.abs(d["array_plus_y_actuator_torque_Nm"])) > 0.0
-    # The gimbal on the boom: the contract columns are its, and it ends at the table's (128, 128).
-    assert d["motor1_theta_deg"][-1] == pytest.approx(128.0, abs=1e-9)
-    assert d["motor2_theta_deg"][-1] == pytest.approx(128.0, abs=1e-9)
-    assert np.max(np.abs(d["motor1_torque_Nm"])) > 0.0
+    # The gimbal on the boom: its columns under its name; it ends at the table's (128, 128).
+    assert d["platform_motor1_theta_deg"][-1] == pytest.approx(128.0, abs=1e-9)
+    assert d["platform_motor2_theta_deg"][-1] == pytest.approx(128.0, abs=1e-9)
+    assert np.max(np.abs(d["platform_motor1_torque_Nm"])) > 0.0
+    assert "motor1_theta_deg" not in d  # no body is the shorthand's platform
     # The fixed boom does not move, but carries the platform's load through its joint.
     assert np.max(np.abs(d["boom_omega_PM_P_1"])) == 0.0
     assert np.max(np.abs(d["boom_joint_force_M_3"])) > 0.0
@@ -115,7 +120,8 @@ def test_the_shipped_example_runs_every_body_and_conserves_momentum_and_energy(t
     assert work > 0.0
     assert np.max(np.abs(d["energy_balance_residual_J"])) <= kTolEnergy * work
     files = {p.name for p in r.files}
-    assert {"states.csv", "bodies.png", "motor_torques.png", "manifest.json"} <= files
+    assert {"states.csv", "events.csv", "bodies.png", "motor_torques_platform.png",
+            "fig9a_tip_tilt_platform.png", "momentum_drift.png", "manifest.json"} <= files
 
 
 def test_a_tree_of_one_equals_the_shorthand(tmp_path):
@@ -123,8 +129,8 @@ def test_a_tree_of_one_equals_the_shorthand(tmp_path):
                 "location_P_m = [0.0, 0.1, 0.5]\ndirection_P = [0.0, 0.0, 1.0]\n")
     a = run_scenario(write(tmp_path, HUB + SHORTHAND, "short.toml"), None, plots=False)
     b = run_scenario(write(tmp_path, HUB + PLATFORM + thruster, "tree.toml"), None, plots=False)
-    for name in CSV_COLUMNS + EXTRA_COLUMNS:
-        x, y = a.data[name], b.data[name]
+    for name in CSV_COLUMNS + EXTRA_COLUMNS:  # the tree's platform has them under its name
+        x, y = a.data[name], b.data[name if name in b.data else f"platform_{name}"]
         scale = max(float(np.max(np.abs(x))), 1e-300)
         assert np.max(np.abs(x - y)) <= kTolSame * scale, name
 
@@ -167,30 +173,54 @@ def test_a_free_tree_conserves_momentum(tmp_path):
     assert r.max_drift["P_N"] <= kTolMomentum * p_exchanged
 
 
-@pytest.mark.parametrize("extra, marker, text", [
-    (PLATFORM.replace('"platform"', '"second"'), 'drive = "gimbal"', "second gimbal body"),
-    (ARRAY.format(name="wing", parent="hub", steps=2, start=0.05), "start_time_s", "multiple of"),
-])
-def test_what_a_run_needs_beyond_a_valid_tree_is_a_config_error(tmp_path, extra, marker, text):
-    p = write(tmp_path, PLATFORM + extra)
+def test_a_single_axis_start_off_the_profiler_ticks_is_a_config_error(tmp_path):
+    p = write(tmp_path, PLATFORM + ARRAY.format(name="wing", parent="hub", steps=2, start=0.05))
     lines = p.read_text().splitlines()
-    line = max(n for n, l in enumerate(lines, start=1) if l.startswith(marker))  # the entry's
-    with pytest.raises(ConfigError, match=rf"tree.toml:{line}: .*{text}"):
+    line = max(n for n, l in enumerate(lines, start=1) if l.startswith("start_time_s"))
+    with pytest.raises(ConfigError, match=rf"tree.toml:{line}: .*multiple of"):
         run_scenario(p, tmp_path / "o", plots=False)
     assert not (tmp_path / "o").exists()
 
 
-def test_table_kinematics_needs_the_gimbal_body_first(tmp_path):
-    text = (ARRAY.format(name="wing", parent="hub", steps=2, start=0.0)
-            + PLATFORM.replace('table = "default"', 'table = "default"\nkinematics = "table"'))
-    with pytest.raises(ConfigError, match=r"tree.toml:[0-9]+: .*kinematics = \"table\""):
-        run_scenario(write(tmp_path, text), None, plots=False)
+def test_two_gimbals_each_with_its_own_chain_and_columns(tmp_path):
+    """Any number of gimbal bodies (issue 23): one on the hub with the step geodesic, one on an
+    array with table kinematics and both motors at once; each its own columns and figures."""
+    second = (PLATFORM.replace('"platform"', '"boom_gimbal"').replace('parent = "hub"',
+                                                                       'parent = "wing"')
+              .replace('initial_angles_deg = [10.0, 10.0]',
+                       'initial_angles_deg = [20.0, 30.0]\norder = "simultaneous"')
+              .replace('table = "default"', 'table = "default"\nkinematics = "table"'))
+    text = HUB + PLATFORM + ARRAY.format(name="wing", parent="hub", steps=4, start=0.0) + second
+    r = run_scenario(write(tmp_path, text), tmp_path / "o", plots=True)
+    d = r.data
+    assert [g.name for g in r.gimbals] == ["platform", "boom_gimbal"]
+    assert d["platform_motor1_theta_deg"][-1] == pytest.approx(10.0 + 6 * 0.5, abs=1e-9)
+    assert d["boom_gimbal_motor1_theta_deg"][-1] == pytest.approx(20.0 + 6 * 0.5, abs=1e-9)
+    assert d["boom_gimbal_motor2_theta_deg"][-1] == pytest.approx(30.0 - 4 * 0.5, abs=1e-9)
+    for g in ("platform", "boom_gimbal"):
+        assert np.max(np.abs(d[f"{g}_motor2_torque_Nm"])) > 0.0
+        assert (tmp_path / "o" / f"motor_torques_{g}.png").is_file()
+    inertia = np.array([[900.0, 10.0, -5.0], [10.0, 800.0, 3.0], [-5.0, 3.0, 600.0]])
+    w = np.column_stack([d[f"omega_BN_B_{i}"] for i in (1, 2, 3)])
+    exchanged = float(np.max(np.linalg.norm((w - w[0]) @ inertia.T, axis=1)))
+    assert r.max_drift["H_N"] <= kTolMomentum * exchanged
 
 
-def test_a_tree_without_a_gimbal_body_is_refused(tmp_path):
-    text = ARRAY.format(name="wing", parent="hub", steps=2, start=0.0)
-    with pytest.raises(ConfigError, match="no gimbal body"):
-        run_scenario(write(tmp_path, text), None, plots=False)
+def test_a_tree_without_a_gimbal_body_runs(tmp_path):
+    text = HUB + ARRAY.format(name="wing", parent="hub", steps=2, start=0.0)
+    r = run_scenario(write(tmp_path, text), None, plots=False)
+    assert r.gimbals == [] and r.data["wing_theta_deg"][-1] == pytest.approx(2 * 1.8 / 20.0)
+
+
+def test_a_body_name_that_makes_a_column_ambiguous_is_a_config_error(tmp_path):
+    """A single-axis body named "motor1" next to the shorthand's platform would write a second
+    motor1_theta_deg (issue 27)."""
+    p = write(tmp_path, SHORTHAND + ARRAY.format(name="motor1", parent="hub", steps=2, start=0.0))
+    lines = p.read_text().splitlines()
+    line = next(n for n, l in enumerate(lines, start=1) if l == 'name = "motor1"')
+    with pytest.raises(ConfigError, match=rf"tree.toml:{line}: body name 'motor1' makes "
+                                          r"states.csv column 'motor1_theta_deg' ambiguous"):
+        run_scenario(p, None, plots=False)
 
 
 def test_the_scenario_script_runs_headless(tmp_path):

@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import typing
 from . import _testing
-__all__: list[str] = ['BodyJumpImpulse', 'BodyKinematics', 'BodyOutputs', 'ConstantPrescribedSource', 'CouplingMode', 'ExecutionEntry', 'ExtForceTorqueMsg', 'ExtForceTorqueMsgPayload', 'ExtForceTorqueMsgReader', 'ExtForceTorqueMsgRecorder', 'FunctionPrescribedSource', 'GimbalAnglesMsg', 'GimbalAnglesMsgPayload', 'GimbalAnglesMsgReader', 'GimbalAnglesMsgRecorder', 'GimbalKinematics', 'GimbalMotionProfileMsg', 'GimbalMotionProfileMsgPayload', 'GimbalMotionProfileMsgReader', 'GimbalMotionProfileMsgRecorder', 'GimbalMotionState', 'GimbalProfiler', 'GimbalState', 'GimbalStep', 'GimbalTipTiltRefMsg', 'GimbalTipTiltRefMsgPayload', 'GimbalTipTiltRefMsgReader', 'GimbalTipTiltRefMsgRecorder', 'GimbaledThrusterConfig', 'HingedRigidBodyMsg', 'HingedRigidBodyMsgPayload', 'HingedRigidBodyMsgReader', 'HingedRigidBodyMsgRecorder', 'HubAccelerations', 'HubConfig', 'HubDynamics', 'HubDynamicsConfig', 'HubDynamicsMsg', 'HubDynamicsMsgPayload', 'HubDynamicsMsgReader', 'HubDynamicsMsgRecorder', 'HubInputs', 'HubOutputs', 'HubPropagator', 'HubState', 'IntegrationOptions', 'IntegrationStats', 'JointAngleLimits', 'Limit', 'LookupTable', 'MotionPhase', 'MotionStep', 'MotorPairKinematics', 'MotorStepCommandMsg', 'MotorStepCommandMsgPayload', 'MotorStepCommandMsgReader', 'MotorStepCommandMsgRecorder', 'MotorStepCountsMsg', 'MotorStepCountsMsgPayload', 'MotorStepCountsMsgReader', 'MotorStepCountsMsgRecorder', 'MsgHeader', 'NodeCrossing', 'PlatformKinematics', 'PrescribedBodyConfig', 'PrescribedBodyPorts', 'PrescribedBodyStateMsg', 'PrescribedBodyStateMsgPayload', 'PrescribedBodyStateMsgReader', 'PrescribedBodyStateMsgRecorder', 'PrescribedMotionSource', 'PrescribedRotationMsg', 'PrescribedRotationMsgPayload', 'PrescribedRotationMsgReader', 'PrescribedRotationMsgRecorder', 'PrescribedRotationProfileMsg', 'PrescribedRotationProfileMsgPayload', 'PrescribedRotationProfileMsgReader', 'PrescribedRotationProfileMsgRecorder', 'PrescribedRotationSegmentPayload', 'PrescribedState', 'PrescribedTranslationMsg', 'PrescribedTranslationMsgPayload', 'PrescribedTranslationMsgReader', 'PrescribedTranslationMsgRecorder', 'PrincipalRotation', 'RotationSegment', 'RotationState', 'SCStatesMsg', 'SCStatesMsgPayload', 'SCStatesMsgReader', 'SCStatesMsgRecorder', 'SegmentRotationSource', 'SimBaseClass', 'SingleAxisDrive', 'SingleAxisProfiler', 'SingleAxisState', 'SingleAxisStep', 'SmoothMotionParams', 'SmoothPrescribedSource', 'SpacecraftHubDynamics', 'StepController', 'StepCountSolution', 'StepDescription', 'StepRange', 'StepperKinematics', 'StepperMotion', 'StepperMotor', 'StepperMotorMsg', 'StepperMotorMsgPayload', 'StepperMotorMsgReader', 'StepperMotorMsgRecorder', 'StepperMotorProfileMsg', 'StepperMotorProfileMsgPayload', 'StepperMotorProfileMsgReader', 'StepperMotorProfileMsgRecorder', 'StepperParams', 'StepperProfile', 'StepperRun', 'StepperState', 'StopPoint', 'SysModel', 'SysModelTask', 'SysProcess', 'THRArrayCmdForceMsg', 'THRArrayCmdForceMsgPayload', 'THRArrayCmdForceMsgReader', 'THRArrayCmdForceMsgRecorder', 'TableInterpolation', 'ThrusterConfig', 'TipTiltLimits', 'VelocityJumpEvent', 'accumulatedWork', 'bmatMrp', 'c1', 'c2', 'c3', 'day2nano', 'dcmToEp', 'dcmToEuler2', 'dcmToMrp', 'dcmToPrv', 'describedStep', 'describedSteps', 'energyBalanceResidual', 'epCompose', 'epRelative', 'epToDcm', 'epToMrp', 'epToPrv', 'euler2Rates', 'euler2ToDcm', 'euler3ToDcm', 'evaluateGimbal', 'evaluateGimbalMany', 'evaluateGimbalMotion', 'evaluateMotion', 'evaluatePrescribedProfile', 'evaluateSingleAxis', 'evaluateSingleAxisMany', 'findAngleLimitViolation', 'findJointLimitViolation', 'findLimitViolation', 'findTableLimitViolation', 'gimbalFromMotorStates', 'gimbalStepsInWindow', 'hour2nano', 'hubStep', 'kDcmOrthoTol', 'kEuler2Singular', 'kHub', 'kMaxProfileSegments', 'kMaxThrusters', 'kPrvSmallAngle', 'kSlerpSmallAngle', 'kVelocityJumpRelTol', 'makePrescribedProfile', 'mechanicalEnergy', 'min2nano', 'motionEndTime', 'motionFromPayload', 'motionPhaseAt', 'motorAnglesForTipTilt', 'mrpCompose', 'mrpRate', 'mrpRelative', 'mrpShadow', 'mrpSwitch', 'mrpToDcm', 'mrpToEp', 'mrpToPrv', 'nano2day', 'nano2hour', 'nano2min', 'nano2sec', 'normalizeColumnName', 'normalizedAxis', 'principalRotationToDcm', 'profileBreakpoints', 'profileSegments', 'prvAdd', 'prvSubtract', 'prvToDcm', 'prvToEp', 'prvToMrp', 'relativeEnergyBalanceResidual', 'relativeWork', 'requireInertia', 'requireSequential', 'sec2nano', 'singleAxisDcm', 'singleAxisFromMotorState', 'singleAxisStepsInWindow', 'slerp', 'stepCountsForTipTilt', 'stepNodeCrossings', 'stepSegment', 'stepsMeeting', 'stopIfCommandedAt', 'tableColumnAliases', 'tableFingerprint', 'tableRateAxis', 'tilde', 'toProfilePayload', 'validateConfig', 'validatePrescribedProfile']
+__all__: list[str] = ['BodyJumpImpulse', 'BodyKinematics', 'BodyOutputs', 'ConstantPrescribedSource', 'CouplingMode', 'ExecutionEntry', 'ExtForceTorqueMsg', 'ExtForceTorqueMsgPayload', 'ExtForceTorqueMsgReader', 'ExtForceTorqueMsgRecorder', 'FunctionPrescribedSource', 'GimbalAnglesMsg', 'GimbalAnglesMsgPayload', 'GimbalAnglesMsgReader', 'GimbalAnglesMsgRecorder', 'GimbalKinematics', 'GimbalMotionProfileMsg', 'GimbalMotionProfileMsgPayload', 'GimbalMotionProfileMsgReader', 'GimbalMotionProfileMsgRecorder', 'GimbalMotionState', 'GimbalProfiler', 'GimbalState', 'GimbalStep', 'GimbalTipTiltRefMsg', 'GimbalTipTiltRefMsgPayload', 'GimbalTipTiltRefMsgReader', 'GimbalTipTiltRefMsgRecorder', 'HingedRigidBodyMsg', 'HingedRigidBodyMsgPayload', 'HingedRigidBodyMsgReader', 'HingedRigidBodyMsgRecorder', 'HubAccelerations', 'HubConfig', 'HubDynamics', 'HubDynamicsConfig', 'HubDynamicsMsg', 'HubDynamicsMsgPayload', 'HubDynamicsMsgReader', 'HubDynamicsMsgRecorder', 'HubInputs', 'HubOutputs', 'HubPropagator', 'HubState', 'IntegrationOptions', 'IntegrationStats', 'JointAngleLimits', 'Limit', 'LookupTable', 'MotionPhase', 'MotionStep', 'MotorPairKinematics', 'MotorStepCommandMsg', 'MotorStepCommandMsgPayload', 'MotorStepCommandMsgReader', 'MotorStepCommandMsgRecorder', 'MotorStepCountsMsg', 'MotorStepCountsMsgPayload', 'MotorStepCountsMsgReader', 'MotorStepCountsMsgRecorder', 'MsgHeader', 'NodeCrossing', 'PrescribedBodyConfig', 'PrescribedBodyPorts', 'PrescribedBodyStateMsg', 'PrescribedBodyStateMsgPayload', 'PrescribedBodyStateMsgReader', 'PrescribedBodyStateMsgRecorder', 'PrescribedMotionSource', 'PrescribedRotationMsg', 'PrescribedRotationMsgPayload', 'PrescribedRotationMsgReader', 'PrescribedRotationMsgRecorder', 'PrescribedRotationProfileMsg', 'PrescribedRotationProfileMsgPayload', 'PrescribedRotationProfileMsgReader', 'PrescribedRotationProfileMsgRecorder', 'PrescribedRotationSegmentPayload', 'PrescribedState', 'PrescribedTranslationMsg', 'PrescribedTranslationMsgPayload', 'PrescribedTranslationMsgReader', 'PrescribedTranslationMsgRecorder', 'PrincipalRotation', 'RotationSegment', 'RotationState', 'SCStatesMsg', 'SCStatesMsgPayload', 'SCStatesMsgReader', 'SCStatesMsgRecorder', 'SegmentRotationSource', 'SimBaseClass', 'SingleAxisDrive', 'SingleAxisProfiler', 'SingleAxisState', 'SingleAxisStep', 'SmoothMotionParams', 'SmoothPrescribedSource', 'SpacecraftHubDynamics', 'StepController', 'StepCountSolution', 'StepDescription', 'StepRange', 'StepperKinematics', 'StepperMotion', 'StepperMotor', 'StepperMotorMsg', 'StepperMotorMsgPayload', 'StepperMotorMsgReader', 'StepperMotorMsgRecorder', 'StepperMotorProfileMsg', 'StepperMotorProfileMsgPayload', 'StepperMotorProfileMsgReader', 'StepperMotorProfileMsgRecorder', 'StepperParams', 'StepperProfile', 'StepperRun', 'StepperState', 'StopPoint', 'SysModel', 'SysModelTask', 'SysProcess', 'THRArrayCmdForceMsg', 'THRArrayCmdForceMsgPayload', 'THRArrayCmdForceMsgReader', 'THRArrayCmdForceMsgRecorder', 'TableInterpolation', 'ThrusterConfig', 'TipTiltLimits', 'TreeKinematics', 'VelocityJumpEvent', 'accumulatedWork', 'bmatMrp', 'c1', 'c2', 'c3', 'day2nano', 'dcmToEp', 'dcmToEuler2', 'dcmToMrp', 'dcmToPrv', 'describedStep', 'describedSteps', 'energyBalanceResidual', 'epCompose', 'epRelative', 'epToDcm', 'epToMrp', 'epToPrv', 'euler2Rates', 'euler2ToDcm', 'euler3ToDcm', 'evaluateGimbal', 'evaluateGimbalMany', 'evaluateGimbalMotion', 'evaluateMotion', 'evaluatePrescribedProfile', 'evaluateSingleAxis', 'evaluateSingleAxisMany', 'findAngleLimitViolation', 'findJointLimitViolation', 'findLimitViolation', 'findTableLimitViolation', 'gimbalFromMotorStates', 'gimbalStepsInWindow', 'hour2nano', 'hubStep', 'kDcmOrthoTol', 'kEuler2Singular', 'kHub', 'kMaxProfileSegments', 'kMaxThrusters', 'kPrvSmallAngle', 'kSlerpSmallAngle', 'kVelocityJumpRelTol', 'makePrescribedProfile', 'mechanicalEnergy', 'min2nano', 'motionEndTime', 'motionFromPayload', 'motionPhaseAt', 'motorAnglesForTipTilt', 'mrpCompose', 'mrpRate', 'mrpRelative', 'mrpShadow', 'mrpSwitch', 'mrpToDcm', 'mrpToEp', 'mrpToPrv', 'nano2day', 'nano2hour', 'nano2min', 'nano2sec', 'normalizeColumnName', 'normalizedAxis', 'principalRotationToDcm', 'profileBreakpoints', 'profileSegments', 'prvAdd', 'prvSubtract', 'prvToDcm', 'prvToEp', 'prvToMrp', 'relativeEnergyBalanceResidual', 'relativeWork', 'requireInertia', 'requireSequential', 'sec2nano', 'singleAxisDcm', 'singleAxisFromMotorState', 'singleAxisStepsInWindow', 'slerp', 'stepCountsForTipTilt', 'stepNodeCrossings', 'stepSegment', 'stepsMeeting', 'stopIfCommandedAt', 'tableColumnAliases', 'tableFingerprint', 'tableRateAxis', 'tilde', 'toProfilePayload', 'validateConfig', 'validatePrescribedProfile']
 class PrincipalRotation:
     def __init__(self, axis: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], angle: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
@@ -2532,70 +2532,6 @@ class HubDynamicsMsgPayload:
     def externalWork(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def jointPower(self) -> float:
-        """
-        [W] L . omega_PM_P
-        """
-    @jointPower.setter
-    def jointPower(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def motor1Torque(self) -> float:
-        """
-        [N m] torque motor 1 supplies, J1 . L
-        """
-    @motor1Torque.setter
-    def motor1Torque(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def motor2Torque(self) -> float:
-        """
-        [N m] torque motor 2 supplies, J2 . L
-        """
-    @motor2Torque.setter
-    def motor2Torque(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def motorPower(self) -> float:
-        """
-        [W] tau1 thetaDot1 + tau2 thetaDot2
-        """
-    @motorPower.setter
-    def motorPower(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def mountForce_B(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        [N] force of the mount on the hub, B
-        """
-    @mountForce_B.setter
-    def mountForce_B(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def mountTorquePntP_P(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        [N m] torque of the mount on the platform about P, P components
-        """
-    @mountTorquePntP_P.setter
-    def mountTorquePntP_P(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def mountTorque_B(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        [N m] torque of the mount on the hub about B
-        """
-    @mountTorque_B.setter
-    def mountTorque_B(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def omega_PN_P(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        [rad/s] platform angular velocity, P components
-        """
-    @omega_PN_P.setter
-    def omega_PN_P(self, arg1: typing.Any) -> None:
-        ...
-    @property
     def orbKineticEnergy(self) -> float:
         """
         [J] orbital kinetic energy
@@ -2634,14 +2570,6 @@ class HubDynamicsMsgPayload:
         """
     @rotKineticEnergy.setter
     def rotKineticEnergy(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def sigma_PN(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        [-] MRP of the platform relative to N
-        """
-    @sigma_PN.setter
-    def sigma_PN(self, arg1: typing.Any) -> None:
         ...
     @property
     def thrustWork(self) -> float:
@@ -2726,7 +2654,7 @@ class HubDynamicsMsgRecorder(SysModel):
     """
     Recorder of a HubDynamicsMsg (a SysModel: add it to a task).
     """
-    _fields: typing.ClassVar[tuple] = ('P_N', 'H_N', 'H_C_N', 'rotKineticEnergy', 'orbKineticEnergy', 'sigma_PN', 'omega_PN_P', 'mountForce_B', 'mountTorque_B', 'mountTorquePntP_P', 'motor1Torque', 'motor2Torque', 'motorPower', 'jointPower', 'potentialEnergy', 'actuatorWork', 'thrustWork', 'externalWork', 'energyBalanceResidual', 'relativeLoadWork', 'relativeEnergyBalanceResidual')
+    _fields: typing.ClassVar[tuple] = ('P_N', 'H_N', 'H_C_N', 'rotKineticEnergy', 'orbKineticEnergy', 'potentialEnergy', 'actuatorWork', 'thrustWork', 'externalWork', 'energyBalanceResidual', 'relativeLoadWork', 'relativeEnergyBalanceResidual')
     def __init__(self, msg: HubDynamicsMsg, timeDiff: typing.SupportsInt | typing.SupportsIndex = 0, onChange: bool = False) -> None:
         """
         Same as msg.recorder(timeDiff, onChange).
@@ -2787,46 +2715,6 @@ class HubDynamicsMsgRecorder(SysModel):
     def inMsg(self) -> HubDynamicsMsgReader:
         ...
     @property
-    def jointPower(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        [W] L . omega_PM_P (one row per sample)
-        """
-    @property
-    def motor1Torque(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        [N m] torque motor 1 supplies, J1 . L (one row per sample)
-        """
-    @property
-    def motor2Torque(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        [N m] torque motor 2 supplies, J2 . L (one row per sample)
-        """
-    @property
-    def motorPower(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        [W] tau1 thetaDot1 + tau2 thetaDot2 (one row per sample)
-        """
-    @property
-    def mountForce_B(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        [N] force of the mount on the hub, B (one row per sample)
-        """
-    @property
-    def mountTorquePntP_P(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        [N m] torque of the mount on the platform about P, P components (one row per sample)
-        """
-    @property
-    def mountTorque_B(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        [N m] torque of the mount on the hub about B (one row per sample)
-        """
-    @property
-    def omega_PN_P(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        [rad/s] platform angular velocity, P components (one row per sample)
-        """
-    @property
     def onChange(self) -> bool:
         ...
     @property
@@ -2853,11 +2741,6 @@ class HubDynamicsMsgRecorder(SysModel):
     def rotKineticEnergy(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         [J] rotational kinetic energy (one row per sample)
-        """
-    @property
-    def sigma_PN(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        [-] MRP of the platform relative to N (one row per sample)
         """
     @property
     def thrustWork(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -2926,12 +2809,52 @@ class PrescribedBodyStateMsgPayload:
     def jointForce_M(self, arg1: typing.Any) -> None:
         ...
     @property
+    def jointPower(self) -> float:
+        """
+        [W] jointTorquePntP_P . omega_PM_P
+        """
+    @jointPower.setter
+    def jointPower(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def jointTorquePntP_P(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [N m] the same about P, P components
+        """
+    @jointTorquePntP_P.setter
+    def jointTorquePntP_P(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def jointTorquePower(self) -> float:
+        """
+        [W] actuatorTorque jointRate1 + actuatorTorque2 jointRate2
+        """
+    @jointTorquePower.setter
+    def jointTorquePower(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def jointTorque_M(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         [N m] joint torque about M, M components
         """
     @jointTorque_M.setter
     def jointTorque_M(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def mountForce_B(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [N] the subtree's force on its parent, B
+        """
+    @mountForce_B.setter
+    def mountForce_B(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def mountTorque_B(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [N m] the subtree's torque on its parent about B, B components
+        """
+    @mountTorque_B.setter
+    def mountTorque_B(self, arg1: typing.Any) -> None:
         ...
     @property
     def omegaPrime_PM_P(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -3048,7 +2971,7 @@ class PrescribedBodyStateMsgRecorder(SysModel):
     """
     Recorder of a PrescribedBodyStateMsg (a SysModel: add it to a task).
     """
-    _fields: typing.ClassVar[tuple] = ('sigma_PN', 'omega_PN_P', 'sigma_PM', 'omega_PM_P', 'omegaPrime_PM_P', 'jointForce_M', 'jointTorque_M', 'actuatorTorque', 'actuatorTorque2', 'actuatorPower', 'actuatorWork')
+    _fields: typing.ClassVar[tuple] = ('sigma_PN', 'omega_PN_P', 'sigma_PM', 'omega_PM_P', 'omegaPrime_PM_P', 'jointForce_M', 'jointTorque_M', 'jointTorquePntP_P', 'mountForce_B', 'mountTorque_B', 'actuatorTorque', 'actuatorTorque2', 'actuatorPower', 'jointTorquePower', 'jointPower', 'actuatorWork')
     def __init__(self, msg: PrescribedBodyStateMsg, timeDiff: typing.SupportsInt | typing.SupportsIndex = 0, onChange: bool = False) -> None:
         """
         Same as msg.recorder(timeDiff, onChange).
@@ -3104,9 +3027,34 @@ class PrescribedBodyStateMsgRecorder(SysModel):
         [N] joint force on the subtree, M components (one row per sample)
         """
     @property
+    def jointPower(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [W] jointTorquePntP_P . omega_PM_P (one row per sample)
+        """
+    @property
+    def jointTorquePntP_P(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [N m] the same about P, P components (one row per sample)
+        """
+    @property
+    def jointTorquePower(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [W] actuatorTorque jointRate1 + actuatorTorque2 jointRate2 (one row per sample)
+        """
+    @property
     def jointTorque_M(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         [N m] joint torque about M, M components (one row per sample)
+        """
+    @property
+    def mountForce_B(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [N] the subtree's force on its parent, B (one row per sample)
+        """
+    @property
+    def mountTorque_B(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [N m] the subtree's torque on its parent about B, B components (one row per sample)
         """
     @property
     def omegaPrime_PM_P(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -5335,7 +5283,7 @@ class PrescribedBodyConfig:
         ...
 class ThrusterConfig:
     """
-    A thruster fixed in the hub (body = kHub) or in a body; its force is HubInputs.thrusterForces[its index].
+    A thruster fixed in the hub (body = kHub) or in a body (a gimbaled thruster); its force is HubInputs.thrusterForces[its index].
     """
     def __init__(self) -> None:
         ...
@@ -5363,44 +5311,20 @@ class ThrusterConfig:
     @thrLoc_P.setter
     def thrLoc_P(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
         ...
-class GimbaledThrusterConfig:
-    """
-    Thruster fixed in P.
-    """
-    def __init__(self) -> None:
-        ...
-    @property
-    def thrDir_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        """
-        [-] direction of the force on the spacecraft, P components
-        """
-    @thrDir_P.setter
-    def thrDir_P(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
-        ...
-    @property
-    def thrLoc_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        """
-        [m] application point relative to P, P components
-        """
-    @thrLoc_P.setter
-    def thrLoc_P(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
-        ...
 class HubDynamicsConfig:
     """
-    Hub, platform, thruster and gravity.
+    Hub, bodies, thrusters and gravity.
     """
     hub: HubConfig
-    prescribed: PrescribedBodyConfig
-    thruster: GimbaledThrusterConfig
     def __init__(self) -> None:
         ...
     @property
-    def furtherBodies(self) -> list[PrescribedBodyConfig]:
+    def bodies(self) -> list[PrescribedBodyConfig]:
         """
-        bodies 1, 2, ... (a list: assign the whole list; parents first)
+        the bodies (a list: assign the whole list; parents first)
         """
-    @furtherBodies.setter
-    def furtherBodies(self, arg0: collections.abc.Sequence[PrescribedBodyConfig]) -> None:
+    @bodies.setter
+    def bodies(self, arg0: collections.abc.Sequence[PrescribedBodyConfig]) -> None:
         ...
     @property
     def mu(self) -> float:
@@ -5413,7 +5337,7 @@ class HubDynamicsConfig:
     @property
     def thrusters(self) -> list[ThrusterConfig]:
         """
-        further thrusters (a list: assign the whole list)
+        the thrusters on any body or the hub (a list: assign the whole list)
         """
     @thrusters.setter
     def thrusters(self, arg0: collections.abc.Sequence[ThrusterConfig]) -> None:
@@ -5439,14 +5363,6 @@ class HubInputs:
         """
     @force_N.setter
     def force_N(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
-        ...
-    @property
-    def thrust(self) -> float:
-        """
-        [N] gimbaled thruster force (>= 0)
-        """
-    @thrust.setter
-    def thrust(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def thrusterForces(self) -> list[float]:
@@ -5848,9 +5764,9 @@ class BodyKinematics:
         """
         [m]
         """
-class PlatformKinematics(BodyKinematics):
+class TreeKinematics:
     """
-    The tree relative to B: body 0's fields, the system terms, and furtherBodies (B components).
+    The tree relative to B: every body's kinematics and the system terms (B components).
     """
     @property
     def IScPntBPrime_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
@@ -5868,9 +5784,9 @@ class PlatformKinematics(BodyKinematics):
         [1/(kg m^2)] inverse of the system inertia about C
         """
     @property
-    def furtherBodies(self) -> list[BodyKinematics]:
+    def bodies(self) -> list[BodyKinematics]:
         """
-        bodies 1, 2, ...
+        per body, in body order
         """
     @property
     def hRel_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
@@ -5912,6 +5828,11 @@ class BodyOutputs:
         [N] M components
         """
     @property
+    def jointPower(self) -> float:
+        """
+        [W] jointTorquePntP_P . omega_PM_P, actuatorPower's rotational part
+        """
+    @property
     def jointTorquePntP_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
         [N m] about P, P components
@@ -5925,6 +5846,16 @@ class BodyOutputs:
     def jointTorque_M(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
         [N m] about M, M components
+        """
+    @property
+    def mountForce_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [N] the subtree's force on its parent, B components
+        """
+    @property
+    def mountTorque_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [N m] the subtree's torque on its parent about B, B components
         """
     @property
     def omegaPrime_PM_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
@@ -6010,7 +5941,7 @@ class HubOutputs:
     @property
     def bodies(self) -> list[BodyOutputs]:
         """
-        per body, 0 included
+        per body, in body order
         """
     @property
     def externalPower(self) -> float:
@@ -6018,49 +5949,9 @@ class HubOutputs:
         [W] input force and torque
         """
     @property
-    def jointPower(self) -> float:
-        """
-        [W] mountTorquePntP_P . omega_PM_P
-        """
-    @property
-    def jointTorque1(self) -> float:
-        """
-        [N m] jointAxis1_P . L
-        """
-    @property
-    def jointTorque2(self) -> float:
-        """
-        [N m] jointAxis2_P . L
-        """
-    @property
-    def jointTorquePower(self) -> float:
-        """
-        [W] jointTorque1 jointRate1 + jointTorque2 jointRate2
-        """
-    @property
-    def mountForce_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        """
-        [N] on the hub
-        """
-    @property
-    def mountTorquePntP_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        """
-        [N m] on the platform, about P, P components
-        """
-    @property
-    def mountTorque_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        """
-        [N m] on the hub, about B
-        """
-    @property
     def nonConservativeAccelpntB_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
         [m/s^2]
-        """
-    @property
-    def omega_PN_P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        """
-        [rad/s]
         """
     @property
     def orbKineticEnergy(self) -> float:
@@ -6088,24 +5979,9 @@ class HubOutputs:
         [J]
         """
     @property
-    def sigma_PN(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        """
-        [-]
-        """
-    @property
-    def thrustForce_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        """
-        [N]
-        """
-    @property
     def thrustPower(self) -> float:
         """
         [W] all thrusters
-        """
-    @property
-    def thrustTorque_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        """
-        [N m] about B
         """
     @property
     def v_CN_N(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
@@ -6126,9 +6002,15 @@ class HubDynamics:
         """
         With one prescribed state per body.
         """
-    def kinematics(self, prescribed: collections.abc.Sequence[PrescribedState]) -> PlatformKinematics:
+    @typing.overload
+    def kinematics(self, prescribed: collections.abc.Sequence[PrescribedState]) -> TreeKinematics:
         """
         The tree's kinematics from one prescribed state per body.
+        """
+    @typing.overload
+    def kinematics(self, prescribed: PrescribedState) -> TreeKinematics:
+        """
+        A model of one body: its kinematics from its state.
         """
     def numBodies(self) -> int:
         ...
@@ -6140,8 +6022,6 @@ class HubDynamics:
         """
         With one prescribed state per body.
         """
-    def platformKinematics(self, prescribed: PrescribedState) -> PlatformKinematics:
-        ...
     def systemMass(self) -> float:
         """
         [kg]
@@ -6291,7 +6171,7 @@ class HubPropagator:
         """
 class SpacecraftHubDynamics(SysModel):
     """
-    Rigid hub carrying the gimbal platform, RK4, exactly coupled to the prescribed-rotation profile (see docs/dynamics.md).
+    Rigid hub carrying a tree of prescribed bodies (every body alike: addPrescribedBody, body(i)), RK4, exactly coupled to their analytic motions (see docs/dynamics.md).
     """
     class Config:
         """
@@ -6302,12 +6182,12 @@ class SpacecraftHubDynamics(SysModel):
         def __init__(self) -> None:
             ...
         @property
-        def gimbalTable(self) -> LookupTable:
+        def gimbalTables(self) -> list[LookupTable]:
             """
-            LookupTable of gimbalMotionProfileInMsg (shared with the profiler, not copied)
+            per body: the LookupTable of its gimbalMotionProfileInMsg (shared with the profiler, not copied; None without)
             """
-        @gimbalTable.setter
-        def gimbalTable(self, arg1: LookupTable) -> None:
+        @gimbalTables.setter
+        def gimbalTables(self, arg1: collections.abc.Sequence[LookupTable]) -> None:
             ...
         @property
         def omega_BN_BInit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
@@ -6326,36 +6206,12 @@ class SpacecraftHubDynamics(SysModel):
         def r_BN_NInit(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
             ...
         @property
-        def r_PM_M(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-            """
-            [m] platform without translation input
-            """
-        @r_PM_M.setter
-        def r_PM_M(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
-            ...
-        @property
         def sigma_BNInit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
             """
             [-]
             """
         @sigma_BNInit.setter
         def sigma_BNInit(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
-            ...
-        @property
-        def sigma_PM(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-            """
-            [-] platform without rotation input
-            """
-        @sigma_PM.setter
-        def sigma_PM(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
-            ...
-        @property
-        def thrust(self) -> float:
-            """
-            [N] gimbaled thruster force
-            """
-        @thrust.setter
-        def thrust(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
             ...
         @property
         def thrusterForces(self) -> list[float]:
@@ -6394,6 +6250,11 @@ class SpacecraftHubDynamics(SysModel):
             [ns]
             """
         @property
+        def origin(self) -> int:
+            """
+            [ns] local time 0 of every body's source
+            """
+        @property
         def outputs(self) -> HubOutputs:
             ...
         @property
@@ -6405,13 +6266,13 @@ class SpacecraftHubDynamics(SysModel):
     config: SpacecraftHubDynamics.Config
     def __init__(self) -> None:
         ...
-    def addPrescribedBody(self, body: PrescribedBodyConfig) -> int:
+    def addPrescribedBody(self, body: PrescribedBodyConfig, gimbalTable: LookupTable = None) -> int:
         """
-        Append a body (before Reset) with its own ports; returns its index (1, 2, ...).
+        Append a body (before Reset) with its own ports and, for a gimbal driven through gimbalMotionProfileInMsg, its profiler's table; returns its index (0, 1, ...).
         """
     def body(self, i: typing.SupportsInt | typing.SupportsIndex) -> PrescribedBodyPorts:
         """
-        Ports of further body i (1 <= i < numBodies()).
+        Ports of body i (0 <= i < numBodies()).
         """
     def clearVelocityJumps(self) -> None:
         ...
@@ -6425,27 +6286,10 @@ class SpacecraftHubDynamics(SysModel):
     def extForceTorqueInMsg(self) -> ExtForceTorqueMsgReader:
         ...
     @property
-    def gimbalMotionProfileInMsg(self) -> GimbalMotionProfileMsgReader:
-        ...
-    @property
     def hubDynamicsOutMsg(self) -> HubDynamicsMsg:
         ...
     @property
     def model(self) -> HubDynamics:
-        ...
-    @property
-    def prescribedBodyOutMsg(self) -> PrescribedBodyStateMsg:
-        """
-        body 0's state and joint
-        """
-    @property
-    def prescribedRotationInMsg(self) -> PrescribedRotationMsgReader:
-        ...
-    @property
-    def prescribedRotationProfileInMsg(self) -> PrescribedRotationProfileMsgReader:
-        ...
-    @property
-    def prescribedTranslationInMsg(self) -> PrescribedTranslationMsgReader:
         ...
     @property
     def scStateOutMsg(self) -> SCStatesMsg:
@@ -6460,8 +6304,13 @@ class SpacecraftHubDynamics(SysModel):
         """
 class PrescribedBodyPorts:
     """
-    Ports of a further body of SpacecraftHubDynamics.
+    Ports of one body of SpacecraftHubDynamics.
     """
+    @property
+    def gimbalMotionProfileInMsg(self) -> GimbalMotionProfileMsgReader:
+        """
+        both motors and the kinematic model (needs the body's gimbal table)
+        """
     @property
     def prescribedBodyOutMsg(self) -> PrescribedBodyStateMsg:
         ...

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <random>
 #include <vector>
 
@@ -35,21 +36,53 @@ inline Mat3 randomInertia(std::mt19937& rng, double lo) {
   return R * Vec3(u(rng), u(rng), u(rng)).asDiagonal() * R.transpose();
 }
 
-//! Offsets everywhere, non-identity mount.
+//! One body on the hub (bodies[0]) carrying a thruster (thrusters[0], its force
+//! HubInputs::thrusterForces[0]); offsets everywhere, non-identity mount.
 inline HubDynamicsConfig randomConfig(std::mt19937& rng) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   HubDynamicsConfig c;
   c.hub.mHub = 500.0 + 500.0 * u(rng);
   c.hub.IHubPntBc_B = randomInertia(rng, 400.0);
   c.hub.r_BcB_B = randomVec(rng, 0.3);
-  c.prescribed.mass = 20.0 + 80.0 * u(rng);
-  c.prescribed.IPntPc_P = randomInertia(rng, 5.0);
-  c.prescribed.r_PcP_P = randomVec(rng, 0.4);
-  c.prescribed.r_MB_B = randomVec(rng, 1.5);
-  c.prescribed.sigma_MB = dcmToMrp(randomDcm(rng));
-  c.thruster.thrLoc_P = randomVec(rng, 0.5);
-  c.thruster.thrDir_P = randomVec(rng, 1.0).normalized();
+  PrescribedBodyConfig& b = c.bodies.emplace_back();
+  b.mass = 20.0 + 80.0 * u(rng);
+  b.IPntPc_P = randomInertia(rng, 5.0);
+  b.r_PcP_P = randomVec(rng, 0.4);
+  b.r_MB_B = randomVec(rng, 1.5);
+  b.sigma_MB = dcmToMrp(randomDcm(rng));
+  ThrusterConfig& t = c.thrusters.emplace_back();
+  t.body = 0;
+  t.thrLoc_P = randomVec(rng, 0.5);
+  t.thrDir_P = randomVec(rng, 1.0).normalized();
   return c;
+}
+
+//! A hub of the default HubConfig carrying one body of the default PrescribedBodyConfig.
+inline HubDynamicsConfig oneDefaultBody() {
+  HubDynamicsConfig c;
+  c.bodies.resize(1);
+  return c;
+}
+
+//! The force and torque about B (B components) of thruster j of the model at kinematics k with
+//! force magnitude thrust.
+struct ThrustLoad {
+  Vec3 force_B{Vec3::Zero()};
+  Vec3 torque_B{Vec3::Zero()};
+};
+inline ThrustLoad thrustLoad(const HubDynamics& model, const TreeKinematics& k, std::size_t j,
+                             double thrust) {
+  const ThrusterModel& t = model.thrusterModels()[j];
+  ThrustLoad out;
+  if (t.body == kHub) {
+    out.force_B = thrust * t.thrDir_P;
+    out.torque_B = t.thrLoc_P.cross(out.force_B);
+  } else {
+    const BodyKinematics& b = k.body(static_cast<std::size_t>(t.body));
+    out.force_B = thrust * (b.dcm_BP * t.thrDir_P);
+    out.torque_B = (b.r_PB_B + b.dcm_BP * t.thrLoc_P).cross(out.force_B);
+  }
+  return out;
 }
 
 inline HubState randomState(std::mt19937& rng) {

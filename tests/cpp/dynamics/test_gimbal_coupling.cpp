@@ -12,6 +12,7 @@
 
 #include "../gimbal/gimbal_test_util.h"
 #include "dynamics_test_util.h"
+#include "module_test_util.h"
 #include "framework/scheduler.h"
 #include "modules/gimbal_profiler.h"
 #include "modules/hub_dynamics_module.h"
@@ -38,7 +39,7 @@ struct ChainOptions {
   int steps[2]{256, 256};
   uint64_t profilerPeriod{100'000'000};
   uint64_t dynamicsPeriod{50'000'000};
-  HubDynamicsConfig dynamics{};
+  HubDynamicsConfig dynamics{testing::oneDefaultBody()};  // its body 0 is the platform
   Vec3 sigma_BN{Vec3::Zero()};
   bool viaSegments{false};  // the dynamics reads the segment profile (step geodesic only)
 };
@@ -71,15 +72,16 @@ struct Chain {
         1e-9 * static_cast<double>(o.profilerPeriod + o.dynamicsPeriod);
     profiler.motor1ProfileInMsg.subscribeTo(&motor1.stepperMotorProfileOutMsg);
     profiler.motor2ProfileInMsg.subscribeTo(&motor2.stepperMotorProfileOutMsg);
-    hub.config.dynamics = o.dynamics;
+    testing::addBodies(hub, o.dynamics, {o.hubTable ? o.hubTable : o.table});
     hub.config.sigma_BNInit = o.sigma_BN;
-    hub.config.gimbalTable = o.hubTable ? o.hubTable : o.table;
+    PrescribedBodyPorts& platform = hub.body(0);
     if (o.viaSegments) {
-      hub.prescribedRotationProfileInMsg.subscribeTo(&profiler.prescribedRotationProfileOutMsg);
+      platform.prescribedRotationProfileInMsg.subscribeTo(
+          &profiler.prescribedRotationProfileOutMsg);
     } else {
-      hub.gimbalMotionProfileInMsg.subscribeTo(&profiler.gimbalMotionProfileOutMsg);
+      platform.gimbalMotionProfileInMsg.subscribeTo(&profiler.gimbalMotionProfileOutMsg);
     }
-    hub.prescribedTranslationInMsg.subscribeTo(&profiler.prescribedTranslationOutMsg);
+    platform.prescribedTranslationInMsg.subscribeTo(&profiler.prescribedTranslationOutMsg);
     sim.CreateNewProcess("fsw", 10).addTask(sim.CreateNewTask("profiler", o.profilerPeriod));
     sim.CreateNewProcess("dyn", 0).addTask(sim.CreateNewTask("dynamics", o.dynamicsPeriod));
     sim.AddModelToTask("profiler", &controller, 40);
@@ -96,7 +98,7 @@ struct RunStats {
   double pDrift{0.0};     // max |P_N(t) - P_N(0)| [kg m/s]
   double pPeak{0.0};      // peak |m_hub v_BN_N| (the hub starts at rest) [kg m/s]
   double hRelPeak{0.0};   // peak |I_hub omega_BN| (the hub starts at rest): momentum exchanged
-  double powerGap{0.0};   // max |motorPower - jointPower| [W]
+  double powerGap{0.0};   // max |jointTorquePower - jointPower|: the motors vs the joint [W]
   double powerPeak{0.0};  // max |jointPower| [W]
   double torquePeak{0.0};
   double residualPeak{0.0};  // max |energyBalanceResidual| [J]
@@ -113,14 +115,16 @@ RunStats run(Chain& c, uint64_t tEnd, uint64_t every) {
     c.sim.ExecuteSimulation();
     const HubOutputs& o = c.hub.state().outputs;
     const HubDynamicsMsgPayload& hd = c.hub.hubDynamicsOutMsg.read();
+    const PrescribedBodyStateMsgPayload& platform = c.hub.body(0).prescribedBodyOutMsg.read();
     s.hDrift = std::max(s.hDrift, (o.H_N - o0.H_N).norm());
     s.pDrift = std::max(s.pDrift, (o.P_N - o0.P_N).norm());
     s.pPeak = std::max(s.pPeak, c.hub.model().config().hub.mHub * c.hub.state().hub.v_BN_N.norm());
     s.hRelPeak = std::max(
         s.hRelPeak, (c.hub.model().config().hub.IHubPntBc_B * c.hub.state().hub.omega_BN_B).norm());
-    s.powerGap = std::max(s.powerGap, std::abs(hd.motorPower - hd.jointPower));
-    s.powerPeak = std::max(s.powerPeak, std::abs(hd.jointPower));
-    s.torquePeak = std::max({s.torquePeak, std::abs(hd.motor1Torque), std::abs(hd.motor2Torque)});
+    s.powerGap = std::max(s.powerGap, std::abs(platform.jointTorquePower - platform.jointPower));
+    s.powerPeak = std::max(s.powerPeak, std::abs(platform.jointPower));
+    s.torquePeak = std::max(
+        {s.torquePeak, std::abs(platform.actuatorTorque), std::abs(platform.actuatorTorque2)});
     s.residualPeak = std::max(s.residualPeak, std::abs(hd.energyBalanceResidual));
     s.energyPeak = std::max(s.energyPeak, hd.rotKineticEnergy);
   }
@@ -331,17 +335,17 @@ TEST(GimbalCoupling, SegmentProfileGivesTheMotionProfilesMotorTorques) {
       c->sim.ConfigureStopTime(t);
       c->sim.ExecuteSimulation();
     }
-    const HubDynamicsMsgPayload& a = plan.hub.hubDynamicsOutMsg.read();
-    const HubDynamicsMsgPayload& b = segs.hub.hubDynamicsOutMsg.read();
+    const PrescribedBodyStateMsgPayload& a = plan.hub.body(0).prescribedBodyOutMsg.read();
+    const PrescribedBodyStateMsgPayload& b = segs.hub.body(0).prescribedBodyOutMsg.read();
     for (int k = 0; k < 2; ++k) {
-      const double ta = k == 0 ? a.motor1Torque : a.motor2Torque;
-      const double tb = k == 0 ? b.motor1Torque : b.motor2Torque;
+      const double ta = k == 0 ? a.actuatorTorque : a.actuatorTorque2;
+      const double tb = k == 0 ? b.actuatorTorque : b.actuatorTorque2;
       torquePeak = std::max(torquePeak, std::abs(ta));
       torqueGap = std::max(torqueGap, std::abs(ta - tb));
       if (tb != 0.0) ++moving[k];
     }
-    powerPeak = std::max(powerPeak, std::abs(a.motorPower));
-    powerGap = std::max(powerGap, std::abs(a.motorPower - b.motorPower));
+    powerPeak = std::max(powerPeak, std::abs(a.jointTorquePower));
+    powerGap = std::max(powerGap, std::abs(a.jointTorquePower - b.jointTorquePower));
     hGap = std::max(hGap, (plan.hub.state().outputs.H_N - segs.hub.state().outputs.H_N).norm());
   }
   EXPECT_GT(moving[0], 10);  // both motors' torques are reported on the segment path

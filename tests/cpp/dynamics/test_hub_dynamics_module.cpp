@@ -11,6 +11,7 @@
 
 #include "dynamics/hub_dynamics.h"
 #include "dynamics_test_util.h"
+#include "module_test_util.h"
 #include "framework/scheduler.h"
 #include "framework/sim_time.h"
 #include "modules/hub_dynamics_module.h"
@@ -105,9 +106,9 @@ struct Scenario {
                     std::vector<RotationSegment> segs = offGridSegments())
       : writer(std::move(segs)) {
     hub.ModelTag = "hub";
-    hub.config = cfg;
-    if (linkProfile) hub.prescribedRotationProfileInMsg.subscribeTo(&writer.profileOutMsg);
-    hub.prescribedRotationInMsg.subscribeTo(&writer.rotationOutMsg);
+    testing::configure(hub, cfg);
+    if (linkProfile) hub.body(0).prescribedRotationProfileInMsg.subscribeTo(&writer.profileOutMsg);
+    hub.body(0).prescribedRotationInMsg.subscribeTo(&writer.rotationOutMsg);
     sim.CreateNewProcess("fsw", 10).addTask(sim.CreateNewTask("profiler", kPeriod));
     sim.CreateNewProcess("dyn", 0).addTask(sim.CreateNewTask("dynamics", kPeriod));
     sim.AddModelToTask("profiler", &writer);
@@ -192,8 +193,8 @@ TEST(SpacecraftHubDynamics, ExactModeMatchesTheCoreWithNoLag) {
   const SCStatesMsgPayload sc = s.hub.scStateOutMsg.read();
   EXPECT_LT((v3(sc.sigma_BN) - ref.sigma_BN).norm(), kTolSameComputation);
   const Mat3 dcm_PN = s.writer.source().at(nano2sec(kEnd), Limit::kRight).dcm_PM *
-                      mrpToDcm(cfg.dynamics.prescribed.sigma_MB) * mrpToDcm(ref.sigma_BN);
-  const Vec3 sigma_PN = v3(s.hub.hubDynamicsOutMsg.read().sigma_PN);
+                      mrpToDcm(cfg.dynamics.bodies[0].sigma_MB) * mrpToDcm(ref.sigma_BN);
+  const Vec3 sigma_PN = v3(s.hub.body(0).prescribedBodyOutMsg.read().sigma_PN);
   EXPECT_LT((mrpToDcm(sigma_PN) - dcm_PN).cwiseAbs().maxCoeff(), kTolClosedForm);
 }
 
@@ -213,8 +214,8 @@ TEST(SpacecraftHubDynamics, OutputsReusingTheLastStageEqualFreshOnes) {
     ProfileWriter writer(segs);
     writer.horizon = 110'000'000;
     SpacecraftHubDynamics hub;
-    hub.config = cfg;
-    hub.prescribedRotationProfileInMsg.subscribeTo(&writer.profileOutMsg);
+    testing::configure(hub, cfg);
+    hub.body(0).prescribedRotationProfileInMsg.subscribeTo(&writer.profileOutMsg);
     Simulation sim;
     sim.CreateNewProcess("fsw", 10).addTask(sim.CreateNewTask("profiler", 10 * kPeriod));
     sim.CreateNewProcess("dyn", 0).addTask(sim.CreateNewTask("dynamics", kPeriod));
@@ -227,11 +228,12 @@ TEST(SpacecraftHubDynamics, OutputsReusingTheLastStageEqualFreshOnes) {
     const HubOutputs ref =
         model.outputs(hub.state().hub, writer.source().at(nano2sec(tEnd), Limit::kRight), {});
     const HubDynamicsMsgPayload out = hub.hubDynamicsOutMsg.read();
+    const PrescribedBodyStateMsgPayload body = hub.body(0).prescribedBodyOutMsg.read();
     auto close = [](const Vec3& a, const Vec3& b) {
       return (a - b).norm() <= kTolSameComputation * (b.norm() + 1.0);
     };
-    EXPECT_TRUE(close(v3(out.mountTorque_B), ref.mountTorque_B)) << tEnd;
-    EXPECT_TRUE(close(v3(out.mountForce_B), ref.mountForce_B)) << tEnd;
+    EXPECT_TRUE(close(v3(body.mountTorque_B), ref.bodies[0].mountTorque_B)) << tEnd;
+    EXPECT_TRUE(close(v3(body.mountForce_B), ref.bodies[0].mountForce_B)) << tEnd;
     EXPECT_TRUE(close(v3(out.H_N), ref.H_N)) << tEnd;
     EXPECT_TRUE(close(v3(hub.scStateOutMsg.read().omegaDot_BN_B), ref.accel.omegaDot_BN_B)) << tEnd;
   }
@@ -308,10 +310,13 @@ TEST(SpacecraftHubDynamics, ProfileWindowShorterThanTheStepThrows) {
 
 TEST(SpacecraftHubDynamics, ExternalForceAndThrustMoveTheCentreOfMass) {
   SpacecraftHubDynamics::Config cfg;  // platform fixed at identity, no rotation input
-  cfg.thrust = 2.0;
-  cfg.dynamics.thruster.thrDir_P = Vec3(0.0, 0.0, 1.0);  // line of action through B = C
+  cfg.dynamics = testing::oneDefaultBody();
+  ThrusterConfig& thruster = cfg.dynamics.thrusters.emplace_back();  // on the platform
+  thruster.body = 0;
+  thruster.thrDir_P = Vec3(0.0, 0.0, 1.0);  // line of action through B = C
+  cfg.thrusterForces = {2.0};
   SpacecraftHubDynamics hub;
-  hub.config = cfg;
+  testing::configure(hub, cfg);
   Message<ExtForceTorqueMsgPayload> ext;
   ExtForceTorqueMsgPayload f;
   f.forceRequestInertial[0] = 3.0;
@@ -321,7 +326,7 @@ TEST(SpacecraftHubDynamics, ExternalForceAndThrustMoveTheCentreOfMass) {
   hub.Reset(0);
   for (uint64_t t = kPeriod; t <= 1'000'000'000; t += kPeriod) hub.UpdateState(t);
   const SCStatesMsgPayload sc = hub.scStateOutMsg.read();
-  const double m = cfg.dynamics.hub.mHub + cfg.dynamics.prescribed.mass;
+  const double m = cfg.dynamics.hub.mHub + cfg.dynamics.bodies[0].mass;
   EXPECT_LT((v3(sc.v_CN_N) - Vec3(3.0, -1.0, 2.0) / m).norm(), kTolClosedForm);
   EXPECT_LT((v3(sc.TotalAccumDV_CN_N) - Vec3(3.0, -1.0, 2.0) / m).norm(), kTolClosedForm);
   EXPECT_LT((v3(sc.nonConservativeAccelpntB_B) - Vec3(3.0, -1.0, 2.0) / m).norm(), kTolClosedForm);
@@ -331,6 +336,7 @@ TEST(SpacecraftHubDynamics, ExternalForceAndThrustMoveTheCentreOfMass) {
 TEST(SpacecraftHubDynamics, ConfigIsValidatedAndReadOnly) {
   SpacecraftHubDynamics hub;
   hub.ModelTag = "sc";
+  hub.addPrescribedBody(PrescribedBodyConfig{});
   hub.config.dynamics.hub.mHub = -5.0;
   try {
     hub.Reset(0);
@@ -341,10 +347,12 @@ TEST(SpacecraftHubDynamics, ConfigIsValidatedAndReadOnly) {
     EXPECT_NE(msg.find("-5"), std::string::npos) << msg;
   }
   EXPECT_THROW(hub.UpdateState(0), std::runtime_error);
-  hub.config = SpacecraftHubDynamics::Config{};
-  hub.config.thrust = -1.0;
+  hub.config.dynamics.hub = HubConfig{};  // the default config, its one body added above
+  hub.config.dynamics.thrusters.resize(1);
+  hub.config.dynamics.thrusters[0].body = 0;
+  hub.config.thrusterForces = {-1.0};
   EXPECT_THROW(hub.Reset(0), std::invalid_argument);
-  hub.config.thrust = 0.0;
+  hub.config.thrusterForces = {0.0};
   hub.config.omega_BN_BInit(0) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(hub.Reset(0), std::invalid_argument);
   hub.config.omega_BN_BInit.setZero();
@@ -358,6 +366,7 @@ TEST(SpacecraftHubDynamics, ConfigIsValidatedAndReadOnly) {
 TEST(SpacecraftHubDynamics, NonFiniteInputIsRejectedNamingThePort) {
   SpacecraftHubDynamics hub;
   hub.ModelTag = "sc";
+  hub.addPrescribedBody(PrescribedBodyConfig{});
   Message<ExtForceTorqueMsgPayload> ext;
   ExtForceTorqueMsgPayload f;
   f.torqueRequestBody[2] = std::numeric_limits<double>::infinity();
@@ -395,8 +404,8 @@ TEST(SpacecraftHubDynamicsModule, TakesAProfileRewrittenAtTheSameTime) {
   auto run = [&](bool restFirst) {
     Message<PrescribedRotationProfileMsgPayload> msg;
     SpacecraftHubDynamics hub;
-    hub.config = cfg;
-    hub.prescribedRotationProfileInMsg.subscribeTo(&msg);
+    testing::configure(hub, cfg);
+    hub.body(0).prescribedRotationProfileInMsg.subscribeTo(&msg);
     msg.write(restFirst ? rest : moving, 0, 0);
     hub.Reset(0);
     msg.write(moving, 0, 0);

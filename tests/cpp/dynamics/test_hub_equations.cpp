@@ -36,29 +36,31 @@ struct NewtonEulerSolution {
 NewtonEulerSolution solveNewtonEuler(const HubDynamicsConfig& cfg, const HubState& x,
                                      const PrescribedState& p, const HubInputs& in) {
   const Mat3 NB = mrpToDcm(x.sigma_BN).transpose();
-  const Mat3 MB = mrpToDcm(cfg.prescribed.sigma_MB);
+  const Mat3 MB = mrpToDcm(cfg.bodies[0].sigma_MB);
   const Mat3 NM = NB * MB.transpose();
   const Mat3 NP = NM * p.dcm_PM.transpose();
   const Vec3 wB = NB * x.omega_BN_B;
   const Vec3 wPM = NP * p.omega_PM_P;
   const Vec3 wP = wB + wPM;
   const Vec3 rhoBc = NB * cfg.hub.r_BcB_B;
-  const Vec3 rhoM = NB * cfg.prescribed.r_MB_B;
+  const Vec3 rhoM = NB * cfg.bodies[0].r_MB_B;
   const Vec3 q = NM * p.r_PM_M;
   const Vec3 qPrime = NM * p.rPrime_PM_M;  // M-frame derivative, N components
   const Vec3 qPP = NM * p.rPrimePrime_PM_M;
-  const Vec3 s = NP * cfg.prescribed.r_PcP_P;
+  const Vec3 s = NP * cfg.bodies[0].r_PcP_P;
   // Positions relative to B (small differences, no cancellation against |r_BN|).
   const Vec3 rhoP = rhoM + q, rhoPc = rhoM + q + s;
   const Mat3 IHub = NB * cfg.hub.IHubPntBc_B * NB.transpose();
-  const Mat3 IP = NP * cfg.prescribed.IPntPc_P * NP.transpose();
-  const double mH = cfg.hub.mHub, mP = cfg.prescribed.mass;
+  const Mat3 IP = NP * cfg.bodies[0].IPntPc_P * NP.transpose();
+  const double mH = cfg.hub.mHub, mP = cfg.bodies[0].mass;
 
   // Applied loads.
   const Vec3 Fext = in.force_N + NB * in.force_B;  // at B
   const Vec3 Text = NB * in.torque_B;              // about B
-  const Vec3 Fthr = in.thrust * (NP * cfg.thruster.thrDir_P.normalized());
-  const Vec3 rhoThr = rhoP + NP * cfg.thruster.thrLoc_P;
+  // The thruster on the body (thrusters[0]).
+  const double thrust = in.thrusterForces.empty() ? 0.0 : in.thrusterForces[0];
+  const Vec3 Fthr = thrust * (NP * cfg.thrusters[0].thrDir_P.normalized());
+  const Vec3 rhoThr = rhoP + NP * cfg.thrusters[0].thrLoc_P;
   auto grav = [&](double m, const Vec3& r) -> Vec3 {
     return cfg.mu == 0.0 ? Vec3::Zero() : Vec3(-cfg.mu * m * r / std::pow(r.norm(), 3));
   };
@@ -105,7 +107,7 @@ TEST(HubEquations, MatchNewtonEulerOfBothBodiesWithFuzzedFrames) {
     in.force_N = randomVec(rng, 5.0);
     in.force_B = randomVec(rng, 5.0);
     in.torque_B = randomVec(rng, 2.0);
-    in.thrust = 3.0 * (n % 3);
+    in.thrusterForces = {3.0 * (n % 3)};
     const HubDynamics model(cfg);
     const HubOutputs o = model.outputs(x, p, in);
     const NewtonEulerSolution ref = solveNewtonEuler(cfg, x, p, in);
@@ -113,9 +115,10 @@ TEST(HubEquations, MatchNewtonEulerOfBothBodiesWithFuzzedFrames) {
     EXPECT_LT(relErr(NB * o.accel.rDDot_BN_B, ref.a_B_N), kTolEquations) << "case " << n;
     EXPECT_LT(relErr(NB * o.accel.omegaDot_BN_B, ref.alpha_B_N), kTolEquations) << "case " << n;
     // The mount's reaction on the hub: -F_m, and about B -(T_m + r_PcB x F_m).
-    EXPECT_LT(relErr(NB * o.mountForce_B, -ref.F_m_N), kTolEquations) << "case " << n;
+    EXPECT_LT(relErr(NB * o.bodies[0].mountForce_B, -ref.F_m_N), kTolEquations) << "case " << n;
     const Vec3 torqueOnHubAboutB = -(ref.T_m_N + ref.rho_PcB_N.cross(ref.F_m_N));
-    EXPECT_LT(relErr(NB * o.mountTorque_B, torqueOnHubAboutB), kTolEquations) << "case " << n;
+    EXPECT_LT(relErr(NB * o.bodies[0].mountTorque_B, torqueOnHubAboutB), kTolEquations)
+        << "case " << n;
   }
 }
 
@@ -132,13 +135,13 @@ TEST(HubEquations, RigidlyHeldPlatformMakesOneRigidBody) {
   p.rPrime_PM_M.setZero();
   p.rPrimePrime_PM_M.setZero();
   const HubDynamics model(cfg);
-  const PlatformKinematics k = model.platformKinematics(p);
-  const double m = cfg.hub.mHub + cfg.prescribed.mass;
-  const Vec3 c = (cfg.hub.mHub * cfg.hub.r_BcB_B + cfg.prescribed.mass * k.r_PcB_B) / m;
-  const Vec3 dH = cfg.hub.r_BcB_B - c, dP = k.r_PcB_B - c;
-  const Mat3 IC = cfg.hub.IHubPntBc_B + k.IPntPc_B +
+  const TreeKinematics k = model.kinematics(p);
+  const double m = cfg.hub.mHub + cfg.bodies[0].mass;
+  const Vec3 c = (cfg.hub.mHub * cfg.hub.r_BcB_B + cfg.bodies[0].mass * k.body(0).r_PcB_B) / m;
+  const Vec3 dH = cfg.hub.r_BcB_B - c, dP = k.body(0).r_PcB_B - c;
+  const Mat3 IC = cfg.hub.IHubPntBc_B + k.body(0).IPntPc_B +
                   cfg.hub.mHub * (dH.squaredNorm() * Mat3::Identity() - dH * dH.transpose()) +
-                  cfg.prescribed.mass * (dP.squaredNorm() * Mat3::Identity() - dP * dP.transpose());
+                  cfg.bodies[0].mass * (dP.squaredNorm() * Mat3::Identity() - dP * dP.transpose());
   HubInputs in;
   in.force_B = Vec3(1.0, -2.0, 0.5);
   in.torque_B = Vec3(0.3, 0.1, -0.2);
@@ -151,7 +154,7 @@ TEST(HubEquations, RigidlyHeldPlatformMakesOneRigidBody) {
 }
 
 TEST(HubEquations, PlatformTermsAreTheMassPropertiesAndTheirRates) {
-  // The terms platformKinematics shares between stages, against their definitions: the system
+  // The terms kinematics shares between stages, against their definitions: the system
   // inertia about B built body by body, its B-frame derivative by central differences along a
   // smooth motion, the inverse about C, the platform's relative angular momentum about B.
   std::mt19937 rng(5);
@@ -174,19 +177,20 @@ TEST(HubEquations, PlatformTermsAreTheMassPropertiesAndTheirRates) {
   for (int n = 0; n < 20; ++n) {
     const HubDynamicsConfig cfg = randomConfig(rng);
     const HubDynamics model(cfg);
-    const double t = 0.37 * n, mH = cfg.hub.mHub, mP = cfg.prescribed.mass, m = mH + mP;
-    const PlatformKinematics k = model.platformKinematics(src.at(t, Limit::kRight));
-    const Vec3 rBc = cfg.hub.r_BcB_B, r = k.r_PcB_B;
-    const Mat3 IB = cfg.hub.IHubPntBc_B + parallelAxis(mH, rBc) + k.IPntPc_B + parallelAxis(mP, r);
+    const double t = 0.37 * n, mH = cfg.hub.mHub, mP = cfg.bodies[0].mass, m = mH + mP;
+    const TreeKinematics k = model.kinematics(src.at(t, Limit::kRight));
+    const Vec3 rBc = cfg.hub.r_BcB_B, r = k.body(0).r_PcB_B;
+    const Mat3 IB =
+        cfg.hub.IHubPntBc_B + parallelAxis(mH, rBc) + k.body(0).IPntPc_B + parallelAxis(mP, r);
     EXPECT_LT((k.IScPntB_B - IB).norm(), kTolEquations * IB.norm()) << n;
     const Vec3 c = (mH * rBc + mP * r) / m;
     EXPECT_LT((k.r_CB_B - c).norm(), kTolEquations * (c.norm() + 1.0)) << n;
     const Mat3 IC = IB - parallelAxis(m, c);
     EXPECT_LT((k.IScPntCInv_B * IC - Mat3::Identity()).norm(), kTolEquations) << n;
-    const Vec3 h = k.IPntPc_B * k.omega_PB_B + mP * r.cross(k.rPrime_PcB_B);
+    const Vec3 h = k.body(0).IPntPc_B * k.body(0).omega_PB_B + mP * r.cross(k.body(0).rPrime_PcB_B);
     EXPECT_LT((k.hRel_B - h).norm(), kTolEquations * (h.norm() + 1.0)) << n;
-    const PlatformKinematics kPlus = model.platformKinematics(src.at(t + kFdStep, Limit::kRight));
-    const PlatformKinematics kMinus = model.platformKinematics(src.at(t - kFdStep, Limit::kRight));
+    const TreeKinematics kPlus = model.kinematics(src.at(t + kFdStep, Limit::kRight));
+    const TreeKinematics kMinus = model.kinematics(src.at(t - kFdStep, Limit::kRight));
     const Mat3 IPrime = (kPlus.IScPntB_B - kMinus.IScPntB_B) / (2.0 * kFdStep);
     EXPECT_LT((k.IScPntBPrime_B - IPrime).norm(), kTolFiniteDifference * IB.norm()) << n;
     const Vec3 cPrime = (kPlus.r_CB_B - kMinus.r_CB_B) / (2.0 * kFdStep);

@@ -35,14 +35,17 @@ HubDynamicsConfig spacecraftConfig() {
   const Mat3 R = euler3ToDcm(3, 2, 1, Vec3(0.2, -0.1, 0.35));
   c.hub.IHubPntBc_B = R * Vec3(900.0, 800.0, 600.0).asDiagonal() * R.transpose();
   c.hub.r_BcB_B = Vec3(0.1, -0.05, 0.2);
-  c.prescribed.mass = 50.0;
+  PrescribedBodyConfig& b = c.bodies.emplace_back();
+  b.mass = 50.0;
   const Mat3 Q = euler3ToDcm(1, 2, 3, Vec3(-0.3, 0.4, 0.1));
-  c.prescribed.IPntPc_P = Q * Vec3(6.0, 5.0, 3.0).asDiagonal() * Q.transpose();
-  c.prescribed.r_PcP_P = Vec3(0.05, 0.02, 0.4);
-  c.prescribed.r_MB_B = Vec3(0.3, -0.2, 1.1);
-  c.prescribed.sigma_MB = Vec3(0.1, 0.2, -0.15);
-  c.thruster.thrLoc_P = Vec3(0.0, 0.0, 0.6);
-  c.thruster.thrDir_P = Vec3(0.0, 0.0, -1.0);
+  b.IPntPc_P = Q * Vec3(6.0, 5.0, 3.0).asDiagonal() * Q.transpose();
+  b.r_PcP_P = Vec3(0.05, 0.02, 0.4);
+  b.r_MB_B = Vec3(0.3, -0.2, 1.1);
+  b.sigma_MB = Vec3(0.1, 0.2, -0.15);
+  ThrusterConfig& t = c.thrusters.emplace_back();  // the gimbaled thruster, on the platform
+  t.body = 0;
+  t.thrLoc_P = Vec3(0.0, 0.0, 0.6);
+  t.thrDir_P = Vec3(0.0, 0.0, -1.0);
   return c;
 }
 
@@ -186,17 +189,17 @@ TEST(HubIntegration, FourthOrderWithSwitchesInsideStepsThanksToSplitting) {
 Vec3 omegaFromMomentum(const HubDynamicsConfig& cfg, const HubState& x, const PrescribedState& p,
                        const Vec3& H_C_N) {
   const Mat3 BN = mrpToDcm(x.sigma_BN);
-  const Mat3 BM = mrpToDcm(cfg.prescribed.sigma_MB).transpose();
+  const Mat3 BM = mrpToDcm(cfg.bodies[0].sigma_MB).transpose();
   const Mat3 BP = BM * p.dcm_PM.transpose();
-  const double mH = cfg.hub.mHub, mP = cfg.prescribed.mass, m = mH + mP;
-  const Vec3 s = BP * cfg.prescribed.r_PcP_P;
+  const double mH = cfg.hub.mHub, mP = cfg.bodies[0].mass, m = mH + mP;
+  const Vec3 s = BP * cfg.bodies[0].r_PcP_P;
   const Vec3 wPB = BP * p.omega_PM_P;
-  const Vec3 rPc = cfg.prescribed.r_MB_B + BM * p.r_PM_M + s;
+  const Vec3 rPc = cfg.bodies[0].r_MB_B + BM * p.r_PM_M + s;
   const Vec3 rPcPrime = BM * p.rPrime_PM_M + wPB.cross(s);
   const Vec3 c = (mH * cfg.hub.r_BcB_B + mP * rPc) / m;
   const Vec3 cPrime = mP / m * rPcPrime;
   const Vec3 dH = cfg.hub.r_BcB_B - c, dP = rPc - c;
-  const Mat3 IP = BP * cfg.prescribed.IPntPc_P * BP.transpose();
+  const Mat3 IP = BP * cfg.bodies[0].IPntPc_P * BP.transpose();
   const Mat3 IC = cfg.hub.IHubPntBc_B + IP +
                   mH * (dH.squaredNorm() * Mat3::Identity() - dH * dH.transpose()) +
                   mP * (dP.squaredNorm() * Mat3::Identity() - dP * dP.transpose());
@@ -225,7 +228,8 @@ TEST(HubIntegration, OmegaRecoveredFromAngularMomentumMatchesIntegratedOmega) {
 }
 
 TEST(HubIntegration, MrpSwitchesAfterStepsAndCountsThem) {
-  HubDynamicsConfig cfg;  // everything at B, identity inertias: a pure spin about b3 persists
+  // Everything at B, identity inertias: a pure spin about b3 persists.
+  HubDynamicsConfig cfg = testing::oneDefaultBody();
   cfg.hub.IHubPntBc_B = Vec3(2.0, 2.0, 3.0).asDiagonal();
   HubState x;
   x.omega_BN_B = Vec3(0.0, 0.0, 2.0);
@@ -257,17 +261,17 @@ TEST(GimbaledThruster, ThrustThroughTheCentreOfMassOnlyTranslates) {
   p.sigma_PM = dcmToMrp(p.dcm_PM);
   // Put the thrust line through C: point = C - 2 * direction.
   const HubDynamics probe(cfg);
-  const PlatformKinematics k = probe.platformKinematics(p);
+  const BodyKinematics k = probe.kinematics(p).body(0);
   const double m = probe.systemMass();
-  const Vec3 c = (cfg.hub.mHub * cfg.hub.r_BcB_B + cfg.prescribed.mass * k.r_PcB_B) / m;
-  const Vec3 dir_B = k.dcm_BP * cfg.thruster.thrDir_P.normalized();
-  cfg.thruster.thrLoc_P = k.dcm_BP.transpose() * (c - 2.0 * dir_B - k.r_PB_B);
+  const Vec3 c = (cfg.hub.mHub * cfg.hub.r_BcB_B + cfg.bodies[0].mass * k.r_PcB_B) / m;
+  const Vec3 dir_B = k.dcm_BP * cfg.thrusters[0].thrDir_P.normalized();
+  cfg.thrusters[0].thrLoc_P = k.dcm_BP.transpose() * (c - 2.0 * dir_B - k.r_PB_B);
   HubState x = initialState();
   x.omega_BN_B.setZero();
   HubPropagator prop(cfg, x);
   const ConstantPrescribedSource held(p);
   HubInputs in;
-  in.thrust = 20.0;
+  in.thrusterForces = {20.0};
   const HubOutputs o0 = prop.outputs(held, in);
   prop.propagate(10.0, 0.1, held, in);
   const HubOutputs o1 = prop.outputs(held, in);
@@ -275,7 +279,10 @@ TEST(GimbaledThruster, ThrustThroughTheCentreOfMassOnlyTranslates) {
   const Vec3 F_N = mrpToDcm(x.sigma_BN).transpose() * (20.0 * dir_B);
   EXPECT_LT((o1.v_CN_N - o0.v_CN_N - F_N * 10.0 / m).norm(), kTolClosedForm * 10.0);
   EXPECT_LT((prop.state().TotalAccumDV_CN_N - F_N * 10.0 / m).norm(), kTolClosedForm * 10.0);
-  EXPECT_LT((o0.thrustTorque_B - c.cross(o0.thrustForce_B)).norm(), kTolClosedForm);
+  const testing::ThrustLoad thrust0 =
+      testing::thrustLoad(prop.model(), prop.model().kinematics(p), 0, 20.0);
+  EXPECT_LT((o0.accel.forceNonConservative_B - thrust0.force_B).norm(), kTolClosedForm);
+  EXPECT_LT((thrust0.torque_B - c.cross(thrust0.force_B)).norm(), kTolClosedForm);
 }
 
 TEST(GimbaledThruster, OffsetThrustGivesItsTorqueAboutTheCentreOfMass) {
@@ -287,13 +294,14 @@ TEST(GimbaledThruster, OffsetThrustGivesItsTorqueAboutTheCentreOfMass) {
   x.omega_BN_B.setZero();
   const HubDynamics model(cfg);
   HubInputs in;
-  in.thrust = 20.0;
+  in.thrusterForces = {20.0};
   const HubOutputs o = model.outputs(x, p, in);
-  const PlatformKinematics k = model.platformKinematics(p);
-  const double mH = cfg.hub.mHub, mP = cfg.prescribed.mass, m = mH + mP;
+  const TreeKinematics tree = model.kinematics(p);
+  const BodyKinematics& k = tree.body(0);
+  const double mH = cfg.hub.mHub, mP = cfg.bodies[0].mass, m = mH + mP;
   const Vec3 c = (mH * cfg.hub.r_BcB_B + mP * k.r_PcB_B) / m;
-  const Vec3 F = 20.0 * (k.dcm_BP * cfg.thruster.thrDir_P);
-  const Vec3 rThr = k.r_PB_B + k.dcm_BP * cfg.thruster.thrLoc_P;
+  const Vec3 F = 20.0 * (k.dcm_BP * cfg.thrusters[0].thrDir_P);
+  const Vec3 rThr = k.r_PB_B + k.dcm_BP * cfg.thrusters[0].thrLoc_P;
   const Vec3 dH = cfg.hub.r_BcB_B - c, dP = k.r_PcB_B - c;
   const Mat3 IC = cfg.hub.IHubPntBc_B + k.IPntPc_B +
                   mH * (dH.squaredNorm() * Mat3::Identity() - dH * dH.transpose()) +
@@ -301,27 +309,34 @@ TEST(GimbaledThruster, OffsetThrustGivesItsTorqueAboutTheCentreOfMass) {
   const Vec3 expected = IC.ldlt().solve((rThr - c).cross(F));
   EXPECT_GT(expected.norm(), 1e-4);  // a real torque
   EXPECT_LT((o.accel.omegaDot_BN_B - expected).norm(), kTolClosedForm * expected.norm());
-  EXPECT_LT((o.thrustForce_B - F).norm(), kTolClosedForm);
-  EXPECT_LT((o.thrustTorque_B - rThr.cross(F)).norm(), kTolClosedForm);
+  // The thrust is the only non-conservative force here.
+  EXPECT_LT((o.accel.forceNonConservative_B - F).norm(), kTolClosedForm);
+  const testing::ThrustLoad thrust = testing::thrustLoad(model, tree, 0, 20.0);
+  EXPECT_LT((thrust.force_B - F).norm(), kTolClosedForm);
+  EXPECT_LT((thrust.torque_B - rThr.cross(F)).norm(), kTolClosedForm);
 }
 
 TEST(GimbaledThruster, MomentumChangesByTheImpulseWhileThePlatformMoves) {
   const SmoothPrescribedSource src(strongSmoothMotion());
   HubPropagator prop(spacecraftConfig(), initialState());
   HubInputs in;
-  in.thrust = 15.0;
+  in.thrusterForces = {15.0};
   in.force_N = Vec3(0.5, -0.2, 0.1);
   in.torque_B = Vec3(0.02, 0.01, -0.03);
   constexpr int kSteps = kSlowBuild ? 200 : 2000;  // even, for Simpson's rule
   constexpr double h = 1e-3;
   std::vector<Vec3> force, torque;  // N components; torque about N's origin
+  std::vector<Vec3> thrustForce_B;  // B components
   auto sample = [&]() {
     const HubOutputs o = prop.outputs(src, in);
     const Mat3 NB = mrpToDcm(prop.state().sigma_BN).transpose();
-    const Vec3 F = NB * o.thrustForce_B + in.force_N;
-    const Vec3 L_B = NB * (o.thrustTorque_B + in.torque_B);  // about B
+    const testing::ThrustLoad thrust = testing::thrustLoad(
+        prop.model(), prop.model().kinematics(src.at(prop.time(), Limit::kRight)), 0, 15.0);
+    const Vec3 F = NB * thrust.force_B + in.force_N;
+    const Vec3 L_B = NB * (thrust.torque_B + in.torque_B);  // about B
     force.push_back(F);
     torque.push_back(L_B + prop.state().r_BN_N.cross(F));
+    thrustForce_B.push_back(thrust.force_B);
     return o;
   };
   const HubOutputs o0 = sample();
@@ -340,7 +355,7 @@ TEST(GimbaledThruster, MomentumChangesByTheImpulseWhileThePlatformMoves) {
   EXPECT_LT((prop.model().systemMass() * prop.state().TotalAccumDV_CN_N - impulse).norm(),
             kTolImpulse * impulse.norm());
   // The thrust direction did turn with the platform.
-  EXPECT_GT((o1.thrustForce_B - o0.thrustForce_B).norm(), 1.0);
+  EXPECT_GT((thrustForce_B.back() - thrustForce_B.front()).norm(), 1.0);
 }
 
 // ---- errors --------------------------------------------------------------------------------
@@ -360,26 +375,26 @@ TEST(HubConfigValidation, RejectsBadValuesNamingTheField) {
   c.hub.mHub = 0.0;
   expectInvalid(c, "hub.mHub");
   c = spacecraftConfig();
-  c.prescribed.mass = nan;
-  expectInvalid(c, "prescribed.mass");
+  c.bodies[0].mass = nan;
+  expectInvalid(c, "bodies[0].mass");
   c = spacecraftConfig();
   c.hub.IHubPntBc_B(0, 1) += 1.0;
   expectInvalid(c, "hub.IHubPntBc_B must be symmetric");
   c = spacecraftConfig();
-  c.prescribed.IPntPc_P = Vec3(1.0, -1.0, 1.0).asDiagonal();
+  c.bodies[0].IPntPc_P = Vec3(1.0, -1.0, 1.0).asDiagonal();
   expectInvalid(c, "positive definite");
   c = spacecraftConfig();
-  c.prescribed.IPntPc_P = Vec3(1.0, 1.0, 2.5).asDiagonal();
+  c.bodies[0].IPntPc_P = Vec3(1.0, 1.0, 2.5).asDiagonal();
   expectInvalid(c, "not physically possible");
   c = spacecraftConfig();
-  c.prescribed.IPntPc_P = Vec3(1.0, 1.5, 2.5).asDiagonal();  // thin plate: allowed
+  c.bodies[0].IPntPc_P = Vec3(1.0, 1.5, 2.5).asDiagonal();  // thin plate: allowed
   EXPECT_NO_THROW(HubDynamics{c});
   c = spacecraftConfig();
-  c.prescribed.r_MB_B(1) = nan;
-  expectInvalid(c, "prescribed.r_MB_B");
+  c.bodies[0].r_MB_B(1) = nan;
+  expectInvalid(c, "bodies[0].r_MB_B");
   c = spacecraftConfig();
-  c.thruster.thrDir_P = Vec3::Zero();
-  expectInvalid(c, "thruster.thrDir_P");
+  c.thrusters[0].thrDir_P = Vec3::Zero();
+  expectInvalid(c, "thrusters[0].thrDir_P");
   c = spacecraftConfig();
   c.mu = -1.0;
   expectInvalid(c, "mu");
@@ -435,7 +450,7 @@ TEST(HubRunErrors, NonFiniteStateStopsTheRunNamingTimeAndQuantity) {
     EXPECT_NE(msg.find("t = 0"), std::string::npos) << msg;
   }
   HubInputs bad;
-  bad.thrust = -1.0;
+  bad.thrusterForces = {-1.0};
   HubPropagator ok(spacecraftConfig(), initialState());
   EXPECT_THROW(ok.step(0.1, held, bad), std::runtime_error);
   bad = HubInputs{};

@@ -41,7 +41,8 @@ double relErr(const Vec3& a, const Vec3& b) { return (a - b).norm() / std::max(1
 // ---- fuzzed trees ----------------------------------------------------------------------------
 
 // A random tree of n bodies of depth at most 3 (the hub is depth 0), every mount non-identity,
-// offsets everywhere, with 0 to 3 further thrusters on random bodies or the hub.
+// offsets everywhere, with randomConfig's thruster on body 0 (thrusters[0]) and 0 to 3 further
+// thrusters on random bodies or the hub.
 HubDynamicsConfig randomTree(std::mt19937& rng, int n) {
   HubDynamicsConfig c = testing::randomConfig(rng);
   std::vector<int> depth{1};
@@ -59,7 +60,7 @@ HubDynamicsConfig randomTree(std::mt19937& rng, int n) {
     }
     b.parent = allowed[static_cast<std::size_t>(rng() % allowed.size())];
     depth.push_back(b.parent == kHub ? 1 : depth[static_cast<std::size_t>(b.parent)] + 1);
-    c.furtherBodies.push_back(b);
+    c.bodies.push_back(b);
   }
   const int thrusters = static_cast<int>(rng() % 4);
   for (int j = 0; j < thrusters; ++j) {
@@ -73,7 +74,7 @@ HubDynamicsConfig randomTree(std::mt19937& rng, int n) {
 }
 
 const PrescribedBodyConfig& bodyConfig(const HubDynamicsConfig& c, std::size_t i) {
-  return i == 0 ? c.prescribed : c.furtherBodies[i - 1];
+  return c.bodies[i];
 }
 
 struct NewtonEulerTree {
@@ -117,10 +118,6 @@ NewtonEulerTree solveTree(const HubDynamicsConfig& cfg, const HubState& x,
     Vec3 rho, F;
   };
   std::vector<Thrust> thrusts;
-  if (in.thrust != 0.0) {
-    thrusts.push_back({0, rhoP[0] + NP[0] * cfg.thruster.thrLoc_P,
-                       in.thrust * (NP[0] * cfg.thruster.thrDir_P.normalized())});
-  }
   for (std::size_t j = 0; j < cfg.thrusters.size() && j < in.thrusterForces.size(); ++j) {
     const ThrusterConfig& t = cfg.thrusters[j];
     const Mat3 N_ = t.body == kHub ? NB : NP[static_cast<std::size_t>(t.body)];
@@ -230,8 +227,10 @@ TEST(HubTree, MatchesNewtonEulerOfEveryBodyWithFuzzedTrees) {
     in.force_N = randomVec(rng, 5.0);
     in.force_B = randomVec(rng, 5.0);
     in.torque_B = randomVec(rng, 2.0);
-    in.thrust = 3.0 * (c % 3);
-    for (std::size_t j = 0; j < cfg.thrusters.size(); ++j) in.thrusterForces.push_back(2.0 + j);
+    in.thrusterForces.push_back(3.0 * (c % 3));  // randomConfig's thruster on body 0
+    for (std::size_t j = 1; j < cfg.thrusters.size(); ++j) {
+      in.thrusterForces.push_back(2.0 + (j - 1));
+    }
     const HubDynamics model(cfg);
     const HubOutputs o = model.outputs(x, p, in);
     const NewtonEulerTree ref = solveTree(cfg, x, p, in);
@@ -368,8 +367,8 @@ TEST(HubTree, LoadedTreesInOrbitBalanceEnergy) {
     in.force_N = randomVec(rng, 5.0);
     in.force_B = randomVec(rng, 5.0);
     in.torque_B = randomVec(rng, 2.0);
-    in.thrust = 4.0;
-    for (std::size_t j = 0; j < run.cfg.thrusters.size(); ++j) in.thrusterForces.push_back(3.0);
+    in.thrusterForces.assign(run.cfg.thrusters.size(), 3.0);
+    in.thrusterForces[0] = 4.0;  // randomConfig's thruster on body 0
     const HubOutputs o0 = prop.outputs(run.sources, in);
     const HubState x0 = prop.state();
     prop.propagate(kRunTime, h, run.sources, in);
@@ -397,14 +396,17 @@ HubDynamicsConfig goldenConfig() {
   const Mat3 R = euler3ToDcm(3, 2, 1, Vec3(0.2, -0.1, 0.35));
   c.hub.IHubPntBc_B = R * Vec3(900.0, 800.0, 600.0).asDiagonal() * R.transpose();
   c.hub.r_BcB_B = Vec3(0.1, -0.05, 0.2);
-  c.prescribed.mass = 50.0;
+  PrescribedBodyConfig& b = c.bodies.emplace_back();
+  b.mass = 50.0;
   const Mat3 Q = euler3ToDcm(1, 2, 3, Vec3(-0.3, 0.4, 0.1));
-  c.prescribed.IPntPc_P = Q * Vec3(6.0, 5.0, 3.0).asDiagonal() * Q.transpose();
-  c.prescribed.r_PcP_P = Vec3(0.05, 0.02, 0.4);
-  c.prescribed.r_MB_B = Vec3(0.3, -0.2, 1.1);
-  c.prescribed.sigma_MB = Vec3(0.1, 0.2, -0.15);
-  c.thruster.thrLoc_P = Vec3(0.0, 0.0, 0.6);
-  c.thruster.thrDir_P = Vec3(0.0, 0.0, -1.0);
+  b.IPntPc_P = Q * Vec3(6.0, 5.0, 3.0).asDiagonal() * Q.transpose();
+  b.r_PcP_P = Vec3(0.05, 0.02, 0.4);
+  b.r_MB_B = Vec3(0.3, -0.2, 1.1);
+  b.sigma_MB = Vec3(0.1, 0.2, -0.15);
+  ThrusterConfig& t = c.thrusters.emplace_back();  // the gimbaled thruster, on body 0
+  t.body = 0;
+  t.thrLoc_P = Vec3(0.0, 0.0, 0.6);
+  t.thrDir_P = Vec3(0.0, 0.0, -1.0);
   c.mu = kMuEarth;
   return c;
 }
@@ -439,7 +441,7 @@ HubInputs goldenInputs() {
   in.force_N = Vec3(0.5, -0.2, 0.1);
   in.force_B = Vec3(0.1, 0.3, -0.2);
   in.torque_B = Vec3(0.02, 0.01, -0.03);
-  in.thrust = 5.0;
+  in.thrusterForces = {5.0};
   return in;
 }
 
@@ -506,32 +508,30 @@ TEST(HubTree, TreeOfOneEqualsTheSingleBodyCodePath) {
     expectNear(s.TotalAccumDV_BN_B, g.dvBN, "TotalAccumDV_BN_B");
     expectNear(o.H_N, g.H_N, "H_N");
     expectNear(o.P_N, g.P_N, "P_N");
-    expectNear(o.mountForce_B, g.mountForce_B, "mountForce_B");
-    expectNear(o.mountTorque_B, g.mountTorque_B, "mountTorque_B");
-    expectNear(o.mountTorquePntP_P, g.mountTorquePntP_P, "mountTorquePntP_P");
-    expectNear(o.sigma_PN, g.sigma_PN, "sigma_PN");
-    expectNear(o.omega_PN_P, g.omega_PN_P, "omega_PN_P");
+    ASSERT_EQ(o.bodies.size(), 1u);
+    const BodyOutputs& b = o.bodies[0];
+    expectNear(b.mountForce_B, g.mountForce_B, "mountForce_B");
+    expectNear(b.mountTorque_B, g.mountTorque_B, "mountTorque_B");
+    expectNear(b.jointTorquePntP_P, g.mountTorquePntP_P, "mountTorquePntP_P");
+    expectNear(b.sigma_PN, g.sigma_PN, "sigma_PN");
+    expectNear(b.omega_PN_P, g.omega_PN_P, "omega_PN_P");
     EXPECT_NEAR(o.rotKineticEnergy, g.rot, kTolGolden * g.rot);
     EXPECT_NEAR(o.orbKineticEnergy, g.orb, kTolGolden * g.orb);
-    EXPECT_NEAR(o.jointPower, g.jointPower, kTolGolden * std::abs(g.jointPower));
-    // The tree's names for body 0 say the same.
-    EXPECT_EQ(o.bodies.size(), 1u);
-    EXPECT_EQ(o.bodies[0].sigma_PN, o.sigma_PN);
-    EXPECT_EQ(o.bodies[0].jointTorquePntP_P, o.mountTorquePntP_P);
+    EXPECT_NEAR(b.jointPower, g.jointPower, kTolGolden * std::abs(g.jointPower));
   }
 }
 
 TEST(HubTree, ThrusterListEntryOnBodyZeroEqualsTheGimbaledThruster) {
   const SmoothPrescribedSource src(goldenMotion());
+  // The same thruster on body 0 listed again after the golden one, the force on the second.
   HubDynamicsConfig listed = goldenConfig();
   ThrusterConfig t;
   t.body = 0;
-  t.thrLoc_P = listed.thruster.thrLoc_P;
-  t.thrDir_P = listed.thruster.thrDir_P;
+  t.thrLoc_P = listed.thrusters[0].thrLoc_P;
+  t.thrDir_P = listed.thrusters[0].thrDir_P;
   listed.thrusters.push_back(t);
   HubInputs a = goldenInputs(), b = goldenInputs();
-  b.thrust = 0.0;
-  b.thrusterForces = {a.thrust};
+  b.thrusterForces = {0.0, a.thrusterForces[0]};
   HubPropagator pa(goldenConfig(), goldenInitial()), pb(listed, goldenInitial());
   pa.propagate(2.0, 0.01, src, a);
   pb.propagate(2.0, 0.01, src, b);
@@ -553,7 +553,7 @@ TEST(HubTree, BodyFixedToItsParentIsOneRigidBodyWithTheParent) {
   part.r_MB_B = Vec3(0.2, 0.3, -0.4);
   part.sigma_MB = Vec3(0.2, -0.3, 0.1);
   part.parent = 0;
-  split.furtherBodies.push_back(part);
+  split.bodies.push_back(part);
   PrescribedState fixedState;
   fixedState.dcm_PM = euler3ToDcm(3, 1, 3, Vec3(0.3, 0.5, -0.2));
   fixedState.sigma_PM = dcmToMrp(fixedState.dcm_PM);
@@ -562,19 +562,19 @@ TEST(HubTree, BodyFixedToItsParentIsOneRigidBodyWithTheParent) {
   const Mat3 dcm_P0P1 = mrpToDcm(part.sigma_MB).transpose() * fixedState.dcm_PM.transpose();
   const Vec3 r_P1P0 = part.r_MB_B + mrpToDcm(part.sigma_MB).transpose() * fixedState.r_PM_M;
   const Vec3 rPc1 = r_P1P0 + dcm_P0P1 * part.r_PcP_P;
-  const PrescribedBodyConfig& core = split.prescribed;
+  const PrescribedBodyConfig& core = split.bodies[0];
   const double m = core.mass + part.mass;
   const Vec3 rPc = (core.mass * core.r_PcP_P + part.mass * rPc1) / m;
   auto parallel = [](double mass, const Vec3& d) -> Mat3 {
     return mass * (d.squaredNorm() * Mat3::Identity() - d * d.transpose());
   };
   HubDynamicsConfig whole = split;
-  whole.furtherBodies.clear();
-  whole.prescribed.mass = m;
-  whole.prescribed.r_PcP_P = rPc;
-  whole.prescribed.IPntPc_P = core.IPntPc_P + parallel(core.mass, core.r_PcP_P - rPc) +
-                              dcm_P0P1 * part.IPntPc_P * dcm_P0P1.transpose() +
-                              parallel(part.mass, rPc1 - rPc);
+  whole.bodies.resize(1);
+  whole.bodies[0].mass = m;
+  whole.bodies[0].r_PcP_P = rPc;
+  whole.bodies[0].IPntPc_P = core.IPntPc_P + parallel(core.mass, core.r_PcP_P - rPc) +
+                             dcm_P0P1 * part.IPntPc_P * dcm_P0P1.transpose() +
+                             parallel(part.mass, rPc1 - rPc);
   const SmoothPrescribedSource motion(goldenMotion());
   const ConstantPrescribedSource fixed(fixedState);
   const std::vector<const PrescribedMotionSource*> both{&motion, &fixed};
@@ -632,7 +632,8 @@ TEST(HubTree, JointPowerIsTheSumOfActuatorTorquesTimesRates) {
     }
     HubPropagator prop(cfg, randomState(rng));
     HubInputs in;
-    in.thrust = 2.0;
+    in.thrusterForces.assign(cfg.thrusters.size(), 0.0);
+    in.thrusterForces[0] = 2.0;  // randomConfig's thruster on body 0
     prop.propagate(0.37 * (c + 1), 0.01, sources, in);
     const HubOutputs o = prop.outputs(sources, in);
     for (int i = 0; i < n; ++i) {
@@ -684,8 +685,8 @@ TEST(HubTree, VelocityJumpOfANestedBodyConservesMomentumAndBalancesEnergy) {
     const int n = 3;
     HubDynamicsConfig cfg = randomTree(rng, n);
     cfg.thrusters.clear();
-    cfg.furtherBodies[0].parent = 0;  // body 1 on body 0, body 2 on body 1 or the hub
-    cfg.furtherBodies[1].parent = c % 2 ? 1 : kHub;
+    cfg.bodies[1].parent = 0;  // body 1 on body 0, body 2 on body 1 or the hub
+    cfg.bodies[2].parent = c % 2 ? 1 : kHub;
     const SmoothPrescribedSource smooth(randomSmooth(rng));
     const RateJumpSource jumpy(randomVec(rng, 1.0), 0.2, -0.5, 0.1234 + 0.1 * c);
     const RateJumpSource jumpy2(randomVec(rng, 1.0), -0.1, 0.3, 0.3371);
@@ -718,7 +719,7 @@ TEST(HubTree, VelocityJumpWorkIsTheKineticEnergyChange) {
       after.back().omega_PM_P += randomVec(rng, 0.2);
       after.back().rPrime_PM_M += randomVec(rng, 0.05);
     }
-    const PlatformKinematics k0 = model.kinematics(before), k1 = model.kinematics(after);
+    const TreeKinematics k0 = model.kinematics(before), k1 = model.kinematics(after);
     const HubState x0 = randomState(rng);
     Vec3 dv, dw;
     model.velocityJump(k0, k1, dv, dw);
@@ -766,8 +767,8 @@ TEST(HubTree, RelativeEnergyBalanceChecksTheJointsInOrbit) {
     in.force_N = randomVec(rng, 5.0);
     in.force_B = randomVec(rng, 5.0);
     in.torque_B = randomVec(rng, 2.0);
-    in.thrust = 4.0;
-    for (std::size_t j = 0; j < run.cfg.thrusters.size(); ++j) in.thrusterForces.push_back(3.0);
+    in.thrusterForces.assign(run.cfg.thrusters.size(), 3.0);
+    in.thrusterForces[0] = 4.0;  // randomConfig's thruster on body 0
     const HubOutputs o0 = prop.outputs(run.sources, in);
     const HubState x0 = prop.state();
     prop.propagate(kRunTime, h, run.sources, in);
@@ -803,12 +804,12 @@ TEST(HubTree, RelativeLoadPowerIsTheLoadsPowerRelativeToTheCentreOfMass) {
     in.force_N = randomVec(rng, 5.0);
     in.force_B = randomVec(rng, 5.0);
     in.torque_B = randomVec(rng, 2.0);
-    in.thrust = 4.0;
-    for (std::size_t j = 0; j < cfg.thrusters.size(); ++j) in.thrusterForces.push_back(3.0);
+    in.thrusterForces.assign(cfg.thrusters.size(), 3.0);
+    in.thrusterForces[0] = 4.0;  // randomConfig's thruster on body 0
     const HubOutputs o = model.outputs(x, p, in);
     // Independently: the total power of the loads minus the total force times v_C, with the
     // gravity power from each centre of mass's inertial velocity.
-    const PlatformKinematics k = model.kinematics(p);
+    const TreeKinematics k = model.kinematics(p);
     const Mat3 NB = mrpToDcm(x.sigma_BN).transpose();
     const Vec3 v_B = NB.transpose() * x.v_BN_N;
     auto vel = [&](const Vec3& r, const Vec3& rPrime) {
@@ -819,9 +820,9 @@ TEST(HubTree, RelativeLoadPowerIsTheLoadsPowerRelativeToTheCentreOfMass) {
     double power = Ftot.dot(v_B) + in.torque_B.dot(x.omega_BN_B) + o.thrustPower;
     Vec3 Fthr = Vec3::Zero();
     {
-      // The thrusters' total force: the gimbaled one and the list, from the model's own.
+      // The thrusters' total force, from the model's own.
       for (const ThrusterModel& j : model.thrusterModels()) {
-        const double f = j.input < 0 ? in.thrust : in.thrusterForces[static_cast<std::size_t>(j.input)];
+        const double f = in.thrusterForces[static_cast<std::size_t>(j.input)];
         const Mat3 BP = j.body == kHub ? Mat3::Identity() : k.body(static_cast<std::size_t>(j.body)).dcm_BP;
         Fthr += f * (BP * j.thrDir_P);
       }
@@ -884,22 +885,22 @@ void expectInvalid(const HubDynamicsConfig& c, const std::string& needle) {
 
 TEST(HubTree, BadTreesAreRefusedNamingTheField) {
   HubDynamicsConfig c;
-  c.furtherBodies.resize(2);
-  c.furtherBodies[0].parent = 1;  // itself
-  expectInvalid(c, "furtherBodies[0] (body 1).parent");
-  c.furtherBodies[0].parent = 2;  // a later body
-  expectInvalid(c, "furtherBodies[0] (body 1).parent");
-  c.furtherBodies[0].parent = -2;
+  c.bodies.resize(3);
+  c.bodies[1].parent = 1;  // itself
+  expectInvalid(c, "bodies[1].parent");
+  c.bodies[1].parent = 2;  // a later body
+  expectInvalid(c, "bodies[1].parent");
+  c.bodies[1].parent = -2;
   expectInvalid(c, "got -2");
-  c.furtherBodies[0].parent = 0;
-  c.furtherBodies[1].parent = 1;
+  c.bodies[1].parent = 0;
+  c.bodies[2].parent = 1;
   EXPECT_NO_THROW(validateConfig(c));
-  c.prescribed.parent = 0;
-  expectInvalid(c, "prescribed.parent");
-  c.prescribed.parent = kHub;
-  c.furtherBodies[1].mass = 0.0;
-  expectInvalid(c, "furtherBodies[1] (body 2).mass");
-  c.furtherBodies[1].mass = 1.0;
+  c.bodies[0].parent = 0;
+  expectInvalid(c, "bodies[0].parent");
+  c.bodies[0].parent = kHub;
+  c.bodies[2].mass = 0.0;
+  expectInvalid(c, "bodies[2].mass");
+  c.bodies[2].mass = 1.0;
   c.thrusters.resize(1);
   c.thrusters[0].body = 3;
   expectInvalid(c, "thrusters[0].body");
@@ -910,7 +911,7 @@ TEST(HubTree, BadTreesAreRefusedNamingTheField) {
 
 TEST(HubTree, BadInputsAndSourceCountsAreRefused) {
   HubDynamicsConfig c;
-  c.furtherBodies.resize(1);
+  c.bodies.resize(2);
   c.thrusters.resize(2);
   HubPropagator prop(c, HubState{});
   const ConstantPrescribedSource rest(PrescribedState{});

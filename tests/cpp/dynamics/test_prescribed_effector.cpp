@@ -28,11 +28,12 @@ HubDynamicsConfig fuzzedConfig() {
   c.hub.mHub = 800.0;
   c.hub.IHubPntBc_B << 900.0, 10.0, -5.0, 10.0, 800.0, 3.0, -5.0, 3.0, 600.0;
   c.hub.r_BcB_B = Vec3::Zero();  // so the hub's inertia about B is IHubPntBc_B
-  c.prescribed.mass = 50.0;
-  c.prescribed.IPntPc_P << 10.0, 0.5, 0.2, 0.5, 9.0, -0.3, 0.2, -0.3, 5.0;
-  c.prescribed.r_PcP_P = Vec3(0.05, 0.1, 0.3);
-  c.prescribed.r_MB_B = Vec3(0.3, -0.4, -1.0);
-  c.prescribed.sigma_MB = Vec3(0.2, 0.1, -0.3);
+  PrescribedBodyConfig& b = c.bodies.emplace_back();
+  b.mass = 50.0;
+  b.IPntPc_P << 10.0, 0.5, 0.2, 0.5, 9.0, -0.3, 0.2, -0.3, 5.0;
+  b.r_PcP_P = Vec3(0.05, 0.1, 0.3);
+  b.r_MB_B = Vec3(0.3, -0.4, -1.0);
+  b.sigma_MB = Vec3(0.2, 0.1, -0.3);
   return c;
 }
 
@@ -60,17 +61,19 @@ TEST(PrescribedEffectorTerms, EqualHubDynamicsPlatformTerms) {
   const HubDynamics model(cfg);
   const Vec3 omega_BN_B(0.01, -0.02, 0.015);
   for (const PrescribedState& p : fuzzedStates()) {
-    const PlatformKinematics k = model.platformKinematics(p);
-    const PrescribedEffectorTerms e = prescribedEffectorTerms(cfg.prescribed, model.dcm_BM(), p);
-    const double r = k.r_PcB_B.norm(), I = cfg.prescribed.IPntPc_P.norm();
-    expectNear(e.r_PcB_B, k.r_PcB_B, r, "r_PcB_B");
-    expectNear(e.rPrime_PcB_B, k.rPrime_PcB_B, k.rPrime_PcB_B.norm(), "rPrime_PcB_B");
-    expectNear(e.rPrimePrime_PcB_B, k.rPrimePrime_PcB_B, k.rPrimePrime_PcB_B.norm(),
+    const TreeKinematics k = model.kinematics(p);
+    const PrescribedEffectorTerms e =
+        prescribedEffectorTerms(cfg.bodies[0], model.bodyModel(0).dcm_FM, p);
+    const double r = k.body(0).r_PcB_B.norm(), I = cfg.bodies[0].IPntPc_P.norm();
+    expectNear(e.r_PcB_B, k.body(0).r_PcB_B, r, "r_PcB_B");
+    expectNear(e.rPrime_PcB_B, k.body(0).rPrime_PcB_B, k.body(0).rPrime_PcB_B.norm(),
+               "rPrime_PcB_B");
+    expectNear(e.rPrimePrime_PcB_B, k.body(0).rPrimePrime_PcB_B, k.body(0).rPrimePrime_PcB_B.norm(),
                "rPrimePrime_PcB_B");
-    expectNear(e.omega_PB_B, k.omega_PB_B, k.omega_PB_B.norm(), "omega_PB_B");
-    expectNear(e.IPntPc_B, k.IPntPc_B, I, "IPntPc_B");
+    expectNear(e.omega_PB_B, k.body(0).omega_PB_B, k.body(0).omega_PB_B.norm(), "omega_PB_B");
+    expectNear(e.IPntPc_B, k.body(0).IPntPc_B, I, "IPntPc_B");
     // The effector's mass properties are the system's minus the hub's (about B).
-    const double mr2 = cfg.prescribed.mass * r * r;
+    const double mr2 = cfg.bodies[0].mass * r * r;
     expectNear(e.IEffPntB_B, Mat3(k.IScPntB_B - cfg.hub.IHubPntBc_B), I + mr2, "IEffPntB_B");
     expectNear(e.IEffPrimePntB_B, k.IScPntBPrime_B, k.IScPntBPrime_B.norm(), "IEffPrimePntB_B");
     expectNear(e.vecTrans, k.eq27Platform, k.eq27Platform.norm(), "vecTrans");
@@ -95,11 +98,14 @@ TEST(PrescribedEffectorTerms, MountReactionEqualsHubDynamicsOutputs) {
   in.force_B = Vec3(-1.0, 0.5, 2.0);
   for (const PrescribedState& p : fuzzedStates()) {
     const HubOutputs out = model.outputs(x, p, in);
-    const PrescribedEffectorTerms e = prescribedEffectorTerms(cfg.prescribed, model.dcm_BM(), p);
+    const PrescribedEffectorTerms e =
+        prescribedEffectorTerms(cfg.bodies[0], model.bodyModel(0).dcm_FM, p);
     const MountReaction r = prescribedEffectorMountReaction(
         e, x.omega_BN_B, out.accel.omegaDot_BN_B, out.accel.rDDot_BN_B, Vec3::Zero());
-    expectNear(r.mountForce_B, out.mountForce_B, out.mountForce_B.norm() + 1.0, "mountForce_B");
-    expectNear(r.mountTorque_B, out.mountTorque_B, out.mountTorque_B.norm() + 1.0, "mountTorque_B");
+    expectNear(r.mountForce_B, out.bodies[0].mountForce_B, out.bodies[0].mountForce_B.norm() + 1.0,
+               "mountForce_B");
+    expectNear(r.mountTorque_B, out.bodies[0].mountTorque_B,
+               out.bodies[0].mountTorque_B.norm() + 1.0, "mountTorque_B");
   }
 }
 
@@ -110,13 +116,14 @@ TEST(PrescribedEffectorTerms, MomentumAboutBOfThePlatform) {
   const HubDynamics model(cfg);
   const Vec3 w(0.01, -0.02, 0.015);
   for (const PrescribedState& p : fuzzedStates()) {
-    const PrescribedEffectorTerms e = prescribedEffectorTerms(cfg.prescribed, model.dcm_BM(), p);
+    const PrescribedEffectorTerms e =
+        prescribedEffectorTerms(cfg.bodies[0], model.bodyModel(0).dcm_FM, p);
     const PrescribedEffectorMomentum h = prescribedEffectorMomentum(e, w);
     const Vec3 wPN = w + e.omega_PB_B;
     const Vec3 rDot = e.rPrime_PcB_B + w.cross(e.r_PcB_B);
-    const Vec3 H = e.IPntPc_B * wPN + cfg.prescribed.mass * e.r_PcB_B.cross(rDot);
+    const Vec3 H = e.IPntPc_B * wPN + cfg.bodies[0].mass * e.r_PcB_B.cross(rDot);
     expectNear(h.rotAngMomPntB_B, H, H.norm(), "rotAngMomPntB_B");
-    const double T = 0.5 * wPN.dot(e.IPntPc_B * wPN) + 0.5 * cfg.prescribed.mass * rDot.dot(rDot);
+    const double T = 0.5 * wPN.dot(e.IPntPc_B * wPN) + 0.5 * cfg.bodies[0].mass * rDot.dot(rDot);
     EXPECT_NEAR(h.rotEnergy, T, kTolClosedForm * T);
   }
 }

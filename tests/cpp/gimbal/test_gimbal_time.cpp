@@ -295,16 +295,19 @@ TEST(GimbalTime, SampledAgreesWithExactWhenEveryJumpIsSampled) {
   for (SpacecraftHubDynamics* h : {&exact, &sampled}) {
     h->config.dynamics.hub.mHub = 800.0;
     h->config.dynamics.hub.IHubPntBc_B = Vec3(900.0, 800.0, 600.0).asDiagonal();
-    h->config.dynamics.prescribed.mass = 30.0;
-    h->config.dynamics.prescribed.IPntPc_P = Vec3(10.0, 10.0, 5.0).asDiagonal();
-    h->config.dynamics.prescribed.r_PcP_P = Vec3(0.01, -0.02, 0.3);
-    h->config.dynamics.prescribed.r_MB_B = Vec3(0.1, 0.2, -1.0);
-    h->config.dynamics.prescribed.sigma_MB = Vec3(0.1, -0.2, 0.05);
+    PrescribedBodyConfig platform;
+    platform.mass = 30.0;
+    platform.IPntPc_P = Vec3(10.0, 10.0, 5.0).asDiagonal();
+    platform.r_PcP_P = Vec3(0.01, -0.02, 0.3);
+    platform.r_MB_B = Vec3(0.1, 0.2, -1.0);
+    platform.sigma_MB = Vec3(0.1, -0.2, 0.05);
+    h->addPrescribedBody(platform);
     h->config.omega_BN_BInit = Vec3(0.001, -0.002, 0.0005);
-    h->prescribedRotationInMsg.subscribeTo(&c.profiler.prescribedRotationOutMsg);
-    h->prescribedTranslationInMsg.subscribeTo(&c.profiler.prescribedTranslationOutMsg);
+    h->body(0).prescribedRotationInMsg.subscribeTo(&c.profiler.prescribedRotationOutMsg);
+    h->body(0).prescribedTranslationInMsg.subscribeTo(&c.profiler.prescribedTranslationOutMsg);
   }
-  exact.prescribedRotationProfileInMsg.subscribeTo(&c.profiler.prescribedRotationProfileOutMsg);
+  exact.body(0).prescribedRotationProfileInMsg.subscribeTo(
+      &c.profiler.prescribedRotationProfileOutMsg);
   sampled.config.couplingMode = CouplingMode::kSampled;
   c.reset();
   exact.Reset(0);
@@ -330,8 +333,10 @@ TEST(GimbalTime, AProfileWrittenInsideADynamicsStepWarnsOnce) {
   Chain c(kSec, 0.5 * kDeg, 4, 4, 1.0);
   SpacecraftHubDynamics hub;
   hub.ModelTag = "hub";
-  hub.prescribedRotationInMsg.subscribeTo(&c.profiler.prescribedRotationOutMsg);
-  hub.prescribedRotationProfileInMsg.subscribeTo(&c.profiler.prescribedRotationProfileOutMsg);
+  hub.addPrescribedBody(PrescribedBodyConfig{});
+  hub.body(0).prescribedRotationInMsg.subscribeTo(&c.profiler.prescribedRotationOutMsg);
+  hub.body(0).prescribedRotationProfileInMsg.subscribeTo(
+      &c.profiler.prescribedRotationProfileOutMsg);
   c.reset();
   hub.Reset(0);
   for (uint64_t t = 0; t <= 2 * kSec; t += 10 * kMs) {
@@ -340,8 +345,9 @@ TEST(GimbalTime, AProfileWrittenInsideADynamicsStepWarnsOnce) {
   }
   SysModel::setWarningHandler({});
   ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_NE(warnings[0].find("hub: prescribedRotationProfileInMsg was rewritten at t = 0.1 s"),
-            std::string::npos)
+  EXPECT_NE(
+      warnings[0].find("hub: body(0).prescribedRotationProfileInMsg was rewritten at t = 0.1 s"),
+      std::string::npos)
       << warnings[0];
 }
 

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "../dynamics/dynamics_test_util.h"
+#include "../dynamics/module_test_util.h"
 #include "framework/scheduler.h"
 #include "modules/hub_dynamics_module.h"
 #include "modules/single_axis_profiler.h"
@@ -42,12 +43,13 @@ struct Chain {
     drive.config.sigma_P0M = Vec3(0.2, -0.1, 0.3);
     drive.config.profileHorizon = 1e-9 * static_cast<double>(profilerPeriod + dynamicsPeriod);
     drive.motorProfileInMsg.subscribeTo(&motor.stepperMotorProfileOutMsg);
-    hub.config.dynamics = c;
+    testing::addBodies(hub, c);
     hub.config.couplingMode = mode;
     hub.config.sigma_BNInit = Vec3(0.1, -0.2, 0.3);
-    hub.prescribedRotationProfileInMsg.subscribeTo(&drive.prescribedRotationProfileOutMsg);
-    hub.prescribedRotationInMsg.subscribeTo(&drive.prescribedRotationOutMsg);
-    hub.prescribedTranslationInMsg.subscribeTo(&drive.prescribedTranslationOutMsg);
+    PrescribedBodyPorts& platform = hub.body(0);
+    platform.prescribedRotationProfileInMsg.subscribeTo(&drive.prescribedRotationProfileOutMsg);
+    platform.prescribedRotationInMsg.subscribeTo(&drive.prescribedRotationOutMsg);
+    platform.prescribedTranslationInMsg.subscribeTo(&drive.prescribedTranslationOutMsg);
     sim.CreateNewProcess("fsw", 10).addTask(sim.CreateNewTask("drive", profilerPeriod));
     sim.CreateNewProcess("dyn", 0).addTask(sim.CreateNewTask("dynamics", dynamicsPeriod));
     sim.AddModelToTask("drive", &motor, 20);
@@ -59,7 +61,7 @@ struct Chain {
 struct Drift {
   double h{0.0}, p{0.0};          // max |H_N(t) - H_N(0)|, |P_N(t) - P_N(0)|
   double hPeak{0.0}, pPeak{0.0};  // peak hub momentum (it starts at rest): the exchange
-  // The hinge torque h_P . L the outputs report (jointTorque1) against it computed here, and
+  // The hinge torque h_P . L the outputs report (actuatorTorque) against it computed here, and
   // its power against the joint power L . omega_PM_P.
   double torqueGap{0.0}, torquePeak{0.0}, powerGap{0.0}, powerPeak{0.0};
 };
@@ -76,6 +78,7 @@ Drift runChain(CouplingMode mode, uint64_t dynamicsPeriod) {
     c.sim.ConfigureStopTime(t);
     c.sim.ExecuteSimulation();
     const HubOutputs& o = c.hub.state().outputs;
+    const BodyOutputs& platform = o.bodies[0];
     const HubConfig& hc = c.hub.model().config().hub;
     d.h = std::max(d.h, (o.H_N - o0.H_N).norm());
     d.p = std::max(d.p, (o.P_N - o0.P_N).norm());
@@ -83,11 +86,11 @@ Drift runChain(CouplingMode mode, uint64_t dynamicsPeriod) {
     d.pPeak = std::max(d.pPeak, hc.mHub * c.hub.state().hub.v_BN_N.norm());
     const Mat3 dcm_P0M = mrpToDcm(c.drive.config.sigma_P0M);
     const Vec3 h_P = dcm_P0M * c.drive.config.hingeAxis_M.normalized();  // fixed in P and P0
-    const double hinge = h_P.dot(o.mountTorquePntP_P);
-    d.torqueGap = std::max(d.torqueGap, std::abs(o.jointTorque1 - hinge));
+    const double hinge = h_P.dot(platform.jointTorquePntP_P);
+    d.torqueGap = std::max(d.torqueGap, std::abs(platform.actuatorTorque - hinge));
     d.torquePeak = std::max(d.torquePeak, std::abs(hinge));
-    d.powerGap = std::max(d.powerGap, std::abs(o.jointTorquePower - o.jointPower));
-    d.powerPeak = std::max(d.powerPeak, std::abs(o.jointPower));
+    d.powerGap = std::max(d.powerGap, std::abs(platform.jointTorquePower - platform.jointPower));
+    d.powerPeak = std::max(d.powerPeak, std::abs(platform.jointPower));
   }
   EXPECT_EQ(c.hub.state().sampledFallbackSteps, 0u);
   // The drive ended where the motor says: (0.7 + 3 * 1.8 deg) / 4.

@@ -1,0 +1,474 @@
+"""One chain builder for any spacecraft (issue 23): every body of ``cfg.bodies`` alike, its drive's
+modules built from its own sections, on one scheduler with one ``SpacecraftHubDynamics``.
+
+    gimbal body:       StepController -> StepperMotor 1, 2 -> GimbalProfiler   (profiler task)
+    single-axis body:  StepperMotor -> SingleAxisProfiler                      (profiler task)
+    fixed body:        nothing (held at its mount)
+    SpacecraftHubDynamics (RK4, every body, every thruster)                    (dynamics task)
+    recorders                                                                  (output task)
+
+At every time the profiler task runs before the dynamics task, and within it each gimbal's
+controller, then its motors and profiler, then the drives, so commands written at t start at t
+and the dynamics at time t uses the prescribed states of time t. ``build_chain(cfg)`` is what
+``gimbalkit run``, ``gimbalkit mc``, the scenario scripts and the benchmarks use.
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field
+from typing import Any, Callable
+
+import numpy as np
+
+from . import _core as gk
+from .config import STOP_MARGIN_S, ConfigError, ScenarioConfig, kMaxOutputRows, kMaxStopTime_s
+from .tables import load_gimbal_table
+
+__all__ = ["Chain", "GimbalChain", "SingleAxisChain", "FixedBody", "build_chain", "chain_view",
+           "check_chain", "body_prefix", "gimbal_step_counts"]
+
+
+def body_prefix(cfg: ScenarioConfig, i: int) -> str:
+    """Column prefix of body i: none for the shorthand's "platform" (today's column names), else
+    "<name>_"."""
+    return "" if cfg.shorthand and i == 0 else f"{cfg.bodies[i].name}_"
+
+
+def chain_view(cfg: ScenarioConfig, i: int) -> ScenarioConfig:
+    """The config seen by body i's gimbal chain: its [body.motors], [body.command] and
+    [body.gimbal] as the top-level sections, with where() naming that body's lines."""
+    if cfg.shorthand and i == 0:
+        return cfg
+    b = cfg.bodies[i]
+    a = cfg.body_address(i)
+    return dataclasses.replace(
+        cfg, motors=b.motors, command=b.command, gimbal=b.gimbal,
+        aliases=(("motors", f"{a}.motors"), ("command", f"{a}.command"),
+                 ("gimbal", f"{a}.gimbal")))
+
+
+def check_chain(cfg: ScenarioConfig) -> None:
+    """What a run needs beyond a valid tree: single-axis starts on the profiler's ticks (the
+    motor takes its command at a profiler update)."""
+    prof_ns = cfg.simulation.profiler_step_ns
+    for i, b in enumerate(cfg.bodies):
+        if b.drive == "single_axis" and b.single_axis.start_time_ns % prof_ns:
+            raise ConfigError(
+                f"{cfg.where(cfg.body_address(i), 'start_time_s')}: body {b.name!r} "
+                f"start_time_s = {b.single_axis.start_time_s!r}: expected a multiple of "
+                f"[simulation] profiler_step_s = {gk.nano2sec(prof_ns):g} s (the stepper motor "
+                "takes a command at a profiler update)")
+
+
+# ---- the bodies' chains ------------------------------------------------------------------------
+
+@dataclass
+class GimbalChain:
+    """A gimbal body's controller, two motors and profiler."""
+
+    index: int
+    name: str
+    prefix: str
+    view: ScenarioConfig  #: the config as the chain reads it (chain_view)
+    table: Any
+    controller: Any
+    motors: list
+    profiler: Any
+    steps: tuple[int, int]
+    residual_deg: float | None
+    end_ns: int  #: [ns] end of its commanded motion
+    keep: list = field(default_factory=list)  #: messages written from Python
+
+    drive = "gimbal"
+
+
+@dataclass
+class SingleAxisChain:
+    """A single-axis body's stepper motor and drive, its step command and when it is written."""
+
+    index: int
+    name: str
+    prefix: str
+    motor: Any
+    drive_module: Any
+    command: Any  #: the MotorStepCommandMsg the motor reads
+    start_ns: int
+    steps: int
+    end_ns: int  #: [ns] end of its motion
+    gear_ratio: float
+
+    drive = "single_axis"
+
+    def write_command(self) -> None:
+        self.command.write(gk.MotorStepCommandMsgPayload(stepsCommanded=self.steps),
+                           self.start_ns)
+
+
+@dataclass
+class FixedBody:
+    """A body fixed to its parent (P = M): no modules."""
+
+    index: int
+    name: str
+    prefix: str
+    end_ns: int = 0
+
+    drive = "fixed"
+
+
+def gimbal_step_counts(view: ScenarioConfig, table: Any) -> tuple[tuple[int, int], float | None]:
+    """The two motors' step counts of a gimbal chain (its [command] steps, or the inverse lookup
+    of its tip/tilt reference) and the pointing residual [deg] the whole steps leave."""
+    cmd, mot = view.command, view.motors
+    if cmd.tip_tilt_deg is None:
+        return (int(cmd.steps[0]), int(cmd.steps[1])), None
+    deg = math.radians
+    theta0 = [deg(a) for a in mot.initial_angles_deg]
+    try:
+        sol = gk.stepCountsForTipTilt(table, deg(cmd.tip_tilt_deg[0]), deg(cmd.tip_tilt_deg[1]),
+                                      theta0[0], theta0[1], deg(mot.step_angle_deg))
+    except ValueError as exc:
+        raise ConfigError(f"{view.where('command', 'tip_tilt_deg')}: [command] tip_tilt_deg "
+                          f"= {list(cmd.tip_tilt_deg)!r} cannot be reached from [motors] "
+                          f"initial_angles_deg = {list(mot.initial_angles_deg)!r} with "
+                          f"[gimbal] table = {view.gimbal.table!r}: {exc}") from None
+    return (sol.steps1, sol.steps2), math.degrees(sol.pointingResidual)
+
+
+def _gimbal_end_ns(view: ScenarioConfig, steps: tuple[int, int]) -> int:
+    """[ns] end of a gimbal's commanded motion: both at once, or one after the other (the
+    second starting at the first profiler tick at or after the first one's end)."""
+    step_ns, prof_ns = view.motors.step_nanos, view.simulation.profiler_step_ns
+    if view.motors.simultaneous:
+        return max(abs(steps[0]), abs(steps[1])) * step_ns
+    first, second = (abs(steps[k - 1]) for k in view.motors.order)
+    first_end = first * step_ns
+    second_start = -(-first_end // prof_ns) * prof_ns if second else first_end
+    return second_start + second * step_ns if first + second else 0
+
+
+def _limits(gim: Any) -> Any:
+    limits = gk.TipTiltLimits()
+    if gim.tip_limits_deg is not None:  # None: no limit
+        limits.tipMin, limits.tipMax = (math.radians(a) for a in gim.tip_limits_deg)
+    if gim.tilt_limits_deg is not None:
+        limits.tiltMin, limits.tiltMax = (math.radians(a) for a in gim.tilt_limits_deg)
+    return limits
+
+
+def _stepper(tag: str, theta0: float, step_angle_deg: float, step_time_s: float | None,
+             max_accel_deg_s2: float | None) -> Any:
+    motor = gk.StepperMotor()
+    motor.ModelTag = tag
+    motor.config.thetaInit = theta0
+    motor.config.stepAngle = math.radians(step_angle_deg)
+    if step_time_s is not None:  # the one the user gave; the other stays 0
+        motor.config.stepTime = step_time_s
+    else:
+        motor.config.thetaDDotMax = math.radians(max_accel_deg_s2)
+    return motor
+
+
+def _controller(tag: str, view: ScenarioConfig, steps: tuple[int, int], table: Any,
+                limits: Any, keep: list) -> Any:
+    mot, cmd, gim = view.motors, view.command, view.gimbal
+    controller = gk.StepController()
+    controller.ModelTag = tag
+    if mot.simultaneous:
+        controller.config.order = gk.StepController.MotorOrder.kSimultaneous
+    else:
+        controller.config.firstMotor = mot.order[0]
+    if cmd.tip_tilt_deg is not None:  # the controller solves the inverse lookup itself
+        controller.config.table = table
+        controller.config.stepAngle = math.radians(mot.step_angle_deg)
+        ref = gk.GimbalTipTiltRefMsg().write(gk.GimbalTipTiltRefMsgPayload(
+            tipRef=math.radians(cmd.tip_tilt_deg[0]), tiltRef=math.radians(cmd.tip_tilt_deg[1])),
+            0)
+        controller.tipTiltRefInMsg.subscribeTo(ref)
+        keep.append(ref)
+    else:
+        controller.config.motor1Steps = int(steps[0])
+        controller.config.motor2Steps = int(steps[1])
+    if gim.limit_action == "reject" and (gim.tip_limits_deg is not None
+                                         or gim.tilt_limits_deg is not None):
+        # The whole plan is known at t = 0: checked before any motion, naming step and motor.
+        controller.config.table = table
+        controller.config.stepAngle = math.radians(mot.step_angle_deg)
+        controller.config.limits = limits
+    return controller
+
+
+def _profiler(tag: str, view: ScenarioConfig, table: Any, limits: Any, motors: list) -> Any:
+    gim, sim = view.gimbal, view.simulation
+    profiler = gk.GimbalProfiler()
+    profiler.ModelTag = tag
+    profiler.config.table = table
+    profiler.config.kinematics = (gk.GimbalKinematics.kTable if gim.kinematics == "table"
+                                  else gk.GimbalKinematics.kStepGeodesic)
+    # The profile written at a profiler tick must cover the dynamics steps that start before
+    # the next one: one profiler period plus one dynamics step.
+    profiler.config.profileHorizon = gk.nano2sec(sim.profiler_step_ns + sim.dynamics_step_ns)
+    profiler.config.limits = limits
+    profiler.config.limitAction = (gk.GimbalProfiler.LimitAction.kReject
+                                   if gim.limit_action == "reject"
+                                   else gk.GimbalProfiler.LimitAction.kFlag)
+    for k, motor in enumerate(motors):
+        getattr(profiler, f"motor{k + 1}InMsg").subscribeTo(motor.stepperMotorOutMsg)
+        getattr(profiler, f"motor{k + 1}ProfileInMsg").subscribeTo(
+            motor.stepperMotorProfileOutMsg)
+    return profiler
+
+
+def _tag(cfg: ScenarioConfig, i: int, module: str) -> str:
+    """ModelTag of body i's module: today's names for the shorthand's platform."""
+    return module if cfg.shorthand and i == 0 else f"{cfg.bodies[i].name}.{module}"
+
+
+def build_gimbal(cfg: ScenarioConfig, i: int, table: Any = None) -> GimbalChain:
+    """Body i's gimbal chain (its modules not yet in a task); ``table``: a LookupTable to use
+    instead of loading its [gimbal] table (the Monte Carlo passes its per-worker copy)."""
+    view = chain_view(cfg, i)
+    if table is None:
+        table = load_gimbal_table(view)
+    steps, residual = gimbal_step_counts(view, table)
+    mot = view.motors
+    theta0 = [math.radians(a) for a in mot.initial_angles_deg]
+    limits = _limits(view.gimbal)
+    keep: list = []
+    controller = _controller(_tag(cfg, i, "stepController"), view, steps, table, limits, keep)
+    motors = [_stepper(_tag(cfg, i, f"stepperMotor{k + 1}"), theta0[k], mot.step_angle_deg,
+                       mot.step_time_s, mot.max_accel_deg_s2) for k in (0, 1)]
+    for k, motor in enumerate(motors):
+        getattr(controller, f"motor{k + 1}ProfileInMsg").subscribeTo(
+            motor.stepperMotorProfileOutMsg)
+        motor.motorStepCommandInMsg.subscribeTo(
+            getattr(controller, f"motor{k + 1}StepCommandOutMsg"))
+    profiler = _profiler(_tag(cfg, i, "gimbalProfiler"), view, table, limits, motors)
+    return GimbalChain(i, cfg.bodies[i].name, body_prefix(cfg, i), view, table, controller,
+                       motors, profiler, steps, residual, _gimbal_end_ns(view, steps), keep)
+
+
+def build_single_axis(cfg: ScenarioConfig, i: int) -> SingleAxisChain:
+    """Body i's stepper motor -> SingleAxisProfiler (its modules not yet in a task)."""
+    b = cfg.bodies[i]
+    s, sim = b.single_axis, cfg.simulation
+    motor = _stepper(f"{b.name}Motor", 0.0, s.step_angle_deg, s.step_time_s, s.max_accel_deg_s2)
+    drive = gk.SingleAxisProfiler()
+    drive.ModelTag = f"{b.name}Drive"
+    drive.config.hingeAxis_M = np.array(s.axis_M)
+    drive.config.gearRatio = s.gear_ratio
+    drive.config.profileHorizon = gk.nano2sec(sim.profiler_step_ns + sim.dynamics_step_ns)
+    drive.motorProfileInMsg.subscribeTo(motor.stepperMotorProfileOutMsg)
+    command = gk.MotorStepCommandMsg()
+    motor.motorStepCommandInMsg.subscribeTo(command)
+    end = s.start_time_ns + abs(s.steps) * s.step_nanos
+    return SingleAxisChain(i, b.name, body_prefix(cfg, i), motor, drive, command,
+                           s.start_time_ns, s.steps, end, s.gear_ratio)
+
+
+# ---- the dynamics -------------------------------------------------------------------------------
+
+def body_config(b) -> Any:
+    """The core's PrescribedBodyConfig of a config body."""
+    p = gk.PrescribedBodyConfig()
+    p.mass = b.mass_kg
+    p.IPntPc_P = np.array(b.inertia_kg_m2)
+    p.r_PcP_P = np.array(b.r_PcP_P_m)
+    p.r_MB_B = np.array(b.mount_position_m)
+    p.sigma_MB = np.array(b.mount_sigma)
+    p.parent = gk.kHub if b.parent_index < 0 else b.parent_index
+    return p
+
+
+def dynamics_config(cfg: ScenarioConfig) -> Any:
+    """The hub, every body, every thruster (thrust_N > 0) and gravity of a configuration as the
+    core's HubDynamicsConfig (gimbalkit.HubDynamics(dynamics_config(cfg)) for one instant)."""
+    hub = cfg.hub
+    d = gk.HubDynamicsConfig()
+    d.hub.mHub = hub.mass_kg
+    d.hub.IHubPntBc_B = np.array(hub.inertia_kg_m2)
+    d.hub.r_BcB_B = np.array(hub.r_BcB_B_m)
+    d.bodies = [body_config(b) for b in cfg.bodies]
+    d.thrusters = [_thruster(cfg, t) for t in _active_thrusters(cfg)]
+    d.mu = cfg.gravity.mu_m3_s2
+    return d
+
+
+def _active_thrusters(cfg: ScenarioConfig) -> list:
+    """The thrusters that push (thrust_N = 0 means none)."""
+    return [t for t in cfg.thrusters if t.thrust_N != 0.0]
+
+
+def _thruster(cfg: ScenarioConfig, t) -> Any:
+    names = {b.name: i for i, b in enumerate(cfg.bodies)}
+    tc = gk.ThrusterConfig()
+    tc.body = gk.kHub if t.body == "hub" else names[t.body]
+    tc.thrLoc_P = np.array(t.location_P_m)
+    tc.thrDir_P = np.array(t.direction_P)
+    return tc
+
+
+def _dynamics(cfg: ScenarioConfig, chains: list) -> Any:
+    """SpacecraftHubDynamics with every body (and each gimbal's table where the dynamics reads
+    its gimbal motion profile) and every thruster, its ports connected to the bodies' drives."""
+    hub = cfg.hub
+    dyn = gk.SpacecraftHubDynamics()
+    dyn.ModelTag = "hubDynamics"
+    c = dyn.config
+    d = dynamics_config(cfg)
+    bodies, d.bodies = d.bodies, []
+    c.dynamics = d
+    c.thrusterForces = [t.thrust_N for t in _active_thrusters(cfg)]
+    c.couplingMode = (gk.CouplingMode.kExact if cfg.simulation.coupling == "exact"
+                      else gk.CouplingMode.kSampled)
+    c.r_BN_NInit = np.array(hub.r_BN_N_m)
+    c.v_BN_NInit = np.array(hub.v_BN_N_m_s)
+    c.sigma_BNInit = np.array(hub.sigma_BN)
+    c.omega_BN_BInit = np.array(hub.omega_BN_B_rad_s)
+    dyn.config = c
+    for ch, body in zip(chains, bodies):
+        table = ch.table if ch.drive == "gimbal" and ch.view.gimbal.kinematics == "table" else None
+        dyn.addPrescribedBody(body, table)
+        _connect(dyn.body(ch.index), ch)
+    return dyn
+
+
+def _connect(ports: Any, ch: Any) -> None:
+    """A body's dynamics ports to its drive. Table kinematics: both motors and the table (the
+    gimbal motion profile, which the step geodesic does not need: its segment profile carries
+    the moving motor and its angle, so the motor torques come out the same at the segment
+    path's speed). The table is shared, not copied."""
+    if ch.drive == "fixed":
+        return
+    drive = ch.profiler if ch.drive == "gimbal" else ch.drive_module
+    ports.prescribedRotationInMsg.subscribeTo(drive.prescribedRotationOutMsg)
+    ports.prescribedTranslationInMsg.subscribeTo(drive.prescribedTranslationOutMsg)
+    ports.prescribedRotationProfileInMsg.subscribeTo(drive.prescribedRotationProfileOutMsg)
+    if ch.drive == "gimbal" and ch.view.gimbal.kinematics == "table":
+        ports.gimbalMotionProfileInMsg.subscribeTo(drive.gimbalMotionProfileOutMsg)
+
+
+# ---- the chain ----------------------------------------------------------------------------------
+
+@dataclass
+class Chain:
+    """A built chain: the simulation, every body's modules, the dynamics and the recorders."""
+
+    cfg: ScenarioConfig
+    sim: Any
+    bodies: list  #: GimbalChain | SingleAxisChain | FixedBody, in body order
+    dyn: Any
+    recorders: dict
+    motion_end_ns: int
+    stop_ns: int
+    #: (ns, write) single-axis commands, written just before the first tick at or after ns
+    commands: list = field(default_factory=list)
+
+    @property
+    def gimbals(self) -> list:
+        return [b for b in self.bodies if b.drive == "gimbal"]
+
+
+def _stop_ns(cfg: ScenarioConfig, motion_end_ns: int) -> int:
+    if cfg.simulation.stop_time_s is not None:
+        return gk.sec2nano(cfg.simulation.stop_time_s)
+    stop = motion_end_ns + gk.sec2nano(STOP_MARGIN_S)
+    if stop > gk.sec2nano(kMaxStopTime_s) or stop // cfg.simulation.output_step_ns + 1 > \
+            kMaxOutputRows:
+        g = next((i for i, b in enumerate(cfg.bodies) if b.drive == "gimbal"), None)
+        where = cfg.where("command", "steps") if g == 0 and cfg.shorthand else cfg.source
+        raise ConfigError(
+            f"{where}: the commanded motion ends at {gk.nano2sec(motion_end_ns):g} s, so the "
+            f"default stop time would be {gk.nano2sec(stop):g} s: expected at most "
+            f"{kMaxStopTime_s:g} s and {kMaxOutputRows} rows of output_step_s; set "
+            "[simulation] stop_time_s or command fewer steps")
+    return stop
+
+
+def _build_bodies(cfg: ScenarioConfig, tables: dict | None) -> list:
+    out = []
+    for i, b in enumerate(cfg.bodies):
+        if b.drive == "gimbal":
+            out.append(build_gimbal(cfg, i, (tables or {}).get(i)))
+        elif b.drive == "single_axis":
+            out.append(build_single_axis(cfg, i))
+        else:
+            out.append(FixedBody(i, b.name, body_prefix(cfg, i)))
+    return out
+
+
+def _schedule(sim: Any, bodies: list, dyn: Any) -> None:
+    # Each gimbal's controller, motors and profiler, then the drives (each motor before its
+    # drive), all before the dynamics.
+    prio = 10_000
+    for ch in bodies:
+        if ch.drive == "gimbal":
+            for model in (ch.controller, ch.motors[0], ch.motors[1], ch.profiler):
+                sim.AddModelToTask("profilerTask", model, prio)
+                prio -= 1
+    for ch in bodies:
+        if ch.drive == "single_axis":
+            for model in (ch.motor, ch.drive_module):
+                sim.AddModelToTask("profilerTask", model, prio)
+                prio -= 1
+    sim.AddModelToTask("dynamicsTask", dyn, 10)
+
+
+def _recorders(bodies: list, dyn: Any) -> dict:
+    recs = {"sc": dyn.scStateOutMsg.recorder(), "hub": dyn.hubDynamicsOutMsg.recorder()}
+    for ch in bodies:
+        i = ch.index
+        recs[f"body{i}"] = dyn.body(i).prescribedBodyOutMsg.recorder()
+        if ch.drive == "gimbal":
+            recs[f"m1_{i}"] = ch.motors[0].stepperMotorOutMsg.recorder()
+            recs[f"m2_{i}"] = ch.motors[1].stepperMotorOutMsg.recorder()
+            recs[f"rot{i}"] = ch.profiler.prescribedRotationOutMsg.recorder()
+            recs[f"ang{i}"] = ch.profiler.gimbalAnglesOutMsg.recorder()
+        elif ch.drive == "single_axis":
+            recs[f"hinge{i}"] = ch.drive_module.hingedRigidBodyOutMsg.recorder()
+            recs[f"motor{i}"] = ch.motor.stepperMotorOutMsg.recorder()
+    return recs
+
+
+def build_chain(cfg: ScenarioConfig, *, tables: dict | None = None) -> Chain:
+    """The whole chain of ``cfg`` on gimbalkit's scheduler (not yet initialised): every body's
+    drive, the dynamics with every body and thruster, and the recorders in the output task.
+    ``tables``: body index -> LookupTable to use instead of loading that gimbal's table."""
+    check_chain(cfg)
+    bodies = _build_bodies(cfg, tables)
+    motion_end = max([ch.end_ns for ch in bodies], default=0)
+    sim_c = cfg.simulation
+    sim = gk.SimBaseClass()
+    proc = sim.CreateNewProcess("gimbalThrusterProcess", 10)
+    proc.addTask(sim.CreateNewTask("profilerTask", sim_c.profiler_step_ns), 30)
+    proc.addTask(sim.CreateNewTask("dynamicsTask", sim_c.dynamics_step_ns), 20)
+    proc.addTask(sim.CreateNewTask("outputTask", sim_c.output_step_ns), 10)
+    dyn = _dynamics(cfg, bodies)
+    _schedule(sim, bodies, dyn)
+    recs = _recorders(bodies, dyn)
+    for rec in recs.values():
+        sim.AddModelToTask("outputTask", rec)
+    commands = sorted(((ch.start_ns, ch.write_command) for ch in bodies
+                       if ch.drive == "single_axis"), key=lambda e: e[0])
+    return Chain(cfg, sim, bodies, dyn, recs, motion_end, _stop_ns(cfg, motion_end), commands)
+
+
+def explain_body_error(cfg: ScenarioConfig, exc: BaseException, t_s: float):
+    """A runtime error of a body's modules (ModelTag "<name>Motor", "<name>Drive",
+    "<name>.<module>") as a ScenarioRunError naming that [[body]] entry's line; None otherwise."""
+    from .checks import ScenarioRunError
+
+    msg = str(exc)
+    for i, b in enumerate(cfg.bodies):
+        if cfg.shorthand and i == 0:
+            continue
+        tags = (f"'{b.name}Motor'", f"'{b.name}Drive'", f"'{b.name}.")
+        if any(t in msg for t in tags):
+            return ScenarioRunError(f"{cfg.where(cfg.body_address(i))}: body {b.name!r} "
+                                    f"(drive = \"{b.drive}\") failed at t = {t_s:g} s: check "
+                                    f"its keys (detail: {msg})")
+    return None
+
+
+Callback = Callable[[], None]
