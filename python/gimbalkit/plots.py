@@ -201,6 +201,18 @@ def _torques(data, name, drive, prefix):
     return []
 
 
+def _envelope(t, y, bins=400):
+    """(t, max |y|) over `bins` equal slices of the run: a drive that steps many times in the
+    plotted span reads as its peak torque over time, not as a solid band."""
+    y = np.abs(np.asarray(y))
+    if len(y) <= 2 * bins:
+        return t, y
+    edges = np.linspace(0, len(y), bins + 1).astype(int)
+    peaks = np.array([y[a:b].max() for a, b in zip(edges[:-1], edges[1:])])
+    mids = np.array([t[(a + b - 1) // 2] for a, b in zip(edges[:-1], edges[1:])])
+    return mids, peaks
+
+
 def fig_bodies(plt, data, bodies):
     """Every body of a tree (name, drive, column prefix): its motion relative to its mount (the
     joint angle of a single-axis drive, else |omega_PM_P|), its drive's torques, and the
@@ -216,16 +228,18 @@ def fig_bodies(plt, data, bodies):
             axes[0].plot(t, w, "--", label=rf"{name}: $|\omega_{{PM}}|$ [deg/s]")
         for label, tau in _torques(data, name, drive, prefix):
             peak = float(np.max(np.abs(tau))) if len(tau) else 0.0
-            axes[1].plot(t, tau, label=f"{label} (peak {peak:.3g} N m)")
+            axes[1].plot(*_envelope(t, tau), label=f"{label} (peak {peak:.3g} N m)")
     axes[0].set(title="Body motion relative to its mount")
-    axes[1].set(ylabel="actuator torque [N m]", title="Actuator torque of each drive")
+    axes[1].set(ylabel="|torque|, peak per interval [N m]",
+                title="Torque of each drive (envelope of |torque| over 1/400 of the run)")
     axes[2].plot(t, data["actuator_work_J"], label="actuator work [J]")
     axes[2].plot(t, data["energy_balance_residual_J"], label="energy balance residual [J]")
     axes[2].set(xlabel="time [s]", title="Energy: work done and the balance residual")
     for ax in axes:
         ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 3))
         ax.grid(True, alpha=0.3)
-        ax.legend(loc="best", fontsize="small")
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize="small")
+    fig.set_size_inches(11, 8.5)
     fig.tight_layout()
     return fig
 
