@@ -11,6 +11,16 @@
    the same thread count: (a) with gimbalkit's engine in its execution function (the campaign
    machinery alone differs), and (b) with Basilisk's spacecraft and the gimbalkit_bsk modules
    (scenarios/scenarioBasiliskGimbal.py), when that extension is importable. Reported as ratios.
+4. Scale (``--parts scale``, issue 27): a campaign of ``--scale-runs`` (default 100 000) short
+   runs (0.2 s of the paper's chain, a few ms each) on a loopback LocalCluster of 2 workers:
+   throughput against a plain loop of ``run_one`` in this process, the CPU every process spent
+   against the CPU inside the runs (the campaign machinery's share), the resident memory of the
+   client and of each worker sampled through the campaign (flat: it does not grow with the runs),
+   and a resume: the same campaign started from the command line in a subprocess, killed with
+   SIGKILL at ``--kill-at`` of its runs, resumed, and its runs.parquet compared with the
+   uninterrupted one byte for byte.
+
+    PYTHONPATH=python python benchmarks/bench_mc.py --parts scale --scale-runs 100000
 """
 from __future__ import annotations
 
@@ -165,19 +175,241 @@ def controller_rate(tmp: Path, runs: int, threads: int, execute) -> float:
     return runs / dt
 
 
+# ---- scale (issue 27) ----------------------------------------------------------------------
+
+TINY_BASE = "[command]\nsteps = [1, 0]\n[simulation]\nstop_time_s = 0.2\n"
+SCALE = """[campaign]
+base = "tiny.toml"
+runs = {runs}
+seed = 27
+keep = "final"
+[[disperse]]
+key = "hub.mass_kg"
+dist = "normal"
+std = 20.0
+[[disperse]]
+key = "platform.r_PcP_P_m"
+dist = "uniform"
+low = [-0.01, -0.01, 0.28]
+high = [0.01, 0.01, 0.32]
+"""
+
+
+def scale_campaign(tmp: Path, runs: int) -> Path:
+    (tmp / "tiny.toml").write_text(TINY_BASE)
+    p = tmp / f"scale_{runs}.toml"
+    p.write_text(SCALE.format(runs=runs))
+    return p
+
+
+def plain_loop(camp: mc.Campaign, n: int) -> tuple[float, float]:
+    """(runs/s, CPU s a run) of run_one in a loop in this process: no Dask, no manifest."""
+    mc.run_one(mc.RunSpec(0, camp.values(0), "final", camp.seed, 0.0), camp.base)  # the table
+    t0, c0 = time.perf_counter(), time.thread_time()
+    for i in range(n):
+        r = mc.run_one(mc.RunSpec(i, camp.values(i), "final", camp.seed, 0.0), camp.base)
+        assert r["status"] == "ok", r["error"]
+    return n / (time.perf_counter() - t0), (time.thread_time() - c0) / n
+
+
+class _Sampler:
+    """Resident memory [MB] of this process and of its child processes (the workers), every
+    ``every`` seconds, in a thread."""
+
+    def __init__(self, every: float = 2.0) -> None:
+        import threading
+
+        import psutil
+
+        self.me = psutil.Process()
+        self.samples: list[tuple[float, float, list[float]]] = []
+        self.every = every
+        self.stop = threading.Event()
+        self.thread = threading.Thread(target=self._run, daemon=True)
+
+    def _rss(self) -> tuple[float, list[float]]:
+        kids = []
+        for p in self.me.children(recursive=True):
+            try:
+                if "python" in p.name():
+                    kids.append(p.memory_info().rss / 1e6)
+            except Exception:  # noqa: BLE001 - a process that just ended
+                pass
+        return self.me.memory_info().rss / 1e6, sorted(kids, reverse=True)
+
+    def _run(self) -> None:
+        t0 = time.perf_counter()
+        while not self.stop.wait(self.every):
+            self.samples.append((time.perf_counter() - t0, *self._rss()))
+
+    def __enter__(self) -> "_Sampler":
+        self.thread.start()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.stop.set()
+        self.thread.join()
+
+    def report(self) -> None:
+        if not self.samples:
+            return
+        n = len(self.samples)
+        for label, k in (("10 %", n // 10), ("50 %", n // 2), ("90 %", n * 9 // 10)):
+            t, client, workers = self.samples[k]
+            print(f"     RSS at {label:>5} of the campaign ({t:6.0f} s): client {client:6.1f} MB, "
+                  f"workers " + ", ".join(f"{w:.1f}" for w in workers[:2]) + " MB")
+        peak_c = max(s[1] for s in self.samples)
+        peak_w = max((max(s[2][:2]) for s in self.samples if s[2]), default=0.0)
+        print(f"     peak RSS sampled: client {peak_c:.1f} MB, a worker {peak_w:.1f} MB")
+
+
+def _cpu() -> float:
+    return time.process_time()
+
+
+def _instant(spec, base):
+    """A run that does nothing: the campaign machinery alone."""
+    return {"index": spec.index, "status": "ok", "error": "", "warnings": [],
+            "outputs": {f"y{k}": float(k) for k in range(60)}, "run_s": 1e-5, "cpu_s": 0.0}
+
+
+def machinery(tmp: Path, client, runs: int, run_cpu: float) -> None:
+    """The cost of the campaign machinery per run and per Dask task, with runs that do nothing
+    (60 outputs each, as a run of the paper's chain has): one run a task, then batched."""
+    camp = mc.load_campaign(scale_campaign(tmp, runs))
+    got = {}
+    for chunk in (1, None):
+        cpu0, me0 = client.run(_cpu), time.process_time()
+        t0 = time.perf_counter()
+        r = mc.execute_campaign(camp, tmp / f"machinery_{chunk}", client=client, runner=_instant,
+                                chunk=chunk, figures=False)
+        wall = time.perf_counter() - t0
+        cpu1, me = client.run(_cpu), time.process_time() - me0
+        workers = sum(cpu1[w] - cpu0[w] for w in cpu1)
+        got[chunk] = (r.tasks, workers + me)
+        print(f"   machinery alone, {'one run a task' if chunk else 'batched'}: {runs} runs in "
+              f"{r.tasks} tasks, {wall:.1f} s; CPU a run: client + scheduler "
+              f"{me / runs * 1e3:.3f} ms, workers {workers / runs * 1e3:.3f} ms")
+    (t1, c1), (tb, cb) = got[1], got[None]
+    per_task = (c1 - cb) / max(1, t1 - tb)
+    per_run = (cb - tb * per_task) / runs
+    print(f"     Dask's cost per task {per_task * 1e3:.2f} ms CPU; the bookkeeping (manifest, "
+          f"table) {per_run * 1e3:.3f} ms a run; with batched tasks of {runs // max(1, tb)} "
+          f"runs of {run_cpu * 1e3:.2f} ms, the scheduler's share is "
+          f"{per_task / (runs / max(1, tb) * run_cpu) * 100:.2f} % and the bookkeeping's "
+          f"{per_run / run_cpu * 100:.1f} %")
+
+
+def scale_run(tmp: Path, runs: int, loop_runs: int) -> Path:
+    from gimbalkit import mc_dask
+
+    camp = mc.load_campaign(scale_campaign(tmp, runs))
+    rate_loop, cpu_run = plain_loop(camp, loop_runs)
+    print(f"   plain loop of run_one in one process ({loop_runs} runs): {rate_loop:.1f} runs/s, "
+          f"{cpu_run * 1e3:.2f} ms CPU a run")
+    cluster, client = mc_dask.start_local(2)
+    try:
+        warm = mc.load_campaign(scale_campaign(tmp, 20))
+        mc.execute_campaign(warm, tmp / "warm", client=client, figures=False)
+        machinery(tmp, client, min(runs, 5000), cpu_run)
+        cpu0, me0 = client.run(_cpu), time.process_time()
+        t0 = time.perf_counter()
+        with _Sampler() as sampler:
+            report = mc.execute_campaign(camp, tmp / "scale", client=client)
+        wall = time.perf_counter() - t0
+        cpu1, me = client.run(_cpu), time.process_time() - me0
+    finally:
+        mc_dask.close_quietly([client, cluster], local=True)
+    assert report.failed == 0, report.summary
+    workers_cpu = sum(cpu1[w] - cpu0[w] for w in cpu1)
+    useful = report.run_cpu_s  # CPU inside run_one on the workers
+    print(f"   campaign of {runs} runs, 2 workers: {wall:.1f} s, {runs / wall:.1f} runs/s "
+          f"({runs / wall / rate_loop:.2f}x the plain loop; cores obtained by the workers "
+          f"{workers_cpu / wall:.2f})")
+    print(f"     CPU: workers {workers_cpu:.1f} s, client + scheduler {me:.1f} s, inside the runs "
+          f"{useful:.1f} s ({useful / runs * 1e3:.2f} ms a run; {cpu_run * 1e3:.2f} ms in the "
+          "plain loop): the campaign machinery costs "
+          f"{(workers_cpu + me - useful) / useful * 100:.1f} % of the runs' CPU "
+          f"(workers {(workers_cpu - useful) / useful * 100:.1f} %, client "
+          f"{me / useful * 100:.1f} %)")
+    print(f"     per core obtained: {runs / workers_cpu:.1f} runs per worker-CPU-second against "
+          f"{1 / cpu_run:.1f} in the plain loop")
+    sampler.report()
+    return tmp / "scale"
+
+
+def scale_resume(tmp: Path, runs: int, reference: Path, kill_at: float) -> None:
+    """The command line, killed (SIGKILL, no cleanup) once ``kill_at`` of the runs are
+    recorded, then resumed: the table must be the uninterrupted one, byte for byte."""
+    import signal
+    import subprocess
+
+    from gimbalkit.campaign import load_campaign
+    from gimbalkit.mc_manifest import scan_manifest
+
+    p = scale_campaign(tmp, runs)
+    out = tmp / "killed"
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(
+        [str(ROOT / "python")] + [x for x in os.environ.get("PYTHONPATH", "").split(os.pathsep)
+                                  if x]))
+    cmd = [sys.executable, "-m", "gimbalkit", "mc", str(p), "--out", str(out), "--workers", "2",
+           "--quiet"]
+    proc = subprocess.Popen(cmd, env=env, start_new_session=True)
+    target = int(kill_at * runs)
+    while proc.poll() is None:
+        time.sleep(1.0)
+        m = out / "manifest.jsonl"
+        if m.exists() and m.stat().st_size > 0 and _records(m) >= target:
+            break
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    left = sorted(x for x in os.listdir(out))
+    done = _records(out / "manifest.jsonl")
+    camp = load_campaign(p)
+    t0 = time.perf_counter()
+    scan = scan_manifest(out / "manifest.jsonl", camp)
+    scan_s = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    rc = subprocess.call(cmd + ["--resume"], env=env)
+    resume_s = time.perf_counter() - t0
+    same = (out / "runs.parquet").read_bytes() == (reference / "runs.parquet").read_bytes()
+    print(f"   killed at {done} of {runs} runs recorded (left in the folder: {', '.join(left)}; "
+          f"no runs.parquet: {'runs.parquet' not in left}); manifest checked line by line in "
+          f"{scan_s:.1f} s ({scan.done} runs); resumed in {resume_s:.1f} s, exit status {rc}; "
+          f"runs.parquet identical to the uninterrupted campaign's, byte for byte: {same}")
+
+
+def _records(manifest: Path) -> int:
+    with open(manifest, "rb") as f:
+        return sum(1 for line in f if line.startswith(b'{"index"'))
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--runs", type=int, default=40, help="runs of each timed campaign")
     ap.add_argument("--overhead-runs", type=int, default=10)
     ap.add_argument("--parts", default="overhead,scaling,basilisk",
-                    help="comma-separated parts to run (default: all three)")
+                    help="comma-separated parts to run: overhead, scaling, basilisk, scale "
+                         "(default: the first three)")
+    ap.add_argument("--scale-runs", type=int, default=100_000,
+                    help="runs of the scale campaign (default 100000: tens of minutes)")
+    ap.add_argument("--loop-runs", type=int, default=2000,
+                    help="runs of the plain loop the scale campaign is compared with")
+    ap.add_argument("--kill-at", type=float, default=0.3,
+                    help="fraction of the scale campaign's runs after which it is killed "
+                         "and resumed (0: no resume test)")
     args = ap.parse_args()
     parts = set(args.parts.split(","))
     print(f"machine: {os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f} "
           "(shared: other jobs run beside this one)")
     tmp = Path(tempfile.mkdtemp(prefix="bench_mc_"))
     try:
+        if "scale" in parts:
+            print(f"4. scale: {args.scale_runs} runs of 0.2 s of the paper's chain")
+            reference = scale_run(tmp, args.scale_runs, args.loop_runs)
+            if args.kill_at > 0:
+                scale_resume(tmp, args.scale_runs, reference, args.kill_at)
         if "overhead" in parts:
             overhead(tmp, args.overhead_runs)
         if not parts & {"scaling", "basilisk"}:

@@ -1,7 +1,8 @@
 """Command line of gimbalkit: ``python -m gimbalkit`` or the ``gimbalkit`` console script.
 
     gimbalkit run CONFIG.toml --out DIR [--no-plots] [--quiet] [--force]
-    gimbalkit mc CAMPAIGN.toml --out DIR [--workers N] [--scheduler ADDRESS] [--resume] [--quiet]
+    gimbalkit mc CAMPAIGN.toml --out DIR [--workers N | --scheduler ADDRESS]
+                 [--connect-timeout SECONDS] [--resume] [--quiet]
     gimbalkit demo
 """
 from __future__ import annotations
@@ -135,44 +136,68 @@ def _positive_int(text: str) -> int:
     return n
 
 
+def _missing_mc_modules() -> list[str]:
+    """The modules of the 'mc' extra that cannot be imported."""
+    import importlib
+
+    missing = []
+    for name in ("dask", "distributed", "pyarrow"):
+        try:
+            importlib.import_module(name)
+        except ImportError:
+            missing.append(name)
+    return missing
+
+
 def _mc(args: argparse.Namespace) -> int:
     """A Monte Carlo campaign; exit status 0 when every run succeeded, 1 when some failed."""
-    try:
-        from . import mc
-    except ImportError as exc:  # dask, distributed or pyarrow missing
-        print(f"gimbalkit: error: the Monte Carlo needs the 'mc' extra "
-              f"(pip install 'gimbalkit[mc]'): {exc}", file=sys.stderr)
+    missing = _missing_mc_modules()
+    if missing:
+        print(f"gimbalkit: error: gimbalkit mc needs the 'mc' extra (dask, distributed, "
+              f"pyarrow), and {', '.join(missing)} cannot be imported: install it with "
+              "pip install 'gimbalkit[mc]' (from a source checkout: pip install '.[mc]')",
+              file=sys.stderr)
         return 2
-    import logging
+    from . import mc
 
-    import matplotlib
+    def warn(message: str) -> None:
+        if not args.quiet:
+            print(f"gimbalkit: warning: {message}", file=sys.stderr)
 
-    matplotlib.use("Agg")
-    # Dask logs a warning per cancelled task when Ctrl-C stops a campaign; the errors stay.
-    logging.getLogger("distributed").setLevel(logging.ERROR)
-    out = Path(args.out)
     try:
-        table = mc.run_campaign(args.campaign, out, workers=args.workers,
-                                scheduler=args.scheduler, resume=args.resume,
-                                progress=not args.quiet)
-    except KeyboardInterrupt:
-        print(f"gimbalkit: interrupted; every finished run is in {out / mc.MANIFEST}; "
-              "continue with --resume", file=sys.stderr)
-        return 130
-    failed = sum(1 for s in table.column("status").to_pylist() if s != "ok")
-    from .plots import save_all
-
-    files = save_all(mc.summary_figures(table), out)
-    text = mc.summary_text(table)
-    (out / "summary.txt").write_text(text + "\n", encoding="utf-8")
+        with _signals_interrupt():
+            report = mc.execute_campaign(args.campaign, args.out, workers=args.workers,
+                                         scheduler=args.scheduler, resume=args.resume,
+                                         progress=not args.quiet,
+                                         connect_timeout=args.connect_timeout, warn=warn)
+    except (Interrupted, KeyboardInterrupt) as exc:
+        signum = exc.signum if isinstance(exc, Interrupted) else signal.SIGINT
+        print(f"gimbalkit: interrupted by {signal.Signals(signum).name}: the running runs were "
+              f"cancelled; every finished run is in {Path(args.out) / mc.MANIFEST} and "
+              f"{mc.RESULTS} is written only once all are: continue with the same command and "
+              "--resume", file=sys.stderr)
+        return 128 + signum
     if not args.quiet:
-        print(text)
-        print(f"output written to {out}/: {mc.RESULTS}, {mc.MANIFEST}, {mc.RESOLVED}, "
-              "summary.txt, " + ", ".join(p.name for p in files))
-    return 1 if failed else 0
+        print(report.summary)
+        print(f"output written to {args.out}/: " + ", ".join(p.name for p in report.files))
+    return 1 if report.failed else 0
+
+
+def _seconds(text: str) -> float:
+    import math
+
+    try:
+        x = float(text)
+    except ValueError:
+        x = math.nan
+    if not (math.isfinite(x) and 0.0 < x <= 86400.0):
+        raise argparse.ArgumentTypeError(f"{text!r}: expected a number of seconds in (0, 86400]")
+    return x
 
 
 def main(argv: list[str] | None = None) -> int:
+    from .mc import kConnectTimeout_s as mc_timeout
+
     parser = argparse.ArgumentParser(prog="gimbalkit", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -189,9 +214,14 @@ def main(argv: list[str] | None = None) -> int:
     mcp.add_argument("campaign", help="campaign file (TOML); see scenarios/gimbalCampaign.toml")
     mcp.add_argument("--out", required=True, help="output directory (created if missing)")
     mcp.add_argument("--workers", type=_positive_int, default=None,
-                     help="worker processes of the local cluster (default: the cores)")
+                     help="worker processes of the local cluster (default and at most: the "
+                          "cores)")
     mcp.add_argument("--scheduler", default=None,
-                     help="address of an existing Dask scheduler (tcp://host:port) instead")
+                     help="address of an existing Dask scheduler instead: tcp://HOST:PORT or "
+                          "HOST:PORT")
+    mcp.add_argument("--connect-timeout", type=_seconds, default=mc_timeout, metavar="SECONDS",
+                     help="with --scheduler: how long to wait for the scheduler to answer and "
+                          f"to have a worker (default: {mc_timeout:g} s)")
     mcp.add_argument("--resume", action="store_true",
                      help="run only what DIR/manifest.jsonl lacks")
     mcp.add_argument("--quiet", action="store_true", help="no progress bar, no summary")

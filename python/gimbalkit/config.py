@@ -17,12 +17,11 @@ in the text, and writing TOML, are gimbalkit.toml_text.
 """
 from __future__ import annotations
 
-import copy
 import math
 import re
 from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
-from typing import Any, Iterator
+from typing import Any, Callable
 
 import numpy as np
 
@@ -120,52 +119,31 @@ class ScenarioConfig:
         return _Locator(self.source, self.text).where(section, key_name)
 
     def value(self, dotted: str) -> Any:
-        """The value of 'section.key' or an element 'section.key[i]' / 'section.key[i][j]'."""
-        s, k, idx = split_key(dotted)
-        v = getattr(getattr(self, s), k)
-        for i in idx:
+        """The value of a dotted key (gimbalkit.config_keys): 'section.key', an element
+        'section.key[i]' / 'section.key[i][j]', 'body.<name>.<key>', 'thruster.<index>.<key>'."""
+        from .config_keys import key_address
+
+        a = key_address(self, dotted)
+        v = a.value
+        for i in a.index:
             v = v[i]
         return v
 
     def dispersible(self) -> dict[str, float]:
         """Every real-valued key this config has a value for, element by element, dotted
-        ('hub.mass_kg', 'platform.r_PcP_P_m[2]', 'hub.inertia_kg_m2[0][1]'), with its value."""
-        out: dict[str, float] = {}
-        for s, cls in SECTIONS.items():
-            if getattr(self, s) is None:
-                continue
-            for k, spec in keys_of(cls).items():
-                v = getattr(getattr(self, s), k)
-                if not spec.numeric or v is None:
-                    continue
-                for suffix, x in _elements(v):
-                    out[f"{s}.{k}{suffix}"] = float(x)
-        return out
+        ('hub.mass_kg', 'platform.r_PcP_P_m[2]', 'hub.inertia_kg_m2[0][1]',
+        'body.boom.mass_kg', 'thruster.0.thrust_N'), with its value."""
+        from .config_keys import dispersible
+
+        return dispersible(self)
 
     def with_values(self, values: dict[str, float]) -> "ScenarioConfig":
-        """This config with some dispersible values replaced, validated again like a file.
-        Errors name the key and say the value was dispersed."""
-        data = copy.deepcopy(self.data)
-        changed: set[tuple[str, str]] = set()
-        for dotted, x in values.items():
-            s, k, idx = split_key(dotted)
-            spec = keys_of(SECTIONS[s]).get(k)
-            if spec is None or not spec.numeric:
-                raise ConfigError(f"{dotted}: not a real-valued scenario key")
-            if getattr(self, s) is None:
-                raise ConfigError(f"{dotted}: this config has no [{s}] table (it has "
-                                  "[[body]] or [[thruster]] entries in its place)")
-            current = data[s][k] if (s, k) in changed else _to_lists(
-                getattr(getattr(self, s), k))
-            if idx:
-                target = current
-                for i in idx[:-1]:
-                    target = target[i]
-                target[idx[-1]] = x
-            else:
-                current = x
-            data.setdefault(s, {})[k] = current
-            changed.add((s, k))
+        """This config with some dispersible values (dotted names, as :meth:`value`)
+        replaced, validated again like a file. Errors name the key and say the value was
+        dispersed."""
+        from .config_keys import dispersed_data
+
+        data, changed = dispersed_data(self, values)
         return _parse(data, source=self.source, text=self.text, base_dir=self.base_dir,
                       dispersed=changed)
 
@@ -194,14 +172,6 @@ def split_key(dotted: str) -> tuple[str, str, tuple[int, ...]]:
         dims = "".join(f"[0..{n - 1}]" for n in shape) or "no index"
         raise ConfigError(f"{dotted!r}: [{s}] {k} takes {dims}")
     return s, k, idx
-
-
-def _elements(v: Any, suffix: str = "") -> Iterator[tuple[str, float]]:
-    if isinstance(v, (tuple, list)):
-        for i, x in enumerate(v):
-            yield from _elements(x, f"{suffix}[{i}]")
-    else:
-        yield suffix, v
 
 
 def _to_lists(v: Any) -> Any:
@@ -271,71 +241,95 @@ def _is_number(x: Any) -> bool:
     return isinstance(x, (int, float)) and not isinstance(x, bool)
 
 
+_SEQ = (list, tuple)
+
+
+def _real(spec: Spec, x: Any, bad: Callable[[], ConfigError]) -> float:
+    """A finite number within the spec's bounds."""
+    if not _is_number(x):
+        raise bad()
+    try:
+        f = float(x)
+    except OverflowError:  # a TOML integer beyond double range
+        raise bad() from None
+    if not math.isfinite(f):
+        raise bad()
+    if spec.lo is not None and (f < spec.lo or (spec.lo_open and f == spec.lo)):
+        raise bad()
+    if spec.hi is not None and f > spec.hi:
+        raise bad()
+    return f
+
+
+def _to_vector(spec: Spec, v: Any, bad: Callable[[], ConfigError]) -> Any:
+    if spec.kind == "interval" and isinstance(v, _SEQ) and len(v) == 0:
+        return None
+    n = 2 if spec.kind == "interval" else spec.n
+    if not isinstance(v, _SEQ) or len(v) != n:
+        raise bad()
+    return tuple(_real(spec, x, bad) for x in v)
+
+
+def _to_matrix(spec: Spec, v: Any, bad: Callable[[], ConfigError]) -> Any:
+    if not isinstance(v, _SEQ) or len(v) != 3 or any(
+            not isinstance(r, _SEQ) or len(r) != 3 for r in v):
+        raise bad()
+    return tuple(tuple(_real(spec, x, bad) for x in row) for row in v)
+
+
+def _is_int(x: Any) -> bool:
+    return isinstance(x, int) and not isinstance(x, bool)
+
+
+def _to_pair(spec: Spec, v: Any, bad: Callable[[], ConfigError]) -> Any:
+    if spec.kind == "order" and v == "simultaneous":
+        return v
+    if not isinstance(v, _SEQ) or len(v) != 2 or not all(_is_int(x) for x in v):
+        raise bad()
+    if spec.options and any(x not in spec.options for x in v):
+        raise bad()
+    if spec.hi is not None and any(abs(x) > spec.hi for x in v):
+        raise bad()
+    return (int(v[0]), int(v[1]))
+
+
+def _to_int(spec: Spec, v: Any, bad: Callable[[], ConfigError]) -> int:
+    if not _is_int(v) or (spec.hi is not None and abs(v) > spec.hi):
+        raise bad()
+    return int(v)
+
+
+def _to_choice(spec: Spec, v: Any, bad: Callable[[], ConfigError]) -> str:
+    if not isinstance(v, str) or v not in spec.options:
+        raise bad()
+    return v
+
+
+def _to_name(spec: Spec, v: Any, bad: Callable[[], ConfigError]) -> str:
+    if not isinstance(v, str) or not _NAME_RE.fullmatch(v):
+        raise bad()
+    return v
+
+
+def _to_str(spec: Spec, v: Any, bad: Callable[[], ConfigError]) -> str:
+    if not isinstance(v, str) or not v:
+        raise bad()
+    return v
+
+
+#: Spec.kind -> converter(spec, value, bad) of a TOML value to the schema's type.
+_CONVERTERS: dict[str, Callable[[Spec, Any, Callable[[], ConfigError]], Any]] = {
+    "float": _real, "vector": _to_vector, "interval": _to_vector, "matrix": _to_matrix,
+    "order": _to_pair, "int_pair": _to_pair, "int": _to_int, "choice": _to_choice,
+    "name": _to_name,
+}
+
+
 def _convert(ctx: _Context, s: str, k: str, spec: Spec, v: Any) -> Any:
     """A TOML value checked against its spec and converted to the schema's type."""
     if v is None:
         return None
-    seq = (list, tuple)
-
-    def bad() -> ConfigError:
-        return ctx.fail(s, k, v, spec.allowed())
-
-    def real(x: Any) -> float:
-        if not _is_number(x):
-            raise bad()
-        try:
-            f = float(x)
-        except OverflowError:  # a TOML integer beyond double range
-            raise bad() from None
-        if not math.isfinite(f):
-            raise bad()
-        if spec.lo is not None and (f < spec.lo or (spec.lo_open and f == spec.lo)):
-            raise bad()
-        if spec.hi is not None and f > spec.hi:
-            raise bad()
-        return f
-
-    if spec.kind == "float":
-        return real(v)
-    if spec.kind in ("vector", "interval"):
-        if spec.kind == "interval" and isinstance(v, seq) and len(v) == 0:
-            return None
-        n = 2 if spec.kind == "interval" else spec.n
-        if not isinstance(v, seq) or len(v) != n:
-            raise bad()
-        return tuple(real(x) for x in v)
-    if spec.kind == "matrix":
-        if not isinstance(v, seq) or len(v) != 3 or any(
-                not isinstance(r, seq) or len(r) != 3 for r in v):
-            raise bad()
-        return tuple(tuple(real(x) for x in row) for row in v)
-    if spec.kind == "order" and v == "simultaneous":
-        return v
-    if spec.kind in ("int_pair", "order"):
-        if (not isinstance(v, seq) or len(v) != 2
-                or any(isinstance(x, bool) or not isinstance(x, int) for x in v)):
-            raise bad()
-        if spec.options and any(x not in spec.options for x in v):
-            raise bad()
-        if spec.hi is not None and any(abs(x) > spec.hi for x in v):
-            raise bad()
-        return (int(v[0]), int(v[1]))
-    if spec.kind == "int":
-        if isinstance(v, bool) or not isinstance(v, int) or (spec.hi is not None
-                                                             and abs(v) > spec.hi):
-            raise bad()
-        return int(v)
-    if spec.kind == "choice":
-        if not isinstance(v, str) or v not in spec.options:
-            raise bad()
-        return v
-    if spec.kind == "name":
-        if not isinstance(v, str) or not _NAME_RE.fullmatch(v):
-            raise bad()
-        return v
-    if not isinstance(v, str) or not v:
-        raise bad()
-    return v
+    return _CONVERTERS.get(spec.kind, _to_str)(spec, v, lambda: ctx.fail(s, k, v, spec.allowed()))
 
 
 def _section(ctx: _Context, s: str, cls: type, *, required: bool = False) -> Any:
@@ -833,21 +827,3 @@ def resolved_toml(cfg: ScenarioConfig, stop_s: float, table_path: str, header: s
     the shorthand, [[body]] and [[thruster]] entries stay entries."""
     values, notes = _resolved(cfg, stop_s, table_path, exact=True)
     return dump_toml(values, header=header, comments=notes)
-
-
-def require_runnable(cfg: ScenarioConfig) -> None:
-    """A Monte Carlo campaign's base: the shorthand's gimbal body "platform" on the hub with the
-    [thruster] table's thruster (its dispersible keys are those tables'). A tree of bodies runs
-    with `gimbalkit run`, not yet as a campaign: refused here, naming the first extra entry."""
-    if cfg.shorthand and len(cfg.bodies) == 1 and cfg.thruster is not None:
-        return
-    if not cfg.shorthand:
-        where, what = cfg.where(cfg.body_address(0)), "a config without the [platform] shorthand"
-    elif len(cfg.bodies) > 1:
-        where = cfg.where(cfg.body_address(1))
-        what = f"[[body]] entry {cfg.bodies[1].name!r} (a body beyond \"platform\")"
-    else:
-        where, what = cfg.where(cfg.thruster_address(0)), "[[thruster]] entries"
-    raise ConfigError(f"{where}: {what}: a campaign's base must be the shorthand's single gimbal "
-                      "body with the [thruster] table; trees of bodies run with `gimbalkit run` "
-                      "but not yet as Monte Carlo campaigns")

@@ -1,105 +1,81 @@
-"""Monte Carlo campaigns of the gimbal thruster pointing scenario on Dask's distributed scheduler.
+"""Monte Carlo campaigns of any scenario config (trees of bodies included) on Dask's distributed
+scheduler.
 
 A campaign file names a base scenario config, a number of runs, a seed and the dispersions (see
 docs/montecarlo.md). Run ``i`` draws its values from ``SeedSequence(seed, spawn_key=(i, ...))``
-alone, so a campaign gives the same table bit for bit on any number of workers and in any
-completion order. Each finished run is appended to ``DIR/manifest.jsonl`` and fsynced before the
-next result is taken; ``resume`` runs only what the manifest lacks. ``DIR/runs.parquet`` is
-written (to a temporary file, then renamed) only once every run is in the manifest.
+alone, when it is submitted, so a campaign gives the same table bit for bit on any number of
+workers and in any completion order, and a campaign of millions of runs starts at once.
+
+At most a few tasks per worker are in flight, each a batch of consecutive runs sized to take
+about ``kTaskTarget_s`` (so Dask's per-task cost stays a small share of short runs), and never
+more than ``kSpan`` runs ahead of the first unrecorded one. Each finished task's runs are
+appended to ``DIR/manifest.jsonl`` and fsynced (gimbalkit.mc_manifest), then written in index
+order to a temporary Parquet file, a row group at a time (gimbalkit.mc_table), which becomes
+``DIR/runs.parquet`` only once every run is in (gimbalkit.mc_folder). Memory does not grow with
+the number of runs; ``resume`` runs only what the manifest lacks.
 
     table = run_campaign("scenarios/gimbalCampaign.toml", "out_mc")            # a LocalCluster
     table = run_campaign(campaign, "out_mc", client=distributed.Client(addr))  # any cluster
 """
 from __future__ import annotations
 
-import json
-import os
+import contextlib
+import io
+import math
 import sys
 import time
 import uuid
+import warnings
+from collections import deque
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any, Callable, Iterator
 
 import numpy as np
 
 from .campaign import (TABLE_NOISE_KEY, Campaign, CampaignError, Dispersion, load_campaign,
                        run_values)
-from .mc_run import OUTPUT_COLUMNS, RunSpec, run_chunk, run_one
-from .mc_summary import SUMMARY_COLUMNS, summarize, summary_figures, summary_text
+from .mc_folder import FIGURE, RESOLVED, RESULTS, STATES_DIR, SUMMARY, CampaignFolder
+from .mc_manifest import (MANIFEST, ManifestScan, ManifestWriter, Row, check_manifest_path,
+                          ordered_rows, scan_manifest)
+from .mc_run import OUTPUT_COLUMNS, RunSpec, packed_outputs, run_chunk, run_one
+from .mc_summary import SUMMARY_COLUMNS, summarize, summary_figures, summary_text, tally
+from .mc_table import TableWriter, output_names
 
-__all__ = ["CampaignError", "Campaign", "Dispersion", "RunSpec", "load_campaign", "run_campaign",
-           "run_one", "run_values", "results_table", "summarize", "summary_text",
-           "summary_figures", "OUTPUT_COLUMNS", "SUMMARY_COLUMNS", "TABLE_NOISE_KEY", "MANIFEST",
-           "RESULTS", "RESOLVED"]
+__all__ = ["CampaignError", "Campaign", "Dispersion", "RunSpec", "CampaignReport",
+           "load_campaign", "run_campaign", "execute_campaign", "run_one", "run_values",
+           "summarize", "summary_text", "summary_figures", "OUTPUT_COLUMNS", "SUMMARY_COLUMNS",
+           "TABLE_NOISE_KEY", "MANIFEST", "RESULTS", "RESOLVED", "SUMMARY", "FIGURE"]
 
-kMaxChunk = 16  # runs per Dask task at most
-kChunksPerWorker = 4  # tasks per worker at least (load balance, progress)
-MANIFEST = "manifest.jsonl"
-RESULTS = "runs.parquet"
-RESOLVED = "campaign.resolved.toml"
-
-
-# ---- the manifest ------------------------------------------------------------------------------
-
-def _read_manifest(path: Path, fingerprint: str) -> dict[int, dict]:
-    """Finished runs by index. A torn last line (no newline, or not JSON) is cut off so that run
-    is redone; damage anywhere else is an error."""
-    raw = path.read_bytes()
-    if not raw:
-        return {}
-    keep_upto = len(raw) if raw.endswith(b"\n") else raw.rfind(b"\n") + 1
-    lines = raw[:keep_upto].split(b"\n")[:-1]
-    records: dict[int, dict] = {}
-    for n, line in enumerate(lines, start=1):
-        try:
-            r = json.loads(line)
-        except ValueError:
-            if n == len(lines):  # torn final line that happens to end in a newline
-                keep_upto -= len(line) + 1
-                break
-            raise CampaignError(f"{path}:{n}: not a manifest record: the manifest is damaged "
-                                "before its last line; start a new campaign directory") from None
-        if n == 1:
-            if r.get("campaign") != fingerprint:
-                raise CampaignError(
-                    f"{path}:1: written by a different campaign (fingerprint "
-                    f"{r.get('campaign')!r}, this one is {fingerprint!r}): resume only the "
-                    "campaign that wrote it, or choose a new --out")
-            continue
-        records.setdefault(int(r["index"]), r)
-    if keep_upto != len(raw):
-        with open(path, "r+b") as f:
-            f.truncate(keep_upto)
-            f.flush()
-            os.fsync(f.fileno())
-    return records
+kTasksPerWorker = 3  # tasks in flight per worker: one running, the next ones queued
+kTaskTarget_s = 0.5  # [s] a task's runs take about this long (once a run has been timed)
+kMaxChunk = 256  # runs per task at most
+kMaxInFlight = 4096  # runs in flight at most (bounds the memory of out-of-order results)
+kSpan = 4 * kMaxInFlight  # a run is submitted only this close to the first unrecorded one
+kWorkersEvery_s = 5.0  # [s] how often the cluster's worker count is asked again
+kPoll_s = 0.02  # [s] how often finished tasks are looked for
+kConnectTimeout_s = 30.0  # [s] default bound of each wait for a --scheduler (connect_timeout)
+_KILLED = ("KilledWorker: the run's worker process died on every attempt (Dask retries a task "
+           "whose worker dies; a crash in the run itself: a fatal signal, out of memory)")
 
 
-class _Manifest:
-    def __init__(self, path: Path, fingerprint: str, runs: int, fresh: bool) -> None:
-        self.f = open(path, "ab")
-        if fresh:
-            self.append({"campaign": fingerprint, "runs": runs})
+@dataclass
+class CampaignReport:
+    """What a campaign wrote."""
 
-    def append(self, record: dict) -> None:
-        self.append_many([record])
-
-    def append_many(self, records: list[dict]) -> None:
-        """Append whole lines, then fsync: a crash leaves at most a torn last line."""
-        self.f.write("".join(json.dumps(r, allow_nan=False) + "\n" for r in records).encode())
-        self.f.flush()
-        os.fsync(self.f.fileno())
-
-    def close(self) -> None:
-        self.f.close()
+    out: Path
+    runs: int
+    failed: int
+    with_warnings: int
+    summary: str  #: the text of summary.txt
+    files: list[Path] = field(default_factory=list)
+    #: CPU seconds the runs of this start (or resume) spent inside the runner, on the workers
+    #: (bookkeeping for benchmarks: not in the table, it differs from one execution to the next)
+    run_cpu_s: float = 0.0
+    tasks: int = 0  #: Dask tasks this start (or resume) submitted (bookkeeping, likewise)
 
 
-def _record(index: int, values: dict, result: dict) -> dict:
-    return {"index": index, "status": result["status"], "error": result["error"],
-            "values": values, "outputs": result["outputs"]}
-
-
-# ---- the campaign ------------------------------------------------------------------------------
+# ---- the progress bar ---------------------------------------------------------------------------
 
 class _Bar:
     def __init__(self, total: int, done: int, enabled: bool) -> None:
@@ -107,14 +83,17 @@ class _Bar:
         self.enabled = enabled and sys.stderr.isatty()
         self.start = time.perf_counter()
         self.first = done
+        self.shown = 0.0
 
     def update(self, ok: bool) -> None:
         self.done += 1
         self.failed += 0 if ok else 1
-        if not self.enabled:
+        now = time.perf_counter()
+        if not self.enabled or (now - self.shown < 0.2 and self.done < self.total):
             return
+        self.shown = now
         frac = self.done / self.total
-        rate = (self.done - self.first) / max(1e-9, time.perf_counter() - self.start)
+        rate = (self.done - self.first) / max(1e-9, now - self.start)
         eta = (self.total - self.done) / rate if rate > 0 else float("nan")
         bar = "#" * int(frac * 40) + "-" * (40 - int(frac * 40))
         sys.stderr.write(f"\r[{bar}] {self.done}/{self.total} runs, {self.failed} failed, "
@@ -127,164 +106,411 @@ class _Bar:
             sys.stderr.flush()
 
 
-def _atomic_write(path: Path, write: Callable[[Path], None]) -> None:
-    tmp = path.with_name(path.name + f".tmp{os.getpid()}")
+# ---- one session: the plan, the records, the table --------------------------------------------
+
+def _plan(runs: int, recorded: Iterator[Row]) -> Iterator[Row | int]:
+    """Every index in order: the manifest's Row where it has one, else the index to run."""
+    nxt = next(recorded, None)
+    for i in range(runs):
+        if nxt is not None and nxt.index == i:
+            yield nxt
+            nxt = next(recorded, None)
+        else:
+            yield i
+
+
+def _finite(x: Any) -> bool:
+    return isinstance(x, (int, float)) and math.isfinite(x)
+
+
+def _as_floats(values: list) -> tuple[float, ...] | None:
+    """The values as floats, None unless every one is a finite number."""
     try:
-        write(tmp)
-        with open(tmp, "rb") as f:
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
+        a = np.asarray(values, dtype=np.float64)
+    except (TypeError, ValueError):
+        return None
+    return tuple(a.tolist()) if a.ndim == 1 and np.isfinite(a).all() else None
+
+
+class _Session:
+    """What one start (or resume) of a campaign records: rows into the manifest as they finish,
+    and into the table in index order."""
+
+    def __init__(self, camp: Campaign, folder: CampaignFolder, scan: ManifestScan,
+                 table_path: Path, progress: bool) -> None:
+        self.camp, self.folder = camp, folder
+        self.manifest = ManifestWriter(folder.manifest, camp, scan.sessions, kSpan)
+        self.table = TableWriter(table_path, camp.columns)
+        self.plan = _plan(camp.runs, ordered_rows(scan, camp))
+        self.peeked: Row | int | None = next(self.plan, None)
+        self.buffer: dict[int, Row] = {}
+        self.bar = _Bar(camp.runs, scan.done, progress)
+        self.names: tuple[str, ...] = ()
+        self.run_cpu_s = 0.0  #: CPU seconds inside the runs of this session (their cpu_s)
+
+    def _pop(self) -> Row | int | None:
+        item, self.peeked = self.peeked, next(self.plan, None)
+        return item
+
+    @staticmethod
+    def _index(item: Row | int) -> int:
+        return item if isinstance(item, int) else item.index
+
+    def take(self, n: int) -> list[int]:
+        """Up to ``n`` indices to run, within kSpan of the first unrecorded one; recorded rows
+        met on the way go to the table."""
+        out: list[int] = []
+        while (self.peeked is not None and len(out) < n
+               and self._index(self.peeked) < self.table.next + kSpan):
+            item = self._pop()
+            if isinstance(item, int):
+                out.append(item)
+            else:
+                self.buffer[item.index] = item
+                self._flush()
+        return out
+
+    def remaining(self) -> int:
+        return 0 if self.peeked is None else self.camp.runs - self._index(self.peeked)
+
+    def write_recorded(self) -> None:
+        """Every run is in the manifest: the table from it."""
+        if self.take(self.camp.runs + 1) or self.peeked is not None:
+            raise RuntimeError("internal error: a recorded campaign has runs to do")
+
+    def _row(self, spec: RunSpec, result: dict) -> Row:
+        names, raw = packed_outputs(result)
+        status, error = result["status"], result["error"]
+        values = _as_floats(raw) if status == "ok" else ()
+        if values is None:
+            status, error = "error", (f"FloatingPointError: the run's outputs are not all finite "
+                                      f"numbers: {dict(zip(names, raw))}")
+        if status != "ok":
+            names, values = (), ()
+        if names == self.names:
+            names = self.names  # one tuple shared by the rows, in memory and in the manifest
+        elif names:
+            self.names = names
+        self.run_cpu_s += result.get("cpu_s") or 0.0
+        return Row(spec.index, status, error, tuple(result.get("warnings") or ()),
+                   tuple(spec.values[c] for c in self.camp.columns), names, values)
+
+    def record(self, specs: list[RunSpec], results: list[dict]) -> None:
+        """Finished runs: their states files, the manifest (fsynced), then the table."""
+        rows = [self._row(s, r) for s, r in zip(specs, results)]
+        for s, r in zip(specs, results):
+            if r.get("states") is not None and r["status"] == "ok":
+                self._write_states(s.index, r["states"])
+        self.manifest.append(rows)
+        for r in rows:
+            self.buffer[r.index] = r
+            self.bar.update(r.status == "ok")
+        self._flush()
+
+    def _flush(self) -> None:
+        while self.table.next in self.buffer:
+            self.table.add(self.buffer.pop(self.table.next))
+
+    def _write_states(self, index: int, states: dict) -> None:
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+
+        buf = io.BytesIO()
+        pq.write_table(pa.table({k: np.asarray(v) for k, v in states.items()}), buf)
+        self.folder.write_atomic(self.folder.path / STATES_DIR / f"{index}.parquet",
+                                 buf.getvalue())
+
+    def close(self) -> None:
+        self.bar.close()
+        self.manifest.close()
+
+
+# ---- the tasks on the cluster ------------------------------------------------------------------
+
+class _Chunker:
+    """Runs per task: ``fixed``, or sized from the runs timed so far to take about
+    kTaskTarget_s, within kMaxChunk and kMaxInFlight, and small enough near the end that every
+    worker has some."""
+
+    def __init__(self, fixed: int | None) -> None:
+        self.fixed = fixed
+        self.run_s: float | None = None
+
+    def observe(self, results: list[dict]) -> None:
+        times = [r["run_s"] for r in results if _finite(r.get("run_s"))]
+        if times:
+            mean = sum(times) / len(times)
+            self.run_s = mean if self.run_s is None else 0.7 * self.run_s + 0.3 * mean
+
+    def size(self, workers: int, remaining: int) -> int:
+        if self.fixed:
+            return self.fixed
+        if self.run_s is None:
+            return 1  # the first tasks time a run
+        slots = kTasksPerWorker * workers
+        want = int(kTaskTarget_s / max(self.run_s, 1e-6))
+        return max(1, min(want, kMaxChunk, kMaxInFlight // slots, remaining // slots or 1))
+
+
+class _Dispatch:
+    """Submits the session's runs in tasks, at most kTasksPerWorker per worker in flight, and
+    records each finished task. A task that killed its worker (on every attempt Dask allows)
+    has its runs run again one task at a time, so only the run that kills is recorded failed."""
+
+    def __init__(self, session: _Session, client: Any, runner: Callable, chunk: int | None
+                 ) -> None:
+        from distributed import as_completed
+
+        self.session, self.client, self.runner = session, client, runner
+        self.base = session.camp.base  # a few kB, sent with each task: survives any worker
+        # with_results: each task's results are fetched by Dask's event loop as it finishes,
+        # while this thread records the previous ones
+        self.pending = as_completed(loop=client.loop, with_results=True, raise_errors=False)
+        self.groups: dict[str, list[RunSpec]] = {}
+        self.alone: deque[RunSpec] = deque()
+        self.alone_running = False
+        self.chunker = _Chunker(chunk)
+        self.token = f"{session.camp.fingerprint()}-{uuid.uuid4().hex[:8]}"
+        self.count = 0
+        self.cancelled = 0
+        self._workers_at = -math.inf
+        self._workers = 1
+
+    def workers(self) -> int:
+        now = time.monotonic()
+        if now - self._workers_at > kWorkersEvery_s:
+            self._workers = max(1, len(self.client.scheduler_info().get("workers", {})))
+            self._workers_at = now
+        return self._workers
+
+    def _spec(self, i: int) -> RunSpec:
+        c = self.session.camp
+        return RunSpec(i, c.values(i), c.keep, c.seed, c.table_noise_deg, c.inputs)
+
+    def _submit(self, specs: list[RunSpec], alone: bool = False) -> None:
+        key = f"gimbalkit-runs-{self.token}-{'alone-' if alone else ''}{self.count}"
+        self.count += 1
+        self.groups[key] = specs
+        self.pending.add(self.client.submit(run_chunk, specs, self.base, self.runner, key=key,
+                                            pure=False))
+
+    def fill(self) -> None:
+        if self.alone and not self.alone_running:
+            self.alone_running = True
+            self._submit([self.alone.popleft()], alone=True)
+        while len(self.groups) < kTasksPerWorker * self.workers():
+            n = self.chunker.size(self.workers(), self.session.remaining())
+            idx = self.session.take(n)
+            if not idx:
+                return
+            self._submit([self._spec(i) for i in idx])
+
+    def _results(self, got: Any, specs: list[RunSpec]) -> list[dict] | None:
+        """The task's results; None when its runs go again (alone) or were cancelled."""
+        from distributed.client import CancelledError
+
+        if isinstance(got, tuple) and len(got) == 3:  # a task that raised: (type, value, tb)
+            got = got[1]
+        if not isinstance(got, BaseException):
+            return got
+        if isinstance(got, CancelledError):  # not run: stays missing from the manifest
+            self.cancelled += len(specs)
+            return None
+        if len(specs) > 1:  # e.g. KilledWorker: find the culprit among the task's runs
+            self.alone.extend(specs)
+            return None
+        error = _KILLED if type(got).__name__ == "KilledWorker" else \
+            f"{type(got).__name__}: {got}"
+        return [{"status": "error", "error": error, "outputs": ((), []), "warnings": []}]
+
+    def _completed(self) -> Iterator[tuple[Any, Any]]:
+        """(future, its results or exception) as tasks finish. Polled, not waited for: a
+        signal (Ctrl-C) may be delivered to one of Dask's threads, and a main thread blocked on
+        a lock would not see it until the next task finished."""
+        while not self.pending.is_empty():
+            batch = self.pending.next_batch(block=False)
+            if not batch:
+                time.sleep(kPoll_s)
+            yield from batch
+
+    def run(self) -> None:
+        self.fill()
+        for fut, got in self._completed():
+            specs = self.groups.pop(fut.key)
+            if "-alone-" in fut.key:
+                self.alone_running = False
+            results = self._results(got, specs)
+            fut.release()
+            if results is not None:
+                self.chunker.observe(results)
+                self.session.record(specs, results)
+            self.fill()
+
+    def cancel(self) -> None:
+        futures = list(self.pending.futures)
+        if futures:
+            with contextlib.suppress(Exception):
+                self.client.cancel(futures)
+
+
+# ---- the campaign ------------------------------------------------------------------------------
+
+def _python_warning(message: str) -> None:
+    warnings.warn(message, UserWarning, stacklevel=3)
+
+
+@contextlib.contextmanager
+def _cluster(client: Any, workers: int | None, address: str | None, timeout: float,
+             warn: Callable[[str], None]):
+    """The client to submit to: the caller's, one of the scheduler at ``address``, or one of a
+    local cluster started for the campaign (closed afterwards)."""
+    from . import mc_dask
+
+    if client is not None:
+        yield client
+        return
+    owned: list[Any] = []
+    try:
+        if address is not None:
+            owned.append(mc_dask.connect(address, timeout))
+        else:
+            cluster, c = mc_dask.start_local(mc_dask.local_workers(workers, warn))
+            owned += [c, cluster]
+        yield owned[0]
     finally:
-        if tmp.exists():
-            tmp.unlink()
+        mc_dask.close_quietly(owned, local=address is None)
 
 
-def _write_states(path: Path, states: dict) -> None:
-    import pyarrow as pa
-    import pyarrow.parquet as pq
+def _check_arguments(client: Any, workers: Any, scheduler: Any, chunk: Any,
+                     connect_timeout: Any) -> tuple[str | None, float]:
+    from . import mc_dask
 
-    _atomic_write(path, lambda t: pq.write_table(pa.table({k: np.asarray(v) for k, v in
-                                                           states.items()}), t))
+    address = mc_dask.parse_scheduler(scheduler) if scheduler is not None else None
+    timeout = mc_dask.check_connect_timeout(connect_timeout)
+    if workers is not None and (address is not None or client is not None):
+        raise CampaignError(f"--workers {workers} sizes the local cluster, and the campaign "
+                            "runs on " + ("--scheduler " + address if address else "the given "
+                                          "client") + "'s workers: expected one of the two")
+    if chunk is not None and (isinstance(chunk, bool) or not isinstance(chunk, int)
+                              or chunk < 1):
+        raise CampaignError(f"chunk = {chunk!r}: expected a whole number of runs per task >= 1")
+    return address, timeout
 
 
-def run_campaign(campaign: Campaign | str | Path, out_dir: str | Path, client: Any = None, *,
-                 workers: int | None = None, scheduler: str | None = None, resume: bool = False,
-                 progress: bool = False, runner: Callable | None = None,
-                 chunk: int | None = None):
-    """Run a campaign and return its results table (pyarrow.Table, one row per run by index).
-
-    client: a distributed.Client to submit to; else ``scheduler`` (an address) is connected to,
-    else a LocalCluster of ``workers`` processes (default: the cores), one thread each, is
-    started and closed afterwards. resume: run only what ``DIR/manifest.jsonl`` lacks.
-    runner: the function run on a worker (default :func:`run_one`; tests wrap it).
-    chunk: runs per Dask task (default: up to 16, at least 4 tasks per worker), so the
-    scheduler's per-task cost is shared by short runs; results are recorded per task.
-    A KeyboardInterrupt cancels what is running and propagates; every finished run stays in
-    the manifest and runs.parquet is not written.
-    """
-    from distributed import Client, LocalCluster, as_completed
-    from distributed.client import CancelledError
-
-    camp = campaign if isinstance(campaign, Campaign) else load_campaign(campaign)
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
-    manifest_path = out / MANIFEST
-    fp = camp.fingerprint()
-    if manifest_path.exists() and not resume:
-        raise CampaignError(f"{manifest_path}: a campaign was already run in {out}: pass "
+def _existing(folder: CampaignFolder, camp: Campaign, resume: bool) -> ManifestScan:
+    """The manifest's runs (checked line by line) when resuming; none otherwise."""
+    path = folder.manifest
+    check_manifest_path(path)
+    if path.exists() and path.stat().st_size > 0 and not resume:
+        raise CampaignError(f"{path}: a campaign was already run in {folder.shown}: pass "
                             "--resume (resume=True) to finish it, or choose a new --out")
-    done = _read_manifest(manifest_path, fp) if manifest_path.exists() else {}
-    results = out / RESULTS
-    if results.exists():  # about to change: never leave one that looks complete
-        results.unlink()
-    _atomic_write(out / RESOLVED, lambda t: t.write_text(camp.resolved_toml(), encoding="utf-8"))
-    if camp.keep == "states":
-        (out / "runs").mkdir(exist_ok=True)
-    todo = [i for i in range(camp.runs) if i not in done]
-    manifest = _Manifest(manifest_path, fp, camp.runs, fresh=not manifest_path.exists()
-                         or manifest_path.stat().st_size == 0)
-    bar = _Bar(camp.runs, camp.runs - len(todo), progress)
-    own: list = []
-    futures: list = []
+    return scan_manifest(path, camp)
+
+
+def _rebuild(camp: Campaign, folder: CampaignFolder) -> Path:
+    """The table again from the manifest, its output columns those of every run (a run had
+    outputs the first row group lacked)."""
+    scan = scan_manifest(folder.manifest, camp)
+    names = output_names(ordered_rows(scan, camp))
+    path = folder.tmp(RESULTS)
+    w = TableWriter(path, camp.columns, names=names)
+    for r in ordered_rows(scan, camp):
+        w.add(r)
+    w.close()
+    return path
+
+
+def _finish(camp: Campaign, folder: CampaignFolder, table: Path, figures: bool,
+            run_cpu_s: float, tasks: int) -> CampaignReport:
+    """Summary, figure and resolved campaign beside the table, then all renamed into place,
+    runs.parquet last."""
+    t = tally(table)
+    text = summary_text(table, t)
+    files = {RESULTS: table, SUMMARY: folder.tmp(SUMMARY), RESOLVED: folder.tmp(RESOLVED)}
+    files[SUMMARY].write_text(text + "\n", encoding="utf-8")
+    files[RESOLVED].write_text(camp.resolved_toml(), encoding="utf-8")
+    if figures:
+        files[FIGURE] = folder.tmp(FIGURE)
+        summary_figures(table)["mc_summary"].savefig(files[FIGURE], dpi=110, format="png")
+    written = folder.commit(files)
+    return CampaignReport(folder.path, t.runs, t.failed, t.with_warnings, text,
+                          [folder.manifest] + written, run_cpu_s, tasks)
+
+
+def _record_all(camp: Campaign, folder: CampaignFolder, scan: ManifestScan, progress: bool,
+                connect: Callable[[], Any], runner: Callable, chunk: int | None
+                ) -> tuple[Path, float, int]:
+    """Run what the manifest lacks (connecting only then) and write the table; its path, the
+    CPU seconds spent inside the runs and the tasks submitted."""
+    table = folder.tmp(RESULTS)
+    session = _Session(camp, folder, scan, table, progress)
+    dispatch = None
     try:
-        if todo:
-            if client is None:
-                if scheduler:
-                    client = Client(scheduler)
-                else:
-                    cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1,
-                                           threads_per_worker=1, processes=True,
-                                           dashboard_address=":0")
-                    own.append(cluster)
-                    client = Client(cluster)
-                own.insert(0, client)
-            base = camp.base  # a few kB, sent with each task: survives any worker's death
-            fn = runner or run_one
-            specs = {i: RunSpec(i, camp.values(i), camp.keep, camp.seed, camp.table_noise_deg)
-                     for i in todo}
-            token = uuid.uuid4().hex[:8]  # keys unique to this submission (not reused on resume)
-            if chunk is None:
-                n_workers = max(1, len(client.scheduler_info().get("workers", {})))
-                chunk = max(1, min(kMaxChunk, len(todo) // (kChunksPerWorker * n_workers)))
-            groups = {f"gimbalkit-runs-{fp}-{token}-{k}": todo[k:k + chunk]
-                      for k in range(0, len(todo), chunk)}
-            futures = [client.submit(run_chunk, [specs[i] for i in idx], base, fn, key=key,
-                                     pure=False) for key, idx in groups.items()]
-            cancelled = 0
-            pending = as_completed(futures)
-            alone: list[int] = []  # runs of a task that killed its worker: again, one at a time
-
-            def submit_alone() -> None:
-                i = alone.pop(0)
-                key = f"gimbalkit-runs-{fp}-{token}-alone-{i}"
-                groups[key] = [i]
-                f = client.submit(run_chunk, [specs[i]], base, fn, key=key, pure=False)
-                futures.append(f)
-                pending.add(f)
-
-            for fut in pending:
-                idx = groups.pop(fut.key)
-                if "-alone-" in fut.key and alone:
-                    submit_alone()
+        if scan.done < camp.runs:
+            with connect() as client:
+                dispatch = _Dispatch(session, client, runner, chunk)
                 try:
-                    got = fut.result()
-                except CancelledError:  # not run: stays missing from the manifest
-                    cancelled += len(idx)
-                    continue
-                except Exception as exc:  # noqa: BLE001 - e.g. KilledWorker: recorded
-                    fut.release()
-                    if len(idx) > 1:  # find the culprit among the task's runs
-                        start = not alone
-                        alone.extend(idx)
-                        if start:
-                            submit_alone()
-                        continue
-                    got = [{"status": "error", "error": f"{type(exc).__name__}: {exc}",
-                            "outputs": {}}]
-                fut.release()
-                for i, result in zip(idx, got):
-                    if result.get("states") is not None:
-                        _write_states(out / "runs" / f"{i}.parquet", result["states"])
-                manifest.append_many([_record(i, specs[i].values, r)
-                                      for i, r in zip(idx, got)])
-                for result in got:
-                    bar.update(result["status"] == "ok")
-            if cancelled:
-                raise CampaignError(f"{cancelled} runs were cancelled by the scheduler; every "
-                                    f"finished run is in {manifest_path}: --resume runs the rest")
-    except KeyboardInterrupt:
-        for fut in futures:
-            fut.cancel()
+                    dispatch.run()
+                finally:
+                    dispatch.cancel()
+        else:
+            session.write_recorded()
+    except BaseException:
+        session.table.abort()
         raise
     finally:
-        bar.close()
-        manifest.close()
-        for c in own:
-            c.close()
-    records = _read_manifest(manifest_path, fp)
-    table = results_table(camp, records)
+        session.close()
+    if dispatch is not None and (dispatch.cancelled or session.table.next < camp.runs):
+        session.table.abort()
+        raise CampaignError(f"{camp.runs - session.table.next} runs were cancelled by the "
+                            f"scheduler; every finished run is in {folder.manifest}: --resume "
+                            "runs the rest")
+    tasks = dispatch.count if dispatch is not None else 0
+    return (table if session.table.close() else _rebuild(camp, folder)), session.run_cpu_s, tasks
+
+
+def execute_campaign(campaign: Campaign | str | Path, out_dir: str | Path, client: Any = None,
+                     *, workers: int | None = None, scheduler: str | None = None,
+                     resume: bool = False, progress: bool = False,
+                     runner: Callable | None = None, chunk: int | None = None,
+                     connect_timeout: float = kConnectTimeout_s,
+                     warn: Callable[[str], None] | None = None,
+                     figures: bool = True) -> CampaignReport:
+    """Run a campaign into ``out_dir``; what it wrote (the table stays on disk).
+
+    client: a distributed.Client to submit to; else ``scheduler`` (tcp://HOST:PORT) is
+    connected to, each wait bounded by ``connect_timeout`` seconds; else a LocalCluster of
+    ``workers`` processes (default and at most: the cores), one thread each, is started and
+    closed afterwards. resume: run only what ``DIR/manifest.jsonl`` lacks. runner: the function
+    run on a worker (default :func:`run_one`; tests wrap it). chunk: runs per Dask task (default:
+    sized to about kTaskTarget_s a task). warn: where warnings go (default: warnings.warn).
+    An interrupt (KeyboardInterrupt) cancels what is running and propagates; every finished run
+    stays in the manifest and runs.parquet is not written.
+    """
+    camp = campaign if isinstance(campaign, Campaign) else load_campaign(campaign)
+    address, timeout = _check_arguments(client, workers, scheduler, chunk, connect_timeout)
+    folder = CampaignFolder(out_dir)
+    try:
+        scan = _existing(folder, camp, resume)
+        folder.clear_results()
+        table, run_cpu_s, tasks = _record_all(camp, folder, scan, progress,
+                                              lambda: _cluster(client, workers, address,
+                                                               timeout, warn or _python_warning),
+                                              runner or run_one, chunk)
+        return _finish(camp, folder, table, figures, run_cpu_s, tasks)
+    except BaseException:
+        folder.abort()
+        raise
+    finally:
+        folder.close()
+
+
+def run_campaign(campaign: Campaign | str | Path, out_dir: str | Path, client: Any = None,
+                 **options: Any):
+    """Run a campaign (options as :func:`execute_campaign`) and return its results table, the
+    content of runs.parquet (a pyarrow.Table, one row per run in index order). For campaigns
+    too large to hold in memory, use execute_campaign and read runs.parquet by row groups."""
     import pyarrow.parquet as pq
 
-    _atomic_write(results, lambda t: pq.write_table(table, t))
-    return table
-
-
-def results_table(camp: Campaign, records: dict[int, dict]):
-    """The runs table from manifest records: one row per index, in index order."""
-    import pyarrow as pa
-    from .scenario import CSV_COLUMNS, EXTRA_COLUMNS
-
-    missing = [i for i in range(camp.runs) if i not in records]
-    if missing:
-        raise CampaignError(f"runs {missing[:10]} are not in the manifest")
-    rows = [records[i] for i in range(camp.runs)]
-    cols: dict[str, Any] = {
-        "index": pa.array([r["index"] for r in rows], pa.int64()),
-        "status": pa.array([r["status"] for r in rows], pa.string()),
-        "error": pa.array([r["error"] for r in rows], pa.string()),
-    }
-    for name in camp.columns:
-        cols[name] = pa.array([r["values"][name] for r in rows], pa.float64())
-    for name in tuple(CSV_COLUMNS) + tuple(EXTRA_COLUMNS) + OUTPUT_COLUMNS:
-        cols[name] = pa.array([r["outputs"].get(name) for r in rows], pa.float64())
-    return pa.table(cols)
+    report = execute_campaign(campaign, out_dir, client, **options)
+    return pq.read_table(report.out / RESULTS)

@@ -18,6 +18,7 @@ import pyarrow.parquet as pq  # noqa: E402
 from distributed import Client, LocalCluster  # noqa: E402
 
 from gimbalkit import mc  # noqa: E402
+from gimbalkit.mc_manifest import ManifestWriter  # noqa: E402
 from gimbalkit.cli import main  # noqa: E402
 
 # The runners below are sent to the workers by value (this module is not importable there).
@@ -75,8 +76,9 @@ def campaign_file(tmp_path, runs=RUNS, keep="final", text=None, base=BASE):
 
 
 def manifest_order(out):
-    lines = (out / "manifest.jsonl").read_text().splitlines()[1:]
-    return [json.loads(line)["index"] for line in lines]
+    """The run indices of the manifest's records, in the order they were written."""
+    records = [json.loads(line) for line in (out / "manifest.jsonl").read_text().splitlines()]
+    return [r["index"] for r in records if "index" in r]
 
 
 def reversed_runner(spec, base):
@@ -151,20 +153,20 @@ def test_interrupted_campaign_leaves_no_results_and_resumes(reference, tmp_path,
                                                             monkeypatch):
     camp, table, _ = reference
     out = tmp_path / "out"
-    real_append = mc._Manifest.append_many
+    real_append = ManifestWriter.append
     calls = []
 
-    def interrupt_after_two(self, records):
-        calls.append(records)
-        if len(calls) == 4:  # the header, then three runs
+    def interrupt_after_two(self, rows):
+        calls.append(rows)
+        if len(calls) == 3:  # two runs are recorded, the third is interrupted
             raise KeyboardInterrupt
-        real_append(self, records)
+        real_append(self, rows)
 
-    monkeypatch.setattr(mc._Manifest, "append_many", interrupt_after_two)
+    monkeypatch.setattr(ManifestWriter, "append", interrupt_after_two)
     with pytest.raises(KeyboardInterrupt):
         mc.run_campaign(camp, out, client=client, chunk=1)
-    monkeypatch.setattr(mc._Manifest, "append_many", real_append)
-    assert not (out / "runs.parquet").exists()
+    monkeypatch.setattr(ManifestWriter, "append", real_append)
+    assert sorted(p.name for p in out.iterdir()) == ["manifest.jsonl"]  # no temporary left
     assert len(manifest_order(out)) == 2
     assert mc.run_campaign(camp, out, client=client, resume=True).equals(table)
 
@@ -237,7 +239,8 @@ std = 10.0
 """
     p = campaign_file(tmp_path, text=text)
     out = tmp_path / "out"
-    assert main(["mc", str(p), "--out", str(out), "--workers", "1", "--quiet"]) == 1
+    assert main(["mc", str(p), "--out", str(out), "--workers", "1"]) == 1
+    printed = capsys.readouterr().out
     table = pq.read_table(out / "runs.parquet")
     status = table.column("status").to_pylist()
     masses = table.column("hub.mass_kg").to_pylist()
@@ -251,6 +254,14 @@ std = 10.0
             states = pq.read_table(out / "runs" / f"{k}.parquet")
             assert states.num_rows == 36 and states.column("time_s")[-1].as_py() == 3.5
     assert (out / "summary.txt").is_file() and (out / "mc_summary.png").is_file()
+    # the distinct errors, each with its count and first run (the masses differ: one kind)
+    failed = [k for k, s in enumerate(status) if s == "error"]
+    assert f"4 runs, {4 - len(failed)} ok, {len(failed)} failed" in printed
+    assert "errors (1 distinct; messages that differ only in numbers are counted together):" \
+        in printed
+    line = next(x for x in printed.splitlines() if "(as dispersed)" in x)
+    assert line.split()[:2] == [str(len(failed)), str(failed[0])]
+    assert table.column("error")[failed[0]].as_py() in line
 
 
 def test_the_table_is_loaded_once_per_worker(reference, client):
@@ -339,7 +350,7 @@ def test_a_manifest_of_another_campaign_or_damaged_inside_is_refused(reference, 
     damaged.mkdir()
     lines = (out / "manifest.jsonl").read_text().splitlines(keepends=True)
     (damaged / "manifest.jsonl").write_text("".join(lines[:2]) + "{not json\n" + "".join(lines[2:]))
-    with pytest.raises(mc.CampaignError, match=r"manifest.jsonl:3: not a manifest record"):
+    with pytest.raises(mc.CampaignError, match=r"manifest.jsonl:3: not a JSON line"):
         mc.run_campaign(camp, damaged, resume=True)
 
 

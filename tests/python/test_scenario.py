@@ -299,22 +299,3 @@ def test_module_warnings_reach_the_run_warning_sink_once_formatted():
             warnings.warn("something else", UserWarning)
     assert got == ["hubDynamics: couplingMode kExact, ..."]
     assert [str(w.message) for w in other] == ["something else"]  # passed on unchanged
-
-
-
-@pytest.mark.parametrize("extra, where", [
-    ('[[body]]\nname = "array"\nmass_kg = 5.0\ninertia_kg_m2 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], '
-     '[0.0, 0.0, 1.0]]\ndrive = "fixed"\n', ":3: [[body]] entry 'array'"),
-    ('[[thruster]]\nbody = "hub"\nthrust_N = 1.0\nlocation_P_m = [0.0, 0.0, 0.0]\n'
-     'direction_P = [0.0, 0.0, 1.0]\n', ":3: [[thruster]] entries"),
-])
-def test_a_campaign_refuses_a_tree_base_naming_its_first_extra_entry(tmp_path, extra, where):
-    from gimbalkit.campaign import CampaignError, load_campaign
-
-    p = tmp_path / "tree.toml"
-    p.write_text('[platform]\nmass_kg = 50.0\n' + extra)
-    camp = tmp_path / "c.toml"
-    camp.write_text(f'[campaign]\nbase = "{p}"\nruns = 2\nseed = 1\n')
-    with pytest.raises(CampaignError, match=where.replace("[", r"\[").replace("]", r"\]")
-                       + ".*not yet as Monte Carlo campaigns"):
-        load_campaign(camp)
