@@ -202,14 +202,21 @@ def scale_campaign(tmp: Path, runs: int) -> Path:
     return p
 
 
-def plain_loop(camp: mc.Campaign, n: int) -> tuple[float, float]:
-    """(runs/s, CPU s a run) of run_one in a loop in this process: no Dask, no manifest."""
+def plain_loop(camp: mc.Campaign, n: int) -> tuple[float, float, float]:
+    """(runs/s, CPU s a run, resident memory growth [bytes] a run) of run_one in a loop in this
+    process: no Dask, no manifest. The growth is the scenario's own (a campaign's worker
+    grows by as much a run)."""
+    import psutil
+
+    me = psutil.Process()
     mc.run_one(mc.RunSpec(0, camp.values(0), "final", camp.seed, 0.0), camp.base)  # the table
+    rss0 = me.memory_info().rss
     t0, c0 = time.perf_counter(), time.thread_time()
     for i in range(n):
         r = mc.run_one(mc.RunSpec(i, camp.values(i), "final", camp.seed, 0.0), camp.base)
         assert r["status"] == "ok", r["error"]
-    return n / (time.perf_counter() - t0), (time.thread_time() - c0) / n
+    return (n / (time.perf_counter() - t0), (time.thread_time() - c0) / n,
+            (me.memory_info().rss - rss0) / n)
 
 
 class _Sampler:
@@ -300,18 +307,32 @@ def machinery(tmp: Path, client, runs: int, run_cpu: float) -> None:
           f"{per_run / run_cpu * 100:.1f} %")
 
 
+def machinery_memory(tmp: Path, client, runs: int) -> None:
+    """Resident memory through a campaign of ``runs`` runs that do nothing: the campaign
+    machinery's own (client, scheduler, workers)."""
+    camp = mc.load_campaign(scale_campaign(tmp, runs))
+    t0 = time.perf_counter()
+    with _Sampler(every=1.0) as sampler:
+        mc.execute_campaign(camp, tmp / "machinery_memory", client=client, runner=_instant,
+                            figures=False)
+    print(f"   machinery alone, {runs} runs that do nothing: {time.perf_counter() - t0:.1f} s")
+    sampler.report()
+
+
 def scale_run(tmp: Path, runs: int, loop_runs: int) -> Path:
     from gimbalkit import mc_dask
 
     camp = mc.load_campaign(scale_campaign(tmp, runs))
-    rate_loop, cpu_run = plain_loop(camp, loop_runs)
+    rate_loop, cpu_run, growth = plain_loop(camp, loop_runs)
     print(f"   plain loop of run_one in one process ({loop_runs} runs): {rate_loop:.1f} runs/s, "
-          f"{cpu_run * 1e3:.2f} ms CPU a run")
+          f"{cpu_run * 1e3:.2f} ms CPU a run; its resident memory grows {growth / 1e3:.1f} kB "
+          "a run (the scenario's own, no campaign involved)")
     cluster, client = mc_dask.start_local(2)
     try:
         warm = mc.load_campaign(scale_campaign(tmp, 20))
         mc.execute_campaign(warm, tmp / "warm", client=client, figures=False)
         machinery(tmp, client, min(runs, 5000), cpu_run)
+        machinery_memory(tmp, client, runs)
         cpu0, me0 = client.run(_cpu), time.process_time()
         t0 = time.perf_counter()
         with _Sampler() as sampler:

@@ -48,8 +48,8 @@ __all__ = ["CampaignError", "Campaign", "Dispersion", "RunSpec", "CampaignReport
            "TABLE_NOISE_KEY", "MANIFEST", "RESULTS", "RESOLVED", "SUMMARY", "FIGURE"]
 
 kTasksPerWorker = 3  # tasks in flight per worker: one running, the next ones queued
-kTaskTarget_s = 0.5  # [s] a task's runs take about this long (once a run has been timed)
-kMaxChunk = 256  # runs per task at most
+kTaskTarget_s = 1.0  # [s] a task's runs take about this long (once a run has been timed)
+kMaxChunk = 1024  # runs per task at most
 kMaxInFlight = 4096  # runs in flight at most (bounds the memory of out-of-order results)
 kSpan = 4 * kMaxInFlight  # a run is submitted only this close to the first unrecorded one
 kWorkersEvery_s = 5.0  # [s] how often the cluster's worker count is asked again

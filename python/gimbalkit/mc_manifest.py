@@ -119,8 +119,10 @@ def _damaged(path: Path, n: int, what: str) -> _Damaged:
 
 
 def _finite_list(x: Any, n: int | None) -> bool:
-    return (isinstance(x, list) and (n is None or len(x) == n) and all(
-        isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in x))
+    """A list of n finite numbers (JSON's: float or int, not true/false)."""
+    return (isinstance(x, list) and (n is None or len(x) == n)
+            and all(type(v) is float or type(v) is int for v in x)
+            and all(map(math.isfinite, x)))
 
 
 def _kind(obj: Any, path: Path, n: int) -> str:
@@ -167,7 +169,7 @@ def _row(obj: dict, names: tuple[str, ...], camp: Campaign, path: Path, n: int,
         raise _damaged(path, n, f"run {i}: outputs of {status!r} run are not {expected} finite "
                                 "numbers (one per name of the last outputs line)")
     values = tuple(float(x) for x in obj["values"])
-    if check_values and values != tuple(camp.values(i)[c] for c in camp.columns):
+    if check_values and values != tuple(camp.values(i).values()):
         raise _damaged(path, n, f"run {i}: values {list(values)} are not what seed "
                                 f"{camp.seed} draws for run {i}")
     return Row(i, status, obj["error"], tuple(w), values, names if status == "ok" else (),
