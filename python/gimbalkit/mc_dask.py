@@ -185,9 +185,12 @@ class _IgnoreSigint(WorkerPlugin):
 
 #: Dask settings of the local cluster: no statistical profiler sampling the runs' stacks every
 #: 10 ms and no GIL monitor (both cost the workers CPU, and nobody reads them without a
-#: dashboard).
+#: dashboard), and a short low-level log: with its default 1000 entries the scheduler (in the
+#: client's process) keeps the arguments of recent tasks alive, and the client's memory grew by
+#: about 0.75 kB a run (measured over 210 000 runs); with 100 it stays flat.
 _LOCAL_CONFIG = {"distributed.worker.profile.enabled": False,
-                 "distributed.admin.system-monitor.gil.enabled": False}
+                 "distributed.admin.system-monitor.gil.enabled": False,
+                 "distributed.admin.low-level-log-length": 100}
 
 
 def start_local(workers: int) -> tuple[Any, Any]:
