@@ -3,13 +3,15 @@
 Runs each case under valgrind's callgrind and reports the instructions of
 `Simulation::ExecuteSimulation` (inclusive): deterministic, so builds can be compared on a loaded
 machine. Cases: the paper's default scenario (`scenarios/gimbalThrusterPointing.toml` through
-`run_scenario`, 520 s), and bench_dynamics.py's whole chain over the first 256 s sequentially
-(step geodesic, segment profile) and simultaneously (table kinematics), with their ratio.
+`run_scenario`, 520 s), the four-body example (`scenarios/twoArraysAndGimbaledBoom.toml`) and the
+two-gimbal example (`scenarios/twoGimbaledThrusters.toml`), each with its ratio to the paper's,
+and bench_dynamics.py's whole chain over the first 256 s sequentially (step geodesic, segment
+profile) and simultaneously (table kinematics), with their ratio.
 
 Needs valgrind (`apt-get install valgrind`). Each case takes about a minute.
 
 Usage: GIMBALKIT_BUILD_DIR=build/<dir> PYTHONPATH=python python benchmarks/bench_instructions.py
-       [--case paper|sequential|simultaneous ...]
+       [--case paper|four_body|two_gimbals|sequential|simultaneous ...]
 """
 import argparse
 import os
@@ -21,16 +23,18 @@ import sys
 import tempfile
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-CASES = ("paper", "sequential", "simultaneous")
+SCENARIOS = {"paper": "gimbalThrusterPointing.toml", "four_body": "twoArraysAndGimbaledBoom.toml",
+             "two_gimbals": "twoGimbaledThrusters.toml"}
+CASES = (*SCENARIOS, "sequential", "simultaneous")
 
 DRIVER = r"""
 import sys, tempfile
 sys.path.insert(0, {bench!r})
 case = sys.argv[1]
-if case == "paper":
+if case in {scenarios!r}:
     from gimbalkit.scenario import run_scenario
     with tempfile.TemporaryDirectory() as d:
-        run_scenario({toml!r}, d, plots=False, quiet=True)
+        run_scenario({root!r} + "/scenarios/" + {scenarios!r}[case], d, plots=False, quiet=True)
 else:
     import bench_dynamics as bd
     import gimbalkit as gk
@@ -44,7 +48,7 @@ else:
 def count(case, workdir):
     driver = pathlib.Path(workdir) / "driver.py"
     driver.write_text(DRIVER.format(bench=str(ROOT / "benchmarks"),
-                                    toml=str(ROOT / "scenarios" / "gimbalThrusterPointing.toml")))
+                                    root=str(ROOT), scenarios=SCENARIOS))
     out = pathlib.Path(workdir) / f"callgrind.{case}"
     run = subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}",
                           sys.executable, str(driver), case], capture_output=True, text=True,
@@ -73,7 +77,9 @@ def main():
     print("| case | instructions (ExecuteSimulation, inclusive) |")
     print("|---|---|")
     for case in cases:
-        print(f"| {case} | {counts[case] / 1e6:.1f} M |")
+        ratio = (f" ({counts[case] / counts['paper']:.2f}x paper)"
+                 if case in SCENARIOS and case != "paper" and "paper" in counts else "")
+        print(f"| {case} | {counts[case] / 1e6:.1f} M{ratio} |")
     if "sequential" in counts and "simultaneous" in counts:
         print(f"| ratio simultaneous / sequential | "
               f"{counts['simultaneous'] / counts['sequential']:.2f} |")

@@ -32,7 +32,6 @@ from .output import MANIFEST_NAME, OutputFolder
 from .stream import StatesStream
 from .tables import load_gimbal_table, resolve_table_path
 
-_load_table = load_gimbal_table  # the shorthand gimbal's table (gimbalkit.mc_run)
 
 __all__ = ["CSV_COLUMNS", "EXTRA_COLUMNS", "ScenarioResult", "run_scenario", "resolve_table_path",
            "MAX_KEPT_ROWS", "recorder_columns", "add_vector_columns", "scenario_figures",

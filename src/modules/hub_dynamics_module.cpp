@@ -489,15 +489,17 @@ void SpacecraftHubDynamics::UpdateState(uint64_t CurrentSimNanos) {
     prior = &priorMotion_;
   }
   state_.lastUpdateTime = CurrentSimNanos;
+  const uint64_t origin = state_.origin;
   const bool rebuilt = readInputs(CurrentSimNanos);
-  writeOutputs(CurrentSimNanos, prior, exactEnd && !rebuilt);
+  writeOutputs(CurrentSimNanos, prior, exactEnd && !rebuilt, state_.origin != origin);
 }
 
 // ---- inputs ----------------------------------------------------------------------------------
 
 bool SpacecraftHubDynamics::readInputs(uint64_t t) {
   // A body whose messages changed is rebuilt with local time origin t; then every other body's
-  // source is re-timed to that origin (one clock for the integrator).
+  // source is re-timed to that origin (one clock for the integrator). True when a body's
+  // source was rebuilt.
   bool rebuilt = false;
   const bool first = !state_.isReset;
   try {
@@ -515,7 +517,7 @@ bool SpacecraftHubDynamics::readInputs(uint64_t t) {
     for (BodySource& b : state_.bodies) b.source.rebase(t);
   }
   readLoads(t);
-  return retime;
+  return rebuilt;
 }
 
 namespace {
@@ -538,60 +540,88 @@ bool SpacecraftHubDynamics::readBody(std::size_t i, uint64_t t, bool force) {
   const PrescribedTranslationMsgPayload& translation =
       translated ? p.prescribedTranslationInMsg() : kAtMount;
   if (exact && p.gimbalMotionProfileInMsg.isWritten()) {
-    // Both motors' descriptions: rebuilt at every write (the plan covers its window only).
-    const uint64_t writes = p.gimbalMotionProfileInMsg.header().writeCount;
-    if (b.fromGimbal && writes == b.profileWrites && sameTranslation) return false;
-    try {
-      b.source = ModulePrescribedSource::fromGimbalProfile(
-          p.gimbalMotionProfileInMsg(), translation, t, configUsed_.gimbalTables[i],
-          tableFingerprints_[i]);
-    } catch (const std::invalid_argument& e) {
-      rethrowFor(p.gimbalMotionProfileInMsg.portName(), e);
-    }
-    b.fromProfile = b.fromGimbal = true;
-    b.sampled = false;
-    b.profileWrites = writes;
-    return true;
+    return readGimbalBody(i, t, translation, sameTranslation);
   }
   if (exact && p.prescribedRotationProfileInMsg.isWritten()) {
-    const uint64_t writes = p.prescribedRotationProfileInMsg.header().writeCount;
-    if (b.fromProfile && !b.fromGimbal && writes == b.profileWrites && sameTranslation) {
-      return false;
-    }
-    const PrescribedRotationProfileMsgPayload& profile = p.prescribedRotationProfileInMsg();
-    // A rewrite with the same segments (a step spans many profiler updates) and the same fixed
-    // translation describes the same motion: only the window moves. (b.profile was validated:
-    // an equal numSegments is in range.)
-    const bool sameMotion =
-        b.fromProfile && !b.fromGimbal && profile.numSegments == b.profile.numSegments &&
-        std::memcmp(profile.segments, b.profile.segments,
-                    static_cast<std::size_t>(profile.numSegments) *
-                        sizeof(PrescribedRotationSegmentPayload)) == 0 &&
-        std::memcmp(&translation, &b.translation, sizeof(translation)) == 0 &&
-        vec(translation.rPrime_PM_M).isZero(0.0) && vec(translation.rPrimePrime_PM_M).isZero(0.0);
-    b.profileWrites = writes;
-    if (sameMotion) {
-      validatePrescribedProfile(profile, p.prescribedRotationProfileInMsg.portName().c_str());
-      b.source.setWindow(profile.validFrom, profile.validUntil);
-      return false;
-    }
-    try {
-      b.source = ModulePrescribedSource::fromProfile(profile, translation, t);
-    } catch (const std::invalid_argument& e) {
-      rethrowFor(p.prescribedRotationProfileInMsg.portName(), e);
-    }
-    b.fromProfile = true;
-    b.fromGimbal = b.sampled = false;
-    b.profile = profile;
-    b.translation = translation;
-    return true;
+    return readProfileBody(i, t, translation, sameTranslation);
   }
-  // A held rotation: the sampled message, or the mount's attitude when none is written.
-  const bool rotated = p.prescribedRotationInMsg.isWritten();
-  const uint64_t rotationWrites = rotated ? p.prescribedRotationInMsg.header().writeCount : 0;
-  if (!force && !b.fromProfile && rotationWrites == b.rotationWrites && sameTranslation) {
+  return readHeldBody(i, t, translation, sameTranslation && !force, exact);
+}
+
+bool SpacecraftHubDynamics::readGimbalBody(std::size_t i, uint64_t t,
+                                           const PrescribedTranslationMsgPayload& translation,
+                                           bool sameTranslation) {
+  // Both motors' descriptions: rebuilt at every write (the plan covers its window only).
+  BodySource& b = state_.bodies[i];
+  const PrescribedBodyPorts& p = *ports_[i];
+  const uint64_t writes = p.gimbalMotionProfileInMsg.header().writeCount;
+  if (b.fromGimbal && writes == b.profileWrites && sameTranslation) return false;
+  try {
+    b.source = ModulePrescribedSource::fromGimbalProfile(p.gimbalMotionProfileInMsg(), translation,
+                                                         t, configUsed_.gimbalTables[i],
+                                                         tableFingerprints_[i]);
+  } catch (const std::invalid_argument& e) {
+    rethrowFor(p.gimbalMotionProfileInMsg.portName(), e);
+  }
+  b.fromProfile = b.fromGimbal = true;
+  b.sampled = false;
+  b.profileWrites = writes;
+  return true;
+}
+
+namespace {
+// A rewrite with the same segments (a step spans many profiler updates) and the same fixed
+// translation describes the same motion: only the window moves. (The held profile was
+// validated: an equal numSegments is in range.)
+bool sameProfileMotion(const PrescribedRotationProfileMsgPayload& profile,
+                       const PrescribedTranslationMsgPayload& translation,
+                       const PrescribedRotationProfileMsgPayload& heldProfile,
+                       const PrescribedTranslationMsgPayload& heldTranslation) {
+  return profile.numSegments == heldProfile.numSegments &&
+         std::memcmp(profile.segments, heldProfile.segments,
+                     static_cast<std::size_t>(profile.numSegments) *
+                         sizeof(PrescribedRotationSegmentPayload)) == 0 &&
+         std::memcmp(&translation, &heldTranslation, sizeof(translation)) == 0 &&
+         vec(translation.rPrime_PM_M).isZero(0.0) && vec(translation.rPrimePrime_PM_M).isZero(0.0);
+}
+}  // namespace
+
+bool SpacecraftHubDynamics::readProfileBody(std::size_t i, uint64_t t,
+                                            const PrescribedTranslationMsgPayload& translation,
+                                            bool sameTranslation) {
+  BodySource& b = state_.bodies[i];
+  const PrescribedBodyPorts& p = *ports_[i];
+  const uint64_t writes = p.prescribedRotationProfileInMsg.header().writeCount;
+  const bool fromSegments = b.fromProfile && !b.fromGimbal;
+  if (fromSegments && writes == b.profileWrites && sameTranslation) return false;
+  const PrescribedRotationProfileMsgPayload& profile = p.prescribedRotationProfileInMsg();
+  b.profileWrites = writes;
+  if (fromSegments && sameProfileMotion(profile, translation, b.profile, b.translation)) {
+    validatePrescribedProfile(profile, p.prescribedRotationProfileInMsg.portName().c_str());
+    b.source.setWindow(profile.validFrom, profile.validUntil);
     return false;
   }
+  try {
+    b.source = ModulePrescribedSource::fromProfile(profile, translation, t);
+  } catch (const std::invalid_argument& e) {
+    rethrowFor(p.prescribedRotationProfileInMsg.portName(), e);
+  }
+  b.fromProfile = true;
+  b.fromGimbal = b.sampled = false;
+  b.profile = profile;
+  b.translation = translation;
+  return true;
+}
+
+bool SpacecraftHubDynamics::readHeldBody(std::size_t i, uint64_t t,
+                                         const PrescribedTranslationMsgPayload& translation,
+                                         bool unchangedTranslation, bool exact) {
+  // A held rotation: the sampled message, or the mount's attitude when none is written.
+  BodySource& b = state_.bodies[i];
+  const PrescribedBodyPorts& p = *ports_[i];
+  const bool rotated = p.prescribedRotationInMsg.isWritten();
+  const uint64_t rotationWrites = rotated ? p.prescribedRotationInMsg.header().writeCount : 0;
+  if (!b.fromProfile && rotationWrites == b.rotationWrites && unchangedTranslation) return false;
   static const PrescribedRotationMsgPayload kAtRest{};
   try {
     b.source = ModulePrescribedSource::held(rotated ? p.prescribedRotationInMsg() : kAtRest,
@@ -660,12 +690,25 @@ void SpacecraftHubDynamics::evaluateSources(uint64_t t, Limit side, StageMotion&
   m.side = side;
 }
 
-void SpacecraftHubDynamics::writeOutputs(uint64_t t, const StageMotion* prior, bool sameSources) {
-  const std::size_t n = state_.bodies.size();
-  // The step's end motion is the right limit at t (hubStep's contract) of the same sources.
-  const StageMotion& end = workspace_.stateMotion();
+bool SpacecraftHubDynamics::breakpointNear(uint64_t t) {
   const double t_s = local(t);
-  const bool reuse = sameSources && end.t == t_s && end.p.size() == n;
+  nearScratch_.clear();
+  for (const BodySource& b : state_.bodies) {
+    b.source.breakpoints(t_s - 1e-9, t_s + 1e-9, nearScratch_);
+  }
+  return !nearScratch_.empty();
+}
+
+void SpacecraftHubDynamics::writeOutputs(uint64_t t, const StageMotion* prior, bool sameSources,
+                                         bool retimed) {
+  const std::size_t n = state_.bodies.size();
+  // The step's end motion is the right limit at t (hubStep's contract) of the same sources,
+  // at t's local time before a re-timing (which moves the clock, not the motion).
+  const StageMotion& end = workspace_.stateMotion();
+  // After a re-timing a breakpoint within a nanosecond of t may fall on the other side of it in
+  // the new local time (the step split or not there in the old one): evaluate afresh then.
+  const bool reuse = sameSources && end.p.size() == n &&
+                     (end.t == local(t) || (retimed && !breakpointNear(t)));
   const StageMotion* motion = &end;
   if (!reuse) {
     evaluateSources(t, Limit::kRight, outputMotion_);

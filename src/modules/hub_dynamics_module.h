@@ -254,6 +254,12 @@ class SpacecraftHubDynamics : public SysModel {
   // Body i's source, if its messages changed since it was built: rebuilt with origin t (true),
   // its window moved (false), or left alone (false).
   bool readBody(std::size_t i, uint64_t t, bool force);
+  bool readGimbalBody(std::size_t i, uint64_t t, const PrescribedTranslationMsgPayload& translation,
+                      bool sameTranslation);
+  bool readProfileBody(std::size_t i, uint64_t t,
+                       const PrescribedTranslationMsgPayload& translation, bool sameTranslation);
+  bool readHeldBody(std::size_t i, uint64_t t, const PrescribedTranslationMsgPayload& translation,
+                    bool unchangedTranslation, bool exact);
   void readLoads(uint64_t t);
   // The update's checks before integrating: profile windows cover t, a profile rewritten inside
   // the step warns; the coupling to integrate with (kExact falls back to kSampled for sampled
@@ -262,8 +268,11 @@ class SpacecraftHubDynamics : public SysModel {
   // Outputs of state_.hub at t with the sources' right limit there. With sameSources, the motion
   // the step ended with (workspace_.stateMotion(), the same sources' right limit at t) is used.
   // Else the sources are evaluated, and with prior (the motion the state goes with, kExact) the
-  // velocity jump from prior to that right limit is applied first.
-  void writeOutputs(uint64_t t, const StageMotion* prior, bool sameSources);
+  // velocity jump from prior to that right limit is applied first. retimed: the sources' clock
+  // moved to origin t since the step (the step's end motion is at the old local time of t).
+  void writeOutputs(uint64_t t, const StageMotion* prior, bool sameSources, bool retimed = false);
+  // A source reports a breakpoint within 1 ns of t.
+  bool breakpointNear(uint64_t t);
   void evaluateSources(uint64_t t, Limit side, StageMotion& m) const;
   // [s] the instant t [ns] in the sources' local time (seconds since state_.origin).
   double local(uint64_t t) const;
@@ -285,6 +294,7 @@ class SpacecraftHubDynamics : public SysModel {
   HubStepWorkspace workspace_{};  // hubStep's scratch; stateMotion() the motion the step ended with
   std::vector<const PrescribedMotionSource*> sourceList_{};  // state_'s sources, body order
   StageMotion outputMotion_{};                               // scratch of writeOutputs
+  std::vector<double> nearScratch_{};                        // scratch of breakpointNear
   StageMotion priorMotion_{};  // the motion the state goes with, when not the step's end
   const StageMotion* lastMotion_{nullptr};    // the motion of the last outputs
   std::vector<VelocityJumpEvent> jumpLog_{};  // significant jumps since the last clear

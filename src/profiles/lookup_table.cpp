@@ -119,6 +119,85 @@ std::vector<const TableRow*> dropRepeats(const std::vector<TableRow>& all,
   return rows;
 }
 
+// The column of the outer-loop motor from the first two rows (one motor is the outer loop).
+int outerColumn(const std::vector<const TableRow*>& rows, const TableRowNames& name) {
+  const TableRow& r0 = *rows[0];
+  const TableRow& r1 = *rows[1];
+  if (r1.v[0] == r0.v[0] && r1.v[1] > r0.v[1]) return 0;
+  if (r1.v[1] == r0.v[1] && r1.v[0] > r0.v[0]) return 1;
+  throw std::invalid_argument(name(r1.line) +
+                              ": rows must be sorted (one motor as the outer loop, "
+                              "both angles increasing), but " +
+                              pairDeg(r1.v[0], r1.v[1]) + " follows " +
+                              pairDeg(r0.v[0], r0.v[1]) + " at " + name(r0.line));
+}
+
+// (outer, inner) increase strictly from row to row.
+void requireSorted(const std::vector<const TableRow*>& rows, int outer,
+                   const TableRowNames& name) {
+  const int inner = 1 - outer;
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    const TableRow& p = *rows[k - 1];
+    const TableRow& r = *rows[k];
+    const bool ok =
+        r.v[outer] > p.v[outer] || (r.v[outer] == p.v[outer] && r.v[inner] > p.v[inner]);
+    if (!ok) {
+      throw std::invalid_argument(name(r.line) + ": row " + pairDeg(r.v[0], r.v[1]) +
+                                  " is out of order after " + pairDeg(p.v[0], p.v[1]) + " at " +
+                                  name(p.line) + ": rows must be sorted with " +
+                                  (outer == 0 ? "motor 1" : "motor 2") +
+                                  " as the outer loop and both angles increasing");
+    }
+  }
+}
+
+struct GridNodes {
+  std::vector<double> outer, inner;
+};
+
+GridNodes gridNodes(const std::vector<const TableRow*>& rows, int outer,
+                    const TableRowNames& name) {
+  GridNodes n;
+  for (const TableRow* r : rows) {
+    if (n.outer.empty() || r->v[outer] != n.outer.back()) n.outer.push_back(r->v[outer]);
+    n.inner.push_back(r->v[1 - outer]);
+  }
+  std::sort(n.inner.begin(), n.inner.end());
+  n.inner.erase(std::unique(n.inner.begin(), n.inner.end()), n.inner.end());
+  const std::size_t nOut = n.outer.size(), nIn = n.inner.size();
+  if (nOut < 2 || nIn < 2) {
+    throw std::invalid_argument(name(rows.back()->line) +
+                                ": the table needs at least 2 x 2 grid nodes, got " +
+                                std::to_string(outer == 0 ? nOut : nIn) + " motor 1 x " +
+                                std::to_string(outer == 0 ? nIn : nOut) + " motor 2 nodes");
+  }
+  return n;
+}
+
+// Row k must be grid node k of the (outer, inner) loops.
+void requireNode(const std::vector<const TableRow*>& rows, std::size_t k, int outer,
+                 const GridNodes& n, const TableRowNames& name) {
+  const int inner = 1 - outer;
+  const std::size_t nIn = n.inner.size();
+  double want[2];
+  want[outer] = n.outer[k / nIn];
+  want[inner] = n.inner[k % nIn];
+  if (k >= rows.size()) {
+    throw std::invalid_argument(name(rows.back()->line) + ": missing grid node " +
+                                pairDeg(want[0], want[1]) + " after this row (" +
+                                std::to_string(rows.size()) + " of " +
+                                std::to_string(n.outer.size() * nIn) + " nodes present)");
+  }
+  const TableRow& r = *rows[k];
+  if (r.v[outer] != want[outer] || r.v[inner] != want[inner]) {
+    throw std::invalid_argument(
+        name(r.line) + ": missing grid node " + pairDeg(want[0], want[1]) + " before this row " +
+        pairDeg(r.v[0], r.v[1]) + " (every " + (outer == 0 ? "motor 1" : "motor 2") +
+        " angle needs a row for each of the " + std::to_string(nIn) + " " +
+        (outer == 0 ? "motor 2" : "motor 1") + " nodes)");
+  }
+}
+
 TableGridDeg gridFromRows(const std::vector<TableRow>& all, const TableRowNames& name,
                           std::vector<std::string>& warnings) {
   for (const TableRow& r : all) {
@@ -131,75 +210,20 @@ TableGridDeg gridFromRows(const std::vector<TableRow>& all, const TableRowNames&
                                 ": the table needs at least 2 x 2 grid nodes, got " +
                                 std::to_string(rows.size()) + " rows");
   }
-  // Order: one motor is the outer loop; (outer, inner) increase strictly.
-  const TableRow& r0 = *rows[0];
-  const TableRow& r1 = *rows[1];
-  int outer = -1;  // column of the outer-loop motor
-  if (r1.v[0] == r0.v[0] && r1.v[1] > r0.v[1]) {
-    outer = 0;
-  } else if (r1.v[1] == r0.v[1] && r1.v[0] > r0.v[0]) {
-    outer = 1;
-  } else {
-    throw std::invalid_argument(name(r1.line) +
-                                ": rows must be sorted (one motor as the outer loop, "
-                                "both angles increasing), but " +
-                                pairDeg(r1.v[0], r1.v[1]) + " follows " +
-                                pairDeg(r0.v[0], r0.v[1]) + " at " + name(r0.line));
-  }
-  const int inner = 1 - outer;
-  const std::string outerName = outer == 0 ? "motor 1" : "motor 2";
-  for (std::size_t k = 1; k < rows.size(); ++k) {
-    const TableRow& p = *rows[k - 1];
-    const TableRow& r = *rows[k];
-    const bool ok =
-        r.v[outer] > p.v[outer] || (r.v[outer] == p.v[outer] && r.v[inner] > p.v[inner]);
-    if (!ok) {
-      throw std::invalid_argument(name(r.line) + ": row " + pairDeg(r.v[0], r.v[1]) +
-                                  " is out of order after " + pairDeg(p.v[0], p.v[1]) + " at " +
-                                  name(p.line) + ": rows must be sorted with " + outerName +
-                                  " as the outer loop and both angles increasing");
-    }
-  }
-  std::vector<double> outerNodes, innerNodes;
-  for (const TableRow* r : rows) {
-    if (outerNodes.empty() || r->v[outer] != outerNodes.back()) outerNodes.push_back(r->v[outer]);
-    innerNodes.push_back(r->v[inner]);
-  }
-  std::sort(innerNodes.begin(), innerNodes.end());
-  innerNodes.erase(std::unique(innerNodes.begin(), innerNodes.end()), innerNodes.end());
-  const std::size_t nOut = outerNodes.size(), nIn = innerNodes.size();
-  if (nOut < 2 || nIn < 2) {
-    throw std::invalid_argument(name(rows.back()->line) +
-                                ": the table needs at least 2 x 2 grid nodes, got " +
-                                std::to_string(outer == 0 ? nOut : nIn) + " motor 1 x " +
-                                std::to_string(outer == 0 ? nIn : nOut) + " motor 2 nodes");
-  }
+  const int outer = outerColumn(rows, name);
+  requireSorted(rows, outer, name);
+  const GridNodes n = gridNodes(rows, outer, name);
+  const std::size_t nOut = n.outer.size(), nIn = n.inner.size();
   TableGridDeg g;
   g.names = name;
-  g.n1 = outer == 0 ? outerNodes : innerNodes;
-  g.n2 = outer == 0 ? innerNodes : outerNodes;
+  g.n1 = outer == 0 ? n.outer : n.inner;
+  g.n2 = outer == 0 ? n.inner : n.outer;
   g.tip.resize(static_cast<Eigen::Index>(g.n1.size()), static_cast<Eigen::Index>(g.n2.size()));
   g.tilt.resizeLike(g.tip);
   g.lines.resize(g.n1.size() * g.n2.size());
-  const std::string innerName = outer == 0 ? "motor 2" : "motor 1";
   for (std::size_t k = 0; k < nOut * nIn; ++k) {
-    const double wantOut = outerNodes[k / nIn], wantIn = innerNodes[k % nIn];
-    double want[2];
-    want[outer] = wantOut;
-    want[inner] = wantIn;
-    if (k >= rows.size()) {
-      throw std::invalid_argument(name(rows.back()->line) + ": missing grid node " +
-                                  pairDeg(want[0], want[1]) + " after this row (" +
-                                  std::to_string(rows.size()) + " of " +
-                                  std::to_string(nOut * nIn) + " nodes present)");
-    }
+    requireNode(rows, k, outer, n, name);
     const TableRow& r = *rows[k];
-    if (r.v[outer] != wantOut || r.v[inner] != wantIn) {
-      throw std::invalid_argument(
-          name(r.line) + ": missing grid node " + pairDeg(want[0], want[1]) + " before this row " +
-          pairDeg(r.v[0], r.v[1]) + " (every " + outerName + " angle needs a row for each of the " +
-          std::to_string(nIn) + " " + innerName + " nodes)");
-    }
     const Eigen::Index a = static_cast<Eigen::Index>(outer == 0 ? k / nIn : k % nIn);
     const Eigen::Index b = static_cast<Eigen::Index>(outer == 0 ? k % nIn : k / nIn);
     g.tip(a, b) = r.v[kRoleTip];

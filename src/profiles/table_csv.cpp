@@ -278,86 +278,108 @@ std::string escapeForMessage(std::string_view text, std::size_t maxBytes) {
   return out;
 }
 
+namespace {
+bool isUtf16(std::string_view text) {
+  if (text.size() < 2) return false;
+  const auto b0 = static_cast<unsigned char>(text[0]), b1 = static_cast<unsigned char>(text[1]);
+  return (b0 == 0xFF && b1 == 0xFE) || (b0 == 0xFE && b1 == 0xFF);
+}
+
+// One value of a data row; the message names the line, the column and its role.
+void parseValue(const std::string& f, double& v, const std::string& where, int col, int role) {
+  const std::string what =
+      "column " + std::to_string(col + 1) + " (" + kRoleNames[role] + ")";
+  switch (parseNumber(f, v)) {
+    case ParseResult::kOk:
+      return;
+    case ParseResult::kEmpty:
+      throw std::invalid_argument(where + ": " + what + " is empty");
+    case ParseResult::kNotNumber:
+      throw std::invalid_argument(where + ": " + what + " is not a number: '" +
+                                  escapeForMessage(f) + "'");
+    case ParseResult::kNotFinite:
+      throw std::invalid_argument(where + ": " + what + " is '" + escapeForMessage(f) +
+                                  "'; values must be finite numbers");
+    case ParseResult::kOutOfRange:
+      throw std::invalid_argument(where + ": " + what + " is out of the double range: '" +
+                                  escapeForMessage(f) + "'");
+  }
+}
+
+// The file's layout, fixed by its first non-empty line: the delimiter, the header (when that
+// line has no number) and the columns of the four roles.
+struct CsvLayout {
+  const std::array<TableColumn, 4>& columns;
+  std::vector<std::string> header{};
+  std::array<int, 4> cols{};
+  std::size_t numFields{0};
+  char delim{0};
+  bool known{false};
+
+  // Takes the layout from the first line; true when that line is the header.
+  bool take(const std::vector<std::string>& fields, const std::string& where) {
+    double dummy = 0.0;
+    const bool anyNumber = std::any_of(fields.begin(), fields.end(), [&](const std::string& f) {
+      return parseNumber(f, dummy) == ParseResult::kOk;
+    });
+    numFields = fields.size();
+    known = true;
+    if (!anyNumber) header = fields;
+    const bool indexed = std::any_of(columns.begin(), columns.end(),
+                                     [](const TableColumn& c) { return c.index >= 0; });
+    if (anyNumber && !indexed && numFields != 4) {
+      throw std::invalid_argument(where +
+                                  ": expected 4 columns (motor 1, motor 2, tip, tilt "
+                                  "[deg]) in a file without a header, got " +
+                                  std::to_string(numFields));
+    }
+    cols = resolveColumns(header, numFields, columns, where);
+    return !anyNumber;
+  }
+
+  TableRow row(const std::vector<std::string>& fields, const std::string& where,
+               std::int64_t lineNo) const {
+    if (fields.size() != numFields) {
+      throw std::invalid_argument(where + ": expected " + std::to_string(numFields) + " columns" +
+                                  (header.empty() ? "" : " (as in the header)") + ", got " +
+                                  std::to_string(fields.size()));
+    }
+    TableRow r;
+    r.line = lineNo;
+    for (int role = 0; role < 4; ++role) {
+      const int c = cols[static_cast<std::size_t>(role)];
+      parseValue(fields[static_cast<std::size_t>(c)], r.v[role], where, c, role);
+    }
+    return r;
+  }
+};
+}  // namespace
+
 std::vector<TableRow> readTableCsv(std::string_view text, const std::string& source,
                                    const std::array<TableColumn, 4>& columns) {
   const TableRowNames name{source, true};
-  if (text.size() >= 2 && ((static_cast<unsigned char>(text[0]) == 0xFF &&
-                            static_cast<unsigned char>(text[1]) == 0xFE) ||
-                           (static_cast<unsigned char>(text[0]) == 0xFE &&
-                            static_cast<unsigned char>(text[1]) == 0xFF))) {
+  if (isUtf16(text)) {
     throw std::invalid_argument(name(1) +
                                 ": the file is UTF-16 encoded; save it as UTF-8 (or ASCII)");
   }
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   requireUtf8(text, source);
-  const bool indexed = columns[0].index >= 0 || columns[1].index >= 0 || columns[2].index >= 0 ||
-                       columns[3].index >= 0;
   std::vector<TableRow> rows;
-  std::vector<std::string> header;
-  std::array<int, 4> cols{};
-  std::size_t numFields = 0;
-  char delim = 0;
-  bool haveLayout = false;
+  CsvLayout layout{columns};
   std::int64_t lastLine = 0;
   forEachLine(text, [&](std::string_view raw, std::int64_t lineNo) {
     lastLine = lineNo;
     const std::string line = trim(raw.substr(0, raw.find('#')));
     if (line.empty()) return;
     const std::string where = name(lineNo);
-    if (!delim) {
-      delim = line.find(',') != std::string::npos   ? ','
-              : line.find(';') != std::string::npos ? ';'
-                                                    : ' ';  // runs of spaces and tabs
+    if (!layout.delim) {
+      layout.delim = line.find(',') != std::string::npos   ? ','
+                     : line.find(';') != std::string::npos ? ';'
+                                                           : ' ';  // runs of spaces and tabs
     }
-    const std::vector<std::string> fields = splitFields(line, delim, where);
-    if (!haveLayout) {
-      double dummy = 0.0;
-      const bool anyNumber = std::any_of(fields.begin(), fields.end(), [&](const std::string& f) {
-        return parseNumber(f, dummy) == ParseResult::kOk;
-      });
-      numFields = fields.size();
-      if (!anyNumber) {
-        header = fields;
-        cols = resolveColumns(header, numFields, columns, where);
-        haveLayout = true;
-        return;
-      }
-      if (!indexed && numFields != 4) {
-        throw std::invalid_argument(where +
-                                    ": expected 4 columns (motor 1, motor 2, tip, tilt "
-                                    "[deg]) in a file without a header, got " +
-                                    std::to_string(numFields));
-      }
-      cols = resolveColumns(header, numFields, columns, where);
-      haveLayout = true;
-    }
-    if (fields.size() != numFields) {
-      throw std::invalid_argument(where + ": expected " + std::to_string(numFields) + " columns" +
-                                  (header.empty() ? "" : " (as in the header)") + ", got " +
-                                  std::to_string(fields.size()));
-    }
-    TableRow row;
-    row.line = lineNo;
-    for (int r = 0; r < 4; ++r) {
-      const std::string& f = fields[static_cast<std::size_t>(cols[r])];
-      const std::string what = "column " + std::to_string(cols[r] + 1) + " (" + kRoleNames[r] + ")";
-      switch (parseNumber(f, row.v[r])) {
-        case ParseResult::kOk:
-          break;
-        case ParseResult::kEmpty:
-          throw std::invalid_argument(where + ": " + what + " is empty");
-        case ParseResult::kNotNumber:
-          throw std::invalid_argument(where + ": " + what + " is not a number: '" +
-                                      escapeForMessage(f) + "'");
-        case ParseResult::kNotFinite:
-          throw std::invalid_argument(where + ": " + what + " is '" + escapeForMessage(f) +
-                                      "'; values must be finite numbers");
-        case ParseResult::kOutOfRange:
-          throw std::invalid_argument(where + ": " + what + " is out of the double range: '" +
-                                      escapeForMessage(f) + "'");
-      }
-    }
-    rows.push_back(row);
+    const std::vector<std::string> fields = splitFields(line, layout.delim, where);
+    if (!layout.known && layout.take(fields, where)) return;
+    rows.push_back(layout.row(fields, where, lineNo));
   });
   if (rows.empty()) {
     throw std::invalid_argument(name(std::max<std::int64_t>(lastLine, 1)) +
