@@ -41,12 +41,8 @@ from gimbalkit.config import load_config  # noqa: E402
 from gimbalkit.scenario import run_scenario  # noqa: E402
 
 PAPER = ROOT / "scenarios" / "gimbalThrusterPointing.toml"
-CAMPAIGN = """[campaign]
-base = "{base}"
-runs = {runs}
-seed = 1
-keep = "final"
-[[disperse]]
+#: The dispersions of both campaigns: the hub's mass and the platform's centre of mass.
+DISPERSE = """[[disperse]]
 key = "hub.mass_kg"
 dist = "normal"
 std = 20.0
@@ -55,7 +51,13 @@ key = "platform.r_PcP_P_m"
 dist = "uniform"
 low = [-0.01, -0.01, 0.28]
 high = [0.01, 0.01, 0.32]
-{noise}"""
+"""
+CAMPAIGN = """[campaign]
+base = "{base}"
+runs = {runs}
+seed = 1
+keep = "final"
+""" + DISPERSE + "{noise}"
 NOISE = '[[disperse]]\nkey = "gimbal.table_noise_deg"\ndist = "normal"\nstd = 0.01\n'
 
 
@@ -183,16 +185,7 @@ base = "tiny.toml"
 runs = {runs}
 seed = 27
 keep = "final"
-[[disperse]]
-key = "hub.mass_kg"
-dist = "normal"
-std = 20.0
-[[disperse]]
-key = "platform.r_PcP_P_m"
-dist = "uniform"
-low = [-0.01, -0.01, 0.28]
-high = [0.01, 0.01, 0.32]
-"""
+""" + DISPERSE
 
 
 def scale_campaign(tmp: Path, runs: int) -> Path:

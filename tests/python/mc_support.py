@@ -13,6 +13,19 @@ from gimbalkit import mc
 cloudpickle.register_pickle_by_value(sys.modules[__name__])
 
 ROOT = Path(__file__).resolve().parents[2]
+
+
+def local_client(workers: int):
+    """A loopback cluster of `workers` one-thread processes and its client, closed after use
+    (the body of a test module's `client` fixture: `yield from local_client(2)`)."""
+    from distributed import Client, LocalCluster
+    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                           dashboard_address=":0")
+    c = Client(cluster)
+    yield c
+    c.close()
+    cluster.close()
+
 TREE = ROOT / "scenarios" / "twoArraysAndGimbaledBoom.toml"
 #: A run of a few ms: two steps of motor 1, one of motor 2, 3.5 s.
 BASE = "[command]\nsteps = [2, 1]\n[simulation]\nstop_time_s = 3.5\n"

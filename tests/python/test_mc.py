@@ -15,9 +15,9 @@ pytest.importorskip("pyarrow")
 
 import cloudpickle  # noqa: E402
 import pyarrow.parquet as pq  # noqa: E402
-from distributed import Client, LocalCluster  # noqa: E402
 
 from gimbalkit import mc  # noqa: E402
+from mc_support import local_client  # noqa: E402
 from gimbalkit.mc_manifest import ManifestWriter  # noqa: E402
 from gimbalkit.cli import main  # noqa: E402
 
@@ -60,12 +60,7 @@ std = 0.01
 
 @pytest.fixture(scope="module")
 def client():
-    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                           dashboard_address=":0")
-    c = Client(cluster)
-    yield c
-    c.close()
-    cluster.close()
+    yield from local_client(2)
 
 
 def campaign_file(tmp_path, runs=RUNS, keep="final", text=None, base=BASE):

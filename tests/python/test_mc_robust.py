@@ -19,8 +19,8 @@ from distributed import Client, LocalCluster  # noqa: E402
 import gimbalkit as gk  # noqa: E402
 from gimbalkit import mc  # noqa: E402
 from gimbalkit.cli import main  # noqa: E402
-from mc_support import (BASE, HEAD, MASS, instant_runner, simple_campaign,  # noqa: E402
-                        write_campaign)
+from mc_support import (BASE, HEAD, MASS, instant_runner, local_client,  # noqa: E402
+                        simple_campaign, write_campaign)
 
 kTimeout_s = 1.0  # --connect-timeout of the tests
 kSlack_s = 15.0  # how much longer than that a refused connection may take on a loaded machine
@@ -28,12 +28,7 @@ kSlack_s = 15.0  # how much longer than that a refused connection may take on a 
 
 @pytest.fixture(scope="module")
 def client():
-    cluster = LocalCluster(n_workers=1, threads_per_worker=1, processes=True,
-                           dashboard_address=":0")
-    c = Client(cluster)
-    yield c
-    c.close()
-    cluster.close()
+    yield from local_client(1)
 
 
 @pytest.fixture(scope="module")

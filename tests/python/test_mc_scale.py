@@ -11,25 +11,19 @@ pytest.importorskip("distributed")
 pytest.importorskip("pyarrow")
 
 import pyarrow.parquet as pq  # noqa: E402
-from distributed import Client, LocalCluster  # noqa: E402
 
 from gimbalkit import mc, mc_dask, mc_table  # noqa: E402
 from gimbalkit.cli import main  # noqa: E402
 from gimbalkit.mc_manifest import ManifestWriter  # noqa: E402
-from mc_support import (HEAD, MASS, TINY, growing_runner, instant_runner, records,  # noqa: E402
-                        simple_campaign, sleepy_runner, write_campaign)
+from mc_support import (HEAD, MASS, TINY, growing_runner, instant_runner,  # noqa: E402
+                        local_client, records, simple_campaign, sleepy_runner, write_campaign)
 
 kMaxStartSeconds = 30.0  # a 10^7-run campaign records its first runs within this (loaded CI)
 
 
 @pytest.fixture(scope="module")
 def client():
-    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                           dashboard_address=":0")
-    c = Client(cluster)
-    yield c
-    c.close()
-    cluster.close()
+    yield from local_client(2)
 
 
 def test_a_ten_million_run_campaign_starts_at_once_drawing_values_as_it_submits(

@@ -8,13 +8,12 @@ import pytest
 pytest.importorskip("distributed")
 pytest.importorskip("pyarrow")
 
-from distributed import Client, LocalCluster  # noqa: E402
 
 import gimbalkit as gk  # noqa: E402
 from gimbalkit import mc, mc_run  # noqa: E402
 from gimbalkit.config import ConfigError, load_config  # noqa: E402
 from gimbalkit.scenario import run_scenario  # noqa: E402
-from mc_support import BASE, HEAD, TREE, write_campaign  # noqa: E402
+from mc_support import BASE, HEAD, TREE, local_client, write_campaign  # noqa: E402
 
 TREE_CAMPAIGN = HEAD.format(base=TREE, runs=3, seed=11) + """
 [[disperse]]
@@ -54,12 +53,7 @@ std = 0.01
 
 @pytest.fixture(scope="module")
 def client():
-    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                           dashboard_address=":0")
-    c = Client(cluster)
-    yield c
-    c.close()
-    cluster.close()
+    yield from local_client(2)
 
 
 def test_a_tree_campaign_records_every_body_and_is_the_same_on_one_and_two_workers(tmp_path,
