@@ -129,5 +129,7 @@ endforeach()
 
 # Runtime check that the installed Basilisk is the one bsk-sdk was synced from.
 bsk_add_extension_compatibility_guard(EXTENSION_NAME gimbalkit_bsk OUTPUT_DIR "${GK_BSK_PACKAGE_DIR}")
-configure_file("${CMAKE_CURRENT_SOURCE_DIR}/gimbalkit_bsk/__init__.py"
-               "${GK_BSK_PACKAGE_DIR}/__init__.py" COPYONLY)
+foreach(py IN ITEMS __init__.py host.py)
+  configure_file("${CMAKE_CURRENT_SOURCE_DIR}/gimbalkit_bsk/${py}" "${GK_BSK_PACKAGE_DIR}/${py}"
+                 COPYONLY)
+endforeach()

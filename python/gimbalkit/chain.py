@@ -1,23 +1,30 @@
 """One chain builder for any spacecraft (issue 23): every body of ``cfg.bodies`` alike, its drive's
-modules built from its own sections, on one scheduler with one ``SpacecraftHubDynamics``.
+modules built from its own sections, on one scheduler with one hub dynamics.
 
     gimbal body:       StepController -> StepperMotor 1, 2 -> GimbalProfiler   (profiler task)
     single-axis body:  StepperMotor -> SingleAxisProfiler                      (profiler task)
     fixed body:        nothing (held at its mount)
-    SpacecraftHubDynamics (RK4, every body, every thruster)                    (dynamics task)
+    hub dynamics (RK4, every body, every thruster)                             (dynamics task)
     recorders                                                                  (output task)
 
 At every time the profiler task runs before the dynamics task, and within it each gimbal's
 controller, then its motors and profiler, then the drives, so commands written at t start at t
 and the dynamics at time t uses the prescribed states of time t. ``build_chain(cfg)`` is what
 ``gimbalkit run``, ``gimbalkit mc``, the scenario scripts and the benchmarks use.
+
+Where the chain runs is its :class:`Host`: the scheduler, the modules of the drives (constructed
+and configured the host's way), the dynamics and what the run records. :class:`GimbalkitHost`
+(the default) is gimbalkit's scheduler, modules and ``SpacecraftHubDynamics``;
+``gimbalkit_bsk.host.BasiliskHost`` is Basilisk's simulation with gimbalkit_bsk's modules and
+Basilisk's spacecraft. Everything else (the config views, step counts, end times, tags, wiring,
+order, stop time, single-axis commands, column names) is this module's, for every host.
 """
 from __future__ import annotations
 
 import dataclasses
 import math
 from dataclasses import dataclass, field
-from typing import Any, Callable
+from typing import Any, Callable, Protocol
 
 import numpy as np
 
@@ -25,8 +32,9 @@ from . import _core as gk
 from .config import STOP_MARGIN_S, ConfigError, ScenarioConfig, kMaxOutputRows, kMaxStopTime_s
 from .tables import load_gimbal_table
 
-__all__ = ["Chain", "GimbalChain", "SingleAxisChain", "FixedBody", "build_chain", "chain_view",
-           "check_chain", "body_prefix", "gimbal_step_counts"]
+__all__ = ["Chain", "GimbalChain", "SingleAxisChain", "FixedBody", "Host", "GimbalkitHost",
+           "build_chain", "chain_view", "check_chain", "body_prefix", "gimbal_step_counts",
+           "module_tag"]
 
 
 def body_prefix(cfg: ScenarioConfig, i: int) -> str:
@@ -79,6 +87,8 @@ class GimbalChain:
     residual_deg: float | None
     end_ns: int  #: [ns] end of its commanded motion
     keep: list = field(default_factory=list)  #: messages written from Python
+    #: (ns, write) commands the host writes from Python just before the tick at ns
+    commands: list = field(default_factory=list)
 
     drive = "gimbal"
 
@@ -97,12 +107,12 @@ class SingleAxisChain:
     steps: int
     end_ns: int  #: [ns] end of its motion
     gear_ratio: float
+    payload: Any = None  #: the MotorStepCommandMsgPayload written at start_ns
 
     drive = "single_axis"
 
     def write_command(self) -> None:
-        self.command.write(gk.MotorStepCommandMsgPayload(stepsCommanded=self.steps),
-                           self.start_ns)
+        self.command.write(self.payload, self.start_ns)
 
 
 @dataclass
@@ -208,7 +218,7 @@ def _profiler(tag: str, view: ScenarioConfig, table: Any, limits: Any, motors: l
                                   else gk.GimbalKinematics.kStepGeodesic)
     # The profile written at a profiler tick must cover the dynamics steps that start before
     # the next one: one profiler period plus one dynamics step.
-    profiler.config.profileHorizon = gk.nano2sec(sim.profiler_step_ns + sim.dynamics_step_ns)
+    profiler.config.profileHorizon = profile_horizon_s(sim)
     profiler.config.limits = limits
     profiler.config.limitAction = (gk.GimbalProfiler.LimitAction.kReject
                                    if gim.limit_action == "reject"
@@ -220,51 +230,54 @@ def _profiler(tag: str, view: ScenarioConfig, table: Any, limits: Any, motors: l
     return profiler
 
 
-def _tag(cfg: ScenarioConfig, i: int, module: str) -> str:
+def profile_horizon_s(sim: Any) -> float:
+    """[s] How far a profile written at a profiler tick must reach: the dynamics steps that start
+    before the next tick, so one profiler period plus one dynamics step."""
+    return gk.nano2sec(sim.profiler_step_ns + sim.dynamics_step_ns)
+
+
+def module_tag(cfg: ScenarioConfig, i: int, module: str) -> str:
     """ModelTag of body i's module: today's names for the shorthand's platform."""
     return module if cfg.shorthand and i == 0 else f"{cfg.bodies[i].name}.{module}"
 
 
-def build_gimbal(cfg: ScenarioConfig, i: int, table: Any = None) -> GimbalChain:
-    """Body i's gimbal chain (its modules not yet in a task); ``table``: a LookupTable to use
-    instead of loading its [gimbal] table (the Monte Carlo passes its per-worker copy)."""
-    view = chain_view(cfg, i)
-    if table is None:
-        table = load_gimbal_table(view)
-    steps, residual = gimbal_step_counts(view, table)
-    mot = view.motors
-    theta0 = [math.radians(a) for a in mot.initial_angles_deg]
-    limits = _limits(view.gimbal)
-    keep: list = []
-    controller = _controller(_tag(cfg, i, "stepController"), view, steps, table, limits, keep)
-    motors = [_stepper(_tag(cfg, i, f"stepperMotor{k + 1}"), theta0[k], mot.step_angle_deg,
-                       mot.step_time_s, mot.max_accel_deg_s2) for k in (0, 1)]
+def connect_controller(controller: Any, motors: list) -> None:
+    """A gimbal's step controller and its two motors (the same port names on every host)."""
     for k, motor in enumerate(motors):
         getattr(controller, f"motor{k + 1}ProfileInMsg").subscribeTo(
             motor.stepperMotorProfileOutMsg)
         motor.motorStepCommandInMsg.subscribeTo(
             getattr(controller, f"motor{k + 1}StepCommandOutMsg"))
-    profiler = _profiler(_tag(cfg, i, "gimbalProfiler"), view, table, limits, motors)
+
+
+def build_gimbal(cfg: ScenarioConfig, i: int, table: Any = None,
+                 host: "Host | None" = None) -> GimbalChain:
+    """Body i's gimbal chain on ``host`` (default gimbalkit's; its modules not yet in a task);
+    ``table``: a LookupTable to use instead of loading its [gimbal] table (the Monte Carlo
+    passes its per-worker copy)."""
+    host = host if host is not None else GimbalkitHost()
+    view = chain_view(cfg, i)
+    if table is None:
+        table = load_gimbal_table(view)
+    steps, residual = gimbal_step_counts(view, table)
+    keep: list = []
+    commands: list = []
+    controller, motors, profiler = host.gimbal(cfg, i, view, table, steps, keep, commands)
     return GimbalChain(i, cfg.bodies[i].name, body_prefix(cfg, i), view, table, controller,
-                       motors, profiler, steps, residual, _gimbal_end_ns(view, steps), keep)
+                       motors, profiler, steps, residual, _gimbal_end_ns(view, steps), keep,
+                       commands)
 
 
-def build_single_axis(cfg: ScenarioConfig, i: int) -> SingleAxisChain:
-    """Body i's stepper motor -> SingleAxisProfiler (its modules not yet in a task)."""
+def build_single_axis(cfg: ScenarioConfig, i: int, host: "Host | None" = None) -> SingleAxisChain:
+    """Body i's stepper motor -> SingleAxisProfiler on ``host`` (its modules not yet in a
+    task)."""
+    host = host if host is not None else GimbalkitHost()
     b = cfg.bodies[i]
-    s, sim = b.single_axis, cfg.simulation
-    motor = _stepper(f"{b.name}Motor", 0.0, s.step_angle_deg, s.step_time_s, s.max_accel_deg_s2)
-    drive = gk.SingleAxisProfiler()
-    drive.ModelTag = f"{b.name}Drive"
-    drive.config.hingeAxis_M = np.array(s.axis_M)
-    drive.config.gearRatio = s.gear_ratio
-    drive.config.profileHorizon = gk.nano2sec(sim.profiler_step_ns + sim.dynamics_step_ns)
-    drive.motorProfileInMsg.subscribeTo(motor.stepperMotorProfileOutMsg)
-    command = gk.MotorStepCommandMsg()
-    motor.motorStepCommandInMsg.subscribeTo(command)
+    s = b.single_axis
+    motor, drive, command, payload = host.single_axis(cfg, i)
     end = s.start_time_ns + abs(s.steps) * s.step_nanos
     return SingleAxisChain(i, b.name, body_prefix(cfg, i), motor, drive, command,
-                           s.start_time_ns, s.steps, end, s.gear_ratio)
+                           s.start_time_ns, s.steps, end, s.gear_ratio, payload)
 
 
 # ---- the dynamics -------------------------------------------------------------------------------
@@ -349,6 +362,129 @@ def _connect(ports: Any, ch: Any) -> None:
         ports.gimbalMotionProfileInMsg.subscribeTo(drive.gimbalMotionProfileOutMsg)
 
 
+# ---- the host ----------------------------------------------------------------------------------
+
+class Host(Protocol):
+    """Where a chain runs. build_chain asks it for the scheduler, each body's modules (built,
+    configured and wired the host's way, with the tags, step counts and horizons the chain
+    gives), the dynamics and the recorders, and the run (gimbalkit.scenario) for the columns it
+    can fill, the velocity jumps it logged and the gimbals' limit violations. The drives'
+    recorders (motors, profilers, hinges) are read by field name, the same on every host."""
+
+    description: str  #: what runs the chain, for the manifest
+
+    def simulation(self) -> Any:
+        """A new simulation (SimBaseClass: CreateNewProcess, CreateNewTask, AddModelToTask)."""
+
+    def add(self, sim: Any, task: str, model: Any, priority: int, part: str) -> None:
+        """Put a model in a task; part: "motors", "gimbal" (profilers and drives), "dynamics",
+        "output" (a host may leave parts out, for benchmarks)."""
+
+    def gimbal(self, cfg: ScenarioConfig, i: int, view: ScenarioConfig, table: Any,
+               steps: tuple[int, int], keep: list, commands: list) -> tuple[Any, list, Any]:
+        """Body i's (controller or None, [motor 1, motor 2], profiler), wired; messages written
+        from Python go to keep, commands to write during the run ((ns, write): just before the
+        tick at ns) to commands."""
+
+    def single_axis(self, cfg: ScenarioConfig, i: int) -> tuple[Any, Any, Any, Any]:
+        """Body i's (motor, drive, command message, command payload), wired."""
+
+    def dynamics(self, cfg: ScenarioConfig, bodies: list) -> Any:
+        """The hub dynamics carrying every body and thruster, connected to the drives."""
+
+    def schedule_dynamics(self, sim: Any, dyn: Any) -> None:
+        """Put the dynamics' models in "dynamicsTask"."""
+
+    def dynamics_recorders(self, bodies: list, dyn: Any) -> dict:
+        """The dynamics' recorders; "sc" (SCStatesMsg: r_BN_N, v_BN_N, sigma_BN, omega_BN_B)
+        among them."""
+
+    def records(self, chain: "Chain") -> tuple[Any, dict]:
+        """(hub record, {body index: body record}) with the fields of gimbalkit's
+        HubDynamicsMsg and PrescribedBodyStateMsg recorders the host has
+        (gimbalkit.columns)."""
+
+    def column_names(self, cfg: ScenarioConfig) -> list[str]:
+        """The states.csv columns the host fills, in gimbalkit.columns' order."""
+
+    def take_velocity_jumps(self, chain: "Chain") -> list:
+        """The velocity jumps (VelocityJumpEvent) logged since the last call, then forgotten."""
+
+    def limit_violations(self, gimbal: GimbalChain) -> tuple[int, str]:
+        """(count, the last one described) of a gimbal's tip/tilt limit violations."""
+
+
+class GimbalkitHost:
+    """gimbalkit's scheduler, modules and SpacecraftHubDynamics (the CLI's chain)."""
+
+    description = "gimbalkit"
+
+    def simulation(self) -> Any:
+        return gk.SimBaseClass()
+
+    def add(self, sim: Any, task: str, model: Any, priority: int, part: str) -> None:
+        sim.AddModelToTask(task, model, priority)
+
+    def gimbal(self, cfg, i, view, table, steps, keep, commands):
+        mot = view.motors
+        theta0 = [math.radians(a) for a in mot.initial_angles_deg]
+        limits = _limits(view.gimbal)
+        controller = _controller(module_tag(cfg, i, "stepController"), view, steps, table, limits,
+                                 keep)
+        motors = [_stepper(module_tag(cfg, i, f"stepperMotor{k + 1}"), theta0[k],
+                           mot.step_angle_deg, mot.step_time_s, mot.max_accel_deg_s2)
+                  for k in (0, 1)]
+        connect_controller(controller, motors)
+        profiler = _profiler(module_tag(cfg, i, "gimbalProfiler"), view, table, limits, motors)
+        return controller, motors, profiler
+
+    def single_axis(self, cfg, i):
+        b = cfg.bodies[i]
+        s = b.single_axis
+        motor = _stepper(f"{b.name}Motor", 0.0, s.step_angle_deg, s.step_time_s,
+                         s.max_accel_deg_s2)
+        drive = gk.SingleAxisProfiler()
+        drive.ModelTag = f"{b.name}Drive"
+        drive.config.hingeAxis_M = np.array(s.axis_M)
+        drive.config.gearRatio = s.gear_ratio
+        drive.config.profileHorizon = profile_horizon_s(cfg.simulation)
+        drive.motorProfileInMsg.subscribeTo(motor.stepperMotorProfileOutMsg)
+        command = gk.MotorStepCommandMsg()
+        motor.motorStepCommandInMsg.subscribeTo(command)
+        return motor, drive, command, gk.MotorStepCommandMsgPayload(stepsCommanded=s.steps)
+
+    def dynamics(self, cfg, bodies):
+        return _dynamics(cfg, bodies)
+
+    def schedule_dynamics(self, sim, dyn):
+        sim.AddModelToTask("dynamicsTask", dyn, 10)
+
+    def dynamics_recorders(self, bodies, dyn):
+        recs = {"sc": dyn.scStateOutMsg.recorder(), "hub": dyn.hubDynamicsOutMsg.recorder()}
+        for ch in bodies:
+            recs[f"body{ch.index}"] = dyn.body(ch.index).prescribedBodyOutMsg.recorder()
+        return recs
+
+    def records(self, chain):
+        recs = chain.recorders
+        return recs["hub"], {ch.index: recs[f"body{ch.index}"] for ch in chain.bodies}
+
+    def column_names(self, cfg):
+        from .columns import column_names
+
+        return column_names(cfg)
+
+    def take_velocity_jumps(self, chain):
+        jumps = chain.dyn.velocityJumps()
+        if jumps:
+            chain.dyn.clearVelocityJumps()
+        return jumps
+
+    def limit_violations(self, gimbal):
+        state = gimbal.profiler.state
+        return state.limitViolationCount, str(state.lastLimitViolation)
+
+
 # ---- the chain ----------------------------------------------------------------------------------
 
 @dataclass
@@ -364,6 +500,7 @@ class Chain:
     stop_ns: int
     #: (ns, write) single-axis commands, written just before the first tick at or after ns
     commands: list = field(default_factory=list)
+    host: Any = None  #: the Host it runs on
 
     @property
     def gimbals(self) -> list:
@@ -386,40 +523,41 @@ def _stop_ns(cfg: ScenarioConfig, motion_end_ns: int) -> int:
     return stop
 
 
-def _build_bodies(cfg: ScenarioConfig, tables: dict | None) -> list:
+def _build_bodies(cfg: ScenarioConfig, tables: dict | None, host: Host) -> list:
     out = []
     for i, b in enumerate(cfg.bodies):
         if b.drive == "gimbal":
-            out.append(build_gimbal(cfg, i, (tables or {}).get(i)))
+            out.append(build_gimbal(cfg, i, (tables or {}).get(i), host))
         elif b.drive == "single_axis":
-            out.append(build_single_axis(cfg, i))
+            out.append(build_single_axis(cfg, i, host))
         else:
             out.append(FixedBody(i, b.name, body_prefix(cfg, i)))
     return out
 
 
-def _schedule(sim: Any, bodies: list, dyn: Any) -> None:
+def _schedule(sim: Any, bodies: list, dyn: Any, host: Host) -> None:
     # Each gimbal's controller, motors and profiler, then the drives (each motor before its
     # drive), all before the dynamics.
     prio = 10_000
     for ch in bodies:
         if ch.drive == "gimbal":
-            for model in (ch.controller, ch.motors[0], ch.motors[1], ch.profiler):
-                sim.AddModelToTask("profilerTask", model, prio)
+            for model, part in ((ch.controller, "motors"), (ch.motors[0], "motors"),
+                                (ch.motors[1], "motors"), (ch.profiler, "gimbal")):
+                if model is not None:
+                    host.add(sim, "profilerTask", model, prio, part)
                 prio -= 1
     for ch in bodies:
         if ch.drive == "single_axis":
-            for model in (ch.motor, ch.drive_module):
-                sim.AddModelToTask("profilerTask", model, prio)
+            for model, part in ((ch.motor, "motors"), (ch.drive_module, "gimbal")):
+                host.add(sim, "profilerTask", model, prio, part)
                 prio -= 1
-    sim.AddModelToTask("dynamicsTask", dyn, 10)
+    host.schedule_dynamics(sim, dyn)
 
 
-def _recorders(bodies: list, dyn: Any) -> dict:
-    recs = {"sc": dyn.scStateOutMsg.recorder(), "hub": dyn.hubDynamicsOutMsg.recorder()}
+def _recorders(bodies: list, dyn: Any, host: Host) -> dict:
+    recs = host.dynamics_recorders(bodies, dyn)
     for ch in bodies:
         i = ch.index
-        recs[f"body{i}"] = dyn.body(i).prescribedBodyOutMsg.recorder()
         if ch.drive == "gimbal":
             recs[f"m1_{i}"] = ch.motors[0].stepperMotorOutMsg.recorder()
             recs[f"m2_{i}"] = ch.motors[1].stepperMotorOutMsg.recorder()
@@ -431,27 +569,32 @@ def _recorders(bodies: list, dyn: Any) -> dict:
     return recs
 
 
-def build_chain(cfg: ScenarioConfig, *, tables: dict | None = None) -> Chain:
-    """The whole chain of ``cfg`` on gimbalkit's scheduler (not yet initialised): every body's
-    drive, the dynamics with every body and thruster, and the recorders in the output task.
-    ``tables``: body index -> LookupTable to use instead of loading that gimbal's table."""
+def build_chain(cfg: ScenarioConfig, *, tables: dict | None = None,
+                host: Host | None = None) -> Chain:
+    """The whole chain of ``cfg`` on ``host`` (default: gimbalkit's scheduler and dynamics; not
+    yet initialised): every body's drive, the dynamics with every body and thruster, and the
+    recorders in the output task. ``tables``: body index -> LookupTable to use instead of loading
+    that gimbal's table."""
+    host = host if host is not None else GimbalkitHost()
     check_chain(cfg)
-    bodies = _build_bodies(cfg, tables)
+    bodies = _build_bodies(cfg, tables, host)
     motion_end = max([ch.end_ns for ch in bodies], default=0)
     sim_c = cfg.simulation
-    sim = gk.SimBaseClass()
+    sim = host.simulation()
     proc = sim.CreateNewProcess("gimbalThrusterProcess", 10)
     proc.addTask(sim.CreateNewTask("profilerTask", sim_c.profiler_step_ns), 30)
     proc.addTask(sim.CreateNewTask("dynamicsTask", sim_c.dynamics_step_ns), 20)
     proc.addTask(sim.CreateNewTask("outputTask", sim_c.output_step_ns), 10)
-    dyn = _dynamics(cfg, bodies)
-    _schedule(sim, bodies, dyn)
-    recs = _recorders(bodies, dyn)
+    dyn = host.dynamics(cfg, bodies)
+    _schedule(sim, bodies, dyn, host)
+    recs = _recorders(bodies, dyn, host)
     for rec in recs.values():
-        sim.AddModelToTask("outputTask", rec)
-    commands = sorted(((ch.start_ns, ch.write_command) for ch in bodies
-                       if ch.drive == "single_axis"), key=lambda e: e[0])
-    return Chain(cfg, sim, bodies, dyn, recs, motion_end, _stop_ns(cfg, motion_end), commands)
+        host.add(sim, "outputTask", rec, -1, "output")
+    commands = [(ch.start_ns, ch.write_command) for ch in bodies if ch.drive == "single_axis"]
+    commands += [c for ch in bodies if ch.drive == "gimbal" for c in ch.commands]
+    commands.sort(key=lambda e: e[0])
+    return Chain(cfg, sim, bodies, dyn, recs, motion_end, _stop_ns(cfg, motion_end), commands,
+                 host)
 
 
 def explain_body_error(cfg: ScenarioConfig, exc: BaseException, t_s: float):

@@ -7,6 +7,10 @@ hub's state and momenta (CSV_COLUMNS ends there); the energies, the shorthand pl
 reaction, motor torques and powers, the work and the energy balance (EXTRA_COLUMNS); with
 gravity the balance relative to the centre of mass; then every other body's columns, in body
 order. A name that two columns would share is a config error (check_unique).
+
+A host that cannot fill every column (gimbalkit_bsk's Basilisk host: no work accumulators, and
+no joint loads with Basilisk's own effector) leaves out whole groups (COLUMN_GROUPS) with
+``column_names(cfg, without=...)``; the columns it has keep their names and order.
 """
 from __future__ import annotations
 
@@ -16,7 +20,8 @@ import numpy as np
 
 from .config import ConfigError, ScenarioConfig
 
-__all__ = ["CSV_COLUMNS", "EXTRA_COLUMNS", "RELATIVE_COLUMNS", "EVENT_COLUMNS", "column_names",
+__all__ = ["CSV_COLUMNS", "EXTRA_COLUMNS", "RELATIVE_COLUMNS", "EVENT_COLUMNS", "COLUMN_GROUPS",
+           "column_names",
            "column_units", "chain_columns", "event_rows", "check_unique", "add_vector_columns",
            "gimbal_state_columns"]
 
@@ -50,6 +55,13 @@ _BODY_JOINT = (_vec("joint_force_M") + _vec("joint_torque_M") + _vec("mountForce
                + _vec("mountTorque_B"))
 
 
+#: The groups of columns a host may not fill: "loads" (every body's joint reaction, motor and
+#: actuator torques and powers), "work" (the work accumulators and energy balances).
+COLUMN_GROUPS = ("loads", "work")
+_LOAD_STEMS = frozenset(_GIMBAL_LOADS + _BODY_JOINT
+                        + ["actuator_power_W", "actuator_torque_Nm", "motor_torque_Nm"])
+
+
 def _body_stems(drive: str) -> list[str]:
     """The column stems of a body that is not the shorthand's platform."""
     if drive == "gimbal":
@@ -61,32 +73,39 @@ def _body_stems(drive: str) -> list[str]:
     return _BODY_MOTION + _BODY_JOINT + ["actuator_power_W"]
 
 
-def _owned_columns(cfg: ScenarioConfig) -> list[tuple[str, int | None]]:
-    """(column, body index or None for the run's own columns), in file order."""
+def _owned_columns(cfg: ScenarioConfig) -> list[tuple[str, int | None, str]]:
+    """(column, body index or None for the run's own columns, group), in file order; group
+    "state" or one of COLUMN_GROUPS."""
     shorthand = cfg.shorthand
-    out: list[tuple[str, int | None]] = [("time_s", None)]
-    out += [(c, 0) for c in _GIMBAL_STATE] if shorthand else []
-    out += [(c, None) for c in _HUB_STATE + _ENERGIES]
-    out += [(c, 0) for c in _GIMBAL_LOADS] if shorthand else []
-    out += [(c, None) for c in _WORK]
-    out += [(c, None) for c in RELATIVE_COLUMNS] if cfg.gravity.mu_m3_s2 != 0.0 else []
+    out: list[tuple[str, int | None, str]] = [("time_s", None, "state")]
+    out += [(c, 0, "state") for c in _GIMBAL_STATE] if shorthand else []
+    out += [(c, None, "state") for c in _HUB_STATE + _ENERGIES]
+    out += [(c, 0, "loads") for c in _GIMBAL_LOADS] if shorthand else []
+    out += [(c, None, "work") for c in _WORK]
+    out += [(c, None, "work") for c in RELATIVE_COLUMNS] if cfg.gravity.mu_m3_s2 != 0.0 else []
     for i, b in enumerate(cfg.bodies):
         if shorthand and i == 0:
             continue
-        out += [(f"{b.name}_{s}", i) for s in _body_stems(b.drive)]
+        out += [(f"{b.name}_{s}", i, "loads" if s in _LOAD_STEMS else "state")
+                for s in _body_stems(b.drive)]
     return out
 
 
-def column_names(cfg: ScenarioConfig) -> list[str]:
-    """Every column of the run's states.csv, in order."""
-    return [c for c, _ in _owned_columns(cfg)]
+def column_names(cfg: ScenarioConfig, *, without: tuple[str, ...] = ()) -> list[str]:
+    """Every column of the run's states.csv, in order; ``without``: groups of COLUMN_GROUPS to
+    leave out (what a host cannot fill)."""
+    unknown = [g for g in without if g not in COLUMN_GROUPS]
+    if unknown:
+        raise ValueError(f"column_names: without = {list(without)!r}: unknown group(s) "
+                         f"{unknown!r}; allowed: {list(COLUMN_GROUPS)!r}")
+    return [c for c, _, group in _owned_columns(cfg) if group not in without]
 
 
 def check_unique(cfg: ScenarioConfig) -> None:
     """A body name that makes a column ambiguous (two columns of one name) is a ConfigError
     naming the body's line and the column."""
     owner: dict[str, int | None] = {}
-    for col, i in _owned_columns(cfg):
+    for col, i, _ in _owned_columns(cfg):
         if col in owner:
             j = i if i is not None else owner[col]
             other = owner[col] if i is not None else i
@@ -150,11 +169,14 @@ def gimbal_state_columns(d: dict, p: str, m1: Any, m2: Any, rot: Any, ang: Any) 
 
 
 def _body_columns(d: dict, ch: Any, r: Any) -> None:
-    """Body columns from its PrescribedBodyState recorder r (prefix ch.prefix)."""
+    """Body columns from its record r (prefix ch.prefix): a PrescribedBodyState recorder, or a
+    host's record with the fields it has (no joint loads: no load columns)."""
     p = ch.prefix
-    if ch.drive != "gimbal":
+    if ch.drive != "gimbal" and hasattr(r, "sigma_PM"):
         for stem in ("sigma_PM", "omega_PM_P", "omegaPrime_PM_P"):
             add_vector_columns(d, p + stem, getattr(r, stem))
+    if not hasattr(r, "mountForce_B"):
+        return
     add_vector_columns(d, p + "mountForce_B", r.mountForce_B)
     add_vector_columns(d, p + "mountTorque_B", r.mountTorque_B)
     if p:
@@ -182,18 +204,29 @@ def _drive_columns(d: dict, ch: Any, recs: dict) -> None:
         d[p + "motor_theta_deg"] = np.degrees(np.asarray(recs[f"motor{i}"].theta))
 
 
-def _hub_columns(d: dict, recs: dict) -> None:
-    sc, hub = recs["sc"], recs["hub"]
+#: Hub columns: (column or vector stem, record field, vector); a record without the field (a host
+#: that has not got it) leaves the column out.
+_HUB_FIELDS = (("P_N", "P_N", True), ("H_N", "H_N", True), ("H_C_N", "H_C_N", True),
+               ("rotKineticEnergy_J", "rotKineticEnergy", False),
+               ("orbKineticEnergy_J", "orbKineticEnergy", False),
+               ("actuator_work_J", "actuatorWork", False),
+               ("energy_balance_residual_J", "energyBalanceResidual", False),
+               ("relative_load_work_J", "relativeLoadWork", False),
+               ("energy_balance_residual_C_J", "relativeEnergyBalanceResidual", False))
+
+
+def _hub_columns(d: dict, sc: Any, hub: Any) -> None:
+    """The hub's columns from the spacecraft states recorder sc and the hub record (gimbalkit's
+    HubDynamicsMsg recorder, or a host's record with the fields it has)."""
     for stem in ("r_BN_N", "v_BN_N", "sigma_BN", "omega_BN_B"):
         add_vector_columns(d, stem, getattr(sc, stem))
-    for stem in ("P_N", "H_N", "H_C_N"):
-        add_vector_columns(d, stem, getattr(hub, stem))
-    d["rotKineticEnergy_J"] = np.asarray(hub.rotKineticEnergy)
-    d["orbKineticEnergy_J"] = np.asarray(hub.orbKineticEnergy)
-    d["actuator_work_J"] = np.asarray(hub.actuatorWork)
-    d["energy_balance_residual_J"] = np.asarray(hub.energyBalanceResidual)
-    d["relative_load_work_J"] = np.asarray(hub.relativeLoadWork)
-    d["energy_balance_residual_C_J"] = np.asarray(hub.relativeEnergyBalanceResidual)
+    for column, name, vector in _HUB_FIELDS:
+        if not hasattr(hub, name):
+            continue
+        if vector:
+            add_vector_columns(d, column, getattr(hub, name))
+        else:
+            d[column] = np.asarray(getattr(hub, name))
 
 
 def chain_columns(chain: Any, names: list[str]) -> dict[str, np.ndarray]:
@@ -204,10 +237,11 @@ def chain_columns(chain: Any, names: list[str]) -> dict[str, np.ndarray]:
         if not np.array_equal(rec.times(), times):
             raise RuntimeError(f"recorder {key} sampled at different times than the spacecraft")
     d: dict[str, np.ndarray] = {"time_s": times * 1e-9}
-    _hub_columns(d, recs)
+    hub, bodies = chain.host.records(chain)
+    _hub_columns(d, recs["sc"], hub)
     for ch in chain.bodies:
         _drive_columns(d, ch, recs)
-        _body_columns(d, ch, recs[f"body{ch.index}"])
+        _body_columns(d, ch, bodies[ch.index])
     return {name: d[name] for name in names}
 
 

@@ -193,7 +193,10 @@ def fig_motor_torques(plt, data):
 
 
 def _torques(data, name, drive, prefix):
-    """(label, torque) of a body's drive: a gimbal's two motors, a single-axis drive's hinge."""
+    """(label, torque) of a body's drive: a gimbal's two motors, a single-axis drive's hinge
+    (none when the run has no torque columns)."""
+    if f"{prefix}motor1_torque_Nm" not in data and f"{prefix}actuator_torque_Nm" not in data:
+        return []
     if drive == "gimbal":
         return [(f"{name} motor {k}", data[f"{prefix}motor{k}_torque_Nm"]) for k in (1, 2)]
     if drive == "single_axis":
@@ -204,7 +207,7 @@ def _torques(data, name, drive, prefix):
 def fig_bodies(plt, data, bodies):
     """Every body of a tree (name, drive, column prefix): its motion relative to its mount (the
     joint angle of a single-axis drive, else |omega_PM_P|), its drive's torques, and the
-    spacecraft's energy balance."""
+    spacecraft's energy balance (the panels of the columns the run has)."""
     t = data["time_s"]
     fig, axes = plt.subplots(3, 1, figsize=(8, 8.5), sharex=True)
     for name, drive, prefix in bodies:
@@ -219,13 +222,16 @@ def fig_bodies(plt, data, bodies):
             axes[1].plot(t, tau, label=f"{label} (peak {peak:.3g} N m)")
     axes[0].set(title="Body motion relative to its mount")
     axes[1].set(ylabel="actuator torque [N m]", title="Actuator torque of each drive")
-    axes[2].plot(t, data["actuator_work_J"], label="actuator work [J]")
-    axes[2].plot(t, data["energy_balance_residual_J"], label="energy balance residual [J]")
+    for name, label in (("actuator_work_J", "actuator work [J]"),
+                        ("energy_balance_residual_J", "energy balance residual [J]")):
+        if name in data:
+            axes[2].plot(t, data[name], label=label)
     axes[2].set(xlabel="time [s]", title="Energy: work done and the balance residual")
     for ax in axes:
         ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 3))
         ax.grid(True, alpha=0.3)
-        ax.legend(loc="best", fontsize="small")
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(loc="best", fontsize="small")
     fig.tight_layout()
     return fig
 
@@ -233,16 +239,19 @@ def fig_bodies(plt, data, bodies):
 def gimbal_figures(data: dict[str, np.ndarray], *, boundary_deg: Any = None,
                    tip_limits_deg: Any = None, tilt_limits_deg: Any = None,
                    direction_P: Any = (0.0, 0.0, 1.0), sigma_MB: Any = (0.0, 0.0, 0.0)) -> dict:
-    """A gimbal's figures (its columns under the shorthand platform's names), keyed by stem."""
+    """A gimbal's figures (its columns under the shorthand platform's names), keyed by stem;
+    "motor_torques" only when the run has the motor torque columns."""
     plt = _plt()
-    return {
+    figs = {
         "fig7_motor_angles": fig_motor_angles(plt, data),
         "fig8_prescribed_states": fig_prescribed_states(plt, data),
         "fig9a_tip_tilt": fig_tip_tilt(plt, data, boundary_deg, tip_limits_deg, tilt_limits_deg),
         "fig9b_thrust_direction": fig_thrust_direction(plt, data, direction_P),
         "fig10_orientations": fig_orientations(plt, data, sigma_MB),
-        "motor_torques": fig_motor_torques(plt, data),
     }
+    if "motor1_torque_Nm" in data:
+        figs["motor_torques"] = fig_motor_torques(plt, data)
+    return figs
 
 
 def hub_figures(data: dict[str, np.ndarray]) -> dict:
@@ -255,7 +264,10 @@ def make_figures(data: dict[str, np.ndarray], **gimbal: Any) -> dict:
     """All figures of the paper's spacecraft (gimbal_figures' keywords), keyed by file stem."""
     figs = gimbal_figures(data, **gimbal)
     hub = hub_figures(data)
-    return {**{k: figs[k] for k in list(figs)[:5]}, **hub, "motor_torques": figs["motor_torques"]}
+    out = {**{k: figs[k] for k in list(figs)[:5]}, **hub}
+    if "motor_torques" in figs:
+        out["motor_torques"] = figs["motor_torques"]
+    return out
 
 
 def save_all(figures: dict, out_dir: str | Path, dpi: int = 110) -> list[Path]:

@@ -21,7 +21,7 @@ from typing import Any, Callable
 import numpy as np
 
 from . import _core as gk
-from .chain import Chain, build_chain, chain_view, dynamics_config, explain_body_error
+from .chain import Chain, Host, build_chain, chain_view, dynamics_config, explain_body_error
 from .checks import ScenarioRunError, check_size, estimate_run, explain_runtime_error, rk4_warnings
 from .columns import (CSV_COLUMNS, EVENT_COLUMNS, EXTRA_COLUMNS, add_vector_columns,
                       chain_columns, check_unique, column_names, column_units, event_rows,
@@ -113,7 +113,7 @@ def run_scenario(config: ScenarioConfig | str | Path | None = None,
                  out_dir: str | Path | OutputFolder | None = None,
                  *, plots: bool = True, quiet: bool = True, force: bool = False,
                  warn: Callable[[str], None] | None = None, table: Any = None,
-                 tables: dict | None = None) -> ScenarioResult:
+                 tables: dict | None = None, host: Host | None = None) -> ScenarioResult:
     """Build the chain of ``config`` (a ScenarioConfig, a TOML path or None for the defaults),
     run it, and write ``states.csv``, ``events.csv``, ``config.resolved.toml``,
     ``manifest.json`` and (with ``plots``) the PNG figures to ``out_dir`` when given.
@@ -127,12 +127,14 @@ def run_scenario(config: ScenarioConfig | str | Path | None = None,
     and the last (at most MAX_KEPT_ROWS + 1 rows, for the figures); without it, every row.
     ``tables``: body index -> LookupTable to use instead of loading that gimbal body's [gimbal]
     table (the Monte Carlo passes its per-worker copies); ``table``: the same for the first
-    gimbal body."""
+    gimbal body. ``host``: where the chain runs (gimbalkit.chain.Host; default gimbalkit's own);
+    states.csv then has the columns that host fills."""
     folder = (out_dir if isinstance(out_dir, OutputFolder)
               else OutputFolder(out_dir) if out_dir is not None else None)
     try:
         return _run(config, folder, plots=plots, quiet=quiet, force=force,
-                    warn=_Once(warn or _python_warning), tables=_tables(config, table, tables))
+                    warn=_Once(warn or _python_warning), tables=_tables(config, table, tables),
+                    host=host)
     except BaseException:
         if folder is not None:
             folder.abort()
@@ -199,10 +201,9 @@ class _Events:
             self._file.write(text)
 
     def add(self, chain: Chain) -> None:
-        jumps = chain.dyn.velocityJumps()
+        jumps = chain.host.take_velocity_jumps(chain)
         if not jumps:
             return
-        chain.dyn.clearVelocityJumps()
         rows = event_rows(chain, jumps)
         self.rows += rows
         self._write(rows)
@@ -215,18 +216,18 @@ class _Events:
 
 
 def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force: bool,
-         warn: Callable[[str], None], tables: dict | None) -> ScenarioResult:
+         warn: Callable[[str], None], tables: dict | None, host: Host | None) -> ScenarioResult:
     cfg = config if isinstance(config, ScenarioConfig) else load_config(config)
     check_unique(cfg)
     tables = _gimbal_tables(cfg, tables, warn)
-    chain = build_chain(cfg, tables=tables)
+    chain = build_chain(cfg, tables=tables, host=host)
     sim_c = cfg.simulation
     est = estimate_run(chain.stop_ns, sim_c.dynamics_step_ns, sim_c.profiler_step_ns,
                        sim_c.output_step_ns)
     check_size(est, cfg.source, streaming=folder is not None, force=force)
     for message in rk4_warnings(cfg, chain):
         warn(message)
-    names = column_names(cfg)
+    names = chain.host.column_names(cfg)
     stride = -(-est.rows // MAX_KEPT_ROWS) if folder is not None else 1
     stream = StatesStream(folder.path("states.csv") if folder is not None else None, names,
                           stride=stride)
@@ -308,13 +309,12 @@ def _simulate(chain: Chain, cfg: ScenarioConfig, step: Callable[[], None], t_ns:
 
 def _limit_warnings(chain: Chain, warn: Callable[[str], None]) -> None:
     for g in chain.gimbals:
-        flagged = g.profiler.state.limitViolationCount
+        flagged, last = chain.host.limit_violations(g)
         if flagged:
             who = f"the gimbal {g.name!r}" if g.prefix else "the gimbal"
             warn(f"{g.view.where('gimbal', 'limit_action')}: {who} left the "
                  f"tip/tilt limits {flagged} time{'s' if flagged > 1 else ''} ([gimbal] "
-                 f"limit_action = \"flag\" let the run go on; last: "
-                 f"{g.profiler.state.lastLimitViolation})")
+                 f"limit_action = \"flag\" let the run go on; last: {last})")
 
 
 def _result(chain: Chain, cfg: ScenarioConfig, stream: StatesStream, events: _Events,
@@ -360,7 +360,10 @@ def _write_outputs(result: ScenarioResult, chain: Chain, cfg: ScenarioConfig,
             for stem in result.figures:
                 folder.path(f"{stem}.png")
     if folder is not None:
-        result.files = folder.commit(_manifest(cfg, folder, stream, events, names, resolved_text))
+        manifest = _manifest(cfg, folder, stream, events, names, resolved_text)
+        if chain.host.description != "gimbalkit":
+            manifest["host"] = chain.host.description
+        result.files = folder.commit(manifest)
 
 
 def _manifest(cfg: ScenarioConfig, folder: OutputFolder, stream: StatesStream, events: _Events,

@@ -26,12 +26,17 @@ namespace gimbalkit {
 //! The hub-state-independent terms of one prescribed state (B components).
 struct PrescribedEffectorTerms {
   Mat3 dcm_BP{Mat3::Identity()};
+  Mat3 dcm_BM{Mat3::Identity()};         //!< the body's mount frame
+  Vec3 r_PB_B{Vec3::Zero()};             //!< [m] the body's origin P relative to B
+  Vec3 rPrime_PB_B{Vec3::Zero()};        //!< [m/s]
+  Vec3 rPrimePrime_PB_B{Vec3::Zero()};   //!< [m/s^2]
   Vec3 r_PcP_B{Vec3::Zero()};            //!< [m] [BP] r_PcP_P
   Vec3 r_PcB_B{Vec3::Zero()};            //!< [m] r_MB + [BM] r_PM_M + r_PcP_B
   Vec3 rPrime_PcB_B{Vec3::Zero()};       //!< [m/s]
   Vec3 rPrimePrime_PcB_B{Vec3::Zero()};  //!< [m/s^2]
-  Vec3 omega_PB_B{Vec3::Zero()};         //!< [rad/s] [BP] omega_PM_P (M fixed in B)
-  Vec3 omegaPrime_PB_B{Vec3::Zero()};    //!< [rad/s^2] [BP] omegaPrime_PM_P
+  //! [rad/s] [BP] omega_PM_P on the hub (M fixed in B); on a parent Q, omega_QB + [BP] omega_PM_P
+  Vec3 omega_PB_B{Vec3::Zero()};
+  Vec3 omegaPrime_PB_B{Vec3::Zero()};    //!< [rad/s^2] its B-frame derivative
   Mat3 IPntPc_B{Mat3::Identity()};       //!< [kg m^2] [BP] IPntPc_P [PB]
   Vec3 IPntPcOmega_PB_B{Vec3::Zero()};   //!< [kg m^2/s] [I_P,Pc] omega_PB
   // Mass properties, as Basilisk's EffectorMassProps (about B).
@@ -48,6 +53,21 @@ struct PrescribedEffectorTerms {
 //! dcm_PM a rotation): validate states from outside where they enter.
 PrescribedEffectorTerms prescribedEffectorTerms(const PrescribedBodyConfig& body,
                                                 const Mat3& dcm_BM, const PrescribedState& p);
+
+//! Terms of a body hanging on another prescribed body Q (body.parent != kHub): its mount M is
+//! fixed in Q, r_MB_B and sigma_MB are in Q's frame and dcm_QM = [QM] (computed once by the
+//! caller from sigma_MB); q holds Q's terms at the same instant. The body's motion relative to B
+//! is composed from Q's and its own relative to M by the transport theorem, the equations of
+//! HubDynamics::kinematics (docs/dynamics.md, "Tree of bodies"):
+//!   omega_PB = omega_QB + [BP] omega_PM_P,  omega'_PB = omega'_QB + [BP] omega'_PM_P + omega_QB x
+//!   [BP] omega_PM_P,  r_PB = r_QB + d with d = [BQ] r_MQ_Q + [BM] r_PM_M,  r'_PB = r'_QB +
+//!   omega_QB x d + [BM] r'_PM_M,  r''_PB = r''_QB + omega'_QB x d + omega_QB x (omega_QB x d +
+//!   2 [BM] r'_PM_M) + [BM] r''_PM_M;
+//! the rest as for a body on the hub.
+PrescribedEffectorTerms prescribedEffectorTerms(const PrescribedBodyConfig& body,
+                                                const Mat3& dcm_QM,
+                                                const PrescribedEffectorTerms& q,
+                                                const PrescribedState& p);
 
 //! [N m] The effector's rotational back-substitution vector at hub rate omega_BN_B.
 Vec3 prescribedEffectorVecRot(const PrescribedEffectorTerms& k, const Vec3& omega_BN_B);

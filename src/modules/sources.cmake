@@ -4,8 +4,6 @@ set(GK_MODULES_SOURCES
   modules/step_controller.cpp
   modules/prescribed_profile.cpp
   modules/profile_stage_motion.cpp
-  modules/joint_torques.cpp
-  modules/velocity_jump.cpp
   modules/gimbal_profiler.cpp
   modules/single_axis_profiler.cpp
   modules/hub_dynamics_module.cpp

@@ -1,10 +1,20 @@
-// ExactPrescribedMotionStateEffector: a Basilisk StateEffector (and SysModel) for a prescribed
-// body whose rotation is the analytic profile of prescribedRotationProfileInMsg (written by
-// gimbalkit_bsk's GimbalProfiler), evaluated with gimbalkit's core at every integrator stage time:
-// mass properties, back-substitution contributions, energy and momentum contributions all come
-// from the exact prescribed state at that time. It has no sigma_PM state of its own.
+// ExactPrescribedMotionStateEffector: a Basilisk StateEffector (and SysModel) carrying a tree of
+// prescribed bodies whose rotations are analytic profiles (prescribedRotationProfileInMsg, written
+// by gimbalkit_bsk's GimbalProfiler or SingleAxisProfiler, or gimbalMotionProfileInMsg with the
+// gimbal's table), evaluated with gimbalkit's core at every integrator stage time: mass
+// properties, back-substitution contributions, energy and momentum contributions all come from the
+// exact prescribed states at that time. It has no state of its own.
 //
-// Timing: the profile (and the optional prescribedTranslationInMsg sample) is read at the step
+// The tree: body 0 (the one-body effector's, configured by the single-body setters setMass, ...,
+// whose ports are the effector's own) and the bodies added by addBody, each attached to the hub or
+// to an earlier body of the same effector through its mount frame M fixed in that parent (r_MB_B
+// and sigma_MB in the parent's frame: the hub's B, or the parent's P). Each body has its own
+// ports (body(i): body 0's are the effector's members) and rest state. Its motion relative to B is
+// composed from its parent's and its own (dynamics/prescribed_tree_terms.h, the transport
+// theorem), and the effector reports the sums over its bodies. Thrusters fixed in a body
+// (addThruster) push with their force at every stage.
+//
+// Timing: the profiles (and the optional prescribedTranslationInMsg samples) are read at the step
 // boundaries the spacecraft reports, modifyStates(t) after each step and when the spacecraft
 // links the effector, and cached for the step that starts there; a stage is never served by the
 // live message (the profiler rewrites it at its tick before the spacecraft integrates the step
@@ -13,21 +23,24 @@
 //
 // gimbalMotionProfileInMsg (GimbalProfiler.gimbalMotionProfileOutMsg: both motors and the
 // kinematic model, step geodesic or table) takes precedence over prescribedRotationProfileInMsg
-// when it is connected and written; it needs setGimbalTable(profiler.getTable()) (the table is
-// shared, and the message's tableFingerprint must be its fingerprint). The effector then evaluates
-// gimbalkit's GimbalMotionPlan at every stage and publishes its breakpoints (both motors'
-// acceleration jumps and, in table kinematics, the node crossings) to svIntegratorSplitRK4.
-// Without a written profile (or with the inputs unconnected) the platform rests at setSigma_PM.
+// when it is connected and written; it needs the body's gimbal table (setGimbalTable /
+// setBodyGimbalTable with profiler.getTable(): shared, and the message's tableFingerprint must be
+// its fingerprint). The effector then evaluates gimbalkit's GimbalMotionPlan at every stage.
+// Every body's breakpoints (acceleration jumps and, in table kinematics, the node crossings) are
+// published, as one sorted list, to svIntegratorSplitRK4 (split_protocol.h), and the hub's velocity
+// jump at a node crossing (the whole tree's, dynamics/velocity_jump.h) with them.
+// Without a written profile (or with the inputs unconnected) a body rests at its sigma_PM.
 // Basilisk's integTime is snapped to the profile's ns breakpoints (modules/profile_stage_motion.h).
-// Outputs are written when the spacecraft writes its own (after each step, and at Reset):
-// prescribedRotationOutMsg / prescribedTranslationOutMsg (the state at that time, right limit),
-// prescribedMotionConfigLogOutMsg (Pc and P relative to N) and mountReactionOutMsg (the mount's
-// force and torque on the hub at the step's last equations-of-motion evaluation, and from it the
-// gimbal motors' torques J_i . L, L the mount's torque on the platform about P; zero without a
-// gimbal motion profile).
+// Outputs are written when the spacecraft writes its own (after each step, and at Reset), per
+// body: prescribedRotationOutMsg / prescribedTranslationOutMsg (the state at that time, right
+// limit), prescribedMotionConfigLogOutMsg (Pc and P relative to N) and mountReactionOutMsg (the
+// body's subtree's force and torque on its parent at the step's last equations-of-motion
+// evaluation, and from it the joint's load and the motors' torques J_i . L, L the joint's torque
+// on the subtree about P).
 #pragma once
 
 #include <Eigen/Dense>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 
@@ -45,12 +58,59 @@
 
 namespace gkbsk {
 
-class ExactPrescribedMotionStateEffector : public StateEffector, public SysModel {
+//! One body's ports (ExactPrescribedMotionStateEffector::body(i)). Body 0's are the effector's own
+//! members (the effector derives from this), so a one-body script reads as Basilisk's effector.
+struct ExactPrescribedBodyPorts {
+  ReadFunctor<PrescribedRotationProfileMsgPayload> prescribedRotationProfileInMsg;  //!< optional
+  //! optional; takes precedence over prescribedRotationProfileInMsg (needs the body's table)
+  ReadFunctor<GimbalMotionProfileMsgPayload> gimbalMotionProfileInMsg;
+  ReadFunctor<PrescribedTranslationMsgPayload> prescribedTranslationInMsg;  //!< optional
+  Message<PrescribedRotationMsgPayload> prescribedRotationOutMsg;           //!< state at each step
+  Message<PrescribedTranslationMsgPayload> prescribedTranslationOutMsg;     //!< state at each step
+  Message<SCStatesMsgPayload>
+      prescribedMotionConfigLogOutMsg;  //!< r_PcN_N, v_PcN_N, sigma_PN, omega_PN_P
+  //! the subtree's force and torque on its parent, the joint's load, the motor torques
+  Message<MountReactionMsgPayload> mountReactionOutMsg;
+};
+
+class ExactPrescribedMotionStateEffector : public StateEffector,
+                                           public SysModel,
+                                           public ExactPrescribedBodyPorts {
  public:
   ExactPrescribedMotionStateEffector();
   ~ExactPrescribedMotionStateEffector() override;
 
-  //! Body parameters, as Basilisk's prescribedMotionStateEffector (ValueError on bad values).
+  //! A body of the tree (Basilisk's prescribedMotionStateEffector body parameters); parent -1: on
+  //! the hub (r_MB_B, sigma_MB in B), else an earlier body's index (r_MB_B, sigma_MB in its P).
+  //! Returns its index: 0 for the first body (the one the single-body setters describe, so a
+  //! first addBody after them appends body 1), then 1, 2, ... ValueError for a bad value or
+  //! parent; RuntimeError once the spacecraft has linked the effector.
+  int addBody(double mass, Eigen::Matrix3d IPntPc_P, Eigen::Vector3d r_PcP_P,
+              Eigen::Vector3d r_MB_B, Eigen::Vector3d sigma_MB, int parent = -1);
+  //! Bodies so far (0 until addBody or a single-body setter; the effector then carries one
+  //! body with the defaults, 1 kg on the hub at B, when the spacecraft links it).
+  int getNumBodies() const;
+  //! Body i's ports (body(0): the effector's own); IndexError-like ValueError for a bad i.
+  ExactPrescribedBodyPorts& body(int i);
+  int getBodyParent(int i) const;
+  //! [-] body i's attitude relative to its mount before any profile (or without the input)
+  void setBodySigma_PM(int i, Eigen::Vector3d sigma_PM);
+  //! [m] body i's position relative to its mount without prescribedTranslationInMsg
+  void setBodyR_PM_M(int i, Eigen::Vector3d r_PM_M);
+  //! Body i's gimbal table for its gimbalMotionProfileInMsg (the profiler's, shared).
+  void setBodyGimbalTable(int i, const GimbalTable& table);
+  Eigen::Vector3d getBodySigma_PM(int i) const;
+  Eigen::Vector3d getBodyR_PM_M(int i) const;
+
+  //! A thruster fixed in body `body`: force thrust * thrDir_P (the force on the spacecraft, P
+  //! components, normalised) at thrLoc_P (relative to the body's P), at every stage from the
+  //! body's exact state; the mount reactions count it. Returns its index.
+  int addThruster(int body, Eigen::Vector3d thrLoc_P, Eigen::Vector3d thrDir_P, double thrust);
+  void setThrust(int j, double thrust);  //!< [N] >= 0
+  double getThrust(int j) const;
+  int getNumThrusters() const;
+
+  //! Body 0's parameters, as Basilisk's prescribedMotionStateEffector (ValueError on bad values).
   void setMass(double mass);                   //!< [kg] > 0
   void setIPntPc_P(Eigen::Matrix3d IPntPc_P);  //!< [kg m^2] about Pc, P components
   void setR_PcP_P(Eigen::Vector3d r_PcP_P);    //!< [m]
@@ -73,7 +133,7 @@ class ExactPrescribedMotionStateEffector : public StateEffector, public SysModel
   Eigen::Vector3d getR_PM_M() const;
   //! Equations-of-motion evaluations served since Reset (a diagnostic: 4 per RK4 (sub)step).
   uint64_t getStageCount() const;
-  //! Velocity jumps of the prescribed motion computed for the hub since Reset (table
+  //! Velocity jumps of the prescribed motions computed for the hub since Reset (table
   //! kinematics: node crossings while turning); svIntegratorSplitRK4 applies them.
   uint64_t getVelocityJumpCount() const;
 
@@ -94,27 +154,20 @@ class ExactPrescribedMotionStateEffector : public StateEffector, public SysModel
                           Eigen::Vector3d omegaDot_BN_B, Eigen::MRPd sigma_BN) override;
   void writeOutputStateMessages(uint64_t integTimeNanos) override;
 
-  ReadFunctor<PrescribedRotationProfileMsgPayload> prescribedRotationProfileInMsg;  //!< optional
-  //! optional; takes precedence over prescribedRotationProfileInMsg (needs setGimbalTable)
-  ReadFunctor<GimbalMotionProfileMsgPayload> gimbalMotionProfileInMsg;
-  ReadFunctor<PrescribedTranslationMsgPayload> prescribedTranslationInMsg;  //!< optional
-  Message<PrescribedRotationMsgPayload> prescribedRotationOutMsg;           //!< state at each step
-  Message<PrescribedTranslationMsgPayload> prescribedTranslationOutMsg;     //!< state at each step
-  Message<SCStatesMsgPayload>
-      prescribedMotionConfigLogOutMsg;  //!< r_PcN_N, v_PcN_N, sigma_PN, omega_PN_P
-  //! mount force and torque on the hub, motor torques
-  Message<MountReactionMsgPayload> mountReactionOutMsg;
-
  private:
-  //! Cache the motion for the step starting at t_s (the profile re-validated only when a new
-  //! one was written, and the translation sample) and publish the step start and jump instants.
+  //! Cache the motions for the step starting at t_s (a profile re-validated only when a new
+  //! one was written, and the translation samples) and publish the step start and jump instants.
   void cacheStep(double t_s);
-  //! The prescribed state and its terms at stage time t (computed once per stage: the
+  //! The prescribed states and their terms at stage time t (computed once per stage: the
   //! spacecraft calls the mass properties, contributions and derivatives at the same t).
   void serveStage(double t);
   //! At the stage closing a (sub)step on a velocity-jump instant: the hub's velocity jump there,
   //! for the splitting integrator (split_protocol.h).
   void armVelocityJump(double t);
+  //! The property names and the hub's states and mass properties (registerStates, linkInStates).
+  void createProperties(DynParamManager& states);
+  //! Body i's outputs at the step start (writeOutputStateMessages).
+  void writeBody(std::size_t i, uint64_t integTimeNanos);
 
   struct Impl;
   std::unique_ptr<Impl> impl_;

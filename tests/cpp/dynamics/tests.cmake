@@ -6,6 +6,7 @@ gimbalkit_add_test_suite(gk_test_dynamics LIBS gk_dynamics SOURCES
   dynamics/test_hub_equations.cpp
   dynamics/test_hub_integration.cpp
   dynamics/test_prescribed_effector.cpp
+  dynamics/test_prescribed_tree_terms.cpp
   dynamics/test_hub_tree.cpp
   dynamics/test_velocity_jumps.cpp
 )

@@ -10,12 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "dynamics/joint_torques.h"
 #include "dynamics/prescribed_effector_terms.h"
+#include "dynamics/velocity_jump.h"
 #include "gimbal_test_util.h"
-#include "modules/joint_torques.h"
 #include "modules/profile_stage_motion.h"
 #include "modules/stepper_motor.h"
-#include "modules/velocity_jump.h"
 #include "profiles/gimbal_motion_plan.h"
 
 namespace gimbalkit {

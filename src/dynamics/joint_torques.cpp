@@ -1,4 +1,4 @@
-#include "modules/joint_torques.h"
+#include "dynamics/joint_torques.h"
 
 #include <Eigen/Geometry>
 
