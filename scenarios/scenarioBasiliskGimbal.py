@@ -53,6 +53,7 @@ import numpy as np
 
 from gimbalkit import _core as gk
 from gimbalkit.chain import build_chain
+from gimbalkit.cli import momentum_line
 from gimbalkit.columns import chain_columns, check_unique
 from gimbalkit.config import ScenarioConfig, load_config
 from gimbalkit.scenario import ScenarioResult, run_scenario
@@ -191,19 +192,18 @@ def run(show_plots: bool = False, config: Optional[str] = CONFIG,
 
 
 def drift_lines(res: ScenarioResult) -> list[str]:
-    """The closing line of each gimbal (the motors' and gimbal's final angles and the momentum
-    drift of the whole run); one line without a gimbal."""
-    d, drift = res.data, res.max_drift
-    t = f"t = {d['time_s'][-1]:.1f} s: "
-    tail = f"max drift |H_N| = {drift['H_N']:.3g} kg m^2/s, |P_N| = {drift['P_N']:.3g} kg m/s"
+    """Each gimbal's final motor and gimbal angles, then the momentum line of ``gimbalkit run``
+    (the drift of the whole run)."""
+    d = res.data
     lines = []
     for g in res.gimbals:
         p = g.prefix
         who = f"{g.name}: " if p else ""
-        lines.append(f"{t}{who}motors at ({d[p + 'motor1_theta_deg'][-1]:.4f}, "
-                     f"{d[p + 'motor2_theta_deg'][-1]:.4f}) deg, gimbal (tip, tilt) = "
-                     f"({d[p + 'tip_deg'][-1]:.4f}, {d[p + 'tilt_deg'][-1]:.4f}) deg; {tail}")
-    return lines or [t + tail]
+        lines.append(f"t = {d['time_s'][-1]:.1f} s: {who}motors at "
+                     f"({d[p + 'motor1_theta_deg'][-1]:.4f}, {d[p + 'motor2_theta_deg'][-1]:.4f}) "
+                     f"deg, gimbal (tip, tilt) = ({d[p + 'tip_deg'][-1]:.4f}, "
+                     f"{d[p + 'tilt_deg'][-1]:.4f}) deg")
+    return lines + [momentum_line(res, res.config, balances=False)]
 
 
 def summary_lines(res: ScenarioResult, host: str, out_dir: Optional[str]) -> list[str]:

@@ -141,11 +141,14 @@ def _drive_lines(res, cfg) -> list[str]:
     return lines
 
 
-def _momentum_line(res, cfg) -> str:
+def momentum_line(res, cfg, *, balances: bool = True) -> str:
+    """The momentum line of the summary (also scenarios/scenarioBasiliskGimbal.py's, whose run
+    has no energy balances: ``balances=False``)."""
     loads = [name for name, on in (
         ("thrust", any(t.thrust_N != 0.0 for t in cfg.thrusters)),
         ("gravity", cfg.gravity.mu_m3_s2 != 0.0)) if on]
-    why = (f"driven by {' and '.join(loads)}; the balances below check it" if loads
+    check = "; the balances below check it" if balances else ""
+    why = (f"driven by {' and '.join(loads)}{check}" if loads
            else "no thrust, gravity or external load: a drift, round-off and RK4 truncation")
     return (f"  momentum change: max|P_N - P_N(0)| = {res.max_drift['P_N']:.3g} kg m/s, "
             f"max|H_N - H_N(0)| = {res.max_drift['H_N']:.3g} kg m^2/s ({why})")
@@ -183,7 +186,7 @@ def summary_text(res, out: str) -> str:
     for g in res.gimbals:
         lines += _gimbal_lines(res, g)
     lines += _drive_lines(res, cfg)
-    lines.append(_momentum_line(res, cfg))
+    lines.append(momentum_line(res, cfg))
     lines += _energy_lines(res, cfg)
     lines.append(_jump_line(res))
     lines.append("  (torque and power columns are the smooth part of the motion; the impulses at "
