@@ -10,7 +10,8 @@ The modules are Basilisk ``SysModel`` objects: add them to a Basilisk task, conn
 ``singleAxisProfiler.SingleAxisProfiler.prescribedRotationOutMsg`` (docs/single_axis.md). The
 extension's own message types (``StepperMotorProfileMsg``, ``GimbalAnglesMsg``,
 ``MotorStepCountsMsg``, ``GimbalTipTiltRefMsg``, ``GimbalMotionProfileMsg``, ...) are in
-``gimbalkit_bsk.messaging``.
+``gimbalkit_bsk.messaging``. ``gimbalkit_bsk.host.BasiliskHost`` runs gimbalkit's chain builder
+(``gimbalkit.chain.build_chain``) on Basilisk's simulation and spacecraft; it needs gimbalkit.
 """
 from ._bsk_compatibility import EXPECTED_BSK_VERSION, check_basilisk_compatibility
 

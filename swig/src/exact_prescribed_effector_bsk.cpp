@@ -134,9 +134,10 @@ ExactPrescribedMotionStateEffector::~ExactPrescribedMotionStateEffector() = defa
 
 namespace {
 
-// The body config checked by gimbalkit's validator (which names the field, the value and the
-// allowed range), as a body on the hub (the parent is checked by the caller).
-void checkBody(const char* setter, const gimbalkit::PrescribedBodyConfig& body) {
+// Body `index`'s config checked by gimbalkit's validator (which names the field, the value and
+// the allowed range), as a body on the hub (the parent is checked by the caller).
+void checkBody(const char* setter, const gimbalkit::PrescribedBodyConfig& body,
+               std::size_t index = 0) {
   gimbalkit::HubDynamicsConfig cfg;
   gimbalkit::PrescribedBodyConfig onHub = body;
   onHub.parent = gimbalkit::kHub;
@@ -144,7 +145,12 @@ void checkBody(const char* setter, const gimbalkit::PrescribedBodyConfig& body) 
   try {
     gimbalkit::validateConfig(cfg);
   } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string(kClass) + "." + setter + ": " + e.what());
+    std::string what = e.what();
+    const std::string checked = "bodies[0]";  // the validator's name of the one body checked
+    if (const auto at = what.find(checked); at != std::string::npos) {
+      what.replace(at, checked.size(), "bodies[" + std::to_string(index) + "]");
+    }
+    throw std::invalid_argument(std::string(kClass) + "." + setter + ": " + what);
   }
 }
 
@@ -282,7 +288,7 @@ int ExactPrescribedMotionStateEffector::addBody(double mass, Eigen::Matrix3d IPn
   c.r_PcP_P = requireFinite3(std::string(kClass) + ".addBody: r_PcP_P [m]", r_PcP_P);
   c.r_MB_B = requireFinite3(std::string(kClass) + ".addBody: r_MB_B [m]", r_MB_B);
   c.sigma_MB = requireFinite3(std::string(kClass) + ".addBody: sigma_MB", sigma_MB);
-  checkBody("addBody", c);
+  checkBody("addBody", c, static_cast<std::size_t>(n));
   c.parent = parent;
   Body& b = m.bodies.emplace_back();
   b.config = c;

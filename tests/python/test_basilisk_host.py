@@ -140,3 +140,73 @@ def test_basilisks_own_effector_refuses_a_body_on_a_body():
     with pytest.raises(ConfigError, match=r"body 'boom_gimbal' hangs on body 'boom'.*"
                                           r"--exact-effector"):
         run_scenario(cfg, None, plots=False, host=BasiliskHost())
+
+
+def _effector():
+    from gimbalkit_bsk import exactPrescribedMotionStateEffector
+
+    return exactPrescribedMotionStateEffector.ExactPrescribedMotionStateEffector()
+
+
+def test_the_tree_api_names_the_bad_parent_index_and_thruster():
+    eff = _effector()
+    z = [0.0, 0.0, 0.0]
+    assert eff.addBody(20.0, np.eye(3), z, [1.0, 0.0, 0.0], z) == 0
+    assert eff.addBody(30.0, np.eye(3), z, [2.0, 0.0, 0.0], z, 0) == 1
+    assert eff.getNumBodies() == 2 and eff.getBodyParent(1) == 0
+    with pytest.raises(ValueError, match=r"parent must be -1 \(the hub\) or an earlier body "
+                                         r"\(0 to 1\), got 2"):
+        eff.addBody(1.0, np.eye(3), z, z, z, 2)
+    with pytest.raises(ValueError, match=r"addBody: bodies\[2\]\.mass must be finite and > 0 kg, "
+                                         r"got 0"):
+        eff.addBody(0.0, np.eye(3), z, z, z)
+    with pytest.raises(ValueError, match=r"body index must be in \[0, 1\] \(2 bodies\), got 5"):
+        eff.body(5)
+    with pytest.raises(ValueError, match=r"thrDir_P must have a nonzero norm"):
+        eff.addThruster(1, z, z, 1.0)
+    j = eff.addThruster(1, z, [0.0, 0.0, 2.0], 0.5)
+    with pytest.raises(ValueError, match=r"thrust \[N\] must be finite and >= 0, got -1"):
+        eff.setThrust(j, -1.0)
+    assert eff.getThrust(j) == 0.5 and eff.getNumThrusters() == 1
+
+
+def test_a_body_or_thruster_added_after_the_spacecraft_linked_the_effector_is_refused():
+    from Basilisk.simulation import spacecraft
+    from Basilisk.utilities import SimulationBaseClass
+
+    sim = SimulationBaseClass.SimBaseClass()
+    sim.CreateNewProcess("p").addTask(sim.CreateNewTask("t", 10_000_000))
+    sc = spacecraft.Spacecraft()
+    eff = _effector()
+    z = [0.0, 0.0, 0.0]
+    eff.addBody(20.0, np.eye(3), z, [1.0, 0.0, 0.0], z)
+    sc.addStateEffector(eff)
+    sim.AddModelToTask("t", sc)
+    sim.InitializeSimulation()
+    with pytest.raises(RuntimeError, match=r"add every body before InitializeSimulation"):
+        eff.addBody(1.0, np.eye(3), z, z, z)
+    with pytest.raises(RuntimeError, match=r"add every thruster before InitializeSimulation"):
+        eff.addThruster(0, z, [1.0, 0.0, 0.0], 1.0)
+
+
+def test_a_bodys_gimbal_profile_without_its_table_is_refused_naming_the_body():
+    from Basilisk.simulation import spacecraft
+    from Basilisk.utilities import SimulationBaseClass
+    from gimbalkit_bsk import messaging
+
+    sim = SimulationBaseClass.SimBaseClass()
+    sim.CreateNewProcess("p").addTask(sim.CreateNewTask("t", 10_000_000))
+    sc = spacecraft.Spacecraft()
+    eff = _effector()
+    eff.ModelTag = "bodies"
+    z = [0.0, 0.0, 0.0]
+    eff.addBody(20.0, np.eye(3), z, [1.0, 0.0, 0.0], z)
+    eff.addBody(30.0, np.eye(3), z, [2.0, 0.0, 0.0], z, 0)
+    msg = messaging.GimbalMotionProfileMsg()
+    eff.body(1).gimbalMotionProfileInMsg.subscribeTo(msg)
+    sc.addStateEffector(eff)
+    sim.AddModelToTask("t", sc)
+    with pytest.raises((RuntimeError, ValueError),
+                       match=r'"bodies"\.body\(1\)\.gimbalMotionProfileInMsg is connected but no '
+                             r"gimbal table is set: call setBodyGimbalTable\(1, "):
+        sim.InitializeSimulation()
