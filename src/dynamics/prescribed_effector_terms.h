@@ -36,9 +36,9 @@ struct PrescribedEffectorTerms {
   Vec3 rPrimePrime_PcB_B{Vec3::Zero()};  //!< [m/s^2]
   //! [rad/s] [BP] omega_PM_P on the hub (M fixed in B); on a parent Q, omega_QB + [BP] omega_PM_P
   Vec3 omega_PB_B{Vec3::Zero()};
-  Vec3 omegaPrime_PB_B{Vec3::Zero()};    //!< [rad/s^2] its B-frame derivative
-  Mat3 IPntPc_B{Mat3::Identity()};       //!< [kg m^2] [BP] IPntPc_P [PB]
-  Vec3 IPntPcOmega_PB_B{Vec3::Zero()};   //!< [kg m^2/s] [I_P,Pc] omega_PB
+  Vec3 omegaPrime_PB_B{Vec3::Zero()};   //!< [rad/s^2] its B-frame derivative
+  Mat3 IPntPc_B{Mat3::Identity()};      //!< [kg m^2] [BP] IPntPc_P [PB]
+  Vec3 IPntPcOmega_PB_B{Vec3::Zero()};  //!< [kg m^2/s] [I_P,Pc] omega_PB
   // Mass properties, as Basilisk's EffectorMassProps (about B).
   double mEff{0.0};                       //!< [kg]
   Mat3 IEffPntB_B{Mat3::Zero()};          //!< [kg m^2] [I_P,Pc] - m_P [r~_PcB][r~_PcB]

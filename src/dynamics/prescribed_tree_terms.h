@@ -2,8 +2,8 @@
 // ExactPrescribedMotionStateEffector carrying several bodies): every body's terms relative to the
 // hub's frame B, each composed through its parents (prescribed_effector_terms.h, the transport
 // theorem), and the sums the spacecraft takes from one effector: mass properties about B, the
-// back-substitution vectors, the angular momentum about B and the kinetic energy. Thrusters fixed in
-// a body add their force to the back substitution, and each body's subtree gives its mount
+// back-substitution vectors, the angular momentum about B and the kinetic energy. Thrusters fixed
+// in a body add their force to the back substitution, and each body's subtree gives its mount
 // reaction on its parent. Pure: the bodies' prescribed states and the hub's rates in, values out.
 //
 // Why the sums are exact: Basilisk's spacecraft forms m_sc, c, c', [I_sc,B], [I'_sc,B] from the
@@ -57,13 +57,13 @@ TreeLoad treeThrusterLoad(const TreeThruster& thr, const PrescribedEffectorTerms
 //! What the tree reports to the spacecraft as one effector (Basilisk's EffectorMassProps and
 //! the translational back-substitution vector), from every body's terms and the thrusters' loads.
 struct PrescribedTreeSums {
-  double mEff{0.0};                     //!< [kg] sum of the masses
-  Mat3 IEffPntB_B{Mat3::Zero()};        //!< [kg m^2] sum of the bodies' inertias about B
-  Vec3 rEff_CB_B{Vec3::Zero()};         //!< [m] the tree's centre of mass relative to B
-  Vec3 rEffPrime_CB_B{Vec3::Zero()};    //!< [m/s] its B-frame derivative
-  Mat3 IEffPrimePntB_B{Mat3::Zero()};   //!< [kg m^2/s] sum of the inertias' B-frame derivatives
-  Vec3 vecTrans{Vec3::Zero()};          //!< [N] sum of -m_P r''_PcB plus the thrust forces
-  Vec3 vecRotLoads{Vec3::Zero()};       //!< [N m] the thrust torques about B
+  double mEff{0.0};                    //!< [kg] sum of the masses
+  Mat3 IEffPntB_B{Mat3::Zero()};       //!< [kg m^2] sum of the bodies' inertias about B
+  Vec3 rEff_CB_B{Vec3::Zero()};        //!< [m] the tree's centre of mass relative to B
+  Vec3 rEffPrime_CB_B{Vec3::Zero()};   //!< [m/s] its B-frame derivative
+  Mat3 IEffPrimePntB_B{Mat3::Zero()};  //!< [kg m^2/s] sum of the inertias' B-frame derivatives
+  Vec3 vecTrans{Vec3::Zero()};         //!< [N] sum of -m_P r''_PcB plus the thrust forces
+  Vec3 vecRotLoads{Vec3::Zero()};      //!< [N m] the thrust torques about B
 };
 //! With one body and no thruster the sums are that body's terms themselves (no arithmetic), so a
 //! tree of one is bit for bit the one-body effector. terms must not be empty.
@@ -87,9 +87,8 @@ PrescribedEffectorMomentum prescribedTreeMomentum(const std::vector<PrescribedEf
 void prescribedTreeMountReactions(const std::vector<PrescribedTreeBody>& bodies,
                                   const std::vector<PrescribedEffectorTerms>& terms,
                                   const std::vector<TreeThruster>& thrusters,
-                                  const std::vector<TreeLoad>& loads,
-                                  const Vec3& omega_BN_B, const Vec3& omegaDot_BN_B,
-                                  const Vec3& rDDot_BN_B, const Vec3& g_B,
-                                  std::vector<MountReaction>& out);
+                                  const std::vector<TreeLoad>& loads, const Vec3& omega_BN_B,
+                                  const Vec3& omegaDot_BN_B, const Vec3& rDDot_BN_B,
+                                  const Vec3& g_B, std::vector<MountReaction>& out);
 
 }  // namespace gimbalkit

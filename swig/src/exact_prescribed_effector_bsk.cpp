@@ -63,7 +63,7 @@ struct Body {
   Vec3 sigma_PM{Vec3::Zero()};  // attitude before any profile
   Vec3 r_PM_M{Vec3::Zero()};    // position without a translation input
   GimbalTable gimbalTable{};    // the profiler's table (shared), for gimbalMotionProfileInMsg
-  ExactPrescribedBodyPorts* ports{nullptr};               // body 0: the effector itself
+  ExactPrescribedBodyPorts* ports{nullptr};              // body 0: the effector itself
   std::unique_ptr<ExactPrescribedBodyPorts> ownPorts{};  // bodies 1, 2, ...
   gimbalkit::StepMotion motion{};
   bool haveProfile{false};
@@ -94,10 +94,10 @@ struct ExactPrescribedMotionStateEffector::Impl {
 
   // State.
   std::vector<gimbalkit::PrescribedTreeBody> tree{};  // configs and [FM], built when registered
-  Eigen::MatrixXd* jumpProperty{nullptr};          // split_protocol.h
-  Eigen::MatrixXd* velocityJumpProperty{nullptr};  // split_protocol.h (null: hub names unknown)
-  Eigen::MatrixXd* mSc{nullptr};                   // the spacecraft's m_SC, centerOfMassSC,
-  Eigen::MatrixXd* cSc_B{nullptr};                 // inertiaSC properties (the velocity jump)
+  Eigen::MatrixXd* jumpProperty{nullptr};             // split_protocol.h
+  Eigen::MatrixXd* velocityJumpProperty{nullptr};     // split_protocol.h (null: hub names unknown)
+  Eigen::MatrixXd* mSc{nullptr};                      // the spacecraft's m_SC, centerOfMassSC,
+  Eigen::MatrixXd* cSc_B{nullptr};                    // inertiaSC properties (the velocity jump)
   Eigen::MatrixXd* ISc_B{nullptr};
   uint64_t velocityJumpsArmed{0};
   StateData* hubPosition{nullptr};
@@ -174,7 +174,8 @@ Body& body0(std::vector<Body>& bodies, ExactPrescribedBodyPorts* self) {
 // A body index from Python, checked.
 std::size_t index(const char* method, int i, std::size_t n) {
   if (i < 0 || static_cast<std::size_t>(i) >= n) {
-    throw std::invalid_argument(std::string(kClass) + "." + method + ": body index must be in [0, " +
+    throw std::invalid_argument(std::string(kClass) + "." + method +
+                                ": body index must be in [0, " +
                                 std::to_string(static_cast<long>(n) - 1) + "] (" +
                                 std::to_string(n) + " bodies), got " + std::to_string(i));
   }
@@ -322,13 +323,15 @@ void ExactPrescribedMotionStateEffector::setBodySigma_PM(int i, Eigen::Vector3d 
 
 void ExactPrescribedMotionStateEffector::setBodyR_PM_M(int i, Eigen::Vector3d r_PM_M) {
   const std::size_t k = index("setBodyR_PM_M", i, impl_->bodies.size());
-  impl_->bodies[k].r_PM_M = requireFinite3(std::string(kClass) + ".setBodyR_PM_M: r_PM_M [m]", r_PM_M);
+  impl_->bodies[k].r_PM_M =
+      requireFinite3(std::string(kClass) + ".setBodyR_PM_M: r_PM_M [m]", r_PM_M);
 }
 
 void ExactPrescribedMotionStateEffector::setBodyGimbalTable(int i, const GimbalTable& table) {
   const std::size_t k = index("setBodyGimbalTable", i, impl_->bodies.size());
   if (!table.isSet()) {
-    throw std::invalid_argument(std::string(kClass) + ".setBodyGimbalTable: the handle holds no "
+    throw std::invalid_argument(std::string(kClass) +
+                                ".setBodyGimbalTable: the handle holds no "
                                 "table (give it gimbalProfiler.getTable() after the profiler's "
                                 "setTableFile)");
   }
@@ -347,7 +350,8 @@ int ExactPrescribedMotionStateEffector::addThruster(int body, Eigen::Vector3d th
                                                     Eigen::Vector3d thrDir_P, double thrust) {
   Impl& m = *impl_;
   if (m.linked) {
-    throw std::runtime_error(who(ModelTag) + ".addThruster: the spacecraft has linked the "
+    throw std::runtime_error(who(ModelTag) +
+                             ".addThruster: the spacecraft has linked the "
                              "effector already: add every thruster before InitializeSimulation");
   }
   gimbalkit::TreeThruster t;
@@ -373,8 +377,10 @@ void ExactPrescribedMotionStateEffector::setThrust(int j, double thrust) {
                                 "], got " + std::to_string(j));
   }
   if (!std::isfinite(thrust) || thrust < 0.0) {
-    throw std::invalid_argument(std::string(kClass) + ".setThrust: thrust [N] must be finite and "
-                                ">= 0, got " + formatDouble(thrust));
+    throw std::invalid_argument(std::string(kClass) +
+                                ".setThrust: thrust [N] must be finite and "
+                                ">= 0, got " +
+                                formatDouble(thrust));
   }
   m.thrusters[static_cast<std::size_t>(j)].thrust = thrust;
 }
@@ -406,10 +412,9 @@ void ExactPrescribedMotionStateEffector::createProperties(DynParamManager& state
                     sg = getStateNameOfSigma();
   if (!v.empty() && !w.empty() && !sg.empty()) {
     const std::string sep(1, kVelocityJumpNameSeparator);
-    m.velocityJumpProperty =
-        states.createProperty(std::string(kVelocityJumpPropertyPrefix) + id + sep + v + sep + w +
-                                  sep + sg,
-                              Eigen::MatrixXd::Zero(0, kVelocityJumpColumns));
+    m.velocityJumpProperty = states.createProperty(
+        std::string(kVelocityJumpPropertyPrefix) + id + sep + v + sep + w + sep + sg,
+        Eigen::MatrixXd::Zero(0, kVelocityJumpColumns));
   }
 }
 
@@ -431,11 +436,12 @@ void ExactPrescribedMotionStateEffector::registerStates(DynParamManager& states)
     b.haveProfile = b.haveGimbalProfile = false;
     ExactPrescribedBodyPorts& p = *b.ports;
     if (p.gimbalMotionProfileInMsg.isLinked() && !b.gimbalTable.isSet()) {
-      throw std::invalid_argument(
-          bodyName(ModelTag, i) + ".gimbalMotionProfileInMsg is connected but no gimbal table "
-          "is set: call " + (i == 0 ? std::string("setGimbalTable(") :
-                             "setBodyGimbalTable(" + std::to_string(i) + ", ") +
-          "gimbalProfiler.getTable())");
+      throw std::invalid_argument(bodyName(ModelTag, i) +
+                                  ".gimbalMotionProfileInMsg is connected but no gimbal table "
+                                  "is set: call " +
+                                  (i == 0 ? std::string("setGimbalTable(")
+                                          : "setBodyGimbalTable(" + std::to_string(i) + ", ") +
+                                  "gimbalProfiler.getTable())");
     }
     if (p.gimbalMotionProfileInMsg.isLinked() && p.gimbalMotionProfileInMsg.isWritten()) {
       t0 = std::max(t0, gimbalkit::nano2sec(p.gimbalMotionProfileInMsg().validFrom));
@@ -656,10 +662,9 @@ void ExactPrescribedMotionStateEffector::armVelocityJump(double t) {
       m.otherStates[i] = m.bodies[i].motion.at(*c, *c, m.bodies[i].name.c_str());
     }
     gimbalkit::prescribedTreeTerms(m.tree, m.otherStates.data(), m.otherTerms);
-    const gimbalkit::HubVelocityJump j =
-        gimbalkit::hubVelocityJump(m.terms, m.otherTerms, (*m.mSc)(0, 0),
-                                   Vec3(m.cSc_B->col(0).head<3>()),
-                                   Mat3(m.ISc_B->topLeftCorner<3, 3>()));
+    const gimbalkit::HubVelocityJump j = gimbalkit::hubVelocityJump(
+        m.terms, m.otherTerms, (*m.mSc)(0, 0), Vec3(m.cSc_B->col(0).head<3>()),
+        Mat3(m.ISc_B->topLeftCorner<3, 3>()));
     p(r, 1) = 1.0;
     p.block<1, 3>(r, 2) = j.dv_BN_B.transpose();
     p.block<1, 3>(r, 5) = j.dOmega_BN_B.transpose();

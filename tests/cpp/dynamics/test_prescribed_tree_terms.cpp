@@ -200,9 +200,8 @@ TEST(PrescribedTreeTerms, MountReactionsAndJointTorquesEqualHubDynamicsOutputs) 
       const double scale = b.mountForce_B.norm() + b.mountTorque_B.norm() + 1.0;
       expectNear(r[i].mountForce_B, b.mountForce_B, scale, "mountForce_B");
       expectNear(r[i].mountTorque_B, b.mountTorque_B, scale, "mountTorque_B");
-      const JointTorques t =
-          jointTorques(p[i], terms[i].dcm_BP, terms[i].r_PB_B, r[i].mountForce_B,
-                       r[i].mountTorque_B);
+      const JointTorques t = jointTorques(p[i], terms[i].dcm_BP, terms[i].r_PB_B, r[i].mountForce_B,
+                                          r[i].mountTorque_B);
       expectNear(t.mountTorquePntP_P, b.jointTorquePntP_P, scale, "jointTorquePntP_P");
       EXPECT_NEAR(t.motor1Torque, b.actuatorTorque, kTolClosedForm * scale);
       EXPECT_NEAR(t.motor2Torque, b.actuatorTorque2, kTolClosedForm * scale);
@@ -227,15 +226,14 @@ TEST(PrescribedTreeTerms, VelocityJumpEqualsHubDynamics) {
     std::vector<PrescribedEffectorTerms> tb, ta;
     prescribedTreeTerms(treeOf(model), before.data(), tb);
     prescribedTreeTerms(treeOf(model), after.data(), ta);
-    const HubVelocityJump j =
-        hubVelocityJump(tb, ta, model.systemMass(), kb.r_CB_B, kb.IScPntB_B);
+    const HubVelocityJump j = hubVelocityJump(tb, ta, model.systemMass(), kb.r_CB_B, kb.IScPntB_B);
     expectNear(j.dv_BN_B, dv, dv.norm(), "dv_BN_B");
     expectNear(j.dOmega_BN_B, dw, dw.norm(), "dOmega_BN_B");
   }
-  EXPECT_THROW(hubVelocityJump(std::vector<PrescribedEffectorTerms>(2),
-                               std::vector<PrescribedEffectorTerms>(1), 1.0, Vec3::Zero(),
-                               Mat3::Identity()),
-               std::invalid_argument);
+  EXPECT_THROW(
+      hubVelocityJump(std::vector<PrescribedEffectorTerms>(2),
+                      std::vector<PrescribedEffectorTerms>(1), 1.0, Vec3::Zero(), Mat3::Identity()),
+      std::invalid_argument);
 }
 
 }  // namespace
