@@ -6,8 +6,9 @@ prescribed attitude, rate and acceleration, and SpacecraftHubDynamics integrates
 the gimbaled platform (and, when thrust_N > 0, its thruster) with RK4, exactly coupled.
 
 This script and ``gimbalkit run`` share one implementation (gimbalkit.scenario). Run it as
-``python scenarios/scenarioGimbalThrusterPointing.py`` to show the figures, or call
-``run(show_plots=False, out_dir=...)``.
+``python scenarios/scenarioGimbalThrusterPointing.py [--out DIR] [--no-plots] [--config FILE]``:
+it prints the run's summary, writes the outputs to DIR with ``--out`` and otherwise shows the
+figures (when there is a display); or call ``run(show_plots=False, out_dir=...)``.
 """
 from __future__ import annotations
 
@@ -36,4 +37,6 @@ def run(show_plots: bool = False, out_dir: Optional[str] = None, config: Optiona
 
 
 if __name__ == "__main__":
-    run(show_plots=True)
+    from gimbalkit.script import scenario_main
+
+    raise SystemExit(scenario_main(__doc__, CONFIG, name="scenarioGimbalThrusterPointing"))

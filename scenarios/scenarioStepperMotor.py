@@ -8,8 +8,10 @@ moves over [0, 10] s and motor 2 over [10, 20] s, both ending at 5 deg. The modu
 rate and acceleration show the bang-bang profile; the values at each sample are exact, and at an
 acceleration jump the right-hand limit is recorded (see docs/stepper.md).
 
-Run it as ``python scenarios/scenarioStepperMotor.py`` to show the plot, or call
-``run(show_plots=False, out_dir=...)`` to get the data and figure and save the PNG.
+Run it as ``python scenarios/scenarioStepperMotor.py [--out DIR] [--no-plots]``: it prints each
+motor's steps and where it ends, writes the samples (states.csv) and the figure to DIR with
+``--out`` and otherwise shows the figure (when there is a display); or call
+``run(show_plots=False, out_dir=...)`` to get the data and figure.
 """
 from __future__ import annotations
 
@@ -34,13 +36,15 @@ def _pyplot(show_plots: bool):
 
 def run(show_plots: bool = False, out_dir: Optional[str] = None, step_angle_deg: float = 0.5,
         max_accel_deg_s2: float = 2.0, motor1_steps: int = 10, motor2_steps: int = 10,
-        first_motor: int = 1, task_step_s: float = 0.01, rest_after_s: float = 2.0):
+        first_motor: int = 1, task_step_s: float = 0.01, rest_after_s: float = 2.0,
+        plots: bool = True):
     """Simulate the two motors and plot angle, rate and acceleration against time.
 
     Returns ``(data, figures)``: ``data`` maps ``time_s`` and ``theta{1,2}_deg``,
     ``thetaDot{1,2}_deg_s``, ``thetaDDot{1,2}_deg_s2`` to numpy arrays (one value per task
     tick), plus ``stepTime_s``; ``figures`` maps the figure name to the matplotlib Figure (also
-    saved as ``<out_dir>/<name>.png`` when ``out_dir`` is given).
+    saved as ``<out_dir>/<name>.png`` when ``out_dir`` is given; none without ``plots``). With
+    ``out_dir`` the samples are also written to ``<out_dir>/states.csv``.
     """
     sim = gk.SimBaseClass()
     proc = sim.CreateNewProcess("stepperProcess", 10)
@@ -87,6 +91,10 @@ def run(show_plots: bool = False, out_dir: Optional[str] = None, step_angle_deg:
         data[f"thetaDDot{k}_deg_s2"] = rec.thetaDDot * macros.R2D
         data[f"stepCount{k}"] = rec.stepCount
 
+    if out_dir is not None:
+        _write_states(data, out_dir)
+    if not plots:
+        return data, {}
     plt = _pyplot(show_plots)
     fig, axes = plt.subplots(3, 1, sharex=True, figsize=(7.5, 7.0))
     rows = [("theta", r"$\theta$ [deg]"), ("thetaDot", r"$\dot\theta$ [deg/s]"),
@@ -108,12 +116,38 @@ def run(show_plots: bool = False, out_dir: Optional[str] = None, step_angle_deg:
     figures = {FIGURE_NAME: fig}
 
     if out_dir is not None:
-        os.makedirs(out_dir, exist_ok=True)
         fig.savefig(os.path.join(out_dir, FIGURE_NAME + ".png"), dpi=120)
     if show_plots:
         plt.show()
     return data, figures
 
 
+def _write_states(data: dict, out_dir: str) -> None:
+    """The samples as states.csv (one row a task tick)."""
+    import numpy as np
+
+    os.makedirs(out_dir, exist_ok=True)
+    names = [k for k, v in data.items() if np.ndim(v) == 1]
+    np.savetxt(os.path.join(out_dir, "states.csv"), np.column_stack([data[k] for k in names]),
+               delimiter=",", header=",".join(names), comments="", fmt="%.17g")
+
+
+def summary(data: dict) -> list:
+    """What the script prints: the step time and where each motor ends."""
+    import numpy as np
+
+    lines = [f"scenarioStepperMotor: {len(data['time_s'])} samples, t = 0 .. "
+             f"{data['time_s'][-1]:g} s, step time {data['stepTime_s']:g} s"]
+    for k in (1, 2):
+        moving = np.flatnonzero(data[f"thetaDot{k}_deg_s"] != 0.0)
+        span = (f"moves over [{data['time_s'][moving[0] - 1]:g}, "
+                f"{data['time_s'][moving[-1] + 1]:g}] s" if moving.size else "does not move")
+        lines.append(f"  motor {k}: {int(data[f'stepCount{k}'][-1])} steps, ends at "
+                     f"{data[f'theta{k}_deg'][-1]:g} deg; {span}")
+    return lines
+
+
 if __name__ == "__main__":
-    run(True)
+    from gimbalkit.script import figure_main
+
+    raise SystemExit(figure_main(__doc__, run, summary))

@@ -9,8 +9,10 @@ and reports each body's joint reaction, actuator torque and power, the actuator 
 energy balance residual.
 
 This script and ``gimbalkit run scenarios/twoArraysAndGimbaledBoom.toml`` share one
-implementation (gimbalkit.scenario). Run it as ``python scenarios/scenarioTwoArraysAndGimbaledBoom.py``
-to show the figures, or call ``run(show_plots=False, out_dir=...)``.
+implementation (gimbalkit.scenario). Run it as
+``python scenarios/scenarioTwoArraysAndGimbaledBoom.py [--out DIR] [--no-plots] [--config FILE]``:
+it prints the run's summary, writes the outputs to DIR with ``--out`` and otherwise shows the
+figures (when there is a display); or call ``run(show_plots=False, out_dir=...)``.
 """
 from __future__ import annotations
 
@@ -39,4 +41,6 @@ def run(show_plots: bool = False, out_dir: Optional[str] = None, config: Optiona
 
 
 if __name__ == "__main__":
-    run(show_plots=True)
+    from gimbalkit.script import scenario_main
+
+    raise SystemExit(scenario_main(__doc__, CONFIG, name="scenarioTwoArraysAndGimbaledBoom"))
