@@ -26,7 +26,7 @@ from .config import STOP_MARGIN_S, ConfigError, ScenarioConfig, kMaxOutputRows, 
 from .tables import load_gimbal_table
 
 __all__ = ["Chain", "GimbalChain", "SingleAxisChain", "FixedBody", "build_chain", "chain_view",
-           "check_chain", "body_prefix", "gimbal_step_counts"]
+           "body_prefix", "gimbal_step_counts"]
 
 
 def body_prefix(cfg: ScenarioConfig, i: int) -> str:
@@ -46,19 +46,6 @@ def chain_view(cfg: ScenarioConfig, i: int) -> ScenarioConfig:
         cfg, motors=b.motors, command=b.command, gimbal=b.gimbal,
         aliases=(("motors", f"{a}.motors"), ("command", f"{a}.command"),
                  ("gimbal", f"{a}.gimbal")))
-
-
-def check_chain(cfg: ScenarioConfig) -> None:
-    """What a run needs beyond a valid tree: single-axis starts on the profiler's ticks (the
-    motor takes its command at a profiler update)."""
-    prof_ns = cfg.simulation.profiler_step_ns
-    for i, b in enumerate(cfg.bodies):
-        if b.drive == "single_axis" and b.single_axis.start_time_ns % prof_ns:
-            raise ConfigError(
-                f"{cfg.where(cfg.body_address(i), 'start_time_s')}: body {b.name!r} "
-                f"start_time_s = {b.single_axis.start_time_s!r}: expected a multiple of "
-                f"[simulation] profiler_step_s = {gk.nano2sec(prof_ns):g} s (the stepper motor "
-                "takes a command at a profiler update)")
 
 
 # ---- the bodies' chains ------------------------------------------------------------------------
@@ -85,7 +72,9 @@ class GimbalChain:
 
 @dataclass
 class SingleAxisChain:
-    """A single-axis body's stepper motor and drive, its step command and when it is written."""
+    """A single-axis body's stepper motor and drive, and its step command (written once, before
+    the run, time-tagged with its start: the motor takes it at that instant exactly, between
+    profiler ticks or on one)."""
 
     index: int
     name: str
@@ -101,6 +90,9 @@ class SingleAxisChain:
     drive = "single_axis"
 
     def write_command(self) -> None:
+        """The command, written with timeWritten = its start: a motor update before then holds
+        it as waiting (its description shows the pending steps, so the profiler's profile and
+        the dynamics see the first step's start as a breakpoint); at t = 0 it starts at once."""
         self.command.write(gk.MotorStepCommandMsgPayload(stepsCommanded=self.steps),
                            self.start_ns)
 
@@ -263,8 +255,10 @@ def build_single_axis(cfg: ScenarioConfig, i: int) -> SingleAxisChain:
     command = gk.MotorStepCommandMsg()
     motor.motorStepCommandInMsg.subscribeTo(command)
     end = s.start_time_ns + abs(s.steps) * s.step_nanos
-    return SingleAxisChain(i, b.name, body_prefix(cfg, i), motor, drive, command,
-                           s.start_time_ns, s.steps, end, s.gear_ratio)
+    chain = SingleAxisChain(i, b.name, body_prefix(cfg, i), motor, drive, command,
+                            s.start_time_ns, s.steps, end, s.gear_ratio)
+    chain.write_command()
+    return chain
 
 
 # ---- the dynamics -------------------------------------------------------------------------------
@@ -362,8 +356,6 @@ class Chain:
     recorders: dict
     motion_end_ns: int
     stop_ns: int
-    #: (ns, write) single-axis commands, written just before the first tick at or after ns
-    commands: list = field(default_factory=list)
 
     @property
     def gimbals(self) -> list:
@@ -435,7 +427,6 @@ def build_chain(cfg: ScenarioConfig, *, tables: dict | None = None) -> Chain:
     """The whole chain of ``cfg`` on gimbalkit's scheduler (not yet initialised): every body's
     drive, the dynamics with every body and thruster, and the recorders in the output task.
     ``tables``: body index -> LookupTable to use instead of loading that gimbal's table."""
-    check_chain(cfg)
     bodies = _build_bodies(cfg, tables)
     motion_end = max([ch.end_ns for ch in bodies], default=0)
     sim_c = cfg.simulation
@@ -449,9 +440,7 @@ def build_chain(cfg: ScenarioConfig, *, tables: dict | None = None) -> Chain:
     recs = _recorders(bodies, dyn)
     for rec in recs.values():
         sim.AddModelToTask("outputTask", rec)
-    commands = sorted(((ch.start_ns, ch.write_command) for ch in bodies
-                       if ch.drive == "single_axis"), key=lambda e: e[0])
-    return Chain(cfg, sim, bodies, dyn, recs, motion_end, _stop_ns(cfg, motion_end), commands)
+    return Chain(cfg, sim, bodies, dyn, recs, motion_end, _stop_ns(cfg, motion_end))
 
 
 def explain_body_error(cfg: ScenarioConfig, exc: BaseException, t_s: float):

@@ -263,21 +263,16 @@ def _chunk_ns(cfg: ScenarioConfig, stop_ns: int, quiet: bool) -> int:
 def _execute(chain: Chain, cfg: ScenarioConfig, names: list[str], stream: StatesStream,
              events: _Events, quiet: bool, warn: Callable[[str], None]) -> float:
     """Run the chain to its stop time in chunks, streaming the rows; returns the seconds spent
-    in the simulation loop proper. Single-axis commands are written just before the first tick
-    at or after their start."""
+    in the simulation loop proper. (Single-axis commands were written by build_chain,
+    time-tagged with their starts: nothing to stop for.)"""
     sim, stop_ns = chain.sim, chain.stop_ns
-    commands = list(chain.commands)
     chunk = _chunk_ns(cfg, stop_ns, quiet)
     progress = _Progress(not quiet, gk.nano2sec(stop_ns))
     t_ns, seconds = 0, 0.0
     try:
         _simulate(chain, cfg, lambda: sim.InitializeSimulation(), 0, warn)
-        while commands and commands[0][0] == 0:
-            commands.pop(0)[1]()
         while True:
             t_next = min(stop_ns, t_ns + chunk)
-            if commands and commands[0][0] - 1 < t_next:  # stop just before the command's tick
-                t_next = commands[0][0] - 1
             sim.ConfigureStopTime(t_next)
             seconds += _simulate(chain, cfg, sim.ExecuteSimulation, t_ns, warn)
             stream.add(chain_columns(chain, names), on_bad=lambda n, t: _not_finite(cfg, n, t))
@@ -285,8 +280,6 @@ def _execute(chain: Chain, cfg: ScenarioConfig, names: list[str], stream: States
             for rec in chain.recorders.values():
                 rec.clear()
             t_ns = t_next
-            while commands and commands[0][0] == t_ns + 1:
-                commands.pop(0)[1]()
             progress.update(t_ns * 1e-9)
             if t_ns >= stop_ns:
                 return seconds

@@ -109,7 +109,9 @@ void bindPayloads(py::module_& m) {
       .field("stepAngle", &SMP::stepAngle, "[rad] signed angle of each step")
       .field("stepsRemaining", &SMP::stepsRemaining, "[steps] steps from stepStartTime on")
       .field("stepsPending", &SMP::stepsPending,
-             "[steps] signed steps of a command starting when those end");
+             "[steps] signed steps of a command starting when those end")
+      .field("stepsPendingStart", &SMP::stepsPendingStart,
+             "[ns] earliest start of the pending steps (0: right after those)");
 
   using GA = GimbalAnglesMsgPayload;
   bindPayload<GA>(m, "GimbalAngles", "Two-axis gimbal angles and rates.")

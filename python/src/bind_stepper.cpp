@@ -67,14 +67,16 @@ void bindProfileCore(py::module_& m) {
       .def(py::init<>())
       .def(py::init([](int64_t stepPosition, bool moving, uint64_t stepStartTime,
                        uint64_t stepDuration, double thetaStepStart, double stepAngle,
-                       int64_t stepsRemaining, int64_t stepsPending) {
-             return StepperMotion{stepPosition,   moving,    stepStartTime,  stepDuration,
-                                  thetaStepStart, stepAngle, stepsRemaining, stepsPending};
+                       int64_t stepsRemaining, int64_t stepsPending, uint64_t stepsPendingStart) {
+             return StepperMotion{stepPosition,   moving,         stepStartTime,
+                                  stepDuration,   thetaStepStart, stepAngle,
+                                  stepsRemaining, stepsPending,   stepsPendingStart};
            }),
            py::kw_only(), py::arg("stepPosition") = 0, py::arg("moving") = false,
            py::arg("stepStartTime") = 0, py::arg("stepDuration") = 0,
            py::arg("thetaStepStart") = 0.0, py::arg("stepAngle") = 0.0,
-           py::arg("stepsRemaining") = 0, py::arg("stepsPending") = 0)
+           py::arg("stepsRemaining") = 0, py::arg("stepsPending") = 0,
+           py::arg("stepsPendingStart") = 0)
       .def_readwrite("stepPosition", &StepperMotion::stepPosition, "[steps]")
       .def_readwrite("moving", &StepperMotion::moving)
       .def_readwrite("stepStartTime", &StepperMotion::stepStartTime, "[ns]")
@@ -82,7 +84,9 @@ void bindProfileCore(py::module_& m) {
       .def_readwrite("thetaStepStart", &StepperMotion::thetaStepStart, "[rad]")
       .def_readwrite("stepAngle", &StepperMotion::stepAngle, "[rad] signed")
       .def_readwrite("stepsRemaining", &StepperMotion::stepsRemaining, "[steps]")
-      .def_readwrite("stepsPending", &StepperMotion::stepsPending, "[steps] signed");
+      .def_readwrite("stepsPending", &StepperMotion::stepsPending, "[steps] signed")
+      .def_readwrite("stepsPendingStart", &StepperMotion::stepsPendingStart,
+                     "[ns] earliest start of the pending steps (0: right after the others)");
 
   py::class_<StopPoint>(m, "StopPoint", "Where a motor comes to rest after a zero-step command.")
       .def_readonly("time", &StopPoint::time, "[ns]")
@@ -131,6 +135,12 @@ void bindProfileCore(py::module_& m) {
            py::arg("thetaInit"), py::arg("startTime") = 0)
       .def("command", &StepperProfile::command, py::arg("steps"), py::arg("t"),
            "A command of `steps` signed steps arriving at t [ns].")
+      .def("schedule", &StepperProfile::schedule, py::arg("steps"), py::arg("now"),
+           py::arg("at"),
+           "A command of `steps` signed steps known at `now` [ns] that arrives at `at` >= now "
+           "(time-tagged when later); a command still waiting then is withdrawn.")
+      .def("waitingAt", &StepperProfile::waitingAt, py::arg("t"),
+           "Whether the latest command is still waiting at t [ns] (it arrives later).")
       .def("evaluate", &StepperProfile::evaluate, py::arg("t"), py::arg("limit") = Limit::kRight)
       .def(
           "evaluateMany",

@@ -65,6 +65,9 @@ struct StepperMotorProfileMsgPayload {
   double stepAngle{0.0};       //!< [rad] signed angle of each step of the command in progress
   int stepsRemaining{0};  //!< [steps] steps from stepStartTime on, the one in progress included
   int stepsPending{0};    //!< [steps] signed steps of a command starting when those end
+  //! [ns] earliest start of the pending steps: they start at max(end of the stepsRemaining
+  //! steps, stepsPendingStart), resting in between; 0: right after them
+  uint64_t stepsPendingStart{0};
 };
 
 //! Two-axis gimbal angles and their rates.

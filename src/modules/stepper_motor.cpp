@@ -1,6 +1,7 @@
 #include "modules/stepper_motor.h"
 #include "math/format.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -38,6 +39,7 @@ StepperMotorProfileMsgPayload toProfilePayload(const StepperMotion& m) {
   p.stepAngle = m.stepAngle;
   p.stepsRemaining = toInt(m.stepsRemaining, "stepsRemaining");
   p.stepsPending = toInt(m.stepsPending, "stepsPending");
+  p.stepsPendingStart = m.stepsPendingStart;
   return p;
 }
 
@@ -51,6 +53,7 @@ StepperMotion motionFromPayload(const StepperMotorProfileMsgPayload& p) {
   m.stepAngle = p.stepAngle;
   m.stepsRemaining = p.stepsRemaining;
   m.stepsPending = p.stepsPending;
+  m.stepsPendingStart = p.stepsPendingStart;
   return m;
 }
 
@@ -103,7 +106,14 @@ void StepperMotor::UpdateState(uint64_t CurrentSimNanos) {
   if (motorStepCommandInMsg.isWritten()) {
     const uint64_t written = motorStepCommandInMsg.timeWritten();
     if (!state_.commandSeen || written != state_.lastCommandTimeWritten) {
-      state_.profile->command(motorStepCommandInMsg().stepsCommanded, CurrentSimNanos);
+      // Written later than now: time-tagged, it arrives at timeWritten exactly.
+      const uint64_t arrival = std::max(written, CurrentSimNanos);
+      try {
+        state_.profile->schedule(motorStepCommandInMsg().stepsCommanded, CurrentSimNanos,
+                                 arrival);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(displayName() + ": motorStepCommandInMsg: " + e.what());
+      }
       state_.commandSeen = true;
       state_.lastCommandTimeWritten = written;
     }

@@ -9,6 +9,11 @@
 //   A zero-step command stops the motor at the end of the step in progress, never mid-step;
 //   negative counts move backwards. stepCount counts the (signed) steps of the latest command
 //   that has started; stepsCommanded is that command's count.
+// - A command whose timeWritten is later than the update time is time-tagged: it arrives at
+//   timeWritten exactly (StepperProfile::schedule), between updates or on one, and waits until
+//   then as the description's pending run (stepsPendingStart). At most one command waits: a
+//   newer one taken before that time withdraws it. timeWritten at or before the update time:
+//   the command arrives at the update time, as above.
 // - Outputs at an update time t are the exact analytic values at t. At an acceleration jump the
 //   right-hand limit is written: at a switch instant thetaDDot = -thetaDDotMax sign; at a step's
 //   end the next step's +thetaDDotMax sign if another step starts there, else 0. theta and

@@ -314,9 +314,9 @@ std::optional<std::string> findTableLimitViolation(const LookupTable& table,
   const StepperMotion* ms[2] = {&m1, &m2};
   for (const StepperMotion* m : ms) {
     const int64_t n = describedSteps(*m);
-    if (n > 0) events.push_back(m->stepStartTime);
-    for (int64_t k = 0; k < n; ++k) {
+    for (int64_t k = 0; k < n; ++k) {  // each step's start (a rest may come before it)
       const MotionStep s = describedStep(*m, k);
+      events.push_back(s.t0);
       events.push_back(s.t0 + s.duration / 2);
       events.push_back(s.tf());
     }

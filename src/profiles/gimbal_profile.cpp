@@ -118,16 +118,45 @@ GimbalMotionState splineMotorMotion(const LookupTable& table, const double theta
 
 }  // namespace
 
+namespace {
+// [ns] The time spans of a description's runs of back-to-back steps (two when the pending run
+// waits after a rest, else one; none without steps).
+struct StepSpans {
+  uint64_t t0[2]{};
+  uint64_t tf[2]{};
+  int count{0};
+};
+
+StepSpans stepSpans(const DescribedMotion& m) {
+  StepSpans out;
+  const int64_t n = m.steps();
+  if (n == 0) return out;
+  const int64_t nA = std::min<int64_t>(m.motion().stepsRemaining, n);
+  out.t0[0] = m.step(0).t0;
+  out.tf[0] = m.endTime();
+  out.count = 1;
+  if (nA > 0 && nA < n && m.step(nA).t0 > m.step(nA - 1).tf()) {  // a rest between the runs
+    out.tf[0] = m.step(nA - 1).tf();
+    out.t0[1] = m.step(nA).t0;
+    out.tf[1] = m.endTime();
+    out.count = 2;
+  }
+  return out;
+}
+}  // namespace
+
 void requireSequential(const DescribedMotion& m1, const DescribedMotion& m2) {
-  if (m1.steps() == 0 || m2.steps() == 0) return;
-  const uint64_t start1 = m1.motion().stepStartTime, start2 = m2.motion().stepStartTime;
-  const uint64_t end1 = m1.endTime(), end2 = m2.endTime();
-  if (std::max(start1, start2) < std::min(end1, end2)) {
-    throw std::invalid_argument(
-        "motor 1 steps over [" + formatNanos(start1) + ", " + formatNanos(end1) +
-        "] s and motor 2 over [" + formatNanos(start2) + ", " + formatNanos(end2) +
-        "] s: the gimbal profiler supports sequential actuation only (one motor stepping at a "
-        "time, as in the paper); finish one motor's command before commanding the other");
+  const StepSpans a = stepSpans(m1), b = stepSpans(m2);
+  for (int i = 0; i < a.count; ++i) {
+    for (int j = 0; j < b.count; ++j) {
+      if (std::max(a.t0[i], b.t0[j]) < std::min(a.tf[i], b.tf[j])) {
+        throw std::invalid_argument(
+            "motor 1 steps over [" + formatNanos(a.t0[i]) + ", " + formatNanos(a.tf[i]) +
+            "] s and motor 2 over [" + formatNanos(b.t0[j]) + ", " + formatNanos(b.tf[j]) +
+            "] s: the gimbal profiler supports sequential actuation only (one motor stepping at "
+            "a time, as in the paper); finish one motor's command before commanding the other");
+      }
+    }
   }
 }
 
@@ -428,7 +457,9 @@ std::optional<std::string> findLimitViolation(const LookupTable& table, const De
   const int i = table.eulerI(), j = table.eulerJ();
   // The configuration before the first step of either motor.
   const int64_t n1 = m1.steps(), n2 = m2.steps();
-  const uint64_t s1 = m1.motion().stepStartTime, s2 = m2.motion().stepStartTime;
+  // The first step's start (after a rest when the motor's only steps wait for their time).
+  const uint64_t s1 = n1 > 0 ? m1.step(0).t0 : m1.motion().stepStartTime;
+  const uint64_t s2 = n2 > 0 ? m2.step(0).t0 : m2.motion().stepStartTime;
   const uint64_t tFirst = std::min(n1 > 0 ? s1 : s2, n2 > 0 ? s2 : s1);
   {
     const double th1 = m1.phaseAt(tFirst, Limit::kLeft).theta;

@@ -26,12 +26,19 @@ SingleAxisState fromMotor(const SingleAxisDrive& drive, const StepperKinematics&
   return s;
 }
 
-// Index of the first described step that ends after t (steps() when none does).
+// Index of the first described step that ends after t (steps() when none does), by bisection:
+// the steps are in time order, with a rest between the two runs when the pending one waits.
 int64_t firstStepEndingAfter(const DescribedMotion& m, uint64_t t) {
-  const StepperMotion& d = m.motion();
-  if (m.steps() == 0 || t < d.stepStartTime) return 0;
-  const uint64_t k = (t - d.stepStartTime) / d.stepDuration;
-  return static_cast<int64_t>(std::min<uint64_t>(k, static_cast<uint64_t>(m.steps())));
+  int64_t lo = 0, hi = m.steps();
+  while (lo < hi) {
+    const int64_t mid = lo + (hi - lo) / 2;
+    if (m.step(mid).tf() > t) {
+      hi = mid;
+    } else {
+      lo = mid + 1;
+    }
+  }
+  return lo;
 }
 
 std::string limitsText(const JointAngleLimits& l) {

@@ -168,8 +168,8 @@ namespace {
 
 using detail::MotionRuns;
 
-MotionRuns motionRuns(const StepperMotion& m) {
-  const std::string who = "stepper motion description";
+// Throws unless the description's fields agree with each other (see StepperMotion).
+void requireConsistent(const StepperMotion& m, const std::string& who) {
   if (m.stepsRemaining < 0) {
     throw std::invalid_argument(who + ": stepsRemaining must be >= 0, got " +
                                 std::to_string(m.stepsRemaining));
@@ -184,16 +184,28 @@ MotionRuns motionRuns(const StepperMotion& m) {
                                 std::to_string(m.stepDuration) + " ns, " +
                                 formatDouble(m.stepAngle) + " rad");
   }
-  if (m.stepsPending != 0 && (m.stepsRemaining == 0 || !m.moving)) {
-    throw std::invalid_argument(who + ": stepsPending (" + std::to_string(m.stepsPending) +
-                                ") needs a step in progress");
-  }
   if (!m.moving && m.stepsRemaining > 1) {
     throw std::invalid_argument(who + ": at rest, stepsRemaining must be 0 or 1, got " +
                                 std::to_string(m.stepsRemaining));
   }
+  requireEndRepresentable(m.stepStartTime, m.stepsRemaining, m.stepDuration, who);
+}
+
+MotionRuns motionRuns(const StepperMotion& m) {
+  const std::string who = "stepper motion description";
+  requireConsistent(m, who);
+  const uint64_t endA = m.stepStartTime + static_cast<uint64_t>(m.stepsRemaining) * m.stepDuration;
+  const bool waits = m.stepsPendingStart > endA;
+  if (m.stepsPending != 0 && !waits && (m.stepsRemaining == 0 || !m.moving)) {
+    throw std::invalid_argument(who + ": stepsPending (" + std::to_string(m.stepsPending) +
+                                ") needs a step in progress, or a stepsPendingStart after the "
+                                "end of the steps described (" +
+                                std::to_string(endA) + " ns), got stepsPendingStart = " +
+                                std::to_string(m.stepsPendingStart) + " ns");
+  }
   const int64_t nB = absSteps(m.stepsPending);
-  requireEndRepresentable(m.stepStartTime, m.stepsRemaining + nB, m.stepDuration, who);
+  const uint64_t startB = nB > 0 && waits ? m.stepsPendingStart : endA;
+  requireEndRepresentable(startB, nB, m.stepDuration, who + " (the pending steps)");
   MotionRuns r;
   const int signA = m.stepAngle > 0.0 ? 1 : (m.stepAngle < 0.0 ? -1 : 0);
   r.a.start = m.stepStartTime;
@@ -201,8 +213,8 @@ MotionRuns motionRuns(const StepperMotion& m) {
   r.a.sign = signA;
   r.a.base = m.thetaStepStart;
   r.a.positionStart = m.moving ? m.stepPosition : m.stepPosition - signA * m.stepsRemaining;
-  r.endA = m.stepStartTime + static_cast<uint64_t>(m.stepsRemaining) * m.stepDuration;
-  r.b.start = r.endA;
+  r.endA = endA;
+  r.b.start = startB;
   r.b.n = nB;
   r.b.sign = signOf(m.stepsPending);
   r.b.base = m.thetaStepStart;
@@ -219,7 +231,12 @@ uint64_t durationOf(const StepperMotion& m) { return m.stepDuration == 0 ? 1 : m
 DescribedMotion::DescribedMotion(const StepperMotion& m) : m_(m), runs_(motionRuns(m)) {}
 
 uint64_t DescribedMotion::endTime() const {
-  return runs_.endA + static_cast<uint64_t>(runs_.b.n) * m_.stepDuration;
+  return runs_.b.start + static_cast<uint64_t>(runs_.b.n) * m_.stepDuration;
+}
+
+bool DescribedMotion::inPending(uint64_t t, Limit limit) const {
+  const RunGeometry& b = runs_.b;
+  return b.n > 0 && (t > b.start || (t == b.start && limit == Limit::kRight));
 }
 
 StepperKinematics DescribedMotion::at(uint64_t t, Limit limit) const {
@@ -235,9 +252,7 @@ StepperKinematics DescribedMotion::at(uint64_t t, Limit limit) const {
   }
   const double dtheta = std::abs(m.stepAngle);
   const uint64_t dt = durationOf(m);
-  const MotionRuns& r = runs_;
-  const bool inB = r.b.n > 0 && (t > r.endA || (t == r.endA && limit == Limit::kRight));
-  return runKinematics(inB ? r.b : r.a, dt, dtheta, t, limit);
+  return runKinematics(inPending(t, limit) ? runs_.b : runs_.a, dt, dtheta, t, limit);
 }
 
 MotionStep DescribedMotion::step(int64_t k) const {
@@ -255,40 +270,50 @@ MotionStep DescribedMotion::step(int64_t k) const {
 }
 
 MotionPhase DescribedMotion::phaseAt(uint64_t t, Limit limit) const {
-  const int64_t n = steps();
   MotionPhase p;
   p.theta = m_.thetaStepStart;
-  if (n == 0 || t < m_.stepStartTime || (t == m_.stepStartTime && limit == Limit::kLeft)) {
+  if (steps() == 0 || t < m_.stepStartTime || (t == m_.stepStartTime && limit == Limit::kLeft)) {
     return p;
   }
+  // Within one run the steps are back to back from its start: step j covers [j dt, (j + 1) dt]
+  // of e (from the left, e > 0 here: t is after the run's start).
+  const bool inB = inPending(t, limit);
+  const RunGeometry& g = inB ? runs_.b : runs_.a;
+  const int64_t first = inB ? runs_.a.n : 0;
   const uint64_t dt = m_.stepDuration;
-  const uint64_t e = t - m_.stepStartTime;
-  // Steps are back to back from stepStartTime: step k covers [k dt, (k + 1) dt] of e.
-  const uint64_t k = limit == Limit::kLeft ? (e - 1) / dt : e / dt;
-  if (k >= static_cast<uint64_t>(n)) {
-    p.theta = step(n - 1).thetaEnd;
+  const uint64_t e = t - g.start;
+  const uint64_t j = limit == Limit::kLeft ? (e - 1) / dt : e / dt;
+  if (j >= static_cast<uint64_t>(g.n)) {  // after the run: at rest at its end
+    if (g.n > 0) p.theta = step(first + g.n - 1).thetaEnd;
     return p;
   }
   p.moving = true;
-  p.step = step(static_cast<int64_t>(k));
+  p.step = step(first + static_cast<int64_t>(j));
   p.tau = t - p.step.t0;
   p.theta = p.step.thetaStart;
   return p;
 }
 
 StepRange DescribedMotion::meeting(uint64_t t0, uint64_t t1) const {
-  const int64_t n = steps();
   StepRange out;
-  if (n == 0) return out;
   const uint64_t dt = m_.stepDuration;
-  const uint64_t start = m_.stepStartTime;
-  const uint64_t end = endTime();  // representable (validated)
-  if (t1 < start || t0 > end) return out;
-  // Step k meets [t0, t1] iff k dt <= t1 - start and (k + 1) dt >= t0 - start.
-  const uint64_t e0 = t0 > start ? t0 - start : 0;
-  const uint64_t lo = e0 / dt + (e0 % dt != 0 ? 1 : 0);  // ceil((t0 - start) / dt)
-  out.first = lo == 0 ? 0 : static_cast<int64_t>(lo) - 1;
-  out.last = std::min<int64_t>(n - 1, static_cast<int64_t>((t1 - start) / dt));
+  const RunGeometry* runs[2] = {&runs_.a, &runs_.b};
+  int64_t first = 0;  // index of the run's first step
+  bool met = false;
+  for (const RunGeometry* g : runs) {
+    const int64_t n = g->n;
+    const int64_t base = first;
+    first += n;
+    if (n == 0) continue;
+    const uint64_t end = g->start + static_cast<uint64_t>(n) * dt;  // representable (validated)
+    if (t1 < g->start || t0 > end) continue;
+    // Step j of the run meets [t0, t1] iff j dt <= t1 - start and (j + 1) dt >= t0 - start.
+    const uint64_t e0 = t0 > g->start ? t0 - g->start : 0;
+    const uint64_t lo = e0 / dt + (e0 % dt != 0 ? 1 : 0);  // ceil((t0 - start) / dt)
+    if (!met) out.first = base + (lo == 0 ? 0 : static_cast<int64_t>(lo) - 1);
+    out.last = base + std::min<int64_t>(n - 1, static_cast<int64_t>((t1 - g->start) / dt));
+    met = true;
+  }
   return out;
 }
 
@@ -331,7 +356,8 @@ StopPoint stopIfCommandedAt(const StepperMotion& m, uint64_t t) {
   }
   const double dtheta = std::abs(m.stepAngle);
   const uint64_t dt = durationOf(m);
-  const RunGeometry& g = (r.b.n > 0 && t >= r.endA) ? r.b : r.a;
+  // Between the runs (t before the pending run's start) the motor is at rest at the end of A.
+  const RunGeometry& g = (r.b.n > 0 && t >= r.b.start) ? r.b : r.a;
   const RunLocation loc = locate(g, dt, t, Limit::kRight);
   StopPoint p;
   p.time = t;
@@ -348,7 +374,7 @@ StopPoint stopIfCommandedAt(const StepperMotion& m, uint64_t t) {
 // ---- StepperProfile -------------------------------------------------------------------------
 
 StepperProfile::StepperProfile(const StepperParams& params, double thetaInit, uint64_t startTime)
-    : params_(params), thetaInit_(thetaInit), startTime_(startTime), lastCommandTime_(startTime) {
+    : params_(params), thetaInit_(thetaInit), startTime_(startTime), lastKnownTime_(startTime) {
   if (!std::isfinite(thetaInit)) {
     throw std::invalid_argument("thetaInit must be finite [rad], got " + formatDouble(thetaInit));
   }
@@ -375,42 +401,122 @@ RunGeometry geometryOf(const StepperProfile::Run& r, double thetaInit) {
 }
 }  // namespace
 
-void StepperProfile::command(int steps, uint64_t t) {
-  if (t < lastCommandTime_) {
-    throw std::invalid_argument("stepper command at t = " + std::to_string(t) +
-                                " ns: arrival times must not decrease (last " +
-                                std::to_string(lastCommandTime_) + " ns, start time " +
-                                std::to_string(startTime_) + " ns)");
+namespace {
+
+// Where a command arriving at t goes, given the last run before it (null: none): its start and
+// step position, and the last run's new signed step count, or that run's removal.
+struct Placement {
+  uint64_t start{0};
+  int64_t positionStart{0};
+  int64_t lastSteps{0};
+  bool removeLast{false};
+};
+
+Placement place(const StepperProfile::Run* last, uint64_t t, uint64_t dt) {
+  Placement p;
+  p.start = t;
+  if (last == nullptr) return p;
+  if (last->start > t) {  // a pending command that has not started yet: replaced, same start
+    p.start = last->start;
+    p.positionStart = last->positionStart;
+    p.removeLast = true;
+    return p;
+  }
+  const int64_t n = absSteps(last->steps);
+  const int sign = signOf(last->steps);
+  const uint64_t e = t - last->start;
+  const uint64_t k = e / dt;
+  p.lastSteps = last->steps;
+  if (k < static_cast<uint64_t>(n)) {
+    if (e % dt == 0) {  // at a boundary: the step starting now is not taken
+      p.lastSteps = sign * static_cast<int64_t>(k);
+    } else {  // inside step k: it finishes, the new command starts at its end
+      p.lastSteps = sign * static_cast<int64_t>(k + 1);
+      p.start = last->start + (k + 1) * dt;
+    }
+  }
+  p.positionStart = last->positionStart + p.lastSteps;
+  p.removeLast = last->start == p.start && p.lastSteps == 0;  // replaced at its own start
+  return p;
+}
+
+std::string nanos(uint64_t t) { return std::to_string(t) + " ns"; }
+
+}  // namespace
+
+void StepperProfile::command(int steps, uint64_t t) { schedule(steps, t, t); }
+
+void StepperProfile::schedule(int steps, uint64_t now, uint64_t at) {
+  const std::string who = "stepper command of " + std::to_string(steps) + " steps known at t = " +
+                          nanos(now) + ", arriving at " + nanos(at);
+  if (now < lastKnownTime_) {
+    throw std::invalid_argument(who + ": commands must become known in time order, got one before " +
+                                nanos(lastKnownTime_) + " (the previous command's, or the start "
+                                "time " + nanos(startTime_) + ")");
+  }
+  if (discarded_ && now < discardedBefore_) {
+    throw std::invalid_argument(who + ": precedes the history kept (discarded before " +
+                                nanos(discardedBefore_) + ")");
+  }
+  if (at < now) {
+    throw std::invalid_argument(who + ": the arrival must not precede the time the command is "
+                                "known (nor, therefore, the previous command's arrival)");
+  }
+  // A command still waiting for its arrival is withdrawn: the run before it as it was.
+  const bool withdrawing = waitingAt(now);
+  const Run* last = nullptr;
+  if (withdrawing) {
+    if (waiting_.hadRun) last = &waiting_.runBefore;
+  } else if (!runs_.empty()) {
+    last = &runs_.back();
+  }
+  if (last != nullptr && last->start > now && last->steps != 0 && at > last->start) {
+    throw std::invalid_argument(
+        who + ": an earlier command is pending until it starts at " + nanos(last->start) +
+        " (the end of the step in progress); arriving after that start would leave three runs "
+        "to describe, more than a StepperMotion holds: tag it at or before " +
+        nanos(last->start) + ", or make it known once that command has started");
   }
   const uint64_t dt = params_.stepNanos();
-  uint64_t start = t;
-  int64_t positionStart = 0;
-  if (!runs_.empty() && runs_.back().start > t) {
-    // A pending command that has not started yet: replaced, same start.
-    start = runs_.back().start;
-    positionStart = runs_.back().positionStart;
-    runs_.pop_back();
-  } else if (!runs_.empty()) {
-    Run& last = runs_.back();
-    const int64_t n = absSteps(last.steps);
-    const int sign = signOf(last.steps);
-    const uint64_t e = t - last.start;
-    const uint64_t k = e / dt;
-    if (k < static_cast<uint64_t>(n)) {
-      if (e % dt == 0) {  // at a boundary: the step starting now is not taken
-        last.steps = sign * static_cast<int64_t>(k);
-      } else {  // inside step k: it finishes, the new command starts at its end
-        last.steps = sign * static_cast<int64_t>(k + 1);
-        start = last.start + (k + 1) * dt;
-      }
+  const Placement p = place(last, at, dt);
+  requireEndRepresentable(p.start, absSteps(static_cast<int64_t>(steps)), dt, who);
+
+  Waiting next;
+  next.active = at > now;
+  next.arrival = at;
+  next.hadRun = last != nullptr;
+  next.removedRun = p.removeLast;
+  if (next.hadRun) next.runBefore = *last;
+  if (withdrawing) withdraw();
+  if (next.hadRun) {  // runs_.back() is that run now
+    if (p.removeLast) {
+      runs_.pop_back();
+    } else {
+      runs_.back().steps = p.lastSteps;
     }
-    positionStart = last.positionStart + last.steps;
-    if (last.start == start && last.steps == 0) runs_.pop_back();  // replaced at its own start
   }
-  const int64_t n = absSteps(static_cast<int64_t>(steps));
-  requireEndRepresentable(start, n, dt, "stepper command at t = " + std::to_string(t) + " ns");
-  lastCommandTime_ = t;
-  runs_.push_back(Run{start, steps, static_cast<int64_t>(steps), positionStart});
+  runs_.push_back(Run{p.start, steps, static_cast<int64_t>(steps), p.positionStart});
+  lastKnownTime_ = now;
+  waiting_ = next;
+}
+
+void StepperProfile::withdraw() {
+  const Waiting w = waiting_;
+  waiting_ = Waiting{};
+  runs_.pop_back();  // the waiting command's run
+  if (!w.hadRun) return;
+  if (w.removedRun) {
+    runs_.push_back(w.runBefore);
+  } else {
+    runs_.back() = w.runBefore;
+  }
+}
+
+int64_t StepperProfile::nextRunWithSteps(int64_t i) const {
+  for (auto j = static_cast<std::size_t>(i + 1); j < runs_.size(); ++j) {
+    if (runs_[j].steps != 0) return static_cast<int64_t>(j);
+  }
+  return -1;
 }
 
 namespace {
@@ -486,10 +592,10 @@ int64_t StepperProfile::stepsRemaining(uint64_t t) const {
 }
 
 StepperMotion StepperProfile::describe(uint64_t t) const {
-  if (t < lastCommandTime_) {
-    throw std::invalid_argument("stepper profile: describe(t = " + std::to_string(t) +
-                                " ns) precedes the latest command (" +
-                                std::to_string(lastCommandTime_) + " ns)");
+  if (t < lastKnownTime_) {
+    throw std::invalid_argument("stepper profile: describe(t = " + nanos(t) +
+                                ") precedes the time the latest command became known (" +
+                                nanos(lastKnownTime_) + ")");
   }
   const StepperState s = evaluate(t, Limit::kRight);
   const StepDescription d = step(t);
@@ -499,17 +605,18 @@ StepperMotion StepperProfile::describe(uint64_t t) const {
   m.stepDuration = params_.stepNanos();
   m.stepStartTime = d.t0;
   m.thetaStepStart = d.theta0;
-  if (d.direction == 0) return m;  // no step yet
-  m.stepAngle = d.direction * params_.stepAngle();
-  if (!d.inProgress) {
-    m.stepsRemaining = 1;
-    return m;
+  if (d.direction != 0) {
+    m.stepAngle = d.direction * params_.stepAngle();
+    m.stepsRemaining = d.inProgress ? stepsRemaining(t) : 1;
   }
-  m.stepsRemaining = stepsRemaining(t);
-  const int64_t i = runAt(t, Limit::kRight);
-  if (i + 1 < static_cast<int64_t>(runs_.size())) {
-    m.stepsPending = runs_[static_cast<size_t>(i + 1)].steps;
-  }
+  // The next command with steps: pending after the step in progress, or waiting for its time.
+  const int64_t next = nextRunWithSteps(runAt(t, Limit::kRight));
+  if (next < 0) return m;
+  const Run& b = runs_[static_cast<std::size_t>(next)];
+  m.stepsPending = b.steps;
+  if (d.direction == 0) m.stepAngle = signOf(b.steps) * params_.stepAngle();  // no step taken
+  const uint64_t endA = m.stepStartTime + static_cast<uint64_t>(m.stepsRemaining) * m.stepDuration;
+  if (b.start != endA) m.stepsPendingStart = b.start;
   return m;
 }
 

@@ -7,7 +7,7 @@
 // sampling. The angle at a step boundary is thetaInit + p * dtheta with p the cumulative signed
 // step position (one product, one sum: no accumulated rounding over any number of steps).
 //
-// Command semantics (StepperProfile::command, also those of the StepperMotor module):
+// Command semantics (StepperProfile::command and schedule, also those of the StepperMotor module):
 // - a command arriving while no step is in progress starts at its arrival time;
 // - a command arriving strictly inside a step lets that step finish and starts exactly at the
 //   step's end (the earlier command's later steps are dropped); it is "pending" until then, and
@@ -16,6 +16,11 @@
 //   at that instant is not taken;
 // - zero steps: the motor stays at rest (or stops at the end of the step in progress);
 //   negative counts move backwards.
+// - a command may be known before it arrives (schedule: known at `now`, arriving at `at`, a
+//   time-tagged command when at > now); until `at` it *waits*, and at most one command waits: a
+//   newer command known before `at` withdraws it (what it did to the run before it is undone
+//   exactly) and then takes effect itself. A waiting command is described from `now` on
+//   (describe) as the pending run, after a rest when it starts after the steps in progress.
 //
 // Values at jump instants: theta and thetaDot are continuous. thetaDDot jumps at a step's start,
 // switch and end; Limit::kRight (the default) gives the value just after the instant: at a start
@@ -88,12 +93,14 @@ struct StepDescription {
 };
 
 //! The motion from stepStartTime on, as carried by StepperMotorProfileMsgPayload: stepsRemaining
-//! back-to-back steps of stepAngle starting at stepStartTime, then |stepsPending| steps of
-//! sign(stepsPending) |stepAngle| (a command waiting for the step in progress to end), then rest.
-//! When no step is in progress, stepStartTime is the start of the last step taken and
+//! back-to-back steps of stepAngle starting at stepStartTime (run A, ending at endA), then
+//! |stepsPending| back-to-back steps of sign(stepsPending) |stepAngle| (run B: a command waiting
+//! for the step in progress to end, or for its tagged time) starting at
+//! max(endA, stepsPendingStart), then rest; between the two runs the motor rests at the end of
+//! A. When no step is in progress, stepStartTime is the start of the last step taken and
 //! stepsRemaining is 1 (that step); before any step it is the profile's start time with
-//! stepsRemaining 0 and stepAngle 0. Enough to evaluate the motor at any later time while no new
-//! command arrives.
+//! stepsRemaining 0 and stepAngle 0 (the pending run's direction when one waits). Enough to
+//! evaluate the motor at any later time while no new command becomes known.
 struct StepperMotion {
   int64_t stepPosition{0};    //!< [steps] cumulative signed steps completed at the description time
   bool moving{false};         //!< a step is in progress at the description time
@@ -103,6 +110,9 @@ struct StepperMotion {
   double stepAngle{0.0};       //!< [rad] signed angle of each of those steps
   int64_t stepsRemaining{0};  //!< [steps] steps from stepStartTime on, the one in progress included
   int64_t stepsPending{0};    //!< [steps] signed steps of the command that starts after them
+  //! [ns] earliest start of the pending steps: they start at max(endA, stepsPendingStart), so 0
+  //! (or any time up to endA) means right after run A; later, a rest until then
+  uint64_t stepsPendingStart{0};
 };
 
 namespace detail {
@@ -120,7 +130,8 @@ struct RunGeometry {
     return base + static_cast<double>(offset + sign * j) * dtheta;
   }
 };
-// A description as its two runs: the command in progress, then the pending one.
+// A description as its two runs: the command in progress, then the pending one (b.start is
+// endA without pending steps, else max(endA, stepsPendingStart)).
 struct MotionRuns {
   RunGeometry a{};
   RunGeometry b{};
@@ -148,11 +159,15 @@ class DescribedMotion {
   StepperKinematics at(uint64_t t, Limit limit) const;     //!< evaluateMotion (checks t)
 
  private:
+  // t (on the side of limit) is in or after the pending run, not before it.
+  bool inPending(uint64_t t, Limit limit) const;
+
   StepperMotion m_{};
   detail::MotionRuns runs_{};
 };
 
-//! End of the described motion: stepStartTime + (stepsRemaining + |stepsPending|) stepDuration.
+//! End of the described motion: the end of run B (see StepperMotion) when it has steps, else
+//! endA = stepStartTime + stepsRemaining stepDuration.
 uint64_t motionEndTime(const StepperMotion& m);
 
 //! Number of steps described: stepsRemaining + |stepsPending| (throws for an inconsistent
@@ -162,7 +177,7 @@ int64_t describedSteps(const StepperMotion& m);
 //! Step k of a description (0: the step at stepStartTime), in exact integer time.
 struct MotionStep {
   int64_t index{0};        //!< [-] k
-  uint64_t t0{0};          //!< [ns] start, stepStartTime + k stepDuration
+  uint64_t t0{0};          //!< [ns] start: its run's start + (k - the run's first index) stepDuration
   uint64_t duration{0};    //!< [ns] stepDuration
   double thetaStart{0.0};  //!< [rad] angle at t0 (the same double evaluateMotion gives there)
   double thetaEnd{0.0};    //!< [rad] angle at t0 + duration
@@ -174,7 +189,8 @@ MotionStep describedStep(const StepperMotion& m, int64_t k);
 //! Where the described motor is at t, decided in integer ns: inside a step (at a boundary,
 //! Limit::kLeft takes the step ending there and Limit::kRight the one starting there) or at
 //! rest. Before stepStartTime, and at it from the left, the motor rests at thetaStepStart (what
-//! came before is not described); after the last step it rests at that step's end angle.
+//! came before is not described); between the two runs it rests at the end of run A; after the
+//! last step it rests at that step's end angle.
 struct MotionPhase {
   bool moving{false};  //!< inside a step on the chosen side
   MotionStep step{};   //!< that step (moving only)
@@ -199,7 +215,8 @@ StepRange stepsMeeting(const StepperMotion& m, uint64_t t0, uint64_t t1);
 StepperKinematics evaluateMotion(const StepperMotion& m, uint64_t t, Limit limit = Limit::kRight);
 
 //! Where the described motor comes to rest if a zero-step command arrives at t (>= stepStartTime):
-//! the end of the step in progress at t, or t itself if none is.
+//! the end of the step in progress at t, or t itself if none is (between the two runs: at the
+//! end of run A, the waiting run withdrawn).
 struct StopPoint {
   uint64_t time{0};         //!< [ns] when the motor is at rest
   double theta{0.0};        //!< [rad] its angle there
@@ -213,9 +230,17 @@ class StepperProfile {
   //! Motor at rest at thetaInit [rad] (finite) from startTime [ns] on.
   StepperProfile(const StepperParams& params, double thetaInit, uint64_t startTime = 0);
 
-  //! A command of `steps` signed steps arriving at t. Arrival times must not decrease and must
-  //! not precede the start time; the motion must end before 2^64 ns. Throws std::invalid_argument.
+  //! A command of `steps` signed steps arriving at t: schedule(steps, t, t).
   void command(int steps, uint64_t t);
+
+  //! A command of `steps` signed steps known at `now` that arrives at `at` >= now (see the file
+  //! comment): a command still waiting for its arrival (later than now) is withdrawn first.
+  //! Throws std::invalid_argument when now precedes the previous command's known time, the
+  //! start time or the history kept (discardBefore), when at precedes now, when the motion would
+  //! end after 2^64 ns, and when the command would start after a pending command that has not
+  //! started yet (at later than that command's start: three runs, which no StepperMotion holds;
+  //! tag it at or before that start, or make it known once that command has started).
+  void schedule(int steps, uint64_t now, uint64_t at);
 
   //! State at t (t before the start time: at rest at thetaInit).
   StepperState evaluate(uint64_t t, Limit limit = Limit::kRight) const;
@@ -229,7 +254,8 @@ class StepperProfile {
   int64_t stepsRemaining(uint64_t t) const;
 
   //! The motion from t on (see StepperMotion), right limit at t, as known at t: t must not
-  //! precede the latest command's arrival (throws std::invalid_argument).
+  //! precede the time the latest command became known (throws std::invalid_argument); a command
+  //! waiting for its arrival is the pending run.
   StepperMotion describe(uint64_t t) const;
 
   //! End of the last step commanded so far (a command without steps ends where it starts; the
@@ -237,7 +263,7 @@ class StepperProfile {
   uint64_t motionEndTime() const;
 
   //! Forget history not needed for evaluations at times > t (and kRight at t); evaluating
-  //! earlier afterwards throws std::invalid_argument.
+  //! earlier afterwards throws std::invalid_argument. A waiting command's undo record is kept.
   void discardBefore(uint64_t t);
 
   const StepperParams& params() const { return params_; }
@@ -254,17 +280,37 @@ class StepperProfile {
   };
   const std::vector<Run>& runs() const { return runs_; }
 
+  //! Whether the latest command is still waiting at t (it arrives later than t).
+  bool waitingAt(uint64_t t) const { return waiting_.active && waiting_.arrival > t; }
+
  private:
+  // The latest command while it may still be withdrawn, and what applying it did to the run
+  // before it (the last run then), so that a withdrawal restores that run exactly.
+  struct Waiting {
+    bool active{false};
+    uint64_t arrival{0};       // [ns] its arrival time
+    bool hadRun{false};        // a run preceded it
+    bool removedRun{false};    // that run was removed (replaced), not truncated in place
+    Run runBefore{};           // that run before the command
+  };
+
   // Index of the latest run started at or before t (kRight) / before t (kLeft); -1 if none.
   int64_t runAt(uint64_t t, Limit limit) const;
+  // Applies a command arriving at t to the runs (today's command semantics).
+  void apply(int steps, uint64_t t);
+  // Undoes the waiting command.
+  void withdraw();
+  // Index of the first run after i with steps, or -1.
+  int64_t nextRunWithSteps(int64_t i) const;
 
   StepperParams params_;
   double thetaInit_{0.0};
   uint64_t startTime_{0};
-  uint64_t lastCommandTime_{0};
+  uint64_t lastKnownTime_{0};
   uint64_t discardedBefore_{0};
   bool discarded_{false};
   std::vector<Run> runs_{};
+  Waiting waiting_{};
 };
 
 }  // namespace gimbalkit

@@ -15,6 +15,7 @@ typedef struct {
     double stepAngle;        //!< [rad] signed angle of each step of the command in progress
     int stepsRemaining;      //!< [steps] steps from stepStartTime on, the one in progress included
     int stepsPending;        //!< [steps] signed steps of a command starting when those end
+    uint64_t stepsPendingStart;  //!< [ns] earliest start of the pending steps (0: right after)
 } StepperMotorProfileMsgPayload;
 
 #endif

@@ -80,6 +80,7 @@ inline gimbalkit::StepperMotorProfileMsgPayload toGk(const ::StepperMotorProfile
   g.stepAngle = b.stepAngle;
   g.stepsRemaining = b.stepsRemaining;
   g.stepsPending = b.stepsPending;
+  g.stepsPendingStart = b.stepsPendingStart;
   return g;
 }
 
@@ -164,6 +165,7 @@ inline ::StepperMotorProfileMsgPayload toBsk(const gimbalkit::StepperMotorProfil
   b.stepAngle = g.stepAngle;
   b.stepsRemaining = g.stepsRemaining;
   b.stepsPending = g.stepsPending;
+  b.stepsPendingStart = g.stepsPendingStart;
   return b;
 }
 

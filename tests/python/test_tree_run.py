@@ -16,6 +16,7 @@ EXAMPLE = ROOT / "scenarios" / "twoArraysAndGimbaledBoom.toml"
 kTolMomentum = 1e-11  # relative to the momentum the bodies exchange with the hub
 kTolEnergy = 1e-10    # energy balance residual relative to the work done
 kTolSame = 1e-12      # tree of one vs shorthand, relative to each column's peak
+kTolShifted = 1e-9    # a run shifted in time (integrated on other instants), relative to its turn
 
 PLATFORM = """
 [[body]]
@@ -173,13 +174,43 @@ def test_a_free_tree_conserves_momentum(tmp_path):
     assert r.max_drift["P_N"] <= kTolMomentum * p_exchanged
 
 
-def test_a_single_axis_start_off_the_profiler_ticks_is_a_config_error(tmp_path):
-    p = write(tmp_path, PLATFORM + ARRAY.format(name="wing", parent="hub", steps=2, start=0.05))
-    lines = p.read_text().splitlines()
-    line = max(n for n, l in enumerate(lines, start=1) if l.startswith("start_time_s"))
-    with pytest.raises(ConfigError, match=rf"tree.toml:{line}: .*multiple of"):
-        run_scenario(p, tmp_path / "o", plots=False)
-    assert not (tmp_path / "o").exists()
+AT_REST = """
+[hub]
+mass_kg = 800.0
+inertia_kg_m2 = [[900.0, 10.0, -5.0], [10.0, 800.0, 3.0], [-5.0, 3.0, 600.0]]
+r_BcB_B_m = [0.05, -0.02, 0.1]
+sigma_BN = [0.1, -0.2, 0.3]
+"""
+
+
+@pytest.mark.parametrize("start_ns", [212345700, 200000001, 299999999])
+def test_a_single_axis_start_off_the_profiler_ticks_is_exact(tmp_path, start_ns):
+    """Any whole ns (issue 23): the motor takes its time-tagged command at start_time_s exactly.
+    A hub at rest: the run is the on-tick one (0.2 s) shifted in time, so once both are still
+    again they agree to the integration's error, and momentum holds to round-off."""
+    def run(start_s: str, name: str):
+        text = AT_REST + ARRAY.format(name="wing", parent="hub", steps=2, start=start_s)
+        return run_scenario(write(tmp_path, text, name), None, plots=False, quiet=True)
+
+    start_s = repr(start_ns * 1e-9)
+    assert round(float(start_s) * 1e9) == start_ns  # the config reads back the same ns
+    off, on = run(start_s, "off.toml"), run("0.2", "on.toml")
+    d, e = off.data, on.data
+    t = d["time_s"]
+    assert np.all(d["wing_theta_deg"][t * 1e9 <= start_ns] == 0.0)
+    assert np.all(d["wing_theta_deg"][(t * 1e9 > start_ns) & (t < 0.6)] > 0.0)
+    w = np.column_stack([d[f"omega_BN_B_{i}"] for i in (1, 2, 3)])
+    inertia = np.array([[900.0, 10.0, -5.0], [10.0, 800.0, 3.0], [-5.0, 3.0, 600.0]])
+    exchanged = float(np.max(np.linalg.norm(w @ inertia.T, axis=1)))
+    assert exchanged > 1e-6
+    assert off.max_drift["H_N"] <= kTolMomentum * exchanged
+    # Both still from 0.8 s on: the same attitude (here to ~1e-11 of the turn, round-off).
+    assert d["wing_theta_deg"][-1] == e["wing_theta_deg"][-1] == pytest.approx(2 * 1.8 / 20.0)
+    turn = max(float(np.max(np.abs(e[f"sigma_BN_{i}"] - e[f"sigma_BN_{i}"][0]))) for i in (1, 2, 3))
+    assert turn > 1e-6
+    for i in (1, 2, 3):
+        assert abs(d[f"sigma_BN_{i}"][-1] - e[f"sigma_BN_{i}"][-1]) <= kTolShifted * turn
+        assert abs(d[f"omega_BN_B_{i}"][-1]) <= kTolMomentum * exchanged / 600.0
 
 
 def test_two_gimbals_each_with_its_own_chain_and_columns(tmp_path):

@@ -44,10 +44,12 @@ def test_every_body_has_its_columns_and_the_energy_balances(tmp_path):
     assert d["boom_gimbal_motor1_theta_deg"][-1] == pytest.approx(22.0, abs=1e-9)
     assert d["boom_gimbal_motor2_theta_deg"][-1] == pytest.approx(28.0, abs=1e-9)
     assert d["array_plus_y_theta_deg"][-1] == pytest.approx(300 * 1.8 / 50.0, abs=1e-9)
-    # The arrays start on their (off-step) ticks.
+    # The arrays start between the profiler's ticks, exactly then: still on the row before,
+    # moving on the row after.
     t = d["time_s"]
-    assert np.all(d["array_plus_y_theta_deg"][t <= 1.3] == 0.0)
-    assert np.all(d["array_minus_y_theta_deg"][t <= 2.7] == 0.0)
+    for name, start in (("array_plus_y", 1.3456789), ("array_minus_y", 2.7123457)):
+        assert np.all(d[f"{name}_theta_deg"][t < start] == 0.0)
+        assert np.all(d[f"{name}_theta_deg"][(t > start) & (t < start + 1.0)] != 0.0)
     for g in ("hub_gimbal", "boom_gimbal"):
         for k in (1, 2):
             assert np.max(np.abs(d[f"{g}_motor{k}_torque_Nm"])) > 1e-3

@@ -1492,6 +1492,14 @@ class StepperMotorProfileMsgPayload:
     def stepsPending(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
+    def stepsPendingStart(self) -> int:
+        """
+        [ns] earliest start of the pending steps (0: right after those)
+        """
+    @stepsPendingStart.setter
+    def stepsPendingStart(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
     def stepsRemaining(self) -> int:
         """
         [steps] steps from stepStartTime on
@@ -1582,7 +1590,7 @@ class StepperMotorProfileMsgRecorder(SysModel):
     """
     Recorder of a StepperMotorProfileMsg (a SysModel: add it to a task).
     """
-    _fields: typing.ClassVar[tuple] = ('stepPosition', 'moving', 'stepStartTime', 'stepDuration', 'thetaStepStart', 'stepAngle', 'stepsRemaining', 'stepsPending')
+    _fields: typing.ClassVar[tuple] = ('stepPosition', 'moving', 'stepStartTime', 'stepDuration', 'thetaStepStart', 'stepAngle', 'stepsRemaining', 'stepsPending', 'stepsPendingStart')
     def __init__(self, msg: StepperMotorProfileMsg, timeDiff: typing.SupportsInt | typing.SupportsIndex = 0, onChange: bool = False) -> None:
         """
         Same as msg.recorder(timeDiff, onChange).
@@ -1644,6 +1652,11 @@ class StepperMotorProfileMsgRecorder(SysModel):
     def stepsPending(self) -> numpy.typing.NDArray[numpy.int32]:
         """
         [steps] signed steps of a command starting when those end (one row per sample)
+        """
+    @property
+    def stepsPendingStart(self) -> numpy.typing.NDArray[numpy.uint64]:
+        """
+        [ns] earliest start of the pending steps (0: right after those) (one row per sample)
         """
     @property
     def stepsRemaining(self) -> numpy.typing.NDArray[numpy.int32]:
@@ -3533,7 +3546,7 @@ class StepperMotion:
     def __init__(self) -> None:
         ...
     @typing.overload
-    def __init__(self, *, stepPosition: typing.SupportsInt | typing.SupportsIndex = 0, moving: bool = False, stepStartTime: typing.SupportsInt | typing.SupportsIndex = 0, stepDuration: typing.SupportsInt | typing.SupportsIndex = 0, thetaStepStart: typing.SupportsFloat | typing.SupportsIndex = 0.0, stepAngle: typing.SupportsFloat | typing.SupportsIndex = 0.0, stepsRemaining: typing.SupportsInt | typing.SupportsIndex = 0, stepsPending: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+    def __init__(self, *, stepPosition: typing.SupportsInt | typing.SupportsIndex = 0, moving: bool = False, stepStartTime: typing.SupportsInt | typing.SupportsIndex = 0, stepDuration: typing.SupportsInt | typing.SupportsIndex = 0, thetaStepStart: typing.SupportsFloat | typing.SupportsIndex = 0.0, stepAngle: typing.SupportsFloat | typing.SupportsIndex = 0.0, stepsRemaining: typing.SupportsInt | typing.SupportsIndex = 0, stepsPending: typing.SupportsInt | typing.SupportsIndex = 0, stepsPendingStart: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
         ...
     @property
     def stepAngle(self) -> float:
@@ -3574,6 +3587,14 @@ class StepperMotion:
         """
     @stepsPending.setter
     def stepsPending(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def stepsPendingStart(self) -> int:
+        """
+        [ns] earliest start of the pending steps (0: right after the others)
+        """
+    @stepsPendingStart.setter
+    def stepsPendingStart(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def stepsRemaining(self) -> int:
@@ -3719,10 +3740,18 @@ class StepperProfile:
         """
     def motionEndTime(self) -> int:
         ...
+    def schedule(self, steps: typing.SupportsInt | typing.SupportsIndex, now: typing.SupportsInt | typing.SupportsIndex, at: typing.SupportsInt | typing.SupportsIndex) -> None:
+        """
+        A command of `steps` signed steps known at `now` [ns] that arrives at `at` >= now (time-tagged when later); a command still waiting then is withdrawn.
+        """
     def step(self, t: typing.SupportsInt | typing.SupportsIndex) -> StepDescription:
         ...
     def stepsRemaining(self, t: typing.SupportsInt | typing.SupportsIndex) -> int:
         ...
+    def waitingAt(self, t: typing.SupportsInt | typing.SupportsIndex) -> bool:
+        """
+        Whether the latest command is still waiting at t [ns] (it arrives later).
+        """
     @property
     def params(self) -> StepperParams:
         ...

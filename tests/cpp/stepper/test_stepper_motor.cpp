@@ -276,5 +276,102 @@ TEST(StepperMotor, StepTimeNotAMultipleOfTheTaskPeriod) {
   EXPECT_NEAR(rig.motor.stepperMotorOutMsg.read().theta, 10.0 * kDeg - 5 * dtheta, kTolClosedForm);
 }
 
+// ---- time-tagged commands ---------------------------------------------------------------------
+
+TEST(StepperMotor, ACommandWrittenForALaterTimeStartsThenExactly) {
+  // 0.3 s steps on a 0.1 s task; a command tagged 12345678 ns between ticks: it waits as the
+  // pending run (described from the first update on) and starts at its tag, not at a tick.
+  const double dtheta = 0.5 * kDeg, theta0 = 2.0 * kDeg;
+  constexpr uint64_t kPeriod = 100 * kMs;
+  const uint64_t tag = 12345678, dt = 300 * kMs;
+  Rig rig(theta0, dtheta, 0.3);
+  RefSchedule ref(theta0, dtheta, dt);
+  rig.send(4, tag);  // written before the run, for its start
+  ref.command(4, tag);
+  rig.motor.Reset(0);
+  for (uint64_t t = 0; t <= 2 * kSec; t += kPeriod) {
+    rig.motor.UpdateState(t);
+    expectOutput(rig.motor, ref.at(t), t);
+  }
+  EXPECT_EQ(rig.motor.profile().runs().back().start, tag);
+  // The description written at t = 0 holds the whole motion: the first step's switch at
+  // tag + dt / 2 is half a step on (the closed form, Eq. 4a).
+  Rig again(theta0, dtheta, 0.3);
+  again.send(4, tag);
+  again.motor.Reset(0);
+  again.motor.UpdateState(0);
+  const StepperMotorProfileMsgPayload p = again.motor.stepperMotorProfileOutMsg.read();
+  EXPECT_EQ(p.stepsRemaining, 0);
+  EXPECT_EQ(p.stepsPending, 4);
+  EXPECT_EQ(p.stepsPendingStart, tag);
+  const StepperMotion m = motionFromPayload(p);
+  EXPECT_NEAR(evaluateMotion(m, tag + dt / 2).theta, theta0 + dtheta / 2.0, kTolClosedForm);
+  EXPECT_EQ(evaluateMotion(m, tag, Limit::kLeft).thetaDDot, 0.0);
+  EXPECT_EQ(motionEndTime(m), tag + 4 * dt);
+  EXPECT_EQ(toProfilePayload(m).stepsPendingStart, tag);  // round trip
+  EXPECT_EQ(again.motor.stepperMotorOutMsg.read().stepsCommanded, 0);  // not started yet
+}
+
+TEST(StepperMotor, ANewerCommandWithdrawsTheWaitingOne) {
+  const double dtheta = 0.5 * kDeg;
+  constexpr uint64_t kPeriod = 100 * kMs;
+  Rig rig(0.0, dtheta, 1.0);
+  RefSchedule ref(0.0, dtheta, kSec);
+  rig.motor.Reset(0);
+  rig.send(3, 0);
+  ref.command(3, 0);
+  for (uint64_t t = 0; t <= 8 * kSec; t += kPeriod) {
+    if (t == 500 * kMs) rig.send(5, 4 * kSec + 1234);  // waits past the run in progress
+    if (t == 1500 * kMs) {  // withdraws it: a tagged -2 instead
+      rig.send(-2, 2 * kSec + 50 * kMs);
+      ref.command(-2, 2 * kSec + 50 * kMs);
+    }
+    rig.motor.UpdateState(t);
+    expectOutput(rig.motor, ref.at(t), t);
+    if (HasFailure()) return;
+  }
+  // 3 steps, stopped after 2 when -2 arrived mid step 2, then back 2: at the start.
+  EXPECT_NEAR(rig.motor.stepperMotorOutMsg.read().theta, (3 - 2) * dtheta, kTolClosedForm);
+  EXPECT_EQ(rig.motor.profile().motionEndTime(), 5 * kSec);
+}
+
+TEST(StepperMotor, ACommandTaggedNowOrEarlierArrivesAtTheUpdate) {
+  // timeWritten at or before the update time: the untagged behaviour (arrival = update time).
+  for (uint64_t written : {700 * kMs, 650 * kMs}) {
+    Rig rig(0.0, 0.5 * kDeg, 0.3);
+    RefSchedule ref(0.0, 0.5 * kDeg, 300 * kMs);
+    rig.motor.Reset(0);
+    rig.send(3, 0);
+    ref.command(3, 0);
+    rig.motor.UpdateState(0);
+    rig.send(-1, written);
+    ref.command(-1, 700 * kMs);
+    for (uint64_t t = 700 * kMs; t <= 3 * kSec; t += 50 * kMs) {
+      rig.motor.UpdateState(t);
+      expectOutput(rig.motor, ref.at(t), t);
+    }
+    EXPECT_EQ(rig.motor.profile().runs().back().start, 900 * kMs) << written;
+  }
+}
+
+TEST(StepperMotor, AScheduleNoDescriptionHoldsNamesTheModuleAndPort) {
+  Rig rig(0.0, 0.5 * kDeg, 1.0);
+  rig.motor.ModelTag = "arrayMotor";
+  rig.motor.Reset(0);
+  rig.send(3, 0);
+  rig.motor.UpdateState(0);
+  rig.send(2, 500 * kMs);  // pending from 1 s
+  rig.motor.UpdateState(500 * kMs);
+  rig.send(1, 1500 * kMs);  // tagged after that pending start: three runs
+  try {
+    rig.motor.UpdateState(600 * kMs);
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("arrayMotor: motorStepCommandInMsg: "), std::string::npos) << what;
+    EXPECT_NE(what.find("1500000000 ns"), std::string::npos) << what;
+  }
+}
+
 }  // namespace
 }  // namespace gimbalkit

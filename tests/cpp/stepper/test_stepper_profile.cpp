@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "profiles/stepper_profile.h"
@@ -382,6 +384,193 @@ TEST(StepperMotion, StopPoints) {
   EXPECT_EQ(rest.theta, 1.5);
   EXPECT_EQ(rest.stepPosition, 6);
   EXPECT_EQ(motionEndTime(m), 1500u);
+}
+
+// ---- time-tagged commands (schedule) ---------------------------------------------------------
+
+// Every description from `from` on evaluates like the profile (both limits, every sample).
+void expectDescriptionsMatch(const StepperProfile& prof, uint64_t from, uint64_t until,
+                             uint64_t stride) {
+  for (uint64_t tw = from; tw < until; tw += 3 * stride + 11) {
+    const StepperMotion m = prof.describe(tw);
+    EXPECT_EQ(motionEndTime(m), prof.motionEndTime()) << tw;
+    for (uint64_t t = tw; t < until; t += stride) {
+      for (Limit lim : {Limit::kRight, Limit::kLeft}) {
+        if (t == tw && lim == Limit::kLeft) continue;  // before the description
+        const StepperKinematics k = evaluateMotion(m, t, lim);
+        const StepperState s = prof.evaluate(t, lim);
+        ASSERT_NEAR(k.theta, s.theta, 1e-15) << tw << " " << t;
+        ASSERT_EQ(k.thetaDot, s.thetaDot) << tw << " " << t;
+        ASSERT_EQ(k.thetaDDot, s.thetaDDot) << tw << " " << t;
+        ASSERT_EQ(k.stepPosition, s.stepPosition) << tw << " " << t;
+        ASSERT_EQ(k.moving, s.moving) << tw << " " << t;
+      }
+    }
+  }
+}
+
+// Two profiles agree at every sample of [from, until) (values, counts, descriptions).
+void expectSameProfiles(const StepperProfile& a, const StepperProfile& b, uint64_t from,
+                        uint64_t until, uint64_t stride) {
+  EXPECT_EQ(a.motionEndTime(), b.motionEndTime());
+  for (uint64_t t = from; t < until; t += stride) {
+    for (Limit lim : {Limit::kRight, Limit::kLeft}) {
+      const StepperState x = a.evaluate(t, lim), y = b.evaluate(t, lim);
+      ASSERT_EQ(x.theta, y.theta) << t;
+      ASSERT_EQ(x.thetaDot, y.thetaDot) << t;
+      ASSERT_EQ(x.thetaDDot, y.thetaDDot) << t;
+      ASSERT_EQ(x.stepsCommanded, y.stepsCommanded) << t;
+      ASSERT_EQ(x.stepCount, y.stepCount) << t;
+    }
+  }
+}
+
+TEST(StepperProfile, TimeTaggedCommandStartsExactlyAtItsTag) {
+  const double dtheta = 0.5 * kDeg, theta0 = 10.0 * kDeg;
+  const StepperParams p = StepperParams::fromStepTime(dtheta, 0.3);
+  const uint64_t dt = p.stepNanos();
+  const uint64_t now = 100000000, at = 123456789;  // known on a tick, arriving between ticks
+  StepperProfile prof(p, theta0, 0);
+  prof.schedule(3, now, at);
+  EXPECT_TRUE(prof.waitingAt(now));
+  EXPECT_FALSE(prof.waitingAt(at));
+  RefSchedule ref(theta0, dtheta, dt);
+  ref.command(3, at);
+  for (uint64_t t = 0; t < at + 4 * dt; t += dt / 13 + 1) expectMatches(prof.evaluate(t), ref.at(t), t);
+  for (uint64_t t : {at - 1, at, at + 1, at + dt / 2, at + dt, at + 3 * dt}) {
+    expectMatches(prof.evaluate(t), ref.at(t), t);
+  }
+  EXPECT_EQ(prof.evaluate(at, Limit::kLeft).thetaDDot, 0.0);  // at rest up to the tag
+  EXPECT_GT(prof.evaluate(at).thetaDDot, 0.0);
+  // The first step's switch: half a step, as the closed form says (Eq. 4a at ts).
+  EXPECT_NEAR(prof.evaluate(at + dt / 2).theta, theta0 + dtheta / 2.0, kTolClosedForm);
+  EXPECT_EQ(prof.motionEndTime(), at + 3 * dt);
+  // Described from the time it became known: no step yet, the command pending from its tag.
+  EXPECT_THROW(prof.describe(now - 1), std::invalid_argument);
+  const StepperMotion m = prof.describe(now);
+  EXPECT_FALSE(m.moving);
+  EXPECT_EQ(m.stepsRemaining, 0);
+  EXPECT_EQ(m.stepsPending, 3);
+  EXPECT_EQ(m.stepsPendingStart, at);
+  EXPECT_EQ(m.stepAngle, dtheta);
+  EXPECT_EQ(describedSteps(m), 3);
+  EXPECT_EQ(describedStep(m, 0).t0, at);
+  EXPECT_EQ(stepsMeeting(m, now, at - 1).count(), 0);
+  EXPECT_EQ(stepsMeeting(m, now, at).first, 0);
+  expectDescriptionsMatch(prof, now, at + 4 * dt, dt / 7 + 3);
+}
+
+TEST(StepperProfile, TimeTaggedCommandAfterTheStepsInProgressRestsBetweenTheRuns) {
+  const double dtheta = 0.5 * kDeg;
+  const StepperParams p = StepperParams::fromStepTime(dtheta, 0.3);
+  const uint64_t dt = p.stepNanos();
+  StepperProfile prof(p, 0.0, 0);
+  prof.command(2, 0);
+  const uint64_t now = dt / 2, at = 2 * dt + 12345;  // known mid-step, arriving after a rest
+  prof.schedule(-3, now, at);
+  RefSchedule ref(0.0, dtheta, dt);
+  ref.command(2, 0);
+  ref.command(-3, at);
+  for (uint64_t t = now; t < at + 4 * dt; t += dt / 11 + 1) expectMatches(prof.evaluate(t), ref.at(t), t);
+  const StepperMotion m = prof.describe(now);
+  EXPECT_EQ(m.stepsRemaining, 2);
+  EXPECT_EQ(m.stepsPending, -3);
+  EXPECT_EQ(m.stepsPendingStart, at);
+  EXPECT_EQ(describedStep(m, 1).tf(), 2 * dt);
+  EXPECT_EQ(describedStep(m, 2).t0, at);
+  EXPECT_EQ(motionPhaseAt(m, 2 * dt + 1, Limit::kRight).moving, false);  // the rest
+  EXPECT_EQ(motionPhaseAt(m, at, Limit::kLeft).theta, 2 * dtheta);
+  EXPECT_EQ(stepsMeeting(m, 2 * dt + 1, at - 1).count(), 0);
+  const StopPoint rest = stopIfCommandedAt(m, 2 * dt + 7);
+  EXPECT_EQ(rest.time, 2 * dt + 7);
+  EXPECT_EQ(rest.theta, 2 * dtheta);
+  expectDescriptionsMatch(prof, now, at + 4 * dt, dt / 7 + 3);
+  // A tag inside a step of the run in progress: that step finishes, the command starts at its end.
+  StepperProfile inside(p, 0.0, 0);
+  inside.command(4, 0);
+  inside.schedule(1, dt / 3, dt + dt / 3);
+  RefSchedule refInside(0.0, dtheta, dt);
+  refInside.command(4, 0);
+  refInside.command(1, dt + dt / 3);
+  for (uint64_t t = dt / 3; t < 5 * dt; t += dt / 9 + 1) {
+    expectMatches(inside.evaluate(t), refInside.at(t), t);
+  }
+  EXPECT_EQ(inside.motionEndTime(), 3 * dt);
+  expectDescriptionsMatch(inside, dt / 3, 4 * dt, dt / 7 + 3);
+}
+
+TEST(StepperProfile, ANewerCommandWithdrawsTheWaitingOneExactly) {
+  const StepperParams p = StepperParams::fromStepTime(0.5 * kDeg, 0.3);
+  const uint64_t dt = p.stepNanos();
+  // A run in progress truncated by the waiting command, then that command withdrawn by a later
+  // tagged one: as if only the later one had come.
+  StepperProfile prof(p, 0.1, 0), direct(p, 0.1, 0);
+  prof.command(10, 0);
+  direct.command(10, 0);
+  prof.schedule(3, dt / 10, 2 * dt + dt / 2);  // would cut the run after step 2
+  prof.schedule(-1, dt + 5, 5 * dt + 17);      // withdraws it: the run's 10 steps again
+  direct.schedule(-1, dt + 5, 5 * dt + 17);
+  EXPECT_EQ(prof.runs().size(), direct.runs().size());
+  EXPECT_EQ(prof.runs().front().steps, direct.runs().front().steps);
+  expectSameProfiles(prof, direct, dt + 5, 12 * dt, dt / 9 + 1);
+  expectDescriptionsMatch(prof, dt + 5, 12 * dt, dt / 5 + 7);
+  // A waiting command replaced by one arriving now (an untagged command withdraws it too).
+  StepperProfile a(p, 0.0, 0), b(p, 0.0, 0);
+  a.schedule(5, 0, 3 * dt + 1);
+  a.command(2, dt);
+  b.command(2, dt);
+  EXPECT_FALSE(a.waitingAt(dt));
+  expectSameProfiles(a, b, dt, 8 * dt, dt / 9 + 1);
+  // Once it has arrived it is a command like any other: no withdrawal.
+  StepperProfile c(p, 0.0, 0), d(p, 0.0, 0);
+  c.schedule(2, 0, dt / 4);
+  c.command(0, dt / 4 + dt / 2);  // stops at the end of the step in progress
+  d.command(2, dt / 4);
+  d.command(0, dt / 4 + dt / 2);
+  expectSameProfiles(c, d, dt / 4, 4 * dt, dt / 9 + 1);
+  EXPECT_EQ(c.motionEndTime(), dt / 4 + dt);
+}
+
+TEST(StepperProfile, ACommandKnownWhenItArrivesIsTheUntaggedOne) {
+  const StepperParams p = StepperParams::fromStepTime(0.5 * kDeg, 0.3);
+  const uint64_t dt = p.stepNanos();
+  StepperProfile a(p, 0.0, 0), b(p, 0.0, 0);
+  const std::pair<int, uint64_t> commands[] = {{3, 0}, {-2, dt + dt / 3}, {4, 5 * dt}, {0, 6 * dt + 1}};
+  for (const auto& [steps, t] : commands) {
+    a.schedule(steps, t, t);
+    b.command(steps, t);
+    EXPECT_FALSE(a.waitingAt(t));
+  }
+  expectSameProfiles(a, b, 6 * dt + 1, 12 * dt, dt / 9 + 1);
+}
+
+TEST(StepperProfile, ScheduleRejectsWhatNoDescriptionHolds) {
+  const StepperParams p = StepperParams::fromStepTime(0.5 * kDeg, 0.3);
+  const uint64_t dt = p.stepNanos();
+  auto message = [](auto f) {
+    try {
+      f();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no throw");
+  };
+  StepperProfile prof(p, 0.0, 0);
+  prof.command(3, 0);
+  prof.command(2, dt / 2);  // pending from dt, the end of step 0
+  // Tagged after that start: three runs (the step in progress, the pending one, then this one).
+  const std::string three = message([&] { prof.schedule(1, dt / 2 + 1, dt + 1); });
+  EXPECT_NE(three.find("three runs"), std::string::npos) << three;
+  EXPECT_NE(three.find(std::to_string(dt) + " ns"), std::string::npos) << three;
+  EXPECT_EQ(message([&] { prof.schedule(1, dt / 2 + 1, dt); }), "no throw");  // at that start
+  // The arrival before the time known, and a known time going back.
+  const std::string early = message([&] { prof.schedule(1, 2 * dt, 2 * dt - 1); });
+  EXPECT_NE(early.find("must not precede"), std::string::npos) << early;
+  const std::string back = message([&] { prof.schedule(1, dt / 2, dt / 2); });
+  EXPECT_NE(back.find("in time order"), std::string::npos) << back;
+  // The motion would end after 2^64 ns.
+  StepperProfile late(p, 0.0, 0);
+  EXPECT_THROW(late.schedule(10, 0, UINT64_MAX - dt), std::invalid_argument);
 }
 
 // ---- long runs and history --------------------------------------------------------------------
