@@ -117,6 +117,50 @@ def test_motor_through_the_scheduler_matches_the_profile():
     assert prof_rec.stepDuration[0] == macros.sec2nano(0.3)
 
 
+def test_a_time_tagged_command_starts_at_its_tag_between_ticks():
+    """A command written for a later time (issue 23) arrives then exactly: described from the
+    first tick as the pending steps (stepsPendingStart), started between two ticks."""
+    sim = gk.SimBaseClass()
+    proc = sim.CreateNewProcess("proc", 1)
+    proc.addTask(sim.CreateNewTask("task", macros.sec2nano(0.1)), 1)
+    motor = make_motor(step_deg=0.5, theta0=1 * DEG)
+    tag = 12345678  # [ns] between the 0 and 0.1 s ticks
+    cmd = gk.MotorStepCommandMsg().write(gk.MotorStepCommandMsgPayload(stepsCommanded=2), tag)
+    motor.motorStepCommandInMsg.subscribeTo(cmd)
+    prof_rec = motor.stepperMotorProfileOutMsg.recorder()
+    sim.AddModelToTask("task", motor, 2)
+    sim.AddModelToTask("task", prof_rec, 1)
+    sim.InitializeSimulation()
+    sim.ConfigureStopTime(0)
+    sim.ExecuteSimulation()
+    m = motor.profile.describe(0)
+    assert (m.stepsRemaining, m.stepsPending, m.stepsPendingStart) == (0, 2, tag)
+    assert prof_rec.stepsPendingStart[-1] == tag
+    assert motor.profile.waitingAt(0) and not motor.profile.waitingAt(tag)
+    # The first step's switch, half a step on (Eq. 4a): the closed form.
+    half = gk.evaluateMotion(m, tag + SEC // 2)
+    assert half.theta == pytest.approx(1 * DEG + 0.25 * DEG, abs=kTolClosedForm)
+    assert gk.evaluateMotion(m, tag, gk.Limit.kLeft).thetaDDot == 0.0
+    sim.ConfigureStopTime(macros.sec2nano(3.0))
+    sim.ExecuteSimulation()
+    assert motor.profile.runs[-1].start == tag
+    assert motor.stepperMotorOutMsg.read().theta == pytest.approx(2 * DEG, abs=kTolClosedForm)
+
+
+def test_schedule_withdraws_a_waiting_command_and_names_bad_input():
+    p = gk.StepperParams.fromStepTime(0.5 * DEG, 1.0)
+    a, b = gk.StepperProfile(p, 0.0), gk.StepperProfile(p, 0.0)
+    a.schedule(5, 0, 3 * SEC)
+    a.schedule(-2, SEC, SEC + 7)  # withdraws the 5 waiting steps
+    b.schedule(-2, SEC, SEC + 7)
+    t = np.arange(SEC, 6 * SEC, SEC // 8, dtype=np.uint64)
+    np.testing.assert_array_equal(a.evaluateMany(t)["theta"], b.evaluateMany(t)["theta"])
+    with pytest.raises(ValueError, match="must not precede the time the command is known"):
+        a.schedule(1, 2 * SEC, SEC)
+    with pytest.raises(ValueError, match="in time order"):
+        a.schedule(1, 0, 0)
+
+
 def test_motor_errors_and_config_surface():
     motor = make_motor("m1")
     with pytest.raises(RuntimeError, match=r"m1\.motorStepCommandInMsg is not connected"):
