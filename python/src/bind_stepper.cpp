@@ -135,8 +135,7 @@ void bindProfileCore(py::module_& m) {
            py::arg("thetaInit"), py::arg("startTime") = 0)
       .def("command", &StepperProfile::command, py::arg("steps"), py::arg("t"),
            "A command of `steps` signed steps arriving at t [ns].")
-      .def("schedule", &StepperProfile::schedule, py::arg("steps"), py::arg("now"),
-           py::arg("at"),
+      .def("schedule", &StepperProfile::schedule, py::arg("steps"), py::arg("now"), py::arg("at"),
            "A command of `steps` signed steps known at `now` [ns] that arrives at `at` >= now "
            "(time-tagged when later); a command still waiting then is withdrawn.")
       .def("waitingAt", &StepperProfile::waitingAt, py::arg("t"),

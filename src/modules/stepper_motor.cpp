@@ -109,8 +109,7 @@ void StepperMotor::UpdateState(uint64_t CurrentSimNanos) {
       // Written later than now: time-tagged, it arrives at timeWritten exactly.
       const uint64_t arrival = std::max(written, CurrentSimNanos);
       try {
-        state_.profile->schedule(motorStepCommandInMsg().stepsCommanded, CurrentSimNanos,
-                                 arrival);
+        state_.profile->schedule(motorStepCommandInMsg().stepsCommanded, CurrentSimNanos, arrival);
       } catch (const std::invalid_argument& e) {
         throw std::invalid_argument(displayName() + ": motorStepCommandInMsg: " + e.what());
       }

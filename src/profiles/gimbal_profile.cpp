@@ -129,17 +129,20 @@ struct StepSpans {
 
 StepSpans stepSpans(const DescribedMotion& m) {
   StepSpans out;
-  const int64_t n = m.steps();
-  if (n == 0) return out;
-  const int64_t nA = std::min<int64_t>(m.motion().stepsRemaining, n);
-  out.t0[0] = m.step(0).t0;
-  out.tf[0] = m.endTime();
-  out.count = 1;
-  if (nA > 0 && nA < n && m.step(nA).t0 > m.step(nA - 1).tf()) {  // a rest between the runs
-    out.tf[0] = m.step(nA - 1).tf();
-    out.t0[1] = m.step(nA).t0;
-    out.tf[1] = m.endTime();
-    out.count = 2;
+  const detail::MotionRuns& r = m.runs();
+  if (r.a.n > 0) {
+    out.t0[0] = r.a.start;
+    out.tf[0] = r.endA;
+    out.count = 1;
+  }
+  if (r.b.n > 0) {
+    if (out.count == 1 && r.b.start == r.endA) {  // back to back: one span
+      out.tf[0] = m.endTime();
+    } else {
+      out.t0[out.count] = r.b.start;
+      out.tf[out.count] = m.endTime();
+      ++out.count;
+    }
   }
   return out;
 }

@@ -75,8 +75,13 @@ StepperKinematics runKinematics(const RunGeometry& g, uint64_t dt, double dtheta
   return s;
 }
 
+// n steps of dt from start end by 2^64 ns (dt > 0 when n > 0).
+bool endRepresentable(uint64_t start, int64_t n, uint64_t dt) {
+  return n <= 0 || static_cast<uint64_t>(n) <= (kMaxNanos - start) / dt;
+}
+
 void requireEndRepresentable(uint64_t start, int64_t n, uint64_t dt, const std::string& what) {
-  if (n > 0 && static_cast<uint64_t>(n) > (kMaxNanos - start) / dt) {
+  if (!endRepresentable(start, n, dt)) {
     throw std::invalid_argument(what + ": " + std::to_string(n) + " steps of " +
                                 std::to_string(dt) + " ns from t = " + std::to_string(start) +
                                 " ns would end after the largest representable time (2^64 ns)");
@@ -169,43 +174,51 @@ namespace {
 using detail::MotionRuns;
 
 // Throws unless the description's fields agree with each other (see StepperMotion).
-void requireConsistent(const StepperMotion& m, const std::string& who) {
+// No string is built unless it throws (a hot path: every DescribedMotion).
+void requireConsistent(const StepperMotion& m, const char* who) {
   if (m.stepsRemaining < 0) {
-    throw std::invalid_argument(who + ": stepsRemaining must be >= 0, got " +
+    throw std::invalid_argument(std::string(who) + ": stepsRemaining must be >= 0, got " +
                                 std::to_string(m.stepsRemaining));
   }
   if (!std::isfinite(m.thetaStepStart) || !std::isfinite(m.stepAngle)) {
-    throw std::invalid_argument(who + ": thetaStepStart and stepAngle must be finite, got " +
+    throw std::invalid_argument(std::string(who) +
+                                ": thetaStepStart and stepAngle must be finite, got " +
                                 formatDouble(m.thetaStepStart) + ", " + formatDouble(m.stepAngle));
   }
   const bool steps = m.stepsRemaining > 0 || m.stepsPending != 0;
   if (steps && (m.stepDuration == 0 || m.stepAngle == 0.0)) {
-    throw std::invalid_argument(who + ": steps need stepDuration > 0 and stepAngle != 0, got " +
-                                std::to_string(m.stepDuration) + " ns, " +
-                                formatDouble(m.stepAngle) + " rad");
+    throw std::invalid_argument(
+        std::string(who) + ": steps need stepDuration > 0 and stepAngle != 0, got " +
+        std::to_string(m.stepDuration) + " ns, " + formatDouble(m.stepAngle) + " rad");
   }
   if (!m.moving && m.stepsRemaining > 1) {
-    throw std::invalid_argument(who + ": at rest, stepsRemaining must be 0 or 1, got " +
+    throw std::invalid_argument(std::string(who) +
+                                ": at rest, stepsRemaining must be 0 or 1, got " +
                                 std::to_string(m.stepsRemaining));
   }
-  requireEndRepresentable(m.stepStartTime, m.stepsRemaining, m.stepDuration, who);
+  if (!endRepresentable(m.stepStartTime, m.stepsRemaining, m.stepDuration)) {
+    requireEndRepresentable(m.stepStartTime, m.stepsRemaining, m.stepDuration, who);
+  }
 }
 
 MotionRuns motionRuns(const StepperMotion& m) {
-  const std::string who = "stepper motion description";
+  const char* who = "stepper motion description";
   requireConsistent(m, who);
   const uint64_t endA = m.stepStartTime + static_cast<uint64_t>(m.stepsRemaining) * m.stepDuration;
   const bool waits = m.stepsPendingStart > endA;
   if (m.stepsPending != 0 && !waits && (m.stepsRemaining == 0 || !m.moving)) {
-    throw std::invalid_argument(who + ": stepsPending (" + std::to_string(m.stepsPending) +
-                                ") needs a step in progress, or a stepsPendingStart after the "
-                                "end of the steps described (" +
-                                std::to_string(endA) + " ns), got stepsPendingStart = " +
-                                std::to_string(m.stepsPendingStart) + " ns");
+    throw std::invalid_argument(
+        std::string(who) + ": stepsPending (" + std::to_string(m.stepsPending) +
+        ") needs a step in progress, or a stepsPendingStart after the "
+        "end of the steps described (" +
+        std::to_string(endA) +
+        " ns), got stepsPendingStart = " + std::to_string(m.stepsPendingStart) + " ns");
   }
   const int64_t nB = absSteps(m.stepsPending);
   const uint64_t startB = nB > 0 && waits ? m.stepsPendingStart : endA;
-  requireEndRepresentable(startB, nB, m.stepDuration, who + " (the pending steps)");
+  if (!endRepresentable(startB, nB, m.stepDuration)) {
+    requireEndRepresentable(startB, nB, m.stepDuration, std::string(who) + " (the pending steps)");
+  }
   MotionRuns r;
   const int signA = m.stepAngle > 0.0 ? 1 : (m.stepAngle < 0.0 ? -1 : 0);
   r.a.start = m.stepStartTime;
@@ -446,22 +459,29 @@ std::string nanos(uint64_t t) { return std::to_string(t) + " ns"; }
 
 void StepperProfile::command(int steps, uint64_t t) { schedule(steps, t, t); }
 
-void StepperProfile::schedule(int steps, uint64_t now, uint64_t at) {
-  const std::string who = "stepper command of " + std::to_string(steps) + " steps known at t = " +
-                          nanos(now) + ", arriving at " + nanos(at);
+void StepperProfile::requireInOrder(const std::string& who, uint64_t now, uint64_t at) const {
   if (now < lastKnownTime_) {
-    throw std::invalid_argument(who + ": commands must become known in time order, got one before " +
-                                nanos(lastKnownTime_) + " (the previous command's, or the start "
-                                "time " + nanos(startTime_) + ")");
+    const std::string previous = nanos(lastKnownTime_) +
+                                 " (the previous command's, or the start time " +
+                                 nanos(startTime_) + ")";
+    throw std::invalid_argument(who + ": commands must become known in time order, got " +
+                                "one before " + previous);
   }
   if (discarded_ && now < discardedBefore_) {
     throw std::invalid_argument(who + ": precedes the history kept (discarded before " +
                                 nanos(discardedBefore_) + ")");
   }
   if (at < now) {
-    throw std::invalid_argument(who + ": the arrival must not precede the time the command is "
+    throw std::invalid_argument(who +
+                                ": the arrival must not precede the time the command is "
                                 "known (nor, therefore, the previous command's arrival)");
   }
+}
+
+void StepperProfile::schedule(int steps, uint64_t now, uint64_t at) {
+  const std::string who = "stepper command of " + std::to_string(steps) +
+                          " steps known at t = " + nanos(now) + ", arriving at " + nanos(at);
+  requireInOrder(who, now, at);
   // A command still waiting for its arrival is withdrawn: the run before it as it was.
   const bool withdrawing = waitingAt(now);
   const Run* last = nullptr;
@@ -610,6 +630,7 @@ StepperMotion StepperProfile::describe(uint64_t t) const {
     m.stepsRemaining = d.inProgress ? stepsRemaining(t) : 1;
   }
   // The next command with steps: pending after the step in progress, or waiting for its time.
+  if (runs_.empty() || runs_.back().start <= t) return m;  // every run has started
   const int64_t next = nextRunWithSteps(runAt(t, Limit::kRight));
   if (next < 0) return m;
   const Run& b = runs_[static_cast<std::size_t>(next)];

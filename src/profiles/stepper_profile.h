@@ -30,6 +30,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "math/bang_bang.h"
@@ -151,12 +152,13 @@ class DescribedMotion {
   //! Throws std::invalid_argument for an inconsistent description.
   explicit DescribedMotion(const StepperMotion& m);
   const StepperMotion& motion() const { return m_; }
-  int64_t steps() const { return runs_.a.n + runs_.b.n; }  //!< describedSteps
-  uint64_t endTime() const;                                //!< motionEndTime
-  MotionStep step(int64_t k) const;                        //!< describedStep
-  MotionPhase phaseAt(uint64_t t, Limit limit) const;      //!< motionPhaseAt
-  StepRange meeting(uint64_t t0, uint64_t t1) const;       //!< stepsMeeting
-  StepperKinematics at(uint64_t t, Limit limit) const;     //!< evaluateMotion (checks t)
+  int64_t steps() const { return runs_.a.n + runs_.b.n; }   //!< describedSteps
+  uint64_t endTime() const;                                 //!< motionEndTime
+  MotionStep step(int64_t k) const;                         //!< describedStep
+  MotionPhase phaseAt(uint64_t t, Limit limit) const;       //!< motionPhaseAt
+  StepRange meeting(uint64_t t0, uint64_t t1) const;        //!< stepsMeeting
+  StepperKinematics at(uint64_t t, Limit limit) const;      //!< evaluateMotion (checks t)
+  const detail::MotionRuns& runs() const { return runs_; }  //!< the two runs, in integer ns
 
  private:
   // t (on the side of limit) is in or after the pending run, not before it.
@@ -176,9 +178,9 @@ int64_t describedSteps(const StepperMotion& m);
 
 //! Step k of a description (0: the step at stepStartTime), in exact integer time.
 struct MotionStep {
-  int64_t index{0};        //!< [-] k
-  uint64_t t0{0};          //!< [ns] start: its run's start + (k - the run's first index) stepDuration
-  uint64_t duration{0};    //!< [ns] stepDuration
+  int64_t index{0};      //!< [-] k
+  uint64_t t0{0};        //!< [ns] start: its run's start + (k - the run's first index) stepDuration
+  uint64_t duration{0};  //!< [ns] stepDuration
   double thetaStart{0.0};  //!< [rad] angle at t0 (the same double evaluateMotion gives there)
   double thetaEnd{0.0};    //!< [rad] angle at t0 + duration
   uint64_t tf() const { return t0 + duration; }  //!< [ns] end
@@ -288,16 +290,16 @@ class StepperProfile {
   // before it (the last run then), so that a withdrawal restores that run exactly.
   struct Waiting {
     bool active{false};
-    uint64_t arrival{0};       // [ns] its arrival time
-    bool hadRun{false};        // a run preceded it
-    bool removedRun{false};    // that run was removed (replaced), not truncated in place
-    Run runBefore{};           // that run before the command
+    uint64_t arrival{0};     // [ns] its arrival time
+    bool hadRun{false};      // a run preceded it
+    bool removedRun{false};  // that run was removed (replaced), not truncated in place
+    Run runBefore{};         // that run before the command
   };
 
   // Index of the latest run started at or before t (kRight) / before t (kLeft); -1 if none.
   int64_t runAt(uint64_t t, Limit limit) const;
-  // Applies a command arriving at t to the runs (today's command semantics).
-  void apply(int steps, uint64_t t);
+  // Throws unless a command known at now, arriving at at, comes in time order (who: the command).
+  void requireInOrder(const std::string& who, uint64_t now, uint64_t at) const;
   // Undoes the waiting command.
   void withdraw();
   // Index of the first run after i with steps, or -1.

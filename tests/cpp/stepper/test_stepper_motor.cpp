@@ -308,7 +308,7 @@ TEST(StepperMotor, ACommandWrittenForALaterTimeStartsThenExactly) {
   EXPECT_NEAR(evaluateMotion(m, tag + dt / 2).theta, theta0 + dtheta / 2.0, kTolClosedForm);
   EXPECT_EQ(evaluateMotion(m, tag, Limit::kLeft).thetaDDot, 0.0);
   EXPECT_EQ(motionEndTime(m), tag + 4 * dt);
-  EXPECT_EQ(toProfilePayload(m).stepsPendingStart, tag);  // round trip
+  EXPECT_EQ(toProfilePayload(m).stepsPendingStart, tag);               // round trip
   EXPECT_EQ(again.motor.stepperMotorOutMsg.read().stepsCommanded, 0);  // not started yet
 }
 
@@ -322,7 +322,7 @@ TEST(StepperMotor, ANewerCommandWithdrawsTheWaitingOne) {
   ref.command(3, 0);
   for (uint64_t t = 0; t <= 8 * kSec; t += kPeriod) {
     if (t == 500 * kMs) rig.send(5, 4 * kSec + 1234);  // waits past the run in progress
-    if (t == 1500 * kMs) {  // withdraws it: a tagged -2 instead
+    if (t == 1500 * kMs) {                             // withdraws it: a tagged -2 instead
       rig.send(-2, 2 * kSec + 50 * kMs);
       ref.command(-2, 2 * kSec + 50 * kMs);
     }

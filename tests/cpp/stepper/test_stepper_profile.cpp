@@ -436,7 +436,8 @@ TEST(StepperProfile, TimeTaggedCommandStartsExactlyAtItsTag) {
   EXPECT_FALSE(prof.waitingAt(at));
   RefSchedule ref(theta0, dtheta, dt);
   ref.command(3, at);
-  for (uint64_t t = 0; t < at + 4 * dt; t += dt / 13 + 1) expectMatches(prof.evaluate(t), ref.at(t), t);
+  for (uint64_t t = 0; t < at + 4 * dt; t += dt / 13 + 1)
+    expectMatches(prof.evaluate(t), ref.at(t), t);
   for (uint64_t t : {at - 1, at, at + 1, at + dt / 2, at + dt, at + 3 * dt}) {
     expectMatches(prof.evaluate(t), ref.at(t), t);
   }
@@ -471,7 +472,8 @@ TEST(StepperProfile, TimeTaggedCommandAfterTheStepsInProgressRestsBetweenTheRuns
   RefSchedule ref(0.0, dtheta, dt);
   ref.command(2, 0);
   ref.command(-3, at);
-  for (uint64_t t = now; t < at + 4 * dt; t += dt / 11 + 1) expectMatches(prof.evaluate(t), ref.at(t), t);
+  for (uint64_t t = now; t < at + 4 * dt; t += dt / 11 + 1)
+    expectMatches(prof.evaluate(t), ref.at(t), t);
   const StepperMotion m = prof.describe(now);
   EXPECT_EQ(m.stepsRemaining, 2);
   EXPECT_EQ(m.stepsPending, -3);
@@ -535,7 +537,8 @@ TEST(StepperProfile, ACommandKnownWhenItArrivesIsTheUntaggedOne) {
   const StepperParams p = StepperParams::fromStepTime(0.5 * kDeg, 0.3);
   const uint64_t dt = p.stepNanos();
   StepperProfile a(p, 0.0, 0), b(p, 0.0, 0);
-  const std::pair<int, uint64_t> commands[] = {{3, 0}, {-2, dt + dt / 3}, {4, 5 * dt}, {0, 6 * dt + 1}};
+  const std::pair<int, uint64_t> commands[] = {
+      {3, 0}, {-2, dt + dt / 3}, {4, 5 * dt}, {0, 6 * dt + 1}};
   for (const auto& [steps, t] : commands) {
     a.schedule(steps, t, t);
     b.command(steps, t);
