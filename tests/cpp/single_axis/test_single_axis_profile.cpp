@@ -334,6 +334,43 @@ TEST(SingleAxisProfile, LimitFinderNamesTheFirstStepOutside) {
   EXPECT_NE(now->find("at t = 0 s"), std::string::npos) << *now;
 }
 
+TEST(SingleAxisProfile, ATimeTaggedRunAfterARestIsExactAtItsStart) {
+  // 3 steps from 0, then a command tagged 12345 ns after their end (stepsPendingStart): the
+  // drive rests in between; the window's segments, the evaluation and the limit finder see the
+  // pending run from its tag exactly (issue 23).
+  const SingleAxisDrive drive(Vec3(0.2, 1.0, -0.1), 20.0, Vec3(0.1, -0.2, 0.05));
+  const uint64_t d = 250000001, tag = 3 * d + 12345;
+  StepperMotion sm = motion(0, d, 0.5, 1.8 * kDeg, 3, -5);
+  sm.stepsPendingStart = tag;
+  const DescribedMotion m(sm);
+  EXPECT_EQ(m.endTime(), tag + 5 * d);
+  const std::vector<SingleAxisStep> steps = singleAxisStepsInWindow(drive, m, d / 2, tag + d);
+  ASSERT_EQ(steps.size(), 5u);  // steps 0..2, then the pending run's first two (the 2nd at its end)
+  EXPECT_EQ(steps[2].step.tf(), 3 * d);
+  EXPECT_EQ(steps[3].step.t0, tag);
+  EXPECT_EQ(steps[4].step.t0, tag + d);
+  EXPECT_TRUE(singleAxisStepsInWindow(drive, m, 3 * d + 1, tag - 1).empty());  // the rest
+  const double rest = (0.5 + 3 * 1.8 * kDeg) / 20.0;
+  for (uint64_t t : {3 * d, 3 * d + 1, tag - 1}) {
+    const SingleAxisState a = evaluateSingleAxis(drive, m, t);
+    EXPECT_EQ(a.theta, rest) << t;
+    EXPECT_EQ(a.thetaDot, 0.0) << t;
+    EXPECT_EQ(a.thetaDDot, 0.0) << t;
+  }
+  EXPECT_EQ(evaluateSingleAxis(drive, m, tag, Limit::kLeft).thetaDDot, 0.0);
+  EXPECT_LT(evaluateSingleAxis(drive, m, tag).thetaDDot, 0.0);  // backward from the tag on
+  const Closed c = closedForm(0.5 + 3 * 1.8 * kDeg, -1.8 * kDeg, d, d / 2, false);
+  expectJoint(evaluateSingleAxis(drive, m, tag + d / 2), c, 20.0, "pending switch");
+  // The backward run ends at 0.5 - 2 steps of motor: its last step (index 7) is the first below a
+  // minimum of (0.5 - 1.5 steps) / 20; found from the rest too.
+  const JointAngleLimits lim{(0.5 - 1.5 * 1.8 * kDeg) / 20.0, 1.0};
+  for (uint64_t t : {uint64_t{0}, 3 * d + 7}) {
+    const auto v = findJointLimitViolation(drive, m, t, lim);
+    ASSERT_TRUE(v) << t;
+    EXPECT_NE(v->find("step 7 "), std::string::npos) << *v;
+  }
+}
+
 TEST(SingleAxisProfile, TimeInSecondsDoesNotConvert) {
   // evaluateSingleAxis(drive, motion, 1.5) does not compile (deleted overloads); the integer
   // overload exists for every unsigned ns value.
