@@ -33,8 +33,7 @@ from .config import STOP_MARGIN_S, ConfigError, ScenarioConfig, kMaxOutputRows, 
 from .tables import load_gimbal_table
 
 __all__ = ["Chain", "GimbalChain", "SingleAxisChain", "FixedBody", "Host", "GimbalkitHost",
-           "build_chain", "chain_view", "check_chain", "body_prefix", "gimbal_step_counts",
-           "module_tag"]
+           "build_chain", "chain_view", "body_prefix", "gimbal_step_counts", "module_tag"]
 
 
 def body_prefix(cfg: ScenarioConfig, i: int) -> str:
@@ -54,19 +53,6 @@ def chain_view(cfg: ScenarioConfig, i: int) -> ScenarioConfig:
         cfg, motors=b.motors, command=b.command, gimbal=b.gimbal,
         aliases=(("motors", f"{a}.motors"), ("command", f"{a}.command"),
                  ("gimbal", f"{a}.gimbal")))
-
-
-def check_chain(cfg: ScenarioConfig) -> None:
-    """What a run needs beyond a valid tree: single-axis starts on the profiler's ticks (the
-    motor takes its command at a profiler update)."""
-    prof_ns = cfg.simulation.profiler_step_ns
-    for i, b in enumerate(cfg.bodies):
-        if b.drive == "single_axis" and b.single_axis.start_time_ns % prof_ns:
-            raise ConfigError(
-                f"{cfg.where(cfg.body_address(i), 'start_time_s')}: body {b.name!r} "
-                f"start_time_s = {b.single_axis.start_time_s!r}: expected a multiple of "
-                f"[simulation] profiler_step_s = {gk.nano2sec(prof_ns):g} s (the stepper motor "
-                "takes a command at a profiler update)")
 
 
 # ---- the bodies' chains ------------------------------------------------------------------------
@@ -95,7 +81,9 @@ class GimbalChain:
 
 @dataclass
 class SingleAxisChain:
-    """A single-axis body's stepper motor and drive, its step command and when it is written."""
+    """A single-axis body's stepper motor and drive, and its step command (written once, before
+    the run, time-tagged with its start: the motor takes it at that instant exactly, between
+    profiler ticks or on one)."""
 
     index: int
     name: str
@@ -112,6 +100,9 @@ class SingleAxisChain:
     drive = "single_axis"
 
     def write_command(self) -> None:
+        """The command, written with timeWritten = its start: a motor update before then holds
+        it as waiting (its description shows the pending steps, so the profiler's profile and
+        the dynamics see the first step's start as a breakpoint); at t = 0 it starts at once."""
         self.command.write(self.payload, self.start_ns)
 
 
@@ -276,8 +267,10 @@ def build_single_axis(cfg: ScenarioConfig, i: int, host: "Host | None" = None) -
     s = b.single_axis
     motor, drive, command, payload = host.single_axis(cfg, i)
     end = s.start_time_ns + abs(s.steps) * s.step_nanos
-    return SingleAxisChain(i, b.name, body_prefix(cfg, i), motor, drive, command,
-                           s.start_time_ns, s.steps, end, s.gear_ratio, payload)
+    chain = SingleAxisChain(i, b.name, body_prefix(cfg, i), motor, drive, command,
+                            s.start_time_ns, s.steps, end, s.gear_ratio, payload)
+    chain.write_command()
+    return chain
 
 
 # ---- the dynamics -------------------------------------------------------------------------------
@@ -498,7 +491,8 @@ class Chain:
     recorders: dict
     motion_end_ns: int
     stop_ns: int
-    #: (ns, write) single-axis commands, written just before the first tick at or after ns
+    #: (ns, write) commands a host writes from Python just before the tick at ns (Basilisk's own
+    #: steppers' second command); single-axis commands are written time-tagged by build_chain
     commands: list = field(default_factory=list)
     host: Any = None  #: the Host it runs on
 
@@ -576,7 +570,6 @@ def build_chain(cfg: ScenarioConfig, *, tables: dict | None = None,
     recorders in the output task. ``tables``: body index -> LookupTable to use instead of loading
     that gimbal's table."""
     host = host if host is not None else GimbalkitHost()
-    check_chain(cfg)
     bodies = _build_bodies(cfg, tables, host)
     motion_end = max([ch.end_ns for ch in bodies], default=0)
     sim_c = cfg.simulation
@@ -590,9 +583,8 @@ def build_chain(cfg: ScenarioConfig, *, tables: dict | None = None,
     recs = _recorders(bodies, dyn, host)
     for rec in recs.values():
         host.add(sim, "outputTask", rec, -1, "output")
-    commands = [(ch.start_ns, ch.write_command) for ch in bodies if ch.drive == "single_axis"]
-    commands += [c for ch in bodies if ch.drive == "gimbal" for c in ch.commands]
-    commands.sort(key=lambda e: e[0])
+    commands = sorted((c for ch in bodies if ch.drive == "gimbal" for c in ch.commands),
+                      key=lambda e: e[0])
     return Chain(cfg, sim, bodies, dyn, recs, motion_end, _stop_ns(cfg, motion_end), commands,
                  host)
 

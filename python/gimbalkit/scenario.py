@@ -263,8 +263,8 @@ def _chunk_ns(cfg: ScenarioConfig, stop_ns: int, quiet: bool) -> int:
 def _execute(chain: Chain, cfg: ScenarioConfig, names: list[str], stream: StatesStream,
              events: _Events, quiet: bool, warn: Callable[[str], None]) -> float:
     """Run the chain to its stop time in chunks, streaming the rows; returns the seconds spent
-    in the simulation loop proper. Single-axis commands are written just before the first tick
-    at or after their start."""
+    in the simulation loop proper. A host's commands (Basilisk's own steppers) are written just
+    before their tick; single-axis commands were written by build_chain, time-tagged."""
     sim, stop_ns = chain.sim, chain.stop_ns
     commands = list(chain.commands)
     chunk = _chunk_ns(cfg, stop_ns, quiet)
