@@ -268,8 +268,11 @@ def _seconds(text: str) -> float:
 def main(argv: list[str] | None = None) -> int:
     from .mc import kConnectTimeout_s as mc_timeout
 
-    parser = argparse.ArgumentParser(prog="gimbalkit", description=__doc__,
+    from . import __version__
+
+    parser = argparse.ArgumentParser(prog="gimbalkit", description=__doc__.replace("``", ""),
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--version", action="version", version=f"gimbalkit {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
     run = sub.add_parser("run", help="run the gimbal thruster pointing scenario from a TOML config")
     run.add_argument("config", help="scenario config (TOML); see scenarios/gimbalThrusterPointing.toml")

@@ -1,5 +1,7 @@
 """The scenario scripts as a user runs them on a machine without a display: each takes --out and
 --no-plots, prints its summary, and writes only with --out (issue 28)."""
+import contextlib
+import io
 import os
 import subprocess
 import sys
@@ -65,3 +67,43 @@ def test_a_bad_config_is_an_error_naming_it(tmp_path):
     assert r.returncode == 2
     assert "scenarioGimbalThrusterPointing: error:" in r.stderr and "mass_kg" in r.stderr
     assert not (tmp_path / "out").exists()
+
+
+def test_the_readme_script_command_runs_as_written(tmp_path):
+    """README's scenario-script command, run as written from a folder holding `scenarios/`."""
+    readme = (ROOT / "README.md").read_text()
+    command = "python scenarios/scenarioStepperMotor.py --out out_stepper"
+    assert f"```bash\n{command}\n```" in readme
+    (tmp_path / "scenarios").symlink_to(ROOT / "scenarios")
+    r = script("scenarioStepperMotor.py", "--out", "out_stepper", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert "motor 1: 10 steps, ends at 5 deg; moves over [0, 10] s" in r.stdout
+    assert "motor 1: 10 steps, ends at 5 deg; moves over [0, 10] s" in readme
+    assert {p.name for p in (tmp_path / "out_stepper").iterdir()} == \
+        {"states.csv", "scenarioStepperMotor.png"}
+
+
+def test_gimbalkit_demo_prints_its_slerp():
+    from gimbalkit.cli import main
+
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        assert main(["demo"]) == 0
+    rows = out.getvalue().splitlines()
+    assert rows[1].split() == ["u", "tip_deg", "tilt_deg", "sigma_PM"] and len(rows) == 13
+    assert [float(x) for x in rows[2].split()[:3]] == [0.0, 25.0, 0.0]
+    assert [float(x) for x in rows[-1].split()[:3]] == pytest.approx([1.0, -25.0, 10.0], abs=1e-9)
+
+
+def test_gimbalkit_version_and_plain_help(capsys):
+    import gimbalkit
+    from gimbalkit.cli import main
+
+    with pytest.raises(SystemExit) as done:
+        main(["--version"])
+    assert done.value.code == 0 and capsys.readouterr().out == f"gimbalkit {gimbalkit.__version__}\n"
+    with pytest.raises(SystemExit):
+        main(["--help"])
+    text = capsys.readouterr().out
+    assert "Command line of gimbalkit: python -m gimbalkit or the gimbalkit console script." in text
+    assert "``" not in text
