@@ -179,7 +179,8 @@ def controller_rate(tmp: Path, runs: int, threads: int, execute) -> float:
 
 # ---- scale (issue 27) ----------------------------------------------------------------------
 
-TINY_BASE = "[command]\nsteps = [1, 0]\n[simulation]\nstop_time_s = 0.2\n"
+TINY_BASE = ("[command]\nsteps = [1, 0]\n[motors]\nstep_time_s = 0.2\n"  # the motion ends with the run
+             "[simulation]\nstop_time_s = 0.2\n")
 SCALE = """[campaign]
 base = "tiny.toml"
 runs = {runs}

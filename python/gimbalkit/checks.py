@@ -9,7 +9,8 @@ import math
 from dataclasses import dataclass
 from typing import Any, Callable
 
-__all__ = ["RunEstimate", "estimate_run", "check_size", "rk4_warnings", "explain_runtime_error",
+__all__ = ["RunEstimate", "estimate_run", "check_size", "rk4_warnings", "config_warnings",
+           "explain_runtime_error",
            "ScenarioRunError", "MAX_DYNAMICS_STEPS", "MAX_OUTPUT_BYTES", "CSV_BYTES_PER_ROW",
            "MAX_ROTATION_PER_STEP_RAD"]
 
@@ -106,6 +107,30 @@ def rk4_warnings(cfg: Any, chain: Any) -> list[str]:
             out += _gimbal_rate_warning(ch, dt)
         elif ch.drive == "single_axis":
             out += _drive_rate_warning(cfg, ch, dt)
+    return out
+
+
+def config_warnings(cfg: Any, chain: Any) -> list[str]:
+    """Values that are valid but likely a mistake: an MRP of norm above 1 (an attitude beyond
+    180 deg, or degrees typed into an MRP), and a stop time before the commanded motion ends."""
+    out = []
+    mrps = [("hub", "sigma_BN", cfg.hub.sigma_BN)]
+    for i, b in enumerate(cfg.bodies):
+        section = cfg.body_address(i)
+        mrps.append((section, "sigma_MB" if section == "platform" else "mount_sigma",
+                     b.mount_sigma))
+    for section, name, sigma in mrps:
+        norm = math.sqrt(sum(x * x for x in sigma))
+        if norm > 1.0:
+            out.append(f"{cfg.where(section, name)}: [{section}] {name} = {list(sigma)} is an MRP "
+                       f"of norm {norm:.6g}, above 1 (a rotation beyond 180 deg, the shadow set "
+                       "of a shorter one): degrees typed into an MRP? An MRP is tan(angle / 4) "
+                       "times the unit axis: 90 deg about z is [0, 0, 0.414214]")
+    stop, end = chain.stop_ns, chain.motion_end_ns
+    if stop < end:
+        out.append(f"{cfg.where('simulation', 'stop_time_s')}: [simulation] stop_time_s = "
+                   f"{cfg.simulation.stop_time_s!r} ends the run before the commanded motion, "
+                   f"which needs {end * 1e-9:.9g} s: the motors stop where they are then")
     return out
 
 

@@ -22,7 +22,8 @@ import numpy as np
 
 from . import _core as gk
 from .chain import Chain, Host, build_chain, chain_view, dynamics_config, explain_body_error
-from .checks import ScenarioRunError, check_size, estimate_run, explain_runtime_error, rk4_warnings
+from .checks import (ScenarioRunError, check_size, config_warnings, estimate_run,
+                     explain_runtime_error, rk4_warnings)
 from .columns import (CSV_COLUMNS, EVENT_COLUMNS, EXTRA_COLUMNS, add_vector_columns,
                       chain_columns, check_unique, column_names, column_units, event_rows,
                       gimbal_state_columns)
@@ -224,7 +225,7 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
     est = estimate_run(chain.stop_ns, sim_c.dynamics_step_ns, sim_c.profiler_step_ns,
                        sim_c.output_step_ns)
     check_size(est, cfg.source, streaming=folder is not None, force=force)
-    for message in rk4_warnings(cfg, chain):
+    for message in rk4_warnings(cfg, chain) + config_warnings(cfg, chain):
         warn(message)
     names = chain.host.column_names(cfg)
     stride = -(-est.rows // MAX_KEPT_ROWS) if folder is not None else 1

@@ -29,8 +29,10 @@ def local_client(workers: int):
 TREE = ROOT / "scenarios" / "twoArraysAndGimbaledBoom.toml"
 #: A run of a few ms: two steps of motor 1, one of motor 2, 3.5 s.
 BASE = "[command]\nsteps = [2, 1]\n[simulation]\nstop_time_s = 3.5\n"
-#: The shortest runs: 0.2 s of the paper's chain.
-TINY = "[command]\nsteps = [1, 0]\n[simulation]\nstop_time_s = 0.2\n"
+#: The shortest runs: 0.2 s of the paper's chain, one step of 0.2 s (the motion ends with the run:
+#: a stop before it would warn).
+TINY = ("[command]\nsteps = [1, 0]\n[motors]\nstep_time_s = 0.2\n"
+        "[simulation]\nstop_time_s = 0.2\n")
 HEAD = """[campaign]
 base = "{base}"
 runs = {runs}
