@@ -67,10 +67,37 @@ def campaign(tmp: Path, runs: int, noise: bool) -> mc.Campaign:
     return mc.load_campaign(p)
 
 
+TREE = ROOT / "scenarios" / "twoArraysAndGimbaledBoom.toml"
+TREE_CAMPAIGN = """[campaign]
+base = "{base}"
+runs = {runs}
+seed = 1
+keep = "final"
+[[disperse]]
+key = "body.array_plus_y.mass_kg"
+dist = "normal"
+std = 1.0
+[[disperse]]
+key = "body.platform.r_PcP_P_m"
+dist = "uniform"
+low = [-0.01, -0.01, 0.28]
+high = [0.01, 0.01, 0.32]
+"""
+
+
+def tree_campaign(tmp: Path, runs: int) -> mc.Campaign:
+    p = tmp / f"bench_tree_{runs}.toml"
+    p.write_text(TREE_CAMPAIGN.format(base=TREE, runs=runs))
+    return mc.load_campaign(p)
+
+
 def overhead(tmp: Path, n: int) -> None:
-    print("1. per-run overhead (in this process, paper scenario, keep = 'final')")
-    for noise in (False, True):
-        camp = campaign(tmp, n, noise)
+    print("1. per-run overhead (in this process, keep = 'final'): the paper's scenario without "
+          "and with table noise, and the four-body tree")
+    cases = [("table noise off", campaign(tmp, n, False)),
+             ("table noise on ", campaign(tmp, n, True)),
+             ("four-body tree ", tree_campaign(tmp, n))]
+    for label, camp in cases:
         mc.run_one(mc.RunSpec(0, camp.values(0), "final", camp.seed, camp.table_noise_deg),
                    camp.base)  # warm-up: imports, the table
         ratios, loops, totals = [], [], []
@@ -83,7 +110,7 @@ def overhead(tmp: Path, n: int) -> None:
             loops.append(r["loop_s"])
             totals.append(total)
             ratios.append((total - r["loop_s"]) / r["loop_s"])
-        print(f"   table noise {'on ' if noise else 'off'}: loop median "
+        print(f"   {label}: loop median "
               f"{statistics.median(loops) * 1e3:7.1f} ms, run median "
               f"{statistics.median(totals) * 1e3:7.1f} ms, overhead / loop median "
               f"{statistics.median(ratios) * 100:5.1f} % (min {min(ratios) * 100:.1f} %)")

@@ -142,8 +142,9 @@ def _dedup(messages: list[str]) -> list[str]:
 
 def run_one(spec: RunSpec, base: ScenarioConfig) -> dict:
     """Run one dispersed scenario; never raises for a bad run (the error is recorded).
-    ``run_s`` and ``cpu_s`` (wall and CPU seconds of the run) are for the campaign's
-    bookkeeping, not recorded: they differ from one execution to the next."""
+    ``run_s`` and ``cpu_s`` (wall and CPU seconds of the run) and ``loop_s`` (of its simulation
+    loop, a finished run's) are for the campaign's bookkeeping and the benchmarks, not recorded:
+    they differ from one execution to the next."""
     from .scenario import run_scenario
 
     t0, c0 = time.perf_counter(), time.thread_time()
@@ -162,6 +163,7 @@ def run_one(spec: RunSpec, base: ScenarioConfig) -> dict:
         messages += [str(w.message) for w in caught
                      if not issubclass(w.category, _NOT_RUN_WARNINGS)]
         out["outputs"] = _outputs(cfg, nominal, res)
+        out["loop_s"] = res.wall_time_s
         if spec.keep == "states":
             out["states"] = res.data
     except Exception as exc:  # noqa: BLE001 - a run that raises is recorded; the campaign goes on
