@@ -12,7 +12,7 @@ from typing import Any, Callable
 __all__ = ["RunEstimate", "estimate_run", "check_size", "rk4_warnings", "config_warnings",
            "explain_runtime_error",
            "ScenarioRunError", "MAX_DYNAMICS_STEPS", "MAX_OUTPUT_BYTES", "CSV_BYTES_PER_ROW",
-           "MAX_ROTATION_PER_STEP_RAD"]
+           "MAX_ROTATION_PER_STEP_RAD", "MAX_ROTATION_REFUSED_RAD"]
 
 #: A run above a limit is refused unless forced (``gimbalkit run --force``,
 #: ``run_scenario(force=True)``): 10^9 RK4 steps take about 25 minutes on the 2-core machine
@@ -28,6 +28,9 @@ MEMORY_BYTES_PER_ROW = 49 * 8
 #: is not to be trusted: RK4's local error grows as (|omega| dt)^5 and its oscillatory stability
 #: ends near 2.8 rad; at 0.2 rad a step the error per step is already about 3e-6 relative.
 MAX_ROTATION_PER_STEP_RAD = 0.2
+#: [rad] ... above which the run is refused unless forced: at 0.5 rad a step RK4's error per step
+#: is about 1e-4 relative, and at 1 rad a step the momenta come out wrong by 100 %.
+MAX_ROTATION_REFUSED_RAD = 0.5
 
 
 class ScenarioRunError(RuntimeError):
@@ -88,20 +91,33 @@ def check_size(est: RunEstimate, where: str, *, streaming: bool, force: bool) ->
                          "(run_scenario(force=True)) to run it anyway")
 
 
-def rk4_warnings(cfg: Any, chain: Any) -> list[str]:
+def rk4_warnings(cfg: Any, chain: Any, *, force: bool = False) -> list[str]:
     """Warnings when |omega| * dynamics_step_s exceeds MAX_ROTATION_PER_STEP_RAD: the hub's
     initial rate; each gimbal's rate bound (peak motor rate of a bang-bang step, 2 step angle /
     step time, times its table's largest rotation per motor angle); each single-axis drive's
-    (its motor's peak rate divided by the gear ratio)."""
+    (its motor's peak rate divided by the gear ratio). Above MAX_ROTATION_REFUSED_RAD the first
+    such finding is a ValueError unless forced."""
+    findings = _rotations_per_step(cfg, chain)
+    refused = [m for rad, m in findings if rad > MAX_ROTATION_REFUSED_RAD]
+    if refused and not force:
+        raise ValueError(f"{refused[0]}; above {MAX_ROTATION_REFUSED_RAD} rad a step the run is "
+                         "refused: shorten dynamics_step_s, or pass --force "
+                         "(run_scenario(force=True)) to run it anyway")
+    return [m for _, m in findings]
+
+
+def _rotations_per_step(cfg: Any, chain: Any) -> list[tuple[float, str]]:
+    """(rad per RK4 step, warning) of each rotation above MAX_ROTATION_PER_STEP_RAD."""
     dt = cfg.simulation.dynamics_step_s
     out = []
     w_hub = math.sqrt(sum(x * x for x in cfg.hub.omega_BN_B_rad_s))
     if w_hub * dt > MAX_ROTATION_PER_STEP_RAD:
-        out.append(f"{cfg.where('hub', 'omega_BN_B_rad_s')}: the hub turns {w_hub * dt:.3g} rad "
-                   f"in one RK4 step ([hub] omega_BN_B_rad_s = {list(cfg.hub.omega_BN_B_rad_s)}, "
-                   f"|omega| = {w_hub:.6g} rad/s, [simulation] dynamics_step_s = {dt:g} s); "
-                   f"above {MAX_ROTATION_PER_STEP_RAD} rad a step RK4 is not accurate: shorten "
-                   "dynamics_step_s")
+        out.append((w_hub * dt, (
+            f"{cfg.where('hub', 'omega_BN_B_rad_s')}: the hub turns {w_hub * dt:.3g} rad "
+            f"in one RK4 step ([hub] omega_BN_B_rad_s = {list(cfg.hub.omega_BN_B_rad_s)}, "
+            f"|omega| = {w_hub:.6g} rad/s, [simulation] dynamics_step_s = {dt:g} s); "
+            f"above {MAX_ROTATION_PER_STEP_RAD} rad a step RK4 is not accurate: shorten "
+            "dynamics_step_s")))
     for ch in chain.bodies:
         if ch.drive == "gimbal":
             out += _gimbal_rate_warning(ch, dt)
@@ -134,32 +150,34 @@ def config_warnings(cfg: Any, chain: Any) -> list[str]:
     return out
 
 
-def _gimbal_rate_warning(ch: Any, dt: float) -> list[str]:
+def _gimbal_rate_warning(ch: Any, dt: float) -> list[tuple[float, str]]:
     m, table = ch.view.motors, ch.table
     # The peak rate of a bang-bang step, from the step time actually used (integer ns).
     peak = 2.0 * math.radians(m.step_angle_deg) / (m.step_nanos * 1e-9)
     w = peak * table.maxRateGain
     if w * dt <= MAX_ROTATION_PER_STEP_RAD:
         return []
-    return [f"{ch.view.where('motors', 'max_accel_deg_s2')}: the gimbal {ch.name!r} may turn "
+    return [(w * dt,
+             f"{ch.view.where('motors', 'max_accel_deg_s2')}: the gimbal {ch.name!r} may turn "
             f"{w * dt:.3g} rad in one RK4 step (peak motor rate {peak:.6g} rad/s from [motors] "
             f"step_angle_deg and max_accel_deg_s2, times the table's {table.maxRateGain:.3g} rad "
             f"of attitude per rad of motor angle; [simulation] dynamics_step_s = {dt:g} s); above "
-            f"{MAX_ROTATION_PER_STEP_RAD} rad a step RK4 is not accurate: shorten dynamics_step_s"]
+            f"{MAX_ROTATION_PER_STEP_RAD} rad a step RK4 is not accurate: shorten dynamics_step_s")]
 
 
-def _drive_rate_warning(cfg: Any, ch: Any, dt: float) -> list[str]:
+def _drive_rate_warning(cfg: Any, ch: Any, dt: float) -> list[tuple[float, str]]:
     s = cfg.bodies[ch.index].single_axis
     peak = 2.0 * math.radians(s.step_angle_deg) / (s.step_nanos * 1e-9)
     w = peak / s.gear_ratio
     if w * dt <= MAX_ROTATION_PER_STEP_RAD:
         return []
-    return [f"{cfg.where(cfg.body_address(ch.index), 'gear_ratio')}: body {ch.name!r} may turn "
+    return [(w * dt,
+             f"{cfg.where(cfg.body_address(ch.index), 'gear_ratio')}: body {ch.name!r} may turn "
             f"{w * dt:.3g} rad in one RK4 step (its motor's peak rate {peak:.6g} rad/s from "
             f"step_angle_deg and max_accel_deg_s2 or step_time_s, divided by gear_ratio = "
             f"{s.gear_ratio:g}; [simulation] dynamics_step_s = {dt:g} s); above "
             f"{MAX_ROTATION_PER_STEP_RAD} rad a step RK4 is not accurate: shorten dynamics_step_s "
-            "or raise gear_ratio"]
+            "or raise gear_ratio")]
 
 
 # Which config keys drive each module of the chain (by ModelTag), for runtime errors.

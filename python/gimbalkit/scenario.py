@@ -225,7 +225,7 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
     est = estimate_run(chain.stop_ns, sim_c.dynamics_step_ns, sim_c.profiler_step_ns,
                        sim_c.output_step_ns)
     check_size(est, cfg.source, streaming=folder is not None, force=force)
-    for message in rk4_warnings(cfg, chain) + config_warnings(cfg, chain):
+    for message in rk4_warnings(cfg, chain, force=force) + config_warnings(cfg, chain):
         warn(message)
     names = chain.host.column_names(cfg)
     stride = -(-est.rows // MAX_KEPT_ROWS) if folder is not None else 1

@@ -140,6 +140,21 @@ def test_each_runs_warnings_are_recorded_and_counted_and_workers_are_capped(tmp_
     assert summary in err.out
 
 
+def test_runs_turning_the_hub_too_far_a_step_fail_with_the_reason(tmp_path, capsys):
+    text = WARNED.replace("values = [0.0, 25.0]", "values = [0.0, 100.0]")  # 1 rad a step
+    p = write_campaign(tmp_path, text, TINY + "[hub]\nomega_BN_B_rad_s = [0.0, 0.0, 0.0]\n")
+    out = tmp_path / "out"
+    assert main(["mc", str(p), "--out", str(out), "--workers", "1", "--quiet"]) == 1
+    table = pq.read_table(out / "runs.parquet")
+    spin = table.column("hub.omega_BN_B_rad_s[0]").to_pylist()
+    assert 0 < spin.count(100.0) < 6
+    for rate, status, error in zip(spin, table.column("status").to_pylist(),
+                                   table.column("error").to_pylist()):
+        assert (status == "error") == (rate == 100.0)
+        assert ("the hub turns 1 rad in one RK4 step" in error and
+                "above 0.5 rad a step the run is refused" in error) == (rate == 100.0)
+
+
 def test_local_workers_default_to_the_cores_and_are_capped_there():
     told = []
     cores = mc_dask._cores()

@@ -144,16 +144,28 @@ def test_warnings_once_and_quiet(tmp_path, capsys):
                                  for b in (0, 2, 4)]
     rows = rows[:3] + [rows[2]] * 1000 + rows[3:]
     (tmp_path / "t.csv").write_text("\n".join(rows) + "\n")
-    cfg = write(tmp_path, "[simulation]\nstop_time_s = 1.0\n[command]\nsteps = [1, 1]\n"
-                "[gimbal]\ntable = \"t.csv\"\n[hub]\nomega_BN_B_rad_s = [300.0, 0.0, 0.0]\n")
+    cfg = write(tmp_path, "[simulation]\nstop_time_s = 2.0\n[command]\nsteps = [1, 1]\n"
+                "[gimbal]\ntable = \"t.csv\"\n[hub]\nomega_BN_B_rad_s = [30.0, 0.0, 0.0]\n")
     assert main(["run", str(cfg), "--out", str(tmp_path / "o"), "--no-plots"]) == 0
     err = capsys.readouterr().err.splitlines()
     warnings = [line for line in err if line.startswith("gimbalkit: warning: ")]
     assert len(warnings) == 2, err
     assert "t.csv:4: row (0, 2) deg repeats" in warnings[0] and "999 more" in warnings[0]
-    assert "c.toml:8: the hub turns 3 rad in one RK4 step" in warnings[1]
+    assert "c.toml:8: the hub turns 0.3 rad in one RK4 step" in warnings[1]
     assert main(["run", str(cfg), "--out", str(tmp_path / "o"), "--no-plots", "--quiet"]) == 0
     assert capsys.readouterr().err == ""
+
+
+def test_a_hub_turning_too_far_a_step_is_refused_unless_forced(tmp_path, capsys):
+    cfg = write(tmp_path, "[simulation]\nstop_time_s = 0.1\n[command]\nsteps = [0, 0]\n"
+                "[hub]\nomega_BN_B_rad_s = [300.0, 200.0, 100.0]\n")
+    assert main(["run", str(cfg), "--out", str(tmp_path / "o"), "--no-plots"]) == 2
+    err = capsys.readouterr().err
+    assert "c.toml:6: the hub turns 3.74 rad in one RK4 step" in err
+    assert "above 0.5 rad a step the run is refused: shorten dynamics_step_s, or pass --force" in err
+    assert not (tmp_path / "o").exists()
+    assert main(["run", str(cfg), "--out", str(tmp_path / "o"), "--no-plots", "--force"]) == 0
+    assert "c.toml:6: the hub turns 3.74 rad in one RK4 step" in capsys.readouterr().err
 
 
 def test_table_errors_through_the_command_line_name_file_and_line(tmp_path, capsys):
