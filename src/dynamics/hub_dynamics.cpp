@@ -20,6 +20,9 @@ namespace {
 constexpr double kInertiaSymmetryTol = 1e-12;
 // Triangle inequality slack, relative to the trace (a thin plate meets it with equality).
 constexpr double kInertiaTriangleTol = 1e-12;
+// Largest over smallest principal moment: beyond it the system inertia solved at every stage
+// loses more than 8 of its 16 digits (a long thin rod is about 1e4).
+constexpr double kMaxInertiaCondition = 1e8;
 
 void requirePositiveFinite(const std::string& name, double v, const char* unit) {
   if (!std::isfinite(v) || !(v > 0.0)) {
@@ -45,6 +48,12 @@ void requireInertia(const std::string& name, const Mat3& I) {
   if (!(l(0) > 0.0)) {
     throw std::invalid_argument(name + " must be positive definite, got principal moments " +
                                 moments);
+  }
+  if (l(2) > kMaxInertiaCondition * l(0)) {
+    throw std::invalid_argument(name + " is near-singular: its condition number (largest over "
+                                "smallest principal moment) is " + formatDouble(l(2) / l(0)) +
+                                ", above " + formatDouble(kMaxInertiaCondition) +
+                                "; principal moments " + moments);
   }
   if (l(2) > l(0) + l(1) + kInertiaTriangleTol * l.sum()) {
     throw std::invalid_argument(name +

@@ -80,8 +80,9 @@ struct HubDynamicsConfig {
 void validateConfig(const HubDynamicsConfig& config);
 
 //! Throw std::invalid_argument (naming `name`) unless the inertia I is finite, symmetric
-//! (max|I - I^T| <= 1e-12 max|I|), positive definite and physically possible (the largest
-//! principal moment at most the sum of the other two, with 1e-12 of the trace as slack).
+//! (max|I - I^T| <= 1e-12 max|I|), positive definite, not near-singular (largest over smallest
+//! principal moment at most 1e8) and physically possible (the largest principal moment at most
+//! the sum of the other two, with 1e-12 of the trace as slack).
 void requireInertia(const std::string& name, const Mat3& I);
 
 //! Inputs held over an integration step.

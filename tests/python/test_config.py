@@ -78,6 +78,8 @@ BAD = [
     ("[hub]\nmass_kg = -800.0\n", 2, "a number in [1e-06, 1e+12]"),
     ("[platform]\nmass_kg = 1e-300\n", 2, "mass_kg = 1e-300 is invalid"),
     ("[platform]\ninertia_kg_m2 = [[1e-300, 0, 0], [0, 1, 0], [0, 0, 1]]\n", 2,
+     "near-singular"),
+    ("[platform]\ninertia_kg_m2 = [[1e-10, 0, 0], [0, 1e-10, 0], [0, 0, 1e-10]]\n", 2,
      "diagonal entries (moments about the body axes) >= 1e-09"),
     ("[hub]\ninertia_kg_m2 = [[1.0, 2.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]\n", 2,
      "symmetric"),
@@ -85,6 +87,9 @@ BAD = [
      "positive definite"),
     ("[hub]\ninertia_kg_m2 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 3.0]]\n", 2,
      "physically possible"),
+    ("[hub]\ninertia_kg_m2 = [[1e-6, 0.0, 0.0], [0.0, 800.0, 0.0], [0.0, 0.0, 800.0]]\n", 2,
+     "near-singular: its condition number (largest over smallest principal moment) is 8e+08, "
+     "above 1e+08"),
     ("[hub]\nr_BcB_B_m = [0.0, 0.0]\n", 2, "a list of 3 numbers"),
     ("[platform]\nsigma_MB = [0.0, inf, 0.0]\n", 2, "a list of 3 numbers, each within +-1e+06"),
     ("[thruster]\nthrust_N = -1.0\n", 2, "a number >= 0"),

@@ -390,6 +390,12 @@ TEST(HubConfigValidation, RejectsBadValuesNamingTheField) {
   c.bodies[0].IPntPc_P = Vec3(1.0, 1.5, 2.5).asDiagonal();  // thin plate: allowed
   EXPECT_NO_THROW(HubDynamics{c});
   c = spacecraftConfig();
+  c.bodies[0].IPntPc_P = Vec3(1e-9, 1.0, 1.0).asDiagonal();  // condition number 1e9
+  expectInvalid(c, "bodies[0].IPntPc_P is near-singular: its condition number");
+  c = spacecraftConfig();
+  c.bodies[0].IPntPc_P = Vec3(1e-4, 1.0, 1.0).asDiagonal();  // a long thin rod: allowed
+  EXPECT_NO_THROW(HubDynamics{c});
+  c = spacecraftConfig();
   c.bodies[0].r_MB_B(1) = nan;
   expectInvalid(c, "bodies[0].r_MB_B");
   c = spacecraftConfig();
