@@ -572,16 +572,22 @@ def _resolve_tree(ctx: _Context, bodies: list[BodyConfig], shorthand: bool
             raise ctx.fail(at(i), "name", b.name,
                            f"a name no other body has: {named(index[b.name])} has it")
         index[b.name] = i
+    def expected_parent(i: int) -> str:  # built only for an error (linear loading)
+        earlier = ", ".join(_toml_value(x.name) for x in bodies[:i])
+        return '"hub" or the name of an earlier body' + (f" ({earlier})" if earlier else
+                                                         " (there is none)")
+
     out = list(bodies[:first])
     for i in range(first, len(bodies)):
         b, s = bodies[i], at(i)
         p = b.parent
-        earlier = ", ".join(_toml_value(x.name) for x in bodies[:i])
-        expected = '"hub" or the name of an earlier body' + (f" ({earlier})" if earlier else
-                                                            " (there is none)")
         if p == HUB:
             out.append(replace(b, parent_index=-1))
             continue
+        if p in index and index[p] < i:
+            out.append(replace(b, parent_index=index[p]))
+            continue
+        expected = expected_parent(i)
         if p == b.name:
             raise ctx.fail(s, "parent", p, expected + ": a body is not its own parent")
         if p not in index:
@@ -600,7 +606,6 @@ def _resolve_tree(ctx: _Context, bodies: list[BodyConfig], shorthand: bool
             raise ctx.fail(s, "parent", p, expected + f": {_toml_value(p)} is declared later, "
                            f"at {ctx.loc.where(at(index[p]), 'name')} (declare every parent "
                            "before its children)")
-        out.append(replace(b, parent_index=index[p]))
     return tuple(out)
 
 

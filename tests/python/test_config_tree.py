@@ -327,3 +327,20 @@ def test_a_body_gimbal_table_path_is_written_absolute(tmp_path):
     assert c.bodies[0].gimbal.table == "t.csv"
     text = resolved_toml(c, 1.0, "unused")
     assert f'table = "{tmp_path / "t.csv"}"' in text
+
+
+def test_a_valid_tree_loads_without_building_its_error_messages(tmp_path, monkeypatch):
+    """Loading is linear in the bodies: the list of earlier names that a parent error quotes is
+    built only for an error (it was built for every body: 10 000 bodies took 67 s;
+    benchmarks/bench_config.py times it)."""
+    import gimbalkit.config as config
+
+    calls = []
+    real = config._toml_value
+    monkeypatch.setattr(config, "_toml_value", lambda v: calls.append(v) or real(v))
+    body = ('[[body]]\nname = "b{i}"\nparent = "{p}"\nmass_kg = 1.0\n'
+            'inertia_kg_m2 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]\ndrive = "fixed"\n')
+    text = "\n".join(body.format(i=i, p="hub" if i == 0 else f"b{i - 1}") for i in range(300))
+    (tmp_path / "big.toml").write_text(text)
+    assert len(load_config(tmp_path / "big.toml").bodies) == 300
+    assert len(calls) <= 300
