@@ -601,9 +601,22 @@ def explain_body_error(cfg: ScenarioConfig, exc: BaseException, t_s: float):
         tags = (f"'{b.name}Motor'", f"'{b.name}Drive'", f"'{b.name}.")
         if any(t in msg for t in tags):
             return ScenarioRunError(f"{cfg.where(cfg.body_address(i))}: body {b.name!r} "
-                                    f"(drive = \"{b.drive}\") failed at t = {t_s:g} s: check "
-                                    f"its keys (detail: {msg})")
+                                    f"(drive = \"{b.drive}\") failed at t = {t_s:g} s: "
+                                    f"{_what_to_change(cfg, i, msg)} (detail: {msg})")
     return None
+
+
+def _what_to_change(cfg: ScenarioConfig, i: int, msg: str) -> str:
+    """The config keys behind a body's runtime error: a profile horizon (profiler_step_s +
+    dynamics_step_s) that holds too many steps names the step time and the profiler step."""
+    if "profileHorizon" in msg and "kMaxProfileSegments" in msg:
+        return (f"its steps are too short for one profiler update to describe: its step time "
+                f"({cfg.where(cfg.body_address(i), 'step_time_s')}) against [simulation] "
+                f"profiler_step_s ({cfg.where('simulation', 'profiler_step_s')}; the profile "
+                "covers profiler_step_s + dynamics_step_s, at most 64 steps): "
+                "lengthen the step (step_time_s, or lower max_accel_deg_s2) or shorten "
+                "profiler_step_s")
+    return "check its keys"
 
 
 Callback = Callable[[], None]

@@ -277,3 +277,20 @@ def test_a_single_axis_failure_names_its_body_entry(tmp_path):
     line = max(n for n, l in enumerate(lines, start=1) if l == "[[body]]")
     with pytest.raises(ScenarioRunError, match=rf"tree.toml:{line}: body 'wing'"):
         run_scenario(p, None, plots=False)
+
+
+def test_steps_too_short_for_a_profile_name_the_config_keys(tmp_path):
+    text = EXAMPLE.read_text().replace("max_accel_deg_s2 = 100.0       # or step_time_s (not both)",
+                                       "step_time_s = 1e-6", 1)
+    cfg = tmp_path / "short.toml"
+    cfg.write_text(text)
+    from gimbalkit.checks import ScenarioRunError
+
+    with pytest.raises(ScenarioRunError) as err:
+        run_scenario(cfg, None, plots=False, quiet=True, force=True)
+    msg = str(err.value)
+    line = text.splitlines().index("step_time_s = 1e-6") + 1
+    assert f"body 'array_plus_y' (drive = \"single_axis\") failed at t = 0 s: its steps are too " \
+           f"short for one profiler update to describe: its step time ({cfg}:{line}) against " \
+           "[simulation] profiler_step_s" in msg
+    assert "shorten profiler_step_s" in msg
