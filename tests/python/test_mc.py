@@ -192,15 +192,19 @@ def always_exit_runner(spec, base):
     return mc.run_one(spec, base)
 
 
-def test_a_run_that_kills_every_worker_fails_alone(reference, tmp_path, client):
+def test_a_run_that_kills_every_worker_fails_alone(reference, tmp_path):
     camp, table, _ = reference
-    result = mc.run_campaign(camp, tmp_path / "out", client=client, runner=always_exit_runner,
-                             chunk=3)
+    own = local_client(2)  # a cluster of its own: the module's stays whole for the other tests
+    client = next(own)
+    try:
+        result = mc.run_campaign(camp, tmp_path / "out", client=client,
+                                 runner=always_exit_runner, chunk=3)
+    finally:
+        next(own, None)  # closes the client and its cluster
     status = result.column("status").to_pylist()
     assert status == ["ok"] * 4 + ["error", "ok"]  # its task-mates 3 and 5 ran again alone
     assert "KilledWorker" in result.column("error")[4].as_py()
     assert result.column("tip_deg")[5].as_py() == table.column("tip_deg")[5].as_py()
-    client.wait_for_workers(2, timeout=180)  # restarted workers (slow on a loaded machine)
 
 
 def raising_runner(spec, base):
