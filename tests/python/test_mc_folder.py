@@ -75,9 +75,7 @@ def started():
 
 def _cli(tmp_path, runs, started):
     p = write_campaign(tmp_path, HEAD.format(base="base.toml", runs=runs, seed=3) + MASS, TINY)
-    env = dict(os.environ, PYTHONPATH=os.pathsep.join(
-        [str(ROOT / "python")] + [x for x in os.environ.get("PYTHONPATH", "").split(os.pathsep)
-                                  if x]))
+    env = dict(os.environ)  # the gimbalkit this test imports: installed, or PYTHONPATH's
     proc = subprocess.Popen([sys.executable, "-m", "gimbalkit", "mc", str(p), "--out",
                              str(tmp_path / "out"), "--workers", "2"], cwd=ROOT, env=env,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
