@@ -4,7 +4,9 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -159,6 +161,8 @@ HubDynamics::HubDynamics(const HubDynamicsConfig& config) : config_(config) {
     thrusters_.push_back({t.body, t.thrLoc_P, t.thrDir_P, static_cast<int>(j)});
   }
   anyThruster_ = !config_.thrusters.empty();
+  static std::atomic<uint64_t> models{0};
+  id_ = ++models;
   const Mat3 rTilde = tilde(config_.hub.r_BcB_B);
   IHubPntB_B_ = config_.hub.IHubPntBc_B + config_.hub.mHub * rTilde * rTilde.transpose();
   invMSc_ = 1.0 / mSc_;
@@ -188,10 +192,134 @@ TreeKinematics HubDynamics::kinematics(const std::vector<PrescribedState>& p) co
 }
 
 // Flattened (GCC, Clang): the 3x3 products inside are otherwise called out of line.
+namespace {
+
+// The bits of v's entries or'ed: zero exactly when every entry is +0.
+uint64_t bitsOf(const Vec3& v) {
+  uint64_t b[3];
+  std::memcpy(b, v.data(), sizeof b);
+  return b[0] | b[1] | b[2];
+}
+
+// Every rate of p is bitwise +0 (omega first: a moving body fails at its first entries).
+bool restsExactly(const PrescribedState& p) {
+  return bitsOf(p.omega_PM_P) == 0 && bitsOf(p.omegaPrime_PM_P) == 0 &&
+         bitsOf(p.rPrime_PM_M) == 0 && bitsOf(p.rPrimePrime_PM_M) == 0;
+}
+
+// Whether b's kinematics, written by the same model's latest call, still hold for p: at rest,
+// the same pose bit for bit, and its parent (the hub, or a body reused in this call) unchanged.
+bool reusable(const BodyKinematics& b, const PrescribedState& p, const BodyKinematics* parent) {
+  return b.rest.valid && (parent == nullptr || parent->rest.hit) && restsExactly(p) &&
+         std::memcmp(b.rest.dcm_PM.data(), p.dcm_PM.data(), sizeof(double) * 9) == 0 &&
+         std::memcmp(b.rest.r_PM_M.data(), p.r_PM_M.data(), sizeof(double) * 3) == 0;
+}
+
+// Body b's kinematics relative to B from its state p and its parent q (nullptr: the hub);
+// r_PcP_B = [BP] r_PcP_P.
+void bodyPose(const BodyModel& model, const PrescribedState& p, const BodyKinematics* q,
+              BodyKinematics& b, Vec3& r_PcP_B) {
+  const PrescribedBodyConfig& cfg = model.config;
+  if (q == nullptr) {
+    b.dcm_BM = model.dcm_FM;
+    b.dcm_BP.noalias() = model.dcm_FM * p.dcm_PM.transpose();
+    r_PcP_B.noalias() = b.dcm_BP * cfg.r_PcP_P;
+    b.r_PB_B = cfg.r_MB_B + model.dcm_FM * p.r_PM_M;
+    // omega_MB = 0, so omega_PB = omega_PM; its B-frame and P-frame derivatives coincide.
+    b.omega_PM_B.noalias() = b.dcm_BP * p.omega_PM_P;
+    b.omega_PB_B = b.omega_PM_B;
+    b.omegaPrime_PB_B.noalias() = b.dcm_BP * p.omegaPrime_PM_P;
+    b.rPrime_PM_B.noalias() = model.dcm_FM * p.rPrime_PM_M;
+    b.rPrime_PB_B = b.rPrime_PM_B;
+    b.rPrimePrime_PB_B.noalias() = model.dcm_FM * p.rPrimePrime_PM_M;
+  } else {
+    // Composition with the parent Q (transport theorem; M is fixed in Q): with
+    // d = r_PB - r_QB = [BQ] r_MQ_Q + [BM] r_PM_M and w = omega_QB,
+    // omega_PB = w + omega_PM, omega'_PB = w' + [BP] omega'_PM_P + w x omega_PM,
+    // r'_PB = r'_QB + w x d + [BM] r'_PM_M, r''_PB = r''_QB + w' x d + w x (w x d) +
+    // 2 w x [BM] r'_PM_M + [BM] r''_PM_M.
+    b.dcm_BM.noalias() = q->dcm_BP * model.dcm_FM;
+    b.dcm_BP.noalias() = b.dcm_BM * p.dcm_PM.transpose();
+    r_PcP_B.noalias() = b.dcm_BP * cfg.r_PcP_P;
+    const Vec3 d = q->dcm_BP * cfg.r_MB_B + b.dcm_BM * p.r_PM_M;
+    b.r_PB_B = q->r_PB_B + d;
+    const Vec3& w = q->omega_PB_B;
+    b.omega_PM_B.noalias() = b.dcm_BP * p.omega_PM_P;
+    b.omega_PB_B = w + b.omega_PM_B;
+    b.omegaPrime_PB_B = q->omegaPrime_PB_B + b.dcm_BP * p.omegaPrime_PM_P + w.cross(b.omega_PM_B);
+    b.rPrime_PM_B.noalias() = b.dcm_BM * p.rPrime_PM_M;
+    const Vec3 wxd = w.cross(d);
+    b.rPrime_PB_B = q->rPrime_PB_B + wxd + b.rPrime_PM_B;
+    b.rPrimePrime_PB_B = q->rPrimePrime_PB_B + q->omegaPrime_PB_B.cross(d) +
+                         w.cross(wxd + 2.0 * b.rPrime_PM_B) + b.dcm_BM * p.rPrimePrime_PM_M;
+  }
+  b.r_PcB_B = b.r_PB_B + r_PcP_B;
+  const Vec3 wxr = b.omega_PB_B.cross(r_PcP_B);
+  b.rPrime_PcB_B = b.rPrime_PB_B + wxr;
+  b.rPrimePrime_PcB_B =
+      b.rPrimePrime_PB_B + b.omegaPrime_PB_B.cross(r_PcP_B) + b.omega_PB_B.cross(wxr);
+}
+
+// Body b's inertia terms: IPntPc_B = [BP] IPntPc_P [PB], A = [omega_PB~] IPntPc_B and
+// IPwP = IPntPc_B omega_PB_B, and a leaf on the hub's joint-power factors (BodyKinematics::leaf;
+// `many`: the tree has more than one body).
+void bodyInertia(const BodyModel& model, bool many, BodyKinematics& b, Mat3& A, Vec3& IPwP) {
+  // Symmetric by construction (upper triangle, mirrored).
+  const Mat3 T = b.dcm_BP * model.config.IPntPc_P;
+  Mat3& IP = b.IPntPc_B;
+  for (int r0 = 0; r0 < 3; ++r0) {
+    for (int c0 = r0; c0 < 3; ++c0) IP(r0, c0) = IP(c0, r0) = T.row(r0).dot(b.dcm_BP.row(c0));
+  }
+  const Vec3& wP = b.omega_PB_B;
+  for (int j = 0; j < 3; ++j) A.col(j) = wP.cross(IP.col(j));
+  IPwP = IP * wP;
+  if (!model.leafOnHub) return;
+  // wP is the joint's rate and rP the joint's velocity of Pc.
+  const double mP = model.config.mass;
+  const Vec3& r = b.r_PcB_B;
+  BodyKinematics::LeafPower& lp = b.leaf;
+  lp.mu = mP * b.rPrime_PcB_B;
+  lp.a0 = b.rPrimePrime_PcB_B.dot(lp.mu);
+  lp.c1 = b.omegaPrime_PB_B.dot(IPwP);
+  if (many) {  // the tree of one takes the system's sums instead
+    lp.q = r.cross(lp.mu);
+    lp.Iw = IPwP;
+    lp.wxIw = wP.cross(IPwP);
+    lp.rmu = r.dot(lp.mu);
+  }
+}
+
+// Body b's kinematics into b, or the ones it holds when they still hold (BodyKinematics::Rest);
+// A and IPwP as bodyInertia gives them.
+void bodyKinematics(const BodyModel& model, const PrescribedState& p, const BodyKinematics* q,
+                    bool many, bool memo, BodyKinematics& b, Mat3& A, Vec3& IPwP) {
+  BodyKinematics::Rest& rest = b.rest;
+  rest.hit = memo && reusable(b, p, q);
+  if (rest.hit) {
+    A = rest.A;
+    IPwP = rest.IPwP;
+    return;  // still as before: it and its parent are unchanged
+  }
+  Vec3 r_PcP_B;
+  bodyPose(model, p, q, b, r_PcP_B);
+  bodyInertia(model, many, b, A, IPwP);
+  rest.valid = restsExactly(p);
+  rest.still = rest.valid && (q == nullptr || q->rest.still);
+  if (!rest.valid) return;
+  rest.dcm_PM = p.dcm_PM;
+  rest.r_PM_M = p.r_PM_M;
+  rest.A = A;
+  rest.IPwP = IPwP;
+}
+
+}  // namespace
+
 [[gnu::flatten]] void HubDynamics::kinematics(const PrescribedState* states,
                                               TreeKinematics& k) const {
   const std::size_t n = bodies_.size();
   if (k.bodies.size() != n) k.bodies.resize(n);
+  const bool memo = k.model == id_;
+  k.model = id_;
   const double mHub = config_.hub.mHub;
   // System sums, accumulated body by body in the order of the single-body expressions (the tree
   // of one reproduces them to the bit).
@@ -206,57 +334,14 @@ TreeKinematics HubDynamics::kinematics(const std::vector<PrescribedState>& p) co
   k.eq28Platform.setZero();
   for (std::size_t i = 0; i < n; ++i) {
     const BodyModel& model = bodies_[i];
-    const PrescribedBodyConfig& cfg = model.config;
-    const PrescribedState& p = states[i];
+    const int parent = model.config.parent;
     BodyKinematics& b = k.body(i);
-    Vec3 r_PcP_B;
-    if (cfg.parent == kHub) {
-      b.dcm_BM = model.dcm_FM;
-      b.dcm_BP.noalias() = model.dcm_FM * p.dcm_PM.transpose();
-      r_PcP_B.noalias() = b.dcm_BP * cfg.r_PcP_P;
-      b.r_PB_B = cfg.r_MB_B + model.dcm_FM * p.r_PM_M;
-      // omega_MB = 0, so omega_PB = omega_PM; its B-frame and P-frame derivatives coincide.
-      b.omega_PM_B.noalias() = b.dcm_BP * p.omega_PM_P;
-      b.omega_PB_B = b.omega_PM_B;
-      b.omegaPrime_PB_B.noalias() = b.dcm_BP * p.omegaPrime_PM_P;
-      b.rPrime_PM_B.noalias() = model.dcm_FM * p.rPrime_PM_M;
-      b.rPrime_PB_B = b.rPrime_PM_B;
-      b.rPrimePrime_PB_B.noalias() = model.dcm_FM * p.rPrimePrime_PM_M;
-    } else {
-      // Composition with the parent Q (transport theorem; M is fixed in Q): with
-      // d = r_PB - r_QB = [BQ] r_MQ_Q + [BM] r_PM_M and w = omega_QB,
-      // omega_PB = w + omega_PM, omega'_PB = w' + [BP] omega'_PM_P + w x omega_PM,
-      // r'_PB = r'_QB + w x d + [BM] r'_PM_M, r''_PB = r''_QB + w' x d + w x (w x d) +
-      // 2 w x [BM] r'_PM_M + [BM] r''_PM_M.
-      const BodyKinematics& q = k.body(static_cast<std::size_t>(cfg.parent));
-      b.dcm_BM.noalias() = q.dcm_BP * model.dcm_FM;
-      b.dcm_BP.noalias() = b.dcm_BM * p.dcm_PM.transpose();
-      r_PcP_B.noalias() = b.dcm_BP * cfg.r_PcP_P;
-      const Vec3 d = q.dcm_BP * cfg.r_MB_B + b.dcm_BM * p.r_PM_M;
-      b.r_PB_B = q.r_PB_B + d;
-      const Vec3& w = q.omega_PB_B;
-      b.omega_PM_B.noalias() = b.dcm_BP * p.omega_PM_P;
-      b.omega_PB_B = w + b.omega_PM_B;
-      b.omegaPrime_PB_B = q.omegaPrime_PB_B + b.dcm_BP * p.omegaPrime_PM_P + w.cross(b.omega_PM_B);
-      b.rPrime_PM_B.noalias() = b.dcm_BM * p.rPrime_PM_M;
-      const Vec3 wxd = w.cross(d);
-      b.rPrime_PB_B = q.rPrime_PB_B + wxd + b.rPrime_PM_B;
-      b.rPrimePrime_PB_B = q.rPrimePrime_PB_B + q.omegaPrime_PB_B.cross(d) +
-                           w.cross(wxd + 2.0 * b.rPrime_PM_B) + b.dcm_BM * p.rPrimePrime_PM_M;
-    }
-    b.r_PcB_B = b.r_PB_B + r_PcP_B;
-    const Vec3 wxr = b.omega_PB_B.cross(r_PcP_B);
-    b.rPrime_PcB_B = b.rPrime_PB_B + wxr;
-    b.rPrimePrime_PcB_B =
-        b.rPrimePrime_PB_B + b.omegaPrime_PB_B.cross(r_PcP_B) + b.omega_PB_B.cross(wxr);
-    // [BP] IPntPc_P [PB], symmetric by construction (upper triangle, mirrored).
-    const Mat3 T = b.dcm_BP * cfg.IPntPc_P;
-    Mat3& IP = b.IPntPc_B;
-    for (int r0 = 0; r0 < 3; ++r0) {
-      for (int c0 = r0; c0 < 3; ++c0) IP(r0, c0) = IP(c0, r0) = T.row(r0).dot(b.dcm_BP.row(c0));
-    }
-
-    const double mP = cfg.mass;
+    Vec3 IPwP;
+    Mat3 A;
+    bodyKinematics(model, states[i], parent == kHub ? nullptr : &k.body(std::size_t(parent)),
+                   n > 1, memo, b, A, IPwP);
+    const double mP = model.config.mass;
+    const Mat3& IP = b.IPntPc_B;
     const Vec3& r = b.r_PcB_B;
     const Vec3& rP = b.rPrime_PcB_B;
     const Vec3& wP = b.omega_PB_B;
@@ -265,8 +350,6 @@ TreeKinematics HubDynamics::kinematics(const std::vector<PrescribedState>& p) co
     // [I_sc,B] += [I_P,Pc] - m_P [r~][r~], with [v~][v~] = v v^T - v^2 I.
     // [I'_sc,B] += [wP~][I_P] - [I_P][wP~] - m_P ([r'~][r~] + [r~][r'~]); with [I_P] symmetric
     // the first two terms are A + A^T for A = [wP~][I_P], and [a~][b~] = b a^T - (a . b) I.
-    Mat3 A;
-    for (int j = 0; j < 3; ++j) A.col(j) = wP.cross(IP.col(j));
     const double rr = mP * r.squaredNorm(), rrP = 2.0 * mP * r.dot(rP);
     for (int r0 = 0; r0 < 3; ++r0) {
       for (int c0 = r0; c0 < 3; ++c0) {
@@ -274,19 +357,6 @@ TreeKinematics HubDynamics::kinematics(const std::vector<PrescribedState>& p) co
         IScB(r0, c0) = IScB(c0, r0) = IScB(r0, c0) + IP(r0, c0) - mP * r(r0) * r(c0) + diag * rr;
         IScBPrime(r0, c0) = IScBPrime(c0, r0) = IScBPrime(r0, c0) + A(r0, c0) + A(c0, r0) -
                                                 mP * (r(r0) * rP(c0) + rP(r0) * r(c0)) + diag * rrP;
-      }
-    }
-    const Vec3 IPwP = IP * wP;
-    if (model.leafOnHub) {  // wP is the joint's rate and rP the joint's velocity of Pc
-      BodyKinematics::LeafPower& lp = b.leaf;
-      lp.mu = mP * rP;
-      lp.a0 = b.rPrimePrime_PcB_B.dot(lp.mu);
-      lp.c1 = b.omegaPrime_PB_B.dot(IPwP);
-      if (n > 1) {  // the tree of one takes the system's sums instead
-        lp.q = r.cross(lp.mu);
-        lp.Iw = IPwP;
-        lp.wxIw = wP.cross(IPwP);
-        lp.rmu = r.dot(lp.mu);
       }
     }
     k.hRel_B += IPwP + mP * r.cross(rP);
@@ -517,6 +587,12 @@ void HubDynamics::jointPowers(const Vec3& r_BN_N, const Vec3& w, const TreeKinem
     const BodyKinematics& b = k.body(i);
     const double m = bodies_[i].config.mass;
     const Vec3& r = b.r_PcB_B;
+    if (!allLoads && b.rest.still) {  // no joint power needs its reaction (thrust included)
+      power[i] = 0.0;
+      force[i].setZero();
+      torque[i].setZero();
+      continue;
+    }
     if (!allLoads && bodies_[i].leafOnHub) {
       // P = f . u + n . w_PB with f = m a_Pc - loads, n = I alpha + omega_PN x I omega_PN about
       // Pc, expanded so that only dot products with time-only factors remain.
@@ -562,6 +638,7 @@ void HubDynamics::jointPowers(const Vec3& r_BN_N, const Vec3& w, const TreeKinem
       Vec3 rThr, Fthr;
       thrusterForce(j, f, k, rThr, Fthr);
       const BodyKinematics& b = k.body(bi);
+      if (!allLoads && b.rest.still) continue;
       if (!allLoads && bodies_[bi].leafOnHub) {  // its velocity from the joint's motion
         power[bi] -= Fthr.dot(b.rPrime_PB_B + b.omega_PB_B.cross(rThr - b.r_PB_B));
       } else {
@@ -573,8 +650,8 @@ void HubDynamics::jointPowers(const Vec3& r_BN_N, const Vec3& w, const TreeKinem
   if (!anyTree) return;
   accumulateSubtrees(bodies_, k, force, torque);
   for (std::size_t i = 0; i < n; ++i) {
-    if (!allLoads && bodies_[i].leafOnHub) continue;
     const BodyKinematics& b = k.body(i);
+    if (!allLoads && (bodies_[i].leafOnHub || b.rest.still)) continue;
     power[i] = force[i].dot(b.rPrime_PM_B) + torque[i].dot(b.omega_PM_B);
   }
 }

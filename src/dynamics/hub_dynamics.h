@@ -146,6 +146,19 @@ struct BodyKinematics {
     double rmu{0.0};          //!< [kg m^2/s] r_PcB . mu
     double c1{0.0};           //!< [W] omega'_PB . Iw
   } leaf{};
+  //! What HubDynamics::kinematics keeps of a body at rest on its joint (every rate bitwise +0) to
+  //! reuse, bit for bit, while its pose and its parent's kinematics stay the same.
+  struct Rest {
+    bool valid{false};  //!< the fields below go with this body's latest kinematics
+    bool hit{false};    //!< reused by the latest kinematics call
+    //! valid here and on every joint between it and the hub: its joint power is zero, and its
+    //! subtree's reaction is needed by no joint power
+    bool still{false};
+    Mat3 dcm_PM{Mat3::Identity()};
+    Vec3 r_PM_M{Vec3::Zero()};
+    Mat3 A{Mat3::Zero()};        //!< [kg m^2/s] [omega_PB~] IPntPc_B
+    Vec3 IPwP{Vec3::Zero()};     //!< [kg m^2/s] IPntPc_B omega_PB_B
+  } rest{};
 };
 
 //! The kinematics of the whole tree (one BodyKinematics per body, body order) and the terms of
@@ -153,6 +166,7 @@ struct BodyKinematics {
 //! stages sharing one prescribed state share them.
 struct TreeKinematics {
   std::vector<BodyKinematics> bodies{};
+  uint64_t model{0};  //!< the HubDynamics::id() that wrote it (0: none; BodyKinematics::Rest)
   Vec3 r_CB_B{Vec3::Zero()};            //!< [m] system centre of mass c
   Vec3 rPrime_CB_B{Vec3::Zero()};       //!< [m/s] c'
   Mat3 IScPntB_B{Mat3::Identity()};     //!< [kg m^2] system inertia about B
@@ -277,6 +291,8 @@ class HubDynamics {
   std::size_t numBodies() const { return bodies_.size(); }
   const BodyModel& bodyModel(std::size_t i) const { return bodies_[i]; }
   const std::vector<ThrusterModel>& thrusterModels() const { return thrusters_; }
+  //! [-] A number no other model constructed in this process has (copies share it).
+  uint64_t id() const { return id_; }
 
   //! The tree's kinematics from every body's prescribed state (p[0 .. numBodies()-1]), written
   //! into k (no allocation once k is sized: for the integrator's stages).
@@ -328,7 +344,9 @@ class HubDynamics {
   //! power[0 .. numBodies()-1], and the joint loads of every subtree into force and torque
   //! (numBodies() entries each; B components, the parent on the subtree, torque about its P).
   //! With allLoads false, leaf bodies on the hub take a shorter path (the same power from
-  //! time-only factors of the kinematics) and their force and torque entries are left unset.
+  //! time-only factors of the kinematics) and their force and torque entries are left unset, and
+  //! bodies still on every joint up to the hub (BodyKinematics::Rest::still) get power 0 and
+  //! zero loads: no joint power needs them.
   void jointPowers(const Vec3& r_BN_N, const Vec3& omega_BN_B, const TreeKinematics& k,
                    const HubInputs& in, const Mat3& dcm_NB, const HubAccelerations& a, Vec3* force,
                    Vec3* torque, double* power, bool allLoads = true) const;
@@ -376,6 +394,7 @@ class HubDynamics {
   Mat3 IHubPntB_B_{Mat3::Identity()};  //!< hub inertia about B
   double mSc_{0.0};
   double invMSc_{0.0};
+  uint64_t id_{0};  //!< unique per constructed model (TreeKinematics::model)
 };
 
 //! kExact: every body's source is evaluated at every stage time and each step is split at the

@@ -212,12 +212,17 @@ void SegmentRotationSource::atInto(double t, Limit limit, PrescribedState& out) 
   // evaluateSegment picks the phase by comparing t with the t0, ts(), tf that breakpoints()
   // reports, so the one-sided limits jump exactly there.
   const auto k = static_cast<std::size_t>(it - 1 - segments_.begin());
-  const RotationState rot = evaluateSegment(segments_[k], beta_P0M_[k], t, limit);
+  const RotationSegment& seg = segments_[k];
+  const bool past = t > seg.tf || (t == seg.tf && limit == Limit::kRight);
+  if (past && restSegment_ != k) {
+    restState_ = evaluateSegment(seg, beta_P0M_[k], t, limit);
+    restSegment_ = k;
+  }
+  const RotationState rot = past ? restState_ : evaluateSegment(seg, beta_P0M_[k], t, limit);
   out.dcm_PM = rot.dcm_PM;
   out.sigma_PM = rot.sigma_PM;
   out.omega_PM_P = rot.omega_PM_P;
   out.omegaPrime_PM_P = rot.omegaPrime_PM_P;
-  const RotationSegment& seg = segments_[k];
   if (seg.joint != 0) {  // the driving joint's Jacobian column and rate
     // thetaDot = PhiDot jointAngle / phiRef (both bang-bang on the same times); a step that
     // does not turn the platform (phiRef = 0) takes the joint's own profile.

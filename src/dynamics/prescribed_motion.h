@@ -97,6 +97,10 @@ class SegmentRotationSource final : public PrescribedMotionSource {
   std::vector<RotationSegment> segments_{};
   std::vector<Vec4> beta_P0M_{};  // Euler parameters of each segment's dcm_P0M
   Vec3 r_PM_M_{Vec3::Zero()};
+  // The rest state past the end of segment restSegment_, kept from the latest call past an end
+  // (the same bits evaluateSegment gives there; one source serves one simulation at a time).
+  mutable std::size_t restSegment_{static_cast<std::size_t>(-1)};
+  mutable RotationState restState_{};
 };
 
 //! Smooth test motion: [P(t)M] = R(phi2(t), axis2) R(phi1(t), axis1) [P0M] with
