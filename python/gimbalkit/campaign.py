@@ -97,6 +97,7 @@ class GimbalTable:
     path: str  #: absolute
     euler_sequence: tuple[int, int]
     where: str  #: file:line of its [gimbal] table key, for messages
+    columns: tuple | None = None  #: its [gimbal] columns
 
 
 def gimbal_tables(cfg: ScenarioConfig) -> tuple[GimbalTable, ...]:
@@ -109,7 +110,8 @@ def gimbal_tables(cfg: ScenarioConfig) -> tuple[GimbalTable, ...]:
         if b.drive == "gimbal":
             view = chain_view(cfg, i)
             out.append(GimbalTable(b.name, i, resolve_table_path(view),
-                                   tuple(b.gimbal.euler_sequence), view.where("gimbal", "table")))
+                                   tuple(b.gimbal.euler_sequence), view.where("gimbal", "table"),
+                                   b.gimbal.columns))
     return tuple(out)
 
 

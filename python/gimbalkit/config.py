@@ -30,7 +30,8 @@ from .config_schema import (DEFAULT_STEPS, DRIVE_KEYS, GIMBAL_TABLES, HUB, PLATF
                             STOP_MARGIN_S, BodyConfig, CommandConfig, ConfigError, GimbalConfig,
                             GravityConfig, HubConfig, MotorsConfig, PlatformConfig,
                             SimulationConfig, SingleAxisConfig, Spec, ThrusterConfig,
-                            kMaxOutputRows, kMaxStopTime_s, kMinInertia_kg_m2, keys_of)
+                            kMaxOutputRows, kMaxStopTime_s, kMaxTableColumn, kMinInertia_kg_m2,
+                            keys_of)
 from .toml_text import (_ADDRESS_RE, _Locator, _Verbatim, _ns_text, _toml_value, _writable,
                         dump_toml, read_toml)
 
@@ -317,11 +318,23 @@ def _to_str(spec: Spec, v: Any, bad: Callable[[], ConfigError]) -> str:
     return v
 
 
+def _to_columns(spec: Spec, v: Any, bad: Callable[[], ConfigError]) -> Any:
+    """{role: name or index} -> ((role, name or index), ...) in the order of spec.options."""
+    if not isinstance(v, dict) or not v or any(r not in spec.options for r in v):
+        raise bad()
+    for c in v.values():
+        if isinstance(c, str) and c.strip():
+            continue
+        if not _is_int(c) or not 0 <= c <= kMaxTableColumn:
+            raise bad()
+    return tuple((r, v[r]) for r in spec.options if r in v)
+
+
 #: Spec.kind -> converter(spec, value, bad) of a TOML value to the schema's type.
 _CONVERTERS: dict[str, Callable[[Spec, Any, Callable[[], ConfigError]], Any]] = {
     "float": _real, "vector": _to_vector, "interval": _to_vector, "matrix": _to_matrix,
     "order": _to_pair, "int_pair": _to_pair, "int": _to_int, "choice": _to_choice,
-    "name": _to_name,
+    "name": _to_name, "columns": _to_columns,
 }
 
 
@@ -441,6 +454,9 @@ def _check_gimbal(ctx: _Context, c: GimbalConfig, s: str = "gimbal") -> GimbalCo
     if c.euler_sequence[0] == c.euler_sequence[1]:
         raise ctx.fail(s, "euler_sequence", c.euler_sequence,
                        "two different axes from {1, 2, 3}")
+    cols = [v for _, v in c.columns or ()]
+    if len(set(cols)) != len(cols):
+        raise ctx.fail(s, "columns", dict(c.columns), "a different column for each role")
     for k in ("tip_limits_deg", "tilt_limits_deg"):
         lim = getattr(c, k)
         if lim is None:
@@ -774,6 +790,8 @@ def _table_values(cls: type, obj: Any, path: str, notes: dict[tuple[str, str], s
     elif cls is GimbalConfig:
         if obj.table != "default" and table_path is not None:
             values["table"] = table_path  # absolute, so the file runs from any directory
+        if obj.columns is not None:  # an inline table (a dict would be a [sub-table])
+            values["columns"] = _Verbatim(_toml_value(dict(obj.columns)))
         for k in ("tip_limits_deg", "tilt_limits_deg"):
             if getattr(obj, k) is None:
                 notes[(path, k)] = "no limit"

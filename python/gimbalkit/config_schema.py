@@ -13,7 +13,8 @@ __all__ = ["ConfigError", "Spec", "key", "derived", "SimulationConfig", "MotorsC
            "CommandConfig", "GimbalConfig", "HubConfig", "PlatformConfig", "ThrusterConfig",
            "GravityConfig", "SingleAxisConfig", "BodyConfig", "SECTIONS", "DRIVE_KEYS",
            "GIMBAL_TABLES", "HUB", "PLATFORM", "keys_of", "STOP_MARGIN_S", "DEFAULT_STEPS",
-           "kMaxSteps", "kMaxStopTime_s", "kMaxOutputRows", "kMinInertia_kg_m2", "kMaxGearRatio"]
+           "kMaxSteps", "kMaxStopTime_s", "kMaxOutputRows", "kMinInertia_kg_m2", "kMaxGearRatio",
+           "TABLE_ROLES", "kMaxTableColumn"]
 
 
 class ConfigError(ValueError):
@@ -200,6 +201,10 @@ class CommandConfig:
                                                    doc="[deg] reference; exactly one of the two")
 
 
+TABLE_ROLES = ("motor1", "motor2", "tip", "tilt")  # the columns of a lookup table
+kMaxTableColumn = 1_000_000  # a column index beyond any table's row
+
+
 @dataclass(frozen=True)
 class GimbalConfig:
     table: str = key("default", "str", expect='"default" or a CSV path',
@@ -222,6 +227,12 @@ class GimbalConfig:
                              doc="slerp: the paper's two-stage slerp of the node attitudes; "
                                  "cubic: a C2 spline of tip and tilt (rates and accelerations "
                                  "continuous across the nodes: no velocity jumps)")
+    columns: tuple[tuple[str, str | int], ...] | None = key(
+        None, "columns", options=TABLE_ROLES,
+        expect="an inline table of some of motor1, motor2, tip, tilt, each a header name "
+               "(a string) or a 0-based column index, e.g. {motor1 = \"Alpha\", tip = 2}",
+        doc="the table's columns by header name or 0-based index, e.g. {motor1 = \"Alpha\", "
+            "tip = 2}; unset: found by their known names (docs/gimbal.md)")
     table_sigma_deg: float | None = key(None, "float", lo=0.0, lo_open=True,
                                         hi=kMaxTableSigma_deg,
                                         doc="[deg] tip/tilt noise of a measured table: the cubic "

@@ -43,7 +43,8 @@ class RunSpec:
     inputs: tuple = ()
 
 
-_TABLES: dict[tuple, Any] = {}  # per worker process: (path, (i, j), stamp, interp.) -> (table, warnings)
+# per worker process: (path, (i, j), columns, stamp, interpolation) -> (table, warnings)
+_TABLES: dict[tuple, Any] = {}
 TABLE_LOADS = 0  # tables this process has loaded (the tests check it is one per worker)
 
 
@@ -54,8 +55,7 @@ class InputChangedError(RuntimeError):
 def _load_table(t, view, inputs: tuple) -> tuple[Any, tuple[str, ...]]:
     """Table ``t`` read (its content checked against the campaign's digest) and interpolated
     as body's [gimbal] section (``view``) says; its load warnings."""
-    from . import _core as gk
-    from .tables import interpolated_table
+    from .tables import interpolated_table, read_table
 
     if not os.path.isfile(t.path):
         raise FileNotFoundError(f"{t.where}: the table of body {t.body!r}: no such file: "
@@ -69,8 +69,8 @@ def _load_table(t, view, inputs: tuple) -> tuple[Any, tuple[str, ...]]:
                                 "now): restore it, or start a new campaign")
     with warnings.catch_warnings(record=True) as caught:  # recorded with every run using it
         warnings.simplefilter("always")
-        table = gk.LookupTable.fromFile(t.path, eulerI=t.euler_sequence[0],
-                                        eulerJ=t.euler_sequence[1])
+        table = read_table(t.path, t.euler_sequence[0], t.euler_sequence[1], t.columns,
+                           lambda k: view.where("gimbal", k))
     return interpolated_table(view, table), tuple(str(w.message) for w in caught)
 
 
@@ -90,7 +90,8 @@ def _worker_table(cfg: ScenarioConfig, inputs: tuple = ()) -> tuple[Any, tuple[s
         stamp = (st.st_mtime_ns, st.st_size)
     except OSError:
         stamp = None  # _load_table names the missing file
-    k = (t.path, t.euler_sequence, stamp, view.gimbal.interpolation, view.gimbal.table_sigma_deg)
+    k = (t.path, t.euler_sequence, t.columns, stamp, view.gimbal.interpolation,
+         view.gimbal.table_sigma_deg)
     if k not in _TABLES:
         _TABLES[k] = _load_table(t, view, inputs)
         TABLE_LOADS += 1

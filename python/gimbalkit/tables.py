@@ -1,5 +1,6 @@
 """Lookup tables shipped with gimbalkit."""
 import os as _os
+import re
 
 _DATA_DIR = _os.path.join(_os.path.dirname(_os.path.abspath(__file__)), "data")
 
@@ -34,11 +35,11 @@ def resolve_table_path(cfg) -> str:
 
 def load_gimbal_table(cfg):
     """The LookupTable of a gimbal chain's [gimbal] section: its file read with its Euler
-    sequence, and [gimbal] interpolation and table_sigma_deg applied; a missing file or a table
-    the interpolation refuses is a ConfigError naming the key's line."""
+    sequence and columns, and [gimbal] interpolation and table_sigma_deg applied; a missing file or a table
+    the interpolation refuses is a ConfigError naming the key's line; so is a header whose
+    columns it cannot map ([gimbal] columns)."""
     from pathlib import Path
 
-    from ._core import LookupTable
     from .config import ConfigError
 
     path = resolve_table_path(cfg)
@@ -50,7 +51,39 @@ def load_gimbal_table(cfg):
         raise ConfigError(f"{cfg.where('gimbal', 'table')}: [gimbal] table = "
                           f"{cfg.gimbal.table!r}: {what}: {path!r}: expected "
                           "\"default\" or a CSV path relative to the config file")
-    return interpolated_table(cfg, LookupTable.fromFile(path, eulerI=i, eulerJ=j))
+    return interpolated_table(cfg, read_table(path, i, j, cfg.gimbal.columns,
+                                              lambda k: cfg.where("gimbal", k)))
+
+
+# The C++ reader's advice on a column it cannot find (or finds twice), a config's key instead.
+_COLUMN_ADVICE = re.compile(r"; (give its column|choose one) with the table's (\w+) column option$")
+# The reader's refusals of the columns an option chose.
+_CHOSEN_COLUMN = re.compile(r"the (motor1|motor2|tip|tilt) column|are both column")
+
+
+def read_table(path: str, euler_i: int, euler_j: int, columns, where):
+    """LookupTable.fromFile with a config's [gimbal] euler_sequence and columns. A column the
+    reader cannot find is a ConfigError naming the [gimbal] key (``where(key)``: its file:line)
+    and how to set [gimbal] columns; other refusals keep the table's own file:line."""
+    from ._core import LookupTable
+    from .config import ConfigError
+
+    try:
+        return LookupTable.fromFile(path, eulerI=euler_i, eulerJ=euler_j,
+                                    columns=dict(columns) if columns else None)
+    except ValueError as exc:
+        msg = str(exc)
+        advice = _COLUMN_ADVICE.search(msg)
+        if advice is not None:
+            msg = (msg[:advice.start()] + f"; {advice.group(1)} with [gimbal] columns = "
+                   f"{{{advice.group(2)} = \"<header name>\"}} (or a 0-based column index)")
+            raise ConfigError(f"{where('table')}: [gimbal] table: {msg}") from None
+        if columns is not None and _CHOSEN_COLUMN.search(msg):
+            from .toml_text import _toml_value
+
+            raise ConfigError(f"{where('columns')}: [gimbal] columns = "
+                              f"{_toml_value(dict(columns))}: {msg}") from None
+        raise
 
 
 def interpolated_table(cfg, table):

@@ -164,6 +164,8 @@ def _toml_value(x: Any) -> str:
         return '"' + x.replace("\\", "\\\\").replace('"', '\\"') + '"'
     if isinstance(x, (list, tuple)):
         return "[" + ", ".join(_toml_value(e) for e in x) + "]"
+    if isinstance(x, dict):  # an inline table; keys are bare names
+        return "{" + ", ".join(f"{k} = {_toml_value(v)}" for k, v in x.items()) + "}"
     raise TypeError(f"cannot write {x!r} as TOML")
 
 

@@ -169,13 +169,13 @@ std::array<int, 4> resolveColumns(const std::vector<std::string>& header, std::s
           throw std::invalid_argument(
               where + ": no header column is a known name for " + std::string(kRoleNames[r]) +
               " (columns: " + joinQuoted(header) + "; known names: " + joinQuoted(names) +
-              "); name it in LookupTableOptions." + kRoleNames[r]);
+              "); give its column with the table's " + kRoleNames[r] + " column option");
         }
         if (found.size() > 1) {
           throw std::invalid_argument(
               where + ": header columns '" + escapeForMessage(header[found[0]]) + "' and '" +
               escapeForMessage(header[found[1]]) + "' both name " + kRoleNames[r] +
-              "; choose one in LookupTableOptions." + kRoleNames[r]);
+              "; choose one with the table's " + kRoleNames[r] + " column option");
         }
         idx[r] = found[0];
       }
