@@ -212,7 +212,7 @@ def summary_lines(res: ScenarioResult, host: str, out_dir: Optional[str]) -> lis
     bodies = ", ".join(f"{b.name} ({b.drive}, on {b.parent})" for b in cfg.bodies)
     lines = [f"  {host}",
              f"  bodies: {bodies}",
-             f"  motion ends at {res.motion_end_s:g} s; {res.rows} rows of states.csv "
+             f"  motion ends at {res.motion_end_s:.15g} s; {res.rows} rows of states.csv "
              f"({len(res.data)} columns); simulation loop {res.wall_time_s:.2f} s"]
     if out_dir is not None:
         lines.append(f"  output written to {out_dir}/: " + ", ".join(p.name for p in res.files))

@@ -110,7 +110,7 @@ def run(show_plots: bool = False, out_dir: Optional[str] = None, step_angle_deg:
         ax.grid(True, alpha=0.3)
     axes[0].legend(loc="upper left")
     axes[0].set_title(f"Stepper motors: {motor1_steps} + {motor2_steps} steps of "
-                      f"{step_angle_deg:g} deg, step time {step_time_s:g} s")
+                      f"{step_angle_deg:.15g} deg, step time {step_time_s:.15g} s")
     axes[-1].set_xlabel("time [s]")
     fig.tight_layout()
     figures = {FIGURE_NAME: fig}
@@ -137,13 +137,13 @@ def summary(data: dict) -> list:
     import numpy as np
 
     lines = [f"scenarioStepperMotor: {len(data['time_s'])} samples, t = 0 .. "
-             f"{data['time_s'][-1]:g} s, step time {data['stepTime_s']:g} s"]
+             f"{data['time_s'][-1]:.15g} s, step time {data['stepTime_s']:.15g} s"]
     for k in (1, 2):
         moving = np.flatnonzero(data[f"thetaDot{k}_deg_s"] != 0.0)
-        span = (f"moves over [{data['time_s'][moving[0] - 1]:g}, "
-                f"{data['time_s'][moving[-1] + 1]:g}] s" if moving.size else "does not move")
+        span = (f"moves over [{data['time_s'][moving[0] - 1]:.15g}, "
+                f"{data['time_s'][moving[-1] + 1]:.15g}] s" if moving.size else "does not move")
         lines.append(f"  motor {k}: {int(data[f'stepCount{k}'][-1])} steps, ends at "
-                     f"{data[f'theta{k}_deg'][-1]:g} deg; {span}")
+                     f"{data[f'theta{k}_deg'][-1]:.15g} deg; {span}")
     return lines
 
 

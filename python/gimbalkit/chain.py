@@ -510,8 +510,8 @@ def _stop_ns(cfg: ScenarioConfig, motion_end_ns: int) -> int:
         g = next((i for i, b in enumerate(cfg.bodies) if b.drive == "gimbal"), None)
         where = cfg.where("command", "steps") if g == 0 and cfg.shorthand else cfg.source
         raise ConfigError(
-            f"{where}: the commanded motion ends at {gk.nano2sec(motion_end_ns):g} s, so the "
-            f"default stop time would be {gk.nano2sec(stop):g} s: expected at most "
+            f"{where}: the commanded motion ends at {gk.nano2sec(motion_end_ns):.15g} s, so the "
+            f"default stop time would be {gk.nano2sec(stop):.15g} s: expected at most "
             f"{kMaxStopTime_s:g} s and {kMaxOutputRows} rows of output_step_s; set "
             "[simulation] stop_time_s or command fewer steps")
     return stop
@@ -601,7 +601,7 @@ def explain_body_error(cfg: ScenarioConfig, exc: BaseException, t_s: float):
         tags = (f"'{b.name}Motor'", f"'{b.name}Drive'", f"'{b.name}.")
         if any(t in msg for t in tags):
             return ScenarioRunError(f"{cfg.where(cfg.body_address(i))}: body {b.name!r} "
-                                    f"(drive = \"{b.drive}\") failed at t = {t_s:g} s: "
+                                    f"(drive = \"{b.drive}\") failed at t = {t_s:.15g} s: "
                                     f"{_what_to_change(cfg, i, msg)} (detail: {msg})")
     return None
 

@@ -115,7 +115,7 @@ def _rotations_per_step(cfg: Any, chain: Any) -> list[tuple[float, str]]:
         out.append((w_hub * dt, (
             f"{cfg.where('hub', 'omega_BN_B_rad_s')}: the hub turns {w_hub * dt:.3g} rad "
             f"in one RK4 step ([hub] omega_BN_B_rad_s = {list(cfg.hub.omega_BN_B_rad_s)}, "
-            f"|omega| = {w_hub:.6g} rad/s, [simulation] dynamics_step_s = {dt:g} s); "
+            f"|omega| = {w_hub:.6g} rad/s, [simulation] dynamics_step_s = {dt:.15g} s); "
             f"above {MAX_ROTATION_PER_STEP_RAD} rad a step RK4 is not accurate: shorten "
             "dynamics_step_s")))
     for ch in chain.bodies:
@@ -146,7 +146,7 @@ def config_warnings(cfg: Any, chain: Any) -> list[str]:
     if stop < end:
         out.append(f"{cfg.where('simulation', 'stop_time_s')}: [simulation] stop_time_s = "
                    f"{cfg.simulation.stop_time_s!r} ends the run before the commanded motion, "
-                   f"which needs {end * 1e-9:.9g} s: the motors stop where they are then")
+                   f"which needs {end * 1e-9:.15g} s: the motors stop where they are then")
     return out
 
 
@@ -161,8 +161,9 @@ def _gimbal_rate_warning(ch: Any, dt: float) -> list[tuple[float, str]]:
              f"{ch.view.where('motors', 'max_accel_deg_s2')}: the gimbal {ch.name!r} may turn "
             f"{w * dt:.3g} rad in one RK4 step (peak motor rate {peak:.6g} rad/s from [motors] "
             f"step_angle_deg and max_accel_deg_s2, times the table's {table.maxRateGain:.3g} rad "
-            f"of attitude per rad of motor angle; [simulation] dynamics_step_s = {dt:g} s); above "
-            f"{MAX_ROTATION_PER_STEP_RAD} rad a step RK4 is not accurate: shorten dynamics_step_s")]
+            f"of attitude per rad of motor angle; [simulation] dynamics_step_s = {dt:.15g} s); "
+            f"above {MAX_ROTATION_PER_STEP_RAD} rad a step RK4 is not accurate: shorten "
+            "dynamics_step_s")]
 
 
 def _drive_rate_warning(cfg: Any, ch: Any, dt: float) -> list[tuple[float, str]]:
@@ -175,7 +176,7 @@ def _drive_rate_warning(cfg: Any, ch: Any, dt: float) -> list[tuple[float, str]]
              f"{cfg.where(cfg.body_address(ch.index), 'gear_ratio')}: body {ch.name!r} may turn "
             f"{w * dt:.3g} rad in one RK4 step (its motor's peak rate {peak:.6g} rad/s from "
             f"step_angle_deg and max_accel_deg_s2 or step_time_s, divided by gear_ratio = "
-            f"{s.gear_ratio:g}; [simulation] dynamics_step_s = {dt:g} s); above "
+            f"{s.gear_ratio:.15g}; [simulation] dynamics_step_s = {dt:.15g} s); above "
             f"{MAX_ROTATION_PER_STEP_RAD} rad a step RK4 is not accurate: shorten dynamics_step_s "
             "or raise gear_ratio")]
 
@@ -225,7 +226,7 @@ def explain_runtime_error(exc: BaseException, cfg: Any, t_s: float) -> ScenarioR
             given.append(f"[{section}] {key} = {value!r} (line {line})")
         else:
             defaults.append(f"[{section}] {key}")
-    text = f"{source}: {part} failed at t = {t_s:g} s"
+    text = f"{source}: {part} failed at t = {t_s:.15g} s"
     if given:
         text += ": check " + ", ".join(given)
         if defaults:

@@ -117,7 +117,7 @@ def _peak(values: np.ndarray) -> tuple[float, float]:
 def _gimbal_lines(res, g) -> list[str]:
     d, p = res.data, g.prefix
     who = "gimbal" if not p else f"gimbal {g.name!r}"
-    lines = [f"  {who}: steps {g.steps[0]} / {g.steps[1]}, motion ends at {g.motion_end_s:g} s; "
+    lines = [f"  {who}: steps {g.steps[0]} / {g.steps[1]}, motion ends at {g.motion_end_s:.15g} s; "
              f"motors end at {d[p + 'motor1_theta_deg'][-1]:.6f} / "
              f"{d[p + 'motor2_theta_deg'][-1]:.6f} deg; tip {d[p + 'tip_deg'][-1]:.6f}, tilt "
              f"{d[p + 'tilt_deg'][-1]:.6f} deg"]
@@ -138,7 +138,7 @@ def _drive_lines(res, cfg) -> list[str]:
             d[f"{b.name}_motor_torque_Nm"])[0]
         lines.append(f"  body {b.name} (single axis): peak hinge torque {hinge:.4g} N m (the "
                      f"gear's output), motor torque {motor:.4g} N m (hinge / gear_ratio "
-                     f"{b.single_axis.gear_ratio:g})")
+                     f"{b.single_axis.gear_ratio:.15g})")
     return lines
 
 
@@ -174,16 +174,16 @@ def _jump_line(res) -> str:
     row = max(res.events, key=lambda r: max(abs(r[4]), abs(r[5])))
     impulse = max(abs(row[4]), abs(row[5]))
     return (f"  velocity jumps: {len(times)} (impulses through the joints, listed in events.csv); "
-            f"largest motor impulse {impulse:.3g} N m s ({row[1]!s} at t = {row[0]:g} s)")
+            f"largest motor impulse {impulse:.3g} N m s ({row[1]!s} at t = {row[0]:.15g} s)")
 
 
 def summary_text(res, out: str) -> str:
     """What `gimbalkit run` prints at the end of a run."""
     cfg = res.config
     d = res.data
-    lines = [f"gimbalkit run: {res.rows} rows, t = 0 .. {d['time_s'][-1]:g} s, {len(cfg.bodies)} "
-             f"bod{'y' if len(cfg.bodies) == 1 else 'ies'}, motion ends at "
-             f"{res.motion_end_s:g} s ({res.wall_time_s:.2f} s of simulation loop)"]
+    lines = [f"gimbalkit run: {res.rows} rows, t = 0 .. {d['time_s'][-1]:.15g} s, "
+             f"{len(cfg.bodies)} bod{'y' if len(cfg.bodies) == 1 else 'ies'}, motion ends at "
+             f"{res.motion_end_s:.15g} s ({res.wall_time_s:.2f} s of simulation loop)"]
     for g in res.gimbals:
         lines += _gimbal_lines(res, g)
     lines += _drive_lines(res, cfg)

@@ -68,7 +68,7 @@ class StatesStream:
             r, c = np.argwhere(~finite)[0]
             name, t = self.names[int(c)], float(table[int(r), self._cols["time_s"]])
             raise (on_bad(name, t) if on_bad else NonFiniteError(
-                f"{name} is not finite at t = {t:g} s"))
+                f"{name} is not finite at t = {t:.15g} s"))
         if self._first is None:
             self._first = table[0].copy()
         for stem in self.max_drift:
