@@ -171,6 +171,17 @@ def _running_band(x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return n[keep], mean[keep], half[keep]
 
 
+#: Unit suffixes of the summary's columns, in axis-label form.
+_UNITS = (("_kg_m2_s", "kg m$^2$/s"), ("_kg_m_s", "kg m/s"), ("_deg", "deg"), ("_Nm", "N m"))
+
+
+def _axis_label(name: str) -> str:
+    """An axis label of a summary column: its name and its unit ('tip_deg' -> 'tip_deg [deg]';
+    an MRP: [-])."""
+    unit = next((u for suffix, u in _UNITS if name.endswith(suffix)), "-")
+    return f"{name} [{unit}]"
+
+
 def summary_figures(source: Any) -> dict:
     """Histograms of the key outputs and the running mean of each with its 95 % band (a
     matplotlib Figure, no pyplot state: any backend, any thread)."""
@@ -186,11 +197,11 @@ def summary_figures(source: Any) -> dict:
         if x.size == 0:
             continue
         axes[0][k].hist(x, bins=max(5, min(50, int(np.sqrt(x.size)) + 1)))
-        axes[0][k].set_title(name)
+        axes[0][k].set(title=name, xlabel=_axis_label(name), ylabel="runs")
         n, mean, half = _running_band(x)
-        axes[1][k].plot(n, mean)
-        axes[1][k].fill_between(n, mean - half, mean + half, alpha=0.3)
-        axes[1][k].set_xlabel("runs (index order)")
-        axes[1][k].set_ylabel(f"running mean of {name}")
+        axes[1][k].plot(n, mean, label="running mean")
+        axes[1][k].fill_between(n, mean - half, mean + half, alpha=0.3, label="95 % band")
+        axes[1][k].set(xlabel="runs (index order)", ylabel=f"running mean, {_axis_label(name)}")
+        axes[1][k].legend(loc="best", fontsize="small")
     fig.tight_layout()
     return {"mc_summary": fig}

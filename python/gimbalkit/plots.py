@@ -44,34 +44,164 @@ def _mrp_to_dcm(s: np.ndarray) -> np.ndarray:
         (1.0 + s2) ** 2)[:, None, None]
 
 
+#: Line widths of the 1st, 2nd, 3rd curve of a panel (then again): coincident curves show as
+#: nested stripes, not as a dashed line over a solid one (moire).
+_WIDTHS = (2.6, 1.7, 1.0)
+_MARKERS = "osd^v<>ph*"
+#: A curve that turns back (by kTurnSwing of its range) more than kDenseTurns times over the
+#: run (per-step motion) is drawn as its running min..max over kTurnsPerWindow of its turns (two periods of a
+#: step's motion: the band a reader sees, with its edges where the motion starts and stops),
+#: at most kEnvelopePoints points.
+kDenseTurns = 60
+kTurnSwing = 0.05  # a turn counts when the curve swings back by this fraction of its range
+kTurnsPerWindow = 4
+kEnvelopePoints = 2000
+#: The zoom panels show this many rows around the largest value (a few steps of the paper's).
+kZoomRows = 60
+
+
+def _style(k: int) -> dict:
+    return {"color": f"C{k % 10}", "linewidth": _WIDTHS[k % 3]}
+
+
+def _turning_rows(y: np.ndarray, span: float | None = None) -> np.ndarray:
+    """The rows where the curve turns back after swinging by more than kTurnSwing of `span`
+    (default: its range; round-off jitter on a smooth curve is not a turn)."""
+    y = np.asarray(y, float)
+    d = np.sign(np.diff(y))
+    rows = np.flatnonzero(d)
+    d = d[rows]
+    rows = rows[1:][d[1:] != d[:-1]]
+    if rows.size < 2:
+        return rows
+    if span is None:
+        span = float(np.nanmax(y) - np.nanmin(y))
+    return rows[1:][np.abs(np.diff(y[rows])) > kTurnSwing * span]
+
+
+def _turns(y: np.ndarray, span: float | None = None) -> int:
+    """How many times the curve turns back (a band at the written size when many)."""
+    return int(_turning_rows(y, span).size)
+
+
+def _min_max(t: np.ndarray, y: np.ndarray, turning: np.ndarray
+             ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(t, min, max) of y over a centred window of kTurnsPerWindow turn spacings (the mean over
+    the turns, or the median when larger: a sawtooth's turns come in close pairs), at most
+    kEnvelopePoints of them."""
+    gaps = np.diff(turning)
+    w = int(kTurnsPerWindow * max(float(np.median(gaps)), float(np.mean(gaps)))) | 1  # odd
+    padded = np.pad(y, w // 2, mode="edge")
+    win = np.lib.stride_tricks.sliding_window_view(padded, w)
+    step = max(1, len(y) // kEnvelopePoints)
+    keep = np.r_[np.arange(0, len(y), step), len(y) - 1]
+    return t[keep], win[keep].min(axis=1), win[keep].max(axis=1)
+
+
+def _same(a, b) -> bool:
+    """Whether two curves coincide at the plotted scale (one hides the other)."""
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    scale = max(float(np.max(np.abs(a), initial=0.0)), float(np.max(np.abs(b), initial=0.0)))
+    return a.shape == b.shape and bool(np.all(np.abs(a - b) <= 1e-6 * scale))
+
+
+def _labels(curves: list, names: list) -> list:
+    """Legend labels: a curve that coincides with an earlier one says so (it hides it)."""
+    out = []
+    for k, (y, name) in enumerate(zip(curves, names)):
+        twin = next((names[j] for j in range(k) if _same(curves[j], y)), None)
+        out.append(name if twin is None else f"{name} (= {twin.split(' (')[0]})")
+    return out
+
+
+def _trace(ax, t, y, k: int, label: str) -> None:
+    """Curve k of a panel: a line, or its min..max envelope when per-step motion would make
+    it a solid band."""
+    st = _style(k)
+    y = np.asarray(y, float)
+    if _turns(y) > kDenseTurns:
+        tt, lo, hi = _min_max(np.asarray(t, float), y, _turning_rows(y))
+        ax.fill_between(tt, lo, hi, facecolor=st["color"], edgecolor=st["color"], alpha=0.45,
+                        linewidth=st["linewidth"] * 0.5, label=f"{label} (min..max)")
+    else:
+        ax.plot(t, y, label=label, **st)
+
+
+def _zoom_mask(t: np.ndarray, curves: list) -> np.ndarray:
+    """kZoomRows consecutive rows centred on the largest |value| of the curves (within the
+    run)."""
+    n = len(t)
+    peaks = [(float(np.max(np.abs(c))), int(np.argmax(np.abs(c)))) for c in curves if len(c)]
+    centre = max(peaks)[1] if peaks else 0
+    lo = max(0, min(centre - kZoomRows // 2, n - kZoomRows))
+    m = np.zeros(n, bool)
+    m[lo:lo + kZoomRows] = True
+    return m
+
+
+def _zoom(ax, t, curves: list, labels: list, m: np.ndarray) -> None:
+    """The rows ``m`` (a short window: per-step motion at a readable time scale) of each curve,
+    with markers; the legend beside the panel, outside the data."""
+    t = np.asarray(t)
+    for k, (y, label) in enumerate(zip(curves, labels)):
+        ax.plot(t[m], np.asarray(y)[m], marker=_MARKERS[k % 10], markersize=3, label=label,
+                color=f"C{k % 10}", linewidth=(2.2, 1.4, 0.8)[k % 3])
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize="small")
+
+
+def _zoomed_rows(plt, rows: int, height: float):
+    """A figure of `rows` panels over the whole run (left) and their zooms (right)."""
+    fig, axes = plt.subplots(rows, 2, figsize=(13, height), sharex="col", squeeze=False,
+                             gridspec_kw={"width_ratios": (3.0, 1.3)})
+    return fig, axes[:, 0], axes[:, 1]
+
+
+def _label_time(axes, zooms, t, m: np.ndarray) -> None:
+    """Time labels under both columns and the zoom's window above it."""
+    axes[-1].set_xlabel("time [s]")
+    zooms[-1].set_xlabel("time [s]")
+    t = np.asarray(t)[m]
+    shaded = any(ax.collections for ax in axes)
+    if len(t):
+        zooms[0].set_title(f"zoom: t = {t[0]:.15g} .. {t[-1]:.15g} s, each row marked"
+                           + ("\n(left, shaded: running min..max over a few steps)" if shaded
+                              else ""), fontsize="medium")
+
+
 def fig_motor_angles(plt, data):
     t = data["time_s"]
     fig, ax = plt.subplots(figsize=(8, 4.5))
-    ax.plot(t, data["motor1_theta_deg"], label=r"motor 1 $\theta_1$")
-    ax.plot(t, data["motor2_theta_deg"], label=r"motor 2 $\theta_2$", linestyle="--")
+    curves = [data[f"motor{k}_theta_deg"] for k in (1, 2)]
+    for k, label in enumerate(_labels(curves, [rf"motor {k} $\theta_{k}$" for k in (1, 2)])):
+        _trace(ax, t, curves[k], k, label)
     ax.set(xlabel="time [s]", ylabel="motor angle [deg]", title="Stepper motor angles (Fig. 7)")
     ax.grid(True, alpha=0.3)
-    ax.legend()
+    ax.legend(loc="best")
     fig.tight_layout()
     return fig
 
 
 def fig_prescribed_states(plt, data):
     t = data["time_s"]
-    fig, axes = plt.subplots(3, 1, figsize=(8, 9), sharex=True)
+    fig, axes, zooms = _zoomed_rows(plt, 3, 10)
     rows = [("sigma_PM", r"$\sigma_{P/M}$ [-]", "MRP attitude"),
-            ("omega_PM_P", r"$^P\omega_{P/M}$ [deg/s]", "angular velocity"),
-            ("omegaPrime_PM_P", r"$^P\omega'_{P/M}$ [deg/s$^2$]", "angular acceleration")]
-    for ax, (stem, ylabel, title) in zip(axes, rows):
-        v = _vec(data, stem)
-        if stem != "sigma_PM":
-            v = np.degrees(v)
+            ("omega_PM_P", r"$^P\omega_{P/M}$ [deg/s]",
+             "angular velocity (rad/s in states.csv, plotted in deg/s)"),
+            ("omegaPrime_PM_P", r"$^P\omega'_{P/M}$ [deg/s$^2$]",
+             "angular acceleration (rad/s$^2$ in states.csv, plotted in deg/s$^2$)")]
+    vs = [_vec(data, stem) if stem == "sigma_PM" else np.degrees(_vec(data, stem))
+          for stem, _, _ in rows]
+    m = _zoom_mask(t, list(vs[1].T))
+    for ax, zoom, v, (stem, ylabel, title) in zip(axes, zooms, vs, rows):
+        labels = _labels(list(v.T), [f"{stem}_{i + 1}" for i in range(3)])
         for i in range(3):
-            ax.plot(t, v[:, i], label=f"{stem}_{i + 1}")
+            _trace(ax, t, v[:, i], i, labels[i])
         ax.set(ylabel=ylabel, title=f"Gimbal {title} (Fig. 8)")
         ax.grid(True, alpha=0.3)
-        ax.legend(loc="best", fontsize="small")
-    axes[-1].set_xlabel("time [s]")
+        _zoom(zoom, t, list(v.T), labels, m)
+        zoom.set_ylabel(ylabel)
+    _label_time(axes, zooms, t, m)
     fig.tight_layout()
     return fig
 
@@ -80,12 +210,15 @@ def fig_tip_tilt(plt, data, boundary_deg=None, tip_limits_deg=None, tilt_limits_
     fig, ax = plt.subplots(figsize=(6.5, 6))
     if boundary_deg is not None and len(boundary_deg):
         b = np.vstack([boundary_deg, boundary_deg[:1]])
-        ax.plot(b[:, 1], b[:, 0], color="tab:red", label="table reachable boundary")
+        # Wide and pale, under the trajectory: where the two coincide both stay visible.
+        ax.plot(b[:, 1], b[:, 0], color="tab:red", linewidth=5, alpha=0.35,
+                label="table reachable boundary")
     if tip_limits_deg is not None and tilt_limits_deg is not None:
         (p0, p1), (f0, f1) = tip_limits_deg, tilt_limits_deg
         ax.plot([f0, f1, f1, f0, f0], [p0, p0, p1, p1, p0], color="tab:gray", linestyle=":",
                 label="tip/tilt limits")
-    ax.plot(data["tilt_deg"], data["tip_deg"], color="tab:blue", label="trajectory")
+    ax.plot(data["tilt_deg"], data["tip_deg"], color="tab:blue", linewidth=1.5,
+            label="trajectory")
     ax.plot(data["tilt_deg"][0], data["tip_deg"][0], "o", color="tab:green", label="start")
     ax.plot(data["tilt_deg"][-1], data["tip_deg"][-1], "s", color="black", label="end")
     ax.set(xlabel=r"tilt $\phi$ [deg]", ylabel=r"tip $\psi$ [deg]",
@@ -105,7 +238,8 @@ def fig_thrust_direction(plt, data, direction_P):
     u, v = np.mgrid[0:2 * np.pi:40j, 0:np.pi:20j]
     ax.plot_wireframe(np.cos(u) * np.sin(v), np.sin(u) * np.sin(v), np.cos(v), color="0.85",
                       linewidth=0.4)
-    ax.plot(d_M[:, 0], d_M[:, 1], d_M[:, 2], color="tab:blue", label="thrust direction")
+    ax.plot(d_M[:, 0], d_M[:, 1], d_M[:, 2], color="tab:blue", linewidth=1.5,
+            label="thrust direction")
     ax.scatter(*d_M[0], color="tab:green", label="start")
     ax.scatter(*d_M[-1], color="black", marker="s", label="end")
     ax.set(xlabel=r"$\hat m_1$", ylabel=r"$\hat m_2$", zlabel=r"$\hat m_3$",
@@ -129,26 +263,32 @@ def fig_orientations(plt, data, sigma_MB):
             ax.quiver(0, 0, 0, *axis_B, color=color, arrow_length_ratio=0.12,
                       label=rf"$\hat p_{i + 1}$")
         ax.set(xlim=(-1, 1), ylim=(-1, 1), zlim=(-1, 1), xlabel=r"$\hat b_1$",
-               ylabel=r"$\hat b_2$", zlabel=r"$\hat b_3$",
-               title=f"{name} platform orientation (t = {data['time_s'][idx]:.1f} s)")
+               ylabel=r"$\hat b_2$", zlabel=r"$\hat b_3$")
+        ax.set_title(f"{name} platform orientation (t = {data['time_s'][idx]:.15g} s)",
+                     fontsize="medium")
         ax.legend(loc="upper left", fontsize="small")
     fig.suptitle("Gimbal platform axes (colour) and hub axes (grey) (Fig. 10)")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0.0, 0.0, 1.0, 0.94))
     return fig
 
 
 def fig_hub(plt, data):
     t = data["time_s"]
-    fig, axes = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True)
-    s, w = _vec(data, "sigma_BN"), _vec(data, "omega_BN_B")
-    for i in range(3):
-        axes[0].plot(t, s[:, i], label=f"sigma_BN_{i + 1}")
-        axes[1].plot(t, np.degrees(w[:, i]), label=f"omega_BN_B_{i + 1}")
-    axes[0].set(ylabel=r"$\sigma_{B/N}$ [-]", title="Hub attitude")
-    axes[1].set(ylabel=r"$\omega_{B/N}$ [deg/s]", xlabel="time [s]", title="Hub angular velocity")
-    for ax in axes:
+    fig, axes, zooms = _zoomed_rows(plt, 2, 7)
+    s, w = _vec(data, "sigma_BN"), np.degrees(_vec(data, "omega_BN_B"))
+    rows = [(s, "sigma_BN", r"$\sigma_{B/N}$ [-]", "Hub attitude"),
+            (w, "omega_BN_B", r"$\omega_{B/N}$ [deg/s]",
+             "Hub angular velocity (rad/s in states.csv, plotted in deg/s)")]
+    m = _zoom_mask(t, list(w.T))
+    for ax, zoom, (v, stem, ylabel, title) in zip(axes, zooms, rows):
+        labels = _labels(list(v.T), [f"{stem}_{i + 1}" for i in range(3)])
+        for i in range(3):
+            _trace(ax, t, v[:, i], i, labels[i])
+        ax.set(ylabel=ylabel, title=title)
         ax.grid(True, alpha=0.3)
-        ax.legend(loc="best", fontsize="small")
+        _zoom(zoom, t, list(v.T), labels, m)
+        zoom.set_ylabel(ylabel)
+    _label_time(axes, zooms, t, m)
     fig.tight_layout()
     return fig
 
@@ -157,15 +297,15 @@ def fig_momentum(plt, data):
     """Drift of the total momenta from their initial values (conserved without external forces)."""
     t = data["time_s"]
     P, H = _vec(data, "P_N"), _vec(data, "H_N")
-    fig, axes = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True)
+    fig, axes = plt.subplots(2, 1, figsize=(10, 6.5), sharex=True)
     for ax, v, name, unit in ((axes[0], P, "P_N", "kg m/s"), (axes[1], H, "H_N", "kg m$^2$/s")):
         for i in range(3):
-            ax.plot(t, v[:, i] - v[0, i], label=f"{name}_{i + 1}")
+            _trace(ax, t, v[:, i] - v[0, i], i, f"{name}_{i + 1}")
         ax.set(ylabel=f"{name} - {name}(0) [{unit}]",
                title=f"Drift of the total {'linear' if name == 'P_N' else 'angular'} momentum")
         ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 3))
         ax.grid(True, alpha=0.3)
-        ax.legend(loc="best", fontsize="small")
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize="small")
     axes[-1].set_xlabel("time [s]")
     fig.tight_layout()
     return fig
@@ -175,19 +315,26 @@ def fig_motor_torques(plt, data):
     """The torque each motor supplies (tau_i = J_i . L, L the mount's torque on the platform about
     the pivot) and the power: the numbers a motor is sized by."""
     t = data["time_s"]
-    fig, axes = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True)
-    for k, style in ((1, "-"), (2, "--")):
-        tau = data[f"motor{k}_torque_Nm"]
-        peak = float(np.max(np.abs(tau))) if len(tau) else 0.0
-        axes[0].plot(t, tau, linestyle=style,
-                     label=rf"motor {k} $\tau_{k}$ (peak {peak:.3g} N m)")
+    fig, axes, zooms = _zoomed_rows(plt, 2, 7)
+    taus = [data[f"motor{k}_torque_Nm"] for k in (1, 2)]
+    peaks = [float(np.max(np.abs(tau))) if len(tau) else 0.0 for tau in taus]
+    labels = _labels(taus, [rf"motor {k + 1} $\tau_{k + 1}$ (peak {p:.3g} N m)"
+                            for k, p in enumerate(peaks)])
+    for k, tau in enumerate(taus):
+        _trace(axes[0], t, tau, k, labels[k])
     axes[0].set(ylabel="motor torque [N m]", title="Motor torques")
-    axes[1].plot(t, data["motor_power_W"], label=r"$\tau_1\dot\theta_1 + \tau_2\dot\theta_2$")
-    axes[1].set(ylabel="power [W]", xlabel="time [s]", title="Motor power (= the joint power)")
-    for ax in axes:
+    m = _zoom_mask(t, taus)
+    _zoom(zooms[0], t, taus, labels, m)
+    zooms[0].set_ylabel("motor torque [N m]")
+    power = r"$\tau_1\dot\theta_1 + \tau_2\dot\theta_2$"
+    _trace(axes[1], t, data["motor_power_W"], 0, power)
+    axes[1].set(ylabel="power [W]", title="Motor power (= the joint power)")
+    _zoom(zooms[1], t, [data["motor_power_W"]], [power], m)
+    zooms[1].set_ylabel("power [W]")
+    _label_time(axes, zooms, t, m)
+    for ax in (*axes, *zooms):
         ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 3))
         ax.grid(True, alpha=0.3)
-        ax.legend(loc="best", fontsize="small")
     fig.tight_layout()
     return fig
 
@@ -216,36 +363,58 @@ def _envelope(t, y, bins=400):
     return mids, peaks
 
 
-def fig_bodies(plt, data, bodies):
-    """Every body of a tree (name, drive, column prefix): its motion relative to its mount (the
-    joint angle of a single-axis drive, else |omega_PM_P|), its drive's torques, and the
-    spacecraft's energy balance (the panels of the columns the run has)."""
-    t = data["time_s"]
-    fig, axes = plt.subplots(3, 1, figsize=(8, 8.5), sharex=True)
+def _body_motions(data, bodies) -> tuple[list, list]:
+    """(label, curve) of every single-axis body's joint angle [deg] and of every gimbal's
+    |omega_PM_P| [deg/s]."""
+    angles, rates = [], []
     for name, drive, prefix in bodies:
         if drive == "single_axis":
-            axes[0].plot(t, data[f"{prefix}theta_deg"], label=f"{name}: joint angle [deg]")
+            angles.append((f"{name}: joint angle", data[f"{prefix}theta_deg"]))
         elif drive == "gimbal":
-            w = np.degrees(np.linalg.norm(np.column_stack(
-                [data[f"{prefix}omega_PM_P_{i}"] for i in (1, 2, 3)]), axis=1))
-            axes[0].plot(t, w, "--", label=rf"{name}: $|\omega_{{PM}}|$ [deg/s]")
-        for label, tau in _torques(data, name, drive, prefix):
-            peak = float(np.max(np.abs(tau))) if len(tau) else 0.0
-            axes[1].plot(*_envelope(t, tau), label=f"{label} (peak {peak:.3g} N m)")
-    axes[0].set(title="Body motion relative to its mount")
-    axes[1].set(ylabel="|torque|, peak per interval [N m]",
-                title="Torque of each drive (envelope of |torque| over 1/400 of the run)")
-    for name, label in (("actuator_work_J", "actuator work [J]"),
-                        ("energy_balance_residual_J", "energy balance residual [J]")):
+            w = np.linalg.norm(np.column_stack(
+                [data[f"{prefix}omega_PM_P_{i}"] for i in (1, 2, 3)]), axis=1)
+            rates.append((rf"{name}: $|\omega_{{PM}}|$", np.degrees(w)))
+    return angles, rates
+
+
+def fig_bodies(plt, data, bodies):
+    """Every body of a tree (name, drive, column prefix): its motion relative to its mount (the
+    joint angles of single-axis drives; the |omega_PM_P| of gimbals, a panel of its own), its
+    drive's torques, and the spacecraft's energy balance (the panels of the columns the run
+    has)."""
+    t = data["time_s"]
+    angles, rates = _body_motions(data, bodies)
+    motion = [(c, unit, title) for c, unit, title in (
+        (angles, "joint angle [deg]", "Joint angle of each single-axis drive"),
+        (rates, r"$|\omega_{PM}|$ [deg/s]",
+         "Gimbal rate relative to its mount (rad/s in states.csv, plotted in deg/s)")) if c]
+    fig, axes = plt.subplots(len(motion) + 2, 1, figsize=(11, 3 * (len(motion) + 2)),
+                             sharex=True, squeeze=False)
+    axes = axes[:, 0]
+    for ax, (curves, unit, title) in zip(axes, motion):
+        for k, label in enumerate(_labels([c for _, c in curves], [n for n, _ in curves])):
+            _trace(ax, t, curves[k][1], k, label)
+        ax.set(ylabel=unit, title=title)
+    torques = [(f"{label} (peak {float(np.max(np.abs(tau), initial=0.0)):.3g} N m)",
+                _envelope(t, tau)) for name, drive, prefix in bodies
+               for label, tau in _torques(data, name, drive, prefix)]
+    ax = axes[len(motion)]
+    for k, label in enumerate(_labels([e[1] for _, e in torques], [n for n, _ in torques])):
+        ax.plot(*torques[k][1], label=label, **_style(k))
+    ax.set(ylabel="|torque|, peak per interval [N m]",
+           title="Torque of each drive (envelope of |torque| over 1/400 of the run)")
+    for k, (name, label) in enumerate((("actuator_work_J", "actuator work"),
+                                       ("energy_balance_residual_J",
+                                        "energy balance residual"))):
         if name in data:
-            axes[2].plot(t, data[name], label=label)
-    axes[2].set(xlabel="time [s]", title="Energy: work done and the balance residual")
+            _trace(axes[-1], t, data[name], k, label)
+    axes[-1].set(xlabel="time [s]", ylabel="energy [J]",
+                 title="Energy: work done and the balance residual")
     for ax in axes:
         ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 3))
         ax.grid(True, alpha=0.3)
         if ax.get_legend_handles_labels()[0]:
             ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize="small")
-    fig.set_size_inches(11, 8.5)
     fig.tight_layout()
     return fig
 
