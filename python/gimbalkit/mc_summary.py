@@ -175,11 +175,9 @@ def _running_band(x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 _UNITS = (("_kg_m2_s", "kg m$^2$/s"), ("_kg_m_s", "kg m/s"), ("_deg", "deg"), ("_Nm", "N m"))
 
 
-def _axis_label(name: str) -> str:
-    """An axis label of a summary column: its name and its unit ('tip_deg' -> 'tip_deg [deg]';
-    an MRP: [-])."""
-    unit = next((u for suffix, u in _UNITS if name.endswith(suffix)), "-")
-    return f"{name} [{unit}]"
+def _unit(name: str) -> str:
+    """The unit of a summary column, from its name's suffix ('tip_deg' -> 'deg'; an MRP: -)."""
+    return next((u for suffix, u in _UNITS if name.endswith(suffix)), "-")
 
 
 def summary_figures(source: Any) -> dict:
@@ -197,11 +195,12 @@ def summary_figures(source: Any) -> dict:
         if x.size == 0:
             continue
         axes[0][k].hist(x, bins=max(5, min(50, int(np.sqrt(x.size)) + 1)))
-        axes[0][k].set(title=name, xlabel=_axis_label(name), ylabel="runs")
+        # Short labels: the name is the title, and a long label would meet the 1e-15 offset.
+        axes[0][k].set(title=name, xlabel=f"value [{_unit(name)}]", ylabel="runs")
         n, mean, half = _running_band(x)
         axes[1][k].plot(n, mean, label="running mean")
         axes[1][k].fill_between(n, mean - half, mean + half, alpha=0.3, label="95 % band")
-        axes[1][k].set(xlabel="runs (index order)", ylabel=f"running mean, {_axis_label(name)}")
+        axes[1][k].set(xlabel="runs (index order)", ylabel=f"running mean [{_unit(name)}]")
         axes[1][k].legend(loc="best", fontsize="small")
     fig.tight_layout()
     return {"mc_summary": fig}

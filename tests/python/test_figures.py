@@ -111,6 +111,6 @@ def test_the_campaign_histograms_have_axis_labels():
                       "tip_deg": np.linspace(-25.0, -24.0, 20),
                       "max_H_drift_kg_m2_s": np.linspace(1e-15, 2e-15, 20)})
     fig = summary_figures(table)["mc_summary"]
-    xlabels = [ax.get_xlabel() for ax in fig.axes]
-    assert "tip_deg [deg]" in xlabels and "max_H_drift_kg_m2_s [kg m$^2$/s]" in xlabels
+    labels = {ax.get_title(): ax.get_xlabel() for ax in fig.axes[:2]}
+    assert labels == {"tip_deg": "value [deg]", "max_H_drift_kg_m2_s": "value [kg m$^2$/s]"}
     assert all(ax.get_xlabel() and ax.get_ylabel() for ax in fig.axes)
