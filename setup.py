@@ -1,13 +1,18 @@
 """Build gimbalkit's C++ library and its pybind11 extension with CMake (pybind cmake_example pattern)."""
 import os
-import subprocess
 import sys
+from importlib.metadata import version
 from pathlib import Path
 
 from setuptools import Extension, setup
 from setuptools.command.build_ext import build_ext
 
 ROOT = Path(__file__).resolve().parent
+sys.path.insert(0, str(ROOT / "cmake"))
+import pip_build  # noqa: E402
+
+# Measured (README, "Quick start"): the whole build, CPU time and wall time on 2 idle cores.
+FULL_BUILD = "about 4 min CPU, 2 min on 2 idle cores"
 
 
 class CMakeExtension(Extension):
@@ -15,48 +20,43 @@ class CMakeExtension(Extension):
         super().__init__(name, sources=[])
 
 
-def _cmake_prefix_path() -> str:
-    """CMake search path for the build requirements that ship CMake configs (Eigen, pybind11)."""
+def _dependency_dirs(deps: Path) -> list:
+    """CMake config dirs of pybind11 and Eigen (cmeel-eigen) copied to deps, so that the compile
+    commands do not name pip's temporary build environment."""
     import pybind11
 
+    pybind = Path(pybind11.__file__).resolve().parent
     # cmeel-eigen installs Eigen under <site-packages>/cmeel.prefix; in pip's isolated build
     # environment that site-packages is on sys.path but is not sysconfig's purelib.
-    paths = [str(Path(p) / "cmeel.prefix") for p in sys.path if (Path(p) / "cmeel.prefix").is_dir()]
-
-    paths.append(pybind11.get_cmake_dir())
-    return ";".join(dict.fromkeys(paths))
+    eigen = next(Path(p) / "cmeel.prefix" for p in sys.path
+                 if (Path(p) / "cmeel.prefix/share/eigen3/cmake").is_dir())
+    deps.mkdir(parents=True, exist_ok=True)
+    pybind_copy = pip_build.stable_copy(f"pybind11-{pybind11.__version__}", pybind,
+                                        ["include", "share"], deps)
+    eigen_copy = pip_build.stable_copy(f"eigen-{version('cmeel-eigen')}", eigen,
+                                       ["include/eigen3", "share/eigen3"], deps)
+    return [f"-Dpybind11_DIR={pybind_copy / 'share/cmake/pybind11'}",
+            f"-DEigen3_DIR={eigen_copy / 'share/eigen3/cmake'}"]
 
 
 class CMakeBuild(build_ext):
     def build_extension(self, ext: CMakeExtension) -> None:
         out_dir = Path(self.get_ext_fullpath(ext.name)).resolve().parent
-        build_temp = Path(self.build_temp) / ext.name
-        build_temp.mkdir(parents=True, exist_ok=True)
-        # A cache from an earlier (isolated, now deleted) build environment points at tools that
-        # no longer exist: configure afresh every time.
-        cache = build_temp / "CMakeCache.txt"
-        if cache.exists():
-            cache.unlink()
+        build_temp = Path(self.build_temp).resolve() / ext.name
         cfg = "Debug" if self.debug else "Release"
         cmake_args = [
             f"-DCMAKE_BUILD_TYPE={cfg}",
             "-DGK_BUILD_PYTHON=ON",
             f"-DGK_PYTHON_OUTPUT_DIR={out_dir}",
             f"-DPython_EXECUTABLE={sys.executable}",
-            f"-DCMAKE_PREFIX_PATH={_cmake_prefix_path()}",
+            "-GNinja",
+            *_dependency_dirs(Path(self.build_temp).resolve() / "deps"),
         ]
-        try:
-            import ninja  # noqa: F401
-
-            cmake_args.append("-GNinja")
-        except ImportError:
-            pass
         jobs = os.environ.get("CMAKE_BUILD_PARALLEL_LEVEL", str(os.cpu_count() or 2))
-        subprocess.run(["cmake", "-S", str(ROOT), "-B", str(build_temp), *cmake_args], check=True)
-        subprocess.run(
-            ["cmake", "--build", str(build_temp), "--target", "_core", "--parallel", jobs],
-            check=True,
-        )
+        pip_build.progress(f"configuring the C++ build in {build_temp}")
+        pip_build.configure(ROOT, build_temp, cmake_args)
+        pip_build.build(build_temp, ["--target", "_core"], jobs,
+                        "the C++ core and its Python bindings", FULL_BUILD)
 
 
 setup(
