@@ -32,25 +32,31 @@ def progress(message: str) -> None:
     sys.stderr.flush()
 
 
-def _content_hash(root: Path, subdirs) -> str:
+def _content_hash(root: Path, entries) -> str:
     digest = hashlib.sha256()
-    for sub in subdirs:
-        for path in sorted((root / sub).rglob("*")):
+    for entry in entries:
+        top = root / entry
+        for path in sorted(top.rglob("*")) if top.is_dir() else [top]:
             if path.is_file():
                 digest.update(str(path.relative_to(root)).encode() + b"\0")
                 digest.update(path.read_bytes())
     return digest.hexdigest()[:16]
 
 
-def stable_copy(name: str, root: Path, subdirs, dest_parent: Path) -> Path:
-    """Copies root's subdirs to dest_parent/<name>-<content hash> unless that copy exists (its
-    files keep their first timestamps) and removes older copies of name. Returns the copy."""
-    dest = dest_parent / f"{name}-{_content_hash(root, subdirs)}"
+def stable_copy(name: str, root: Path, entries, dest_parent: Path) -> Path:
+    """Copies root's entries (folders or files) to dest_parent/<name>-<content hash> unless that
+    copy exists (its files keep their first timestamps) and removes older copies of name.
+    Returns the copy."""
+    dest = dest_parent / f"{name}-{_content_hash(root, entries)}"
     if not dest.is_dir():
         tmp = dest_parent / f".{dest.name}.tmp"
         shutil.rmtree(tmp, ignore_errors=True)
-        for sub in subdirs:
-            shutil.copytree(root / sub, tmp / sub, symlinks=True)
+        tmp.mkdir(parents=True)
+        for entry in entries:
+            if (root / entry).is_dir():
+                shutil.copytree(root / entry, tmp / entry, symlinks=True)
+            else:
+                shutil.copy2(root / entry, tmp / entry)
         tmp.rename(dest)
     for old in dest_parent.glob(f"{name}-*"):
         if old != dest:
