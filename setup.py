@@ -11,8 +11,8 @@ ROOT = Path(__file__).resolve().parent
 sys.path.insert(0, str(ROOT / "cmake"))
 import pip_build  # noqa: E402
 
-# Measured (README, "Quick start"): the whole build, CPU time and wall time on 2 idle cores.
-FULL_BUILD = "about 4 min CPU, 2 min on 2 idle cores"
+# Measured (README, "Quick start"): the whole build's CPU time, and half of it (2 cores).
+FULL_BUILD = "about 8 min CPU: about 4 min on 2 idle cores"
 
 
 class CMakeExtension(Extension):

@@ -101,22 +101,23 @@ def build(build_dir: Path, targets, jobs: str, what: str, estimate: str) -> None
     every quarter of the steps."""
     dry = subprocess.run(["cmake", "--build", str(build_dir), "--parallel", jobs, *targets, "--",
                           "-n"], capture_output=True, text=True, check=True).stdout
-    steps = len(re.findall(r"^\[\d+/\d+\]", dry, flags=re.M))
-    if steps == 0:
-        progress(f"{what}: up to date (compiled by an earlier install in {build_dir})")
-        return
-    progress(f"building {what}: {steps} steps ({estimate}); pip install -v shows each")
+    compiles = len(re.findall(r"^\[\d+/\d+\] Building", dry, flags=re.M))
+    if compiles == 0:
+        progress(f"{what}: reusing the earlier build in {build_dir}")
+    else:
+        progress(f"building {what}: {compiles} files to compile ({estimate}); pip install -v "
+                 "shows each step")
     start = time.monotonic()
     proc = subprocess.Popen(["cmake", "--build", str(build_dir), "--parallel", jobs, *targets],
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    next_report = steps / 4
+    quarter = 1
     for line in proc.stdout:
         sys.stdout.write(line)
         sys.stdout.flush()
         m = re.match(r"\[(\d+)/(\d+)\]", line)
-        if m and int(m.group(1)) >= next_report and int(m.group(1)) < int(m.group(2)):
-            next_report += steps / 4
-            progress(f"  {m.group(1)}/{m.group(2)} after {_minutes(time.monotonic() - start)}")
+        if compiles and m and int(m.group(1)) >= quarter * int(m.group(2)) / 4 and quarter < 4:
+            quarter += 1
+            progress(f"  step {m.group(1)}/{m.group(2)} after {_minutes(time.monotonic() - start)}")
     if proc.wait() != 0:
         raise subprocess.CalledProcessError(proc.returncode, proc.args)
     progress(f"built {what} in {_minutes(time.monotonic() - start)}")

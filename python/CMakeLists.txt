@@ -1,12 +1,6 @@
 # The private extension gimbalkit._core; one binding file per component.
 find_package(Python 3.8 COMPONENTS Interpreter Development.Module REQUIRED)
 find_package(pybind11 CONFIG REQUIRED)
-# No LTO for the bindings (pybind11_add_module's default): it doubled their build time and the
-# hot path is in the layer libraries, which are never LTO-compiled. -DCMAKE_INTERPROCEDURAL_OPTIMIZATION=ON
-# turns on CMake's IPO for every target.
-if(NOT DEFINED CMAKE_INTERPROCEDURAL_OPTIMIZATION)
-  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
-endif()
 
 pybind11_add_module(_core MODULE
   src/module.cpp

@@ -10,8 +10,8 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent / "cmake"))
 import pip_build  # noqa: E402
 
-# Measured (README, "Inside Basilisk"): the whole build, CPU time and wall time on 2 idle cores.
-FULL_BUILD = "about 5 min CPU, 3 min on 2 idle cores"
+# Measured (README, "Inside Basilisk"): the whole build's CPU time, and half of it (2 cores).
+FULL_BUILD = "about 7.5 min CPU: about 4 min on 2 idle cores"
 
 
 class CMakeExtension(Extension):

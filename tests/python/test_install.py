@@ -27,13 +27,6 @@ def test_readme_states_the_build_figures_setup_py_prints():
         assert figure in readme, f"README does not state {setup_py.name}'s figure {figure!r}"
 
 
-def test_bindings_are_built_without_lto():
-    # pybind11_add_module links with -flto unless CMAKE_INTERPROCEDURAL_OPTIMIZATION is defined.
-    text = (ROOT / "python" / "CMakeLists.txt").read_text()
-    ipo = text.index("set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)")
-    assert ipo < text.index("pybind11_add_module(")
-
-
 def _pip_build():
     spec = importlib.util.spec_from_file_location("pip_build", ROOT / "cmake" / "pip_build.py")
     module = importlib.util.module_from_spec(spec)
