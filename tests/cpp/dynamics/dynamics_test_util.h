@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dynamics/hub_dynamics.h"
+#include "dynamics/prescribed_motion.h"
 
 namespace gimbalkit::testing {
 
@@ -55,6 +56,61 @@ inline HubDynamicsConfig randomConfig(std::mt19937& rng) {
   t.thrLoc_P = randomVec(rng, 0.5);
   t.thrDir_P = randomVec(rng, 1.0).normalized();
   return c;
+}
+
+//! A random body for a tree (parent kHub): mass in [5, 45] kg, principal moments in [2, 4]
+//! kg m^2, offsets everywhere, non-identity mount.
+inline PrescribedBodyConfig randomTreeBody(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  PrescribedBodyConfig b;
+  b.mass = 5.0 + 40.0 * u(rng);
+  b.IPntPc_P = randomInertia(rng, 2.0);
+  b.r_PcP_P = randomVec(rng, 0.4);
+  b.r_MB_B = randomVec(rng, 1.0);
+  b.sigma_MB = dcmToMrp(randomDcm(rng));
+  return b;
+}
+
+//! The fixed spacecraft of the integration tests: an 800 kg hub with an offset, rotated
+//! inertia and one 50 kg body (non-identity mount) carrying the gimbaled thruster
+//! (thrusters[0], firing along -z of P).
+inline HubDynamicsConfig referenceSpacecraft() {
+  HubDynamicsConfig c;
+  c.hub.mHub = 800.0;
+  const Mat3 R = euler3ToDcm(3, 2, 1, Vec3(0.2, -0.1, 0.35));
+  c.hub.IHubPntBc_B = R * Vec3(900.0, 800.0, 600.0).asDiagonal() * R.transpose();
+  c.hub.r_BcB_B = Vec3(0.1, -0.05, 0.2);
+  PrescribedBodyConfig& b = c.bodies.emplace_back();
+  b.mass = 50.0;
+  const Mat3 Q = euler3ToDcm(1, 2, 3, Vec3(-0.3, 0.4, 0.1));
+  b.IPntPc_P = Q * Vec3(6.0, 5.0, 3.0).asDiagonal() * Q.transpose();
+  b.r_PcP_P = Vec3(0.05, 0.02, 0.4);
+  b.r_MB_B = Vec3(0.3, -0.2, 1.1);
+  b.sigma_MB = Vec3(0.1, 0.2, -0.15);
+  ThrusterConfig& t = c.thrusters.emplace_back();
+  t.body = 0;
+  t.thrLoc_P = Vec3(0.0, 0.0, 0.6);
+  t.thrDir_P = Vec3(0.0, 0.0, -1.0);
+  return c;
+}
+
+//! A smooth two-axis rotation with a translation (unnormalised axes; the source normalises
+//! them); tests derive their variants from it.
+inline SmoothMotionParams smoothMotion() {
+  SmoothMotionParams p;
+  p.dcm_P0M = euler3ToDcm(3, 2, 1, Vec3(0.3, -0.5, 1.1));
+  p.axis1 = Vec3(0.2, 1.0, -0.4);
+  p.amplitude1 = 0.7;
+  p.frequency1 = 1.3;
+  p.phase1 = 0.2;
+  p.axis2 = Vec3(-0.6, 0.1, 0.8);
+  p.amplitude2 = 0.4;
+  p.frequency2 = 2.1;
+  p.phase2 = -0.9;
+  p.r0_PM_M = Vec3(0.1, -0.2, 0.3);
+  p.rAmplitude_PM_M = Vec3(0.05, 0.02, -0.03);
+  p.rFrequency = 1.7;
+  return p;
 }
 
 //! A hub of the default HubConfig carrying one body of the default PrescribedBodyConfig.

@@ -9,6 +9,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <utility>
 
 #include "../gimbal/gimbal_test_util.h"
 #include "dynamics_test_util.h"
@@ -174,20 +175,25 @@ TEST(GimbalCoupling, PaperManeuverSimultaneouslyEndsAt256sAndConservesMomentum) 
       steps, s.hDrift, s.hRelPeak, s.pDrift, s.torquePeak, s.powerGap, s.powerPeak);
 }
 
-TEST(GimbalCoupling, StepsStraddlingNodesJumpTheHubVelocityAndConserveMomentum) {
+// The straddling run on table: steps of 1.3 deg (they do not divide the 2-8 deg cells, so the
+// gimbal crosses node lines while turning) from near opposite corners of the grid.
+ChainOptions straddlingOptions(LookupTable table) {
   ChainOptions o;
-  o.table = std::make_shared<const LookupTable>(test::randomSmoothTable(41));
+  o.table = std::make_shared<const LookupTable>(std::move(table));
   o.dynamics = fuzzedFree(7);
   o.sigma_BN = Vec3(-0.3, 0.2, 0.1);
-  o.stepAngle = 1.3 * kDeg;  // does not divide the 2-8 deg cells: crossings while turning
+  o.stepAngle = 1.3 * kDeg;
   o.stepTime = 0.37;
-  const auto& n1 = o.table->motor1Nodes();
-  const auto& n2 = o.table->motor2Nodes();
-  o.theta0[0] = n1.front() + 0.3 * kDeg;
-  o.theta0[1] = n2.back() - 0.2 * kDeg;
+  o.theta0[0] = o.table->motor1Nodes().front() + 0.3 * kDeg;
+  o.theta0[1] = o.table->motor2Nodes().back() - 0.2 * kDeg;
   o.steps[0] = 12;
   o.steps[1] = -9;
   o.profilerPeriod = 30'000'000;
+  return o;
+}
+
+TEST(GimbalCoupling, StepsStraddlingNodesJumpTheHubVelocityAndConserveMomentum) {
+  ChainOptions o = straddlingOptions(test::randomSmoothTable(41));
   o.dynamicsPeriod = 2'500'000;  // the motion is fast: RK4's truncation ~h^4
   Chain c(o);
   const RunStats s = run(c, 5'000'000'000ull, 100'000'000ull);
@@ -262,20 +268,8 @@ TEST(GimbalCoupling, NodeCrossingsOnTicksDriftAtRk4OrderAtAnyDynamicsStep) {
 TEST(GimbalCoupling, CubicTableCrossesNodesWhileTurningWithoutVelocityJumps) {
   // The straddling run above on the cubic interpolation of the same table (issue 22): C2 across
   // node lines, so no velocity jump, no impulse, and momentum is conserved all the same.
-  ChainOptions o;
-  o.table = std::make_shared<const LookupTable>(
-      test::randomSmoothTable(41).withInterpolation(TableInterpolation::kCubic));
-  o.dynamics = fuzzedFree(7);
-  o.sigma_BN = Vec3(-0.3, 0.2, 0.1);
-  o.stepAngle = 1.3 * kDeg;
-  o.stepTime = 0.37;
-  const auto& n1 = o.table->motor1Nodes();
-  const auto& n2 = o.table->motor2Nodes();
-  o.theta0[0] = n1.front() + 0.3 * kDeg;
-  o.theta0[1] = n2.back() - 0.2 * kDeg;
-  o.steps[0] = 12;
-  o.steps[1] = -9;
-  o.profilerPeriod = 30'000'000;
+  ChainOptions o =
+      straddlingOptions(test::randomSmoothTable(41).withInterpolation(TableInterpolation::kCubic));
   // The splined attitude curves inside a cell (a slerp cell along one motor is a geodesic), so
   // its higher time derivatives, and RK4's h^4 truncation, are larger: |dH| 9.9e-11 at 2.5 ms,
   // 6.3e-12 at 1.25 ms (slerp: 5.2e-12, 3.2e-13).

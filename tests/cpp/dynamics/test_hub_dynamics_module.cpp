@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "../common_test_util.h"
 #include "dynamics/hub_dynamics.h"
 #include "dynamics_test_util.h"
 #include "module_test_util.h"
@@ -338,14 +339,9 @@ TEST(SpacecraftHubDynamics, ConfigIsValidatedAndReadOnly) {
   hub.ModelTag = "sc";
   hub.addPrescribedBody(PrescribedBodyConfig{});
   hub.config.dynamics.hub.mHub = -5.0;
-  try {
-    hub.Reset(0);
-    FAIL() << "negative mass accepted";
-  } catch (const std::invalid_argument& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("sc config: hub.mHub"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("-5"), std::string::npos) << msg;
-  }
+  const std::string msg = test::thrownMessage([&] { hub.Reset(0); });
+  EXPECT_NE(msg.find("sc config: hub.mHub"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("-5"), std::string::npos) << msg;
   EXPECT_THROW(hub.UpdateState(0), std::runtime_error);
   hub.config.dynamics.hub = HubConfig{};  // the default config, its one body added above
   hub.config.dynamics.thrusters.resize(1);

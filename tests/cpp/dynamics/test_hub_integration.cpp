@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "../common_test_util.h"
 #include "dynamics/hub_dynamics.h"
 #include "dynamics_test_util.h"
 
@@ -29,25 +30,8 @@ constexpr double kTolClosedForm = 1e-12;
 constexpr double kOrderFourLow = 13.0, kOrderFourHigh = 19.5;  // error ratio when h halves
 constexpr double kDeg = M_PI / 180.0;
 
-HubDynamicsConfig spacecraftConfig() {
-  HubDynamicsConfig c;
-  c.hub.mHub = 800.0;
-  const Mat3 R = euler3ToDcm(3, 2, 1, Vec3(0.2, -0.1, 0.35));
-  c.hub.IHubPntBc_B = R * Vec3(900.0, 800.0, 600.0).asDiagonal() * R.transpose();
-  c.hub.r_BcB_B = Vec3(0.1, -0.05, 0.2);
-  PrescribedBodyConfig& b = c.bodies.emplace_back();
-  b.mass = 50.0;
-  const Mat3 Q = euler3ToDcm(1, 2, 3, Vec3(-0.3, 0.4, 0.1));
-  b.IPntPc_P = Q * Vec3(6.0, 5.0, 3.0).asDiagonal() * Q.transpose();
-  b.r_PcP_P = Vec3(0.05, 0.02, 0.4);
-  b.r_MB_B = Vec3(0.3, -0.2, 1.1);
-  b.sigma_MB = Vec3(0.1, 0.2, -0.15);
-  ThrusterConfig& t = c.thrusters.emplace_back();  // the gimbaled thruster, on the platform
-  t.body = 0;
-  t.thrLoc_P = Vec3(0.0, 0.0, 0.6);
-  t.thrDir_P = Vec3(0.0, 0.0, -1.0);
-  return c;
-}
+// The hub and gimbaled platform of these tests, its thruster on the platform.
+HubDynamicsConfig spacecraftConfig() { return testing::referenceSpacecraft(); }
 
 HubState initialState() {
   HubState x;
@@ -133,17 +117,11 @@ double convergenceRatio(const PrescribedMotionSource& src, double tEnd, double h
 }
 
 SmoothMotionParams strongSmoothMotion() {
-  SmoothMotionParams p;
-  p.dcm_P0M = euler3ToDcm(3, 2, 1, Vec3(0.3, -0.5, 1.1));
-  p.axis1 = Vec3(0.2, 1.0, -0.4);
+  SmoothMotionParams p = testing::smoothMotion();
   p.amplitude1 = 0.9;
-  p.frequency1 = 1.3;
-  p.axis2 = Vec3(-0.6, 0.1, 0.8);
+  p.phase1 = 0.0;
   p.amplitude2 = 0.6;
-  p.frequency2 = 2.1;
-  p.phase2 = -0.9;
-  p.rAmplitude_PM_M = Vec3(0.05, 0.02, -0.03);
-  p.rFrequency = 1.7;
+  p.r0_PM_M = Vec3::Zero();
   return p;
 }
 
@@ -416,14 +394,10 @@ TEST(HubRunErrors, NonFinitePrescribedStateStopsTheRunNamingTimeAndQuantity) {
     return p;
   });
   HubPropagator prop(spacecraftConfig(), initialState());
-  try {
-    prop.propagate(1.0, 0.1, src, {});
-    FAIL() << "NaN passed";
-  } catch (const std::runtime_error& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("omega_PM_P"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("t = 0.5"), std::string::npos) << msg;
-  }
+  const std::string msg =
+      test::thrownMessage<std::runtime_error>([&] { prop.propagate(1.0, 0.1, src, {}); });
+  EXPECT_NE(msg.find("omega_PM_P"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("t = 0.5"), std::string::npos) << msg;
   EXPECT_TRUE(prop.state().omega_BN_B.allFinite());
 }
 
@@ -434,27 +408,19 @@ TEST(HubRunErrors, NonFiniteStateStopsTheRunNamingTimeAndQuantity) {
   HubState x;  // at the centre of the attracting body: gravity is 0/0
   HubPropagator prop(cfg, x);
   const ConstantPrescribedSource held(PrescribedState{});
-  try {
-    prop.step(0.25, held, {});
-    FAIL() << "NaN passed";
-  } catch (const std::runtime_error& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("non-finite gravity force"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("t = 0 s"), std::string::npos) << msg;
-  }
+  const std::string msg =
+      test::thrownMessage<std::runtime_error>([&] { prop.step(0.25, held, {}); });
+  EXPECT_NE(msg.find("non-finite gravity force"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("t = 0 s"), std::string::npos) << msg;
   EXPECT_TRUE(prop.state().v_BN_N.allFinite());
   // A torque that overflows: the angular acceleration is infinite within the step.
   HubPropagator spin(spacecraftConfig(), initialState());
   HubInputs huge;
   huge.torque_B = Vec3(1e308, 1e308, 0.0);
-  try {
-    spin.step(0.5, held, huge);
-    FAIL() << "overflow passed";
-  } catch (const std::runtime_error& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("non-finite"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("t = 0"), std::string::npos) << msg;
-  }
+  const std::string overflow =
+      test::thrownMessage<std::runtime_error>([&] { spin.step(0.5, held, huge); });
+  EXPECT_NE(overflow.find("non-finite"), std::string::npos) << overflow;
+  EXPECT_NE(overflow.find("t = 0"), std::string::npos) << overflow;
   HubInputs bad;
   bad.thrusterForces = {-1.0};
   HubPropagator ok(spacecraftConfig(), initialState());

@@ -46,14 +46,8 @@ double relErr(const Vec3& a, const Vec3& b) { return (a - b).norm() / std::max(1
 HubDynamicsConfig randomTree(std::mt19937& rng, int n) {
   HubDynamicsConfig c = testing::randomConfig(rng);
   std::vector<int> depth{1};
-  std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int i = 1; i < n; ++i) {
-    PrescribedBodyConfig b;
-    b.mass = 5.0 + 40.0 * u(rng);
-    b.IPntPc_P = randomInertia(rng, 2.0);
-    b.r_PcP_P = randomVec(rng, 0.4);
-    b.r_MB_B = randomVec(rng, 1.0);
-    b.sigma_MB = dcmToMrp(randomDcm(rng));
+    PrescribedBodyConfig b = testing::randomTreeBody(rng);
     std::vector<int> allowed{kHub};
     for (int q = 0; q < i; ++q) {
       if (depth[static_cast<std::size_t>(q)] < 3) allowed.push_back(q);
@@ -391,22 +385,7 @@ TEST(HubTree, LoadedTreesInOrbitBalanceEnergy) {
 // The configuration, source and inputs of the recorded run (tests/cpp/dynamics, this file's
 // golden values were printed by the single-body code path before the tree, commit ed5afb1).
 HubDynamicsConfig goldenConfig() {
-  HubDynamicsConfig c;
-  c.hub.mHub = 800.0;
-  const Mat3 R = euler3ToDcm(3, 2, 1, Vec3(0.2, -0.1, 0.35));
-  c.hub.IHubPntBc_B = R * Vec3(900.0, 800.0, 600.0).asDiagonal() * R.transpose();
-  c.hub.r_BcB_B = Vec3(0.1, -0.05, 0.2);
-  PrescribedBodyConfig& b = c.bodies.emplace_back();
-  b.mass = 50.0;
-  const Mat3 Q = euler3ToDcm(1, 2, 3, Vec3(-0.3, 0.4, 0.1));
-  b.IPntPc_P = Q * Vec3(6.0, 5.0, 3.0).asDiagonal() * Q.transpose();
-  b.r_PcP_P = Vec3(0.05, 0.02, 0.4);
-  b.r_MB_B = Vec3(0.3, -0.2, 1.1);
-  b.sigma_MB = Vec3(0.1, 0.2, -0.15);
-  ThrusterConfig& t = c.thrusters.emplace_back();  // the gimbaled thruster, on body 0
-  t.body = 0;
-  t.thrLoc_P = Vec3(0.0, 0.0, 0.6);
-  t.thrDir_P = Vec3(0.0, 0.0, -1.0);
+  HubDynamicsConfig c = testing::referenceSpacecraft();  // the thruster on body 0
   c.mu = kMuEarth;
   return c;
 }

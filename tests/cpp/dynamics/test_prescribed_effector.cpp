@@ -8,6 +8,7 @@
 #include "dynamics/hub_dynamics.h"
 #include "dynamics/prescribed_effector_terms.h"
 #include "dynamics/prescribed_motion.h"
+#include "dynamics_test_util.h"
 
 namespace gimbalkit {
 namespace {
@@ -38,18 +39,10 @@ HubDynamicsConfig fuzzedConfig() {
 }
 
 std::vector<PrescribedState> fuzzedStates() {
-  SmoothMotionParams p;
-  p.dcm_P0M = euler3ToDcm(3, 2, 1, Vec3(0.3, -0.5, 1.1));
-  p.axis1 = Vec3(0.2, 1.0, -0.4).normalized();
-  p.amplitude1 = 0.7;
-  p.frequency1 = 1.3;
-  p.axis2 = Vec3(-0.6, 0.1, 0.8).normalized();
-  p.amplitude2 = 0.4;
-  p.frequency2 = 2.1;
-  p.phase2 = -0.9;
-  p.r0_PM_M = Vec3(0.1, -0.2, 0.3);
-  p.rAmplitude_PM_M = Vec3(0.05, 0.02, -0.03);
-  p.rFrequency = 1.7;
+  SmoothMotionParams p = testing::smoothMotion();
+  p.axis1 = p.axis1.normalized();
+  p.phase1 = 0.0;
+  p.axis2 = p.axis2.normalized();
   const SmoothPrescribedSource src(p);
   std::vector<PrescribedState> out;
   for (double t : {0.0, 0.37, 1.9, 4.2, 7.7}) out.push_back(src.at(t, Limit::kRight));

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "dynamics/prescribed_motion.h"
+#include "dynamics_test_util.h"
 
 namespace gimbalkit {
 namespace {
@@ -16,22 +17,7 @@ constexpr double kTolClosedForm = 1e-12;
 constexpr double kFdStep = 1e-5;
 constexpr double kTolFiniteDifference = 1e-8;
 
-SmoothMotionParams smoothParams() {
-  SmoothMotionParams p;
-  p.dcm_P0M = euler3ToDcm(3, 2, 1, Vec3(0.3, -0.5, 1.1));
-  p.axis1 = Vec3(0.2, 1.0, -0.4);
-  p.amplitude1 = 0.7;
-  p.frequency1 = 1.3;
-  p.phase1 = 0.2;
-  p.axis2 = Vec3(-0.6, 0.1, 0.8);
-  p.amplitude2 = 0.4;
-  p.frequency2 = 2.1;
-  p.phase2 = -0.9;
-  p.r0_PM_M = Vec3(0.1, -0.2, 0.3);
-  p.rAmplitude_PM_M = Vec3(0.05, 0.02, -0.03);
-  p.rFrequency = 1.7;
-  return p;
-}
+SmoothMotionParams smoothParams() { return testing::smoothMotion(); }
 
 TEST(SmoothPrescribedSource, RatesAreTheDerivativesOfTheAttitudeAndPosition) {
   const SmoothPrescribedSource src(smoothParams());

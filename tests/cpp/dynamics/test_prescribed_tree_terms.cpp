@@ -44,12 +44,7 @@ HubDynamicsConfig nestedTree(std::mt19937& rng) {
   c.hub.IHubPntBc_B = randomInertia(rng, 400.0);
   c.hub.r_BcB_B = randomVec(rng, 0.3);
   for (int parent : {kHub, 0, kHub, 1, 3}) {
-    PrescribedBodyConfig b;
-    b.mass = 5.0 + 40.0 * u(rng);
-    b.IPntPc_P = randomInertia(rng, 2.0);
-    b.r_PcP_P = randomVec(rng, 0.4);
-    b.r_MB_B = randomVec(rng, 1.0);
-    b.sigma_MB = dcmToMrp(randomDcm(rng));
+    PrescribedBodyConfig b = testing::randomTreeBody(rng);
     b.parent = parent;
     c.bodies.push_back(b);
   }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "../common_test_util.h"
 #include "framework/sim_time.h"
 #include "profiles/lookup_table.h"
 #include "profiles/stepper_profile.h"
@@ -74,13 +75,14 @@ inline Mat3 referenceSlerp(const Mat3& c0, const Mat3& c1, double u) {
 //! [ns] a test time in seconds (correctly rounded; test inputs are whole microseconds).
 inline uint64_t ns(double t_s) { return sec2nano(t_s); }
 
-//! `steps` back-to-back steps of stepAngle from t0 [s], each d [s], from theta0, then `pending`.
-inline StepperMotion motion(double t0, double d, double theta0, double stepAngle, int steps,
-                            int pending = 0) {
+//! `steps` back-to-back steps of stepAngle from start [ns], each `duration` [ns], from theta0,
+//! then `pending`.
+inline StepperMotion motionNs(uint64_t start, uint64_t duration, double theta0, double stepAngle,
+                              int64_t steps, int64_t pending = 0) {
   StepperMotion m;
   m.moving = steps > 0;
-  m.stepStartTime = ns(t0);
-  m.stepDuration = ns(d);
+  m.stepStartTime = start;
+  m.stepDuration = duration;
   m.thetaStepStart = theta0;
   m.stepAngle = stepAngle;
   m.stepsRemaining = steps;
@@ -88,11 +90,41 @@ inline StepperMotion motion(double t0, double d, double theta0, double stepAngle
   return m;
 }
 
+//! motionNs with the times in seconds: from t0 [s], each step d [s].
+inline StepperMotion motion(double t0, double d, double theta0, double stepAngle, int steps,
+                            int pending = 0) {
+  return motionNs(ns(t0), ns(d), theta0, stepAngle, steps, pending);
+}
+
 //! A motor at rest at theta, no step described.
 inline StepperMotion rest(double theta) {
   StepperMotion m;
   m.thetaStepStart = theta;
   return m;
+}
+
+//! Two motors' motions, named for SCOPED_TRACE.
+struct NamedMotions {
+  const char* name;
+  StepperMotion m1, m2;
+};
+
+//! `steps` steps of 0.5 deg starting on nodes of the default table's 2 deg grid, so each step
+//! lies in one cell (ERRATA item 5): motor 1 forward and backward (its steps backwardStepTime
+//! [s] long) with motor 2 resting on a node, motor 2 with motor 1 resting on a node and off the
+//! grid.
+inline std::vector<NamedMotions> stepsInsideCells(int steps, double backwardStepTime) {
+  const double step = 0.5 * kDeg;
+  return {
+      {"motor 1 forward, motor 2 on a node", motion(3.0, 1.0, 20 * kDeg, step, steps),
+       rest(10 * kDeg)},
+      {"motor 1 backward, motor 2 on a node",
+       motion(0.0, backwardStepTime, 64 * kDeg, -step, steps), rest(126 * kDeg)},
+      {"motor 2 forward, motor 1 on a node", rest(6 * kDeg),
+       motion(1.0, 1.0, 40 * kDeg, step, steps)},
+      {"motor 2 forward, motor 1 off the grid", rest(1.5 * kDeg),
+       motion(0.0, 1.0, 0.0, step, steps)},
+  };
 }
 
 }  // namespace gimbalkit::test

@@ -20,11 +20,7 @@
 namespace gimbalkit {
 namespace {
 
-using test::kDeg;
-using test::maxAbs;
-using test::motion;
-using test::ns;
-using test::rest;
+using namespace test;  // kDeg, maxAbs, motion, ns, rest, stepsInsideCells
 
 constexpr double kTolStateVsProfile = 1e-12;  // kState vs kProfile inside one cell (ERRATA 5)
 constexpr double kTolClosedForm = 1e-15;      // the same formula evaluated two ways
@@ -65,23 +61,13 @@ GimbalState fromStates(const LookupTable& t, const StepperKinematics& p1,
 
 TEST(GimbalMotorState, EqualsTheAnalyticStepInsideACell) {
   const LookupTable& t = test::defaultTable();
-  const double step = 0.5 * kDeg;
-  struct Case {
-    const char* name;
-    StepperMotion m1, m2;
-  };
-  // Steps of 0.5 deg on the 2 deg grid: each lies in one cell (ERRATA item 5). Motor 1 moves
-  // with motor 2 on a node (its table curve is a geodesic only then); motor 2 also with motor 1
-  // off the grid.
-  const std::vector<Case> cases{
-      {"motor 1 forward, across nodes", motion(3.0, 1.0, 20 * kDeg, step, 6), rest(10 * kDeg)},
-      {"motor 1 backward", motion(0.0, 0.8, 64 * kDeg, -step, 6), rest(126 * kDeg)},
-      {"motor 2 forward, motor 1 on a node", rest(6 * kDeg), motion(1.0, 1.0, 40 * kDeg, step, 6)},
-      {"motor 2 forward, motor 1 off the grid", rest(1.5 * kDeg), motion(0.0, 1.0, 0.0, step, 6)},
-      {"motor 2 backward, motor 1 off the grid", rest(71.3 * kDeg),
-       motion(0.0, 1.3, 90 * kDeg, -step, 6)},
-  };
-  for (const Case& c : cases) {
+  // Six steps of 0.5 deg on the 2 deg grid (motor 1 forward across nodes): each lies in one cell
+  // (ERRATA item 5). Motor 1 moves with motor 2 on a node (its table curve is a geodesic only
+  // then); motor 2 also with motor 1 off the grid.
+  std::vector<NamedMotions> cases = stepsInsideCells(6, 0.8);
+  cases.push_back({"motor 2 backward, motor 1 off the grid", rest(71.3 * kDeg),
+                   motion(0.0, 1.3, 90 * kDeg, -0.5 * kDeg, 6)});
+  for (const NamedMotions& c : cases) {
     SCOPED_TRACE(c.name);
     const StepperMotion& mv = c.m1.stepsRemaining ? c.m1 : c.m2;
     int moving = 0;
@@ -272,18 +258,8 @@ struct PairRig {
     state.motor1InMsg.subscribeTo(&motor1.stepperMotorOutMsg);
     state.motor2InMsg.subscribeTo(&motor2.stepperMotorOutMsg);
   }
-  void reset() {
-    motor1.Reset(0);
-    motor2.Reset(0);
-    profile.Reset(0);
-    state.Reset(0);
-  }
-  void update(uint64_t t) {
-    motor1.UpdateState(t);
-    motor2.UpdateState(t);
-    profile.UpdateState(t);
-    state.UpdateState(t);
-  }
+  void reset() { test::resetInOrder(0, motor1, motor2, profile, state); }
+  void update(uint64_t t) { test::updateInOrder(t, motor1, motor2, profile, state); }
 };
 
 TEST(GimbalProfilerMotorState, ResetNamesTheMissingInputOfTheChosenMode) {

@@ -11,11 +11,7 @@
 namespace gimbalkit {
 namespace {
 
-using test::kDeg;
-using test::maxAbs;
-using test::motion;
-using test::ns;
-using test::rest;
+using namespace test;  // kDeg, maxAbs, motion, ns, rest, stepsInsideCells
 
 constexpr double kTolClosedForm = 1e-15;
 constexpr double kTolEquivalence = 1e-14;  // ERRATA item 5: step profile vs table slerp at theta(t)
@@ -42,20 +38,10 @@ Vec3 fdOmega(const LookupTable& t, const StepperMotion& m1, const StepperMotion&
 
 TEST(GimbalProfile, StepInsideACellEqualsTableSlerpAtTheta) {
   const LookupTable& t = test::defaultTable();
-  const double step = 0.5 * kDeg;
-  struct Case {
-    const char* name;
-    StepperMotion m1, m2;
-  };
-  // Steps that start on nodes and divide the 2 deg cell (ERRATA item 5); the last case moves
-  // motor 2 while motor 1 rests off the grid (two-stage interpolation, still a geodesic in u2).
-  const std::vector<Case> cases{
-      {"motor 1, motor 2 on a node", motion(3.0, 1.0, 20 * kDeg, step, 4), rest(10 * kDeg)},
-      {"motor 1 backwards", motion(0.0, 1.0, 64 * kDeg, -step, 4), rest(126 * kDeg)},
-      {"motor 2, motor 1 on a node", rest(6 * kDeg), motion(1.0, 1.0, 40 * kDeg, step, 4)},
-      {"motor 2, motor 1 off the grid", rest(1.5 * kDeg), motion(0.0, 1.0, 0.0, step, 4)},
-  };
-  for (const Case& c : cases) {
+  // Four steps that start on nodes and divide the 2 deg cell (ERRATA item 5); the last case
+  // moves motor 2 while motor 1 rests off the grid (two-stage interpolation, still a geodesic in
+  // u2).
+  for (const NamedMotions& c : stepsInsideCells(4, 1.0)) {
     SCOPED_TRACE(c.name);
     const StepperMotion& mv = c.m1.stepsRemaining ? c.m1 : c.m2;
     const double start = 1e-9 * static_cast<double>(mv.stepStartTime);

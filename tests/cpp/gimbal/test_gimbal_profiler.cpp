@@ -16,6 +16,7 @@ namespace {
 
 using test::kDeg;
 using test::maxAbs;
+using test::thrownMessage;
 
 constexpr double kTolProfile = 1e-14;  // profile payload vs the core at the same time
 constexpr uint64_t kSec = 1000000000ULL;
@@ -48,16 +49,8 @@ struct Rig {
       profiler.motor2InMsg.subscribeTo(&motor2.stepperMotorOutMsg);
     }
   }
-  void reset(uint64_t t = 0) {
-    motor1.Reset(t);
-    motor2.Reset(t);
-    profiler.Reset(t);
-  }
-  void update(uint64_t t) {
-    motor1.UpdateState(t);
-    motor2.UpdateState(t);
-    profiler.UpdateState(t);
-  }
+  void reset(uint64_t t = 0) { test::resetInOrder(t, motor1, motor2, profiler); }
+  void update(uint64_t t) { test::updateInOrder(t, motor1, motor2, profiler); }
   StepperMotion motion(int k) const {
     return motionFromPayload(k == 1 ? motor1.stepperMotorProfileOutMsg.read()
                                     : motor2.stepperMotorProfileOutMsg.read());
@@ -153,26 +146,17 @@ TEST(GimbalProfiler, HorizonMustCoverTheUpdatePeriod) {
   rig.profiler.config.profileHorizon = 0.5;
   rig.reset();
   rig.update(kSec / 2);
-  try {
-    rig.update(2 * kSec);
-    ADD_FAILURE();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("profileHorizon"), std::string::npos) << e.what();
-  }
+  const std::string w = thrownMessage([&] { rig.update(2 * kSec); });
+  EXPECT_NE(w.find("profileHorizon"), std::string::npos) << w;
 }
 
 TEST(GimbalProfiler, TooManyStepsInTheHorizon) {
   Rig rig(0.01);
   rig.reset();
   rig.cmd1.write({200}, 0, 0);
-  try {
-    rig.update(0);
-    ADD_FAILURE();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("kMaxProfileSegments"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("use profileHorizon <= 0.62 s"), std::string::npos)
-        << e.what();
-  }
+  const std::string w = thrownMessage([&] { rig.update(0); });
+  EXPECT_NE(w.find("kMaxProfileSegments"), std::string::npos) << w;
+  EXPECT_NE(w.find("use profileHorizon <= 0.62 s"), std::string::npos) << w;
   Rig ok(0.01);
   ok.profiler.config.profileHorizon = 0.6;
   ok.reset();
@@ -187,13 +171,9 @@ TEST(GimbalProfiler, LimitsRejectOrFlag) {
     rig.profiler.config.limits.tiltMax = 10 * kDeg;
     rig.reset();
     rig.cmd1.write({100}, 0, 0);
-    try {
-      rig.update(0);
-      ADD_FAILURE();
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find("rejected"), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("leaves the limits"), std::string::npos) << e.what();
-    }
+    const std::string w = thrownMessage([&] { rig.update(0); });
+    EXPECT_NE(w.find("rejected"), std::string::npos) << w;
+    EXPECT_NE(w.find("leaves the limits"), std::string::npos) << w;
   }
   {
     Rig rig;
@@ -228,12 +208,8 @@ TEST(GimbalProfiler, RejectsSimultaneousMotionAndCrossedWires) {
     rig.reset();
     rig.cmd1.write({4}, 0, 0);
     rig.cmd2.write({4}, 0, 0);
-    try {
-      rig.update(0);
-      ADD_FAILURE();
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find("sequential actuation"), std::string::npos);
-    }
+    const std::string w = thrownMessage([&] { rig.update(0); });
+    EXPECT_NE(w.find("sequential actuation"), std::string::npos);
   }
   {
     Rig rig(1.0, false);
@@ -241,12 +217,8 @@ TEST(GimbalProfiler, RejectsSimultaneousMotionAndCrossedWires) {
     rig.reset();
     rig.cmd1.write({4}, 0, 0);
     rig.update(0);  // both at 0 rad: agree
-    try {
-      rig.update(kSec / 2);
-      ADD_FAILURE();
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find("motor1InMsg.theta"), std::string::npos) << e.what();
-    }
+    const std::string w = thrownMessage([&] { rig.update(kSec / 2); });
+    EXPECT_NE(w.find("motor1InMsg.theta"), std::string::npos) << w;
   }
   {  // without the Basilisk inputs the profile inputs suffice
     Rig rig(1.0, false);

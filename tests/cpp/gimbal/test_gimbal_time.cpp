@@ -39,14 +39,7 @@ constexpr uint64_t kSec = 1000000000ULL;
 
 StepperMotion run(uint64_t start, uint64_t duration, double theta0, double stepAngle,
                   int64_t steps) {
-  StepperMotion m;
-  m.moving = steps > 0;
-  m.stepStartTime = start;
-  m.stepDuration = duration;
-  m.thetaStepStart = theta0;
-  m.stepAngle = stepAngle;
-  m.stepsRemaining = steps;
-  return m;
+  return test::motionNs(start, duration, theta0, stepAngle, steps);
 }
 
 // Closed form of the geodesic of one step: +a e over the first half, -a e over the second,
@@ -220,18 +213,8 @@ struct Chain {
     profiler.motor1ProfileInMsg.subscribeTo(&motor1.stepperMotorProfileOutMsg);
     profiler.motor2ProfileInMsg.subscribeTo(&motor2.stepperMotorProfileOutMsg);
   }
-  void reset() {
-    motor1.Reset(0);
-    motor2.Reset(0);
-    controller.Reset(0);
-    profiler.Reset(0);
-  }
-  void update(uint64_t t) {
-    controller.UpdateState(t);
-    motor1.UpdateState(t);
-    motor2.UpdateState(t);
-    profiler.UpdateState(t);
-  }
+  void reset() { test::resetInOrder(0, motor1, motor2, controller, profiler); }
+  void update(uint64_t t) { test::updateInOrder(t, controller, motor1, motor2, profiler); }
 };
 
 TEST(GimbalTime, SchedulerRunOfAMillionMotorSteps) {

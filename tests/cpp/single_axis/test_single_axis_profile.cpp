@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "../gimbal/gimbal_test_util.h"
 #include "profiles/single_axis_profile.h"
 
 namespace gimbalkit {
@@ -64,15 +65,7 @@ SingleAxisDrive randomDrive(std::mt19937& rng) {
 // `pending` steps.
 StepperMotion motion(uint64_t start, uint64_t duration, double theta0, double stepAngle, int64_t n,
                      int64_t pending = 0) {
-  StepperMotion m;
-  m.moving = n > 0;
-  m.stepStartTime = start;
-  m.stepDuration = duration;
-  m.thetaStepStart = theta0;
-  m.stepAngle = stepAngle;
-  m.stepsRemaining = n;
-  m.stepsPending = pending;
-  return m;
+  return test::motionNs(start, duration, theta0, stepAngle, n, pending);
 }
 
 void expectClose(double got, double want, const std::string& what) {

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "../common_test_util.h"
 #include "framework/scheduler.h"
 #include "framework/sim_time.h"
 #include "modules/prescribed_profile.h"
@@ -229,14 +230,9 @@ TEST(SingleAxisProfiler, JointLimitsRejectOrFlagTheCommand) {
     rig.sim.InitializeSimulation();
     rig.runTo(kSec);
     rig.cmd.write({30}, 0, kSec);  // 3 + 54 deg of motor: beyond at step 9
-    try {
-      rig.runTo(2 * kSec);
-      ADD_FAILURE() << "a command leaving the limits must throw (kReject)";
-    } catch (const std::invalid_argument& e) {
-      const std::string w = e.what();
-      EXPECT_NE(w.find("arrayDrive: the commanded motion is rejected"), std::string::npos) << w;
-      EXPECT_NE(w.find("step 9 "), std::string::npos) << w;
-    }
+    const std::string w = test::thrownMessage([&] { rig.runTo(2 * kSec); });
+    EXPECT_NE(w.find("arrayDrive: the commanded motion is rejected"), std::string::npos) << w;
+    EXPECT_NE(w.find("step 9 "), std::string::npos) << w;
   }
   {
     Rig rig;

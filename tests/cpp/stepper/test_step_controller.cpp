@@ -9,14 +9,12 @@
 #include "modules/step_controller.h"
 #include "profiles/lookup_table.h"
 #include "modules/stepper_motor.h"
+#include "stepper_test_util.h"
 
 namespace gimbalkit {
 namespace {
 
-constexpr double kTolClosedForm = 1e-12;
-constexpr double kDeg = M_PI / 180.0;
-constexpr uint64_t kSec = 1000000000ULL;
-constexpr uint64_t kMs = 1000000ULL;
+using namespace test;  // resetError, kDeg, kSec, kMs, kTolClosedForm
 
 // Controller and two motors wired as in the paper's Fig. 6 scenario; tick() runs them in
 // priority order (controller first), as the scheduler does.
@@ -25,6 +23,7 @@ struct Chain {
   StepperMotor m1{};
   StepperMotor m2{};
   std::vector<uint64_t> ticks{};
+  Message<MotorStepCountsMsgPayload> requests{};
 
   Chain(double stepAngle, double stepTime) {
     ctrl.ModelTag = "ctrl";
@@ -39,18 +38,25 @@ struct Chain {
     ctrl.motor1ProfileInMsg.subscribeTo(&m1.stepperMotorProfileOutMsg);
     ctrl.motor2ProfileInMsg.subscribeTo(&m2.stepperMotorProfileOutMsg);
   }
-  void reset() {
-    ctrl.Reset(0);
-    m1.Reset(0);
-    m2.Reset(0);
-  }
-  void tick(uint64_t t) {
-    ctrl.UpdateState(t);
-    m1.UpdateState(t);
-    m2.UpdateState(t);
-  }
+  void reset() { test::resetInOrder(0, ctrl, m1, m2); }
+  void tick(uint64_t t) { test::updateInOrder(t, ctrl, m1, m2); }
   void run(uint64_t until, uint64_t period) {
     for (uint64_t t = 0; t <= until; t += period) tick(t);
+  }
+  //! Subscribes ctrl.stepCountsInMsg to `requests` and writes the counts there at t.
+  void request(int motor1Steps, int motor2Steps, uint64_t t) {
+    ctrl.stepCountsInMsg.subscribeTo(&requests);
+    MotorStepCountsMsgPayload p;
+    p.motor1Steps = motor1Steps;
+    p.motor2Steps = motor2Steps;
+    requests.write(p, 0, t);
+  }
+  //! The controller's step counts, Reset, then run(until, period).
+  void start(int motor1Steps, int motor2Steps, uint64_t until, uint64_t period) {
+    ctrl.config.motor1Steps = motor1Steps;
+    ctrl.config.motor2Steps = motor2Steps;
+    reset();
+    run(until, period);
   }
 };
 
@@ -65,10 +71,7 @@ uint64_t lastEnd(const StepperMotor& m) { return m.profile().motionEndTime(); }
 
 TEST(StepController, Motor1ThenMotor2WithoutGap) {
   Chain c(0.5 * kDeg, 1.0);
-  c.ctrl.config.motor1Steps = 10;
-  c.ctrl.config.motor2Steps = 10;
-  c.reset();
-  c.run(25 * kSec, 100 * kMs);
+  c.start(10, 10, 25 * kSec, 100 * kMs);
   EXPECT_EQ(firstStart(c.m1), 0u);
   EXPECT_EQ(lastEnd(c.m1), 10 * kSec);
   EXPECT_EQ(firstStart(c.m2), 10 * kSec);  // the step time is a multiple of the period: no gap
@@ -96,10 +99,7 @@ TEST(StepController, OrderIsConfigurable) {
 TEST(StepController, GapBelowOnePeriodWhenStepTimeIsNotAMultiple) {
   for (uint64_t period : {70 * kMs, 130 * kMs, 299 * kMs}) {
     Chain c(0.1 * kDeg, 0.3);
-    c.ctrl.config.motor1Steps = 7;
-    c.ctrl.config.motor2Steps = -5;
-    c.reset();
-    c.run(6 * kSec, period);
+    c.start(7, -5, 6 * kSec, period);
     const uint64_t end1 = lastEnd(c.m1), start2 = firstStart(c.m2);
     EXPECT_EQ(end1, 7 * 300 * kMs);
     EXPECT_GE(start2, end1) << period;           // never overlapping
@@ -110,10 +110,7 @@ TEST(StepController, GapBelowOnePeriodWhenStepTimeIsNotAMultiple) {
 
 TEST(StepController, ZeroStepsForTheFirstMotorStartsTheSecondAtOnce) {
   Chain c(0.5 * kDeg, 1.0);
-  c.ctrl.config.motor1Steps = 0;
-  c.ctrl.config.motor2Steps = 2;
-  c.reset();
-  c.run(3 * kSec, 100 * kMs);
+  c.start(0, 2, 3 * kSec, 100 * kMs);
   EXPECT_EQ(firstStart(c.m2), 0u);
   EXPECT_EQ(lastEnd(c.m2), 2 * kSec);
   EXPECT_EQ(c.m1.stepperMotorOutMsg.read().theta, 0.0);
@@ -121,19 +118,12 @@ TEST(StepController, ZeroStepsForTheFirstMotorStartsTheSecondAtOnce) {
 
 TEST(StepController, RequestsFromAMessageSupersedeTheOneInProgress) {
   Chain c(0.5 * kDeg, 1.0);
-  Message<MotorStepCountsMsgPayload> req;
-  c.ctrl.stepCountsInMsg.subscribeTo(&req);
-  MotorStepCountsMsgPayload p;
-  p.motor1Steps = 4;
-  p.motor2Steps = 4;
-  req.write(p, 0, 0);  // before the first tick: counts
+  c.request(4, 4, 0);  // before the first tick: counts
   c.reset();
   constexpr uint64_t kPeriod = 100 * kMs;
   for (uint64_t t = 0; t <= 20 * kSec; t += kPeriod) {
     if (t == 5500 * kMs) {  // motor 2 is in its second step (4..8 s)
-      p.motor1Steps = -2;
-      p.motor2Steps = 1;
-      req.write(p, 0, t);
+      c.request(-2, 1, t);
     }
     c.tick(t);
   }
@@ -151,18 +141,11 @@ TEST(StepController, RequestsFromAMessageSupersedeTheOneInProgress) {
 
 TEST(StepController, NewRequestWhileTheFirstMotorMovesHasNoGap) {
   Chain c(0.5 * kDeg, 1.0);
-  Message<MotorStepCountsMsgPayload> req;
-  c.ctrl.stepCountsInMsg.subscribeTo(&req);
-  MotorStepCountsMsgPayload p;
-  p.motor1Steps = 6;
-  p.motor2Steps = 6;
-  req.write(p, 0, 0);
+  c.request(6, 6, 0);
   c.reset();
   for (uint64_t t = 0; t <= 12 * kSec; t += 100 * kMs) {
     if (t == 2300 * kMs) {  // motor 1 in step 2: it finishes at 3 s, then -1 step
-      p.motor1Steps = -1;
-      p.motor2Steps = 2;
-      req.write(p, 0, t);
+      c.request(-1, 2, t);
     }
     c.tick(t);
   }
@@ -171,15 +154,6 @@ TEST(StepController, NewRequestWhileTheFirstMotorMovesHasNoGap) {
   EXPECT_EQ(firstStart(c.m2), 4 * kSec);
   EXPECT_NEAR(c.m1.stepperMotorOutMsg.read().theta, 2 * 0.5 * kDeg, kTolClosedForm);
   EXPECT_NEAR(c.m2.stepperMotorOutMsg.read().theta, 2 * 0.5 * kDeg, kTolClosedForm);
-}
-
-std::string resetError(StepController& c) {
-  try {
-    c.Reset(0);
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "no throw";
 }
 
 TEST(StepController, ResetValidates) {
@@ -280,15 +254,10 @@ TEST(StepController, WholePlanIsCheckedAgainstTheLimitsBeforeAnyMotion) {
   c.ctrl.config.stepAngle = 0.5 * kDeg;
   c.ctrl.config.limits.tiltMax = 20 * kDeg;
   c.reset();
-  try {
-    c.tick(0);
-    FAIL() << "a plan leaving the limits was started";
-  } catch (const std::invalid_argument& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("before it starts"), std::string::npos) << what;
-    EXPECT_NE(what.find("of motor 1"), std::string::npos) << what;
-    EXPECT_NE(what.find("tilt [-inf, 20] deg"), std::string::npos) << what;  // as written
-  }
+  const std::string what = test::thrownMessage([&] { c.tick(0); });
+  EXPECT_NE(what.find("before it starts"), std::string::npos) << what;
+  EXPECT_NE(what.find("of motor 1"), std::string::npos) << what;
+  EXPECT_NE(what.find("tilt [-inf, 20] deg"), std::string::npos) << what;  // as written
   EXPECT_EQ(c.ctrl.state().commandsWritten, 0);
   EXPECT_FALSE(c.m1.stepperMotorProfileOutMsg.read().moving);
   // The second motor's part of the plan is checked too, from where the first one ends.
@@ -323,10 +292,7 @@ TEST(StepController, SimultaneousCommandsBothAtOnceWithUnequalCountsAndTimes) {
   Chain c(0.5 * kDeg, 1.0);
   c.m2.config.stepTime = 0.7;  // the motors' steps need not have equal times
   c.ctrl.config.order = StepController::MotorOrder::kSimultaneous;
-  c.ctrl.config.motor1Steps = 10;
-  c.ctrl.config.motor2Steps = -6;
-  c.reset();
-  c.run(3 * kSec, 100 * kMs);
+  c.start(10, -6, 3 * kSec, 100 * kMs);
   EXPECT_EQ(c.ctrl.state().phase, StepController::Phase::kBoth);
   for (uint64_t t = 3 * kSec + 100 * kMs; t <= 15 * kSec; t += 100 * kMs) c.tick(t);
   EXPECT_EQ(firstStart(c.m1), 0u);

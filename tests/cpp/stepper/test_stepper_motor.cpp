@@ -7,17 +7,12 @@
 
 #include "modules/stepper_motor.h"
 #include "stepper_reference.h"
+#include "stepper_test_util.h"
 
 namespace gimbalkit {
 namespace {
 
-using test::RefKin;
-using test::RefSchedule;
-
-constexpr double kTolClosedForm = 1e-12;
-constexpr double kDeg = M_PI / 180.0;
-constexpr uint64_t kSec = 1000000000ULL;
-constexpr uint64_t kMs = 1000000ULL;
+using namespace test;  // RefSchedule, RefKin, resetError, kDeg, kSec, kMs, kTolClosedForm
 
 // A motor with its command message, driven tick by tick as a scheduler would.
 struct Rig {
@@ -50,15 +45,6 @@ void expectOutput(const StepperMotor& motor, const RefKin& r, uint64_t t) {
 }
 
 // ---- configuration ----------------------------------------------------------------------------
-
-std::string resetError(StepperMotor& m) {
-  try {
-    m.Reset(0);
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "no throw";
-}
 
 TEST(StepperMotor, ResetValidatesConfigAndPort) {
   Rig rig(0.0, 0.5 * kDeg, 1.0);

@@ -8,16 +8,12 @@
 
 #include "profiles/stepper_profile.h"
 #include "stepper_reference.h"
+#include "stepper_test_util.h"
 
 namespace gimbalkit {
 namespace {
 
-using test::RefKin;
-using test::RefSchedule;
-
-constexpr double kTolClosedForm = 1e-12;
-constexpr double kDeg = M_PI / 180.0;
-constexpr uint64_t kSec = 1000000000ULL;
+using namespace test;  // RefSchedule, RefKin, kDeg, kSec, kTolClosedForm
 
 void expectMatches(const StepperState& s, const RefKin& r, uint64_t t) {
   EXPECT_NEAR(s.theta, r.theta, kTolClosedForm) << "t = " << t << " ns";
@@ -74,27 +70,20 @@ TEST(StepperParams, RoundNanosIsCorrectlyRounded) {
 }
 
 TEST(StepperParams, ValidationNamesTheInput) {
-  auto message = [](auto f) {
-    try {
-      f();
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string("no throw");
-  };
-  EXPECT_NE(message([] { StepperParams::fromStepTime(-1.0, 1.0); }).find("stepAngle"),
+  EXPECT_NE(thrownMessage([] { StepperParams::fromStepTime(-1.0, 1.0); }).find("stepAngle"),
             std::string::npos);
-  EXPECT_NE(message([] { StepperParams::fromStepTime(0.01, 0.0); }).find("stepTime"),
+  EXPECT_NE(thrownMessage([] { StepperParams::fromStepTime(0.01, 0.0); }).find("stepTime"),
             std::string::npos);
-  EXPECT_NE(message([] { StepperParams::fromStepTime(0.01, INFINITY); }).find("stepTime"),
+  EXPECT_NE(thrownMessage([] { StepperParams::fromStepTime(0.01, INFINITY); }).find("stepTime"),
             std::string::npos);
-  EXPECT_NE(message([] { StepperParams::fromStepTime(NAN, 1.0); }).find("stepAngle"),
+  EXPECT_NE(thrownMessage([] { StepperParams::fromStepTime(NAN, 1.0); }).find("stepAngle"),
             std::string::npos);
-  EXPECT_NE(message([] { StepperParams::fromMaxAcceleration(0.01, -2.0); }).find("thetaDDotMax"),
+  EXPECT_NE(
+      thrownMessage([] { StepperParams::fromMaxAcceleration(0.01, -2.0); }).find("thetaDDotMax"),
+      std::string::npos);
+  EXPECT_NE(thrownMessage([] { StepperParams::fromStepTime(0.01, 1e-10); }).find("1 ns"),
             std::string::npos);
-  EXPECT_NE(message([] { StepperParams::fromStepTime(0.01, 1e-10); }).find("1 ns"),
-            std::string::npos);
-  EXPECT_NE(message([] { StepperParams::fromMaxAcceleration(1.0, 1e-30); }).find("step time"),
+  EXPECT_NE(thrownMessage([] { StepperParams::fromMaxAcceleration(1.0, 1e-30); }).find("step time"),
             std::string::npos);
   EXPECT_THROW(StepperProfile(StepperParams::fromStepTime(0.01, 1.0), NAN), std::invalid_argument);
 }
@@ -281,6 +270,27 @@ TEST(StepperProfile, StepDescriptionAndRemaining) {
   EXPECT_EQ(prof.motionEndTime(), 5 * kSec);
 }
 
+// The description m, made at tw, evaluates like prof at t from both sides (only from the right
+// at tw): theta within 1e-15 rad, the rest exactly.
+::testing::AssertionResult describesLikeProfile(const StepperMotion& m, const StepperProfile& prof,
+                                                uint64_t tw, uint64_t t) {
+  for (Limit lim : {Limit::kRight, Limit::kLeft}) {
+    if (t == tw && lim == Limit::kLeft) continue;  // before the description
+    const StepperKinematics k = evaluateMotion(m, t, lim);
+    const StepperState s = prof.evaluate(t, lim);
+    if (!(std::abs(k.theta - s.theta) <= 1e-15) || k.thetaDot != s.thetaDot ||
+        k.thetaDDot != s.thetaDDot || k.stepPosition != s.stepPosition || k.moving != s.moving) {
+      return ::testing::AssertionFailure()
+             << "description at " << tw << " ns vs profile at " << t << " ns ("
+             << (lim == Limit::kLeft ? "left" : "right") << " limit): theta " << k.theta << " / "
+             << s.theta << ", thetaDot " << k.thetaDot << " / " << s.thetaDot << ", thetaDDot "
+             << k.thetaDDot << " / " << s.thetaDDot << ", stepPosition " << k.stepPosition << " / "
+             << s.stepPosition << ", moving " << k.moving << " / " << s.moving;
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
 TEST(StepperProfile, DescriptionEvaluatesLikeTheProfile) {
   const double dtheta = 0.5 * kDeg;
   const StepperParams p = StepperParams::fromStepTime(dtheta, 0.3);
@@ -295,16 +305,7 @@ TEST(StepperProfile, DescriptionEvaluatesLikeTheProfile) {
     EXPECT_EQ(m.stepDuration, dt);
     EXPECT_EQ(motionEndTime(m), prof.motionEndTime()) << tw;
     for (uint64_t t = tw; t < 100 + 8 * dt; t += dt / 7 + 3) {
-      for (Limit lim : {Limit::kRight, Limit::kLeft}) {
-        if (t == tw && lim == Limit::kLeft) continue;  // before the description
-        const StepperKinematics k = evaluateMotion(m, t, lim);
-        const StepperState s = prof.evaluate(t, lim);
-        EXPECT_NEAR(k.theta, s.theta, 1e-15) << tw << " " << t;
-        EXPECT_EQ(k.thetaDot, s.thetaDot) << tw << " " << t;
-        EXPECT_EQ(k.thetaDDot, s.thetaDDot) << tw << " " << t;
-        EXPECT_EQ(k.stepPosition, s.stepPosition) << tw << " " << t;
-        EXPECT_EQ(k.moving, s.moving) << tw << " " << t;
-      }
+      EXPECT_TRUE(describesLikeProfile(m, prof, tw, t));
     }
   }
   // Fields while moving (step 1 of the first command, with the pending one).
@@ -395,16 +396,7 @@ void expectDescriptionsMatch(const StepperProfile& prof, uint64_t from, uint64_t
     const StepperMotion m = prof.describe(tw);
     EXPECT_EQ(motionEndTime(m), prof.motionEndTime()) << tw;
     for (uint64_t t = tw; t < until; t += stride) {
-      for (Limit lim : {Limit::kRight, Limit::kLeft}) {
-        if (t == tw && lim == Limit::kLeft) continue;  // before the description
-        const StepperKinematics k = evaluateMotion(m, t, lim);
-        const StepperState s = prof.evaluate(t, lim);
-        ASSERT_NEAR(k.theta, s.theta, 1e-15) << tw << " " << t;
-        ASSERT_EQ(k.thetaDot, s.thetaDot) << tw << " " << t;
-        ASSERT_EQ(k.thetaDDot, s.thetaDDot) << tw << " " << t;
-        ASSERT_EQ(k.stepPosition, s.stepPosition) << tw << " " << t;
-        ASSERT_EQ(k.moving, s.moving) << tw << " " << t;
-      }
+      ASSERT_TRUE(describesLikeProfile(m, prof, tw, t));
     }
   }
 }
@@ -550,26 +542,18 @@ TEST(StepperProfile, ACommandKnownWhenItArrivesIsTheUntaggedOne) {
 TEST(StepperProfile, ScheduleRejectsWhatNoDescriptionHolds) {
   const StepperParams p = StepperParams::fromStepTime(0.5 * kDeg, 0.3);
   const uint64_t dt = p.stepNanos();
-  auto message = [](auto f) {
-    try {
-      f();
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string("no throw");
-  };
   StepperProfile prof(p, 0.0, 0);
   prof.command(3, 0);
   prof.command(2, dt / 2);  // pending from dt, the end of step 0
   // Tagged after that start: three runs (the step in progress, the pending one, then this one).
-  const std::string three = message([&] { prof.schedule(1, dt / 2 + 1, dt + 1); });
+  const std::string three = thrownMessage([&] { prof.schedule(1, dt / 2 + 1, dt + 1); });
   EXPECT_NE(three.find("three runs"), std::string::npos) << three;
   EXPECT_NE(three.find(std::to_string(dt) + " ns"), std::string::npos) << three;
-  EXPECT_EQ(message([&] { prof.schedule(1, dt / 2 + 1, dt); }), "no throw");  // at that start
+  EXPECT_EQ(thrownMessage([&] { prof.schedule(1, dt / 2 + 1, dt); }), "no throw");  // at that start
   // The arrival before the time known, and a known time going back.
-  const std::string early = message([&] { prof.schedule(1, 2 * dt, 2 * dt - 1); });
+  const std::string early = thrownMessage([&] { prof.schedule(1, 2 * dt, 2 * dt - 1); });
   EXPECT_NE(early.find("must not precede"), std::string::npos) << early;
-  const std::string back = message([&] { prof.schedule(1, dt / 2, dt / 2); });
+  const std::string back = thrownMessage([&] { prof.schedule(1, dt / 2, dt / 2); });
   EXPECT_NE(back.find("in time order"), std::string::npos) << back;
   // The motion would end after 2^64 ns.
   StepperProfile late(p, 0.0, 0);
