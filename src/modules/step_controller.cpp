@@ -197,23 +197,31 @@ void StepController::startRequest(uint64_t t) {
   if (until <= t) startFirst(t);
 }
 
+namespace {
+// s.solution and s.steps for s's tip/tilt reference from these motor angles (stepCountsForTipTilt,
+// its error prefixed with who, the reference and the angles).
+void solveTipTilt(const std::string& who, const StepController::Config& c, double theta1,
+                  double theta2, StepController::State& s) {
+  try {
+    s.solution = stepCountsForTipTilt(*c.table, s.tipRef, s.tiltRef, theta1, theta2, c.stepAngle);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(who + ": tip/tilt reference (" + formatDouble(s.tipRef) + ", " +
+                                formatDouble(s.tiltRef) + ") rad from motor angles (" +
+                                formatDouble(theta1) + ", " + formatDouble(theta2) +
+                                ") rad: " + e.what());
+  }
+  s.hasSolution = true;
+  s.steps = {s.solution.steps1, s.solution.steps2};
+}
+}  // namespace
+
 void StepController::startFirst(uint64_t t) {
   const int a = first();
   const StepperMotion mA = motion(a);
   if (state_.tipTiltRequest) {
     const double theta1 = stopIfCommandedAt(motion(1), t).theta;
     const double theta2 = stopIfCommandedAt(motion(2), t).theta;
-    try {
-      state_.solution = stepCountsForTipTilt(*configUsed_.table, state_.tipRef, state_.tiltRef,
-                                             theta1, theta2, configUsed_.stepAngle);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(
-          displayName() + ": tip/tilt reference (" + formatDouble(state_.tipRef) + ", " +
-          formatDouble(state_.tiltRef) + ") rad from motor angles (" + formatDouble(theta1) + ", " +
-          formatDouble(theta2) + ") rad: " + e.what());
-    }
-    state_.hasSolution = true;
-    state_.steps = {state_.solution.steps1, state_.solution.steps2};
+    solveTipTilt(displayName(), configUsed_, theta1, theta2, state_);
   }
   if (anyLimit(configUsed_.limits)) checkPlan(mA, motion(second()), t);
   const int steps = state_.steps[static_cast<size_t>(a - 1)];
@@ -269,17 +277,7 @@ void StepController::startBoth(uint64_t t) {
   if (state_.tipTiltRequest) {
     const double theta1 = stopIfCommandedAt(m[0], t).theta;
     const double theta2 = stopIfCommandedAt(m[1], t).theta;
-    try {
-      state_.solution = stepCountsForTipTilt(*configUsed_.table, state_.tipRef, state_.tiltRef,
-                                             theta1, theta2, configUsed_.stepAngle);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(
-          displayName() + ": tip/tilt reference (" + formatDouble(state_.tipRef) + ", " +
-          formatDouble(state_.tiltRef) + ") rad from motor angles (" + formatDouble(theta1) + ", " +
-          formatDouble(theta2) + ") rad: " + e.what());
-    }
-    state_.hasSolution = true;
-    state_.steps = {state_.solution.steps1, state_.solution.steps2};
+    solveTipTilt(displayName(), configUsed_, theta1, theta2, state_);
   }
   uint64_t ends[2] = {0, 0};
   StepperMotion planned[2];
