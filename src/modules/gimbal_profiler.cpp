@@ -12,6 +12,7 @@
 #include "modules/prescribed_profile.h"
 #include "modules/profiler_common.h"
 #include "modules/stepper_motor.h"
+#include "modules/update_checks.h"
 
 namespace gimbalkit {
 namespace {
@@ -111,18 +112,8 @@ void GimbalProfiler::Reset(uint64_t CurrentSimNanos) {
 }
 
 void GimbalProfiler::UpdateState(uint64_t CurrentSimNanos) {
-  if (!state_.isReset)
-    throw std::runtime_error(displayName() + ": UpdateState called before Reset");
-  if (!sameConfig(config, configUsed_)) {
-    throw std::runtime_error(displayName() +
-                             ": config changed after Reset (it is read-only then); call Reset "
-                             "again to apply it");
-  }
-  if (CurrentSimNanos < state_.lastUpdateTime) {
-    throw std::invalid_argument(displayName() + ": update time " + std::to_string(CurrentSimNanos) +
-                                " ns precedes the previous one, " +
-                                std::to_string(state_.lastUpdateTime) + " ns");
-  }
+  requireUpdatable(*this, state_.isReset, sameConfig(config, configUsed_), CurrentSimNanos,
+                   state_.lastUpdateTime);
   if (configUsed_.motorInput == MotorInput::kState) {
     for (const auto* in : {&motor1InMsg, &motor2InMsg}) {
       if (!in->isWritten()) {

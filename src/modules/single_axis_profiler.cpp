@@ -11,6 +11,7 @@
 #include "modules/prescribed_profile.h"
 #include "modules/profiler_common.h"
 #include "modules/stepper_motor.h"
+#include "modules/update_checks.h"
 
 namespace gimbalkit {
 namespace {
@@ -98,19 +99,8 @@ void SingleAxisProfiler::Reset(uint64_t CurrentSimNanos) {
 }
 
 void SingleAxisProfiler::UpdateState(uint64_t CurrentSimNanos) {
-  if (!state_.isReset) {
-    throw std::runtime_error(displayName() + ": UpdateState called before Reset");
-  }
-  if (fieldsOf(config) != fieldsOf(configUsed_)) {
-    throw std::runtime_error(displayName() +
-                             ": config changed after Reset (it is read-only then); call Reset "
-                             "again to apply it");
-  }
-  if (CurrentSimNanos < state_.lastUpdateTime) {
-    throw std::invalid_argument(displayName() + ": update time " + std::to_string(CurrentSimNanos) +
-                                " ns precedes the previous one, " +
-                                std::to_string(state_.lastUpdateTime) + " ns");
-  }
+  requireUpdatable(*this, state_.isReset, fieldsOf(config) == fieldsOf(configUsed_),
+                   CurrentSimNanos, state_.lastUpdateTime);
   if (configUsed_.motorInput == MotorInput::kState) {
     if (!motorInMsg.isWritten()) {
       throw std::runtime_error(displayName() +

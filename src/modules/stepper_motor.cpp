@@ -1,5 +1,6 @@
 #include "modules/stepper_motor.h"
 #include "math/format.h"
+#include "modules/update_checks.h"
 
 #include <algorithm>
 #include <cmath>
@@ -90,19 +91,8 @@ void StepperMotor::Reset(uint64_t CurrentSimNanos) {
 }
 
 void StepperMotor::UpdateState(uint64_t CurrentSimNanos) {
-  if (!state_.profile) {
-    throw std::runtime_error(displayName() + ": UpdateState called before Reset");
-  }
-  if (!sameConfig(config, configUsed_)) {
-    throw std::runtime_error(displayName() +
-                             ": config changed after Reset (it is read-only then); call Reset "
-                             "again to apply it");
-  }
-  if (CurrentSimNanos < state_.lastUpdateTime) {
-    throw std::invalid_argument(displayName() + ": update time " + std::to_string(CurrentSimNanos) +
-                                " ns precedes the previous one, " +
-                                std::to_string(state_.lastUpdateTime) + " ns");
-  }
+  requireUpdatable(*this, state_.profile.has_value(), sameConfig(config, configUsed_),
+                   CurrentSimNanos, state_.lastUpdateTime);
   if (motorStepCommandInMsg.isWritten()) {
     const uint64_t written = motorStepCommandInMsg.timeWritten();
     if (!state_.commandSeen || written != state_.lastCommandTimeWritten) {
