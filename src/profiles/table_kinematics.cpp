@@ -108,8 +108,9 @@ TableAttitudePartials cellPartials(const TableCell& cell, double theta1, double 
   return p;
 }
 
-TableEpPartials cellEpPartials(const TableCell& cell, double theta1, double theta2) {
-  const Quat<Jet2> q = cellEpJet(cell, theta1, theta2);
+namespace {
+// The Euler parameters and their partials from their jets, entry by entry.
+TableEpPartials epPartials(const Quat<Jet2>& q) {
   TableEpPartials p;
   for (int k = 0; k < 4; ++k) {
     const Jet2& j = q[static_cast<std::size_t>(k)];
@@ -122,23 +123,19 @@ TableEpPartials cellEpPartials(const TableCell& cell, double theta1, double thet
   }
   return p;
 }
+}  // namespace
+
+TableEpPartials cellEpPartials(const TableCell& cell, double theta1, double theta2) {
+  const Quat<Jet2> q = cellEpJet(cell, theta1, theta2);
+  return epPartials(q);
+}
 
 TableEpPartials splineEpPartials(const SplineCell& cell, int eulerI, int eulerJ, double theta1,
                                  double theta2) {
   Jet2 tip, tilt;
   splineCellAngleJets(cell, theta1, theta2, tip, tilt);
   const Quat<Jet2> q = euler2Ep(eulerI, eulerJ, tip, tilt);
-  TableEpPartials p;
-  for (int k = 0; k < 4; ++k) {
-    const Jet2& j = q[static_cast<std::size_t>(k)];
-    p.beta(k) = j.v;
-    p.b1(k) = j.d[0];
-    p.b2(k) = j.d[1];
-    p.b11(k) = j.h[0];
-    p.b12(k) = j.h[1];
-    p.b22(k) = j.h[2];
-  }
-  return p;
+  return epPartials(q);
 }
 
 namespace {
