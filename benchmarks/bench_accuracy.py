@@ -65,11 +65,9 @@ Usage: python benchmarks/bench_accuracy.py [--quick] [--repeats N] [--steps S [S
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import math
 import os
 import platform
-import sys
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
@@ -79,6 +77,7 @@ import numpy as np
 import gimbalkit as gk
 from gimbalkit.config import ScenarioConfig, parse_config
 from gimbalkit.scenario import run_scenario
+from gimbalkit.script import load_script
 
 ROOT = Path(__file__).resolve().parents[1]
 DEFAULT_FIGURE = ROOT / "docs" / "accuracy_runtime.png"
@@ -103,16 +102,7 @@ TOLERANCES = (("attitude_rad", 1e-9, "hub attitude error [rad]"),
 PLOT_FLOOR = 1e-17  # an error of exactly 0 is drawn here on the log axes
 
 
-def _load_basilisk_scenario():
-    path = ROOT / "scenarios" / "scenarioBasiliskGimbal.py"
-    spec = importlib.util.spec_from_file_location("scenarioBasiliskGimbal", path)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module
-    spec.loader.exec_module(module)
-    return module
-
-
-bsk_scenario = _load_basilisk_scenario()
+bsk_scenario = load_script(ROOT / "scenarios" / "scenarioBasiliskGimbal.py")
 
 
 def _ns(seconds: float) -> int:

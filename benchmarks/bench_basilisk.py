@@ -28,11 +28,9 @@ Usage: python benchmarks/bench_basilisk.py [--repeats N] [--quick]
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import math
 import os
 import platform
-import sys
 import time
 from pathlib import Path
 
@@ -42,6 +40,7 @@ import gimbalkit as gk
 from gimbalkit.config import parse_config
 from gimbalkit.chain import dynamics_config
 from gimbalkit.scenario import run_scenario
+from gimbalkit.script import load_script
 
 from Basilisk.architecture import messaging
 from Basilisk.simulation import stepperMotor as bskStepperMotor
@@ -57,16 +56,7 @@ from gimbalkit_bsk import svIntegratorSplitRK4 as gkbSplit
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def _load_scenario():
-    path = ROOT / "scenarios" / "scenarioBasiliskGimbal.py"
-    spec = importlib.util.spec_from_file_location("scenarioBasiliskGimbal", path)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module
-    spec.loader.exec_module(module)
-    return module
-
-
-bsk_scenario = _load_scenario()
+bsk_scenario = load_script(ROOT / "scenarios" / "scenarioBasiliskGimbal.py")
 
 
 def best(repeats, fn):

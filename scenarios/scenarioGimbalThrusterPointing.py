@@ -15,7 +15,7 @@ from __future__ import annotations
 import os
 from typing import Optional
 
-from gimbalkit.scenario import run_scenario
+from gimbalkit.script import run_config
 
 CONFIG = os.path.join(os.path.dirname(os.path.abspath(__file__)), "gimbalThrusterPointing.toml")
 
@@ -24,16 +24,7 @@ def run(show_plots: bool = False, out_dir: Optional[str] = None, config: Optiona
     """Run the scenario; returns ``(data, figures)``: the states.csv columns as numpy arrays and
     the matplotlib figures by name (written as PNG files, with states.csv and
     config.resolved.toml, when ``out_dir`` is given)."""
-    if not show_plots:
-        import matplotlib
-
-        matplotlib.use("Agg")
-    result = run_scenario(config, out_dir, plots=True, quiet=True)
-    if show_plots:
-        import matplotlib.pyplot as plt
-
-        plt.show()
-    return result.data, result.figures
+    return run_config(config, out_dir, show_plots)
 
 
 if __name__ == "__main__":

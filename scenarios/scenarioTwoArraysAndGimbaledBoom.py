@@ -19,7 +19,7 @@ from __future__ import annotations
 import os
 from typing import Optional
 
-from gimbalkit.scenario import run_scenario
+from gimbalkit.script import run_config
 
 CONFIG = os.path.join(os.path.dirname(os.path.abspath(__file__)), "twoArraysAndGimbaledBoom.toml")
 
@@ -28,16 +28,7 @@ def run(show_plots: bool = False, out_dir: Optional[str] = None, config: Optiona
     """Run the scenario; returns ``(data, figures)``: the states.csv columns (the contract ones of
     the gimbal platform, then ``<body>_*`` for every body) as numpy arrays and the figures by name
     ("bodies": each body's motion and actuator torque, and the energy balance)."""
-    if not show_plots:
-        import matplotlib
-
-        matplotlib.use("Agg")
-    result = run_scenario(config, out_dir, plots=True, quiet=True)
-    if show_plots:
-        import matplotlib.pyplot as plt
-
-        plt.show()
-    return result.data, result.figures
+    return run_config(config, out_dir, show_plots)
 
 
 if __name__ == "__main__":

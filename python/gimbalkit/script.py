@@ -7,11 +7,14 @@ summary, so that a script on a headless machine never ends silently.
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import os
 import sys
+from pathlib import Path
+from types import ModuleType
 from typing import Callable, Optional
 
-__all__ = ["can_show", "figure_main", "parser", "scenario_main"]
+__all__ = ["can_show", "figure_main", "load_script", "parser", "run_config", "scenario_main"]
 
 
 def can_show() -> bool:
@@ -74,6 +77,35 @@ def scenario_main(doc: str, config: str, argv: Optional[list] = None,
     print("\n".join(lines))
     _show_or_say(res.figures, out)
     return 0
+
+
+def run_config(config: Optional[str], out_dir: Optional[str], show_plots: bool) -> tuple:
+    """A config-driven scenario script's ``run``: ``run_scenario`` with the figures (drawn on
+    matplotlib's Agg backend unless ``show_plots``, then shown); returns ``(data, figures)``."""
+    from .scenario import run_scenario
+
+    if not show_plots:
+        import matplotlib
+
+        matplotlib.use("Agg")
+    result = run_scenario(config, out_dir, plots=True, quiet=True)
+    if show_plots:
+        import matplotlib.pyplot as plt
+
+        plt.show()
+    return result.data, result.figures
+
+
+def load_script(path: str | Path) -> ModuleType:
+    """The script at ``path`` as the module named after its file, executed once and kept in
+    ``sys.modules`` (a dataclass in it needs to find its module)."""
+    name = Path(path).stem
+    if name not in sys.modules:
+        spec = importlib.util.spec_from_file_location(name, path)
+        module = importlib.util.module_from_spec(spec)
+        sys.modules[name] = module
+        spec.loader.exec_module(module)
+    return sys.modules[name]
 
 
 def figure_main(doc: str, run: Callable[..., tuple], summary: Callable[[dict], list],
