@@ -2,6 +2,7 @@
 with the install command; GIMBALKIT_REQUIRE_BASILISK=1 (CI) turns the skip into a failure."""
 import importlib
 import os
+from pathlib import Path
 
 import pytest
 
@@ -14,6 +15,14 @@ def require(module: str, how: str):
             raise
         pytest.skip(f"{module} is not importable ({exc}); install it with {how}",
                     allow_module_level=True)
+
+
+def basilisk_scenario():
+    """scenarios/scenarioBasiliskGimbal.py as the module scenarioBasiliskGimbal, loaded once."""
+    from gimbalkit.script import load_script
+
+    scenarios = Path(__file__).resolve().parents[2] / "scenarios"
+    return load_script(scenarios / "scenarioBasiliskGimbal.py")
 
 
 def require_basilisk_and_extension():

@@ -6,6 +6,7 @@ import time
 from pathlib import Path
 
 import cloudpickle
+import pytest
 
 from gimbalkit import mc
 
@@ -25,6 +26,15 @@ def local_client(workers: int):
     yield c
     c.close()
     cluster.close()
+
+
+def client_fixture(workers: int):
+    """A module-scoped fixture on local_client(workers), for a test module's `client`."""
+    @pytest.fixture(scope="module")
+    def client():
+        yield from local_client(workers)
+
+    return client
 
 TREE = ROOT / "scenarios" / "twoArraysAndGimbaledBoom.toml"
 #: A run of a few ms: two steps of motor 1, one of motor 2, 3.5 s.

@@ -11,12 +11,9 @@ the tolerances derived in docs/basilisk.md:
 
 Skipped when Basilisk or the extension is not installed (pip install '.[basilisk]' ./swig);
 GIMBALKIT_REQUIRE_BASILISK=1 turns the skip into a failure (CI)."""
-import importlib.util
-import sys
-from pathlib import Path
 
 import numpy as np
-from basilisk_required import require_basilisk_and_extension
+from basilisk_required import basilisk_scenario, require_basilisk_and_extension
 
 
 require_basilisk_and_extension()
@@ -28,14 +25,7 @@ from gimbalkit.scenario import dynamics_config, run_scenario  # noqa: E402
 EPS = np.finfo(float).eps
 
 
-def _scenario():
-    if "scenarioBasiliskGimbal" not in sys.modules:
-        path = Path(__file__).resolve().parents[2] / "scenarios" / "scenarioBasiliskGimbal.py"
-        spec = importlib.util.spec_from_file_location("scenarioBasiliskGimbal", path)
-        module = importlib.util.module_from_spec(spec)
-        sys.modules[spec.name] = module  # its dataclass needs to find its module
-        spec.loader.exec_module(module)
-    return sys.modules["scenarioBasiliskGimbal"]
+_scenario = basilisk_scenario
 
 
 def vec(data, stem):
@@ -132,6 +122,19 @@ def exchanged_momentum_scale(data, cfg):
             cfg.hub.mass_kg * max_norm(vec(data, "v_BN_N")))
 
 
+def assert_only_exact_conserves_momentum(exact, stale, cfg):
+    """At the paper's rates (SHORT, dynamics every 0.01 s): exact conserves the momenta to
+    round-off, stale (Basilisk's effector on the stale samples) has errors of the size of the
+    momentum exchanged over a profiler period. Returns (n_steps, scale_H, scale_P)."""
+    n_steps = round(SHORT["simulation"]["stop_time_s"] / 0.01)
+    scale_H, scale_P = exchanged_momentum_scale(exact, cfg)
+    assert drift(exact, "H_N") <= n_steps * EPS * scale_H
+    assert drift(exact, "P_N") <= n_steps * EPS * scale_P
+    assert drift(stale, "H_N") > 1e-3 * scale_H
+    assert drift(stale, "P_N") > 1e-3 * scale_P
+    return n_steps, scale_H, scale_P
+
+
 def test_with_a_fresh_sample_every_step_every_coupling_conserves_momentum():
     # Profiler at the dynamics step and every acceleration jump on a step boundary: holding the
     # sampled acceleration over a step is then exact too.
@@ -151,14 +154,8 @@ def test_at_the_papers_rates_only_exact_coupling_conserves_momentum():
     # for ten steps and resets sigma_PM to it each time; exact coupling evaluates the motion.
     cfg = config(0.01, profiler_step_s=0.1, output_step_s=0.1, extra=SHORT)
     exact = gimbalkit_run(cfg)
-    bsk = basilisk(cfg)
-    n_steps = round(SHORT["simulation"]["stop_time_s"] / 0.01)
-    scale_H, scale_P = exchanged_momentum_scale(exact, cfg)
-    assert drift(exact, "H_N") <= n_steps * EPS * scale_H
-    assert drift(exact, "P_N") <= n_steps * EPS * scale_P
     # Basilisk: errors of the size of the momentum exchanged over a profiler period.
-    assert drift(bsk, "H_N") > 1e-3 * scale_H
-    assert drift(bsk, "P_N") > 1e-3 * scale_P
+    n_steps, scale_H, scale_P = assert_only_exact_conserves_momentum(exact, basilisk(cfg), cfg)
     # gimbalkit's sampled mode re-seeds each step from the stale sample too: far above
     # round-off, though smaller than Basilisk's (docs/basilisk.md).
     sampled = gimbalkit_run(config(0.01, coupling="sampled", profiler_step_s=0.1,

@@ -25,9 +25,9 @@ from Basilisk.simulation import svIntegrators  # noqa: E402
 from Basilisk.utilities import SimulationBaseClass  # noqa: E402
 from gimbalkit_bsk import exactPrescribedMotionStateEffector as exact  # noqa: E402
 from gimbalkit_bsk import messaging, svIntegratorSplitRK4  # noqa: E402
-from test_basilisk_dynamics import (EPS, FUZZED, SHORT, config, drift,  # noqa: E402
-                                    exchanged_momentum_scale, gimbalkit_run, max_norm,
-                                    round_off_bound, vec, _scenario)
+from test_basilisk_dynamics import (EPS, FUZZED, SHORT,  # noqa: E402
+                                    assert_only_exact_conserves_momentum, config, gimbalkit_run,
+                                    max_norm, round_off_bound, vec, _scenario)
 
 # Convergence: RK4 split at every jump has order 4 (error / 16 per halving of h); the ratio
 # must be at least this. Without splitting, a jump inside a step costs orders: the observed
@@ -56,13 +56,8 @@ def test_at_the_papers_rates_the_exact_effector_conserves_momentum():
     cfg = config(0.01, profiler_step_s=0.1, output_step_s=0.1, extra=SHORT)
     exact_run = scenario_columns(cfg, exact_effector=True)
     basilisk_run = scenario_columns(cfg)
-    n_steps = round(SHORT["simulation"]["stop_time_s"] / 0.01)
-    scale_H, scale_P = exchanged_momentum_scale(exact_run, cfg)
-    assert drift(exact_run, "H_N") <= n_steps * EPS * scale_H
-    assert drift(exact_run, "P_N") <= n_steps * EPS * scale_P
     # The same chain with Basilisk's effector holding the stale samples.
-    assert drift(basilisk_run, "H_N") > 1e-3 * scale_H
-    assert drift(basilisk_run, "P_N") > 1e-3 * scale_P
+    assert_only_exact_conserves_momentum(exact_run, basilisk_run, cfg)
 
 
 def test_exact_effector_matches_gimbalkit_scenario_at_every_output_time():

@@ -14,13 +14,11 @@ limit), gimbalkit at the output time (right limit), so they differ at every acce
 
 Skipped when Basilisk or the extension is not installed (pip install '.[basilisk]' ./swig);
 GIMBALKIT_REQUIRE_BASILISK=1 turns the skip into a failure (CI)."""
-import importlib.util
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
-from basilisk_required import require_basilisk_and_extension
+from basilisk_required import basilisk_scenario, require_basilisk_and_extension
 
 require_basilisk_and_extension()
 
@@ -38,14 +36,7 @@ DRIVE_STEMS = ("motor1_", "motor2_", "motor_theta_deg", "tip_deg", "tilt_deg", "
 MOTION_STEMS = ("sigma_PM_", "omega_PM_P_", "omegaPrime_PM_P_")
 
 
-def _scenario_module():
-    if "scenarioBasiliskGimbal" not in sys.modules:
-        path = SCENARIOS / "scenarioBasiliskGimbal.py"
-        spec = importlib.util.spec_from_file_location("scenarioBasiliskGimbal", path)
-        module = importlib.util.module_from_spec(spec)
-        sys.modules["scenarioBasiliskGimbal"] = module
-        spec.loader.exec_module(module)
-    return sys.modules["scenarioBasiliskGimbal"]
+_scenario_module = basilisk_scenario
 
 
 def _off_node(directory):

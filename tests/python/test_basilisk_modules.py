@@ -6,11 +6,10 @@ documented difference shown).
 Skipped when Basilisk or the extension is not installed (pip install '.[basilisk]' ./swig);
 GIMBALKIT_REQUIRE_BASILISK=1 turns the skip into a failure (CI)."""
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
-from basilisk_required import require_basilisk_and_extension
+from basilisk_required import basilisk_scenario, require_basilisk_and_extension
 
 
 gimbalkit_bsk = require_basilisk_and_extension()
@@ -483,17 +482,7 @@ def test_shared_requirement_a_new_command_needs_a_new_write_time():
 
 # ---- the Basilisk scenario -----------------------------------------------------------------------
 
-def _scenario_module():
-    import importlib.util
-    import sys
-
-    if "scenarioBasiliskGimbal" not in sys.modules:
-        path = Path(__file__).resolve().parents[2] / "scenarios" / "scenarioBasiliskGimbal.py"
-        spec = importlib.util.spec_from_file_location("scenarioBasiliskGimbal", path)
-        module = importlib.util.module_from_spec(spec)
-        sys.modules[spec.name] = module  # its dataclass needs to find its module
-        spec.loader.exec_module(module)
-    return sys.modules["scenarioBasiliskGimbal"]
+_scenario_module = basilisk_scenario
 
 
 def _max_norm(data, stem):

@@ -112,7 +112,22 @@ def sample(body, k, refine=1):
             (body["r_P0M_M"] + s * d, sdot * d, sddot * d))
 
 
-class BasiliskTree:
+class _Run:
+    """What both trees share: a simulation `sim` and the hub's state recorder `rec`."""
+
+    def initialize(self):
+        self.sim.InitializeSimulation()
+
+    def run_to(self, t_ns):
+        self.sim.ConfigureStopTime(t_ns)
+        self.sim.ExecuteSimulation()
+
+    def hub_states(self):
+        return {stem: np.asarray(getattr(self.rec, stem))
+                for stem in ("r_BN_N", "v_BN_N", "sigma_BN", "omega_BN_B")}
+
+
+class BasiliskTree(_Run):
     """Basilisk's Spacecraft (RK4) with one prescribedMotionStateEffector per body."""
 
     def __init__(self, bodies):
@@ -162,19 +177,8 @@ class BasiliskTree:
         self.trans_msgs[i].write(messaging.PrescribedTranslationMsgPayload(
             r_PM_M=list(r), rPrime_PM_M=list(r_prime), rPrimePrime_PM_M=list(r_pprime)), t_ns)
 
-    def initialize(self):
-        self.sim.InitializeSimulation()
 
-    def run_to(self, t_ns):
-        self.sim.ConfigureStopTime(t_ns)
-        self.sim.ExecuteSimulation()
-
-    def hub_states(self):
-        return {stem: np.asarray(getattr(self.rec, stem))
-                for stem in ("r_BN_N", "v_BN_N", "sigma_BN", "omega_BN_B")}
-
-
-class GimbalkitTree:
+class GimbalkitTree(_Run):
     """SpacecraftHubDynamics in kSampled: body 0 on the module's own ports, bodies 1, 2, ... on
     the hub by addPrescribedBody, each fed by its own messages."""
 
@@ -214,17 +218,6 @@ class GimbalkitTree:
             sigma_PM=sigma, omega_PM_P=omega, omegaPrime_PM_P=omega_prime), t_ns)
         self.trans_msgs[i].write(gk.PrescribedTranslationMsgPayload(
             r_PM_M=r, rPrime_PM_M=r_prime, rPrimePrime_PM_M=r_pprime), t_ns)
-
-    def initialize(self):
-        self.sim.InitializeSimulation()
-
-    def run_to(self, t_ns):
-        self.sim.ConfigureStopTime(t_ns)
-        self.sim.ExecuteSimulation()
-
-    def hub_states(self):
-        return {stem: np.asarray(getattr(self.rec, stem))
-                for stem in ("r_BN_N", "v_BN_N", "sigma_BN", "omega_BN_B")}
 
 
 def body_config(b):

@@ -17,7 +17,7 @@ import cloudpickle  # noqa: E402
 import pyarrow.parquet as pq  # noqa: E402
 
 from gimbalkit import mc  # noqa: E402
-from mc_support import local_client  # noqa: E402
+from mc_support import client_fixture, local_client  # noqa: E402
 from gimbalkit.mc_manifest import ManifestWriter  # noqa: E402
 from gimbalkit.cli import main  # noqa: E402
 
@@ -58,9 +58,7 @@ std = 0.01
 """
 
 
-@pytest.fixture(scope="module")
-def client():
-    yield from local_client(2)
+client = client_fixture(2)
 
 
 def campaign_file(tmp_path, runs=RUNS, keep="final", text=None, base=BASE):

@@ -13,7 +13,7 @@ import gimbalkit as gk  # noqa: E402
 from gimbalkit import mc, mc_run  # noqa: E402
 from gimbalkit.config import ConfigError, load_config  # noqa: E402
 from gimbalkit.scenario import run_scenario  # noqa: E402
-from mc_support import BASE, HEAD, TREE, local_client, write_campaign  # noqa: E402
+from mc_support import BASE, HEAD, TREE, client_fixture, write_campaign  # noqa: E402
 
 TREE_CAMPAIGN = HEAD.format(base=TREE, runs=3, seed=11) + """
 [[disperse]]
@@ -51,9 +51,7 @@ std = 0.01
 """
 
 
-@pytest.fixture(scope="module")
-def client():
-    yield from local_client(2)
+client = client_fixture(2)
 
 
 def test_a_tree_campaign_records_every_body_and_is_the_same_on_one_and_two_workers(tmp_path,

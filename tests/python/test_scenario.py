@@ -13,6 +13,7 @@ import gimbalkit as gk
 from gimbalkit.cli import main
 from gimbalkit.config import parse_config
 from gimbalkit.scenario import CSV_COLUMNS, run_scenario
+from run_support import cli_run
 
 ROOT = Path(__file__).resolve().parents[2]
 DEFAULT_CONFIG = ROOT / "scenarios" / "gimbalThrusterPointing.toml"
@@ -27,11 +28,8 @@ FIGURES = {"fig7_motor_angles", "fig8_prescribed_states", "fig9a_tip_tilt",
 @pytest.fixture(scope="module")
 def default_run(tmp_path_factory):
     out = tmp_path_factory.mktemp("default")
-    assert main(["run", str(DEFAULT_CONFIG), "--out", str(out), "--quiet"]) == 0
-    csv = out / "states.csv"
-    header = csv.read_text().splitlines()[0].split(",")
-    data = np.loadtxt(csv, delimiter=",", skiprows=1)
-    return out, header, {name: data[:, i] for i, name in enumerate(header)}
+    header, columns = cli_run(DEFAULT_CONFIG, out)
+    return out, header, columns
 
 
 def test_default_end_state_is_the_tables_value_at_128_128(default_run):

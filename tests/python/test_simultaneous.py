@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 
 import gimbalkit as gk
-from gimbalkit.cli import main
 from gimbalkit.config import ConfigError, load_config, parse_config
 from gimbalkit.scenario import EXTRA_COLUMNS, run_scenario
+from run_support import cli_run
 
 ROOT = Path(__file__).resolve().parents[2]
 SIMULTANEOUS_CONFIG = ROOT / "scenarios" / "gimbalThrusterPointingSimultaneous.toml"
@@ -21,11 +21,7 @@ kTolPowerRel = 1e-12  # motor power vs joint power, relative to the peak
 @pytest.fixture(scope="module")
 def simultaneous_run(tmp_path_factory):
     out = tmp_path_factory.mktemp("simultaneous")
-    assert main(["run", str(SIMULTANEOUS_CONFIG), "--out", str(out), "--quiet"]) == 0
-    csv = out / "states.csv"
-    header = csv.read_text().splitlines()[0].split(",")
-    data = np.loadtxt(csv, delimiter=",", skiprows=1)
-    return out, {name: data[:, i] for i, name in enumerate(header)}
+    return out, cli_run(SIMULTANEOUS_CONFIG, out)[1]
 
 
 def test_the_paper_maneuver_together_ends_at_256_s_at_the_tables_128_128(simultaneous_run):
