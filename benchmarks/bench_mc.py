@@ -39,55 +39,38 @@ sys.path.insert(0, str(ROOT / "scenarios"))
 from gimbalkit import mc  # noqa: E402
 from gimbalkit.config import load_config  # noqa: E402
 from gimbalkit.scenario import run_scenario  # noqa: E402
+from gimbalkit.toml_text import dump_toml  # noqa: E402
 
 PAPER = ROOT / "scenarios" / "gimbalThrusterPointing.toml"
 #: The dispersions of both campaigns: the hub's mass and the platform's centre of mass.
-DISPERSE = """[[disperse]]
-key = "hub.mass_kg"
-dist = "normal"
-std = 20.0
-[[disperse]]
-key = "platform.r_PcP_P_m"
-dist = "uniform"
-low = [-0.01, -0.01, 0.28]
-high = [0.01, 0.01, 0.32]
-"""
-CAMPAIGN = """[campaign]
-base = "{base}"
-runs = {runs}
-seed = 1
-keep = "final"
-""" + DISPERSE + "{noise}"
-NOISE = '[[disperse]]\nkey = "gimbal.table_noise_deg"\ndist = "normal"\nstd = 0.01\n'
+DISPERSE = [{"key": "hub.mass_kg", "dist": "normal", "std": 20.0},
+            {"key": "platform.r_PcP_P_m", "dist": "uniform", "low": [-0.01, -0.01, 0.28],
+             "high": [0.01, 0.01, 0.32]}]
+NOISE = {"key": "gimbal.table_noise_deg", "dist": "normal", "std": 0.01}
+
+
+def campaign_text(base: Path | str, runs: int, disperse: list[dict], seed: int = 1) -> str:
+    """A campaign of `runs` runs of `base` with these dispersions, final states kept."""
+    return dump_toml({"campaign": {"base": str(base), "runs": runs, "seed": seed,
+                                   "keep": "final"},
+                      "disperse": disperse})
 
 
 def campaign(tmp: Path, runs: int, noise: bool) -> mc.Campaign:
     p = tmp / f"bench_{runs}_{int(noise)}.toml"
-    p.write_text(CAMPAIGN.format(base=PAPER, runs=runs, noise=NOISE if noise else ""))
+    p.write_text(campaign_text(PAPER, runs, DISPERSE + ([NOISE] if noise else [])))
     return mc.load_campaign(p)
 
 
 TREE = ROOT / "scenarios" / "twoArraysAndGimbaledBoom.toml"
-TREE_CAMPAIGN = """[campaign]
-base = "{base}"
-runs = {runs}
-seed = 1
-keep = "final"
-[[disperse]]
-key = "body.array_plus_y.mass_kg"
-dist = "normal"
-std = 1.0
-[[disperse]]
-key = "body.platform.r_PcP_P_m"
-dist = "uniform"
-low = [-0.01, -0.01, 0.28]
-high = [0.01, 0.01, 0.32]
-"""
+TREE_DISPERSE = [{"key": "body.array_plus_y.mass_kg", "dist": "normal", "std": 1.0},
+                 {"key": "body.platform.r_PcP_P_m", "dist": "uniform",
+                  "low": [-0.01, -0.01, 0.28], "high": [0.01, 0.01, 0.32]}]
 
 
 def tree_campaign(tmp: Path, runs: int) -> mc.Campaign:
     p = tmp / f"bench_tree_{runs}.toml"
-    p.write_text(TREE_CAMPAIGN.format(base=TREE, runs=runs))
+    p.write_text(campaign_text(TREE, runs, TREE_DISPERSE))
     return mc.load_campaign(p)
 
 
@@ -208,18 +191,12 @@ def controller_rate(tmp: Path, runs: int, threads: int, execute) -> float:
 
 TINY_BASE = ("[command]\nsteps = [1, 0]\n[motors]\nstep_time_s = 0.2\n"  # the motion ends with the run
              "[simulation]\nstop_time_s = 0.2\n")
-SCALE = """[campaign]
-base = "tiny.toml"
-runs = {runs}
-seed = 27
-keep = "final"
-""" + DISPERSE
 
 
 def scale_campaign(tmp: Path, runs: int) -> Path:
     (tmp / "tiny.toml").write_text(TINY_BASE)
     p = tmp / f"scale_{runs}.toml"
-    p.write_text(SCALE.format(runs=runs))
+    p.write_text(campaign_text("tiny.toml", runs, DISPERSE, seed=27))
     return p
 
 
