@@ -136,6 +136,19 @@ def test_gimbal_state_mode_names_the_missing_motor_input():
         sim.InitializeSimulation()
 
 
+def motor_pair(module, tag, theta0, step_time):
+    """Two module.StepperMotor of 0.5 deg steps, <tag>1 and <tag>2, at theta0[0] and theta0[1]."""
+    motors = []
+    for k in (0, 1):
+        m = module.StepperMotor()
+        m.ModelTag = f"{tag}{k + 1}"
+        m.setThetaInit(theta0[k])
+        m.setStepAngle(0.5 * DEG)
+        m.setStepTime(step_time)
+        motors.append(m)
+    return motors
+
+
 def test_basilisk_steppers_drive_the_gimbal_and_the_effector():
     """Basilisk stepperMotor x2 -> gimbalkit_bsk GimbalProfiler ("state") -> Basilisk's
     prescribedMotionStateEffector on a spacecraft, beside gimbalkit's exact chain (StepController,
@@ -155,16 +168,10 @@ def test_basilisk_steppers_drive_the_gimbal_and_the_effector():
     cmds = [messaging.MotorStepCommandMsg() for _ in (1, 2)]
     cmds[0].write(messaging.MotorStepCommandMsgPayload(stepsCommanded=steps[0]))
     cmds[1].write(messaging.MotorStepCommandMsgPayload(stepsCommanded=0))
-    bsk = []
+    bsk = motor_pair(bskStepperMotor, "basiliskMotor", theta0, step_time)
     for k in (0, 1):
-        m = bskStepperMotor.StepperMotor()
-        m.ModelTag = f"basiliskMotor{k + 1}"
-        m.setThetaInit(theta0[k])
-        m.setStepAngle(0.5 * DEG)
-        m.setStepTime(step_time)
-        m.motorStepCommandInMsg.subscribeTo(cmds[k])
-        sim.AddModelToTask("task", m, 30)
-        bsk.append(m)
+        bsk[k].motorStepCommandInMsg.subscribeTo(cmds[k])
+        sim.AddModelToTask("task", bsk[k], 30)
     gimbal = gimbalProfiler.GimbalProfiler()
     gimbal.ModelTag = "stateGimbal"
     gimbal.setTableFile(TABLE)
@@ -175,14 +182,7 @@ def test_basilisk_steppers_drive_the_gimbal_and_the_effector():
     # gimbalkit's exact chain.
     controller = stepController.StepController()
     controller.setMotorSteps(*steps)
-    ours = []
-    for k in (0, 1):
-        m = stepperMotor.StepperMotor()
-        m.ModelTag = f"gimbalkitMotor{k + 1}"
-        m.setThetaInit(theta0[k])
-        m.setStepAngle(0.5 * DEG)
-        m.setStepTime(step_time)
-        ours.append(m)
+    ours = motor_pair(stepperMotor, "gimbalkitMotor", theta0, step_time)
     controller.motor1ProfileInMsg.subscribeTo(ours[0].stepperMotorProfileOutMsg)
     controller.motor2ProfileInMsg.subscribeTo(ours[1].stepperMotorProfileOutMsg)
     ours[0].motorStepCommandInMsg.subscribeTo(controller.motor1StepCommandOutMsg)
