@@ -6,11 +6,10 @@ documented difference shown).
 Skipped when Basilisk or the extension is not installed (pip install '.[basilisk]' ./swig);
 GIMBALKIT_REQUIRE_BASILISK=1 turns the skip into a failure (CI)."""
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
-from basilisk_required import require_basilisk_and_extension
+from basilisk_required import basilisk_scenario, require_basilisk_and_extension
 
 
 gimbalkit_bsk = require_basilisk_and_extension()
@@ -137,6 +136,19 @@ def test_gimbal_state_mode_names_the_missing_motor_input():
         sim.InitializeSimulation()
 
 
+def motor_pair(module, tag, theta0, step_time):
+    """Two module.StepperMotor of 0.5 deg steps, <tag>1 and <tag>2, at theta0[0] and theta0[1]."""
+    motors = []
+    for k in (0, 1):
+        m = module.StepperMotor()
+        m.ModelTag = f"{tag}{k + 1}"
+        m.setThetaInit(theta0[k])
+        m.setStepAngle(0.5 * DEG)
+        m.setStepTime(step_time)
+        motors.append(m)
+    return motors
+
+
 def test_basilisk_steppers_drive_the_gimbal_and_the_effector():
     """Basilisk stepperMotor x2 -> gimbalkit_bsk GimbalProfiler ("state") -> Basilisk's
     prescribedMotionStateEffector on a spacecraft, beside gimbalkit's exact chain (StepController,
@@ -156,16 +168,10 @@ def test_basilisk_steppers_drive_the_gimbal_and_the_effector():
     cmds = [messaging.MotorStepCommandMsg() for _ in (1, 2)]
     cmds[0].write(messaging.MotorStepCommandMsgPayload(stepsCommanded=steps[0]))
     cmds[1].write(messaging.MotorStepCommandMsgPayload(stepsCommanded=0))
-    bsk = []
+    bsk = motor_pair(bskStepperMotor, "basiliskMotor", theta0, step_time)
     for k in (0, 1):
-        m = bskStepperMotor.StepperMotor()
-        m.ModelTag = f"basiliskMotor{k + 1}"
-        m.setThetaInit(theta0[k])
-        m.setStepAngle(0.5 * DEG)
-        m.setStepTime(step_time)
-        m.motorStepCommandInMsg.subscribeTo(cmds[k])
-        sim.AddModelToTask("task", m, 30)
-        bsk.append(m)
+        bsk[k].motorStepCommandInMsg.subscribeTo(cmds[k])
+        sim.AddModelToTask("task", bsk[k], 30)
     gimbal = gimbalProfiler.GimbalProfiler()
     gimbal.ModelTag = "stateGimbal"
     gimbal.setTableFile(TABLE)
@@ -176,14 +182,7 @@ def test_basilisk_steppers_drive_the_gimbal_and_the_effector():
     # gimbalkit's exact chain.
     controller = stepController.StepController()
     controller.setMotorSteps(*steps)
-    ours = []
-    for k in (0, 1):
-        m = stepperMotor.StepperMotor()
-        m.ModelTag = f"gimbalkitMotor{k + 1}"
-        m.setThetaInit(theta0[k])
-        m.setStepAngle(0.5 * DEG)
-        m.setStepTime(step_time)
-        ours.append(m)
+    ours = motor_pair(stepperMotor, "gimbalkitMotor", theta0, step_time)
     controller.motor1ProfileInMsg.subscribeTo(ours[0].stepperMotorProfileOutMsg)
     controller.motor2ProfileInMsg.subscribeTo(ours[1].stepperMotorProfileOutMsg)
     ours[0].motorStepCommandInMsg.subscribeTo(controller.motor1StepCommandOutMsg)
@@ -483,17 +482,7 @@ def test_shared_requirement_a_new_command_needs_a_new_write_time():
 
 # ---- the Basilisk scenario -----------------------------------------------------------------------
 
-def _scenario_module():
-    import importlib.util
-    import sys
-
-    if "scenarioBasiliskGimbal" not in sys.modules:
-        path = Path(__file__).resolve().parents[2] / "scenarios" / "scenarioBasiliskGimbal.py"
-        spec = importlib.util.spec_from_file_location("scenarioBasiliskGimbal", path)
-        module = importlib.util.module_from_spec(spec)
-        sys.modules[spec.name] = module  # its dataclass needs to find its module
-        spec.loader.exec_module(module)
-    return sys.modules["scenarioBasiliskGimbal"]
+_scenario_module = basilisk_scenario
 
 
 def _max_norm(data, stem):
