@@ -14,7 +14,8 @@ Reports, as the best of several repeats of one C++ call:
     both motors at once in table kinematics; the ratio simultaneous / sequential;
   * the tree (issue 13): HubPropagator with N = 1, 2, 4, 8, 16 prescribed bodies on smooth
     motions (bodies on the hub and chains up to depth 3), per RK4 step, and the least-squares
-    slope per further body (the issue's budget: 0.35 us per body per step).
+    slope per further body (issue 23's budget: 0.3 us per body per step), with the sources
+    smooth, constant-rate, and at rest.
 
 Usage: GIMBALKIT_BUILD_DIR=build/<dir> PYTHONPATH=python python benchmarks/bench_dynamics.py
        [--quick]
@@ -215,14 +216,16 @@ def tree_config(n):
     return cfg
 
 
-def tree_sources(n, constant=False):
-    """Smooth motions, or (constant) each body held at a rotated attitude: the dynamics' own cost
-    without the source's."""
+def tree_sources(n, kind="smooth"):
+    """Smooth motions; "constant": each body held at a rotated attitude turning at a constant
+    rate, the dynamics' own cost without the source's; "rest": the same attitudes at rest (a
+    fixed body, a drive whose steps are done)."""
     out = []
     for i in range(n):
-        if constant:
+        if kind != "smooth":
+            rate = [0.01, 0.02 * i, 0.0] if kind == "constant" else [0.0, 0.0, 0.0]
             out.append(gk.ConstantPrescribedSource(gk.PrescribedState(
-                sigma_PM=[0.05 * i, 0.1, -0.02], omega_PM_P=[0.01, 0.02 * i, 0.0])))
+                sigma_PM=[0.05 * i, 0.1, -0.02], omega_PM_P=rate)))
             continue
         sm = gk.SmoothMotionParams()
         sm.axis1, sm.amplitude1, sm.frequency1 = [1.0, 0.0, 0.0], 0.2 + 0.01 * i, 0.7 + 0.05 * i
@@ -231,13 +234,13 @@ def tree_sources(n, constant=False):
     return out
 
 
-def bench_tree(counts, seconds, repeats, constant=False):
+def bench_tree(counts, seconds, repeats, kind="smooth"):
     """Best time per RK4 step [s] for each body count (repeats interleaved)."""
     best = {n: math.inf for n in counts}
     steps = round(seconds / 0.01)
     for _ in range(repeats):
         for n in counts:
-            sources = tree_sources(n, constant)
+            sources = tree_sources(n, kind)
             prop = gk.HubPropagator(tree_config(n), initial_state())
             start = time.perf_counter()
             prop.propagate(seconds, 0.01, sources)
@@ -278,17 +281,16 @@ def main():
     print(f"| ratio simultaneous / sequential | {per['simultaneous'] / per['sequential']:.2f} |")
     print()
     counts = (1, 2, 4, 8, 16)
-    tree = bench_tree(counts, 20.0, repeats)
-    held = bench_tree(counts, 20.0, repeats, constant=True)
+    kinds = ("smooth", "constant", "rest")
+    per_kind = {kind: bench_tree(counts, 20.0, repeats, kind) for kind in kinds}
     print("| tree, N bodies, 20 s at 10 ms | per RK4 step, smooth motions [us] "
-          "| per RK4 step, constant sources [us] |")
-    print("|---|---|---|")
+          "| per RK4 step, constant sources [us] | per RK4 step, bodies at rest [us] |")
+    print("|---|---|---|---|")
     for n in counts:
-        print(f"| N = {n} | {tree[n] * 1e6:.2f} | {held[n] * 1e6:.2f} |")
+        print(f"| N = {n} | " + " | ".join(f"{per_kind[k][n] * 1e6:.2f}" for k in kinds) + " |")
     x = np.array(counts, float)
-    slope = np.polyfit(x, np.array([tree[n] for n in counts]), 1)[0]
-    slope_held = np.polyfit(x, np.array([held[n] for n in counts]), 1)[0]
-    print(f"| slope per further body | {slope * 1e6:.3f} | {slope_held * 1e6:.3f} |")
+    slopes = [np.polyfit(x, np.array([per_kind[k][n] for n in counts]), 1)[0] for k in kinds]
+    print("| slope per further body | " + " | ".join(f"{v * 1e6:.3f}" for v in slopes) + " |")
 
 
 if __name__ == "__main__":
