@@ -57,8 +57,10 @@ def count(case, workdir):
         raise RuntimeError(f"case {case} failed under valgrind:\n{run.stderr[-2000:]}")
     text = subprocess.run(["callgrind_annotate", "--inclusive=yes", str(out)], check=True,
                           capture_output=True, text=True).stdout
+    # The outermost ExecuteSimulation (the Python API calls the overload with a stop poll);
+    # callgrind_annotate lists the largest inclusive count first.
     for line in text.splitlines():
-        if "Simulation::ExecuteSimulation()" in line:
+        if "Simulation::ExecuteSimulation(" in line:
             return int(re.match(r"\s*([\d,]+)", line).group(1).replace(",", ""))
     raise RuntimeError(f"case {case}: no Simulation::ExecuteSimulation in the profile")
 

@@ -9,13 +9,14 @@ import math
 from dataclasses import dataclass
 from typing import Any, Callable
 
-__all__ = ["RunEstimate", "estimate_run", "check_size", "rk4_warnings", "config_warnings",
+__all__ = ["RunEstimate", "estimate_run", "check_size", "check_simulation_size", "rk4_warnings",
+           "config_warnings",
            "explain_runtime_error",
            "ScenarioRunError", "MAX_DYNAMICS_STEPS", "MAX_OUTPUT_BYTES", "CSV_BYTES_PER_ROW",
            "MAX_ROTATION_PER_STEP_RAD", "MAX_ROTATION_REFUSED_RAD"]
 
 #: A run above a limit is refused unless forced (``gimbalkit run --force``,
-#: ``run_scenario(force=True)``): 10^9 RK4 steps take about 25 minutes on the 2-core machine
+#: ``run_scenario(force=True)``, ``sim.ExecuteSimulation(force=True)``): 10^9 RK4 steps take about 25 minutes on the 2-core machine
 #: (1.3 us a step measured with the default config), 2 GB of states.csv is 2.5 M rows.
 MAX_DYNAMICS_STEPS = 10**9  # also the limit of profiler steps
 MAX_OUTPUT_BYTES = 2 * 10**9
@@ -69,26 +70,47 @@ def estimate_run(stop_ns: int, dyn_ns: int, prof_ns: int, out_ns: int) -> RunEst
                        memory_bytes=rows * MEMORY_BYTES_PER_ROW)
 
 
+def _over_limits(steps: list[tuple[str, int, str]],
+                 memory: list[tuple[str, int, str]]) -> list[str]:
+    """What exceeds the limits: steps are (what, count, hint) against MAX_DYNAMICS_STEPS, memory
+    (what, bytes, hint) against MAX_OUTPUT_BYTES. The one comparison of the CLI and the API."""
+    problems = [f"{n:.3g} {what} (the limit is {MAX_DYNAMICS_STEPS:.0e}{hint})"
+                for what, n, hint in steps if n > MAX_DYNAMICS_STEPS]
+    problems += [f"about {_size(n)} of {what} (the limit is {_size(MAX_OUTPUT_BYTES)}{hint})"
+                 for what, n, hint in memory if n > MAX_OUTPUT_BYTES]
+    return problems
+
+
 def check_size(est: RunEstimate, where: str, *, streaming: bool, force: bool) -> None:
     """Refuse a run above the limits unless forced; `where` names the config keys."""
-    problems = []
-    if est.dynamics_steps > MAX_DYNAMICS_STEPS:
-        problems.append(f"{est.dynamics_steps:.3g} RK4 steps (the limit is "
-                        f"{MAX_DYNAMICS_STEPS:.0e}, about 25 minutes)")
-    if est.profiler_steps > MAX_DYNAMICS_STEPS:
-        problems.append(f"{est.profiler_steps:.3g} profiler steps (the limit is "
-                        f"{MAX_DYNAMICS_STEPS:.0e}; lengthen profiler_step_s)")
-    if est.csv_bytes > MAX_OUTPUT_BYTES:
-        problems.append(f"about {_size(est.csv_bytes)} of states.csv (the limit is "
-                        f"{_size(MAX_OUTPUT_BYTES)})")
-    if not streaming and est.memory_bytes > MAX_OUTPUT_BYTES:
-        problems.append(f"about {_size(est.memory_bytes)} of columns in memory (the limit is "
-                        f"{_size(MAX_OUTPUT_BYTES)}; give an output folder to stream them)")
+    memory = [("states.csv", est.csv_bytes, "")]
+    if not streaming:
+        memory.append(("columns in memory", est.memory_bytes,
+                       "; give an output folder to stream them"))
+    problems = _over_limits([("RK4 steps", est.dynamics_steps, ", about 25 minutes"),
+                             ("profiler steps", est.profiler_steps,
+                              "; lengthen profiler_step_s")], memory)
     if problems and not force:
         raise ValueError(f"{where}: the run would take " + " and ".join(problems)
                          + f" ({est.text()}); shorten [simulation] stop_time_s or lengthen "
                          "dynamics_step_s / output_step_s, or pass --force "
                          "(run_scenario(force=True)) to run it anyway")
+
+
+def check_simulation_size(stop_ns: int, tasks: list[tuple[str, int]],
+                          recorders: list[tuple[str, int, int]]) -> None:
+    """Refuse an ExecuteSimulation to stop_ns above the same limits as check_size: tasks are
+    (name, ticks left until stop_ns), recorders (name, samples, bytes) held at stop_ns. Called
+    by SimBaseClass.ExecuteSimulation unless forced."""
+    problems = _over_limits([(f"ticks of task {name!r}", n, "") for name, n in tasks],
+                            [(f"samples in recorder {name!r}", n, f"; {samples:.3g} samples")
+                             for name, samples, n in recorders])
+    if problems:
+        raise ValueError(f"ExecuteSimulation to stop time {stop_ns} ns "
+                         f"({stop_ns * 1e-9:.6g} s) would take " + " and ".join(problems)
+                         + ": configure an earlier stop time (ConfigureStopTime) and run in "
+                         "chunks, clearing the recorders between them, or pass "
+                         "ExecuteSimulation(force=True) to run it anyway")
 
 
 def rk4_warnings(cfg: Any, chain: Any, *, force: bool = False) -> list[str]:

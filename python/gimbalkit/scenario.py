@@ -267,6 +267,9 @@ def _execute(chain: Chain, cfg: ScenarioConfig, names: list[str], stream: States
     in the simulation loop proper. A host's commands (Basilisk's own steppers) are written just
     before their tick; single-axis commands were written by build_chain, time-tagged."""
     sim, stop_ns = chain.sim, chain.stop_ns
+    # The config's estimate was checked (check_size): a chunk is not checked again.
+    execute = ((lambda: sim.ExecuteSimulation(force=True)) if isinstance(sim, gk.SimBaseClass)
+               else sim.ExecuteSimulation)
     commands = list(chain.commands)
     chunk = _chunk_ns(cfg, stop_ns, quiet)
     progress = _Progress(not quiet, gk.nano2sec(stop_ns))
@@ -280,7 +283,7 @@ def _execute(chain: Chain, cfg: ScenarioConfig, names: list[str], stream: States
             if commands and commands[0][0] - 1 < t_next:  # stop just before the command's tick
                 t_next = commands[0][0] - 1
             sim.ConfigureStopTime(t_next)
-            seconds += _simulate(chain, cfg, sim.ExecuteSimulation, t_ns, warn)
+            seconds += _simulate(chain, cfg, execute, t_ns, warn)
             stream.add(chain_columns(chain, names), on_bad=lambda n, t: _not_finite(cfg, n, t))
             events.add(chain)
             for rec in chain.recorders.values():

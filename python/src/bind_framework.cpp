@@ -4,6 +4,8 @@
 
 #include <pybind11/stl.h>
 
+#include <chrono>
+
 #include "bindings.h"
 #include "framework/messages.h"
 #include "framework/scheduler.h"
@@ -253,6 +255,63 @@ void bindTime(py::module_& m) {
   m.def("nano2day", [](uint64_t n) { return nanosToUnits(n, kNanosPerDay); }, py::arg("nanos"));
 }
 
+// ---- ExecuteSimulation from Python: the size check and the interrupt ---------------------------
+
+//! Refuses a run above the limits of gimbalkit.checks (the CLI's) unless forced: the ticks each
+//! task has left until the stop time and the memory each recorder would hold then.
+void checkRunSize(const Simulation& sim) {
+  const uint64_t stop = sim.stopNanos();
+  py::list tasks{}, recorders{};
+  for (const auto& p : sim.processes()) {
+    for (const SysModelTask* t : p->tasks()) {
+      const uint64_t ticks = t->ticksUntil(stop);
+      tasks.append(py::make_tuple(t->name(), ticks));
+      for (const SysModel* model : t->models()) {
+        const auto* rec = dynamic_cast<const RecorderBase*>(model);
+        if (rec == nullptr) continue;
+        const uint64_t samples = rec->size() + rec->samplesAtMost(ticks, stop);
+        recorders.append(py::make_tuple(rec->displayName(), samples,
+                                        py::int_(samples) * py::int_(rec->sampleBytes())));
+      }
+    }
+  }
+  py::module_::import("gimbalkit.checks").attr("check_simulation_size")(stop, tasks, recorders);
+}
+
+//! The poll of a run started from Python: about every kSignalPollPeriod, with the GIL, Python's
+//! signal handlers run; one that raises (SIGINT: KeyboardInterrupt) stops the run and leaves its
+//! exception set for the caller.
+class SignalPoll {
+ public:
+  static constexpr std::chrono::milliseconds kSignalPollPeriod{50};
+  bool operator()() {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_ < kSignalPollPeriod) return false;
+    last_ = now;
+    py::gil_scoped_acquire gil;
+    return PyErr_CheckSignals() != 0;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_{std::chrono::steady_clock::now()};
+};
+
+void executeFromPython(Simulation& sim, bool force) {
+  if (!force && sim.isInitialized()) checkRunSize(sim);
+  SignalPoll poll{};
+  {
+    py::gil_scoped_release release;
+    sim.ExecuteSimulation([&poll] { return poll(); });
+  }
+  if (!sim.interrupted()) return;
+  py::error_already_set error{};  // the handler's exception (KeyboardInterrupt)
+  error.value().attr("add_note")("ExecuteSimulation stopped at t = " +
+                                 std::to_string(sim.currentNanos()) + " ns of " +
+                                 std::to_string(sim.stopNanos()) +
+                                 " ns (sim.interrupted is True; ExecuteSimulation goes on)");
+  throw error;
+}
+
 void bindScheduler(py::module_& m) {
   py::class_<SysModelTask>(m, "SysModelTask", "A task: models run at firstStart + k * period.")
       .def_property_readonly("TaskName", &SysModelTask::name)
@@ -321,11 +380,16 @@ void bindScheduler(py::module_& m) {
           "ConfigureStopTime",
           [](Simulation& sim, py::handle t) { sim.ConfigureStopTime(toNanos(t, "TimeStop")); },
           py::arg("TimeStop"), "[ns] stop time of the next ExecuteSimulation.")
-      .def("ExecuteSimulation", &Simulation::ExecuteSimulation,
-           py::call_guard<py::gil_scoped_release>(),
-           "Run every tick with time <= the stop time not run yet.")
+      .def("ExecuteSimulation", &executeFromPython, py::arg("force") = false,
+           "Run every tick with time <= the stop time not run yet. A run above the limits of "
+           "gimbalkit.checks (ticks per task, recorder memory) is refused unless force. "
+           "Ctrl-C (KeyboardInterrupt) stops it between ticks: interrupted is then True, "
+           "CurrentNanos the time of the last tick run, and ExecuteSimulation goes on from there.")
+      .def_property_readonly("interrupted", &Simulation::interrupted,
+                             "True when the last ExecuteSimulation was interrupted.")
       .def_property_readonly("CurrentNanos", &Simulation::currentNanos,
-                             "[ns] 0 after InitializeSimulation, the stop time after a run.")
+                             "[ns] 0 after InitializeSimulation, the stop time after a run (the "
+                             "last tick's time after an interrupted one).")
       .def_property_readonly("StopTime", &Simulation::stopNanos, "[ns] configured stop time")
       .def_property_readonly(
           "TotalSim", [](Simulation& sim) -> Simulation& { return sim; },

@@ -538,6 +538,8 @@ class PayloadBinder {
             "[ns] the message's timeWritten at each sample (uint64 array).")
         .def("size", &Rec::size)
         .def("__len__", &Rec::size)
+        .def_property_readonly("sampleBytes", &Rec::sampleBytes,
+                               "[bytes] memory of one sample (payload, time, timeWritten).")
         .def("clear", &Rec::clear, "Drop every sample.")
         .def(
             "sample",

@@ -9,6 +9,7 @@
 // last stored sample (its header's writeCount changed; a rewrite at the same time counts), or
 // when it has been written and nothing is stored yet.
 // Reset clears the samples. Storage grows in fixed-size blocks: no reallocation of samples.
+// RecorderBase is what any Recorder<T> tells about its memory (for run-size estimates).
 #pragma once
 
 #include <algorithm>
@@ -75,8 +76,19 @@ class ChunkedStore {
   std::size_t size_{0};
 };
 
+class RecorderBase : public SysModel {
+ public:
+  //! Number of samples stored.
+  virtual std::size_t size() const = 0;
+  //! [bytes] memory of one stored sample.
+  virtual std::size_t sampleBytes() const = 0;
+  //! Upper bound on the samples the next `ticks` ticks of its task add when the last of them is
+  //! at or before stopNanos.
+  virtual uint64_t samplesAtMost(uint64_t ticks, uint64_t stopNanos) const = 0;
+};
+
 template <typename T>
-class Recorder : public SysModel {
+class Recorder : public RecorderBase {
  public:
   using Payload = T;
   using Sample = RecordedSample<T>;
@@ -134,7 +146,13 @@ class Recorder : public SysModel {
 
   uint64_t intervalNanos() const { return interval_; }
   RecordMode mode() const { return mode_; }
-  std::size_t size() const { return samples_.size(); }
+  std::size_t size() const override { return samples_.size(); }
+  std::size_t sampleBytes() const override { return sizeof(Sample); }
+  uint64_t samplesAtMost(uint64_t ticks, uint64_t stopNanos) const override {
+    if (mode_ == RecordMode::kOnChange || interval_ == 0) return ticks;
+    if (dueExhausted_ || nextDue_ > stopNanos) return 0;
+    return std::min(ticks, (stopNanos - nextDue_) / interval_ + 1);
+  }
   const Sample& sample(std::size_t i) const {
     if (i >= samples_.size()) {
       throw std::out_of_range(displayName() + ": sample index " + std::to_string(i) +

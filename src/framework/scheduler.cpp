@@ -87,6 +87,11 @@ void SysModelTask::runTick() {
   }
 }
 
+uint64_t SysModelTask::ticksUntil(uint64_t stopNanos) const {
+  if (done_ || next_ > stopNanos) return 0;
+  return std::min((stopNanos - next_) / period_, lastK_ - k_) + 1;
+}
+
 // ---- SysProcess ------------------------------------------------------------------------------
 
 SysProcess::SysProcess(Simulation* sim, std::string name, int32_t priority)
@@ -209,6 +214,7 @@ void Simulation::InitializeSimulation() {
     for (SysModelTask* t : p->tasks()) schedule_.push_back(t);
   }
   currentNanos_ = 0;
+  interrupted_ = false;
   for (SysModelTask* t : schedule_) {
     t->rewind();
     for (SysModel* model : t->models_) {
@@ -223,7 +229,9 @@ void Simulation::InitializeSimulation() {
   initialized_ = true;
 }
 
-void Simulation::ExecuteSimulation() {
+void Simulation::ExecuteSimulation() { ExecuteSimulation(StopPoll{}); }
+
+void Simulation::ExecuteSimulation(const StopPoll& poll) {
   if (running_) throw std::logic_error("ExecuteSimulation called while the simulation runs");
   if (!initialized_) {
     throw std::logic_error(
@@ -238,7 +246,10 @@ void Simulation::ExecuteSimulation() {
   }
   SysModelTask* const* tasks = schedule_.data();
   const std::size_t n = schedule_.size();
+  const bool polled = static_cast<bool>(poll);
+  uint64_t sincePoll = 0;
   running_ = true;
+  interrupted_ = false;
   try {
     for (;;) {
       // Earliest pending tick.
@@ -257,6 +268,14 @@ void Simulation::ExecuteSimulation() {
         SysModelTask* task = tasks[i];
         if (!task->done_ && task->next_ == t) task->runTick();
       }
+      if (polled && ++sincePoll == kStopPollTicks) {
+        sincePoll = 0;
+        if (poll()) {
+          interrupted_ = true;
+          currentNanos_ = t;
+          break;
+        }
+      }
     }
   } catch (...) {
     running_ = false;
@@ -264,7 +283,7 @@ void Simulation::ExecuteSimulation() {
     throw;
   }
   running_ = false;
-  currentNanos_ = stop;
+  if (!interrupted_) currentNanos_ = stop;
 }
 
 }  // namespace gimbalkit

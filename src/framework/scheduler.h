@@ -14,10 +14,14 @@
 // S1 < t <= S2. A stop time before the current time throws. After any structural change
 // (new process, task or model) or an error thrown by a model, InitializeSimulation must be
 // called again before ExecuteSimulation.
+// ExecuteSimulation(poll) calls poll between ticks, every kStopPollTicks tick times; when it
+// returns true the run stops there: interrupted() is true, currentNanos() is the time of the
+// last tick run (every task due then has run) and a later ExecuteSimulation goes on from there.
 // Models are held by raw pointer: they must outlive the Simulation (or its last execution).
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -46,6 +50,8 @@ class SysModelTask {
   bool hasNextTick() const { return !done_; }
   //! Number of ticks run since InitializeSimulation.
   uint64_t ticksRun() const { return done_ ? k_ + 1 : k_; }
+  //! Number of ticks not run yet at times <= stopNanos.
+  uint64_t ticksUntil(uint64_t stopNanos) const;
   const std::vector<SysModel*>& models() const { return models_; }
   const std::vector<int32_t>& modelPriorities() const { return priorities_; }
 
@@ -115,8 +121,16 @@ class Simulation {
   void InitializeSimulation();
   void ConfigureStopTime(uint64_t stopNanos) { stopNanos_ = stopNanos; }
   void ExecuteSimulation();
+  //! Called between ticks; true stops the run there (see the file comment).
+  using StopPoll = std::function<bool()>;
+  static constexpr uint64_t kStopPollTicks = 256;
+  void ExecuteSimulation(const StopPoll& poll);
+  //! True when the last ExecuteSimulation was stopped by its poll (false after
+  //! InitializeSimulation and after a run that reached its stop time).
+  bool interrupted() const { return interrupted_; }
 
-  //! [ns] 0 after InitializeSimulation, the stop time after ExecuteSimulation.
+  //! [ns] 0 after InitializeSimulation, the stop time after ExecuteSimulation (the last tick's
+  //! time when it was interrupted).
   uint64_t currentNanos() const { return currentNanos_; }
   uint64_t stopNanos() const { return stopNanos_; }
   bool isInitialized() const { return initialized_; }
@@ -140,6 +154,7 @@ class Simulation {
   uint64_t stopNanos_{0};
   bool initialized_{false};
   bool running_{false};
+  bool interrupted_{false};
 };
 
 }  // namespace gimbalkit
