@@ -30,7 +30,8 @@ void bindSysModel(py::module_& m) {
   py::class_<SysModel, PySysModel>(m, "SysModel",
                                    "Base of every module; subclass it in Python to prototype a "
                                    "module (override Reset and UpdateState, call "
-                                   "super().__init__()).")
+                                   "super().__init__()).",
+                                   py::custom_type_setup(detail::collectKeptAlive))
       .def(py::init<>())
       .def("Reset", &SysModel::Reset, py::arg("CurrentSimNanos"))
       .def("UpdateState", &SysModel::UpdateState, py::arg("CurrentSimNanos"))

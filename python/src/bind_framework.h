@@ -34,6 +34,8 @@
 // Lifetimes: a port returned by bindInMsg/bindOutMsg keeps its module alive; subscribeTo keeps
 // the message alive as long as the reading module (or stand-alone reader); a recorder keeps
 // its message alive; sim.AddModelToTask keeps the model alive while the simulation lives.
+// Modules, messages and readers show these references to Python's cycle collector
+// (detail::collectKeptAlive), so modules reading each other's messages are freed together.
 #pragma once
 
 #include <pybind11/numpy.h>
@@ -378,8 +380,43 @@ namespace detail {
 
 inline bool hasAttr(const py::handle& cls, const char* name) { return py::hasattr(cls, name); }
 
+//! tp_traverse and tp_clear over an instance's keep-alive references (pybind11's "patients":
+//! keep_alive, reference_internal, keepAliveWhileReaderLives), so that the cycle collector sees
+//! them: a controller reading a motor's message while the motor reads the controller's keeps
+//! both alive in a cycle, which is freed once neither is reachable.
+inline int traverseKeptAlive(PyObject* self, visitproc visit, void* arg) {
+  Py_VISIT(Py_TYPE(self));
+  if (!reinterpret_cast<py::detail::instance*>(self)->has_patients) return 0;
+  int ret = 0;
+  py::detail::with_internals([&](py::detail::internals& internals) {
+    const auto it = internals.patients.find(self);
+    if (it == internals.patients.end()) return;
+    for (PyObject* patient : it->second) {
+      ret = visit(patient, arg);
+      if (ret != 0) return;
+    }
+  });
+  return ret;
+}
+
+inline int clearKeptAlive(PyObject* self) {
+  if (reinterpret_cast<py::detail::instance*>(self)->has_patients) {
+    py::detail::clear_patients(self);
+  }
+  return 0;
+}
+
+//! py::custom_type_setup for SysModel (its subclasses inherit it), Message and reader classes.
+inline void collectKeptAlive(PyHeapTypeObject* heapType) {
+  PyTypeObject* type = &heapType->ht_type;
+  type->tp_flags |= Py_TPFLAGS_HAVE_GC;
+  type->tp_traverse = traverseKeptAlive;
+  type->tp_clear = clearKeptAlive;
+}
+
 //! Keeps msg alive while the reader lives and, when the reader belongs to a module, while that
-//! module's Python object lives (a module's port object is only a short-lived view).
+//! module's Python object lives (a module's port object is only a short-lived view). Cycles of
+//! such references are collected (collectKeptAlive).
 inline void keepAliveWhileReaderLives(py::handle reader, const SysModel* owner, py::handle msg) {
   py::detail::keep_alive_impl(reader, msg);
   if (owner != nullptr) {
@@ -424,8 +461,10 @@ class PayloadBinder {
  public:
   PayloadBinder(py::module_& m, const std::string& name, const char* doc)
       : payload_(m, name + "MsgPayload", doc),
-        msg_(m, (name + "Msg").c_str(), ("Message carrying a " + name + "MsgPayload.").c_str()),
-        reader_(m, (name + "MsgReader").c_str(), ("Input port reading a " + name + "Msg.").c_str()),
+        msg_(m, (name + "Msg").c_str(), ("Message carrying a " + name + "MsgPayload.").c_str(),
+             py::custom_type_setup(detail::collectKeptAlive)),
+        reader_(m, (name + "MsgReader").c_str(), ("Input port reading a " + name + "Msg.").c_str(),
+                py::custom_type_setup(detail::collectKeptAlive)),
         recorder_(m, (name + "MsgRecorder").c_str(),
                   ("Recorder of a " + name + "Msg (a SysModel: add it to a task).").c_str()) {
     auto info = payload_.info();
