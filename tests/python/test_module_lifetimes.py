@@ -43,7 +43,7 @@ def test_modules_are_seen_by_the_collector():
 
 
 def test_run_scenario_does_not_accumulate_memory():
-    cfg = parse_config({"simulation": {"stop_time_s": 0.5}, "command": {"steps": [1, 1]}})
+    cfg = parse_config({"simulation": {"stop_time_s": 3.0}, "command": {"steps": [1, 1]}})
     run_scenario(cfg, plots=False)  # warm-up: caches, tables, first imports
     gc.collect()
     modules = live_modules()
@@ -53,7 +53,8 @@ def test_run_scenario_does_not_accumulate_memory():
     assert live_modules() == modules  # every module of every run was freed
     tracemalloc.start()
     try:
-        run_scenario(cfg, plots=False)
+        for _ in range(10):  # the caches of the first runs fill up
+            run_scenario(cfg, plots=False)
         gc.collect()
         before = tracemalloc.get_traced_memory()[0]
         for _ in range(20):
@@ -62,4 +63,5 @@ def test_run_scenario_does_not_accumulate_memory():
         growth = tracemalloc.get_traced_memory()[0] - before
     finally:
         tracemalloc.stop()
-    assert growth < 20 * 1000, f"{growth} B over 20 runs"  # was about 4 kB a run
+    # The chain's cycle leaked about 4 kB a run; what is left is well under 1 kB a run.
+    assert growth < 20 * 1000, f"{growth} B over 20 runs"

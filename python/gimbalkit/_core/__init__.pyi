@@ -284,9 +284,9 @@ class SimBaseClass:
         """
         New task ticking at FirstStart + k * TaskRate [ns]; add it to a process.
         """
-    def ExecuteSimulation(self) -> None:
+    def ExecuteSimulation(self, force: bool = False) -> None:
         """
-        Run every tick with time <= the stop time not run yet.
+        Run every tick with time <= the stop time not run yet. A run above the limits of gimbalkit.checks (ticks per task, recorder memory) is refused unless force. Ctrl-C (KeyboardInterrupt) stops it between ticks: interrupted is then True, CurrentNanos the time of the last tick run, and ExecuteSimulation goes on from there.
         """
     def InitializeSimulation(self) -> None:
         """
@@ -303,7 +303,7 @@ class SimBaseClass:
     @property
     def CurrentNanos(self) -> int:
         """
-        [ns] 0 after InitializeSimulation, the stop time after a run.
+        [ns] 0 after InitializeSimulation, the stop time after a run (the last tick's time after an interrupted one).
         """
     @property
     def StopTime(self) -> int:
@@ -314,6 +314,11 @@ class SimBaseClass:
     def TotalSim(self) -> SimBaseClass:
         """
         This object (Basilisk scripts read sim.TotalSim.CurrentNanos).
+        """
+    @property
+    def interrupted(self) -> bool:
+        """
+        True when the last ExecuteSimulation was interrupted.
         """
 class MotorStepCommandMsgPayload:
     """
@@ -447,6 +452,11 @@ class MotorStepCommandMsgRecorder(SysModel):
     @property
     def onChange(self) -> bool:
         ...
+    @property
+    def sampleBytes(self) -> int:
+        """
+        [bytes] memory of one sample (payload, time, timeWritten).
+        """
     @property
     def stepsCommanded(self) -> numpy.typing.NDArray[numpy.int32]:
         """
@@ -621,6 +631,11 @@ class StepperMotorMsgRecorder(SysModel):
     @property
     def onChange(self) -> bool:
         ...
+    @property
+    def sampleBytes(self) -> int:
+        """
+        [bytes] memory of one sample (payload, time, timeWritten).
+        """
     @property
     def stepCount(self) -> numpy.typing.NDArray[numpy.int32]:
         """
@@ -810,6 +825,11 @@ class PrescribedRotationMsgRecorder(SysModel):
     def onChange(self) -> bool:
         ...
     @property
+    def sampleBytes(self) -> int:
+        """
+        [bytes] memory of one sample (payload, time, timeWritten).
+        """
+    @property
     def sigma_PM(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         [-] MRP of P relative to M (one row per sample)
@@ -983,6 +1003,11 @@ class PrescribedTranslationMsgRecorder(SysModel):
         [m] position of P's origin relative to M's, M components (one row per sample)
         """
     @property
+    def sampleBytes(self) -> int:
+        """
+        [bytes] memory of one sample (payload, time, timeWritten).
+        """
+    @property
     def timeInterval(self) -> int:
         """
         [ns] recording interval.
@@ -1127,6 +1152,11 @@ class HingedRigidBodyMsgRecorder(SysModel):
     @property
     def onChange(self) -> bool:
         ...
+    @property
+    def sampleBytes(self) -> int:
+        """
+        [bytes] memory of one sample (payload, time, timeWritten).
+        """
     @property
     def theta(self) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -1408,6 +1438,11 @@ class SCStatesMsgRecorder(SysModel):
         [m] position of the system centre of mass (one row per sample)
         """
     @property
+    def sampleBytes(self) -> int:
+        """
+        [bytes] memory of one sample (payload, time, timeWritten).
+        """
+    @property
     def sigma_BN(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         [-] MRP of B relative to N (one row per sample)
@@ -1629,6 +1664,11 @@ class StepperMotorProfileMsgRecorder(SysModel):
     def onChange(self) -> bool:
         ...
     @property
+    def sampleBytes(self) -> int:
+        """
+        [bytes] memory of one sample (payload, time, timeWritten).
+        """
+    @property
     def stepAngle(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         [rad] signed angle of each step (one row per sample)
@@ -1830,6 +1870,11 @@ class GimbalAnglesMsgRecorder(SysModel):
     def onChange(self) -> bool:
         ...
     @property
+    def sampleBytes(self) -> int:
+        """
+        [bytes] memory of one sample (payload, time, timeWritten).
+        """
+    @property
     def tilt(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         [rad] second (tilt) angle (one row per sample)
@@ -1994,6 +2039,11 @@ class GimbalTipTiltRefMsgRecorder(SysModel):
     @property
     def onChange(self) -> bool:
         ...
+    @property
+    def sampleBytes(self) -> int:
+        """
+        [bytes] memory of one sample (payload, time, timeWritten).
+        """
     @property
     def tiltRef(self) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -2251,6 +2301,11 @@ class PrescribedRotationProfileMsgRecorder(SysModel):
     def onChange(self) -> bool:
         ...
     @property
+    def sampleBytes(self) -> int:
+        """
+        [bytes] memory of one sample (payload, time, timeWritten).
+        """
+    @property
     def sigma_PM_start(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         [-] attitude at validFrom at rest (one row per sample)
@@ -2460,6 +2515,11 @@ class GimbalMotionProfileMsgRecorder(SysModel):
     @property
     def onChange(self) -> bool:
         ...
+    @property
+    def sampleBytes(self) -> int:
+        """
+        [bytes] memory of one sample (payload, time, timeWritten).
+        """
     @property
     def tableFingerprint(self) -> numpy.typing.NDArray[numpy.uint64]:
         """
@@ -2754,6 +2814,11 @@ class HubDynamicsMsgRecorder(SysModel):
     def rotKineticEnergy(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         [J] rotational kinetic energy (one row per sample)
+        """
+    @property
+    def sampleBytes(self) -> int:
+        """
+        [bytes] memory of one sample (payload, time, timeWritten).
         """
     @property
     def thrustWork(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -3088,6 +3153,11 @@ class PrescribedBodyStateMsgRecorder(SysModel):
     def onChange(self) -> bool:
         ...
     @property
+    def sampleBytes(self) -> int:
+        """
+        [bytes] memory of one sample (payload, time, timeWritten).
+        """
+    @property
     def sigma_PM(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         [-] MRP of P relative to M (one row per sample)
@@ -3234,6 +3304,11 @@ class THRArrayCmdForceMsgRecorder(SysModel):
     @property
     def onChange(self) -> bool:
         ...
+    @property
+    def sampleBytes(self) -> int:
+        """
+        [bytes] memory of one sample (payload, time, timeWritten).
+        """
     @property
     def thrForce(self) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -3402,6 +3477,11 @@ class ExtForceTorqueMsgRecorder(SysModel):
     @property
     def onChange(self) -> bool:
         ...
+    @property
+    def sampleBytes(self) -> int:
+        """
+        [bytes] memory of one sample (payload, time, timeWritten).
+        """
     @property
     def timeInterval(self) -> int:
         """
@@ -4001,6 +4081,11 @@ class MotorStepCountsMsgRecorder(SysModel):
     @property
     def onChange(self) -> bool:
         ...
+    @property
+    def sampleBytes(self) -> int:
+        """
+        [bytes] memory of one sample (payload, time, timeWritten).
+        """
     @property
     def timeInterval(self) -> int:
         """
