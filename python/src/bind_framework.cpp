@@ -306,10 +306,9 @@ void executeFromPython(Simulation& sim, bool force) {
   }
   if (!sim.interrupted()) return;
   py::error_already_set error{};  // the handler's exception (KeyboardInterrupt)
-  error.value().attr("add_note")("ExecuteSimulation stopped at t = " +
-                                 std::to_string(sim.currentNanos()) + " ns of " +
-                                 std::to_string(sim.stopNanos()) +
-                                 " ns (sim.interrupted is True; ExecuteSimulation goes on)");
+  error.value().attr("add_note")(
+      "ExecuteSimulation stopped at t = " + std::to_string(sim.currentNanos()) + " ns of " +
+      std::to_string(sim.stopNanos()) + " ns (sim.interrupted is True; ExecuteSimulation goes on)");
   throw error;
 }
 

@@ -99,10 +99,11 @@ TEST(FreeSpaceBalance, LoadsOnTurningBodiesBalanceEnergy) {
     const HubState& x1 = prop.state();
     const double residual = energyBalanceResidual(o0, x0, o1, x1);
     const double scale = energyScale(o0, o1, x1);
-    std::printf("free space, case %d: residual %.2e J (%.2e rel); thrust work %.4g J, external "
-                "%.4g J, actuators %.4g J\n",
-                c, residual, std::abs(residual) / scale, x1.thrustWork, x1.externalWork,
-                accumulatedWork(x1) - x1.thrustWork - x1.externalWork);
+    std::printf(
+        "free space, case %d: residual %.2e J (%.2e rel); thrust work %.4g J, external "
+        "%.4g J, actuators %.4g J\n",
+        c, residual, std::abs(residual) / scale, x1.thrustWork, x1.externalWork,
+        accumulatedWork(x1) - x1.thrustWork - x1.externalWork);
     EXPECT_LT(std::abs(residual), kTolEnergyBalance * scale) << c;
     // Each load does work far above the tolerance (the balance is not 0 = 0 for any of them).
     EXPECT_GT(std::abs(x1.thrustWork), 1e-6 * scale) << c;
