@@ -7,7 +7,7 @@ builds the C++ tests there once, then for each mutant: applies it in the copy, r
 incrementally, runs ctest, restores the file. A mutant is killed when the build or a test fails
 (or a test times out), survived when every test passes. The user's files are never touched.
 
-Not part of the test command (about 15 minutes with a warm scratch build on two cores; the
+Not part of the test command (about 20 minutes with a warm scratch build on two cores; the
 first build adds about 8). tests/python/test_mutation_list.py checks that every snippet still
 occurs exactly once, so the list cannot rot silently.
 
@@ -48,9 +48,18 @@ MUTANTS = (
            "externalPower = (dcm_NB.transpose() * in.force_N + in.force_B).dot(v_BN_B);",
            "the external torque's power torque_B . omega left out of the energy balance"),
     Mutant("thrust-power-translation", "src/dynamics/hub_dynamics.cpp",
+           "loadPower0 += Fthr.dot(b0.rPrime_PB_B + b0.omega_PB_B.cross(rThr - b0.r_PB_B));",
+           "loadPower0 += Fthr.dot(b0.rPrime_PB_B);",
+           "a thruster on the rotating body of a tree of one: its point's velocity (in the "
+           "joint's power) from the body's translation only"),
+    Mutant("thrust-power-leaf-translation", "src/dynamics/hub_dynamics.cpp",
+           "power[bi] -= Fthr.dot(b.rPrime_PB_B + b.omega_PB_B.cross(rThr - b.r_PB_B));",
+           "power[bi] -= Fthr.dot(b.rPrime_PB_B);",
+           "the same for a leaf body on the hub in a larger tree"),
+    Mutant("thrust-power-load-translation", "src/dynamics/hub_dynamics.cpp",
            "v += b.rPrime_PB_B + b.omega_PB_B.cross(rThr - b.r_PB_B);",
            "v += b.rPrime_PB_B;",
-           "a thruster on a rotating body: its point's velocity from the body's translation only"),
+           "the same in the thrusters' own power (thrustPower)"),
     Mutant("jump-dv-accumulator", "src/dynamics/hub_step.cpp",
            "dvAccum_BN_B += dv_B;  // the B point's non-conservative Delta-V",
            "// dvAccum_BN_B += dv_B;",

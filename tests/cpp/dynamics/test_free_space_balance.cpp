@@ -25,23 +25,26 @@ constexpr double kTolEnergyBalance = 1e-10;  // relative to the energies and wor
 // (accelerations of 1e-2 m/s^2 against a jump of 1e-3 m/s: 2e-5 at most).
 constexpr double kTolAcrossJump = 1e-4;
 
-// Hub, body 0 on the hub and body 1 on body 0, each turning and sliding smoothly; thrusters on
-// the hub and on both bodies; offsets everywhere and non-identity mounts. No gravity.
-HubDynamicsConfig turningTree(std::mt19937& rng) {
+// Offsets everywhere and non-identity mounts, no gravity, each body turning and sliding
+// smoothly, a thruster on the hub and one on each body. Shape 0: body 1 on body 0 on the hub;
+// 1: one body on the hub (the tree of one, the gimbal's platform: its own code path); 2: two
+// leaves on the hub.
+HubDynamicsConfig turningTree(std::mt19937& rng, int shape) {
   HubDynamicsConfig c;
   c.hub.mHub = 600.0;
   c.hub.IHubPntBc_B = randomInertia(rng, 300.0);
   c.hub.r_BcB_B = randomVec(rng, 0.3);
-  for (int i = 0; i < 2; ++i) {
+  const int n = shape == 1 ? 1 : 2;
+  for (int i = 0; i < n; ++i) {
     PrescribedBodyConfig& b = c.bodies.emplace_back();
     b.mass = 40.0 - 15.0 * i;
     b.IPntPc_P = randomInertia(rng, 4.0);
     b.r_PcP_P = randomVec(rng, 0.4);
     b.r_MB_B = randomVec(rng, 1.2);
     b.sigma_MB = dcmToMrp(randomDcm(rng));
-    b.parent = i == 0 ? kHub : 0;
+    b.parent = i == 0 || shape == 2 ? kHub : 0;
   }
-  for (int body : {kHub, 0, 1}) {
+  for (int body = kHub; body < n; ++body) {
     ThrusterConfig& t = c.thrusters.emplace_back();
     t.body = body;
     t.thrLoc_P = randomVec(rng, 0.5);
@@ -79,9 +82,10 @@ TEST(FreeSpaceBalance, LoadsOnTurningBodiesBalanceEnergy) {
   constexpr double h = 0.005;                           // [s]
   std::mt19937 rng(2701);
   for (int c = 0; c < 3; ++c) {
-    const HubDynamicsConfig cfg = turningTree(rng);
+    const HubDynamicsConfig cfg = turningTree(rng, c);
     const SmoothPrescribedSource s0(turning(rng)), s1(turning(rng));
-    const std::vector<const PrescribedMotionSource*> sources{&s0, &s1};
+    std::vector<const PrescribedMotionSource*> sources{&s0, &s1};
+    sources.resize(cfg.bodies.size());
     HubState x;
     x.r_BN_N = randomVec(rng, 100.0);
     x.sigma_BN = dcmToMrp(randomDcm(rng));
@@ -90,7 +94,8 @@ TEST(FreeSpaceBalance, LoadsOnTurningBodiesBalanceEnergy) {
     in.force_N = randomVec(rng, 4.0);
     in.force_B = randomVec(rng, 4.0);
     in.torque_B = randomVec(rng, 3.0);
-    in.thrusterForces = {2.0, 3.0, 4.0};
+    in.thrusterForces.assign(cfg.thrusters.size(), 3.0);
+    in.thrusterForces[0] = 2.0;
     HubPropagator prop(cfg, x);
     const HubOutputs o0 = prop.outputs(sources, in);
     const HubState x0 = prop.state();
