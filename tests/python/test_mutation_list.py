@@ -2,6 +2,7 @@
 original snippet occurs exactly once in its file. The check itself is too slow for the tests."""
 import importlib.util
 import shutil
+import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent.parent
@@ -11,6 +12,7 @@ def load():
     spec = importlib.util.spec_from_file_location("mutation_check",
                                                   ROOT / "scripts" / "mutation_check.py")
     module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module  # dataclasses look their module up
     spec.loader.exec_module(module)
     return module
 
