@@ -1,7 +1,8 @@
 // Outputs checked where nothing large hides them (issue 27): the energy balance in free space,
 // B starting at rest, with an input force and torque and thrusters on the hub and on turning
 // bodies (in orbit the orbital energy's round-off exceeds the work of the torque), and the
-// Delta-V accumulators across velocity jumps against the jump's own Delta-v.
+// Delta-V accumulators across velocity jumps against the jump's own Delta-v, and (in orbit)
+// nonConservativeAccelpntB_B without gravity in it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -191,6 +192,25 @@ TEST(FreeSpaceBalance, DeltaVAccumulatorsAcrossJumps) {
               kTolAcrossJump * dv.norm())
         << w.what;
   }
+}
+
+TEST(FreeSpaceBalance, NonConservativeAccelerationLeavesGravityOut) {
+  // No load, at rest relative to itself and not turning: the spacecraft falls as one rigid
+  // body, so B's non-conservative acceleration is zero; only the gravity gradient's torque
+  // (about 1e-6 rad/s^2 here) moves B relative to that (kTolFreeFall).
+  constexpr double kTolFreeFall = 1e-5;  // [m/s^2], against gravity's 8 m/s^2
+  std::mt19937 rng(2703);
+  HubDynamicsConfig cfg = testing::randomConfig(rng);
+  cfg.mu = 3.986004418e14;
+  const HubDynamics model(cfg);
+  HubState x = testing::randomState(rng);
+  x.r_BN_N = 7.0e6 * x.r_BN_N.normalized();
+  x.omega_BN_B.setZero();
+  const PrescribedState p;  // at rest in its mount
+  const HubOutputs o = model.outputs(x, p, HubInputs{});
+  EXPECT_LT(o.nonConservativeAccelpntB_B.norm(), kTolFreeFall)
+      << o.nonConservativeAccelpntB_B.transpose();
+  EXPECT_GT(o.accel.rDDot_BN_B.norm(), 1.0);  // gravity is there
 }
 
 }  // namespace
