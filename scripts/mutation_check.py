@@ -7,9 +7,9 @@ builds the C++ tests there once, then for each mutant: applies it in the copy, r
 incrementally, runs ctest, restores the file. A mutant is killed when the build or a test fails
 (or a test times out), survived when every test passes. The user's files are never touched.
 
-Not part of the test command (about 5 minutes on an idle two-core machine with a warm scratch build, 22 loaded; the
-first build adds about 8). tests/python/test_mutation_list.py checks that every snippet still
-occurs exactly once, so the list cannot rot silently.
+Not part of the test command (about 5 minutes on an idle two-core machine with a warm scratch
+build, 22 on a loaded one; the first build adds about 8). tests/python/test_mutation_list.py
+checks that every snippet still occurs exactly once, so the list cannot rot silently.
 
 Usage: python scripts/mutation_check.py [--scratch DIR] [-j N] [--only NAME ...] [--list]
 Exit status: 0 when every mutant is killed, 1 when any survived, 2 on a setup error.
