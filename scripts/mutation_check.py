@@ -115,6 +115,19 @@ MUTANTS = (
            "r.b.positionStart = r.a.positionStart + signA * m.stepsRemaining;",
            "r.b.positionStart = r.a.positionStart;",
            "a motor's pending steps counted from where its current command started"),
+    # ---- bodies at rest (kinematics reuse, stage powers)
+    Mutant("rest-reuse-ignores-parent", "src/dynamics/hub_dynamics.cpp",
+           "return b.rest.valid && (parent == nullptr || parent->rest.hit) && restsExactly(p) &&",
+           "return b.rest.valid && restsExactly(p) &&",
+           "a body at rest reused although its parent moved"),
+    Mutant("still-ignores-ancestors", "src/dynamics/hub_dynamics.cpp",
+           "rest.still = rest.valid && (q == nullptr || q->rest.still);",
+           "rest.still = rest.valid;",
+           "a body at rest on a moving parent skipped in the stage joint powers"),
+    Mutant("segment-rest-any-segment", "src/dynamics/prescribed_motion.cpp",
+           "if (past && restSegment_ != k) {",
+           "if (past && restSegment_ == static_cast<std::size_t>(-1)) {",
+           "a segment source reusing the rest state of an earlier segment"),
 )
 
 

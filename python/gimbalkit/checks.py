@@ -9,7 +9,7 @@ import math
 from dataclasses import dataclass
 from typing import Any, Callable
 
-__all__ = ["RunEstimate", "estimate_run", "check_size", "check_simulation_size", "rk4_warnings",
+__all__ = ["RunEstimate", "estimate_run", "check_size", "check_simulation_size", "rk4_warnings", "rotations_per_step",
            "config_warnings",
            "explain_runtime_error",
            "ScenarioRunError", "MAX_DYNAMICS_STEPS", "MAX_OUTPUT_BYTES", "CSV_BYTES_PER_ROW",
@@ -119,7 +119,7 @@ def rk4_warnings(cfg: Any, chain: Any, *, force: bool = False) -> list[str]:
     step time, times its table's largest rotation per motor angle); each single-axis drive's
     (its motor's peak rate divided by the gear ratio). Above MAX_ROTATION_REFUSED_RAD the first
     such finding is a ValueError unless forced."""
-    findings = _rotations_per_step(cfg, chain)
+    findings = rotations_per_step(cfg, chain)
     refused = [m for rad, m in findings if rad > MAX_ROTATION_REFUSED_RAD]
     if refused and not force:
         raise ValueError(f"{refused[0]}; above {MAX_ROTATION_REFUSED_RAD} rad a step the run is "
@@ -128,7 +128,7 @@ def rk4_warnings(cfg: Any, chain: Any, *, force: bool = False) -> list[str]:
     return [m for _, m in findings]
 
 
-def _rotations_per_step(cfg: Any, chain: Any) -> list[tuple[float, str]]:
+def rotations_per_step(cfg: Any, chain: Any) -> list[tuple[float, str]]:
     """(rad per RK4 step, warning) of each rotation above MAX_ROTATION_PER_STEP_RAD."""
     dt = cfg.simulation.dynamics_step_s
     out = []

@@ -722,9 +722,10 @@ _DIVERGED_RE = re.compile(r"hub dynamics(?: output)?:? (?:non-finite \S+|\S+ is 
                           r"(?: at t = (\S+) s)?")
 
 
-def explain_run_error(cfg: ScenarioConfig, exc: Exception) -> Exception:
+def explain_run_error(cfg: ScenarioConfig, exc: Exception, cause: str | None = None) -> Exception:
     """A simulation error in the config's terms: limits as the user wrote them and config keys
-    in place of the C++ fields; other errors unchanged."""
+    in place of the C++ fields; other errors unchanged. ``cause``: a rotation per RK4 step above
+    the accuracy bound (checks.rotations_per_step), named as the likely cause of a divergence."""
     msg = str(exc)
     loc = _Locator(cfg.source, cfg.text)
 
@@ -743,9 +744,11 @@ def explain_run_error(cfg: ScenarioConfig, exc: Exception) -> Exception:
         at = f" at t = {m.group(1)} s" if m.group(1) else " at the start"
         dyn = loc.text_of("simulation", "dynamics_step_s") or _toml_value(
             cfg.simulation.dynamics_step_s)
+        head = f"{cfg.source}: the hub dynamics diverged{at} (a state or acceleration overflowed): "
+        if cause is not None:
+            return ConfigError(f"{head}the likely cause: {cause}")
         return ConfigError(
-            f"{cfg.source}: the hub dynamics diverged{at} (a state or acceleration overflowed): "
-            "the [hub], [platform] and [thruster] values give accelerations too large for "
+            f"{head}the [hub], [platform] and [thruster] values give accelerations too large for "
             f"[simulation] dynamics_step_s = {dyn}; expected physically consistent masses, "
             "inertias and thrust, or a shorter dynamics step")
     return exc

@@ -23,7 +23,7 @@ import numpy as np
 from . import _core as gk
 from .chain import Chain, Host, build_chain, chain_view, dynamics_config, explain_body_error
 from .checks import (ScenarioRunError, check_size, config_warnings, estimate_run,
-                     explain_runtime_error, rk4_warnings)
+                     explain_runtime_error, rk4_warnings, rotations_per_step)
 from .columns import (CSV_COLUMNS, EVENT_COLUMNS, EXTRA_COLUMNS, add_vector_columns,
                       chain_columns, check_unique, column_names, column_units, event_rows,
                       gimbal_state_columns)
@@ -307,7 +307,7 @@ def _simulate(chain: Chain, cfg: ScenarioConfig, step: Callable[[], None], t_ns:
             step()
             return time.perf_counter() - t0
     except (ValueError, RuntimeError, OverflowError, FloatingPointError) as exc:
-        raise _explain(cfg, exc, t_ns * 1e-9) from None
+        raise _explain(cfg, exc, t_ns * 1e-9, chain) from None
 
 
 def _limit_warnings(chain: Chain, warn: Callable[[str], None]) -> None:
@@ -402,15 +402,19 @@ def _module_warnings(warn: Callable[[str], None]):
             warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
 
 
-def _explain(cfg: ScenarioConfig, exc: BaseException, t_s: float) -> BaseException:
+def _explain(cfg: ScenarioConfig, exc: BaseException, t_s: float,
+             chain: Chain | None = None) -> BaseException:
     """A runtime error in the config's terms: a body's modules by its [[body]] entry, limits and
-    divergence as the user wrote them (config.explain_run_error), else the failing part and the
+    divergence as the user wrote them (config.explain_run_error; a divergence names the fastest
+    rotation per RK4 step when one is above the accuracy bound), else the failing part and the
     keys driving it."""
     explained = explain_body_error(cfg, exc, t_s)
     if explained is not None:
         return explained
     view = chain_view(cfg, 0) if cfg.bodies and cfg.bodies[0].drive == "gimbal" else cfg
-    explained = explain_run_error(view, exc) if isinstance(exc, Exception) else exc
+    fastest = max(rotations_per_step(cfg, chain), default=None) if chain is not None else None
+    cause = fastest[1] if fastest is not None else None
+    explained = explain_run_error(view, exc, cause) if isinstance(exc, Exception) else exc
     return explained if explained is not exc else explain_runtime_error(exc, view, t_s)
 
 

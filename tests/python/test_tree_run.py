@@ -294,3 +294,23 @@ def test_steps_too_short_for_a_profile_name_the_config_keys(tmp_path):
            f"short for one profiler update to describe: its step time ({cfg}:{line}) against " \
            "[simulation] profiler_step_s" in msg
     assert "shorten profiler_step_s" in msg
+
+
+def test_a_drive_geared_to_diverge_is_named_with_its_key(tmp_path):
+    """gear_ratio = 1e-6 (in range): refused naming the body and the key; forced, the divergence
+    names the same rotation as its likely cause instead of the hub's values."""
+    text = EXAMPLE.read_text().replace("gear_ratio = 50.0              # motor angle / array angle",
+                                       "gear_ratio = 1e-6", 1)
+    assert "gear_ratio = 1e-6" in text
+    cfg = tmp_path / "geared.toml"
+    cfg.write_text(text)
+    line = text.splitlines().index("gear_ratio = 1e-6") + 1
+    named = f"{cfg}:{line}: body 'array_plus_y' may turn"
+    with pytest.raises(ValueError, match="the run is refused") as refused:
+        run_scenario(cfg, None, plots=False, quiet=True)
+    assert named in str(refused.value) and "gear_ratio = 1e-06" in str(refused.value)
+    with pytest.warns(UserWarning), pytest.raises(ConfigError) as diverged:
+        run_scenario(cfg, None, plots=False, quiet=True, force=True)
+    msg = str(diverged.value)
+    assert "the hub dynamics diverged" in msg and f"the likely cause: {named}" in msg
+    assert "[hub], [platform] and [thruster]" not in msg
