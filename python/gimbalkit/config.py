@@ -17,6 +17,7 @@ in the text, and writing TOML, are gimbalkit.toml_text.
 """
 from __future__ import annotations
 
+import functools
 import math
 import re
 from dataclasses import dataclass, field, fields, replace
@@ -247,12 +248,15 @@ _SEQ = (list, tuple)
 
 def _real(spec: Spec, x: Any, bad: Callable[[], ConfigError]) -> float:
     """A finite number within the spec's bounds."""
-    if not _is_number(x):
+    if type(x) is float:  # the common case, first (10 000-body configs)
+        f = x
+    elif not _is_number(x):
         raise bad()
-    try:
-        f = float(x)
-    except OverflowError:  # a TOML integer beyond double range
-        raise bad() from None
+    else:
+        try:
+            f = float(x)
+        except OverflowError:  # a TOML integer beyond double range
+            raise bad() from None
     if not math.isfinite(f):
         raise bad()
     if spec.lo is not None and (f < spec.lo or (spec.lo_open and f == spec.lo)):
@@ -350,18 +354,22 @@ def _section(ctx: _Context, s: str, cls: type, *, required: bool = False) -> Any
     required when ``required``, else those whose spec says so)."""
     body = ctx.table(s)
     values = {}
-    for f in fields(cls):
-        spec = f.metadata.get("spec")
-        if spec is None:
-            continue
-        if f.name in body:
-            v = body[f.name]
+    for name, spec, default in _specs(cls):
+        if name in body:
+            v = body[name]
         elif required or spec.required:
-            raise ctx.error(s, None, f"has no {f.name}: expected {f.name} = {spec.allowed()}")
+            raise ctx.error(s, None, f"has no {name}: expected {name} = {spec.allowed()}")
         else:
-            v = f.default
-        values[f.name] = _convert(ctx, s, f.name, spec, v)
+            v = default
+        values[name] = _convert(ctx, s, name, spec, v)
     return cls(**values)
+
+
+@functools.lru_cache(maxsize=None)
+def _specs(cls: type) -> tuple[tuple[str, Spec, Any], ...]:
+    """(name, spec, default) of each schema field of a section class."""
+    return tuple((f.name, f.metadata["spec"], f.default) for f in fields(cls)
+                 if f.metadata.get("spec") is not None)
 
 
 def _check_keys(ctx: _Context, s: str, allowed: Any) -> None:
