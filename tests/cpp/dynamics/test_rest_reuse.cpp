@@ -179,5 +179,29 @@ TEST(RestReuse, StagePowersSkipStillBodiesAndMatchTheFullReactions) {
   }
 }
 
+// A segment source keeps the rest state past a segment's end: past each segment in turn, in the
+// gaps and after the last, from either side of its end, it equals a fresh source's (bit for bit).
+TEST(RestReuse, ASegmentSourceAtRestPastEachSegmentEqualsAFreshOne) {
+  std::mt19937 rng(5);
+  const Mat3 dcm0 = randomDcm(rng);
+  std::vector<RotationSegment> segs =
+      testing::makeSegments(dcm0, 2, Vec3(0.3, 1.0, -0.2), 2, Vec3(1.0, 0.1, 0.4), 0.05, 1.0, 2.0);
+  for (std::size_t k = 0; k < segs.size(); ++k) {  // one-second gaps between the segments
+    segs[k].t0 += static_cast<double>(k);
+    segs[k].tf = segs[k].t0 + 1.0;
+  }
+  const SegmentRotationSource kept(dcm0, segs);
+  for (double t : {2.5, 2.0, 3.5, 3.5, 5.0, 5.5, 7.5, 9.0, 2.5, 12.0}) {
+    for (Limit side : {Limit::kLeft, Limit::kRight}) {
+      PrescribedState a, b;
+      kept.atInto(t, side, a);
+      SegmentRotationSource(dcm0, segs).atInto(t, side, b);
+      EXPECT_TRUE(sameBits(a.dcm_PM, b.dcm_PM) && sameBits(a.sigma_PM, b.sigma_PM) &&
+                  sameBits(a.omega_PM_P, b.omega_PM_P))
+          << "t = " << t;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace gimbalkit
