@@ -83,6 +83,13 @@ PrescribedState resting(PrescribedState p) {
   return p;
 }
 
+// n random poses at rest.
+std::vector<PrescribedState> restingStates(std::mt19937& rng, std::size_t n) {
+  std::vector<PrescribedState> p(n);
+  for (PrescribedState& s : p) s = resting(randomPrescribed(rng));
+  return p;
+}
+
 // Each call, each body: moving, at rest where it was, or at rest at a new pose.
 std::vector<PrescribedState> nextStates(std::mt19937& rng, std::vector<PrescribedState> p) {
   for (PrescribedState& s : p) {
@@ -97,8 +104,7 @@ std::vector<PrescribedState> nextStates(std::mt19937& rng, std::vector<Prescribe
 TEST(RestReuse, KinematicsOfBodiesAtRestEqualTheFreshOnesBitForBit) {
   std::mt19937 rng(2026);
   const HubDynamics model(restTree(rng));
-  std::vector<PrescribedState> p(model.numBodies());
-  for (PrescribedState& s : p) s = resting(randomPrescribed(rng));
+  std::vector<PrescribedState> p = restingStates(rng, model.numBodies());
   TreeKinematics kept;
   int hits = 0;
   for (int call = 0; call < 400; ++call) {
@@ -113,8 +119,7 @@ TEST(RestReuse, KinematicsOfBodiesAtRestEqualTheFreshOnesBitForBit) {
 TEST(RestReuse, ABodyAtRestOnAMovingParentIsRecomputed) {
   std::mt19937 rng(7);
   const HubDynamics model(restTree(rng));
-  std::vector<PrescribedState> p(model.numBodies());
-  for (PrescribedState& s : p) s = resting(randomPrescribed(rng));
+  std::vector<PrescribedState> p = restingStates(rng, model.numBodies());
   TreeKinematics kept;
   model.kinematics(p.data(), kept);
   p[0] = randomPrescribed(rng);  // bodies 1, 2 and 4 hang on it, at rest on their joints
@@ -134,8 +139,7 @@ TEST(RestReuse, AnotherModelNeverReusesTheKinematicsOfTheFirst) {
     body.r_MB_B += Vec3(0.1, -0.2, 0.3);
   }
   const HubDynamics modelA(a), modelB(b);
-  std::vector<PrescribedState> p(modelA.numBodies());
-  for (PrescribedState& s : p) s = resting(randomPrescribed(rng));
+  std::vector<PrescribedState> p = restingStates(rng, modelA.numBodies());
   TreeKinematics kept;
   modelA.kinematics(p.data(), kept);
   modelB.kinematics(p.data(), kept);
