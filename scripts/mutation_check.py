@@ -128,6 +128,17 @@ MUTANTS = (
            "if (past && restSegment_ != k) {",
            "if (past && restSegment_ == static_cast<std::size_t>(-1)) {",
            "a segment source reusing the rest state of an earlier segment"),
+    # ---- a step's end motion carried to the next step (HubPropagator::propagate)
+    Mutant("carry-left-limit", "src/dynamics/hub_step.cpp",
+           "continues && !inner && !endedAtBreakpoint && ws.end.t == t0 && "
+           "ws.end.side == Limit::kLeft;",
+           "continues && ws.end.t == t0 && ws.end.side == Limit::kLeft;",
+           "the left limit carried across a breakpoint at a step end (the jump's right side "
+           "lost)"),
+    Mutant("carry-always", "src/dynamics/hub_step.cpp",
+           "std::exchange(ws.continues, false) && exact && options.splitAtBreakpoints;",
+           "exact && options.splitAtBreakpoints;",
+           "a step's end motion carried into a step with other sources"),
 )
 
 

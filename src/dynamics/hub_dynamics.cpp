@@ -149,12 +149,15 @@ HubDynamics::HubDynamics(const HubDynamicsConfig& config) : config_(config) {
     b.beta_MF = mrpToEp(b.config.sigma_MB);
     mSc_ += b.config.mass;
   }
+  std::vector<bool> parents(n, false);
+  for (const BodyModel& b : bodies_) {
+    if (b.config.parent != kHub) parents[static_cast<std::size_t>(b.config.parent)] = true;
+  }
   for (std::size_t i = 0; i < n; ++i) {
-    bool children = false;
-    for (std::size_t j = i + 1; j < n; ++j) {
-      children = children || bodies_[j].config.parent == static_cast<int>(i);
-    }
-    bodies_[i].leafOnHub = bodies_[i].config.parent == kHub && !children;
+    BodyModel& b = bodies_[i];
+    b.leafOnHub = b.config.parent == kHub && !parents[i];
+    const Mat3& I = b.config.IPntPc_P;
+    b.diagonalInertia = I(0, 1) == 0.0 && I(0, 2) == 0.0 && I(1, 2) == 0.0;
   }
   for (std::size_t j = 0; j < config_.thrusters.size(); ++j) {
     const ThrusterConfig& t = config_.thrusters[j];
@@ -264,8 +267,10 @@ void bodyPose(const BodyModel& model, const PrescribedState& p, const BodyKinema
 // IPwP = IPntPc_B omega_PB_B, and a leaf on the hub's joint-power factors (BodyKinematics::leaf;
 // `many`: the tree has more than one body).
 void bodyInertia(const BodyModel& model, bool many, BodyKinematics& b, Mat3& A, Vec3& IPwP) {
-  // Symmetric by construction (upper triangle, mirrored).
-  const Mat3 T = b.dcm_BP * model.config.IPntPc_P;
+  // Symmetric by construction (upper triangle, mirrored). A diagonal IPntPc_P scales columns.
+  const Mat3 T = model.diagonalInertia
+                     ? Mat3(b.dcm_BP * model.config.IPntPc_P.diagonal().asDiagonal())
+                     : Mat3(b.dcm_BP * model.config.IPntPc_P);
   Mat3& IP = b.IPntPc_B;
   for (int r0 = 0; r0 < 3; ++r0) {
     for (int c0 = r0; c0 < 3; ++c0) IP(r0, c0) = IP(c0, r0) = T.row(r0).dot(b.dcm_BP.row(c0));
@@ -352,11 +357,16 @@ void bodyKinematics(const BodyModel& model, const PrescribedState& p, const Body
     // the first two terms are A + A^T for A = [wP~][I_P], and [a~][b~] = b a^T - (a . b) I.
     const double rr = mP * r.squaredNorm(), rrP = 2.0 * mP * r.dot(rP);
     for (int r0 = 0; r0 < 3; ++r0) {
-      for (int c0 = r0; c0 < 3; ++c0) {
-        const double diag = r0 == c0 ? 1.0 : 0.0;
-        IScB(r0, c0) = IScB(c0, r0) = IScB(r0, c0) + IP(r0, c0) - mP * r(r0) * r(c0) + diag * rr;
-        IScBPrime(r0, c0) = IScBPrime(c0, r0) = IScBPrime(r0, c0) + A(r0, c0) + A(c0, r0) -
-                                                mP * (r(r0) * rP(c0) + rP(r0) * r(c0)) + diag * rrP;
+      for (int c0 = r0; c0 < 3; ++c0) {  // unrolled: the diagonal test is resolved at compile time
+        double I = IScB(r0, c0) + IP(r0, c0) - mP * r(r0) * r(c0);
+        double IPrime = IScBPrime(r0, c0) + A(r0, c0) + A(c0, r0) -
+                        mP * (r(r0) * rP(c0) + rP(r0) * r(c0));
+        if (r0 == c0) {
+          I += rr;
+          IPrime += rrP;
+        }
+        IScB(r0, c0) = IScB(c0, r0) = I;
+        IScBPrime(r0, c0) = IScBPrime(c0, r0) = IPrime;
       }
     }
     k.hRel_B += IPwP + mP * r.cross(rP);

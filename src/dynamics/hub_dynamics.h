@@ -268,6 +268,7 @@ double relativeWork(const HubState& x);  //!< [J] actuator work + relativeLoadWo
 struct BodyModel {
   PrescribedBodyConfig config{};
   bool leafOnHub{false};             //!< attached to the hub, no children
+  bool diagonalInertia{false};       //!< IPntPc_P has exact zeros off its diagonal
   Mat3 dcm_FM{Mat3::Identity()};     //!< [-] [MF]^T, F the parent's frame (B or its P)
   Vec4 beta_MF{1.0, 0.0, 0.0, 0.0};  //!< [-] Euler parameters of [MF]
 };
@@ -475,6 +476,11 @@ struct HubStepVector {
 struct HubStepWorkspace {
   std::vector<double> knots{};
   bool endAtBreakpoint{false};
+  //! The caller's promise for the next hubStep only (hubStep clears it): its sources are those
+  //! of the previous step on this workspace, unchanged, and its t0 is that step's t1. A kExact
+  //! step split at breakpoints then takes its first stage's motion from stateMotion() instead of
+  //! evaluating the sources again (HubPropagator::propagate).
+  bool continues{false};
   //! Significant velocity jumps applied (hubStep and applyVelocityJump append; the caller
   //! clears it when it has read them).
   std::vector<VelocityJumpEvent> jumps{};

@@ -446,6 +446,23 @@ void afterSubStep(const Step& c, bool breakpoint, double tb, IntegrationStats& s
   }
 }
 
+// The motion at (t0, kRight) left in ws.inner for the first stage when the previous step on ws,
+// with the same sources, ended at t0 (HubStepWorkspace::continues): its stateMotion(); else
+// none. ws.end is marked empty.
+void startMotion(HubStepWorkspace& ws, bool continues, bool endedAtBreakpoint, double t0) {
+  constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  const bool inner = continues && ws.inner.t == t0 && ws.inner.side == Limit::kRight;
+  const bool end =
+      continues && !inner && !endedAtBreakpoint && ws.end.t == t0 && ws.end.side == Limit::kLeft;
+  if (end) {  // no breakpoint at t0: the left limit is the right one (the source contract)
+    std::swap(ws.inner, ws.end);
+    ws.inner.side = Limit::kRight;
+  } else if (!inner) {
+    ws.inner.t = kNone;
+  }
+  ws.end.t = kNone;
+}
+
 // hubStep with the first stage's accelerations (firstAccel) or its whole outputs (firstOutputs:
 // accelerations and powers) given, or neither.
 // Flattened (GCC, Clang): the stages' vector arithmetic and calls into the model inline.
@@ -454,9 +471,12 @@ void afterSubStep(const Step& c, bool breakpoint, double tb, IntegrationStats& s
                                   const IntegrationOptions& options, IntegrationStats& stats,
                                   HubStepWorkspace& ws, const HubAccelerations* firstAccel,
                                   const HubOutputs* firstOutputs) {
+  const bool exact = options.mode == CouplingMode::kExact;
+  const bool continues =
+      std::exchange(ws.continues, false) && exact && options.splitAtBreakpoints;
+  const bool endedAtBreakpoint = ws.endAtBreakpoint;  // the previous step's, before collectKnots
   requireStepArguments(model, x, t0, t1, sources);
   model.requireInputs(inputs, t0);
-  const bool exact = options.mode == CouplingMode::kExact;
   const bool loads = detail::anyLoad(inputs);
   const Step c{model,
                sources,
@@ -481,8 +501,7 @@ void afterSubStep(const Step& c, bool breakpoint, double tb, IntegrationStats& s
   for (HubStepVector* k : {&ws.xi, &ws.k1, &ws.k2, &ws.k3, &ws.k4}) {
     if (k->bodies.size() != v.bodies.size()) k->bodies.resize(v.bodies.size());
   }
-  constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
-  ws.inner.t = ws.end.t = kNone;
+  startMotion(ws, continues, endedAtBreakpoint, t0);
   const std::vector<double>& knots = ws.knots;
   for (std::size_t s = 0; s + 1 < knots.size(); ++s) {
     const double ta = knots[s], tb = knots[s + 1];
@@ -593,6 +612,7 @@ void HubPropagator::stepTo(double t, SourceSpan sources, const HubInputs& inputs
     } else {
       HubState x = state_;
       applyVelocityJumpAt(model_, time_, sources, x, stats_, workspace_, &workspace_.jumps);
+      workspace_.continues = true;  // the right limit at t0 just evaluated
       hubStep(model_, x, time_, t, sources, inputs, options, stats_, workspace_);
       state_ = std::move(x);
     }
@@ -635,6 +655,7 @@ void HubPropagator::propagate(double tEnd, double h, SourceSpan sources, const H
   }
   const auto count = static_cast<long long>(steps);
   for (long long i = 1; i <= count; ++i) {
+    workspace_.continues = i > 1;  // the same sources as the step before
     stepTo(i == count ? tEnd : start + static_cast<double>(i) * h, sources, inputs, options);
   }
 }

@@ -110,6 +110,10 @@ ConstantPrescribedSource::ConstantPrescribedSource(const PrescribedState& state)
 
 PrescribedState ConstantPrescribedSource::at(double /*t*/, Limit /*limit*/) const { return state_; }
 
+void ConstantPrescribedSource::atInto(double /*t*/, Limit /*limit*/, PrescribedState& out) const {
+  out = state_;
+}
+
 void ConstantPrescribedSource::breakpoints(double, double, std::vector<double>&) const {}
 
 // ---- SegmentRotationSource -------------------------------------------------------------------

@@ -67,6 +67,7 @@ class ConstantPrescribedSource final : public PrescribedMotionSource {
  public:
   explicit ConstantPrescribedSource(const PrescribedState& state);
   PrescribedState at(double t, Limit limit) const override;
+  void atInto(double t, Limit limit, PrescribedState& out) const override;
   void breakpoints(double t0, double t1, std::vector<double>& out) const override;
 
  private:

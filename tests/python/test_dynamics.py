@@ -128,7 +128,8 @@ def test_python_subclass_source_gives_the_same_result():
     b = gk.HubPropagator(spacecraft_config(), initial_state())
     a.propagate(1.0, 0.05, src)
     b.propagate(1.0, 0.05, py_src)
-    assert py_src.calls >= 3 * b.stats.rkSteps  # RK4: t0, the shared midpoint, t1
+    # RK4: the shared midpoint and t1 (propagate starts each step from the one before's end)
+    assert py_src.calls >= 2 * b.stats.rkSteps
     np.testing.assert_allclose(b.state.omega_BN_B, a.state.omega_BN_B, rtol=0, atol=TOL_SAME)
     np.testing.assert_allclose(b.state.r_BN_N, a.state.r_BN_N, rtol=TOL_SAME)
     assert b.stats.rkSteps == a.stats.rkSteps

@@ -162,6 +162,31 @@ inline PrescribedState randomPrescribed(std::mt19937& rng) {
   return p;
 }
 
+//! The hub of randomConfig with five bodies: 0 and 3 on the hub, 1 on 0, 2 on 1, 4 on 2 (leaves
+//! on the hub and nested chains), every mount turned and offset, a thruster on every body.
+inline HubDynamicsConfig randomTree(std::mt19937& rng) {
+  HubDynamicsConfig c = randomConfig(rng);
+  for (int parent : {0, 1, kHub, 2}) {
+    PrescribedBodyConfig b;
+    b.mass = 5.0 + 20.0 * std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+    b.IPntPc_P = randomInertia(rng, 2.0);
+    b.r_PcP_P = randomVec(rng, 0.4);
+    b.r_MB_B = randomVec(rng, 1.0);
+    b.sigma_MB = dcmToMrp(randomDcm(rng));
+    b.parent = parent;
+    c.bodies.push_back(b);
+  }
+  for (int body = 1; body < 5; ++body) {
+    ThrusterConfig t;
+    t.body = body;
+    t.thrLoc_P = randomVec(rng, 0.5);
+    t.thrDir_P = randomVec(rng, 1.0).normalized();
+    c.thrusters.push_back(t);
+  }
+  c.mu = 3.986004418e14;
+  return c;
+}
+
 //! n1 one-second segments about axis1, then n2 about axis2 (P components), each turning by
 //! stepAngle, starting at time tStart from dcm0.
 inline std::vector<RotationSegment> makeSegments(const Mat3& dcm0, int n1, const Vec3& axis1,

@@ -17,6 +17,7 @@ using testing::randomDcm;
 using testing::randomInertia;
 using testing::randomPrescribed;
 using testing::randomVec;
+using testing::randomTree;
 
 template <typename M>
 bool sameBits(const M& a, const M& b) {
@@ -49,31 +50,6 @@ void expectSameKinematics(const TreeKinematics& a, const TreeKinematics& b, int 
       << "system sums at call " << call;
 }
 
-// The hub of randomConfig with five bodies: 0 and 3 on the hub, 1 on 0, 2 on 1, 4 on 2 (leaves
-// on the hub and nested chains), every mount turned and offset, a thruster on every body.
-HubDynamicsConfig restTree(std::mt19937& rng) {
-  HubDynamicsConfig c = testing::randomConfig(rng);
-  for (int parent : {0, 1, kHub, 2}) {
-    PrescribedBodyConfig b;
-    b.mass = 5.0 + 20.0 * std::uniform_real_distribution<double>(0.0, 1.0)(rng);
-    b.IPntPc_P = randomInertia(rng, 2.0);
-    b.r_PcP_P = randomVec(rng, 0.4);
-    b.r_MB_B = randomVec(rng, 1.0);
-    b.sigma_MB = dcmToMrp(randomDcm(rng));
-    b.parent = parent;
-    c.bodies.push_back(b);
-  }
-  for (int body = 1; body < 5; ++body) {
-    ThrusterConfig t;
-    t.body = body;
-    t.thrLoc_P = randomVec(rng, 0.5);
-    t.thrDir_P = randomVec(rng, 1.0).normalized();
-    c.thrusters.push_back(t);
-  }
-  c.mu = 3.986004418e14;
-  return c;
-}
-
 // p at rest (every rate +0) at its pose.
 PrescribedState resting(PrescribedState p) {
   p.omega_PM_P.setZero();
@@ -103,7 +79,7 @@ std::vector<PrescribedState> nextStates(std::mt19937& rng, std::vector<Prescribe
 
 TEST(RestReuse, KinematicsOfBodiesAtRestEqualTheFreshOnesBitForBit) {
   std::mt19937 rng(2026);
-  const HubDynamics model(restTree(rng));
+  const HubDynamics model(randomTree(rng));
   std::vector<PrescribedState> p = restingStates(rng, model.numBodies());
   TreeKinematics kept;
   int hits = 0;
@@ -118,7 +94,7 @@ TEST(RestReuse, KinematicsOfBodiesAtRestEqualTheFreshOnesBitForBit) {
 
 TEST(RestReuse, ABodyAtRestOnAMovingParentIsRecomputed) {
   std::mt19937 rng(7);
-  const HubDynamics model(restTree(rng));
+  const HubDynamics model(randomTree(rng));
   std::vector<PrescribedState> p = restingStates(rng, model.numBodies());
   TreeKinematics kept;
   model.kinematics(p.data(), kept);
@@ -132,7 +108,7 @@ TEST(RestReuse, ABodyAtRestOnAMovingParentIsRecomputed) {
 
 TEST(RestReuse, AnotherModelNeverReusesTheKinematicsOfTheFirst) {
   std::mt19937 rng(11);
-  const HubDynamicsConfig a = restTree(rng);
+  const HubDynamicsConfig a = randomTree(rng);
   HubDynamicsConfig b = a;
   for (PrescribedBodyConfig& body : b.bodies) {
     body.mass *= 1.5;
@@ -151,7 +127,7 @@ TEST(RestReuse, AnotherModelNeverReusesTheKinematicsOfTheFirst) {
 
 TEST(RestReuse, StagePowersSkipStillBodiesAndMatchTheFullReactions) {
   std::mt19937 rng(3);
-  const HubDynamics model(restTree(rng));
+  const HubDynamics model(randomTree(rng));
   HubInputs in;
   in.thrusterForces.assign(model.config().thrusters.size(), 2.0);
   in.force_B = randomVec(rng, 3.0);

@@ -10,6 +10,7 @@ gimbalkit_add_test_suite(gk_test_dynamics LIBS gk_dynamics SOURCES
   dynamics/test_hub_tree.cpp
   dynamics/test_velocity_jumps.cpp
   dynamics/test_rest_reuse.cpp
+  dynamics/test_carried_motion.cpp
   dynamics/test_free_space_balance.cpp
 )
 gimbalkit_add_test_suite(gk_test_hub_dynamics_module LIBS gk_modules SOURCES
