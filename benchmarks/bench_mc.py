@@ -4,7 +4,8 @@
 
 1. Per-run overhead: ``gimbalkit.mc.run_one`` on the paper's scenario (keep = "final") in this
    process, split into the simulation loop (``ScenarioResult.wall_time_s``) and everything else
-   (config, chain build, table noise, columns, outputs); the target is overhead <= 25 % of the loop.
+   (config, chain build, table noise, columns, outputs); the target is overhead <= 15 % of the loop
+   (issue 23), trees included.
 2. Scaling: the same campaign on a LocalCluster of 1 and of 2 worker processes (started and
    warmed up before the clock starts), runs per second of each; the target is >= 1.7x on 2 cores.
 3. Basilisk's ``Controller`` (Basilisk.utilities.MonteCarlo) running the same number of runs with

@@ -40,7 +40,7 @@ class StatesStream:
         self.sha256 = hashlib.sha256()
         self.bytes = 0
         self._fmt = ",".join(["%.17g"] * len(self.names)) + "\n"
-        self._kept: list[np.ndarray] = []
+        self._kept: list[list[np.ndarray]] = []  # per kept chunk: its kept rows, by column
         self._last: np.ndarray | None = None
         self._last_kept = -1
         self._first: np.ndarray | None = None
@@ -59,32 +59,35 @@ class StatesStream:
     def add(self, columns: dict[str, np.ndarray],
             on_bad: Callable[[str, float], Exception] | None = None) -> None:
         """Append the rows of `columns` (every name, equal lengths); a non-finite value raises
-        on_bad(column, time_s) (default: NonFiniteError) before anything of the chunk is written."""
-        table = np.column_stack([np.asarray(columns[n], dtype=float) for n in self.names])
-        if table.shape[0] == 0:
+        on_bad(column, time_s) (default: NonFiniteError) before anything of the chunk is written.
+        Column by column: a table of the rows is built only to format a file's text."""
+        arrays = [np.asarray(columns[n], dtype=float) for n in self.names]
+        rows = arrays[0].shape[0]
+        if rows == 0:
             return
-        finite = np.isfinite(table)
-        if not finite.all():
-            r, c = np.argwhere(~finite)[0]
-            name, t = self.names[int(c)], float(table[int(r), self._cols["time_s"]])
+        bad = [(int(np.argmin(ok)), c) for c, ok in
+               ((c, np.isfinite(a)) for c, a in enumerate(arrays)) if not ok.all()]
+        if bad:  # the earliest row's, its first column's
+            r, c = min(bad)
+            name, t = self.names[c], float(arrays[self._cols["time_s"]][r])
             raise (on_bad(name, t) if on_bad else NonFiniteError(
                 f"{name} is not finite at t = {t:.15g} s"))
         if self._first is None:
-            self._first = table[0].copy()
+            self._first = np.array([a[0] for a in arrays])
         for stem in self.max_drift:
             idx = [self._cols[f"{stem}_{i}"] for i in (1, 2, 3)]
-            self.max_drift[stem] = max(self.max_drift[stem],
-                                       _max_norm(table[:, idx] - self._first[idx]))
+            d = np.column_stack([arrays[i] - self._first[i] for i in idx])
+            self.max_drift[stem] = max(self.max_drift[stem], _max_norm(d))
         if self._file is not None:  # without a file only the kept rows matter: no text
             fmt = self._fmt
+            table = np.column_stack(arrays)
             self._write("".join(fmt % tuple(row) for row in table.tolist()).encode("ascii"))
-        index = np.arange(self.rows, self.rows + table.shape[0])
-        keep = index % self.stride == 0
-        if keep.any():
-            self._kept.append(table[keep])
-            self._last_kept = int(index[keep][-1])
-        self.rows += table.shape[0]
-        self._last = table[-1].copy()
+        first = -self.rows % self.stride  # the chunk's first row of a multiple of stride
+        if first < rows:
+            self._kept.append(arrays if self.stride == 1 else [a[first::self.stride] for a in arrays])
+            self._last_kept = self.rows + first + (rows - 1 - first) // self.stride * self.stride
+        self.rows += rows
+        self._last = np.array([a[-1] for a in arrays])
 
     def close(self) -> None:
         """Flush and sync the file (durable before the output folder is renamed into place)."""
@@ -98,9 +101,13 @@ class StatesStream:
             self._file.close()
 
     def data(self) -> dict[str, np.ndarray]:
-        """The kept rows (every stride-th and the last) by column name."""
+        """The kept rows (every stride-th and the last) by column name (one chunk's own arrays,
+        not copies)."""
         parts = list(self._kept)
         if self._last is not None and self._last_kept != self.rows - 1:
-            parts.append(self._last[None, :])
-        table = np.vstack(parts) if parts else np.empty((0, len(self.names)))
-        return {n: table[:, i].copy() for i, n in enumerate(self.names)}
+            parts.append([self._last[i:i + 1] for i in range(len(self.names))])
+        if not parts:
+            return {n: np.empty(0) for n in self.names}
+        if len(parts) == 1:  # one chunk: its own columns
+            return dict(zip(self.names, parts[0]))
+        return {n: np.concatenate([p[i] for p in parts]) for i, n in enumerate(self.names)}

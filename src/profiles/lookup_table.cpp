@@ -387,12 +387,14 @@ LookupTable LookupTable::fromGrid(const std::vector<double>& motor1_deg,
     }
     for (Eigen::Index a = 0; a < n1; ++a) {
       for (Eigen::Index b = 0; b < n2; ++b) {
+        const double v = (*m)(a, b);
+        if (std::abs(v) <= kTableAngleLimit_deg) continue;  // finite and in range
         const std::string where =
             std::string(name) + "[" + std::to_string(a) + ", " + std::to_string(b) + "]";
-        if (!std::isfinite((*m)(a, b))) {
-          throw std::invalid_argument(where + " must be finite, got " + formatDouble((*m)(a, b)));
+        if (!std::isfinite(v)) {
+          throw std::invalid_argument(where + " must be finite, got " + formatDouble(v));
         }
-        checkAngle((*m)(a, b), where);
+        checkAngle(v, where);
       }
     }
   }
@@ -407,6 +409,18 @@ LookupTable LookupTable::fromGrid(const std::vector<double>& motor1_deg,
   t.build(g);
   return t;
 }
+
+namespace {
+
+// The angle [rad] of the rotation [c1][c0]^T, from its trace and skew part (accurate at any
+// angle in [0, pi]).
+double relativeAngle(const Mat3& c1, const Mat3& c0) {
+  const Mat3 R = c1 * c0.transpose();
+  const double s = 0.5 * Vec3(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1)).norm();
+  return std::atan2(s, 0.5 * (R.trace() - 1.0));
+}
+
+}  // namespace
 
 void LookupTable::build(const TableGridDeg& g) {
   const auto n1 = static_cast<Eigen::Index>(g.n1.size());
@@ -433,7 +447,7 @@ void LookupTable::build(const TableGridDeg& g) {
         if (a + da >= n1 || b + db >= n2) continue;
         const Mat3& c0 = dcm_[static_cast<std::size_t>(a * n2 + b)];
         const Mat3& c1 = dcm_[static_cast<std::size_t>((a + da) * n2 + b + db)];
-        const double rot = dcmToPrv(Mat3(c1 * c0.transpose())).norm();
+        const double rot = relativeAngle(c1, c0);
         const double dTheta =
             da ? nodes1_[static_cast<std::size_t>(a + 1)] - nodes1_[static_cast<std::size_t>(a)]
                : nodes2_[static_cast<std::size_t>(b + 1)] - nodes2_[static_cast<std::size_t>(b)];
@@ -628,13 +642,13 @@ double LookupTable::nodeRateGain() const {
       const Mat3& c0 = dcm_[static_cast<std::size_t>(a * n2 + b)];
       if (a + 1 < n1) {
         const Mat3& c1 = dcm_[static_cast<std::size_t>((a + 1) * n2 + b)];
-        gain = std::max(gain, dcmToPrv(Mat3(c1 * c0.transpose())).norm() /
+        gain = std::max(gain, relativeAngle(c1, c0) /
                                   (nodes1_[static_cast<std::size_t>(a + 1)] -
                                    nodes1_[static_cast<std::size_t>(a)]));
       }
       if (b + 1 < n2) {
         const Mat3& c1 = dcm_[static_cast<std::size_t>(a * n2 + b + 1)];
-        gain = std::max(gain, dcmToPrv(Mat3(c1 * c0.transpose())).norm() /
+        gain = std::max(gain, relativeAngle(c1, c0) /
                                   (nodes2_[static_cast<std::size_t>(b + 1)] -
                                    nodes2_[static_cast<std::size_t>(b)]));
       }

@@ -18,6 +18,7 @@ from gimbalkit.cli import main
 from gimbalkit.config import parse_config
 from gimbalkit.output import OutputError, OutputFolder
 from gimbalkit.scenario import CSV_COLUMNS, EXTRA_COLUMNS, run_scenario
+from gimbalkit.stream import NonFiniteError, StatesStream
 
 from fuzz_harness import check_complete_output
 
@@ -253,3 +254,42 @@ def test_replacing_without_renameat2_falls_back_to_two_renames(tmp_path, monkeyp
     assert (out / "manifest.json").read_text() != first
     check_complete_output(out)
     assert not [p for p in tmp_path.iterdir() if ".gimbalkit-" in p.name]
+
+
+@pytest.mark.parametrize("stride", [1, 3, 4])
+@pytest.mark.parametrize("to_file", [False, True])
+def test_the_stream_keeps_every_stride_th_row_and_the_last_across_uneven_chunks(
+        tmp_path, stride, to_file):
+    names = ["time_s", "x"] + [f"{s}_{i}" for s in ("P_N", "H_N") for i in (1, 2, 3)]
+    rng = np.random.default_rng(stride)
+    rows = 29
+    full = {n: rng.normal(size=rows) for n in names}
+    full["time_s"] = np.arange(rows) * 0.5
+    s = StatesStream(tmp_path / "s.csv" if to_file else None, names, stride=stride)
+    for a, b in ((0, 5), (5, 6), (6, 6), (6, 17), (17, 29)):  # an empty chunk too
+        s.add({n: v[a:b] for n, v in full.items()})
+    s.close()
+    kept = sorted(set(range(0, rows, stride)) | {rows - 1})
+    got = s.data()
+    for n in names:
+        np.testing.assert_array_equal(got[n], full[n][kept], err_msg=n)
+    assert s.rows == rows
+    d = np.column_stack([full[f"P_N_{i}"] - full[f"P_N_{i}"][0] for i in (1, 2, 3)])
+    assert s.max_drift["P_N"] == pytest.approx(np.max(np.linalg.norm(d, axis=1)), rel=1e-15)
+    if to_file:
+        table = np.loadtxt(tmp_path / "s.csv", delimiter=",", skiprows=1)
+        np.testing.assert_array_equal(table, np.column_stack([full[n] for n in names]))
+
+
+def test_the_stream_names_the_first_non_finite_value_and_writes_nothing_of_its_chunk(tmp_path):
+    names = ["time_s", "a", "b"] + [f"{s}_{i}" for s in ("P_N", "H_N") for i in (1, 2, 3)]
+    s = StatesStream(tmp_path / "s.csv", names)
+    s.add({n: np.arange(2.0) for n in names})
+    before = s.bytes
+    chunk = {n: np.ones(3) for n in names}
+    chunk["time_s"] = np.array([2.0, 3.0, 4.0])
+    chunk["a"] = np.array([1.0, 1.0, np.inf])  # a later row of an earlier column
+    chunk["b"] = np.array([1.0, np.nan, np.inf])
+    with pytest.raises(NonFiniteError, match=r"^b is not finite at t = 3 s$"):
+        s.add(chunk)
+    assert s.bytes == before and s.rows == 2
