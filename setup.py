@@ -12,7 +12,7 @@ sys.path.insert(0, str(ROOT / "cmake"))
 import pip_build  # noqa: E402
 
 # Measured (README, "Quick start"): the whole build's CPU time, and half of it (2 cores).
-FULL_BUILD = "about 8 min CPU: about 4 min on 2 idle cores"
+FULL_BUILD = "about 5 min CPU: about 2.5 min on 2 idle cores"
 
 
 class CMakeExtension(Extension):

@@ -11,7 +11,7 @@ sys.path.insert(0, str(HERE.parent / "cmake"))
 import pip_build  # noqa: E402
 
 # Measured (README, "Inside Basilisk"): the whole build's CPU time, and half of it (2 cores).
-FULL_BUILD = "about 7.5 min CPU: about 4 min on 2 idle cores"
+FULL_BUILD = "about 4.5 min CPU: about 2.5 min on 2 idle cores"
 
 
 class CMakeExtension(Extension):
