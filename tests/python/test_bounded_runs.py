@@ -93,21 +93,36 @@ def test_recorder_memory_is_refused_up_front(monkeypatch):
 def test_sigint_stops_a_long_run_with_a_state_that_says_so():
     sim, counter = counter_sim()
     sim.InitializeSimulation()
-    sim.ConfigureStopTime(U64_MAX)
+    stop = 10**13  # 1e10 ticks: minutes without the interrupt (a failure, not a hang)
+    sim.ConfigureStopTime(stop)
     main = threading.main_thread().ident
-    timer = threading.Timer(0.3, lambda: signal.pthread_kill(main, signal.SIGINT))
+    done = threading.Event()
+
+    def interrupt():  # SIGINT at 0.3 s, again every second while the run goes on
+        if not done.wait(0.3):
+            signal.pthread_kill(main, signal.SIGINT)
+        while not done.wait(1.0):
+            signal.pthread_kill(main, signal.SIGINT)
+
+    # Python's own handler, whatever the suite inherited (an ignored SIGINT in a background job).
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    sender = threading.Thread(target=interrupt, daemon=True)
     t0 = time.monotonic()
-    timer.start()
+    sender.start()
     try:
         with pytest.raises(KeyboardInterrupt) as err:
-            sim.ExecuteSimulation(force=True)  # without the interrupt: 584 years
+            sim.ExecuteSimulation(force=True)
     finally:
-        timer.cancel()
+        done.set()
+        sender.join()
+        signal.signal(signal.SIGINT, previous)
     elapsed = time.monotonic() - t0
+    # Within about 50 ms of a signal. A CI run once hung here with a single signal (not
+    # reproduced since): the sender repeats it, so such a loss shows as a late stop, not a hang.
     assert 0.25 < elapsed < 5.0, elapsed
     assert sim.interrupted
     stopped = sim.CurrentNanos
-    assert 0 < stopped < U64_MAX and stopped == counter.lastTime  # every tick up to it ran
+    assert 0 < stopped < stop and stopped == counter.lastTime  # every tick up to it ran
     assert counter.count == stopped // 1000 + 1
     assert any(f"stopped at t = {stopped} ns" in note for note in err.value.__notes__)
     # The run goes on from there.
