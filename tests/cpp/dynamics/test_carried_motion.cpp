@@ -3,6 +3,7 @@
 // jumps are bit for bit those of the same steps taken one step() call at a time.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <memory>
 #include <random>
@@ -71,8 +72,8 @@ struct Motions {
   std::unique_ptr<ConstantPrescribedSource> turning, resting;
   std::vector<const PrescribedMotionSource*> list;
 
-  explicit Motions(std::mt19937& rng) {
-    jumping = jumpingRotation(testing::randomDcm(rng), 0.5, calls);
+  explicit Motions(std::mt19937& rng, double tJump = 0.5) {
+    jumping = jumpingRotation(testing::randomDcm(rng), tJump, calls);
     segmented = std::make_unique<SegmentRotationSource>(segments(testing::randomDcm(rng)));
     SmoothMotionParams sm;
     sm.amplitude1 = 0.3;
@@ -142,6 +143,27 @@ TEST(CarriedMotion, PropagateEqualsStepByStepBitForBitWithOneEvaluationFewerPerS
     // Each step after the first takes its start from the step before (the first takes the right
     // limit its jump at t0 evaluated, in both runs).
     EXPECT_EQ(mb.calls - ma.calls, kSteps - 1) << "seed " << seed;
+  }
+}
+
+TEST(CarriedMotion, AJumpJustBeforeOrAfterAStepEndIsCarriedExactly) {
+  // The rate jump one ulp and 1 ns either side of the step end at 0.5 s: an interior breakpoint
+  // of one step or the other, never confused with the end.
+  const double end = 0.5;
+  for (double tJump : {std::nextafter(end, 0.0), std::nextafter(end, 1.0), end - 1e-9,
+                       end + 1e-9}) {
+    std::mt19937 rng(11);
+    HubState x0;
+    const HubDynamicsConfig cfg = tree(rng, x0);
+    std::mt19937 rngA(11), rngB(11);
+    Motions ma(rngA, tJump), mb(rngB, tJump);
+    HubPropagator a(cfg, x0), b(cfg, x0);
+    a.propagate(kEnd, kH, ma.span(), {});
+    for (int i = 0; i < kSteps; ++i) b.step(kH, mb.span(), {});
+    SCOPED_TRACE(tJump);
+    expectSameRun(a, b);
+    EXPECT_EQ(a.stats().rkSteps, static_cast<uint64_t>(kSteps) + 4) << "segment ends, the jump";
+    EXPECT_EQ(mb.calls - ma.calls, kSteps - 1);
   }
 }
 
