@@ -162,6 +162,15 @@ inline PrescribedState randomPrescribed(std::mt19937& rng) {
   return p;
 }
 
+//! p at rest (every rate +0) at its pose.
+inline PrescribedState resting(PrescribedState p) {
+  p.omega_PM_P.setZero();
+  p.omegaPrime_PM_P.setZero();
+  p.rPrime_PM_M.setZero();
+  p.rPrimePrime_PM_M.setZero();
+  return p;
+}
+
 //! The hub of randomConfig with five bodies: 0 and 3 on the hub, 1 on 0, 2 on 1, 4 on 2 (leaves
 //! on the hub and nested chains), every mount turned and offset, a thruster on every body.
 inline HubDynamicsConfig randomTree(std::mt19937& rng) {

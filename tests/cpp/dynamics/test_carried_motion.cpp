@@ -81,13 +81,9 @@ struct Motions {
     sm.amplitude2 = 0.1;
     sm.frequency2 = 3.1;
     smooth = std::make_unique<SmoothPrescribedSource>(sm);
-    PrescribedState p = testing::randomPrescribed(rng);
+    const PrescribedState p = testing::randomPrescribed(rng);
     turning = std::make_unique<ConstantPrescribedSource>(p);
-    p.omega_PM_P.setZero();
-    p.omegaPrime_PM_P.setZero();
-    p.rPrime_PM_M.setZero();
-    p.rPrimePrime_PM_M.setZero();
-    resting = std::make_unique<ConstantPrescribedSource>(p);
+    resting = std::make_unique<ConstantPrescribedSource>(testing::resting(p));
     // Bodies 0 and 3 on the hub, 1 on 0, 2 on 1, 4 on 2 (testing::randomTree).
     list = {segmented.get(), smooth.get(), turning.get(), jumping.get(), resting.get()};
   }

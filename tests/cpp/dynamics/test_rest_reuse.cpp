@@ -17,6 +17,7 @@ using testing::randomDcm;
 using testing::randomInertia;
 using testing::randomPrescribed;
 using testing::randomVec;
+using testing::resting;
 using testing::randomTree;
 
 template <typename M>
@@ -48,15 +49,6 @@ void expectSameKinematics(const TreeKinematics& a, const TreeKinematics& b, int 
               sameBits(a.IScPntCInv_B, b.IScPntCInv_B) && sameBits(a.hRel_B, b.hRel_B) &&
               sameBits(a.eq27Platform, b.eq27Platform) && sameBits(a.eq28Platform, b.eq28Platform))
       << "system sums at call " << call;
-}
-
-// p at rest (every rate +0) at its pose.
-PrescribedState resting(PrescribedState p) {
-  p.omega_PM_P.setZero();
-  p.omegaPrime_PM_P.setZero();
-  p.rPrime_PM_M.setZero();
-  p.rPrimePrime_PM_M.setZero();
-  return p;
 }
 
 // n random poses at rest.
