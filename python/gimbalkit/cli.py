@@ -35,7 +35,7 @@ def _demo(_args: argparse.Namespace) -> int:
     return 0
 
 
-class Interrupted(Exception):
+class Interrupted(BaseException):
     """SIGINT or SIGTERM arrived during a run."""
 
     def __init__(self, signum: int) -> None:
@@ -177,6 +177,18 @@ def _jump_line(res) -> str:
             f"largest motor impulse {impulse:.3g} N m s ({row[1]!s} at t = {row[0]:.15g} s)")
 
 
+def _margin_lines(res, cfg) -> list[str]:
+    """Each motor's minimum torque margin (docs/motors.md), and how many fell below."""
+    if not res.margins:
+        return []
+    m = cfg.margins
+    below = [low.model.label for low in res.margins if low.below]
+    lines = [f"  torque margins (available / required, [margins] min_margin = "
+             f"{m.min_margin:g}): " + (f"below it: {', '.join(below)}" if below else
+                                       "every motor above it")]
+    return lines + ["    " + low.text() for low in res.margins]
+
+
 def summary_text(res, out: str) -> str:
     """What `gimbalkit run` prints at the end of a run."""
     cfg = res.config
@@ -190,6 +202,7 @@ def summary_text(res, out: str) -> str:
     lines.append(momentum_line(res, cfg))
     lines += _energy_lines(res, cfg)
     lines.append(_jump_line(res))
+    lines += _margin_lines(res, cfg)
     lines.append("  (torque and power columns are the smooth part of the motion; the impulses at "
                  "velocity jumps are in events.csv)")
     lines.append(f"output written to {out}/: " + ", ".join(p.name for p in res.files))

@@ -22,7 +22,9 @@ from __future__ import annotations
 import contextlib
 import io
 import math
+import signal
 import sys
+import threading
 import time
 import uuid
 import warnings
@@ -253,6 +255,44 @@ class _Chunker:
         return max(1, min(want, kMaxChunk, kMaxInFlight // slots, remaining // slots or 1))
 
 
+class _DeferredSignals:
+    """SIGINT and SIGTERM while the dispatch loop runs Dask's code in the main thread: recorded
+    and raised again at the loop's own points. A handler's exception raised at any bytecode can
+    land in a finalizer (printed and lost: the campaign went on) or in a half-built Future."""
+
+    kSignals = (signal.SIGINT, signal.SIGTERM)
+
+    def __init__(self) -> None:
+        self.old: dict[int, Any] = {}
+        self.got: int | None = None
+
+    def __enter__(self) -> _DeferredSignals:
+        if threading.current_thread() is threading.main_thread():
+            for s in self.kSignals:
+                if signal.getsignal(s) is not None:  # None: a handler Python cannot restore
+                    self.old[s] = signal.signal(s, self._record)
+        return self
+
+    def _record(self, signum: int, _frame: Any) -> None:
+        self.got = self.got or signum
+
+    def _restore(self) -> None:
+        for s, h in self.old.items():
+            signal.signal(s, h)
+        self.old = {}
+
+    def deliver(self) -> None:
+        """The recorded signal, if any, to the caller's handler now (raises what it raises)."""
+        if self.got is not None:
+            self._restore()
+            signal.raise_signal(self.got)
+
+    def __exit__(self, *exc: Any) -> None:
+        if exc[0] is None:
+            self.deliver()
+        self._restore()
+
+
 class _Dispatch:
     """Submits the session's runs in tasks, at most kTasksPerWorker per worker in flight, and
     records each finished task. A task that killed its worker (on every attempt Dask allows)
@@ -339,20 +379,27 @@ class _Dispatch:
             f"{type(got).__name__}: {got}"
         return [{"status": "error", "error": error, "outputs": ((), []), "warnings": []}]
 
-    def _completed(self) -> Iterator[tuple[Any, Any]]:
-        """(future, its results or exception) as tasks finish. Polled, not waited for: a
-        signal (Ctrl-C) may be delivered to one of Dask's threads, and a main thread blocked on
-        a lock would not see it until the next task finished."""
+    def _completed(self, signals: _DeferredSignals) -> Iterator[tuple[Any, Any]]:
+        """(future, its results or exception) as tasks finish. Polled, not waited for, so that
+        a signal recorded meanwhile is delivered within kPoll_s (between tasks, never inside
+        Dask's code)."""
         while not self.pending.is_empty():
+            signals.deliver()
             batch = self.pending.next_batch(block=False)
             if not batch:
                 self._require_workers()
                 time.sleep(kPoll_s)
-            yield from batch
+            for item in batch:
+                signals.deliver()
+                yield item
 
     def run(self) -> None:
+        with _DeferredSignals() as signals:
+            self._run(signals)
+
+    def _run(self, signals: _DeferredSignals) -> None:
         self.fill()
-        for fut, got in self._completed():
+        for fut, got in self._completed(signals):
             specs = self.groups.pop(fut.key)
             if "-alone-" in fut.key:
                 self.alone_running = False

@@ -114,3 +114,23 @@ def test_a_killed_campaign_never_leaves_a_complete_looking_table_and_resumes(tmp
     assert sorted(os.listdir(out)) == ["campaign.resolved.toml", "manifest.jsonl",
                                        "mc_summary.png", "runs.parquet", "summary.txt"]
     assert len(records(out)) == 3000 and done >= 1
+
+
+def test_a_signal_during_dask_code_is_delivered_at_the_loop_never_swallowed():
+    """The dispatch loop defers SIGINT and SIGTERM: a handler raising wherever the main thread
+    is could raise inside a finalizer (printed and lost: a campaign that went on after Ctrl-C)."""
+    before = signal.getsignal(signal.SIGINT)
+    with pytest.raises(KeyboardInterrupt):
+        with mc._DeferredSignals() as signals:
+            with contextlib.suppress(BaseException):  # as a finalizer swallows what it raises
+                signal.raise_signal(signal.SIGINT)
+            assert signal.getsignal(signal.SIGINT) != before  # still deferred
+            signals.deliver()  # the caller's handler, now: KeyboardInterrupt
+    assert signal.getsignal(signal.SIGINT) is before
+    with pytest.raises(KeyboardInterrupt):  # recorded but not yet delivered when the loop ends
+        with mc._DeferredSignals():
+            signal.raise_signal(signal.SIGINT)
+    assert signal.getsignal(signal.SIGINT) is before
+    with mc._DeferredSignals() as signals:  # nothing recorded: nothing delivered
+        signals.deliver()
+    assert signal.getsignal(signal.SIGINT) is before
