@@ -19,11 +19,12 @@ from typing import Any
 import numpy as np
 
 from .config import ConfigError, ScenarioConfig
+from .motors import MARGIN_STEMS, margin_columns, motor_kinematics, motor_models
 
 __all__ = ["CSV_COLUMNS", "EXTRA_COLUMNS", "RELATIVE_COLUMNS", "EVENT_COLUMNS", "COLUMN_GROUPS",
            "column_names",
            "column_units", "chain_columns", "event_rows", "check_unique", "add_vector_columns",
-           "gimbal_state_columns"]
+           "gimbal_state_columns", "config_motor_models"]
 
 
 def _vec(stem: str) -> list[str]:
@@ -83,12 +84,28 @@ def _owned_columns(cfg: ScenarioConfig) -> list[tuple[str, int | None, str]]:
     out += [(c, 0, "loads") for c in _GIMBAL_LOADS] if shorthand else []
     out += [(c, None, "work") for c in _WORK]
     out += [(c, None, "work") for c in RELATIVE_COLUMNS] if cfg.gravity.mu_m3_s2 != 0.0 else []
+    models = config_motor_models(cfg)
     for i, b in enumerate(cfg.bodies):
-        if shorthand and i == 0:
-            continue
-        out += [(f"{b.name}_{s}", i, "loads" if s in _LOAD_STEMS else "state")
-                for s in _body_stems(b.drive)]
+        if not (shorthand and i == 0):
+            out += [(f"{b.name}_{s}", i, "loads" if s in _LOAD_STEMS else "state")
+                    for s in _body_stems(b.drive)]
+        out += [(m.prefix + s, i, "loads") for m in models if m.body == i
+                for s in MARGIN_STEMS]
     return out
+
+
+def config_motor_models(cfg: ScenarioConfig) -> list:
+    """The motors with a model (gimbalkit.motors), their columns prefixed as their body's."""
+    if not any(_has_model(b) for b in cfg.bodies):
+        return []
+    prefixes = ["" if cfg.shorthand and i == 0 else f"{b.name}_"
+                for i, b in enumerate(cfg.bodies)]
+    return motor_models(cfg, prefixes)
+
+
+def _has_model(b: Any) -> bool:
+    c = b.motors if b.drive == "gimbal" else b.single_axis
+    return c is not None and bool(c.pullout_curves)
 
 
 def column_names(cfg: ScenarioConfig, *, without: tuple[str, ...] = ()) -> list[str]:
@@ -242,6 +259,12 @@ def chain_columns(chain: Any, names: list[str]) -> dict[str, np.ndarray]:
     for ch in chain.bodies:
         _drive_columns(d, ch, recs)
         _body_columns(d, ch, bodies[ch.index])
+    for m in config_motor_models(chain.cfg):
+        r = bodies[m.body]
+        if hasattr(r, m.torque):  # a host without joint loads has no margins
+            rate, accel = motor_kinematics(m, recs[m.rec])
+            d.update(margin_columns(m, np.asarray(getattr(r, m.torque)), rate, accel,
+                                    chain.cfg.margins))
     return {name: d[name] for name in names}
 
 

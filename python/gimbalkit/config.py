@@ -29,7 +29,8 @@ import numpy as np
 from . import _core as gk
 from .config_schema import (DEFAULT_STEPS, DRIVE_KEYS, GIMBAL_TABLES, HUB, PLATFORM, SECTIONS,
                             STOP_MARGIN_S, BodyConfig, CommandConfig, ConfigError, GimbalConfig,
-                            GravityConfig, HubConfig, MotorsConfig, PlatformConfig,
+                            GravityConfig, HubConfig, MarginsConfig, MotorsConfig,
+                            MOTOR_MODEL_KEYS, PlatformConfig,
                             SimulationConfig, SingleAxisConfig, Spec, ThrusterConfig,
                             kMaxOutputRows, kMaxStopTime_s, kMaxTableColumn, kMinInertia_kg_m2,
                             keys_of)
@@ -84,6 +85,7 @@ class ScenarioConfig:
     platform: PlatformConfig | None = PlatformConfig()
     thruster: ThrusterConfig | None = ThrusterConfig()
     gravity: GravityConfig = GravityConfig()
+    margins: MarginsConfig = MarginsConfig()
     bodies: tuple[BodyConfig, ...] = _DEFAULT_BODIES  # declaration order, parents first
     thrusters: tuple[ThrusterConfig, ...] = _DEFAULT_THRUSTERS
     base_dir: Path = field(default=Path("."), compare=False)  # relative table paths
@@ -189,10 +191,12 @@ class _Context:
     """Error messages of one parse: file, line, key, the value as written and what is allowed.
     Tables are addressed as in _Locator: "motors", "body[2]", "body[2].motors", "thruster[0]"."""
 
-    def __init__(self, loc: _Locator, data: dict, dispersed: set[tuple[str, str]]) -> None:
+    def __init__(self, loc: _Locator, data: dict, dispersed: set[tuple[str, str]],
+                 base_dir: Path | None = None) -> None:
         self.loc = loc
         self.data = data
         self.dispersed = dispersed
+        self.base_dir = base_dir or Path.cwd()  # of relative file paths (curves)
 
     def table(self, section: str) -> dict:
         """The parsed TOML table at an address ({} when it is not in the file)."""
@@ -334,11 +338,21 @@ def _to_columns(spec: Spec, v: Any, bad: Callable[[], ConfigError]) -> Any:
     return tuple((r, v[r]) for r in spec.options if r in v)
 
 
+def _to_paths(spec: Spec, v: Any, bad: Callable[[], ConfigError]) -> tuple[str, ...]:
+    """A path for every one of spec.n motors, or a list of spec.n paths."""
+    if isinstance(v, str) and v:
+        return (v,) * spec.n
+    if not isinstance(v, _SEQ) or len(v) != spec.n or any(
+            not isinstance(x, str) or not x for x in v):
+        raise bad()
+    return tuple(v)
+
+
 #: Spec.kind -> converter(spec, value, bad) of a TOML value to the schema's type.
 _CONVERTERS: dict[str, Callable[[Spec, Any, Callable[[], ConfigError]], Any]] = {
     "float": _real, "vector": _to_vector, "interval": _to_vector, "matrix": _to_matrix,
     "order": _to_pair, "int_pair": _to_pair, "int": _to_int, "choice": _to_choice,
-    "name": _to_name, "columns": _to_columns,
+    "name": _to_name, "columns": _to_columns, "paths": _to_paths,
 }
 
 
@@ -446,7 +460,58 @@ def _check_stepper(ctx: _Context, s: str, c: Any) -> Any:
 def _check_motors(ctx: _Context, c: MotorsConfig, s: str = "motors") -> MotorsConfig:
     if not c.simultaneous and sorted(c.order) != [1, 2]:
         raise ctx.fail(s, "order", c.order, '[1, 2], [2, 1] or "simultaneous"')
-    return _check_stepper(ctx, s, c)
+    c = _check_stepper(ctx, s, c)
+    shaft_steps = tuple(math.radians(c.step_angle_deg) * n for n in c.gear_ratio)
+    return _check_motor_model(ctx, s, c, shaft_steps)
+
+
+def _check_motor_model(ctx: _Context, s: str, c: Any, shaft_steps: tuple[float, ...]) -> Any:
+    """A stepper's motor model (docs/motors.md): a pull-out torque or curve when any model key
+    is given, the curves read (file:line errors) and covering the steps' peak speed."""
+    from .motors import PulloutCurve
+
+    defaults = {name: d for name, _, d in _specs(type(c))}
+    given = [k for k in MOTOR_MODEL_KEYS if getattr(c, k) != defaults[k]]  # the resolved
+    if not given:  # file writes the defaults: it runs again
+        return c
+    if ctx.given(s, "pullout_torque_Nm") and ctx.given(s, "pullout_curve"):
+        raise ctx.fail(s, "pullout_curve", c.pullout_curve,
+                       "either pullout_torque_Nm or pullout_curve, not both")
+    if c.pullout_torque_Nm is None and c.pullout_curve is None:
+        raise ctx.error(s, given[0], f"{given[0]} is given, and neither pullout_torque_Nm nor "
+                        "pullout_curve: a motor model needs the torque the motor has (docs/"
+                        "motors.md)")
+    n = len(shaft_steps)
+    torque = c.pullout_torque_Nm if n > 1 or c.pullout_torque_Nm is None else (
+        c.pullout_torque_Nm,)
+    paths = c.pullout_curve if n > 1 or c.pullout_curve is None else (c.pullout_curve,)
+    curves = tuple(PulloutCurve.constant(t) for t in torque) if torque is not None else \
+        tuple(_curve(ctx, s, p, step) for p, step in zip(paths, shaft_steps))
+    for k, (curve, step) in enumerate(zip(curves, shaft_steps)):
+        _check_curve_speed(ctx, s, c, curve, step, k if n > 1 else None)
+    return replace(c, pullout_curves=curves)
+
+
+def _curve(ctx: _Context, s: str, path: str, shaft_step_rad: float) -> Any:
+    from .motors import read_pullout_curve
+
+    p = Path(path)
+    p = p if p.is_absolute() else ctx.base_dir / p
+    return read_pullout_curve(p, shaft_step_rad, ctx.loc.where(s, "pullout_curve"))
+
+
+def _check_curve_speed(ctx: _Context, s: str, c: Any, curve: Any, shaft_step_rad: float,
+                       k: int | None) -> None:
+    """A bang-bang step peaks at twice its mean speed: beyond the curve nothing is left."""
+    dt = gk.nano2sec(c.step_nanos)
+    peak = 2.0 * shaft_step_rad / dt
+    if peak <= curve.max_speed_rad_s:
+        return
+    who = f"motor {k + 1}'s" if k is not None else "the motor's"
+    raise ctx.error(s, "pullout_curve", f"pullout_curve: {who} steps of {dt:g} s ({1.0 / dt:g} "
+                    f"steps/s) peak at {peak:g} rad/s at the shaft, beyond the curve's range "
+                    f"[{curve.speeds_rad_s[0]:g}, {curve.max_speed_rad_s:g}] rad/s: expected "
+                    "a curve reaching the steps' peak speed, or slower steps")
 
 
 def _check_command(ctx: _Context, c: CommandConfig, s: str = "command") -> CommandConfig:
@@ -549,6 +614,7 @@ def _parse_body(ctx: _Context, k: int) -> BodyConfig:
                           f"({takes})")
     if b.drive == "single_axis":
         a = _check_stepper(ctx, s, _section(ctx, s, SingleAxisConfig))
+        a = _check_motor_model(ctx, s, a, (math.radians(a.step_angle_deg),))
         axis = _cxx(ctx, s, "axis_M", a.axis_M, "a nonzero axis",
                     lambda: gk.normalizedAxis("axis_M", np.array(a.axis_M)))
         start_ns = gk.sec2nano(a.start_time_s)  # in range: the spec bounds it by 1e9 s
@@ -686,13 +752,13 @@ def _check_tables(ctx: _Context) -> None:
 def _parse(data: dict[str, Any], *, source: str, text: str, base_dir: Path | None,
            dispersed: set[tuple[str, str]]) -> ScenarioConfig:
     loc = _Locator(source, text)
-    ctx = _Context(loc, data, dispersed)
+    ctx = _Context(loc, data, dispersed, base_dir)
     _check_tables(ctx)
     entries = data.get("body", [])
     # The shorthand: the paper's config (no [[body]]) or any of its tables beside [[body]].
     shorthand = not entries or any(s in data for s in SHORTHAND_SECTIONS)
     sec: dict[str, Any] = {s: None for s in SECTIONS}
-    for s in ("simulation", "hub", "gravity"):
+    for s in ("simulation", "hub", "gravity", "margins"):
         sec[s] = _section(ctx, s, SECTIONS[s])
     bodies: list[BodyConfig] = []
     if shorthand:
@@ -774,8 +840,8 @@ def load_config(path: str | Path | None) -> ScenarioConfig:
 # ---- writing ---------------------------------------------------------------------------------
 
 def _table_values(cls: type, obj: Any, path: str, notes: dict[tuple[str, str], str], *,
-                  exact: bool, table_path: str | None = None, entry: bool = False
-                  ) -> dict[str, Any]:
+                  exact: bool, table_path: str | None = None, entry: bool = False,
+                  base_dir: Path | None = None) -> dict[str, Any]:
     """Every key of one section (of a [[section]] entry when ``entry``) with the value a run
     uses; ``exact``: a step time as the exact decimal of its nanoseconds (TOML text).
     ``table_path``: a gimbal's table, absolute."""
@@ -784,6 +850,11 @@ def _table_values(cls: type, obj: Any, path: str, notes: dict[tuple[str, str], s
         v = getattr(obj, k)
         values[k] = _to_lists(v) if v is not None else ([] if spec.kind == "interval" else None)
     if cls in (MotorsConfig, SingleAxisConfig):
+        if obj.pullout_curve is not None and base_dir is not None:  # absolute, as the table
+            one = [obj.pullout_curve] if isinstance(obj.pullout_curve, str) else \
+                list(obj.pullout_curve)
+            full = [str(base_dir / c) if not Path(c).is_absolute() else c for c in one]
+            values["pullout_curve"] = full[0] if isinstance(obj.pullout_curve, str) else full
         if obj.step_time_s is not None:
             values["step_time_s"] = (_Verbatim(_ns_text(obj.step_nanos)) if exact
                                      else gk.nano2sec(obj.step_nanos))
@@ -813,7 +884,8 @@ def _body_values(cfg: ScenarioConfig, b: BodyConfig, path: str,
                  notes: dict[tuple[str, str], str], exact: bool) -> dict[str, Any]:
     values = _table_values(BodyConfig, b, path, notes, exact=exact)
     if b.single_axis is not None:
-        values.update(_table_values(SingleAxisConfig, b.single_axis, path, notes, exact=exact))
+        values.update(_table_values(SingleAxisConfig, b.single_axis, path, notes, exact=exact,
+                                    base_dir=cfg.base_dir))
     if b.drive == "gimbal":
         for t, cls in GIMBAL_TABLES.items():
             sub = getattr(b, t)
@@ -822,7 +894,7 @@ def _body_values(cfg: ScenarioConfig, b: BodyConfig, path: str,
                 table = str(Path(sub.table) if Path(sub.table).is_absolute()
                             else cfg.base_dir / sub.table)
             values[t] = _table_values(cls, sub, f"{path}.{t}", notes, exact=exact,
-                                      table_path=table)
+                                      table_path=table, base_dir=cfg.base_dir)
     return values
 
 
@@ -834,7 +906,7 @@ def _resolved(cfg: ScenarioConfig, stop_s: float, table_path: str, exact: bool
         body = getattr(cfg, s)
         if body is not None:
             values[s] = _table_values(cls, body, s, notes, exact=exact,
-                                      table_path=table_path)
+                                      table_path=table_path, base_dir=cfg.base_dir)
     sim = cfg.simulation
     values["simulation"]["stop_time_s"] = stop_s
     for k in ("dynamics_step", "profiler_step", "output_step"):

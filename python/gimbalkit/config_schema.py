@@ -14,7 +14,8 @@ __all__ = ["ConfigError", "Spec", "key", "derived", "SimulationConfig", "MotorsC
            "GravityConfig", "SingleAxisConfig", "BodyConfig", "SECTIONS", "DRIVE_KEYS",
            "GIMBAL_TABLES", "HUB", "PLATFORM", "keys_of", "STOP_MARGIN_S", "DEFAULT_STEPS",
            "kMaxSteps", "kMaxStopTime_s", "kMaxOutputRows", "kMinInertia_kg_m2", "kMaxGearRatio",
-           "TABLE_ROLES", "kMaxTableColumn"]
+           "TABLE_ROLES", "kMaxTableColumn", "MarginsConfig", "MOTOR_MODEL_KEYS",
+           "kMaxTorque_Nm", "kMaxMotorSpeed_rad_s"]
 
 
 class ConfigError(ValueError):
@@ -43,6 +44,9 @@ kMinStep_s = 1.0e-9
 kMaxStep_s = 1.0e6
 kMaxAccel_deg_s2 = 1.0e12
 kMaxGearRatio = 1.0e6  # motor angle / joint angle
+kMaxTorque_Nm = 1.0e9  # [N m] a motor's torques and friction
+kMaxMotorSpeed_rad_s = 1.0e9  # [rad/s] a pull-out curve's speeds
+kMaxFactor = 1.0e6  # a margin factor
 kMaxTableSigma_deg = 180.0  # [deg] a table's tip/tilt noise (the C++ check bounds it by the table)
 
 
@@ -166,6 +170,65 @@ def _step_nanos() -> Any:
     return derived(1_000_000_000, "[ns] the step time, rounded by the C++ core")
 
 
+# The keys of one stepper's motor model (docs/motors.md), shared by [motors] (n = 2: one value
+# per motor, [motor 1, motor 2]) and a single-axis drive (n = 1: a number).
+def _motor_key(n: int, default: float | None, hi: float, doc: str, *, lo_open: bool = False
+               ) -> Any:
+    if n == 1:
+        return key(default, "float", lo=0.0, lo_open=lo_open, hi=hi, doc=doc)
+    return key(None if default is None else (default,) * n, "vector", n=n, lo=0.0,
+               lo_open=lo_open, hi=hi, doc=doc + ", [motor 1, motor 2]")
+
+
+def _efficiency(n: int) -> Any:
+    return _motor_key(n, 1.0, 1.0, "[-] the gear's efficiency, in (0, 1]", lo_open=True)
+
+
+def _rotor_inertia(n: int) -> Any:
+    return _motor_key(n, 0.0, kMaxInertia_kg_m2, "[kg m^2] rotor inertia about the shaft")
+
+
+def _coulomb(n: int) -> Any:
+    return _motor_key(n, 0.0, kMaxTorque_Nm, "[N m] Coulomb friction at the shaft")
+
+
+def _viscous(n: int) -> Any:
+    return _motor_key(n, 0.0, kMaxTorque_Nm, "[N m s/rad] viscous friction at the shaft")
+
+
+def _holding(n: int) -> Any:
+    return _motor_key(n, None, kMaxTorque_Nm, "[N m] powered holding torque at rest; unset: "
+                                              "the pull-out torque at zero speed")
+
+
+def _detent(n: int) -> Any:
+    return _motor_key(n, 0.0, kMaxTorque_Nm, "[N m] detent torque, overcome while stepping")
+
+
+def _pullout_torque(n: int) -> Any:
+    return _motor_key(n, None, kMaxTorque_Nm, "[N m] constant pull-out torque (or "
+                                              "pullout_curve)", lo_open=True)
+
+
+def _pullout_curve(n: int) -> Any:
+    if n == 1:
+        return key(None, "str", expect="a CSV path", doc="a CSV of pull-out torque against "
+                                                         "speed, relative to the config")
+    return key(None, "paths", n=n, expect="a CSV path, or a list of two (motor 1, motor 2)",
+               doc="CSV(s) of pull-out torque against speed, relative to the config")
+
+
+def _curves() -> Any:
+    return derived((), "per motor: (speeds [rad/s], torques [N m]) of the pull-out curve, or "
+                       "None")
+
+
+#: The motor-model keys of a stepper (MotorsConfig, SingleAxisConfig), gear_ratio aside.
+MOTOR_MODEL_KEYS = ("gear_efficiency", "rotor_inertia_kg_m2", "coulomb_friction_Nm",
+                    "viscous_friction_Nm_s_rad", "holding_torque_Nm", "detent_torque_Nm",
+                    "pullout_torque_Nm", "pullout_curve")
+
+
 @dataclass(frozen=True)
 class MotorsConfig:
     step_angle_deg: float = _step_angle()
@@ -178,6 +241,20 @@ class MotorsConfig:
                                        doc='[1, 2]: motor 1 moves first; [2, 1]; or '
                                            '"simultaneous" (both at t = 0; needs [gimbal] '
                                            'kinematics = "table")')
+    gear_ratio: tuple[float, float] = key((1.0, 1.0), "vector", n=2, lo=0.0, lo_open=True,
+                                          hi=kMaxGearRatio,
+                                          doc="[-] motor shaft angle / the table's motor angle "
+                                              "(1: the table is in shaft angles), [motor 1, "
+                                              "motor 2]")
+    gear_efficiency: tuple = _efficiency(2)
+    rotor_inertia_kg_m2: tuple = _rotor_inertia(2)
+    coulomb_friction_Nm: tuple = _coulomb(2)
+    viscous_friction_Nm_s_rad: tuple = _viscous(2)
+    holding_torque_Nm: tuple | None = _holding(2)
+    detent_torque_Nm: tuple = _detent(2)
+    pullout_torque_Nm: tuple | None = _pullout_torque(2)
+    pullout_curve: tuple | None = _pullout_curve(2)
+    pullout_curves: tuple = _curves()
 
     @property
     def simultaneous(self) -> bool:
@@ -313,6 +390,15 @@ class SingleAxisConfig:
     steps: int = key(0, "int", hi=kMaxSteps, doc="[steps] of the motor, signed; 0: no motion")
     start_time_s: float = key(0.0, "float", lo=0.0, hi=kMaxStopTime_s,
                               doc="[s] when the motor starts its steps, whole nanoseconds")
+    gear_efficiency: float = _efficiency(1)
+    rotor_inertia_kg_m2: float = _rotor_inertia(1)
+    coulomb_friction_Nm: float = _coulomb(1)
+    viscous_friction_Nm_s_rad: float = _viscous(1)
+    holding_torque_Nm: float | None = _holding(1)
+    detent_torque_Nm: float = _detent(1)
+    pullout_torque_Nm: float | None = _pullout_torque(1)
+    pullout_curve: str | None = _pullout_curve(1)
+    pullout_curves: tuple = _curves()
     step_nanos: int = _step_nanos()
     start_time_ns: int = derived(0, "[ns] start_time_s rounded")
 
@@ -362,10 +448,33 @@ class GravityConfig:
     mu_m3_s2: float = key(0.0, "float", lo=0.0, hi=kMaxMu_m3_s2, doc="[m^3/s^2] 0: free space")
 
 
+def _factor(default: float, doc: str) -> Any:
+    return key(default, "float", lo=0.0, hi=kMaxFactor, doc=doc)
+
+
+@dataclass(frozen=True)
+class MarginsConfig:
+    """Torque margins of the motors that have a model (docs/motors.md): the factors on each
+    term of the required torque, the minimum margin, and what a run does below it. Defaults
+    after ECSS-E-ST-33-01C Rev.2 (docs/motors.md)."""
+
+    load_factor: float = _factor(1.1, "[-] on the load torque |tau_load| / (N eta)")
+    inertial_factor: float = _factor(1.1, "[-] on the rotor's inertial torque J |theta''|")
+    friction_factor: float = _factor(3.0, "[-] on the Coulomb, viscous and detent terms")
+    min_margin: float = key(2.0, "float", lo=0.0, lo_open=True, hi=kMaxFactor,
+                            doc="[-] available / required below this fails")
+    margin_action: str = key("report", "choice", options=("report", "warn", "reject"),
+                             doc="report: columns and summary; warn: also a warning per "
+                                 "motor; reject: the run stops with an error")
+    impulse_window_s: float = key(1.0e-3, "float", lo=kMinStep_s, hi=kMaxStep_s,
+                                  doc="[s] the time over which a velocity jump's impulse is "
+                                      "delivered")
+
+
 SECTIONS: dict[str, type] = {
     "simulation": SimulationConfig, "motors": MotorsConfig, "command": CommandConfig,
     "gimbal": GimbalConfig, "hub": HubConfig, "platform": PlatformConfig,
-    "thruster": ThrusterConfig, "gravity": GravityConfig,
+    "thruster": ThrusterConfig, "gravity": GravityConfig, "margins": MarginsConfig,
 }
 
 

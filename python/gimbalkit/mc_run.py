@@ -17,13 +17,19 @@ import numpy as np
 from .campaign import gimbal_tables, run_values
 from .config import ScenarioConfig
 
-__all__ = ["RunSpec", "run_one", "run_chunk", "packed_outputs", "OUTPUT_COLUMNS", "PEAK_PREFIX"]
+__all__ = ["RunSpec", "run_one", "run_chunk", "packed_outputs", "OUTPUT_COLUMNS", "PEAK_PREFIX",
+           "MIN_PREFIX"]
 
 #: Outputs of every run besides the final row of its states columns and the peak torques.
 OUTPUT_COLUMNS = ("max_P_drift_kg_m_s", "max_H_drift_kg_m2_s", "pointing_error_deg")
 #: ``max_abs.<column>``: the largest |value| of a ``*_torque_Nm`` column over the run. The dot
 #: keeps these apart from every states column (body names are letters, digits and _).
 PEAK_PREFIX = "max_abs."
+#: ``min.<motor>_torque_margin``: a motor's minimum torque margin over the run, its velocity
+#: jumps' impulses included (docs/motors.md).
+MIN_PREFIX = "min."
+_MARGIN = "torque_margin"  # a motor's margin column: inf where nothing is required, so a
+#                            campaign records its minimum (MIN_PREFIX), not its last row
 #: Warning categories that are not about the run (library deprecations, unclosed files).
 _NOT_RUN_WARNINGS = (DeprecationWarning, PendingDeprecationWarning, ImportWarning,
                      ResourceWarning)
@@ -120,7 +126,7 @@ def _outputs(cfg: ScenarioConfig, nominal, res) -> dict[str, float]:
     """The last row of every column, the peak |torque| of every *_torque_Nm column, the
     momentum drifts and the pointing error."""
     d = res.data
-    out = {c: float(v[-1]) for c, v in d.items()}
+    out = {c: float(v[-1]) for c, v in d.items() if not c.endswith(_MARGIN)}
     derived = {"max_P_drift_kg_m_s": float(res.max_drift["P_N"]),
                "max_H_drift_kg_m2_s": float(res.max_drift["H_N"])}
     error = _pointing_error_deg(cfg, nominal, d)
@@ -129,6 +135,9 @@ def _outputs(cfg: ScenarioConfig, nominal, res) -> dict[str, float]:
     for c, v in d.items():
         if c.endswith("_torque_Nm"):
             derived[PEAK_PREFIX + c] = float(np.max(np.abs(v)))
+    for low in res.margins:  # with the jumps' impulses; none when nothing was required
+        if math.isfinite(low.margin):
+            derived[MIN_PREFIX + low.model.prefix + _MARGIN] = low.margin
     clash = [c for c in derived if c in out]
     if clash:
         raise RuntimeError(f"the run's states columns {clash} have the names of derived "

@@ -18,7 +18,7 @@ FIGURE_STEMS = ("fig7_motor_angles", "fig8_prescribed_states", "fig9a_tip_tilt",
                 "fig9b_thrust_direction", "fig10_orientations", "hub_attitude_rate",
                 "momentum_drift", "motor_torques")
 #: Figures only a tree of bodies has (scenario_figures adds them).
-TREE_FIGURE_STEMS = ("bodies",)
+TREE_FIGURE_STEMS = ("bodies", "margins")
 
 
 def _plt():
@@ -435,6 +435,29 @@ def gimbal_figures(data: dict[str, np.ndarray], *, boundary_deg: Any = None,
     if "motor1_torque_Nm" in data:
         figs["motor_torques"] = fig_motor_torques(plt, data)
     return figs
+
+
+def fig_margins(plt, data, motors: list[tuple[str, str]], min_margin: float):
+    """Each motor's torque margin (available / required) over time, against the minimum;
+    ``motors``: (label, column prefix) of each motor with a model."""
+    t = data["time_s"]
+    fig, axes = plt.subplots(2, 1, figsize=(10, 6.5), sharex=True)
+    for i, (label, p) in enumerate(motors):
+        m = np.where(np.isfinite(data[p + "torque_margin"]), data[p + "torque_margin"], np.nan)
+        low = float(np.nanmin(m)) if np.any(np.isfinite(m)) else np.inf
+        _trace(axes[0], t, m, i, f"{label} (min {low:.3g})")
+        _trace(axes[1], t, data[p + "required_torque_Nm"], i, f"{label} required")
+        _trace(axes[1], t, data[p + "available_torque_Nm"], i + len(motors),
+               f"{label} available")
+    axes[0].axhline(min_margin, color="r", ls="--", label=f"min_margin {min_margin:g}")
+    axes[0].set(ylabel="available / required [-]", yscale="log",
+                title="Torque margin of each motor (smooth part; impulses in the summary)")
+    axes[1].set(ylabel="torque at the shaft [N m]", xlabel="time [s]")
+    for ax in axes:
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize="small")
+    fig.tight_layout()
+    return fig
 
 
 def hub_figures(data: dict[str, np.ndarray]) -> dict:

@@ -25,10 +25,12 @@ from .chain import Chain, Host, build_chain, chain_view, dynamics_config, explai
 from .checks import (ScenarioRunError, check_size, config_warnings, estimate_run,
                      explain_runtime_error, rk4_warnings, rotations_per_step)
 from .columns import (CSV_COLUMNS, EVENT_COLUMNS, EXTRA_COLUMNS, add_vector_columns,
+                      config_motor_models,
                       chain_columns, check_unique, column_names, column_units, event_rows,
                       gimbal_state_columns)
 from .config import ConfigError, ScenarioConfig, explain_run_error, load_config, resolved_toml
 from .config import resolved_values
+from .motors import MarginTracker
 from .output import MANIFEST_NAME, OutputFolder
 from .stream import StatesStream
 from .tables import load_gimbal_table, resolve_table_path
@@ -78,6 +80,8 @@ class ScenarioResult:
     #: events.csv rows (EVENT_COLUMNS): every velocity jump, per body whose joint took an impulse
     events: list = field(default_factory=list)
     config: Any = None  #: the ScenarioConfig run
+    #: gimbalkit.motors.MarginLow of every motor with a model: its minimum torque margin
+    margins: list = field(default_factory=list)
 
 
 class _Progress:
@@ -200,13 +204,15 @@ class _Events:
         if self._file is not None:
             self._file.write(text)
 
-    def add(self, chain: Chain) -> None:
+    def add(self, chain: Chain) -> list:
+        """The rows of the jumps since the last call, written."""
         jumps = chain.host.take_velocity_jumps(chain)
         if not jumps:
-            return
+            return []
         rows = event_rows(chain, jumps)
         self.rows += rows
         self._write(rows)
+        return rows
 
     def close(self) -> None:
         if self._file is not None and not self._file.closed:
@@ -232,8 +238,9 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
     stream = StatesStream(folder.path("states.csv") if folder is not None else None, names,
                           stride=stride)
     events = _Events(folder.path("events.csv") if folder is not None else None)
+    margins = MarginTracker(config_motor_models(cfg), cfg.margins, warn)
     try:
-        wall = _execute(chain, cfg, names, stream, events, quiet, warn)
+        wall = _execute(chain, cfg, names, (stream, events, margins), quiet, warn)
         stream.close()
         events.close()
     finally:
@@ -244,6 +251,7 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
         raise ScenarioRunError(f"{cfg.source}: the run recorded {stream.rows} rows, expected "
                                f"{est.rows} (one per output_step_s from 0 to the stop time)")
     result = _result(chain, cfg, stream, events, wall)
+    result.margins = margins.lows
     _write_outputs(result, chain, cfg, folder, stream, events, names, plots)
     return result
 
@@ -261,8 +269,8 @@ def _chunk_ns(cfg: ScenarioConfig, stop_ns: int, quiet: bool) -> int:
     return chunk
 
 
-def _execute(chain: Chain, cfg: ScenarioConfig, names: list[str], stream: StatesStream,
-             events: _Events, quiet: bool, warn: Callable[[str], None]) -> float:
+def _execute(chain: Chain, cfg: ScenarioConfig, names: list[str], sinks: tuple,
+             quiet: bool, warn: Callable[[str], None]) -> float:
     """Run the chain to its stop time in chunks, streaming the rows; returns the seconds spent
     in the simulation loop proper. A host's commands (Basilisk's own steppers) are written just
     before their tick; single-axis commands were written by build_chain, time-tagged."""
@@ -284,8 +292,7 @@ def _execute(chain: Chain, cfg: ScenarioConfig, names: list[str], stream: States
                 t_next = commands[0][0] - 1
             sim.ConfigureStopTime(t_next)
             seconds += _simulate(chain, cfg, execute, t_ns, warn)
-            stream.add(chain_columns(chain, names), on_bad=lambda n, t: _not_finite(cfg, n, t))
-            events.add(chain)
+            _record(chain, cfg, names, sinks)
             for rec in chain.recorders.values():
                 rec.clear()
             t_ns = t_next
@@ -296,6 +303,17 @@ def _execute(chain: Chain, cfg: ScenarioConfig, names: list[str], stream: States
                 return seconds
     finally:
         progress.close()
+
+
+def _record(chain: Chain, cfg: ScenarioConfig, names: list[str], sinks: tuple) -> None:
+    """A chunk's rows into states.csv, its jumps into events.csv, both into the margins."""
+    stream, events, margins = sinks
+    cols = chain_columns(chain, names)
+    stream.add(cols, on_bad=lambda n, t: _not_finite(cfg, n, t))
+    rows = events.add(chain)
+    if margins.lows:
+        margins.add(cols, chain.recorders)
+        margins.add_events(rows, {b.name: i for i, b in enumerate(cfg.bodies)})
 
 
 def _simulate(chain: Chain, cfg: ScenarioConfig, step: Callable[[], None], t_ns: int,
@@ -475,6 +493,11 @@ def scenario_figures(data: dict[str, np.ndarray], cfg: ScenarioConfig, chain: Ch
         suffix = f"_{g.name}" if g.prefix else ""
         figs.update({stem + suffix: fig for stem, fig in made.items()})
     figs.update(plotting.hub_figures(data))
+    models = [m for m in config_motor_models(cfg) if m.prefix + "torque_margin" in data]
+    if models:
+        figs["margins"] = plotting.fig_margins(plotting._plt(), data,
+                                               [(m.label, m.prefix) for m in models],
+                                               cfg.margins.min_margin)
     if not (cfg.shorthand and len(cfg.bodies) == 1):
         figs["bodies"] = plotting.fig_bodies(
             plotting._plt(), data, [(b.name, b.drive, _prefix(cfg, i))

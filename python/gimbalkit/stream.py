@@ -32,6 +32,9 @@ def _max_norm(d: np.ndarray) -> float:
         return scale * float(np.max(np.sqrt(np.sum((d / scale) ** 2, axis=1))))
 
 
+_INF_OK = ("_torque_margin",)
+
+
 class StatesStream:
     def __init__(self, path: Path | None, names: list[str], *, stride: int = 1) -> None:
         self.names = list(names)
@@ -45,6 +48,8 @@ class StatesStream:
         self._last_kept = -1
         self._first: np.ndarray | None = None
         self._cols = {n: i for i, n in enumerate(self.names)}
+        #: columns that are +inf where nothing is required (a motor's torque margin)
+        self._inf_ok = {i for i, n in enumerate(self.names) if n.endswith(_INF_OK)}
         self.max_drift = {"P_N": 0.0, "H_N": 0.0}
         self._file = open(path, "wb") if path is not None else None
         self.path = path
@@ -66,7 +71,7 @@ class StatesStream:
         if rows == 0:
             return
         bad = [(int(np.argmin(ok)), c) for c, ok in
-               ((c, np.isfinite(a)) for c, a in enumerate(arrays)) if not ok.all()]
+               ((c, self._ok(c, a)) for c, a in enumerate(arrays)) if not ok.all()]
         if bad:  # the earliest row's, its first column's
             r, c = min(bad)
             name, t = self.names[c], float(arrays[self._cols["time_s"]][r])
@@ -88,6 +93,10 @@ class StatesStream:
             self._last_kept = self.rows + first + (rows - 1 - first) // self.stride * self.stride
         self.rows += rows
         self._last = np.array([a[-1] for a in arrays])
+
+    def _ok(self, c: int, a: np.ndarray) -> np.ndarray:
+        ok = np.isfinite(a)
+        return ok | (a == np.inf) if c in self._inf_ok else ok
 
     def close(self) -> None:
         """Flush and sync the file (durable before the output folder is renamed into place)."""

@@ -67,6 +67,8 @@ RUN = {
         {"states.csv", "bodies.png"},
     "gimbalkit run scenarios/twoGimbaledThrusters.toml --out out_two_gimbals":
         {"states.csv", "bodies.png", "motor_torques_boom_gimbal.png"},
+    "gimbalkit run scenarios/motorMargins.toml --out out_margins":
+        {"states.csv", "margins.png", "motor_torques.png"},
 }
 
 

@@ -94,7 +94,7 @@ def test_resolved_config_reproduces_the_run(default_run, tmp_path):
     assert resolved["command"]["steps"] == [256, 256]
     assert resolved["hub"]["mass_kg"] == 800.0
     assert set(resolved) == {"simulation", "motors", "command", "gimbal", "hub", "platform",
-                             "thruster", "gravity"}
+                             "thruster", "gravity", "margins"}
     res = run_scenario(out / "config.resolved.toml", None, plots=False)
     np.testing.assert_array_equal(res.data["tip_deg"], d["tip_deg"])
     np.testing.assert_array_equal(res.data["sigma_BN_2"], d["sigma_BN_2"])

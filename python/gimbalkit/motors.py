@@ -1,0 +1,353 @@
+"""Motor models and torque margins (docs/motors.md): whether each stepper can supply the torque
+its prescribed motion needs.
+
+A motor turns a coordinate q (a gimbal motor: the table's motor angle; a single-axis drive: the
+hinge angle) through a gear of ratio N (shaft angle = N q) and efficiency eta. Its required
+torque at the shaft, with the [margins] factors f,
+
+    required = f_load |tau_q| / (N eta) + f_inertial J N |q''| + f_friction (T_c + c N |q'|
+               + T_detent while stepping),
+
+tau_q the joint torque the hub dynamics reports for q; available = the pull-out torque at the
+shaft speed N |q'| while stepping, the holding torque at rest; margin = available / required
+(inf where nothing is required). Pull-out curves are read here: two columns, speed (rad/s or
+steps/s, said by the header) and torque [N m], with file:line errors.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .config_schema import ConfigError, kMaxMotorSpeed_rad_s, kMaxTorque_Nm
+
+__all__ = ["PulloutCurve", "MotorModel", "read_pullout_curve", "motor_models",
+           "motor_kinematics", "margin_columns", "MARGIN_STEMS", "kMaxCurveBytes", "MarginError",
+           "MarginLow", "MarginTracker"]
+
+kMaxCurveBytes = 16 << 20  #: a pull-out curve file larger than this is refused
+kMaxCurvePoints = 100_000
+#: The columns of a motor with a model, after its prefix ("motor1_", "arm_motor_", ...).
+MARGIN_STEMS = ("required_torque_Nm", "available_torque_Nm", "torque_margin")
+
+
+
+@dataclass(frozen=True)
+class PulloutCurve:
+    """Pull-out torque [N m] against shaft speed [rad/s], linear between the points, the
+    first torque below the first speed, nothing beyond the last."""
+
+    speeds_rad_s: tuple[float, ...]
+    torques_Nm: tuple[float, ...]
+
+    @staticmethod
+    def constant(torque_Nm: float) -> PulloutCurve:
+        return PulloutCurve((0.0, math.inf), (torque_Nm, torque_Nm))
+
+    @property
+    def max_speed_rad_s(self) -> float:
+        return self.speeds_rad_s[-1]
+
+    def at(self, speed_rad_s: np.ndarray) -> np.ndarray:
+        s = np.asarray(speed_rad_s, dtype=float)
+        if math.isinf(self.speeds_rad_s[-1]):
+            return np.full_like(s, self.torques_Nm[0])
+        out = np.interp(s, self.speeds_rad_s, self.torques_Nm)
+        return np.where(s > self.speeds_rad_s[-1], 0.0, out)
+
+
+def _speed_unit(header: str, where: str) -> str:
+    h = header.strip().strip("\"'").lower().replace(" ", "").rstrip("])")
+    h = h.replace("[", "_").replace("(", "_")
+    if h.endswith(("rad/s", "rad_s")):
+        return "rad_s"
+    if h.endswith(("steps/s", "steps_s", "step/s", "step_s", "pps")):
+        return "steps_s"
+    raise ConfigError(f"{where}: the speed column's header {header!r} names no unit: expected "
+                      "one ending in rad/s (rad_s) or steps/s (steps_s), e.g. "
+                      "speed_rad_s,torque_Nm")
+
+
+def _split(line: str) -> list[str]:
+    if "," in line:
+        return [c.strip() for c in line.split(",")]
+    if ";" in line:
+        return [c.strip() for c in line.split(";")]
+    return line.split()
+
+
+def _number(text: str, where: str, what: str) -> float:
+    try:
+        x = float(text)
+    except ValueError:
+        raise ConfigError(f"{where}: {what} {text!r} is not a number") from None
+    if not math.isfinite(x):
+        raise ConfigError(f"{where}: {what} {text!r} is not finite")
+    return x
+
+
+def _lines(path: Path, source: str) -> list[tuple[int, str]]:
+    """(line number, text) of the data and header lines: comments and blank lines dropped."""
+    try:
+        if not path.is_file():
+            raise ConfigError(f"{source}: pull-out curve {str(path)!r} is not a file")
+        size = path.stat().st_size
+        if size > kMaxCurveBytes:
+            raise ConfigError(f"{source}: pull-out curve {str(path)!r} has {size} bytes: "
+                              f"expected at most {kMaxCurveBytes}")
+        raw = path.read_bytes()
+    except OSError as exc:
+        raise ConfigError(f"{source}: pull-out curve {str(path)!r} cannot be read: "
+                          f"{exc.strerror}") from None
+    try:
+        text = raw.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        line = raw[:exc.start].count(b"\n") + 1
+        raise ConfigError(f"{path}:{line}: not UTF-8 text") from None
+    out = []
+    for i, line in enumerate(text.replace("\r\n", "\n").replace("\r", "\n").split("\n"), 1):
+        line = line.split("#", 1)[0].strip()
+        if line:
+            out.append((i, line))
+    return out
+
+
+def read_pullout_curve(path: Path, step_angle_rad: float, source: str) -> PulloutCurve:
+    """A pull-out curve file: a header naming the speed's unit, then rows speed, torque.
+    ``step_angle_rad``: the shaft's step, converting steps/s; ``source``: the config key's
+    'file:line' for errors about the file as a whole."""
+    lines = _lines(path, source)
+    if not lines:
+        raise ConfigError(f"{source}: pull-out curve {str(path)!r} has no header and no rows")
+    n0, head = lines[0]
+    cols = _split(head)
+    if len(cols) != 2:
+        raise ConfigError(f"{path}:{n0}: expected a header of two columns (speed, torque), "
+                          f"got {len(cols)}: {head!r}")
+    scale = step_angle_rad if _speed_unit(cols[0], f"{path}:{n0}") == "steps_s" else 1.0
+    speeds: list[float] = []
+    torques: list[float] = []
+    for n, line in lines[1:]:
+        cells = _split(line)
+        where = f"{path}:{n}"
+        if len(cells) != 2:
+            raise ConfigError(f"{where}: expected two values (speed, torque), got "
+                              f"{len(cells)}: {line!r}")
+        s = _number(cells[0], where, "speed") * scale
+        t = _number(cells[1], where, "torque")
+        _check_point(where, s, t, speeds)
+        speeds.append(s)
+        torques.append(t)
+        if len(speeds) > kMaxCurvePoints:
+            raise ConfigError(f"{where}: more than {kMaxCurvePoints} points")
+    if len(speeds) < 2:
+        raise ConfigError(f"{source}: pull-out curve {str(path)!r} has {len(speeds)} "
+                          "point(s): expected at least 2 (a constant torque is "
+                          "pullout_torque_Nm)")
+    return PulloutCurve(tuple(speeds), tuple(torques))
+
+
+def _check_point(where: str, s: float, t: float, speeds: list[float]) -> None:
+    if not 0.0 <= s <= kMaxMotorSpeed_rad_s:
+        raise ConfigError(f"{where}: speed {s:g} rad/s: expected a speed in [0, "
+                          f"{kMaxMotorSpeed_rad_s:g}] rad/s")
+    if not 0.0 <= t <= kMaxTorque_Nm:
+        raise ConfigError(f"{where}: torque {t:g} N m: expected a torque in [0, "
+                          f"{kMaxTorque_Nm:g}] N m")
+    if speeds and s <= speeds[-1]:
+        raise ConfigError(f"{where}: speed {s:g} rad/s after {speeds[-1]:g} rad/s: expected "
+                          "speeds strictly increasing")
+
+
+@dataclass(frozen=True)
+class MotorModel:
+    """One motor with a model: its column prefix, where its config is, and its parameters."""
+
+    prefix: str  #: of its states.csv columns, e.g. "motor1_", "arm_motor_"
+    label: str  #: in messages, e.g. 'motor 1 of "platform"'
+    where: str  #: the config table, for messages
+    body: int  #: index of its body
+    rec: str  #: the chain's recorder of its StepperMotorMsg
+    torque: str  #: the body record's field of tau_q
+    shaft_record: bool  #: the recorder's angle is the shaft's (q = angle / N), else q's
+    gear_ratio: float
+    efficiency: float
+    rotor_inertia: float
+    coulomb: float
+    viscous: float
+    detent: float
+    holding: float
+    curve: PulloutCurve
+
+    def required(self, tau: np.ndarray, rate: np.ndarray, accel: np.ndarray,
+                 stepping: np.ndarray, f: Any) -> np.ndarray:
+        """[N m] at the shaft, from the joint torque tau_q, q' and q'' (rad/s, rad/s^2)."""
+        n = self.gear_ratio
+        friction = self.coulomb + self.viscous * n * np.abs(rate) + self.detent * stepping
+        return (f.load_factor * np.abs(tau) / (n * self.efficiency)
+                + f.inertial_factor * self.rotor_inertia * n * np.abs(accel)
+                + f.friction_factor * friction)
+
+    def available(self, rate: np.ndarray, stepping: np.ndarray) -> np.ndarray:
+        return np.where(stepping, self.curve.at(self.gear_ratio * np.abs(rate)), self.holding)
+
+
+def _model_of(c: Any, k: int | None, ident: tuple) -> MotorModel | None:
+    """The model of motor k of a MotorsConfig (k None: a SingleAxisConfig), None without one;
+    ident: the MotorModel's first seven fields."""
+    def get(name: str) -> Any:
+        v = getattr(c, name)
+        return v if k is None or v is None else v[k]
+
+    curve = c.pullout_curves[0 if k is None else k] if c.pullout_curves else None
+    if curve is None:
+        return None
+    holding = get("holding_torque_Nm")
+    return MotorModel(*ident, get("gear_ratio"), get("gear_efficiency"),
+                      get("rotor_inertia_kg_m2"), get("coulomb_friction_Nm"),
+                      get("viscous_friction_Nm_s_rad"), get("detent_torque_Nm"),
+                      float(curve.at(np.array(0.0))) if holding is None else holding, curve)
+
+
+def motor_models(cfg: Any, prefixes: list[str]) -> list[MotorModel]:
+    """Every motor with a model, in body order (a gimbal's motor 1 before motor 2);
+    ``prefixes``: each body's column prefix."""
+    out = []
+    for i, b in enumerate(cfg.bodies):
+        address = cfg.body_address(i)
+        if b.drive == "gimbal":
+            address = "motors" if address == "platform" else address + ".motors"
+        where = cfg.where(address)
+        if b.drive == "gimbal":
+            for k, field_name in ((0, "actuatorTorque"), (1, "actuatorTorque2")):
+                ident = (f"{prefixes[i]}motor{k + 1}_", f"motor {k + 1} of {b.name!r}", where,
+                         i, f"m{k + 1}_{i}", field_name, False)
+                out.append(_model_of(b.motors, k, ident))
+        elif b.drive == "single_axis":
+            ident = (f"{prefixes[i]}motor_", f"the motor of {b.name!r}", where, i,
+                     f"motor{i}", "actuatorTorque", True)
+            out.append(_model_of(b.single_axis, None, ident))
+    return [m for m in out if m is not None]
+
+
+def motor_kinematics(model: MotorModel, rec: Any) -> tuple[np.ndarray, np.ndarray]:
+    """q' and q'' [rad/s, rad/s^2] of a motor's recorder."""
+    scale = 1.0 / model.gear_ratio if model.shaft_record else 1.0
+    return np.asarray(rec.thetaDot) * scale, np.asarray(rec.thetaDDot) * scale
+
+
+def margin_columns(model: MotorModel, tau: np.ndarray, rate: np.ndarray, accel: np.ndarray,
+                   f: Any) -> dict[str, np.ndarray]:
+    """The three columns of a motor (its prefix + MARGIN_STEMS) from q's joint torque, rate and
+    acceleration (rad/s, rad/s^2). Stepping: the rate or the acceleration nonzero."""
+    stepping = (rate != 0.0) | (accel != 0.0)
+    req = model.required(tau, rate, accel, stepping, f)
+    avail = model.available(rate, stepping)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        margin = np.where(req > 0.0, avail / np.where(req > 0.0, req, 1.0), np.inf)
+    p = model.prefix
+    return {p + "required_torque_Nm": req, p + "available_torque_Nm": avail,
+            p + "torque_margin": margin}
+
+
+class MarginError(RuntimeError):
+    """A motor fell below [margins] min_margin with margin_action = "reject"."""
+
+
+@dataclass
+class MarginLow:
+    """A motor's lowest margin so far: where and what (smooth motion or a jump's impulse)."""
+
+    model: MotorModel
+    margin: float = math.inf
+    t_s: float = math.nan
+    step: int = 0
+    required_Nm: float = 0.0
+    available_Nm: float = 0.0
+    impulse: bool = False
+    below: int = 0  #: samples and jumps below min_margin
+
+    def text(self) -> str:
+        if math.isinf(self.margin):
+            return f"{self.model.label}: nothing required"
+        what = "a velocity jump's impulse" if self.impulse else f"step {self.step}"
+        return (f"{self.model.label}: minimum torque margin {self.margin:.4g} at t = "
+                f"{self.t_s:.15g} s ({what}: required {self.required_Nm:.4g} N m, available "
+                f"{self.available_Nm:.4g} N m)")
+
+
+class MarginTracker:
+    """The minimum margin of every motor with a model over a run, fed chunk by chunk (states
+    columns, the motors' recorders, the jumps' events rows), and [margins] margin_action:
+    "warn" warns once per motor, "reject" raises MarginError at the first sample or jump
+    below min_margin."""
+
+    def __init__(self, models: list[MotorModel], margins: Any, warn: Any) -> None:
+        self.lows = [MarginLow(m) for m in models]
+        self.f, self.warn = margins, warn
+        self._warned: set[str] = set()
+
+    def add(self, cols: dict[str, np.ndarray], recs: dict) -> None:
+        for low in self.lows:
+            p = low.model.prefix
+            if p + "torque_margin" not in cols:
+                continue
+            m = cols[p + "torque_margin"]
+            below = np.flatnonzero(m < self.f.min_margin)
+            for k in ((int(below[0]),) if below.size else ()) + (int(np.argmin(m)),):
+                self._seen(low, float(m[k]), float(cols["time_s"][k]),
+                           _step_of(recs[low.model.rec], k),
+                           float(cols[p + "required_torque_Nm"][k]),
+                           float(cols[p + "available_torque_Nm"][k]), False, 0)
+            low.below += below.size
+
+    def add_impulse(self, t_s: float, body: int, joint: int, impulse_Nms: float) -> None:
+        """A jump's impulse on q (joint 1 or 2 of a gimbal; 1: a single-axis drive's hinge):
+        delivered over impulse_window_s, against the most the motor has."""
+        for low in self.lows:
+            m = low.model
+            if m.body != body or joint != (2 if m.torque == "actuatorTorque2" else 1):
+                continue
+            req = self.f.load_factor * abs(impulse_Nms) / (
+                m.gear_ratio * m.efficiency * self.f.impulse_window_s)
+            most = max(m.holding, max(m.curve.torques_Nm))
+            margin = most / req if req > 0.0 else math.inf
+            self._seen(low, margin, t_s, 0, req, most, True, int(margin < self.f.min_margin))
+
+    def add_events(self, rows: list, names: dict[str, int]) -> None:
+        """events.csv rows (columns.EVENT_COLUMNS): each joint's impulse."""
+        for r in rows:
+            for joint in (1, 2):
+                if r[1 + joint] != 0.0:
+                    self.add_impulse(r[0], names[r[1]], joint, r[1 + joint])
+
+    def _seen(self, low: MarginLow, margin: float, t_s: float, step: int, req: float,
+              avail: float, impulse: bool, below: int) -> None:
+        low.below += below
+        if margin < low.margin:
+            low.margin, low.t_s, low.step = margin, t_s, step
+            low.required_Nm, low.available_Nm, low.impulse = req, avail, impulse
+        if margin < self.f.min_margin and self.f.margin_action != "report":
+            self._act(low, margin, t_s, step, req, avail, impulse)
+
+    def _act(self, low: MarginLow, margin: float, t_s: float, step: int, req: float,
+             avail: float, impulse: bool) -> None:
+        what = "a velocity jump's impulse" if impulse else f"step {step}"
+        text = (f"{low.model.where}: {low.model.label} falls below [margins] min_margin = "
+                f"{self.f.min_margin:g}: margin {margin:.4g} at t = {t_s:.15g} s ({what}: "
+                f"required {req:.4g} N m, available {avail:.4g} N m)")
+        if self.f.margin_action == "reject":
+            raise MarginError(text + '; [margins] margin_action = "reject" stops the run')
+        if low.model.prefix not in self._warned:
+            self._warned.add(low.model.prefix)
+            self.warn(text + ' ([margins] margin_action = "warn": the run goes on)')
+
+
+def _step_of(rec: Any, k: int) -> int:
+    """The step of its command a motor is in at sample k (1-based; after the last: its count)."""
+    count = int(np.asarray(rec.stepCount)[k])
+    moving = np.asarray(rec.thetaDot)[k] != 0.0 or np.asarray(rec.thetaDDot)[k] != 0.0
+    return abs(count) + 1 if moving else abs(count)
