@@ -19,6 +19,7 @@
 #include "profiles/gimbal_profile.h"
 #include "profiles/table_kinematics.h"
 #include "profiles/lookup_table.h"
+#include "profiles/thrust_alignment.h"
 
 namespace py = pybind11;
 
@@ -289,6 +290,36 @@ void bindTable(py::module_& m) {
         py::arg("stepAngle_rad"), "Whole step counts (Eq. 1 rounded) and the pointing residual.");
 }
 
+void bindThrustAlignment(py::module_& m) {
+  py::class_<ThrustAlignment>(m, "ThrustAlignment",
+                              "A tip/tilt putting a thrust line through a point.")
+      .def_readonly("tip", &ThrustAlignment::tip, "[rad] in (-pi, pi]")
+      .def_readonly("tilt", &ThrustAlignment::tilt, "[rad] in (-pi, pi]")
+      .def_readonly("lambda_", &ThrustAlignment::lambda,
+                    "[m] the point's place on the line, from location_P along direction_P")
+      .def("__repr__", [](const ThrustAlignment& a) {
+        return "ThrustAlignment(tip=" + formatDouble(a.tip) + ", tilt=" + formatDouble(a.tilt) +
+               ", lambda_=" + formatDouble(a.lambda) + ")";
+      });
+  m.def(
+      "thrustThroughPoint",
+      [](int i, int j, const Vec3& r, const Vec3& loc, const Vec3& dir, double tipFree) {
+        return thrustThroughPoint(i, j, r, ThrustLine{loc, dir}, tipFree);
+      },
+      py::arg("eulerI"), py::arg("eulerJ"), py::arg("r_CM_M"), py::arg("location_P"),
+      py::arg("direction_P"), py::arg("tipFree") = 0.0,
+      "Every (tip, tilt) [rad] of the (i-j) sequence putting the thrust line (location_P, "
+      "direction_P in P) through r_CM_M (M components, from the pivot): up to four.");
+  m.def(
+      "thrustLineOffset",
+      [](int i, int j, double tip, double tilt, const Vec3& r, const Vec3& loc, const Vec3& dir) {
+        return thrustLineOffset(i, j, tip, tilt, r, ThrustLine{loc, dir});
+      },
+      py::arg("eulerI"), py::arg("eulerJ"), py::arg("tip"), py::arg("tilt"), py::arg("r_CM_M"),
+      py::arg("location_P"), py::arg("direction_P"),
+      "[m] distance from r_CM_M to the thrust line at (tip, tilt).");
+}
+
 void bindCore(py::module_& m) {
   py::class_<TipTiltLimits>(m, "TipTiltLimits", "Tip and tilt limits [rad]; +-inf: no limit.")
       .def(py::init([](double tipMin, double tipMax, double tiltMin, double tiltMax) {
@@ -522,6 +553,7 @@ void bindTableKinematics(py::module_& m) {
 void bindGimbal(py::module_& m) {
   bindTable(m);
   bindCore(m);
+  bindThrustAlignment(m);
   bindTableKinematics(m);
   bindProfiler(m);
 }

@@ -9,4 +9,5 @@ set(GK_PROFILES_SOURCES
   profiles/table_kinematics.cpp
   profiles/gimbal_motion_plan.cpp
   profiles/single_axis_profile.cpp
+  profiles/thrust_alignment.cpp
 )

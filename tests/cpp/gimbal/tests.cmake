@@ -12,4 +12,5 @@ gimbalkit_add_test_suite(gk_test_gimbal LIBS gk_modules SOURCES
   gimbal/test_gimbal_time.cpp
   gimbal/test_table_kinematics.cpp
   gimbal/test_table_spline.cpp
+  gimbal/test_thrust_alignment.cpp
 )
