@@ -317,12 +317,17 @@ def _base(c: dict, p: Path, at: _Where) -> tuple[Path, ScenarioConfig]:
 
 
 def _inputs(base: ScenarioConfig, base_path: Path, at: _Where) -> tuple[tuple[str, str], ...]:
-    """(path, sha256) of the base config and of every gimbal body's table."""
+    """(path, sha256) of the base config, of every gimbal body's table and of every pull-out
+    curve (hashed when the base was read)."""
+    from .motors import curve_files
+
     out = {str(base_path): _file_digest(str(base_path), f"{at('[campaign]', 0, 'base')}: "
                                                        "[campaign] base")}
     for t in gimbal_tables(base):
         if t.path not in out:
             out[t.path] = _file_digest(t.path, f"{t.where}: the table of body {t.body!r}")
+    for path, digest in curve_files(base):
+        out.setdefault(path, digest)
     return tuple(out.items())
 
 

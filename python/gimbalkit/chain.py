@@ -495,6 +495,10 @@ class Chain:
     #: steppers' second command); single-axis commands are written time-tagged by build_chain
     commands: list = field(default_factory=list)
     host: Any = None  #: the Host it runs on
+    #: gimbalkit.motors.MotorModel of every motor with a model (columns.config_motor_models)
+    motor_models: list = field(default_factory=list)
+    #: body name -> index in cfg.bodies
+    body_index: dict = field(default_factory=dict)
 
     @property
     def gimbals(self) -> list:
@@ -585,8 +589,10 @@ def build_chain(cfg: ScenarioConfig, *, tables: dict | None = None,
         host.add(sim, "outputTask", rec, -1, "output")
     commands = sorted((c for ch in bodies if ch.drive == "gimbal" for c in ch.commands),
                       key=lambda e: e[0])
+    from .columns import config_motor_models
+
     return Chain(cfg, sim, bodies, dyn, recs, motion_end, _stop_ns(cfg, motion_end), commands,
-                 host)
+                 host, config_motor_models(cfg), {b.name: i for i, b in enumerate(cfg.bodies)})
 
 
 def explain_body_error(cfg: ScenarioConfig, exc: BaseException, t_s: float):

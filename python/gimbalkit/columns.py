@@ -259,7 +259,7 @@ def chain_columns(chain: Any, names: list[str]) -> dict[str, np.ndarray]:
     for ch in chain.bodies:
         _drive_columns(d, ch, recs)
         _body_columns(d, ch, bodies[ch.index])
-    for m in config_motor_models(chain.cfg):
+    for m in chain.motor_models:
         r = bodies[m.body]
         if hasattr(r, m.torque):  # a host without joint loads has no margins
             rate, accel = motor_kinematics(m, recs[m.rec])

@@ -471,16 +471,18 @@ def _check_motor_model(ctx: _Context, s: str, c: Any, shaft_steps: tuple[float, 
     from .motors import PulloutCurve
 
     defaults = {name: d for name, _, d in _specs(type(c))}
-    given = [k for k in MOTOR_MODEL_KEYS if getattr(c, k) != defaults[k]]  # the resolved
-    if not given:  # file writes the defaults: it runs again
+    keys = MOTOR_MODEL_KEYS + (("gear_ratio",) if isinstance(c, MotorsConfig) else ())
+    given = [k for k in keys if getattr(c, k) != defaults[k]]  # the resolved file writes the
+    if not given:  # defaults: it runs again
         return c
     if ctx.given(s, "pullout_torque_Nm") and ctx.given(s, "pullout_curve"):
         raise ctx.fail(s, "pullout_curve", c.pullout_curve,
                        "either pullout_torque_Nm or pullout_curve, not both")
     if c.pullout_torque_Nm is None and c.pullout_curve is None:
-        raise ctx.error(s, given[0], f"{given[0]} is given, and neither pullout_torque_Nm nor "
-                        "pullout_curve: a motor model needs the torque the motor has (docs/"
-                        "motors.md)")
+        k = given[0]
+        raise ctx.error(s, k, f"{k} = {ctx.written(s, k, getattr(c, k))} is given, and neither "
+                        "pullout_torque_Nm nor pullout_curve: a motor model needs the torque the "
+                        "motor has (docs/motors.md)")
     n = len(shaft_steps)
     torque = c.pullout_torque_Nm if n > 1 or c.pullout_torque_Nm is None else (
         c.pullout_torque_Nm,)
@@ -497,7 +499,9 @@ def _curve(ctx: _Context, s: str, path: str, shaft_step_rad: float) -> Any:
 
     p = Path(path)
     p = p if p.is_absolute() else ctx.base_dir / p
-    return read_pullout_curve(p, shaft_step_rad, ctx.loc.where(s, "pullout_curve"))
+    source = (f"{ctx.loc.where(s, 'pullout_curve')}: {ctx.label(s)} pullout_curve = "
+              f"{ctx.written(s, 'pullout_curve', path)}")
+    return read_pullout_curve(p, shaft_step_rad, source)
 
 
 def _check_curve_speed(ctx: _Context, s: str, c: Any, curve: Any, shaft_step_rad: float,

@@ -80,6 +80,18 @@ def _load_table(t, view, inputs: tuple) -> tuple[Any, tuple[str, ...]]:
     return interpolated_table(view, table), tuple(str(w.message) for w in caught)
 
 
+def _check_curves(cfg: ScenarioConfig, inputs: tuple) -> None:
+    """The run's pull-out curves (read with its config) are those the campaign started with."""
+    from .motors import curve_files
+
+    expected = dict(inputs)
+    for path, digest in curve_files(cfg):
+        if expected.get(path, digest) != digest:
+            raise InputChangedError(f"the pull-out curve {path!r} changed since the campaign "
+                                    f"started (sha256 {expected[path][:12]}... then, "
+                                    f"{digest[:12]}... now): restore it, or start a new campaign")
+
+
 def _worker_table(cfg: ScenarioConfig, inputs: tuple = ()) -> tuple[Any, tuple[str, ...]]:
     """The (table, its load warnings) of the config's gimbal body, loaded once per process;
     (None, ()) unless there is exactly one gimbal body (run_scenario then loads them)."""
@@ -162,6 +174,7 @@ def run_one(spec: RunSpec, base: ScenarioConfig) -> dict:
     messages: list[str] = []
     try:
         cfg = run_values(base, spec.values)
+        _check_curves(cfg, spec.inputs)
         nominal, table_warnings = _worker_table(cfg, spec.inputs)
         messages += table_warnings
         table = (_noisy_table(nominal, spec.table_noise_deg, spec.seed, spec.index)

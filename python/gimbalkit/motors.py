@@ -15,8 +15,10 @@ steps/s, said by the header) and torque [N m], with file:line errors.
 """
 from __future__ import annotations
 
+import hashlib
 import math
-from dataclasses import dataclass
+import re
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -26,7 +28,7 @@ from .config_schema import ConfigError, kMaxMotorSpeed_rad_s, kMaxTorque_Nm
 
 __all__ = ["PulloutCurve", "MotorModel", "read_pullout_curve", "motor_models",
            "motor_kinematics", "margin_columns", "MARGIN_STEMS", "kMaxCurveBytes", "MarginError",
-           "MarginLow", "MarginTracker"]
+           "MarginLow", "MarginTracker", "Seen", "curve_files"]
 
 kMaxCurveBytes = 16 << 20  #: a pull-out curve file larger than this is refused
 kMaxCurvePoints = 100_000
@@ -42,6 +44,8 @@ class PulloutCurve:
 
     speeds_rad_s: tuple[float, ...]
     torques_Nm: tuple[float, ...]
+    #: (path, sha256) of the file it was read from (a campaign's input), None for a constant
+    file: tuple[str, str] | None = field(default=None, compare=False)
 
     @staticmethod
     def constant(torque_Nm: float) -> PulloutCurve:
@@ -71,6 +75,13 @@ def _speed_unit(header: str, where: str) -> str:
                       "speed_rad_s,torque_Nm")
 
 
+def _check_torque_unit(header: str, where: str) -> None:
+    words = [w for w in re.split(r"[_\s\[\]()]+", header.strip().strip("\"'").lower()) if w]
+    if not (words[-1:] in (["nm"], ["n*m"], ["n.m"], ["n·m"]) or words[-2:] == ["n", "m"]):
+        raise ConfigError(f"{where}: the torque column's header {header!r} names no unit: "
+                          "expected one ending in N m (Nm, N_m), e.g. speed_rad_s,torque_Nm")
+
+
 def _split(line: str) -> list[str]:
     if "," in line:
         return [c.strip() for c in line.split(",")]
@@ -89,46 +100,52 @@ def _number(text: str, where: str, what: str) -> float:
     return x
 
 
-def _lines(path: Path, source: str) -> list[tuple[int, str]]:
-    """(line number, text) of the data and header lines: comments and blank lines dropped."""
+def _lines(path: Path, source: str) -> tuple[list[tuple[int, str]], str]:
+    """(line number, text) of the data and header lines (comments and blank lines dropped)
+    and the file's sha256."""
     try:
         if not path.is_file():
-            raise ConfigError(f"{source}: pull-out curve {str(path)!r} is not a file")
+            raise ConfigError(f"{source}: {str(path)!r} is not a file: expected a CSV of "
+                              "pull-out torque against speed")
         size = path.stat().st_size
         if size > kMaxCurveBytes:
-            raise ConfigError(f"{source}: pull-out curve {str(path)!r} has {size} bytes: "
-                              f"expected at most {kMaxCurveBytes}")
+            raise ConfigError(f"{source}: {str(path)!r} has {size} bytes: expected a "
+                              f"pull-out curve of at most {kMaxCurveBytes}")
         raw = path.read_bytes()
     except OSError as exc:
-        raise ConfigError(f"{source}: pull-out curve {str(path)!r} cannot be read: "
+        raise ConfigError(f"{source}: {str(path)!r} cannot be read: "
                           f"{exc.strerror}") from None
     try:
         text = raw.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
         line = raw[:exc.start].count(b"\n") + 1
-        raise ConfigError(f"{path}:{line}: not UTF-8 text") from None
+        raise ConfigError(f"{path}:{line}: a byte that is not UTF-8: expected a UTF-8 "
+                          "CSV text") from None
     out = []
     for i, line in enumerate(text.replace("\r\n", "\n").replace("\r", "\n").split("\n"), 1):
         line = line.split("#", 1)[0].strip()
         if line:
             out.append((i, line))
-    return out
+    return out, hashlib.sha256(raw).hexdigest()
 
 
 def read_pullout_curve(path: Path, step_angle_rad: float, source: str) -> PulloutCurve:
-    """A pull-out curve file: a header naming the speed's unit, then rows speed, torque.
-    ``step_angle_rad``: the shaft's step, converting steps/s; ``source``: the config key's
-    'file:line' for errors about the file as a whole."""
-    lines = _lines(path, source)
+    """A pull-out curve file: a header naming the units, then rows speed, torque.
+    ``step_angle_rad``: the shaft's step, converting steps/s; ``source``: the config key
+    ('file:line: [motors] pullout_curve') for errors about the file as a whole."""
+    lines, digest = _lines(path, source)
     if not lines:
-        raise ConfigError(f"{source}: pull-out curve {str(path)!r} has no header and no rows")
+        raise ConfigError(f"{source}: {str(path)!r} has no header and no rows: expected a "
+                          "header (e.g. speed_rad_s,torque_Nm) and at least two rows")
     n0, head = lines[0]
     cols = _split(head)
     if len(cols) != 2:
         raise ConfigError(f"{path}:{n0}: expected a header of two columns (speed, torque), "
                           f"got {len(cols)}: {head!r}")
-    scale = step_angle_rad if _speed_unit(cols[0], f"{path}:{n0}") == "steps_s" else 1.0
-    speeds: list[float] = []
+    unit = _speed_unit(cols[0], f"{path}:{n0}")
+    _check_torque_unit(cols[1], f"{path}:{n0}")
+    scale, label = (step_angle_rad, "steps/s") if unit == "steps_s" else (1.0, "rad/s")
+    raw: list[float] = []
     torques: list[float] = []
     for n, line in lines[1:]:
         cells = _split(line)
@@ -136,30 +153,41 @@ def read_pullout_curve(path: Path, step_angle_rad: float, source: str) -> Pullou
         if len(cells) != 2:
             raise ConfigError(f"{where}: expected two values (speed, torque), got "
                               f"{len(cells)}: {line!r}")
-        s = _number(cells[0], where, "speed") * scale
-        t = _number(cells[1], where, "torque")
-        _check_point(where, s, t, speeds)
-        speeds.append(s)
+        x, t = _number(cells[0], where, "speed"), _number(cells[1], where, "torque")
+        _check_point(where, (x, label, scale), t, raw)
+        raw.append(x)
         torques.append(t)
-        if len(speeds) > kMaxCurvePoints:
-            raise ConfigError(f"{where}: more than {kMaxCurvePoints} points")
-    if len(speeds) < 2:
-        raise ConfigError(f"{source}: pull-out curve {str(path)!r} has {len(speeds)} "
-                          "point(s): expected at least 2 (a constant torque is "
-                          "pullout_torque_Nm)")
-    return PulloutCurve(tuple(speeds), tuple(torques))
+        if len(raw) > kMaxCurvePoints:
+            raise ConfigError(f"{where}: more than {kMaxCurvePoints} points: expected fewer")
+    if len(raw) < 2:
+        raise ConfigError(f"{source}: {str(path)!r} has {len(raw)} point(s): expected at "
+                          "least 2 (a constant torque is pullout_torque_Nm)")
+    return PulloutCurve(tuple(x * scale for x in raw), tuple(torques), (str(path), digest))
 
 
-def _check_point(where: str, s: float, t: float, speeds: list[float]) -> None:
-    if not 0.0 <= s <= kMaxMotorSpeed_rad_s:
-        raise ConfigError(f"{where}: speed {s:g} rad/s: expected a speed in [0, "
+def _check_point(where: str, speed: tuple[float, str, float], t: float,
+                 earlier: list[float]) -> None:
+    """One row: speed (as written, its unit, the factor to rad/s at the shaft), torque."""
+    x, label, scale = speed
+    if not 0.0 <= x * scale <= kMaxMotorSpeed_rad_s:
+        shaft = f" ({x * scale:g} rad/s at the shaft)" if scale != 1.0 else ""
+        raise ConfigError(f"{where}: speed {x:g} {label}{shaft}: expected a speed in [0, "
                           f"{kMaxMotorSpeed_rad_s:g}] rad/s")
     if not 0.0 <= t <= kMaxTorque_Nm:
         raise ConfigError(f"{where}: torque {t:g} N m: expected a torque in [0, "
                           f"{kMaxTorque_Nm:g}] N m")
-    if speeds and s <= speeds[-1]:
-        raise ConfigError(f"{where}: speed {s:g} rad/s after {speeds[-1]:g} rad/s: expected "
-                          "speeds strictly increasing")
+    if earlier and x <= earlier[-1]:
+        raise ConfigError(f"{where}: speed {x:g} {label} after {earlier[-1]:g} {label}: "
+                          "expected speeds strictly increasing")
+
+
+def curve_files(cfg: Any) -> list[tuple[str, str]]:
+    """(path, sha256) of every pull-out curve file a config read."""
+    out = []
+    for b in cfg.bodies:
+        c = b.motors if b.drive == "gimbal" else b.single_axis
+        out += [k.file for k in (c.pullout_curves if c is not None else ()) if k.file]
+    return list(dict.fromkeys(out))
 
 
 @dataclass(frozen=True)
@@ -168,7 +196,7 @@ class MotorModel:
 
     prefix: str  #: of its states.csv columns, e.g. "motor1_", "arm_motor_"
     label: str  #: in messages, e.g. 'motor 1 of "platform"'
-    where: str  #: the config table, for messages
+    address: str  #: its config table ("motors", "body[2].motors", "body[3]"), for messages
     body: int  #: index of its body
     rec: str  #: the chain's recorder of its StepperMotorMsg
     torque: str  #: the body record's field of tau_q
@@ -220,14 +248,12 @@ def motor_models(cfg: Any, prefixes: list[str]) -> list[MotorModel]:
         address = cfg.body_address(i)
         if b.drive == "gimbal":
             address = "motors" if address == "platform" else address + ".motors"
-        where = cfg.where(address)
-        if b.drive == "gimbal":
             for k, field_name in ((0, "actuatorTorque"), (1, "actuatorTorque2")):
-                ident = (f"{prefixes[i]}motor{k + 1}_", f"motor {k + 1} of {b.name!r}", where,
+                ident = (f"{prefixes[i]}motor{k + 1}_", f"motor {k + 1} of {b.name!r}", address,
                          i, f"m{k + 1}_{i}", field_name, False)
                 out.append(_model_of(b.motors, k, ident))
         elif b.drive == "single_axis":
-            ident = (f"{prefixes[i]}motor_", f"the motor of {b.name!r}", where, i,
+            ident = (f"{prefixes[i]}motor_", f"the motor of {b.name!r}", address, i,
                      f"motor{i}", "actuatorTorque", True)
             out.append(_model_of(b.single_axis, None, ident))
     return [m for m in out if m is not None]
@@ -257,92 +283,127 @@ class MarginError(RuntimeError):
     """A motor fell below [margins] min_margin with margin_action = "reject"."""
 
 
+@dataclass(frozen=True)
+class Seen:
+    """One margin: a sample's (step: of its command, 0 at rest before the first) or a velocity
+    jump's impulse (step None)."""
+
+    margin: float
+    t_s: float
+    step: int | None
+    required_Nm: float
+    available_Nm: float
+
+    def what(self) -> str:
+        if self.step is None:
+            return "a velocity jump's impulse"
+        return f"step {self.step}" if self.step else "at rest before its first step"
+
+
 @dataclass
 class MarginLow:
-    """A motor's lowest margin so far: where and what (smooth motion or a jump's impulse)."""
+    """A motor's lowest margin so far and how many samples and jumps fell below min_margin."""
 
     model: MotorModel
-    margin: float = math.inf
-    t_s: float = math.nan
-    step: int = 0
-    required_Nm: float = 0.0
-    available_Nm: float = 0.0
-    impulse: bool = False
-    below: int = 0  #: samples and jumps below min_margin
+    low: Seen | None = None
+    below: int = 0
+
+    @property
+    def margin(self) -> float:
+        return self.low.margin if self.low is not None else math.inf
+
+    @property
+    def impulse(self) -> bool:
+        return self.low is not None and self.low.step is None
 
     def text(self) -> str:
-        if math.isinf(self.margin):
+        s = self.low
+        if s is None or math.isinf(s.margin):
             return f"{self.model.label}: nothing required"
-        what = "a velocity jump's impulse" if self.impulse else f"step {self.step}"
-        return (f"{self.model.label}: minimum torque margin {self.margin:.4g} at t = "
-                f"{self.t_s:.15g} s ({what}: required {self.required_Nm:.4g} N m, available "
-                f"{self.available_Nm:.4g} N m)")
+        return (f"{self.model.label}: minimum torque margin {s.margin:.4g} at t = {s.t_s:.15g} s "
+                f"({s.what()}: required {s.required_Nm:.4g} N m, available "
+                f"{s.available_Nm:.4g} N m)")
 
 
 class MarginTracker:
     """The minimum margin of every motor with a model over a run, fed chunk by chunk (states
     columns, the motors' recorders, the jumps' events rows), and [margins] margin_action:
-    "warn" warns once per motor, "reject" raises MarginError at the first sample or jump
-    below min_margin."""
+    "warn" warns once per motor, "reject" raises MarginError at the earliest sample or jump
+    below min_margin (samples and jumps in time order). ``where(address)``: a config table's
+    'file:line', looked up only for a message."""
 
-    def __init__(self, models: list[MotorModel], margins: Any, warn: Any) -> None:
+    def __init__(self, models: list[MotorModel], margins: Any, warn: Any,
+                 where: Any = str) -> None:
         self.lows = [MarginLow(m) for m in models]
-        self.f, self.warn = margins, warn
+        self.f, self.warn, self.where = margins, warn, where
         self._warned: set[str] = set()
+        self._by_joint = {(m.body, 2 if m.torque == "actuatorTorque2" else 1): (i, low)
+                          for i, (m, low) in enumerate(zip(models, self.lows))}
 
-    def add(self, cols: dict[str, np.ndarray], recs: dict) -> None:
-        for low in self.lows:
-            p = low.model.prefix
-            if p + "torque_margin" not in cols:
-                continue
-            m = cols[p + "torque_margin"]
-            below = np.flatnonzero(m < self.f.min_margin)
-            for k in ((int(below[0]),) if below.size else ()) + (int(np.argmin(m)),):
-                self._seen(low, float(m[k]), float(cols["time_s"][k]),
-                           _step_of(recs[low.model.rec], k),
-                           float(cols[p + "required_torque_Nm"][k]),
-                           float(cols[p + "available_torque_Nm"][k]), False, 0)
-            low.below += below.size
-
-    def add_impulse(self, t_s: float, body: int, joint: int, impulse_Nms: float) -> None:
-        """A jump's impulse on q (joint 1 or 2 of a gimbal; 1: a single-axis drive's hinge):
-        delivered over impulse_window_s, against the most the motor has."""
-        for low in self.lows:
-            m = low.model
-            if m.body != body or joint != (2 if m.torque == "actuatorTorque2" else 1):
-                continue
-            req = self.f.load_factor * abs(impulse_Nms) / (
-                m.gear_ratio * m.efficiency * self.f.impulse_window_s)
-            most = max(m.holding, max(m.curve.torques_Nm))
-            margin = most / req if req > 0.0 else math.inf
-            self._seen(low, margin, t_s, 0, req, most, True, int(margin < self.f.min_margin))
-
-    def add_events(self, rows: list, names: dict[str, int]) -> None:
-        """events.csv rows (columns.EVENT_COLUMNS): each joint's impulse."""
+    def add(self, cols: dict[str, np.ndarray], recs: dict, rows: list,
+            names: dict[str, int]) -> None:
+        """A chunk: its states columns, the motors' recorders, its events rows and the body
+        index of each body name."""
+        failing: list[tuple[float, int, MarginLow, Seen]] = []
+        for i, low in enumerate(self.lows):
+            first = self._samples(low, cols, recs)
+            if first is not None:
+                failing.append((first.t_s, i, low, first))
         for r in rows:
             for joint in (1, 2):
-                if r[1 + joint] != 0.0:
-                    self.add_impulse(r[0], names[r[1]], joint, r[1 + joint])
+                hit = self._by_joint.get((names[r[1]], joint))
+                if hit is not None and r[1 + joint] != 0.0:
+                    seen = self._impulse(hit[1], r[0], r[1 + joint])
+                    if seen.margin < self.f.min_margin:
+                        failing.append((seen.t_s, hit[0], hit[1], seen))
+        if self.f.margin_action != "report":
+            for _, _, low, seen in sorted(failing, key=lambda e: (e[0], e[1])):
+                self._act(low, seen)
 
-    def _seen(self, low: MarginLow, margin: float, t_s: float, step: int, req: float,
-              avail: float, impulse: bool, below: int) -> None:
-        low.below += below
-        if margin < low.margin:
-            low.margin, low.t_s, low.step = margin, t_s, step
-            low.required_Nm, low.available_Nm, low.impulse = req, avail, impulse
-        if margin < self.f.min_margin and self.f.margin_action != "report":
-            self._act(low, margin, t_s, step, req, avail, impulse)
+    def _samples(self, low: MarginLow, cols: dict, recs: dict) -> Seen | None:
+        """The chunk's samples: the minimum kept, the first below min_margin returned."""
+        p = low.model.prefix
+        if p + "torque_margin" not in cols:
+            return None
+        m = cols[p + "torque_margin"]
 
-    def _act(self, low: MarginLow, margin: float, t_s: float, step: int, req: float,
-             avail: float, impulse: bool) -> None:
-        what = "a velocity jump's impulse" if impulse else f"step {step}"
-        text = (f"{low.model.where}: {low.model.label} falls below [margins] min_margin = "
-                f"{self.f.min_margin:g}: margin {margin:.4g} at t = {t_s:.15g} s ({what}: "
-                f"required {req:.4g} N m, available {avail:.4g} N m)")
+        def seen(k: int) -> Seen:
+            return Seen(float(m[k]), float(cols["time_s"][k]), _step_of(recs[low.model.rec], k),
+                        float(cols[p + "required_torque_Nm"][k]),
+                        float(cols[p + "available_torque_Nm"][k]))
+
+        self._keep(low, seen(int(np.argmin(m))))
+        below = np.flatnonzero(m < self.f.min_margin)
+        low.below += below.size
+        return seen(int(below[0])) if below.size else None
+
+    def _impulse(self, low: MarginLow, t_s: float, impulse_Nms: float) -> Seen:
+        """A jump's impulse on q delivered over impulse_window_s, against the most the motor
+        has."""
+        m = low.model
+        req = self.f.load_factor * abs(impulse_Nms) / (
+            m.gear_ratio * m.efficiency * self.f.impulse_window_s)
+        most = max(m.holding, max(m.curve.torques_Nm))
+        seen = Seen(most / req if req > 0.0 else math.inf, t_s, None, req, most)
+        self._keep(low, seen)
+        low.below += seen.margin < self.f.min_margin
+        return seen
+
+    @staticmethod
+    def _keep(low: MarginLow, seen: Seen) -> None:
+        if seen.margin < low.margin:
+            low.low = seen
+
+    def _act(self, low: MarginLow, s: Seen) -> None:
+        m = low.model
+        text = (f"{self.where(m.address)}: {m.label} falls below [margins] min_margin = "
+                f"{self.f.min_margin:g}: margin {s.margin:.4g} at t = {s.t_s:.15g} s "
+                f"({s.what()}: required {s.required_Nm:.4g} N m, available "
+                f"{s.available_Nm:.4g} N m)")
         if self.f.margin_action == "reject":
             raise MarginError(text + '; [margins] margin_action = "reject" stops the run')
-        if low.model.prefix not in self._warned:
-            self._warned.add(low.model.prefix)
+        if m.prefix not in self._warned:
+            self._warned.add(m.prefix)
             self.warn(text + ' ([margins] margin_action = "warn": the run goes on)')
 
 

@@ -17,7 +17,8 @@ __all__ = ["make_figures", "gimbal_figures", "hub_figures", "save_all", "FIGURE_
 FIGURE_STEMS = ("fig7_motor_angles", "fig8_prescribed_states", "fig9a_tip_tilt",
                 "fig9b_thrust_direction", "fig10_orientations", "hub_attitude_rate",
                 "momentum_drift", "motor_torques")
-#: Figures only a tree of bodies has (scenario_figures adds them).
+#: Figures some runs add (scenario_figures): a tree of bodies' "bodies", the motor models'
+#: "margins".
 TREE_FIGURE_STEMS = ("bodies", "margins")
 
 
@@ -444,8 +445,8 @@ def fig_margins(plt, data, motors: list[tuple[str, str]], min_margin: float):
     fig, axes = plt.subplots(2, 1, figsize=(10, 6.5), sharex=True)
     for i, (label, p) in enumerate(motors):
         m = np.where(np.isfinite(data[p + "torque_margin"]), data[p + "torque_margin"], np.nan)
-        low = float(np.nanmin(m)) if np.any(np.isfinite(m)) else np.inf
-        _trace(axes[0], t, m, i, f"{label} (min {low:.3g})")
+        if np.any(np.isfinite(m)):  # else nothing was required: no margin to draw
+            _trace(axes[0], t, m, i, f"{label} (min {float(np.nanmin(m)):.3g})")
         _trace(axes[1], t, data[p + "required_torque_Nm"], i, f"{label} required")
         _trace(axes[1], t, data[p + "available_torque_Nm"], i + len(motors),
                f"{label} available")

@@ -25,7 +25,6 @@ from .chain import Chain, Host, build_chain, chain_view, dynamics_config, explai
 from .checks import (ScenarioRunError, check_size, config_warnings, estimate_run,
                      explain_runtime_error, rk4_warnings, rotations_per_step)
 from .columns import (CSV_COLUMNS, EVENT_COLUMNS, EXTRA_COLUMNS, add_vector_columns,
-                      config_motor_models,
                       chain_columns, check_unique, column_names, column_units, event_rows,
                       gimbal_state_columns)
 from .config import ConfigError, ScenarioConfig, explain_run_error, load_config, resolved_toml
@@ -238,7 +237,7 @@ def _run(config, folder: OutputFolder | None, *, plots: bool, quiet: bool, force
     stream = StatesStream(folder.path("states.csv") if folder is not None else None, names,
                           stride=stride)
     events = _Events(folder.path("events.csv") if folder is not None else None)
-    margins = MarginTracker(config_motor_models(cfg), cfg.margins, warn)
+    margins = MarginTracker(chain.motor_models, cfg.margins, warn, cfg.where)
     try:
         wall = _execute(chain, cfg, names, (stream, events, margins), quiet, warn)
         stream.close()
@@ -312,8 +311,7 @@ def _record(chain: Chain, cfg: ScenarioConfig, names: list[str], sinks: tuple) -
     stream.add(cols, on_bad=lambda n, t: _not_finite(cfg, n, t))
     rows = events.add(chain)
     if margins.lows:
-        margins.add(cols, chain.recorders)
-        margins.add_events(rows, {b.name: i for i, b in enumerate(cfg.bodies)})
+        margins.add(cols, chain.recorders, rows, chain.body_index)
 
 
 def _simulate(chain: Chain, cfg: ScenarioConfig, step: Callable[[], None], t_ns: int,
@@ -493,7 +491,7 @@ def scenario_figures(data: dict[str, np.ndarray], cfg: ScenarioConfig, chain: Ch
         suffix = f"_{g.name}" if g.prefix else ""
         figs.update({stem + suffix: fig for stem, fig in made.items()})
     figs.update(plotting.hub_figures(data))
-    models = [m for m in config_motor_models(cfg) if m.prefix + "torque_margin" in data]
+    models = [m for m in chain.motor_models if m.prefix + "torque_margin" in data]
     if models:
         figs["margins"] = plotting.fig_margins(plotting._plt(), data,
                                                [(m.label, m.prefix) for m in models],

@@ -84,9 +84,9 @@ min_margin = 1.5
     for low, peak in zip(res.margins, peaks):
         assert low.margin == pytest.approx(3.0, rel=1e-14)
         assert not low.impulse and low.below == 0
-        assert low.required_Nm == pytest.approx(peak, rel=1e-15)
+        assert low.low.required_Nm == pytest.approx(peak, rel=1e-15)
     k = int(np.argmin(res.data["motor1_torque_margin"]))
-    assert res.margins[0].t_s == res.data["time_s"][k]
+    assert res.margins[0].low.t_s == res.data["time_s"][k]
 
 
 WEAK = SHORT.format(stop=30.0, n=10) + """[motors]
@@ -209,14 +209,22 @@ def test_paper_columns_are_unchanged_without_a_motor_model():
      r"c\.csv:4: speed 0\.1 rad/s after 0\.2 rad/s: expected speeds strictly increasing"),
     ("speed_rad_s,torque_Nm\n0,0.4\n0,0.3\n",
      r"c\.csv:3: speed 0 rad/s after 0 rad/s: expected speeds strictly increasing"),
-    ("speed_rad_s,torque_Nm\n0,0.4\n", r"m\.toml:\d+: pull-out curve '.*c\.csv' has 1 point"),
+    ("speed_rad_s,torque_Nm\n0,0.4\n", r"m\.toml:\d+: \[motors\] pullout_curve = \"c\.csv\": "
+                                        r"'.*c\.csv' has 1 point\(s\): expected at least 2"),
     ("speed_rad_s,torque_Nm\n0,nan\n1,0.3\n", r"c\.csv:2: torque 'nan' is not finite"),
     ("speed_rad_s,torque_Nm\n0,0.4\n1,1e300\n",
      r"c\.csv:3: torque 1e\+300 N m: expected a torque in \[0, 1e\+09\] N m"),
     ("speed_rad_s,torque_Nm\n-1,0.4\n1,0.3\n", r"c\.csv:2: speed -1 rad/s: expected a speed"),
     ("speed,torque_Nm\n0,0.4\n1,0.3\n", r"c\.csv:1: the speed column's header 'speed' names "
                                          r"no unit"),
-    ("# only a comment\n\n", r"m\.toml:\d+: pull-out curve '.*c\.csv' has no header"),
+    ("# only a comment\n\n", r"m\.toml:\d+: \[motors\] pullout_curve = \"c\.csv\": '.*c\.csv' "
+                             r"has no header and no rows"),
+    ("speed_steps_s,torque_Nm\n0,0.4\n2,0.3\n1,0.2\n",
+     r"c\.csv:4: speed 1 steps/s after 2 steps/s: expected speeds strictly increasing"),
+    ("speed_rad_s,torque_mNm\n0,400\n1,300\n", r"c\.csv:1: the torque column's header "
+                                                r"'torque_mNm' names no unit"),
+    ("speed_rad_s,torque\n0,0.4\n1,0.3\n", r"c\.csv:1: the torque column's header 'torque'"),
+    (b"speed_rad_s,torque_Nm\n0,0.4\n\xff1,0.3\n", r"c\.csv:3: a byte that is not UTF-8"),
     ("speed_rad_s,torque_Nm\n0,0.4,9\n", r"c\.csv:2: expected two values \(speed, torque\), "
                                           r"got 3"),
     ("speed_rad_s,torque_Nm\n0,abc\n", r"c\.csv:2: torque 'abc' is not a number"),
@@ -224,7 +232,10 @@ def test_paper_columns_are_unchanged_without_a_motor_model():
      r"c\.csv:4: speed 2e\+09 rad/s: expected a speed in \[0, 1e\+09\] rad/s"),
 ])
 def test_hostile_pullout_curves_are_config_errors_with_file_and_line(tmp_path, curve, message):
-    (tmp_path / "c.csv").write_text(curve, encoding="utf-8")
+    if isinstance(curve, bytes):
+        (tmp_path / "c.csv").write_bytes(curve)
+    else:
+        (tmp_path / "c.csv").write_text(curve, encoding="utf-8")
     _write(tmp_path, '[motors]\npullout_curve = "c.csv"\n')
     with pytest.raises(ConfigError, match=message):
         load_config(tmp_path / "m.toml")
@@ -241,8 +252,12 @@ def test_a_messy_curve_file_reads(tmp_path):
 
 @pytest.mark.parametrize("motors, message", [
     ("rotor_inertia_kg_m2 = [1e-5, 1e-5]",
-     r"m\.toml:\d+: \[motors\] rotor_inertia_kg_m2 is given, and neither pullout_torque_Nm "
-     r"nor pullout_curve"),
+     r"m\.toml:\d+: \[motors\] rotor_inertia_kg_m2 = \[1e-5, 1e-5\] is given, and neither "
+     r"pullout_torque_Nm nor pullout_curve"),
+    ("gear_ratio = [2.0, 2.0]", r"m\.toml:\d+: \[motors\] gear_ratio = \[2\.0, 2\.0\] is given, "
+                                r"and neither pullout_torque_Nm"),
+    ('pullout_curve = "nope.csv"', r"m\.toml:\d+: \[motors\] pullout_curve = \"nope\.csv\": "
+                                   r"'.*nope\.csv' is not a file: expected a CSV"),
     ('pullout_torque_Nm = [1.0, 1.0]\npullout_curve = "c.csv"',
      r"m\.toml:\d+: \[motors\] pullout_curve = \"c\.csv\" is invalid: expected either "
      r"pullout_torque_Nm or pullout_curve, not both"),
@@ -300,3 +315,57 @@ high = 0.04
     # more friction, less margin: the order of the runs' margins is the reverse of friction's
     assert sorted(range(6), key=lambda i: friction[i]) == sorted(range(6), key=lambda i: -low[i])
     assert "motor2_torque_margin" not in t
+
+
+def test_reject_names_the_earliest_failure_a_jump_before_any_sample(tmp_path):
+    """Samples and jumps are taken in time order: a jump failing at 3.2 s is named before a
+    sample failing later in the same chunk."""
+    text = SHORT.format(stop=40.0, n=30) + """[motors]
+order = "simultaneous"
+step_angle_deg = 0.7
+pullout_torque_Nm = [0.4, 0.4]
+holding_torque_Nm = [0.5, 0.6]
+[gimbal]
+kinematics = "table"
+[margins]
+impulse_window_s = 1e-9
+min_margin = 6.75
+margin_action = "{action}"
+"""
+    res = _run(tmp_path, text.format(action="report"))
+    first_jump = min(r[0] for r in res.events)
+    first_sample = min(float(res.data["time_s"][np.argmax(res.data[f"motor{k}_torque_margin"]
+                                                          < 6.75)]) for k in (1, 2))
+    assert first_jump < first_sample
+    with pytest.raises(MarginError, match=rf"at t = {first_jump:.15g} s \(a velocity jump's "
+                                          r"impulse: required"):
+        _run(tmp_path, text.format(action="reject"))
+
+
+def test_a_motor_that_never_steps_is_named_at_rest_and_its_figure_draws(tmp_path):
+    """Motor 2 takes no step and bears no load here: with friction its minimum is at rest,
+    without it nothing is required (and its margin, all inf, draws no trace)."""
+    text = SHORT.format(stop=6.0, n=4).replace("[4, 4]", "[4, 0]")
+    res = _run(tmp_path, text + "[motors]\npullout_torque_Nm = [0.4, 0.4]\n"
+                                "coulomb_friction_Nm = [0.0, 0.01]\n")
+    assert res.margins[1].text() == ("motor 2 of 'platform': minimum torque margin 13.33 at "
+                                     "t = 0 s (at rest before its first step: required 0.03 N "
+                                     "m, available 0.4 N m)")
+    res = run_scenario(_write(tmp_path, text + "[motors]\npullout_torque_Nm = [0.4, 0.4]\n"),
+                       plots=True, quiet=True)
+    assert res.margins[1].text() == "motor 2 of 'platform': nothing required"
+    assert np.all(np.isinf(res.data["motor2_torque_margin"])) and "margins" in res.figures
+
+
+def test_a_pull_out_curve_changed_during_a_campaign_fails_its_runs(tmp_path):
+    from gimbalkit.mc_run import RunSpec, run_one
+
+    (tmp_path / "c.csv").write_text("speed_rad_s,torque_Nm\n0,0.4\n0.1,0.3\n")
+    p = _write(tmp_path, SHORT.format(stop=12.0, n=4) + '[motors]\npullout_curve = "c.csv"\n')
+    cfg = load_config(p)
+    (path, digest), = [k.file for k in cfg.motors.pullout_curves[:1]]
+    assert run_one(RunSpec(0, {}, "final", 1, 0.0, ((path, digest),)), cfg)["status"] == "ok"
+    (tmp_path / "c.csv").write_text("speed_rad_s,torque_Nm\n0,0.5\n0.1,0.3\n")
+    got = run_one(RunSpec(1, {"hub.mass_kg": 801.0}, "final", 1, 0.0, ((path, digest),)), cfg)
+    assert got["status"] == "error"
+    assert f"the pull-out curve {path!r} changed since the campaign started" in got["error"]
