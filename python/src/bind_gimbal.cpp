@@ -310,6 +310,22 @@ void bindThrustAlignment(py::module_& m) {
       py::arg("direction_P"), py::arg("tipFree") = 0.0,
       "Every (tip, tilt) [rad] of the (i-j) sequence putting the thrust line (location_P, "
       "direction_P in P) through r_CM_M (M components, from the pivot): up to four.");
+  py::class_<AlignmentSteps>(m, "AlignmentSteps",
+                             "The step counts putting a thrust line nearest through a point.")
+      .def_readonly("target", &AlignmentSteps::target, "the closed-form tip/tilt chosen")
+      .def_readonly("steps", &AlignmentSteps::steps, "its whole step counts")
+      .def_readonly("offset", &AlignmentSteps::offset,
+                    "[m] the point's distance from the line at the angles reached");
+  m.def(
+      "thrustAlignmentSteps",
+      [](const LookupTable& table, const Vec3& r, const Vec3& loc, const Vec3& dir, double t1,
+         double t2, double step) {
+        return thrustAlignmentSteps(table, r, ThrustLine{loc, dir}, t1, t2, step);
+      },
+      py::arg("table"), py::arg("r_CM_M"), py::arg("location_P"), py::arg("direction_P"),
+      py::arg("theta1_rad"), py::arg("theta2_rad"), py::arg("stepAngle_rad"),
+      "Whole step counts from (theta1, theta2) putting the thrust line nearest through r_CM_M: "
+      "the closed-form solution nearest the current attitude that the table reaches.");
   m.def(
       "thrustLineOffset",
       [](int i, int j, double tip, double tilt, const Vec3& r, const Vec3& loc, const Vec3& dir) {

@@ -1,5 +1,9 @@
 #include "profiles/thrust_alignment.h"
 
+#include "math/format.h"
+#include "profiles/lookup_table.h"
+
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -86,6 +90,35 @@ double thrustLineOffset(int i, int j, double tip, double tilt, const Vec3& r_CM_
   const Vec3 d = normalizedAxis("thrustLineOffset direction_P", line.direction_P);
   const Vec3 rel = euler2ToDcm(i, j, tip, tilt) * r_CM_M - line.location_P;
   return rel.cross(d).norm();
+}
+
+AlignmentSteps thrustAlignmentSteps(const LookupTable& table, const Vec3& r_CM_M,
+                                    const ThrustLine& line, double theta1_rad, double theta2_rad,
+                                    double stepAngle_rad) {
+  const int i = table.eulerI(), j = table.eulerJ();
+  const Vec2 now = table.tipTilt(theta1_rad, theta2_rad);
+  std::vector<ThrustAlignment> sols = thrustThroughPoint(i, j, r_CM_M, line, now(0));
+  const auto distance = [&now](const ThrustAlignment& s) {
+    return std::abs(std::remainder(s.tip - now(0), 2.0 * M_PI)) +
+           std::abs(std::remainder(s.tilt - now(1), 2.0 * M_PI));
+  };
+  std::stable_sort(sols.begin(), sols.end(), [&distance](const auto& a, const auto& b) {
+    return distance(a) < distance(b);
+  });
+  for (const ThrustAlignment& s : sols) {
+    try {
+      const StepCountSolution steps = stepCountsForTipTilt(table, s.tip, s.tilt, theta1_rad,
+                                                           theta2_rad, stepAngle_rad);
+      return {s, steps,
+              thrustLineOffset(i, j, steps.tipReached, steps.tiltReached, r_CM_M, line)};
+    } catch (const std::invalid_argument&) {
+      // outside the table's reachable set: the next nearest
+    }
+  }
+  throw std::invalid_argument(
+      "thrustAlignmentSteps: no tip/tilt of the table puts the thrust line through r_CM_M = [" +
+      formatDouble(r_CM_M(0)) + ", " + formatDouble(r_CM_M(1)) + ", " + formatDouble(r_CM_M(2)) +
+      "] m (" + std::to_string(sols.size()) + " closed-form solution(s), none reachable)");
 }
 
 }  // namespace gimbalkit

@@ -7,8 +7,11 @@
 #include <vector>
 
 #include "math/attitude.h"
+#include "profiles/table_inverse.h"
 
 namespace gimbalkit {
+
+class LookupTable;
 
 //! A thrust line fixed in P: through location_P (relative to the pivot) along direction_P.
 struct ThrustLine {
@@ -36,5 +39,19 @@ std::vector<ThrustAlignment> thrustThroughPoint(int i, int j, const Vec3& r_CM_M
 //! to zero (the offset of the thrust line from the centre of mass).
 double thrustLineOffset(int i, int j, double tip, double tilt, const Vec3& r_CM_M,
                         const ThrustLine& line);
+
+//! The whole step counts that put the thrust line nearest through r_CM_M from motor angles
+//! (theta1, theta2) [rad]: the closed-form solutions, nearest the table's attitude there first
+//! (least |dtip| + |dtilt|, each wrapped to (-pi, pi]), the first the table reaches.
+struct AlignmentSteps {
+  ThrustAlignment target{};   //!< the closed-form tip/tilt chosen
+  StepCountSolution steps{};  //!< its whole step counts (stepCountsForTipTilt)
+  double offset{0.0};         //!< [m] the point's distance from the line at the angles reached
+};
+//! Throws std::invalid_argument naming the point when no solution is in the table's reachable
+//! set.
+AlignmentSteps thrustAlignmentSteps(const LookupTable& table, const Vec3& r_CM_M,
+                                    const ThrustLine& line, double theta1_rad, double theta2_rad,
+                                    double stepAngle_rad);
 
 }  // namespace gimbalkit

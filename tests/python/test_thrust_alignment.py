@@ -61,3 +61,24 @@ def test_bad_input_is_a_value_error_naming_it():
         gk.thrustThroughPoint(1, 2, [0, 0, 1], [0, 0, 0], [0, 0, 0])
     with pytest.raises(ValueError, match="r_CM_M"):
         gk.thrustThroughPoint(1, 2, [0, 0, math.nan], [0, 0, 0], [0, 0, 1])
+
+
+def test_step_counts_put_the_line_nearest_through_the_point():
+    """From (90, 50) deg to a point the table reaches at (100, 60) deg: 20 steps each, the line
+    through the point; no other whole-step pair nearby does better (a brute force)."""
+    table = gk.defaultTable()
+    i, j = table.eulerI, table.eulerJ
+    loc, d = np.array([0.0, 0.0, 0.5]), np.array([0.0, 0.0, 1.0])
+    tip, tilt = table.tipTilt(math.radians(100.0), math.radians(60.0))
+    c = (_c(j, tilt) @ _c(i, tip)).T @ (loc - 1.3 * d)
+    step = math.radians(0.5)
+    a = gk.thrustAlignmentSteps(table, c, loc, d, math.radians(90.0), math.radians(50.0), step)
+    assert (a.steps.steps1, a.steps.steps2) == (20, 20) and a.offset < 1e-12
+    best = min(gk.thrustLineOffset(i, j, *table.tipTilt(math.radians(90.0) + n1 * step,
+                                                        math.radians(50.0) + n2 * step),
+                                   c, loc, d)
+               for n1 in range(-5, 30) for n2 in range(-5, 30))
+    assert best >= a.offset - 1e-15
+    with pytest.raises(ValueError, match=r"no tip/tilt of the table puts the thrust line "
+                                         r"through r_CM_M = \[0, 0, 0\.4\] m"):
+        gk.thrustAlignmentSteps(table, [0, 0, 0.4], [0.5, 0, 0], d, 0.0, 0.0, step)

@@ -6,6 +6,8 @@
 #include <random>
 #include <vector>
 
+#include "gimbal_test_util.h"
+#include "profiles/lookup_table.h"
 #include "profiles/thrust_alignment.h"
 
 namespace gimbalkit {
@@ -125,6 +127,36 @@ TEST(ThrustAlignment, KnownGeometries) {
   for (const auto& s : thrustThroughPoint(1, 2, c, line)) {
     EXPECT_LE(thrustLineOffset(1, 2, s.tip, s.tilt, c, line), 1e-15);
   }
+}
+
+// A point the table reaches exactly on the step grid: the counts from another grid point are
+// the difference, the line through the point to round-off; a point no tip/tilt of the table
+// reaches is refused naming it.
+TEST(ThrustAlignment, StepsOnTheDefaultTable) {
+  const LookupTable& table = test::defaultTable();
+  const int i = table.eulerI(), j = table.eulerJ();
+  const double deg = M_PI / 180.0, step = 0.5 * deg;
+  const ThrustLine line{Vec3(0.0, 0.0, 0.5), Vec3::UnitZ()};
+  const Vec2 aim = table.tipTilt(100.0 * deg, 60.0 * deg);
+  const Vec3 c = euler2ToDcm(i, j, aim(0), aim(1)).transpose() * (line.location_P - 1.3 * line.direction_P);
+  const AlignmentSteps a = thrustAlignmentSteps(table, c, line, 90.0 * deg, 50.0 * deg, step);
+  EXPECT_EQ(a.steps.steps1, 20);
+  EXPECT_EQ(a.steps.steps2, 20);
+  EXPECT_LE(a.offset, 1e-12);
+  EXPECT_NEAR(a.target.lambda, -1.3, 1e-12);
+  // no whole-step pair within 30 steps does better than the one chosen (a brute force)
+  double best = INFINITY;
+  for (int n1 = -30; n1 <= 30; ++n1) {
+    for (int n2 = -30; n2 <= 30; ++n2) {
+      const Vec2 tt = table.tipTilt(90.0 * deg + n1 * step, 50.0 * deg + n2 * step);
+      best = std::min(best, thrustLineOffset(i, j, tt(0), tt(1), c, line));
+    }
+  }
+  EXPECT_GE(best, a.offset - 1e-15);
+  // a line 0.5 m from the pivot never passes through a point 0.4 m from it
+  EXPECT_THROW(thrustAlignmentSteps(table, Vec3(0, 0, 0.4), {Vec3(0.5, 0, 0), Vec3::UnitZ()},
+                                    0.0, 0.0, step),
+               std::invalid_argument);
 }
 
 TEST(ThrustAlignment, BadInputIsRefused) {
