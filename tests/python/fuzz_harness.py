@@ -30,6 +30,7 @@ import numpy as np
 
 import gimbalkit as gk
 from gimbalkit.cli import main
+from gimbalkit.motors import MARGIN_STEMS
 from gimbalkit.scenario import CSV_COLUMNS, EXTRA_COLUMNS
 
 TIME_LIMIT_S = 20.0  # one CLI run of a fuzz case (they simulate a few seconds)
@@ -107,11 +108,17 @@ def check_complete_output(out: Path) -> None:
     resolved = (out / "config.resolved.toml").read_bytes()
     assert hashlib.sha256(resolved).hexdigest() == manifest["config.resolved.toml"]["sha256"]
     lines = raw.decode("ascii").splitlines()
-    assert lines[0].split(",") == CSV_COLUMNS + EXTRA_COLUMNS
+    header, paper = lines[0].split(","), CSV_COLUMNS + EXTRA_COLUMNS
+    # the paper's columns, then a modelled motor's margins (docs/motors.md) if any
+    assert header[:len(paper)] == paper
+    assert all(c.endswith(MARGIN_STEMS) for c in header[len(paper):]), header[len(paper):]
     assert len(lines) - 1 == manifest["states.csv"]["rows"] >= 1
     data = np.loadtxt(io.StringIO("\n".join(lines[1:])), delimiter=",", ndmin=2)
-    assert data.shape[1] == len(CSV_COLUMNS + EXTRA_COLUMNS)
-    assert np.all(np.isfinite(data))
+    assert data.shape[1] == len(header)
+    finite = np.isfinite(data)
+    margins = [k for k, c in enumerate(header) if c.endswith("_torque_margin")]
+    finite[:, margins] |= data[:, margins] == np.inf  # inf: nothing required
+    assert np.all(finite)
     t = data[:, 0]
     assert t[0] == 0.0 and np.all(np.diff(t) > 0)
 

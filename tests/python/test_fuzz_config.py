@@ -78,6 +78,44 @@ def test_mutated_config_bytes_give_a_clean_error_or_a_valid_run(tmp_path_factory
         assert "case.toml" in stderr, stderr
 
 
+# ---- motor models (issue 24): hostile model and [margins] values and pull-out curve bytes ------
+from gimbalkit.config_schema import MOTOR_MODEL_KEYS, MarginsConfig  # noqa: E402
+
+MODEL_KEYS = ([("motors", k) for k in MOTOR_MODEL_KEYS + ("gear_ratio",) if k != "pullout_curve"]
+              + [("margins", k) for k in keys_of(MarginsConfig)])
+CURVE = b"speed_steps_s, torque_Nm\n0, 0.4\n2, 0.3\n4, 0.1\n"
+
+
+@st.composite
+def hostile_motor_models(draw):
+    sections = {s: dict(body) for s, body in BASE.items()}
+    sections["motors"] = {"pullout_curve": '"t.csv"'} if draw(st.booleans()) else \
+        {"pullout_torque_Nm": "[0.5, 0.5]"}
+    for section, key in draw(st.lists(st.sampled_from(MODEL_KEYS), min_size=0, max_size=3,
+                                      unique=True)):
+        value = draw(st.one_of(st.sampled_from(SCALARS), vector_of(2),
+                               st.sampled_from(['"warn"', '"reject"', '"report"', "[0.1, 0.2]",
+                                                "[1.0, 2.0]", "[0.01, 0.02]"])))
+        sections.setdefault(section, {})[key] = value
+    curve = bytearray(CURVE)
+    for pos, byte in draw(st.lists(st.tuples(st.integers(0, len(CURVE) - 1),
+                                             st.integers(0, 255)), max_size=2)):
+        curve[pos] = byte
+    text = "".join(f"[{s}]\n" + "".join(f"{k} = {v}\n" for k, v in body.items())
+                   for s, body in sections.items())
+    return text, bytes(curve)
+
+
+@settings(max_examples=80, **SETTINGS)
+@given(case=hostile_motor_models())
+def test_hostile_motor_models_give_a_clean_error_or_a_valid_run(tmp_path_factory, case):
+    text, curve = case
+    tmp = tmp_path_factory.mktemp("motor")
+    rc, stderr = check_cli_run(tmp, text, table_bytes=curve)
+    if rc != 0:
+        assert "case.toml" in stderr or "t.csv" in stderr, stderr
+
+
 # ---- the tree (issue 13): hostile values for the [[body]] / [[thruster]] keys of the schema -----
 # Parsed only (the scenario runs the shorthand today): a ConfigError naming the file and line, or
 # a valid tree whose resolved file reads back to the same config.
