@@ -489,7 +489,7 @@ def _finish(camp: Campaign, folder: CampaignFolder, table: Path, figures: bool,
     """Summary, figure and resolved campaign beside the table, then all renamed into place,
     runs.parquet last."""
     t = tally(table)
-    text = summary_text(table, t)
+    text = summary_text(table, t, camp.base.margins.min_margin)
     files = {RESULTS: table, SUMMARY: folder.tmp(SUMMARY), RESOLVED: folder.tmp(RESOLVED)}
     files[SUMMARY].write_text(text + "\n", encoding="utf-8")
     files[RESOLVED].write_text(camp.resolved_toml(), encoding="utf-8")

@@ -17,7 +17,8 @@ import numpy as np
 
 __all__ = ["SUMMARY_COLUMNS", "Tally", "tally", "summarize", "summary_text", "summary_figures"]
 
-#: The outputs the summary reports (those the table has), then every peak torque (max_abs.*).
+#: The outputs the summary reports (those the table has), then every peak torque (max_abs.*)
+#: and every motor's minimum torque margin (min.*).
 SUMMARY_COLUMNS = ("pointing_error_deg", "max_H_drift_kg_m2_s", "max_P_drift_kg_m_s", "tip_deg",
                    "tilt_deg", "sigma_BN_1", "sigma_BN_2", "sigma_BN_3")
 kMaxDistinct = 1000  # distinct errors (or warnings) counted apart; the rest as "other"
@@ -114,7 +115,7 @@ def _ok_mask(source: Any) -> np.ndarray:
 def _summary_names(source: Any) -> list[str]:
     names = _column_names(source)
     return [c for c in SUMMARY_COLUMNS if c in names] + [c for c in names
-                                                         if c.startswith("max_abs.")]
+                                                         if c.startswith(("max_abs.", "min."))]
 
 
 def summarize(source: Any) -> dict[str, dict[str, float]]:
@@ -144,7 +145,32 @@ def _kinds_text(title: str, kinds: dict[str, _Kind]) -> list[str]:
     return lines
 
 
-def summary_text(source: Any, t: Tally | None = None) -> str:
+def _margin_lines(source: Any, min_margin: float | None) -> list[str]:
+    """Per modelled motor: in how many runs its minimum torque margin fell below the run's
+    [margins] min_margin (the dispersed column when there is one), and the lowest run."""
+    names = _column_names(source)
+    margins = [c for c in names if c.startswith("min.") and c.endswith("_torque_margin")]
+    if not margins or (min_margin is None and "margins.min_margin" not in names):
+        return []
+    ok = _ok_mask(source)
+    limit = (_column(source, "margins.min_margin") if "margins.min_margin" in names
+             else np.full(ok.size, float(min_margin)))
+    index = _column(source, "index")
+    lines = ["torque margins (each run's minimum, against its [margins] min_margin):"]
+    for name in margins:
+        x = _column(source, name)
+        valid = ok & np.isfinite(x)
+        if not valid.any():
+            continue
+        k = int(np.flatnonzero(valid)[np.argmin(x[valid])])
+        lines.append(f"  {name[len('min.'):]}: below in {int(np.sum(valid & (x < limit)))} of "
+                     f"{int(valid.sum())} runs; lowest {x[k]:.4g} (run {int(index[k])})")
+    return lines
+
+
+def summary_text(source: Any, t: Tally | None = None, min_margin: float | None = None) -> str:
+    """The summary; ``min_margin``: the base config's [margins] min_margin (the margins'
+    lines)."""
     t = t or tally(source)
     lines = [f"{t.runs} runs, {t.runs - t.failed} ok, {t.failed} failed, {t.with_warnings} with "
              "warnings"]
@@ -156,6 +182,7 @@ def summary_text(source: Any, t: Tally | None = None) -> str:
     for name, s in stats.items():
         lines.append(f"{name:<{width}}" + "".join(f"{s[k]:>12.4g}" for k in
                                                   ("mean", "std", "p5", "p50", "p95")))
+    lines += _margin_lines(source, min_margin)
     return "\n".join(lines)
 
 

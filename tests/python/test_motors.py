@@ -315,6 +315,12 @@ high = 0.04
     # more friction, less margin: the order of the runs' margins is the reverse of friction's
     assert sorted(range(6), key=lambda i: friction[i]) == sorted(range(6), key=lambda i: -low[i])
     assert "motor2_torque_margin" not in t
+    below = sum(x < 2.0 for x in low)
+    text = (tmp_path / "out" / "summary.txt").read_text()
+    k = min(range(6), key=lambda i: low[i])
+    assert (f"  motor2_torque_margin: below in {below} of 6 runs; lowest {low[k]:.4g} (run "
+            f"{t['index'][k]})\n") in text
+    assert "torque margins (each run's minimum, against its [margins] min_margin):" in text
 
 
 def test_reject_names_the_earliest_failure_a_jump_before_any_sample(tmp_path):
