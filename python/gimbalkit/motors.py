@@ -366,9 +366,10 @@ class MarginTracker:
         if p + "torque_margin" not in cols:
             return None
         m = cols[p + "torque_margin"]
+        steps = _steps(recs[low.model.rec])
 
         def seen(k: int) -> Seen:
-            return Seen(float(m[k]), float(cols["time_s"][k]), _step_of(recs[low.model.rec], k),
+            return Seen(float(m[k]), float(cols["time_s"][k]), int(steps[k]),
                         float(cols[p + "required_torque_Nm"][k]),
                         float(cols[p + "available_torque_Nm"][k]))
 
@@ -407,8 +408,7 @@ class MarginTracker:
             self.warn(text + ' ([margins] margin_action = "warn": the run goes on)')
 
 
-def _step_of(rec: Any, k: int) -> int:
-    """The step of its command a motor is in at sample k (1-based; after the last: its count)."""
-    count = int(np.asarray(rec.stepCount)[k])
-    moving = np.asarray(rec.thetaDot)[k] != 0.0 or np.asarray(rec.thetaDDot)[k] != 0.0
-    return abs(count) + 1 if moving else abs(count)
+def _steps(rec: Any) -> np.ndarray:
+    """At each sample, the step of its command a motor is in (1-based; at rest: its count)."""
+    moving = (np.asarray(rec.thetaDot) != 0.0) | (np.asarray(rec.thetaDDot) != 0.0)
+    return np.abs(np.asarray(rec.stepCount, dtype=np.int64)) + moving
